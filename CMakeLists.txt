@@ -1,0 +1,42 @@
+# FluidBed: CFD-DEM simulator for inclined gas-fluidized beds.
+cmake_minimum_required(VERSION 3.25)
+project(fluidbed VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(FLUIDBED_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
+option(FLUIDBED_BUILD_APP "Build the fluidbed executable" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+# One place for warnings; linked PRIVATE by every target.
+add_library(fluidbed_warnings INTERFACE)
+target_compile_options(fluidbed_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+
+add_library(fluidbed_arch INTERFACE)
+if(FLUIDBED_NATIVE)
+  target_compile_options(fluidbed_arch INTERFACE -march=native)
+endif()
+
+include(CTest)
+add_subdirectory(sim)
+add_subdirectory(render)
+if(FLUIDBED_BUILD_APP)
+  add_subdirectory(app)
+endif()
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,14 @@
+# app: wires sim and render; the command line, headless runs, benchmarks (and later the UI).
+add_library(fluidbed_app STATIC
+  bench.cpp
+  headless.cpp
+  output_files.cpp
+  summary.cpp
+)
+target_include_directories(fluidbed_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fluidbed_app
+  PUBLIC render sim nlohmann_json::nlohmann_json
+  PRIVATE fluidbed_warnings)
+
+add_executable(fluidbed main.cpp)
+target_link_libraries(fluidbed PRIVATE fluidbed_app CLI11::CLI11 fluidbed_warnings)

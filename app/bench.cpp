@@ -1,0 +1,124 @@
+#include "app/bench.h"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "sim/diagnostics.h"
+#include "sim/step.h"
+
+#include "app/summary.h"
+
+#include <nlohmann/json.hpp>
+
+namespace app {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+struct Row {
+  std::string phase;
+  int threads = 1;
+  std::int64_t steps = 0;
+  double wall = 0;
+  double rate = 0;              // particle-steps per second
+  double rebuilds_per_step = 0;
+  double pairs_per_particle = 0;
+  double contacts_per_particle = 0;
+  sim::StageTimers split;
+};
+
+Row measure(sim::State state, const std::string& phase, int threads, int steps) {
+  state.threads = threads;
+  state.timers = {};
+  const std::int64_t builds0 = state.neighbors.builds;
+  const auto t0 = Clock::now();
+  for (int k = 0; k < steps; ++k) sim::step(state);
+  Row r;
+  r.phase = phase;
+  r.threads = threads;
+  r.steps = steps;
+  r.wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  const double n = static_cast<double>(state.particles.size());
+  r.rate = n * steps / r.wall;
+  r.rebuilds_per_step = static_cast<double>(state.neighbors.builds - builds0) / steps;
+  r.pairs_per_particle = static_cast<double>(state.neighbors.pairs()) / n;
+  r.contacts_per_particle = static_cast<double>(state.contact_stats.pp_contacts) / n;
+  r.split = state.timers;
+  return r;
+}
+
+nlohmann::json row_json(const Row& r) {
+  const double tot = r.split.neighbors + r.split.contacts + r.split.integration;
+  return {{"phase", r.phase},
+          {"threads", r.threads},
+          {"steps", r.steps},
+          {"wall_seconds", r.wall},
+          {"particle_steps_per_second", r.rate},
+          {"rebuilds_per_step", r.rebuilds_per_step},
+          {"pairs_per_particle", r.pairs_per_particle},
+          {"contacts_per_particle", r.contacts_per_particle},
+          {"split_fraction",
+           {{"neighbors", r.split.neighbors / tot},
+            {"contacts", r.split.contacts / tot},
+            {"integration", r.split.integration / tot}}}};
+}
+
+void print_row(const Row& r) {
+  const double tot = r.split.neighbors + r.split.contacts + r.split.integration;
+  std::printf("%-8s %7d %8lld %10.3f %14.3e %10.4f %7.2f %8.2f   %5.1f%% %5.1f%% %5.1f%%\n",
+              r.phase.c_str(), r.threads, static_cast<long long>(r.steps), r.wall, r.rate,
+              r.rebuilds_per_step, r.pairs_per_particle, r.contacts_per_particle,
+              100 * r.split.neighbors / tot, 100 * r.split.contacts / tot,
+              100 * r.split.integration / tot);
+}
+
+}  // namespace
+
+int bench_dem(const sim::Case& setup, const BenchOptions& options) {
+  const std::vector<int> threads = options.threads.empty() ? std::vector<int>{1, 2} : options.threads;
+  nlohmann::json out;
+  out["case"] = setup.source;
+  out["particles"] = setup.particles.count;
+  out["dt"] = setup.derived.dt;
+  out["steps_per_row"] = options.steps;
+
+  // Pouring: particles raining from the cloud onto the floor (the first 0.1 s of fall onwards).
+  sim::State poured = sim::make_state(setup);
+  sim::pour(poured, setup);
+  {
+    const int warm = static_cast<int>(0.1 / poured.dt);
+    for (int k = 0; k < warm; ++k) sim::step(poured);
+  }
+  std::vector<Row> pour_rows;
+  for (int t : threads) pour_rows.push_back(measure(poured, "pouring", t, options.steps));
+
+  // Packed: the settled bed.
+  sim::State bed = sim::make_state(setup);
+  const sim::SettleReport rep = sim::prepare_bed(bed, setup);
+  const sim::Diagnostics settled = sim::compute_diagnostics(bed);
+  std::vector<Row> rows;
+  for (int t : threads) rows.push_back(measure(bed, "packed", t, options.steps));
+
+  if (options.json) {
+    out["rows"] = nlohmann::json::array();
+    for (const Row& r : rows) out["rows"].push_back(row_json(r));
+    out["pouring_rows"] = nlohmann::json::array();
+    for (const Row& r : pour_rows) out["pouring_rows"].push_back(row_json(r));
+    out["settle"] = settle_json(rep, settled, setup.particles.count);
+    std::cout << out.dump(2) << std::endl;
+  } else {
+    std::printf("fluidbed bench dem: %s, %d particles, dt = %.3g s, %d steps per row\n",
+                setup.source.c_str(), setup.particles.count, setup.derived.dt, options.steps);
+    std::printf("settle (pour + settle, %d threads): %.3f s simulated in %.2f s wall, bed %.4f m\n",
+                bed.threads, rep.time, rep.wall_seconds, settled.bed_height);
+    std::printf("%-8s %7s %8s %10s %14s %10s %7s %8s   %6s %6s %6s\n", "phase", "threads",
+                "steps", "wall [s]", "p-steps/s", "rebuild/st", "pairs/p", "cont/p", "neigh",
+                "contact", "integ");
+    for (const Row& r : pour_rows) print_row(r);
+    for (const Row& r : rows) print_row(r);
+  }
+  return 0;
+}
+
+}  // namespace app

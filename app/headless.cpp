@@ -1,0 +1,108 @@
+#include "app/headless.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "sim/diagnostics.h"
+#include "sim/step.h"
+
+#include "app/output_files.h"
+#include "app/summary.h"
+
+#include <nlohmann/json.hpp>
+
+namespace app {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+}
+
+int run_headless(const sim::Case& setup, const RunOptions& options) {
+  namespace fs = std::filesystem;
+  fs::create_directories(options.out_dir);
+  const fs::path csv_path = options.out_dir / "diagnostics.csv";
+  std::ofstream csv(csv_path, std::ios::trunc);
+  if (!csv) throw std::runtime_error("cannot write " + csv_path.string());
+  csv << "phase," << sim::diagnostics_csv_header() << '\n';
+
+  nlohmann::json summary = case_echo(setup);
+  summary["status"] = "running";
+  const auto wall0 = Clock::now();
+  sim::State state = sim::make_state(setup);
+  const double n = static_cast<double>(setup.particles.count);
+  int exit_code = 0;
+  std::int64_t run_steps = 0;
+  double run_wall = 0;
+  try {
+    // --- Pour and settle ---
+    ProgressLine fill_line("settling", setup.fill.max_time, options.progress);
+    const auto fill0 = Clock::now();
+    const sim::SettleReport rep = sim::prepare_bed(state, setup, [&](const sim::State& s) {
+      const double wall = std::chrono::duration<double>(Clock::now() - fill0).count();
+      fill_line.update(s.time, wall > 0 ? n * static_cast<double>(s.step) / wall : 0.0);
+      csv << "fill," << sim::diagnostics_csv_row(sim::compute_diagnostics(s)) << '\n';
+    });
+    fill_line.finish();
+    const sim::Diagnostics settled = sim::compute_diagnostics(state);
+    csv << "settled," << sim::diagnostics_csv_row(settled) << '\n' << std::flush;
+    summary["settle"] = settle_json(rep, settled, n);
+    std::fprintf(stderr,
+                 "settled: %s after %.3f s simulated (%lld steps) in %.1f s wall; bed height "
+                 "%.4f m, solid fraction %.4f, max overlap %.4f d\n",
+                 rep.settled ? "at rest" : "NOT at rest (fill.max_time reached)", rep.time,
+                 static_cast<long long>(rep.steps), rep.wall_seconds, settled.bed_height,
+                 settled.solid_fraction, settled.max_overlap);
+
+    // --- Run ---
+    const double t0 = state.time;
+    const double t_end = t0 + setup.time.end;
+    const std::int64_t out_every =
+        std::max<std::int64_t>(1, std::llround(setup.output.every / state.dt));
+    const std::int64_t total = std::llround(setup.time.end / state.dt);
+    ProgressLine run_line("run", setup.time.end, options.progress);
+    const auto run0 = Clock::now();
+    csv << "run," << sim::diagnostics_csv_row(settled) << '\n';
+    for (std::int64_t k = 1; k <= total; ++k) {
+      sim::step(state);
+      ++run_steps;
+      if (k % out_every == 0 || k == total) {
+        csv << "run," << sim::diagnostics_csv_row(sim::compute_diagnostics(state)) << '\n'
+            << std::flush;
+        run_wall = std::chrono::duration<double>(Clock::now() - run0).count();
+        run_line.update(state.time - t0, run_wall > 0 ? n * static_cast<double>(run_steps) / run_wall : 0);
+      }
+    }
+    (void)t_end;
+    run_line.finish();
+    run_wall = std::chrono::duration<double>(Clock::now() - run0).count();
+    summary["status"] = "ok";
+  } catch (const sim::BlowUpError& e) {
+    run_wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+    std::fprintf(stderr, "\nerror: %s\n", e.what());
+    summary["status"] = "blow_up";
+    summary["error"] = e.what();
+    exit_code = 3;
+  }
+  const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+  summary["steps"] = state.step;
+  summary["run_steps"] = run_steps;
+  summary["simulated_time"] = state.time;
+  summary["wall_seconds"] = wall;
+  summary["run_wall_seconds"] = run_wall;
+  summary["particle_steps_per_second"] =
+      run_wall > 0 ? n * static_cast<double>(run_steps) / run_wall : 0.0;
+  summary["threads"] = state.threads;
+  summary["time_split_seconds"] = {{"neighbors", state.timers.neighbors},
+                                   {"contacts", state.timers.contacts},
+                                   {"integration", state.timers.integration}};
+  summary["final"] = diagnostics_json(sim::compute_diagnostics(state));
+  write_file_atomic(options.out_dir / "summary.json", summary.dump(2) + "\n");
+  std::fprintf(stderr, "wrote %s and %s\n", (options.out_dir / "summary.json").c_str(),
+               csv_path.c_str());
+  return exit_code;
+}
+
+}  // namespace app

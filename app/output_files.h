@@ -1,0 +1,28 @@
+// Small helpers for files a run writes: atomic replace and the progress line.
+#pragma once
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+
+namespace app {
+
+// Write text to path via a temporary file and rename, so a killed run never leaves half a file.
+void write_file_atomic(const std::filesystem::path& path, const std::string& text);
+
+// "t = 0.120/0.500 s | 2.1e7 particle-steps/s | ETA 12 s" on one terminal line, rate-limited.
+class ProgressLine {
+ public:
+  ProgressLine(std::string label, double t_end, bool enabled);
+  void update(double t, double particle_steps_per_second);
+  void finish();
+
+ private:
+  std::string label_;
+  double t_end_;
+  bool enabled_;
+  std::chrono::steady_clock::time_point start_, last_;
+  double t_start_ = -1;
+};
+
+}  // namespace app

@@ -1,0 +1,37 @@
+#include "render/palette.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace render {
+
+Rgb group_colour(std::int32_t group) {
+  static constexpr std::array<Rgb, 8> kOkabeIto = {{{0.902f, 0.624f, 0.000f},
+                                                    {0.337f, 0.706f, 0.914f},
+                                                    {0.000f, 0.620f, 0.451f},
+                                                    {0.941f, 0.894f, 0.259f},
+                                                    {0.000f, 0.447f, 0.698f},
+                                                    {0.835f, 0.369f, 0.000f},
+                                                    {0.800f, 0.475f, 0.655f},
+                                                    {0.000f, 0.000f, 0.000f}}};
+  const auto k = static_cast<std::size_t>(((group % 8) + 8) % 8);
+  return kOkabeIto[k];
+}
+
+Rgb sequential_colour(double t) {
+  // Piecewise-linear through viridis control points.
+  static constexpr std::array<Rgb, 5> kStops = {{{0.267f, 0.005f, 0.329f},
+                                                 {0.229f, 0.322f, 0.545f},
+                                                 {0.128f, 0.567f, 0.551f},
+                                                 {0.369f, 0.789f, 0.383f},
+                                                 {0.993f, 0.906f, 0.144f}}};
+  t = std::clamp(std::isfinite(t) ? t : 0.0, 0.0, 1.0);
+  const double s = t * (kStops.size() - 1);
+  const auto i = std::min(static_cast<std::size_t>(s), kStops.size() - 2);
+  const auto w = static_cast<float>(s - static_cast<double>(i));
+  Rgb c;
+  for (int k = 0; k < 3; ++k) c[k] = kStops[i][k] * (1 - w) + kStops[i + 1][k] * w;
+  return c;
+}
+
+}  // namespace render

@@ -1,0 +1,18 @@
+// Colours for drawing: the categorical palette of tracer groups and sequential colour maps.
+// Plain functions of sim data; the VTK scene (render::Scene) builds its lookup tables from them.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+namespace render {
+
+using Rgb = std::array<float, 3>;  // 0..1
+
+// Tracer group colour (Okabe-Ito, colour-blind safe); groups beyond 8 wrap around.
+Rgb group_colour(std::int32_t group);
+
+// Viridis-like sequential map of t in [0, 1] (clamped), for speeds and void fraction.
+Rgb sequential_colour(double t);
+
+}  // namespace render

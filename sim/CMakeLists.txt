@@ -1,0 +1,15 @@
+# sim: the physics. Knows nothing of VTK, ImGui, GL or threads beyond OpenMP.
+add_library(sim STATIC
+  case.cpp
+  diagnostics.cpp
+  snapshot.cpp
+  step.cpp
+  particles/contact_law.cpp
+  particles/dem.cpp
+  particles/neighbor_list.cpp
+  particles/particles.cpp
+)
+target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sim
+  PUBLIC tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX
+  PRIVATE fluidbed_warnings fluidbed_arch)

@@ -1,0 +1,829 @@
+// Case files: TOML text -> a validated sim::Case (every problem reported in one pass), the derived
+// numbers of model.md section 2, and the way back to TOML (to_toml) and to a readable report.
+//
+// --- Index ---
+// Constants and names · Formatting · CaseError · Overrides · Reading (types, unknown keys) ·
+// Validation (ranges, cross-field rules) · load_case · derive · to_toml · describe_derived
+#include "sim/case.h"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string_view>
+#include <utility>
+
+namespace sim {
+namespace {
+
+// --- Constants and names ---
+
+constexpr double kSettledSolidFraction = 0.60;   // solid fraction of the settled bed, -
+constexpr double kSeedDt = 2.0e-4;               // s, the seed paper's time step
+constexpr double kResolvedStepsPerContact = 20;  // "resolved": dt = t_c / 20
+constexpr std::int64_t kMaxParticles = 5'000'000;
+constexpr std::size_t kHintDistance = 3;  // largest edit distance for a "did you mean" hint
+
+struct SectionKeys {
+  std::string_view name;
+  std::vector<std::string_view> keys;
+};
+
+// Every key a case file may hold; reading, the unknown-key check and to_toml follow this list.
+const std::vector<SectionKeys>& known_keys() {
+  static const std::vector<SectionKeys> sections = {
+      {"column", {"width", "depth", "height", "angle_deg"}},
+      {"particles", {"count", "diameter", "density", "seed", "tracer"}},
+      {"contact",
+       {"stiffness", "restitution", "friction", "poisson", "wall_restitution", "wall_friction",
+        "tangential_damping", "clamp_normal"}},
+      {"gas", {"density", "viscosity"}},
+      {"inlet", {"velocity"}},
+      {"time", {"fidelity", "dt", "end"}},
+      {"fill", {"packing_fraction", "max_time", "rest_velocity", "max_velocity"}},
+      {"numerics", {"skin", "threads"}},
+      {"output", {"every"}},
+  };
+  return sections;
+}
+
+template <class E, std::size_t N>
+using Names = std::array<std::pair<std::string_view, E>, N>;
+
+constexpr Names<TracerLayout, 3> kTracerNames = {{{"lower_upper", TracerLayout::lower_upper},
+                                                  {"left_right", TracerLayout::left_right},
+                                                  {"none", TracerLayout::none}}};
+constexpr Names<TangentialDamping, 2> kDampingNames = {
+    {{"mindlin", TangentialDamping::mindlin}, {"normal", TangentialDamping::normal}}};
+constexpr Names<Fidelity, 3> kFidelityNames = {
+    {{"seed", Fidelity::seed}, {"resolved", Fidelity::resolved}, {"custom", Fidelity::custom}}};
+
+template <class E, std::size_t N>
+std::string_view name_of(const Names<E, N>& names, E value) {
+  for (const auto& [name, candidate] : names) {
+    if (candidate == value) return name;
+  }
+  return "?";
+}
+
+// --- Formatting ---
+
+// Shortest text that reads back as the same double and is a TOML float: 0.9, 2e-4, 800.0.
+std::string format_double(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  std::array<char, 64> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  std::string text(buffer.data(), result.ptr);
+  const auto e = text.find('e');
+  if (e == std::string::npos) {
+    if (text.find('.') == std::string::npos) text += ".0";
+    return text;
+  }
+  // 1e-04 -> 1e-4, 1e+22 -> 1e22
+  std::string exponent = text.substr(e + 1);
+  const bool negative = exponent.front() == '-';
+  std::size_t first = (exponent.front() == '-' || exponent.front() == '+') ? 1 : 0;
+  while (first + 1 < exponent.size() && exponent[first] == '0') ++first;
+  return text.substr(0, e) + "e" + (negative ? "-" : "") + exponent.substr(first);
+}
+
+// Rounded to `digits` significant digits for people: 4.6e-4, 0.372, 5915, 9.048e-5.
+std::string format_sig(double value, int digits) {
+  if (!std::isfinite(value)) return format_double(value);
+  if (value == 0) return "0";
+  const int exponent = static_cast<int>(std::floor(std::log10(std::fabs(value))));
+  std::array<char, 64> buffer{};
+  const bool scientific = exponent < -3 || exponent >= 6;
+  if (scientific) {
+    std::snprintf(buffer.data(), buffer.size(), "%.*e", digits - 1, value);
+  } else {
+    std::snprintf(buffer.data(), buffer.size(), "%.*f", std::max(0, digits - 1 - exponent), value);
+  }
+  std::string text(buffer.data());
+  std::string mantissa = text;
+  std::string suffix;
+  if (const auto e = text.find('e'); e != std::string::npos) {
+    mantissa = text.substr(0, e);
+    const int power = std::stoi(text.substr(e + 1));
+    suffix = "e" + std::to_string(power);
+  }
+  if (mantissa.find('.') != std::string::npos) {
+    while (mantissa.back() == '0') mantissa.pop_back();
+    if (mantissa.back() == '.') mantissa.pop_back();
+  }
+  return mantissa + suffix;
+}
+
+// The largest number with two significant digits that does not exceed value (a safe suggestion).
+double floor_two_digits(double value) {
+  if (!(value > 0) || !std::isfinite(value)) return value;
+  const double unit = std::pow(10.0, std::floor(std::log10(value)) - 1);
+  return std::floor(value / unit * (1 + 1e-12)) * unit;
+}
+
+std::string quote(std::string_view text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      std::array<char, 8> escaped{};
+      std::snprintf(escaped.data(), escaped.size(), "\\u%04x", static_cast<unsigned>(c));
+      out += escaped.data();
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+// A TOML value as a person would type it, for "(got ...)".
+std::string format_node(const toml::node& node) {
+  if (const auto* text = node.as_string()) return quote(text->get());
+  if (const auto* integer = node.as_integer()) return std::to_string(integer->get());
+  if (const auto* number = node.as_floating_point()) return format_double(number->get());
+  if (const auto* flag = node.as_boolean()) return flag->get() ? "true" : "false";
+  if (node.is_table()) return "a table";
+  std::ostringstream out;
+  node.visit([&out](const auto& concrete) { out << concrete; });
+  return out.str();
+}
+
+std::string join(const std::vector<std::string>& lines) {
+  std::string out;
+  for (const auto& line : lines) {
+    if (!out.empty()) out += '\n';
+    out += line;
+  }
+  return out;
+}
+
+std::string_view trim(std::string_view text) {
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string_view::npos) return {};
+  const auto last = text.find_last_not_of(" \t\r\n");
+  return text.substr(first, last - first + 1);
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> previous(b.size() + 1);
+  std::vector<std::size_t> current(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) previous[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    current[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t substitute = previous[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      current[j] = std::min({previous[j] + 1, current[j - 1] + 1, substitute});
+    }
+    std::swap(previous, current);
+  }
+  return previous[b.size()];
+}
+
+// "; did you mean 'x'?" for the closest candidate within kHintDistance, else the list of
+// candidates.
+std::string hint(std::string_view word, const std::vector<std::string_view>& candidates) {
+  std::string_view best;
+  std::size_t best_distance = kHintDistance + 1;
+  for (const auto candidate : candidates) {
+    const std::size_t distance = edit_distance(word, candidate);
+    if (distance < best_distance) {
+      best = candidate;
+      best_distance = distance;
+    }
+  }
+  if (!best.empty()) return "; did you mean '" + std::string(best) + "'?";
+  std::string known;
+  for (const auto candidate : candidates) {
+    known += known.empty() ? "" : ", ";
+    known += candidate;
+  }
+  return " (known: " + known + ")";
+}
+
+// --- Overrides ---
+
+// Applies "key.path=value" strings to the parsed table. The value is read as a TOML value
+// (1000, 2e-4, true, "text"); what does not parse as one is taken as a bare string (resolved).
+void apply_overrides(toml::table& root, const std::vector<std::string>& overrides,
+                     std::vector<std::string>& problems) {
+  for (const auto& text : overrides) {
+    const auto equals = text.find('=');
+    const std::string_view key = trim(std::string_view(text).substr(0, equals));
+    if (equals == std::string::npos || key.empty()) {
+      problems.push_back("override " + quote(text) +
+                         ": expected key.path=value, e.g. contact.stiffness=1000");
+      continue;
+    }
+    std::vector<std::string_view> path;
+    bool empty_part = false;
+    for (std::size_t begin = 0;;) {
+      const auto dot = key.find('.', begin);
+      const auto part =
+          trim(key.substr(begin, dot == std::string_view::npos ? key.npos : dot - begin));
+      empty_part = empty_part || part.empty();
+      path.push_back(part);
+      if (dot == std::string_view::npos) break;
+      begin = dot + 1;
+    }
+    if (empty_part) {
+      problems.push_back("override " + quote(text) +
+                         ": the key has an empty part; expected section.key=value, e.g. "
+                         "contact.stiffness=1000");
+      continue;
+    }
+
+    const std::string value_text(trim(std::string_view(text).substr(equals + 1)));
+    toml::table holder;
+    try {
+      toml::table parsed = toml::parse("v = " + value_text, std::string_view("<override>"));
+      if (parsed.size() == 1 && parsed.contains("v")) holder = std::move(parsed);
+    } catch (const toml::parse_error&) {
+    }
+    if (holder.empty()) holder.insert("v", value_text);
+
+    toml::table* table = &root;
+    bool blocked = false;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+      toml::node* node = table->get(path[i]);
+      if (node == nullptr) {
+        table->insert(path[i], toml::table{});
+        node = table->get(path[i]);
+      }
+      if (!node->is_table()) {
+        std::string prefix(path[0]);
+        for (std::size_t j = 1; j <= i; ++j) prefix += "." + std::string(path[j]);
+        problems.push_back("override " + quote(text) + ": " + prefix +
+                           " is a value, not a section; expected section.key=value");
+        blocked = true;
+        break;
+      }
+      table = node->as_table();
+    }
+    if (blocked) continue;
+    holder.get("v")->visit([&](const auto& value) { table->insert_or_assign(path.back(), value); });
+  }
+}
+
+// --- Reading (types, unknown keys) ---
+
+// Reads typed values out of the merged table into a Case and collects every problem. A key whose
+// value was refused is remembered as bad, so later checks skip it instead of cascading.
+class CaseReader {
+ public:
+  explicit CaseReader(const toml::table& root) : root_(root) {}
+
+  std::vector<std::string> problems;
+
+  void problem(std::string_view path, std::string_view message, std::string_view got) {
+    problems.push_back(std::string(path) + ": " + std::string(message) + " (got " +
+                       std::string(got) + ")");
+    bad_.insert(std::string(path));
+  }
+  void problem(std::string_view path, std::string_view message) {
+    problems.push_back(std::string(path) + ": " + std::string(message));
+    bad_.insert(std::string(path));
+  }
+  bool bad(std::string_view path) const { return bad_.contains(std::string(path)); }
+  bool given(std::string_view path) const { return written_.contains(std::string(path)); }
+  // The value as written in the case (or an override), else the value in use.
+  std::string got(std::string_view path, double value) const {
+    const auto found = written_.find(std::string(path));
+    return found != written_.end() ? found->second : format_double(value);
+  }
+
+  // Unknown sections and keys, and sections that are not tables.
+  void check_names() {
+    std::vector<std::string_view> section_names;
+    for (const auto& section : known_keys()) section_names.push_back(section.name);
+    for (const auto& [section_key, section_node] : root_) {
+      const std::string_view section = section_key.str();
+      const auto known = std::find_if(known_keys().begin(), known_keys().end(),
+                                      [&](const SectionKeys& s) { return s.name == section; });
+      if (known == known_keys().end()) {
+        problem(section, "unknown section" + hint(section, section_names));
+        continue;
+      }
+      if (!section_node.is_table()) {
+        problem(section, "must be a table, written [" + std::string(section) + "]",
+                format_node(section_node));
+        continue;
+      }
+      for (const auto& [key, value] : *section_node.as_table()) {
+        if (std::find(known->keys.begin(), known->keys.end(), key.str()) == known->keys.end()) {
+          problem(std::string(section) + "." + std::string(key.str()),
+                  "unknown key" + hint(key.str(), known->keys));
+        }
+      }
+    }
+  }
+
+  void number(std::string_view section, std::string_view key, double& out) {
+    const auto [path, node] = find(section, key);
+    if (node == nullptr) return;
+    double value = 0;
+    if (const auto* integer = node->as_integer()) {
+      value = static_cast<double>(integer->get());
+    } else if (const auto* floating = node->as_floating_point()) {
+      value = floating->get();
+    } else {
+      problem(path, "must be a number", format_node(*node));
+      return;
+    }
+    if (!std::isfinite(value)) {
+      problem(path, "must be a finite number", format_node(*node));
+      return;
+    }
+    out = value;
+  }
+
+  template <class T>
+  void integer(std::string_view section, std::string_view key, std::int64_t min, std::int64_t max,
+               std::string_view note, T& out) {
+    const auto [path, node] = find(section, key);
+    if (node == nullptr) return;
+    const auto* integer = node->as_integer();
+    if (integer == nullptr) {
+      problem(path, "must be an integer", format_node(*node));
+      return;
+    }
+    const std::int64_t value = integer->get();
+    if (value < min) {
+      problem(path, "must be >= " + std::to_string(min) + std::string(note), format_node(*node));
+    } else if (value > max) {
+      problem(path, "must be <= " + std::to_string(max) + std::string(note), format_node(*node));
+    } else {
+      out = static_cast<T>(value);
+    }
+  }
+
+  void boolean(std::string_view section, std::string_view key, bool& out) {
+    const auto [path, node] = find(section, key);
+    if (node == nullptr) return;
+    if (const auto* flag = node->as_boolean()) {
+      out = flag->get();
+    } else {
+      problem(path, "must be true or false", format_node(*node));
+    }
+  }
+
+  template <class E, std::size_t N>
+  void choice(std::string_view section, std::string_view key, const Names<E, N>& names, E& out) {
+    const auto [path, node] = find(section, key);
+    if (node == nullptr) return;
+    if (const auto* text = node->as_string()) {
+      for (const auto& [name, value] : names) {
+        if (name == text->get()) {
+          out = value;
+          return;
+        }
+      }
+    }
+    std::string message = "must be one of ";
+    for (const auto& [name, value] : names) {
+      if (message.back() != ' ') message += ", ";
+      message += quote(name);
+    }
+    problem(path, message, format_node(*node));
+  }
+
+ private:
+  std::pair<std::string, const toml::node*> find(std::string_view section, std::string_view key) {
+    std::string path = std::string(section) + "." + std::string(key);
+    const toml::node* section_node = root_.get(section);
+    if (section_node == nullptr || !section_node->is_table()) return {std::move(path), nullptr};
+    const toml::node* node = section_node->as_table()->get(key);
+    if (node != nullptr) written_.emplace(path, format_node(*node));
+    return {std::move(path), node};
+  }
+
+  const toml::table& root_;
+  std::set<std::string> bad_;
+  std::map<std::string, std::string> written_;
+};
+
+void read_values(CaseReader& in, Case& setup) {
+  constexpr std::int64_t kIntMax = std::numeric_limits<int>::max();
+  in.number("column", "width", setup.column.width);
+  in.number("column", "depth", setup.column.depth);
+  in.number("column", "height", setup.column.height);
+  in.number("column", "angle_deg", setup.column.angle_deg);
+
+  in.integer("particles", "count", 1, kMaxParticles, "", setup.particles.count);
+  in.number("particles", "diameter", setup.particles.diameter);
+  in.number("particles", "density", setup.particles.density);
+  in.integer("particles", "seed", 0, std::numeric_limits<std::int64_t>::max(), "",
+             setup.particles.seed);
+  in.choice("particles", "tracer", kTracerNames, setup.particles.tracer);
+
+  in.number("contact", "stiffness", setup.contact.stiffness);
+  in.number("contact", "restitution", setup.contact.restitution);
+  in.number("contact", "friction", setup.contact.friction);
+  in.number("contact", "poisson", setup.contact.poisson);
+  in.number("contact", "wall_restitution", setup.contact.wall_restitution);
+  in.number("contact", "wall_friction", setup.contact.wall_friction);
+  in.choice("contact", "tangential_damping", kDampingNames, setup.contact.tangential_damping);
+  in.boolean("contact", "clamp_normal", setup.contact.clamp_normal);
+
+  in.number("gas", "density", setup.gas.density);
+  in.number("gas", "viscosity", setup.gas.viscosity);
+
+  in.number("inlet", "velocity", setup.inlet.velocity);
+
+  in.choice("time", "fidelity", kFidelityNames, setup.time.fidelity);
+  in.number("time", "dt", setup.time.dt);
+  in.number("time", "end", setup.time.end);
+
+  in.number("fill", "packing_fraction", setup.fill.packing_fraction);
+  in.number("fill", "max_time", setup.fill.max_time);
+  in.number("fill", "rest_velocity", setup.fill.rest_velocity);
+  in.number("fill", "max_velocity", setup.fill.max_velocity);
+
+  in.number("numerics", "skin", setup.numerics.skin);
+  in.integer("numerics", "threads", 0, kIntMax, "; 0 means all available cores",
+             setup.numerics.threads);
+
+  in.number("output", "every", setup.output.every);
+}
+
+// --- Validation (ranges, cross-field rules) ---
+
+void validate(CaseReader& in, Case& setup) {
+  // A rule on a key already refused is skipped: its value in `setup` is the default, not the
+  // file's.
+  const auto require = [&in](std::string_view path, bool ok, std::string_view message, double got) {
+    if (!ok && !in.bad(path)) in.problem(path, message, in.got(path, got));
+  };
+  const auto good = [&in](std::initializer_list<std::string_view> paths) {
+    return std::none_of(paths.begin(), paths.end(),
+                        [&in](std::string_view p) { return in.bad(p); });
+  };
+  const ColumnConfig& column = setup.column;
+  const ParticlesConfig& particles = setup.particles;
+  const ContactConfig& contact = setup.contact;
+
+  // Single values.
+  require("column.width", column.width > 0, "must be > 0 m", column.width);
+  require("column.depth", column.depth > 0, "must be > 0 m", column.depth);
+  require("column.height", column.height > 0, "must be > 0 m", column.height);
+  require("column.angle_deg", column.angle_deg >= 0 && column.angle_deg <= 90,
+          "must be in [0, 90] degrees from vertical", column.angle_deg);
+  require("particles.diameter", particles.diameter > 0, "must be > 0 m", particles.diameter);
+  require("particles.density", particles.density > 0, "must be > 0 kg/m^3", particles.density);
+  require("contact.stiffness", contact.stiffness > 0, "must be > 0 N/m", contact.stiffness);
+  require("contact.restitution", contact.restitution > 0 && contact.restitution <= 1,
+          "must be in (0, 1]; 0 is not allowed, the dashpot uses ln e", contact.restitution);
+  require("contact.friction", contact.friction >= 0, "must be >= 0", contact.friction);
+  require("contact.poisson", contact.poisson >= 0 && contact.poisson < 0.5, "must be in [0, 0.5)",
+          contact.poisson);
+  require("contact.wall_restitution",
+          contact.wall_restitution < 0 ||
+              (contact.wall_restitution > 0 && contact.wall_restitution <= 1),
+          "must be in (0, 1], or < 0 for the same as contact.restitution",
+          contact.wall_restitution);
+  // wall_friction: any value; < 0 means the same as contact.friction.
+  require("gas.density", setup.gas.density > 0, "must be > 0 kg/m^3", setup.gas.density);
+  require("gas.viscosity", setup.gas.viscosity > 0, "must be > 0 Pa s", setup.gas.viscosity);
+  require("inlet.velocity", setup.inlet.velocity >= 0, "must be >= 0 m/s", setup.inlet.velocity);
+  require("inlet.velocity", !(setup.inlet.velocity > 0),
+          "the gas solver is not in this build yet; set 0 for a DEM-only run",
+          setup.inlet.velocity);
+  require("time.end", setup.time.end > 0, "must be > 0 s", setup.time.end);
+  require("time.dt", setup.time.dt >= 0, "must be >= 0 s; 0 lets time.fidelity choose",
+          setup.time.dt);
+  require("fill.packing_fraction",
+          setup.fill.packing_fraction >= 0.05 && setup.fill.packing_fraction <= 0.35,
+          "must be in [0.05, 0.35]", setup.fill.packing_fraction);
+  require("fill.max_time", setup.fill.max_time > 0, "must be > 0 s", setup.fill.max_time);
+  require("fill.rest_velocity", setup.fill.rest_velocity > 0, "must be > 0 m/s",
+          setup.fill.rest_velocity);
+  require("numerics.skin", setup.numerics.skin >= 0.05 && setup.numerics.skin <= 1.0,
+          "must be in [0.05, 1.0] particle diameters", setup.numerics.skin);
+  require("output.every", setup.output.every > 0, "must be > 0 s", setup.output.every);
+
+  // Pairs of values.
+  if (good({"column.depth", "particles.diameter"})) {
+    require("column.depth", column.depth >= particles.diameter,
+            "must be at least 1.0 particle diameter (particles.diameter = " +
+                format_double(particles.diameter) + " m)",
+            column.depth);
+  }
+  if (good({"column.width", "particles.diameter"})) {
+    require("column.width", column.width >= particles.diameter,
+            "must be at least 1.0 particle diameter (particles.diameter = " +
+                format_double(particles.diameter) + " m)",
+            column.width);
+  }
+  if (good({"particles.density", "gas.density"})) {
+    require("particles.density", particles.density > setup.gas.density,
+            "must be greater than gas.density = " + format_double(setup.gas.density) +
+                " kg/m^3, or the particles float",
+            particles.density);
+  }
+  if (good({"fill.rest_velocity", "fill.max_velocity"})) {
+    require("fill.max_velocity", setup.fill.max_velocity >= setup.fill.rest_velocity,
+            "must be >= fill.rest_velocity = " + format_double(setup.fill.rest_velocity) + " m/s",
+            setup.fill.max_velocity);
+  }
+  if (good({"output.every", "time.end"})) {
+    require("output.every", setup.output.every <= setup.time.end,
+            "must be <= time.end = " + format_double(setup.time.end) + " s", setup.output.every);
+  }
+  if (good({"time.dt", "time.fidelity"})) {
+    const bool fidelity_given = in.given("time.fidelity");
+    if (setup.time.dt > 0 && !fidelity_given) setup.time.fidelity = Fidelity::custom;
+    if (setup.time.fidelity == Fidelity::custom) {
+      require("time.dt", setup.time.dt > 0, "time.fidelity = \"custom\" needs time.dt > 0 s",
+              setup.time.dt);
+    } else if (setup.time.dt > 0) {
+      require(
+          "time.dt", false,
+          "conflicts with time.fidelity = " + quote(name_of(kFidelityNames, setup.time.fidelity)) +
+              ", which chooses dt itself; remove one of them, or set time.fidelity = "
+              "\"custom\"",
+          setup.time.dt);
+    }
+  }
+
+  // Rules on the derived numbers, only when every value they use was accepted.
+  if (!good({"particles.count", "particles.diameter", "particles.density", "contact.stiffness",
+             "contact.restitution", "contact.poisson", "contact.wall_restitution", "gas.density",
+             "column.width", "column.depth", "column.height", "column.angle_deg", "time.dt",
+             "time.fidelity"})) {
+    return;
+  }
+  Case trial = setup;
+  derive(trial);
+  const Derived& d = trial.derived;
+  if (d.dt > d.stability_limit) {
+    const std::string limit = format_sig(d.stability_limit, 2);
+    const std::string suggestion = format_sig(floor_two_digits(d.stability_limit), 2);
+    if (setup.time.fidelity == Fidelity::custom) {
+      in.problem("time.dt", format_sig(d.dt, 3) + " s is above the stability limit " + limit +
+                                " s of this contact law; use <= " + suggestion +
+                                " s or time.fidelity = \"resolved\" (and no time.dt)");
+    } else {
+      in.problem("time.fidelity",
+                 quote(name_of(kFidelityNames, setup.time.fidelity)) + " uses dt = " +
+                     format_sig(d.dt, 3) + " s, above the stability limit " + limit +
+                     " s of this contact law; use time.fidelity = \"resolved\", or time.dt <= " +
+                     suggestion + " s");
+    }
+  }
+  if (d.expected_bed_height >= column.height) {
+    in.problem(
+        "particles.count",
+        "the settled bed (solid fraction 0.60) would be " + format_sig(d.expected_bed_height, 3) +
+            " m high, which does not fit below column.height = " + format_double(column.height) +
+            " m; lower particles.count or raise column.height",
+        std::to_string(particles.count));
+  } else if (!in.bad("fill.packing_fraction")) {
+    const double cloud =
+        particles.count * d.particle_volume / (column.width * column.depth * column.height);
+    if (cloud > setup.fill.packing_fraction) {
+      in.problem("fill.packing_fraction",
+                 "the poured cloud of particles.count = " + std::to_string(particles.count) +
+                     " particles would fill " + format_sig(cloud, 3) +
+                     " of the column, more than fill.packing_fraction allows; lower "
+                     "particles.count, raise column.height or raise fill.packing_fraction (<= "
+                     "0.35)",
+                 in.got("fill.packing_fraction", setup.fill.packing_fraction));
+    }
+  }
+}
+
+// --- load_case ---
+
+Case load_text(const std::string& text, const std::string& source,
+               const std::vector<std::string>& overrides) {
+  std::vector<std::string> problems;
+  toml::table root;
+  try {
+    root = toml::parse(text, std::string_view(source));
+  } catch (const toml::parse_error& error) {
+    problems.push_back("case file: line " + std::to_string(error.source().begin.line) +
+                       ", column " + std::to_string(error.source().begin.column) + ": " +
+                       std::string(error.description()));
+  }
+  const bool parsed = problems.empty();
+  apply_overrides(root, overrides, problems);
+  if (!parsed) throw CaseError(std::move(problems));
+
+  Case setup;
+  setup.source = source;
+  CaseReader in(root);
+  in.check_names();
+  read_values(in, setup);
+  validate(in, setup);
+  problems.insert(problems.end(), in.problems.begin(), in.problems.end());
+  if (!problems.empty()) throw CaseError(std::move(problems));
+  derive(setup);
+  return setup;
+}
+
+// Model.md section 2: the damping ratio that gives restitution e for a linear spring-dashpot.
+double damping_ratio(double restitution) {
+  const double log_e = std::log(restitution);
+  return -log_e / std::sqrt(std::numbers::pi * std::numbers::pi + log_e * log_e);
+}
+
+// Duration of a linear spring-dashpot contact, t_c = pi / sqrt(k/m - (eta/2m)^2).
+double contact_time(double stiffness, double mass, double eta) {
+  const double damped = stiffness / mass - (eta / (2 * mass)) * (eta / (2 * mass));
+  return std::numbers::pi / std::sqrt(damped);
+}
+
+// Largest stable step of velocity Verlet on a damped oscillator: 2 (sqrt(1 + zeta^2) - zeta) /
+// omega_n.
+double stability_limit(double zeta, double omega_n) {
+  return 2 * (std::sqrt(1 + zeta * zeta) - zeta) / omega_n;
+}
+
+}  // namespace
+
+// --- CaseError ---
+
+CaseError::CaseError(std::vector<std::string> problems)
+    : std::runtime_error(join(problems)), problems_(std::move(problems)) {}
+
+Case load_case(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+  std::error_code ignored;
+  std::ifstream file(path, std::ios::binary);
+  if (!file || std::filesystem::is_directory(path, ignored)) {
+    throw CaseError({path.string() + ": cannot open case file"});
+  }
+  std::ostringstream text;
+  text << file.rdbuf();
+  return load_text(text.str(), path.string(), overrides);
+}
+
+Case load_case_string(const std::string& toml_text, const std::vector<std::string>& overrides) {
+  return load_text(toml_text, "<string>", overrides);
+}
+
+// --- derive ---
+
+// Model.md section 2. Also resolves wall_restitution/wall_friction < 0 to the particle-particle
+// values, so the code reading the Case never sees the "same as" marker.
+void derive(Case& setup) {
+  ContactConfig& contact = setup.contact;
+  if (contact.wall_restitution < 0) contact.wall_restitution = contact.restitution;
+  if (contact.wall_friction < 0) contact.wall_friction = contact.friction;
+
+  Derived& d = setup.derived;
+  const double diameter = setup.particles.diameter;
+  const double radius = diameter / 2;
+  const double k_n = contact.stiffness;
+  d.particle_volume = std::numbers::pi * diameter * diameter * diameter / 6;
+  d.particle_mass = setup.particles.density * d.particle_volume;
+  d.moment_of_inertia = 0.4 * d.particle_mass * radius * radius;
+  d.reduced_mass_pp = d.particle_mass / 2;
+  d.zeta_pp = damping_ratio(contact.restitution);
+  d.zeta_pw = damping_ratio(contact.wall_restitution);
+  d.eta_n_pp = 2 * d.zeta_pp * std::sqrt(d.reduced_mass_pp * k_n);
+  d.eta_n_pw = 2 * d.zeta_pw * std::sqrt(d.particle_mass * k_n);
+  d.k_t = 2 * (1 - contact.poisson) / (2 - contact.poisson) * k_n;
+  d.contact_time_pp = contact_time(k_n, d.reduced_mass_pp, d.eta_n_pp);
+  d.contact_time_pw = contact_time(k_n, d.particle_mass, d.eta_n_pw);
+  d.tsuji_dt = 2 * std::numbers::pi * std::sqrt(d.particle_mass / k_n) / 10;
+  switch (setup.time.fidelity) {
+    case Fidelity::seed:
+      d.dt = kSeedDt;
+      break;
+    case Fidelity::resolved:
+      d.dt = d.contact_time_pp / kResolvedStepsPerContact;
+      break;
+    case Fidelity::custom:
+      d.dt = setup.time.dt;
+      break;
+  }
+  d.stability_limit = std::min(stability_limit(d.zeta_pp, std::sqrt(k_n / d.reduced_mass_pp)),
+                               stability_limit(d.zeta_pw, std::sqrt(k_n / d.particle_mass)));
+  d.steps_per_contact = d.dt > 0 ? d.contact_time_pp / d.dt : 0;
+
+  const double base_area = setup.column.width * setup.column.depth;
+  const double solid_volume = setup.particles.count * d.particle_volume;
+  const double theta = setup.column.angle_deg * std::numbers::pi / 180;
+  d.expected_bed_height = solid_volume / (kSettledSolidFraction * base_area);
+  d.bed_weight_per_area = solid_volume * (setup.particles.density - setup.gas.density) * kGravity *
+                          std::cos(theta) / base_area;
+}
+
+// --- to_toml ---
+
+std::string to_toml(const Case& setup) {
+  std::ostringstream out;
+  const auto line = [&out](std::string_view key, const std::string& value,
+                           std::string_view comment) {
+    std::string assignment = std::string(key) + " = " + value;
+    out << std::left << std::setw(32) << assignment << "# " << comment << '\n';
+  };
+  const auto number = [](double value) { return format_double(value); };
+  const auto text = [](std::string_view value) { return quote(value); };
+
+  const ColumnConfig& column = setup.column;
+  const ParticlesConfig& particles = setup.particles;
+  const ContactConfig& contact = setup.contact;
+  out << "# FluidBed case as resolved by sim::to_toml: every key, the value in use, SI units.\n";
+  out << "\n[column]\n";
+  line("width", number(column.width), "m, W, along Y (Y = 0 is the upper wall when tilted)");
+  line("depth", number(column.depth), "m, D, along X (the thin direction)");
+  line("height", number(column.height), "m, H, along Z (Z = 0 is the gas distributor)");
+  line("angle_deg", number(column.angle_deg), "degrees from vertical, 0..90");
+  out << "\n[particles]\n";
+  line("count", std::to_string(particles.count), "-");
+  line("diameter", number(particles.diameter), "m");
+  line("density", number(particles.density), "kg/m^3");
+  line("seed", std::to_string(particles.seed), "-, random seed of the pouring");
+  line("tracer", text(name_of(kTracerNames, particles.tracer)), "lower_upper | left_right | none");
+  out << "\n[contact]\n";
+  line("stiffness", number(contact.stiffness), "N/m, k_n (linear spring)");
+  line("restitution", number(contact.restitution), "-, particle-particle");
+  line("friction", number(contact.friction), "-, particle-particle");
+  line("poisson", number(contact.poisson), "-, k_t = 2(1-nu)/(2-nu) k_n");
+  line("wall_restitution", number(contact.wall_restitution), "-, < 0: same as restitution");
+  line("wall_friction", number(contact.wall_friction), "-, < 0: same as friction");
+  line("tangential_damping", text(name_of(kDampingNames, contact.tangential_damping)),
+       "mindlin | normal");
+  line("clamp_normal", contact.clamp_normal ? "true" : "false", "no attractive normal force");
+  out << "\n[gas]\n";
+  line("density", number(setup.gas.density), "kg/m^3");
+  line("viscosity", number(setup.gas.viscosity), "Pa s");
+  out << "\n[inlet]\n";
+  line("velocity", number(setup.inlet.velocity), "m/s, superficial gas velocity");
+  out << "\n[time]\n";
+  const bool custom = setup.time.fidelity == Fidelity::custom;
+  line("fidelity", text(name_of(kFidelityNames, setup.time.fidelity)), "seed | resolved | custom");
+  line("dt", number(custom ? setup.time.dt : 0.0), "s; 0 = chosen by fidelity");
+  line("end", number(setup.time.end), "s of simulated time after settling");
+  out << "\n[fill]\n";
+  line("packing_fraction", number(setup.fill.packing_fraction), "-, poured cloud, 0.05..0.35");
+  line("max_time", number(setup.fill.max_time), "s, give up settling after this");
+  line("rest_velocity", number(setup.fill.rest_velocity), "m/s, settled below this rms speed");
+  line("max_velocity", number(setup.fill.max_velocity), "m/s, ... and no particle faster");
+  out << "\n[numerics]\n";
+  line("skin", number(setup.numerics.skin), "-, neighbour-list skin in diameters");
+  line("threads", std::to_string(setup.numerics.threads), "-, OpenMP threads; 0 = all");
+  out << "\n[output]\n";
+  line("every", number(setup.output.every), "s of simulated time between outputs");
+  return out.str();
+}
+
+// --- describe_derived ---
+
+std::string describe_derived(const Case& setup) {
+  Case resolved = setup;
+  derive(resolved);
+  const Derived& d = resolved.derived;
+  std::ostringstream out;
+  const auto row = [&out](std::string_view label, std::string_view symbol, const std::string& value,
+                          std::string_view unit, std::string_view note = {}) {
+    out << "  " << std::left << std::setw(26) << label << std::setw(10) << symbol << std::right
+        << std::setw(11) << value << "  " << std::left;
+    if (note.empty()) {
+      out << unit << '\n';
+    } else {
+      out << std::setw(8) << unit << "  " << note << '\n';
+    }
+  };
+  const auto v = [](double value) { return format_sig(value, 4); };
+
+  out << "Derived numbers (model.md section 2)\n";
+  row("particle volume", "V_p", v(d.particle_volume), "m^3", "pi d^3 / 6");
+  row("particle mass", "m", v(d.particle_mass), "kg");
+  row("moment of inertia", "I", v(d.moment_of_inertia), "kg m^2", "2/5 m r^2");
+  row("reduced mass p-p", "m*", v(d.reduced_mass_pp), "kg", "m / 2");
+  row("tangential stiffness", "k_t", v(d.k_t), "N/m", "2(1-nu)/(2-nu) k_n");
+  row("damping ratio p-p", "zeta_pp", v(d.zeta_pp), "-");
+  row("damping ratio p-w", "zeta_pw", v(d.zeta_pw), "-");
+  row("normal dashpot p-p", "eta_n_pp", v(d.eta_n_pp), "N s/m");
+  row("normal dashpot p-w", "eta_n_pw", v(d.eta_n_pw), "N s/m");
+  row("contact time p-p", "t_c_pp", v(d.contact_time_pp), "s");
+  row("contact time p-w", "t_c_pw", v(d.contact_time_pw), "s");
+  row("Tsuji step T/10", "T/10", v(d.tsuji_dt), "s", "2 pi sqrt(m/k_n) / 10");
+  row("time step in use", "dt", v(d.dt), "s",
+      "fidelity \"" + std::string(name_of(kFidelityNames, resolved.time.fidelity)) + "\"");
+  row("dt / t_c_pp", "", v(d.contact_time_pp > 0 ? d.dt / d.contact_time_pp : 0), "-",
+      v(d.steps_per_contact) + " steps per p-p contact");
+  row("stability limit", "dt_max", v(d.stability_limit), "s",
+      "margin dt_max / dt = " + v(d.dt > 0 ? d.stability_limit / d.dt : 0));
+  row("expected bed height", "h_bed", v(d.expected_bed_height), "m", "at solid fraction 0.60");
+  row("bed weight per area", "dP", v(d.bed_weight_per_area / 1000), "kPa",
+      "fluidized plateau at " + format_sig(resolved.column.angle_deg, 3) + " deg");
+  return out.str();
+}
+
+}  // namespace sim

@@ -1,0 +1,142 @@
+// Case: the validated, read-only description of one simulation (a TOML case file).
+// Plain structs in SI units; every default sits on its field. load_case() checks everything once.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sim {
+
+inline constexpr double kGravity = 9.81;  // g0, m/s^2
+
+// --- Sections of a case file ---
+
+struct ColumnConfig {
+  double width = 0.15;     // W, m, along Y (Y = 0 is the upper wall when tilted)
+  double depth = 0.02;     // D, m, along X (the thin direction)
+  double height = 1.0;     // H, m, along Z (Z = 0 is the gas distributor)
+  double angle_deg = 0.0;  // theta, degrees from vertical, 0..90
+};
+
+enum class TracerLayout { lower_upper, left_right, none };
+
+struct ParticlesConfig {
+  int count = 20000;         // N, -
+  double diameter = 4.0e-3;  // d_p, m
+  double density = 2700.0;   // rho_p, kg/m^3
+  std::uint64_t seed = 1;    // random seed of the pouring, -
+  // Tracer groups assigned after settling: lower/upper half of the bed (group 0/1), upper-wall/lower-wall
+  // half (left_right), or all 0.
+  TracerLayout tracer = TracerLayout::lower_upper;
+};
+
+enum class TangentialDamping { mindlin, normal };
+
+struct ContactConfig {
+  double stiffness = 800.0;      // k_n, N/m (linear spring)
+  double restitution = 0.9;      // e, particle-particle, -
+  double friction = 0.3;         // mu_f, particle-particle, -
+  double poisson = 0.3;          // nu, sets k_t = 2(1-nu)/(2-nu) k_n, -
+  double wall_restitution = -1;  // e for particle-wall; < 0 means "same as restitution"
+  double wall_friction = -1;     // mu_f for particle-wall; < 0 means "same as friction"
+  // eta_t = 2 zeta sqrt(m* k_t) (mindlin) or eta_t = eta_n (normal, as some Tsuji codes did).
+  TangentialDamping tangential_damping = TangentialDamping::mindlin;
+  bool clamp_normal = false;  // forbid attractive normal force at the end of a contact
+};
+
+struct GasConfig {
+  double density = 1.205;    // rho_g, kg/m^3 (air, ambient)
+  double viscosity = 1.8e-5; // mu, Pa s
+};
+
+struct InletConfig {
+  double velocity = 0.0;  // U, superficial gas velocity, m/s (needs the gas solver when > 0)
+};
+
+enum class Fidelity { seed, resolved, custom };
+
+struct TimeConfig {
+  // seed: dt = 2e-4 s (the paper; ~3.7 steps per contact); resolved: dt = t_c/20; custom: dt as given.
+  Fidelity fidelity = Fidelity::seed;
+  double dt = 0.0;   // s; 0 = chosen by fidelity; a value > 0 selects fidelity "custom"
+  double end = 0.5;  // s of simulated time after the bed has settled
+};
+
+struct FillConfig {
+  // Random sequential (non-overlapping) insertion into the column, then settling under gravity.
+  double packing_fraction = 0.25;  // solid fraction of the poured cloud, - (0.05..0.35)
+  double max_time = 3.0;           // s, give up settling after this simulated time
+  double rest_velocity = 0.01;     // m/s, settled when the rms particle speed falls below this
+  double max_velocity = 0.25;      // m/s, ... and no particle moves faster than this (rattlers)
+};
+
+struct NumericsConfig {
+  double skin = 0.25;  // neighbour-list skin as a fraction of the largest diameter, -
+  int threads = 0;     // OpenMP threads; 0 = all available
+};
+
+struct OutputConfig {
+  double every = 0.01;  // s of simulated time between diagnostics rows and snapshots
+};
+
+// Derived numbers of the contact law and time step (model.md section 2), filled by derive().
+struct Derived {
+  double particle_volume = 0;  // m^3
+  double particle_mass = 0;    // kg
+  double moment_of_inertia = 0;  // kg m^2
+  double reduced_mass_pp = 0;  // m* for two equal particles, kg
+  double zeta_pp = 0, zeta_pw = 0;  // damping ratios, -
+  double eta_n_pp = 0, eta_n_pw = 0;  // normal dashpots, N s/m
+  double k_t = 0;                     // tangential stiffness, N/m
+  double contact_time_pp = 0;  // t_c particle-particle, s
+  double contact_time_pw = 0;  // t_c particle-wall, s
+  double tsuji_dt = 0;         // T/10 = 2 pi sqrt(m/k_n)/10, s
+  double dt = 0;               // the time step in use, s
+  double stability_limit = 0;  // largest stable dt of the damped oscillator, s
+  double steps_per_contact = 0;  // t_c / dt, -
+  double expected_bed_height = 0;  // m, at solid fraction 0.60
+  double bed_weight_per_area = 0;  // N/m^2: the fluidized plateau pressure drop at this angle
+};
+
+struct Case {
+  ColumnConfig column;
+  ParticlesConfig particles;
+  ContactConfig contact;
+  GasConfig gas;
+  InletConfig inlet;
+  TimeConfig time;
+  FillConfig fill;
+  NumericsConfig numerics;
+  OutputConfig output;
+  Derived derived;           // filled by derive(); never read from the file
+  std::string source;        // path (or "<string>") the case came from
+};
+
+// All problems found in one pass; what() lists one per line as "key.path: message (got value)".
+class CaseError : public std::runtime_error {
+ public:
+  explicit CaseError(std::vector<std::string> problems);
+  const std::vector<std::string>& problems() const { return problems_; }
+
+ private:
+  std::vector<std::string> problems_;
+};
+
+// Parse, apply "key=value" overrides (TOML values; a bare word is a string), validate, derive.
+// Throws CaseError with every problem found.
+Case load_case(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
+Case load_case_string(const std::string& toml_text, const std::vector<std::string>& overrides = {});
+
+// Fill case.derived from the other fields (called by load_case; tests that build a Case by hand call it).
+void derive(Case& setup);
+
+// The resolved case as TOML text (every key, defaults included), loadable by load_case_string.
+std::string to_toml(const Case& setup);
+
+// Human-readable report of the derived numbers (for `fluidbed check`).
+std::string describe_derived(const Case& setup);
+
+}  // namespace sim

@@ -1,0 +1,39 @@
+#include "sim/particles/contact_law.h"
+
+#include <cmath>
+
+#include "sim/case.h"
+
+namespace sim {
+
+namespace {
+// Damping ratio of a linear spring-dashpot that returns restitution e (exact for the unclamped law).
+double damping_ratio(double e) {
+  const double l = std::log(e);
+  return -l / std::sqrt(M_PI * M_PI + l * l);
+}
+}  // namespace
+
+ContactLaw make_contact_law(const Case& setup) {
+  const ContactConfig& c = setup.contact;
+  ContactLaw law;
+  law.k_n = c.stiffness;
+  law.k_t = 2.0 * (1.0 - c.poisson) / (2.0 - c.poisson) * c.stiffness;
+  const double zeta_pp = damping_ratio(c.restitution);
+  const double zeta_pw = damping_ratio(c.wall_restitution > 0 ? c.wall_restitution : c.restitution);
+  law.c_n_pp = 2.0 * zeta_pp * std::sqrt(law.k_n);
+  law.c_n_pw = 2.0 * zeta_pw * std::sqrt(law.k_n);
+  if (c.tangential_damping == TangentialDamping::mindlin) {
+    law.c_t_pp = 2.0 * zeta_pp * std::sqrt(law.k_t);
+    law.c_t_pw = 2.0 * zeta_pw * std::sqrt(law.k_t);
+  } else {
+    law.c_t_pp = law.c_n_pp;
+    law.c_t_pw = law.c_n_pw;
+  }
+  law.mu_pp = c.friction;
+  law.mu_pw = c.wall_friction >= 0 ? c.wall_friction : c.friction;
+  law.clamp_normal = c.clamp_normal;
+  return law;
+}
+
+}  // namespace sim

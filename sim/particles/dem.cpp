@@ -1,0 +1,282 @@
+#include "sim/particles/dem.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sim {
+
+namespace {
+
+// One linear spring-dashpot contact (model.md section 2). n is the unit normal from i to the other
+// body, delta > 0 the overlap, (vrx, vry, vrz) = v_i - v_j, (sx, sy, sz) = r_i w_i + r_j w_j, so the
+// relative velocity at the contact point is v_rel + s x n. h is the tangential spring, updated in
+// place. Returns the force on i in (fx, fy, fz) and n x F_t in (gx, gy, gz).
+struct ContactOut {
+  double fx, fy, fz, gx, gy, gz;
+};
+
+inline ContactOut linear_contact(double nx, double ny, double nz, double delta, double vrx,
+                                 double vry, double vrz, double sx, double sy, double sz,
+                                 double k_n, double eta_n, double k_t, double eta_t, double mu,
+                                 bool clamp, double dt, double& hx, double& hy, double& hz) {
+  // Normal: F_n = (-k_n delta - eta_n v_rel.n) n on i.
+  const double vn = vrx * nx + vry * ny + vrz * nz;
+  double fn = -k_n * delta - eta_n * vn;
+  if (clamp) fn = std::min(fn, 0.0);
+  // Slip velocity: relative velocity at the contact point minus its normal part.
+  double vcx = vrx + (sy * nz - sz * ny);
+  double vcy = vry + (sz * nx - sx * nz);
+  double vcz = vrz + (sx * ny - sy * nx);
+  const double vcn = vcx * nx + vcy * ny + vcz * nz;
+  vcx -= vcn * nx;
+  vcy -= vcn * ny;
+  vcz -= vcn * nz;
+  // Rotate the spring into the current tangent plane (project, keep its length), then stretch it.
+  // The normal turns by a small angle per step, so hn << |h| and the length-restoring factor
+  // 1/sqrt(1 - hn^2/h^2) is 1 + hn^2/(2 h^2) to fourth order in the angle.
+  const double h2 = hx * hx + hy * hy + hz * hz;
+  if (h2 > 0) {
+    const double hn = hx * nx + hy * ny + hz * nz;
+    const double s = 1.0 + 0.5 * hn * hn / h2;
+    hx = (hx - hn * nx) * s;
+    hy = (hy - hn * ny) * s;
+    hz = (hz - hn * nz) * s;
+  }
+  hx += vcx * dt;
+  hy += vcy * dt;
+  hz += vcz * dt;
+  double ftx = -k_t * hx - eta_t * vcx;
+  double fty = -k_t * hy - eta_t * vcy;
+  double ftz = -k_t * hz - eta_t * vcz;
+  // Coulomb: |F_t| <= mu |F_n|; when sliding, cap the force and shorten the spring to match.
+  const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
+  const double cap = mu * std::fabs(fn);
+  if (ft2 > cap * cap) {
+    const double s = cap / std::sqrt(ft2);
+    ftx *= s;
+    fty *= s;
+    ftz *= s;
+    const double inv_kt = 1.0 / k_t;
+    hx = -ftx * inv_kt;
+    hy = -fty * inv_kt;
+    hz = -ftz * inv_kt;
+  }
+  return {fn * nx + ftx,         fn * ny + fty,         fn * nz + ftz,
+          ny * ftz - nz * fty, nz * ftx - nx * ftz, nx * fty - ny * ftx};
+}
+
+}  // namespace
+
+namespace {
+
+// kUniform: every particle has the mass 1/p.uniform_inv_mass, so the dashpots are constants.
+template <bool kUniform>
+ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw& law, double dt,
+                         int threads) {
+  const std::size_t n = p.size();
+  const double* __restrict x = p.x.data();
+  const double* __restrict y = p.y.data();
+  const double* __restrict z = p.z.data();
+  const double* __restrict vx = p.vx.data();
+  const double* __restrict vy = p.vy.data();
+  const double* __restrict vz = p.vz.data();
+  const double* __restrict wx = p.wx.data();
+  const double* __restrict wy = p.wy.data();
+  const double* __restrict wz = p.wz.data();
+  const double* __restrict rad = p.radius.data();
+  const double* __restrict im = p.inv_mass.data();
+  const std::uint32_t* __restrict rs = nl.row_start.data();
+  const std::uint32_t* __restrict pj = nl.partner.data();
+  PairHistory* __restrict hist = nl.history.data();
+  PairForce* __restrict pf = nl.force.data();
+  const double k_n = law.k_n, k_t = law.k_t, c_n = law.c_n_pp, c_t = law.c_t_pp, mu = law.mu_pp;
+  const bool clamp = law.clamp_normal;
+  const double sqrt_mstar_uniform = kUniform ? std::sqrt(0.5 / p.uniform_inv_mass) : 0.0;
+
+  std::size_t contacts = 0;
+  double max_overlap = 0;
+#pragma omp parallel for schedule(static) num_threads(threads) \
+    reduction(+ : contacts) reduction(max : max_overlap)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i], imi = im[i];
+    for (std::uint32_t k = rs[i]; k < rs[i + 1]; ++k) {
+      const std::uint32_t j = pj[k];
+      const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+      const double rsum = ri + rad[j];
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      if (d2 >= rsum * rsum) {
+        hist[k] = {0, 0, 0};
+        pf[k] = {0, 0, 0, 0, 0, 0};
+        continue;
+      }
+      const double dist = std::sqrt(d2);
+      const double inv = 1.0 / dist;
+      const double delta = rsum - dist;
+      const double rj = rad[j];
+      const double sqrt_mstar = kUniform ? sqrt_mstar_uniform : std::sqrt(1.0 / (imi + im[j]));
+      ++contacts;
+      max_overlap = std::max(max_overlap, delta / (2.0 * std::min(ri, rj)));
+      const ContactOut c = linear_contact(
+          dx * inv, dy * inv, dz * inv, delta, vx[i] - vx[j], vy[i] - vy[j], vz[i] - vz[j],
+          ri * wx[i] + rj * wx[j], ri * wy[i] + rj * wy[j], ri * wz[i] + rj * wz[j], k_n,
+          c_n * sqrt_mstar, k_t, c_t * sqrt_mstar, mu, clamp, dt, hist[k].hx, hist[k].hy,
+          hist[k].hz);
+      pf[k] = {c.fx, c.fy, c.fz, c.gx, c.gy, c.gz};
+    }
+  }
+  ContactStats s;
+  s.pp_contacts = contacts;
+  s.max_overlap = max_overlap;
+  return s;
+}
+
+}  // namespace
+
+ContactStats compute_pair_forces(const Particles& p, NeighborList& nl, const ContactLaw& law,
+                                 double dt, int threads) {
+  return p.uniform_inv_mass > 0 ? pair_forces<true>(p, nl, law, dt, threads)
+                                : pair_forces<false>(p, nl, law, dt, threads);
+}
+
+void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactLaw& law,
+                            const Box& box, const Vec3& gravity, double dt, bool kick, int threads,
+                            ContactStats& stats) {
+  const std::size_t n = p.size();
+  const PairForce* __restrict pf = nl.force.data();
+  const std::uint32_t* __restrict rs = nl.row_start.data();
+  const std::uint32_t* __restrict is = nl.in_start.data();
+  const std::uint32_t* __restrict ip = nl.in_pair.data();
+  const double k_n = law.k_n, k_t = law.k_t, c_n = law.c_n_pw, c_t = law.c_t_pw, mu = law.mu_pw;
+  const bool clamp = law.clamp_normal;
+  const double half = 0.5 * dt;
+  // Walls: outward normal (from the particle to the wall) and the wall coordinate along it.
+  constexpr double kWallN[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0},
+                                   {0, 1, 0},  {0, 0, -1}, {0, 0, 1}};
+
+  std::size_t wall_contacts = 0;
+  double max_overlap = stats.max_overlap;
+#pragma omp parallel for schedule(static) num_threads(threads) \
+    reduction(+ : wall_contacts) reduction(max : max_overlap)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double ri = p.radius[i];
+    const double inv_m = p.inv_mass[i];
+    double fx = gravity.x / inv_m, fy = gravity.y / inv_m, fz = gravity.z / inv_m;
+    double gx = 0, gy = 0, gz = 0;  // sum of n x F_t over pair contacts (torque / r_i)
+    for (std::uint32_t k = rs[i]; k < rs[i + 1]; ++k) {
+      fx += pf[k].fx;
+      fy += pf[k].fy;
+      fz += pf[k].fz;
+      gx += pf[k].gx;
+      gy += pf[k].gy;
+      gz += pf[k].gz;
+    }
+    for (std::uint32_t q = is[i]; q < is[i + 1]; ++q) {
+      const PairForce& f = pf[ip[q]];
+      fx -= f.fx;
+      fy -= f.fy;
+      fz -= f.fz;
+      gx += f.gx;
+      gy += f.gy;
+      gz += f.gz;
+    }
+    // Wall contacts: overlaps against the six faces.
+    const double pos[3] = {p.x[i], p.y[i], p.z[i]};
+    const double len[3] = {box.lx, box.ly, box.lz};
+    double delta[6];
+    std::uint8_t touch = 0;
+    for (int a = 0; a < 3; ++a) {
+      delta[2 * a] = ri - pos[a];
+      delta[2 * a + 1] = pos[a] + ri - len[a];
+      if (delta[2 * a] > 0) touch |= static_cast<std::uint8_t>(1u << (2 * a));
+      if (delta[2 * a + 1] > 0) touch |= static_cast<std::uint8_t>(1u << (2 * a + 1));
+    }
+    const std::uint8_t had = p.wall_touch[i];
+    if (touch | had) {
+      double* h = &p.wall_history[18 * i];
+      const double sqrt_m = std::sqrt(1.0 / inv_m);
+      double twx = 0, twy = 0, twz = 0;
+      for (int w = 0; w < 6; ++w) {
+        const std::uint8_t bit = static_cast<std::uint8_t>(1u << w);
+        if (!(touch & bit)) {
+          if (had & bit) h[3 * w] = h[3 * w + 1] = h[3 * w + 2] = 0;
+          continue;
+        }
+        ++wall_contacts;
+        max_overlap = std::max(max_overlap, delta[w] / (2.0 * ri));
+        const ContactOut c = linear_contact(
+            kWallN[w][0], kWallN[w][1], kWallN[w][2], delta[w], p.vx[i], p.vy[i], p.vz[i],
+            ri * p.wx[i], ri * p.wy[i], ri * p.wz[i], k_n, c_n * sqrt_m, k_t, c_t * sqrt_m, mu,
+            clamp, dt, h[3 * w], h[3 * w + 1], h[3 * w + 2]);
+        fx += c.fx;
+        fy += c.fy;
+        fz += c.fz;
+        twx += c.gx;
+        twy += c.gy;
+        twz += c.gz;
+      }
+      gx += twx;
+      gy += twy;
+      gz += twz;
+      p.wall_touch[i] = touch;
+    }
+    const double tx = ri * gx, ty = ri * gy, tz = ri * gz;
+    p.fx[i] = fx;
+    p.fy[i] = fy;
+    p.fz[i] = fz;
+    p.tx[i] = tx;
+    p.ty[i] = ty;
+    p.tz[i] = tz;
+    if (kick) {
+      const double hm = half * inv_m, hi = half * p.inv_inertia[i];
+      p.vx[i] += hm * fx;
+      p.vy[i] += hm * fy;
+      p.vz[i] += hm * fz;
+      p.wx[i] += hi * tx;
+      p.wy[i] += hi * ty;
+      p.wz[i] += hi * tz;
+    }
+  }
+  stats.pw_contacts += wall_contacts;
+  stats.max_overlap = max_overlap;
+}
+
+DriftResult kick_drift(Particles& p, const NeighborList& nl, const Box& box, double dt,
+                       int threads) {
+  const std::size_t n = p.size();
+  const double half = 0.5 * dt;
+  double max_d2 = 0;
+  int bad = 0;
+  const bool have_ref = nl.x0.size() == n;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : max_d2) \
+    reduction(| : bad)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double hm = half * p.inv_mass[i], hi = half * p.inv_inertia[i];
+    const double vx = p.vx[i] + hm * p.fx[i];
+    const double vy = p.vy[i] + hm * p.fy[i];
+    const double vz = p.vz[i] + hm * p.fz[i];
+    p.vx[i] = vx;
+    p.vy[i] = vy;
+    p.vz[i] = vz;
+    p.wx[i] += hi * p.tx[i];
+    p.wy[i] += hi * p.ty[i];
+    p.wz[i] += hi * p.tz[i];
+    const double x = p.x[i] + dt * vx, y = p.y[i] + dt * vy, z = p.z[i] + dt * vz;
+    p.x[i] = x;
+    p.y[i] = y;
+    p.z[i] = z;
+    // Inside the box up to one radius (contacts push back); NaN fails every comparison.
+    const double r = p.radius[i];
+    const bool inside = x > -r && x < box.lx + r && y > -r && y < box.ly + r && z > -r &&
+                        z < box.lz + r;
+    bad |= inside ? 0 : 1;
+    if (have_ref) {
+      const double dx = x - nl.x0[i], dy = y - nl.y0[i], dz = z - nl.z0[i];
+      max_d2 = std::max(max_d2, dx * dx + dy * dy + dz * dz);
+    } else {
+      max_d2 = 1e300;
+    }
+  }
+  return {max_d2, bad != 0};
+}
+
+}  // namespace sim

@@ -1,0 +1,52 @@
+// NeighborList: Verlet half list (pairs i < j within r_i + r_j + skin) built on a cell grid,
+// with the per-pair tangential spring history and per-pair force buffers.
+//
+// Determinism: every parallel loop writes only its own rows/pairs/particles, and each particle sums
+// its pair forces in a fixed order (its own row, then the pairs where it is the partner), so the
+// result is bit-identical for any thread count. Rebuilds sort particles by cell (stable counting
+// sort), which keeps neighbours close in memory.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace sim {
+
+struct Particles;
+
+struct Box {
+  double lx = 0, ly = 0, lz = 0;  // the column: 0<=x<=lx (depth D), 0<=y<=ly (width W), 0<=z<=lz (H)
+};
+
+struct PairHistory {
+  double hx, hy, hz;  // tangential spring displacement of i relative to j, m
+};
+
+struct PairForce {
+  double fx, fy, fz;  // contact force on i (j gets the opposite), N
+  double gx, gy, gz;  // n x F_t: torque on i is r_i g, on j is r_j g, N
+};
+
+struct NeighborList {
+  std::vector<std::uint32_t> row_start;  // N+1: pairs of particle i are [row_start[i], row_start[i+1])
+  std::vector<std::uint32_t> partner;    // j of each pair, ascending within a row, j > i
+  std::vector<PairHistory> history;      // per pair
+  std::vector<PairForce> force;          // per pair, written by the force kernel each step
+  std::vector<std::uint32_t> in_start;   // N+1: pairs where particle j is the partner ...
+  std::vector<std::uint32_t> in_pair;    // ... their pair indices, ascending
+  std::vector<double> x0, y0, z0;        // positions at the last build, m
+  double skin = 0;                       // skin of the current list, m
+  std::int64_t builds = 0;               // number of builds so far, -
+
+  std::size_t pairs() const { return partner.size(); }
+};
+
+// True when some particle has moved more than half the skin since the last build.
+// (The drift loop tracks this itself; this is the stand-alone form.)
+bool needs_rebuild(const Particles& p, const NeighborList& nl);
+
+// Sort the particles by cell, rebuild the list with the given skin, carry the tangential histories
+// of open contacts over to the new pairs. threads: OpenMP threads to use (>= 1).
+void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, double skin, int threads);
+
+}  // namespace sim

@@ -1,0 +1,43 @@
+#include "sim/particles/particles.h"
+
+namespace sim {
+
+namespace {
+template <class T>
+void permute_one(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::vector<T>& tmp) {
+  tmp.resize(a.size());
+  for (std::size_t k = 0; k < order.size(); ++k) tmp[k] = a[order[k]];
+  a.swap(tmp);
+}
+}  // namespace
+
+void Particles::resize(std::size_t n) {
+  for (auto* a : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz, &radius,
+                  &inv_mass, &inv_inertia})
+    a->assign(n, 0.0);
+  group.assign(n, 0);
+  id.resize(n);
+  for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<std::int64_t>(i);
+  wall_history.assign(18 * n, 0.0);
+  wall_touch.assign(n, 0);
+}
+
+void Particles::permute(const std::vector<std::uint32_t>& order) {
+  std::vector<double> tmp;
+  for (auto* a : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &radius, &inv_mass, &inv_inertia})
+    permute_one(*a, order, tmp);
+  std::vector<std::int32_t> ti;
+  permute_one(group, order, ti);
+  std::vector<std::int64_t> tl;
+  permute_one(id, order, tl);
+  std::vector<std::uint8_t> tb;
+  permute_one(wall_touch, order, tb);
+  // Only particles that touch a wall hold wall history; the rest stays zero.
+  tmp.assign(wall_history.size(), 0.0);
+  for (std::size_t k = 0; k < order.size(); ++k)
+    if (wall_touch[k])
+      for (int c = 0; c < 18; ++c) tmp[18 * k + c] = wall_history[18 * order[k] + c];
+  wall_history.swap(tmp);
+}
+
+}  // namespace sim

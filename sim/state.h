@@ -1,0 +1,52 @@
+// State: everything that changes during a run; touched by the simulation thread only.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "sim/particles/contact_law.h"
+#include "sim/particles/dem.h"
+#include "sim/particles/neighbor_list.h"
+#include "sim/particles/particles.h"
+
+namespace sim {
+
+// Live knobs: what a user may change while the run goes on (the Case stays read-only).
+struct Controls {
+  double angle_deg = 0;       // inclination, degrees from vertical
+  double inlet_velocity = 0;  // superficial gas velocity, m/s
+};
+
+// Wall seconds spent per stage since the state was made.
+struct StageTimers {
+  double neighbors = 0;    // list rebuilds (cell sort, reorder, search)
+  double contacts = 0;     // pair forces
+  double integration = 0;  // gather + walls + gravity + kicks + drift
+};
+
+struct State {
+  Particles particles;
+  NeighborList neighbors;
+  ContactLaw law;
+  Box box;
+  Controls controls;
+  double dt = 0;                 // s
+  double time = 0;               // simulated time, s
+  std::int64_t step = 0;         // DEM steps taken, -
+  int threads = 1;               // OpenMP threads, -
+  double skin = 0;               // neighbour-list skin, m (numerics.skin * d)
+  ContactStats contact_stats;    // of the last force evaluation
+  StageTimers timers;
+};
+
+// A state that cannot go on: NaN, a particle outside the box, an overlap above half a diameter.
+class BlowUpError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Gravity in the column frame, model.md section 1: g0 (0, sin theta, -cos theta).
+Vec3 gravity_vector(double angle_deg);
+
+}  // namespace sim

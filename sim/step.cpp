@@ -1,0 +1,246 @@
+#include "sim/step.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+namespace sim {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// SplitMix64-seeded xorshift-free generator with a portable double in [0, 1): std's distributions
+// are implementation-defined, this is the same on every platform.
+class Random {
+ public:
+  explicit Random(std::uint64_t seed) : s_(seed ^ 0x9e3779b97f4a7c15ULL) {}
+  std::uint64_t next() {
+    std::uint64_t z = (s_ += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+
+ private:
+  std::uint64_t s_;
+};
+
+void rebuild(State& s) {
+  rebuild_neighbor_list(s.particles, s.neighbors, s.box, s.skin, s.threads);
+}
+
+[[noreturn]] void report_blow_up(const State& s, const std::string& what) {
+  std::ostringstream os;
+  os << "blow-up at t = " << s.time << " s (step " << s.step << "): " << what
+     << ". The time step is too large for this contact law or the forcing; lower time.dt, use "
+        "time.fidelity = \"resolved\", or soften the inlet schedule.";
+  throw BlowUpError(os.str());
+}
+
+void check_particles(const State& s) {
+  const Particles& p = s.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r = p.radius[i];
+    const bool inside = p.x[i] > -r && p.x[i] < s.box.lx + r && p.y[i] > -r &&
+                        p.y[i] < s.box.ly + r && p.z[i] > -r && p.z[i] < s.box.lz + r;
+    if (!inside) {
+      std::ostringstream os;
+      os << "particle " << p.id[i] << " is at (" << p.x[i] << ", " << p.y[i] << ", " << p.z[i]
+         << ") m, outside the column";
+      report_blow_up(s, os.str());
+    }
+  }
+}
+
+}  // namespace
+
+Vec3 gravity_vector(double angle_deg) {
+  const double th = angle_deg * M_PI / 180.0;
+  return {0.0, kGravity * std::sin(th), -kGravity * std::cos(th)};
+}
+
+State make_state(const Case& setup) {
+  State s;
+  s.law = make_contact_law(setup);
+  s.box = {setup.column.depth, setup.column.width, setup.column.height};
+  s.controls.angle_deg = setup.column.angle_deg;
+  s.controls.inlet_velocity = setup.inlet.velocity;
+  s.dt = setup.derived.dt;
+  s.threads = setup.numerics.threads > 0 ? setup.numerics.threads : omp_get_max_threads();
+  s.skin = setup.numerics.skin * setup.particles.diameter;
+  return s;
+}
+
+void pour(State& s, const Case& setup) {
+  const int n = setup.particles.count;
+  const double d = setup.particles.diameter, r = 0.5 * d;
+  const double lx = s.box.lx, ly = s.box.ly;
+  const double vp = M_PI * d * d * d / 6.0;
+  const double h_fill =
+      std::min(s.box.lz, n * vp / (setup.fill.packing_fraction * lx * ly) + 2.0 * r);
+  Particles& p = s.particles;
+  p.resize(static_cast<std::size_t>(n));
+
+  // Hash grid with cells of one diameter: overlap candidates are in the 27 surrounding cells.
+  const int gx = std::max(1, static_cast<int>(lx / d)), gy = std::max(1, static_cast<int>(ly / d)),
+            gz = std::max(1, static_cast<int>(h_fill / d));
+  std::vector<std::vector<int>> cells(static_cast<std::size_t>(gx) * gy * gz);
+  auto cell_index = [&](double x, double y, double z, int& ix, int& iy, int& iz) {
+    ix = std::clamp(static_cast<int>(x / lx * gx), 0, gx - 1);
+    iy = std::clamp(static_cast<int>(y / ly * gy), 0, gy - 1);
+    iz = std::clamp(static_cast<int>(z / h_fill * gz), 0, gz - 1);
+  };
+  Random rng(setup.particles.seed);
+  const double mass = setup.particles.density * vp;
+  const std::int64_t max_attempts = 2000LL * n + 100000;
+  std::int64_t attempts = 0;
+  for (int placed = 0; placed < n;) {
+    if (++attempts > max_attempts) {
+      std::ostringstream os;
+      os << "pouring: placed only " << placed << " of " << n
+         << " particles without overlap; lower fill.packing_fraction (" << setup.fill.packing_fraction
+         << ") or particles.count, or raise column.height";
+      throw std::runtime_error(os.str());
+    }
+    const double x = r + (lx - d) * rng.uniform();
+    const double y = r + (ly - d) * rng.uniform();
+    const double z = r + (h_fill - d) * rng.uniform();
+    int ix, iy, iz;
+    cell_index(x, y, z, ix, iy, iz);
+    bool free = true;
+    for (int cz = std::max(0, iz - 1); free && cz <= std::min(gz - 1, iz + 1); ++cz)
+      for (int cy = std::max(0, iy - 1); free && cy <= std::min(gy - 1, iy + 1); ++cy)
+        for (int cx = std::max(0, ix - 1); free && cx <= std::min(gx - 1, ix + 1); ++cx)
+          for (int j : cells[(static_cast<std::size_t>(cz) * gy + cy) * gx + cx]) {
+            const double dx = p.x[j] - x, dy = p.y[j] - y, dz = p.z[j] - z;
+            if (dx * dx + dy * dy + dz * dz < d * d) {
+              free = false;
+              break;
+            }
+          }
+    if (!free) continue;
+    p.x[placed] = x;
+    p.y[placed] = y;
+    p.z[placed] = z;
+    p.radius[placed] = r;
+    p.inv_mass[placed] = 1.0 / mass;
+    p.inv_inertia[placed] = 1.0 / (0.4 * mass * r * r);
+    cells[(static_cast<std::size_t>(iz) * gy + iy) * gx + ix].push_back(placed);
+    ++placed;
+  }
+  p.uniform_inv_mass = 1.0 / mass;
+  s.neighbors = NeighborList{};
+  rebuild(s);
+  const Vec3 g = gravity_vector(s.controls.angle_deg);
+  s.contact_stats = compute_pair_forces(p, s.neighbors, s.law, s.dt, s.threads);
+  gather_forces_and_kick(p, s.neighbors, s.law, s.box, g, s.dt, false, s.threads, s.contact_stats);
+}
+
+void step(State& s) {
+  auto t0 = Clock::now();
+  const DriftResult d = kick_drift(s.particles, s.neighbors, s.box, s.dt, s.threads);
+  auto t1 = Clock::now();
+  s.timers.integration += std::chrono::duration<double>(t1 - t0).count();
+  if (d.out_of_box) check_particles(s);
+  if (d.max_displacement2 > 0.25 * s.neighbors.skin * s.neighbors.skin) {
+    rebuild(s);
+    auto t2 = Clock::now();
+    s.timers.neighbors += std::chrono::duration<double>(t2 - t1).count();
+    t1 = t2;
+  }
+  s.contact_stats = compute_pair_forces(s.particles, s.neighbors, s.law, s.dt, s.threads);
+  auto t3 = Clock::now();
+  s.timers.contacts += std::chrono::duration<double>(t3 - t1).count();
+  const Vec3 g = gravity_vector(s.controls.angle_deg);
+  gather_forces_and_kick(s.particles, s.neighbors, s.law, s.box, g, s.dt, true, s.threads,
+                         s.contact_stats);
+  s.timers.integration += seconds_since(t3);
+  s.time += s.dt;
+  ++s.step;
+  if (!(s.contact_stats.max_overlap <= 0.5)) {
+    std::ostringstream os;
+    os << "a contact overlaps by " << s.contact_stats.max_overlap
+       << " of a particle diameter (limit 0.5)";
+    report_blow_up(s, os.str());
+  }
+}
+
+SettleReport settle(State& s, const Case& setup,
+                    const std::function<void(const State&)>& on_progress) {
+  const auto t0 = Clock::now();
+  const double t_start = s.time;
+  const Particles& p = s.particles;
+  const std::int64_t check_every = std::max<std::int64_t>(1, std::llround(0.01 / s.dt));
+  // Nothing can be at rest before the top of the poured cloud has fallen onto the bed.
+  double ztop = 0;
+  for (double z : p.z) ztop = std::max(ztop, z);
+  const double t_min = std::sqrt(2.0 * std::max(0.0, ztop - setup.derived.expected_bed_height) /
+                                 kGravity);
+  SettleReport rep;
+  while (s.time - t_start < setup.fill.max_time) {
+    for (std::int64_t k = 0; k < check_every; ++k) step(s);
+    double sum2 = 0, max2 = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
+      sum2 += v2;
+      max2 = std::max(max2, v2);
+    }
+    rep.rms_speed = std::sqrt(sum2 / static_cast<double>(std::max<std::size_t>(1, p.size())));
+    rep.max_speed = std::sqrt(max2);
+    if (on_progress) on_progress(s);
+    if (s.time - t_start >= t_min && rep.rms_speed < setup.fill.rest_velocity &&
+        rep.max_speed < setup.fill.max_velocity) {
+      rep.settled = true;
+      break;
+    }
+  }
+  rep.time = s.time - t_start;
+  rep.steps = static_cast<std::int64_t>(std::llround(rep.time / s.dt));
+  rep.wall_seconds = seconds_since(t0);
+  return rep;
+}
+
+void assign_tracer_groups(State& s, const Case& setup) {
+  Particles& p = s.particles;
+  const std::size_t n = p.size();
+  switch (setup.particles.tracer) {
+    case TracerLayout::none:
+      std::fill(p.group.begin(), p.group.end(), 0);
+      break;
+    case TracerLayout::left_right:
+      for (std::size_t i = 0; i < n; ++i) p.group[i] = p.y[i] < 0.5 * s.box.ly ? 0 : 1;
+      break;
+    case TracerLayout::lower_upper: {
+      // Height along gravity ("naturally vertical"), split at the median.
+      const Vec3 g = gravity_vector(s.controls.angle_deg);
+      std::vector<double> h(n);
+      for (std::size_t i = 0; i < n; ++i) h[i] = -(g.y * p.y[i] + g.z * p.z[i]);
+      std::vector<std::uint32_t> idx(n);
+      std::iota(idx.begin(), idx.end(), 0u);
+      std::stable_sort(idx.begin(), idx.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return h[a] < h[b] || (h[a] == h[b] && p.id[a] < p.id[b]);
+      });
+      for (std::size_t k = 0; k < n; ++k) p.group[idx[k]] = k < n / 2 ? 0 : 1;
+      break;
+    }
+  }
+}
+
+SettleReport prepare_bed(State& s, const Case& setup,
+                         const std::function<void(const State&)>& on_progress) {
+  pour(s, setup);
+  SettleReport rep = settle(s, setup, on_progress);
+  assign_tracer_groups(s, setup);
+  return rep;
+}
+
+}  // namespace sim

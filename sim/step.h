@@ -1,0 +1,45 @@
+// The time step and the set-up stages of a run: make the state, pour, settle, step.
+#pragma once
+
+#include <functional>
+
+#include "sim/case.h"
+#include "sim/state.h"
+
+namespace sim {
+
+// An empty column with the contact law, box, controls, dt and threads of the case.
+State make_state(const Case& setup);
+
+// Random sequential insertion of particles.count non-overlapping spheres into the column, at the
+// solid fraction fill.packing_fraction, lowest first, at rest. Seeded by particles.seed.
+void pour(State& state, const Case& setup);
+
+// One DEM step of state.dt: kick + drift, list rebuild if needed, forces, kick.
+// Throws BlowUpError (state left as it was after the failed step) on NaN, a particle out of the box
+// or an overlap above half a diameter.
+void step(State& state);
+
+struct SettleReport {
+  bool settled = false;     // rest criterion met before fill.max_time
+  double time = 0;          // simulated time spent settling, s
+  std::int64_t steps = 0;   // -
+  double wall_seconds = 0;  // s
+  double rms_speed = 0;     // at the end, m/s
+  double max_speed = 0;     // at the end, m/s
+};
+
+// Step until the rms speed < fill.rest_velocity and the largest < fill.max_velocity (checked every
+// 0.01 s), or fill.max_time. on_progress(time) is called at every check.
+SettleReport settle(State& state, const Case& setup,
+                    const std::function<void(const State&)>& on_progress = {});
+
+// Tracer groups after settling, per particles.tracer (lower/upper half along gravity, or upper-wall/
+// lower-wall half across Y).
+void assign_tracer_groups(State& state, const Case& setup);
+
+// Pour + settle + tracers: the bed every run starts from.
+SettleReport prepare_bed(State& state, const Case& setup,
+                         const std::function<void(const State&)>& on_progress = {});
+
+}  // namespace sim
