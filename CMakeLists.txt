@@ -26,7 +26,10 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 add_library(fluidbed_warnings INTERFACE)
 target_compile_options(fluidbed_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
 
+# Kernels: sqrt without errno (lets it vectorise) and fused multiply-add. Results stay deterministic
+# for a given binary and thread count; they differ from a -ffp-contract=off build in the last bits.
 add_library(fluidbed_arch INTERFACE)
+target_compile_options(fluidbed_arch INTERFACE -fno-math-errno -fno-trapping-math -ffp-contract=fast)
 if(FLUIDBED_NATIVE)
   target_compile_options(fluidbed_arch INTERFACE -march=native)
 endif()

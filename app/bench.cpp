@@ -1,15 +1,15 @@
 #include "app/bench.h"
 
-#include <chrono>
-#include <cstdio>
-#include <iostream>
-
 #include "sim/diagnostics.h"
 #include "sim/step.h"
 
 #include "app/summary.h"
 
 #include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
 
 namespace app {
 
@@ -21,7 +21,7 @@ struct Row {
   int threads = 1;
   std::int64_t steps = 0;
   double wall = 0;
-  double rate = 0;              // particle-steps per second
+  double rate = 0;  // particle-steps per second
   double rebuilds_per_step = 0;
   double pairs_per_particle = 0;
   double contacts_per_particle = 0;
@@ -76,7 +76,8 @@ void print_row(const Row& r) {
 }  // namespace
 
 int bench_dem(const sim::Case& setup, const BenchOptions& options) {
-  const std::vector<int> threads = options.threads.empty() ? std::vector<int>{1, 2} : options.threads;
+  const std::vector<int> threads =
+      options.threads.empty() ? std::vector<int>{1, 2} : options.threads;
   nlohmann::json out;
   out["case"] = setup.source;
   out["particles"] = setup.particles.count;
@@ -112,9 +113,9 @@ int bench_dem(const sim::Case& setup, const BenchOptions& options) {
                 setup.source.c_str(), setup.particles.count, setup.derived.dt, options.steps);
     std::printf("settle (pour + settle, %d threads): %.3f s simulated in %.2f s wall, bed %.4f m\n",
                 bed.threads, rep.time, rep.wall_seconds, settled.bed_height);
-    std::printf("%-8s %7s %8s %10s %14s %10s %7s %8s   %6s %6s %6s\n", "phase", "threads",
-                "steps", "wall [s]", "p-steps/s", "rebuild/st", "pairs/p", "cont/p", "neigh",
-                "contact", "integ");
+    std::printf("%-8s %7s %8s %10s %14s %10s %7s %8s   %6s %6s %6s\n", "phase", "threads", "steps",
+                "wall [s]", "p-steps/s", "rebuild/st", "pairs/p", "cont/p", "neigh", "contact",
+                "integ");
     for (const Row& r : pour_rows) print_row(r);
     for (const Row& r : rows) print_row(r);
   }

@@ -1,11 +1,5 @@
 #include "app/headless.h"
 
-#include <chrono>
-#include <cmath>
-#include <cstdio>
-#include <fstream>
-#include <iostream>
-
 #include "sim/diagnostics.h"
 #include "sim/step.h"
 
@@ -13,6 +7,12 @@
 #include "app/summary.h"
 
 #include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
 
 namespace app {
 
@@ -72,7 +72,8 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
         csv << "run," << sim::diagnostics_csv_row(sim::compute_diagnostics(state)) << '\n'
             << std::flush;
         run_wall = std::chrono::duration<double>(Clock::now() - run0).count();
-        run_line.update(state.time - t0, run_wall > 0 ? n * static_cast<double>(run_steps) / run_wall : 0);
+        run_line.update(state.time - t0,
+                        run_wall > 0 ? n * static_cast<double>(run_steps) / run_wall : 0);
       }
     }
     (void)t_end;

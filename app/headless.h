@@ -1,9 +1,9 @@
 // Headless runs: pour, settle and advance a case, writing summary.json and diagnostics.csv.
 #pragma once
 
-#include <filesystem>
-
 #include "sim/case.h"
+
+#include <filesystem>
 
 namespace app {
 

@@ -1,13 +1,13 @@
 // fluidbed: command-line entry. Parses the command line, then checks, runs or benchmarks a case.
-#include <cstdio>
-#include <iostream>
-
 #include "sim/case.h"
 
 #include "app/bench.h"
 #include "app/headless.h"
 
 #include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
 
 namespace {
 
@@ -33,7 +33,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   std::string case_path = "cases/default/case.toml";
 
-  CLI::App* check = cli.add_subcommand("check", "Validate a case and print it with derived numbers");
+  CLI::App* check =
+      cli.add_subcommand("check", "Validate a case and print it with derived numbers");
   check->add_option("case", case_path, "Case file (TOML)")->required();
   check->add_option("--set", overrides, "Override a key: --set column.angle_deg=30 (repeatable)");
 
@@ -61,7 +62,8 @@ int main(int argc, char** argv) {
   if (!ok) return 2;
   try {
     if (check->parsed()) {
-      std::cout << "# " << case_path << ": OK\n" << sim::to_toml(setup) << "\n"
+      std::cout << "# " << case_path << ": OK\n"
+                << sim::to_toml(setup) << "\n"
                 << sim::describe_derived(setup);
       return 0;
     }

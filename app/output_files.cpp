@@ -32,7 +32,8 @@ void ProgressLine::update(double t, double rate) {
   const double wall = std::chrono::duration<double>(now - start_).count();
   const double done = t - t_start_;
   const double eta = done > 0 ? wall * (t_end_ - t) / done : 0.0;
-  std::fprintf(stderr, "\r%s t = %.3f/%.3f s | %.3g particle-steps/s | sim/wall %.3g | ETA %.0f s   ",
+  std::fprintf(stderr,
+               "\r%s t = %.3f/%.3f s | %.3g particle-steps/s | sim/wall %.3g | ETA %.0f s   ",
                label_.c_str(), t, t_end_, rate, wall > 0 ? done / wall : 0.0, eta);
   std::fflush(stderr);
 }

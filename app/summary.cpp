@@ -39,19 +39,20 @@ nlohmann::json diagnostics_json(const sim::Diagnostics& d) {
 
 nlohmann::json settle_json(const sim::SettleReport& rep, const sim::Diagnostics& settled,
                            double particles) {
-  return {{"settled", rep.settled},
-          {"simulated_seconds", rep.time},
-          {"steps", rep.steps},
-          {"wall_seconds", rep.wall_seconds},
-          {"particle_steps_per_second",
-           rep.wall_seconds > 0 ? particles * static_cast<double>(rep.steps) / rep.wall_seconds : 0},
-          {"rms_speed", rep.rms_speed},
-          {"max_speed", rep.max_speed},
-          {"bed_height", settled.bed_height},
-          {"solid_fraction", settled.solid_fraction},
-          {"voidage", settled.voidage},
-          {"max_overlap", settled.max_overlap},
-          {"bottom_overlap", settled.bottom_overlap}};
+  return {
+      {"settled", rep.settled},
+      {"simulated_seconds", rep.time},
+      {"steps", rep.steps},
+      {"wall_seconds", rep.wall_seconds},
+      {"particle_steps_per_second",
+       rep.wall_seconds > 0 ? particles * static_cast<double>(rep.steps) / rep.wall_seconds : 0},
+      {"rms_speed", rep.rms_speed},
+      {"max_speed", rep.max_speed},
+      {"bed_height", settled.bed_height},
+      {"solid_fraction", settled.solid_fraction},
+      {"voidage", settled.voidage},
+      {"max_overlap", settled.max_overlap},
+      {"bottom_overlap", settled.bottom_overlap}};
 }
 
 }  // namespace app

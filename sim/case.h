@@ -28,8 +28,8 @@ struct ParticlesConfig {
   double diameter = 4.0e-3;  // d_p, m
   double density = 2700.0;   // rho_p, kg/m^3
   std::uint64_t seed = 1;    // random seed of the pouring, -
-  // Tracer groups assigned after settling: lower/upper half of the bed (group 0/1), upper-wall/lower-wall
-  // half (left_right), or all 0.
+  // Tracer groups assigned after settling: lower/upper half of the bed (group 0/1),
+  // upper-wall/lower-wall half (left_right), or all 0.
   TracerLayout tracer = TracerLayout::lower_upper;
 };
 
@@ -48,8 +48,8 @@ struct ContactConfig {
 };
 
 struct GasConfig {
-  double density = 1.205;    // rho_g, kg/m^3 (air, ambient)
-  double viscosity = 1.8e-5; // mu, Pa s
+  double density = 1.205;     // rho_g, kg/m^3 (air, ambient)
+  double viscosity = 1.8e-5;  // mu, Pa s
 };
 
 struct InletConfig {
@@ -59,7 +59,8 @@ struct InletConfig {
 enum class Fidelity { seed, resolved, custom };
 
 struct TimeConfig {
-  // seed: dt = 2e-4 s (the paper; ~3.7 steps per contact); resolved: dt = t_c/20; custom: dt as given.
+  // seed: dt = 2e-4 s (the paper; ~3.7 steps per contact); resolved: dt = t_c/20; custom: dt as
+  // given.
   Fidelity fidelity = Fidelity::seed;
   double dt = 0.0;   // s; 0 = chosen by fidelity; a value > 0 selects fidelity "custom"
   double end = 0.5;  // s of simulated time after the bed has settled
@@ -84,21 +85,21 @@ struct OutputConfig {
 
 // Derived numbers of the contact law and time step (model.md section 2), filled by derive().
 struct Derived {
-  double particle_volume = 0;  // m^3
-  double particle_mass = 0;    // kg
-  double moment_of_inertia = 0;  // kg m^2
-  double reduced_mass_pp = 0;  // m* for two equal particles, kg
-  double zeta_pp = 0, zeta_pw = 0;  // damping ratios, -
+  double particle_volume = 0;         // m^3
+  double particle_mass = 0;           // kg
+  double moment_of_inertia = 0;       // kg m^2
+  double reduced_mass_pp = 0;         // m* for two equal particles, kg
+  double zeta_pp = 0, zeta_pw = 0;    // damping ratios, -
   double eta_n_pp = 0, eta_n_pw = 0;  // normal dashpots, N s/m
   double k_t = 0;                     // tangential stiffness, N/m
-  double contact_time_pp = 0;  // t_c particle-particle, s
-  double contact_time_pw = 0;  // t_c particle-wall, s
-  double tsuji_dt = 0;         // T/10 = 2 pi sqrt(m/k_n)/10, s
-  double dt = 0;               // the time step in use, s
-  double stability_limit = 0;  // largest stable dt of the damped oscillator, s
-  double steps_per_contact = 0;  // t_c / dt, -
-  double expected_bed_height = 0;  // m, at solid fraction 0.60
-  double bed_weight_per_area = 0;  // N/m^2: the fluidized plateau pressure drop at this angle
+  double contact_time_pp = 0;         // t_c particle-particle, s
+  double contact_time_pw = 0;         // t_c particle-wall, s
+  double tsuji_dt = 0;                // T/10 = 2 pi sqrt(m/k_n)/10, s
+  double dt = 0;                      // the time step in use, s
+  double stability_limit = 0;         // largest stable dt of the damped oscillator, s
+  double steps_per_contact = 0;       // t_c / dt, -
+  double expected_bed_height = 0;     // m, at solid fraction 0.60
+  double bed_weight_per_area = 0;     // N/m^2: the fluidized plateau pressure drop at this angle
 };
 
 struct Case {
@@ -111,8 +112,8 @@ struct Case {
   FillConfig fill;
   NumericsConfig numerics;
   OutputConfig output;
-  Derived derived;           // filled by derive(); never read from the file
-  std::string source;        // path (or "<string>") the case came from
+  Derived derived;     // filled by derive(); never read from the file
+  std::string source;  // path (or "<string>") the case came from
 };
 
 // All problems found in one pass; what() lists one per line as "key.path: message (got value)".
@@ -130,7 +131,8 @@ class CaseError : public std::runtime_error {
 Case load_case(const std::filesystem::path& path, const std::vector<std::string>& overrides = {});
 Case load_case_string(const std::string& toml_text, const std::vector<std::string>& overrides = {});
 
-// Fill case.derived from the other fields (called by load_case; tests that build a Case by hand call it).
+// Fill case.derived from the other fields (called by load_case; tests that build a Case by hand
+// call it).
 void derive(Case& setup);
 
 // The resolved case as TOML text (every key, defaults included), loadable by load_case_string.

@@ -35,7 +35,8 @@ BedProfile bed_profile(const Particles& p, const Box& box) {
   std::vector<double> core;
   for (int s = 0; s < ns; ++s) {
     const double zmid = (s + 0.5) * b.slab;
-    if (zmid > 4 * rmin && zmid < 0.6 * ztop) core.push_back(b.fraction[static_cast<std::size_t>(s)]);
+    if (zmid > 4 * rmin && zmid < 0.6 * ztop)
+      core.push_back(b.fraction[static_cast<std::size_t>(s)]);
   }
   if (core.empty())
     for (int s = 0; s < ns && (s + 0.5) * b.slab < ztop; ++s)

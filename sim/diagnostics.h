@@ -1,11 +1,11 @@
 // Diagnostics: the scalar numbers of a state, written to diagnostics.csv and shown in plots.
 #pragma once
 
+#include "sim/state.h"
+
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include "sim/state.h"
 
 namespace sim {
 
@@ -23,9 +23,9 @@ struct Diagnostics {
   double bed_height = 0;          // mean height of the bed surface, m (see bed_profile)
   double solid_fraction = 0;      // bulk solid fraction of the bed, -
   double voidage = 0;             // 1 - solid_fraction, -
-  double com_x = 0, com_y = 0, com_z = 0;  // centre of mass, m
+  double com_x = 0, com_y = 0, com_z = 0;                 // centre of mass, m
   double momentum_x = 0, momentum_y = 0, momentum_z = 0;  // kg m/s
-  std::int64_t list_builds = 0;   // neighbour-list builds so far, -
+  std::int64_t list_builds = 0;                           // neighbour-list builds so far, -
 };
 
 // Bed height and bulk solid fraction from the slab profile of solid volume along Z (spheres split
@@ -33,10 +33,10 @@ struct Diagnostics {
 // bed; height = where the profile, scanned from the top, first reaches half the bulk value
 // (for a tilted, flat surface that is its mean height).
 struct BedProfile {
-  double slab = 0;                  // slab thickness, m
-  std::vector<double> fraction;     // solid fraction per slab, -
-  double bulk_fraction = 0;         // -
-  double height = 0;                // m
+  double slab = 0;               // slab thickness, m
+  std::vector<double> fraction;  // solid fraction per slab, -
+  double bulk_fraction = 0;      // -
+  double height = 0;             // m
 };
 BedProfile bed_profile(const Particles& p, const Box& box);
 

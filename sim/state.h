@@ -1,14 +1,14 @@
 // State: everything that changes during a run; touched by the simulation thread only.
 #pragma once
 
-#include <cstdint>
-#include <stdexcept>
-#include <string>
-
 #include "sim/particles/contact_law.h"
 #include "sim/particles/dem.h"
 #include "sim/particles/neighbor_list.h"
 #include "sim/particles/particles.h"
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
 
 namespace sim {
 
@@ -31,12 +31,12 @@ struct State {
   ContactLaw law;
   Box box;
   Controls controls;
-  double dt = 0;                 // s
-  double time = 0;               // simulated time, s
-  std::int64_t step = 0;         // DEM steps taken, -
-  int threads = 1;               // OpenMP threads, -
-  double skin = 0;               // neighbour-list skin, m (numerics.skin * d)
-  ContactStats contact_stats;    // of the last force evaluation
+  double dt = 0;               // s
+  double time = 0;             // simulated time, s
+  std::int64_t step = 0;       // DEM steps taken, -
+  int threads = 1;             // OpenMP threads, -
+  double skin = 0;             // neighbour-list skin, m (numerics.skin * d)
+  ContactStats contact_stats;  // of the last force evaluation
   StageTimers timers;
 };
 

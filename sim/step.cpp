@@ -107,8 +107,8 @@ void pour(State& s, const Case& setup) {
     if (++attempts > max_attempts) {
       std::ostringstream os;
       os << "pouring: placed only " << placed << " of " << n
-         << " particles without overlap; lower fill.packing_fraction (" << setup.fill.packing_fraction
-         << ") or particles.count, or raise column.height";
+         << " particles without overlap; lower fill.packing_fraction ("
+         << setup.fill.packing_fraction << ") or particles.count, or raise column.height";
       throw std::runtime_error(os.str());
     }
     const double x = r + (lx - d) * rng.uniform();
@@ -183,8 +183,8 @@ SettleReport settle(State& s, const Case& setup,
   // Nothing can be at rest before the top of the poured cloud has fallen onto the bed.
   double ztop = 0;
   for (double z : p.z) ztop = std::max(ztop, z);
-  const double t_min = std::sqrt(2.0 * std::max(0.0, ztop - setup.derived.expected_bed_height) /
-                                 kGravity);
+  const double t_min =
+      std::sqrt(2.0 * std::max(0.0, ztop - setup.derived.expected_bed_height) / kGravity);
   SettleReport rep;
   while (s.time - t_start < setup.fill.max_time) {
     for (std::int64_t k = 0; k < check_every; ++k) step(s);

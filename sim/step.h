@@ -1,10 +1,10 @@
 // The time step and the set-up stages of a run: make the state, pour, settle, step.
 #pragma once
 
-#include <functional>
-
 #include "sim/case.h"
 #include "sim/state.h"
+
+#include <functional>
 
 namespace sim {
 
@@ -34,8 +34,8 @@ struct SettleReport {
 SettleReport settle(State& state, const Case& setup,
                     const std::function<void(const State&)>& on_progress = {});
 
-// Tracer groups after settling, per particles.tracer (lower/upper half along gravity, or upper-wall/
-// lower-wall half across Y).
+// Tracer groups after settling, per particles.tracer (lower/upper half along gravity, or
+// upper-wall/ lower-wall half across Y).
 void assign_tracer_groups(State& state, const Case& setup);
 
 // Pour + settle + tracers: the bed every run starts from.

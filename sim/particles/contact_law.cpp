@@ -1,13 +1,14 @@
 #include "sim/particles/contact_law.h"
 
-#include <cmath>
-
 #include "sim/case.h"
+
+#include <cmath>
 
 namespace sim {
 
 namespace {
-// Damping ratio of a linear spring-dashpot that returns restitution e (exact for the unclamped law).
+// Damping ratio of a linear spring-dashpot that returns restitution e (exact for the unclamped
+// law).
 double damping_ratio(double e) {
   const double l = std::log(e);
   return -l / std::sqrt(M_PI * M_PI + l * l);

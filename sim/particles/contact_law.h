@@ -1,5 +1,5 @@
-// ContactLaw: the linear spring-dashpot law with Coulomb-capped tangential spring (model.md section 2),
-// reduced to the constants the force kernel needs. Built once from a Case; no global state.
+// ContactLaw: the linear spring-dashpot law with Coulomb-capped tangential spring (model.md section
+// 2), reduced to the constants the force kernel needs. Built once from a Case; no global state.
 #pragma once
 
 namespace sim {

@@ -8,9 +8,10 @@ namespace sim {
 namespace {
 
 // One linear spring-dashpot contact (model.md section 2). n is the unit normal from i to the other
-// body, delta > 0 the overlap, (vrx, vry, vrz) = v_i - v_j, (sx, sy, sz) = r_i w_i + r_j w_j, so the
-// relative velocity at the contact point is v_rel + s x n. h is the tangential spring, updated in
-// place. Returns the force on i in (fx, fy, fz) and n x F_t in (gx, gy, gz).
+// body, delta > 0 the overlap, (vrx, vry, vrz) = v_i - v_j, (sx, sy, sz) = r_i w_i + r_j w_j, so
+// the relative velocity at the contact point is v_rel + s x n. h is the tangential spring, updated
+// in place. Returns the force on i in (fx, fy, fz) and n x F_t in (gx, gy, gz). Branch-free
+// (selects only) so that the pair loop vectorises.
 struct ContactOut {
   double fx, fy, fz, gx, gy, gz;
 };
@@ -22,7 +23,7 @@ inline ContactOut linear_contact(double nx, double ny, double nz, double delta, 
   // Normal: F_n = (-k_n delta - eta_n v_rel.n) n on i.
   const double vn = vrx * nx + vry * ny + vrz * nz;
   double fn = -k_n * delta - eta_n * vn;
-  if (clamp) fn = std::min(fn, 0.0);
+  fn = clamp ? std::min(fn, 0.0) : fn;
   // Slip velocity: relative velocity at the contact point minus its normal part.
   double vcx = vrx + (sy * nz - sz * ny);
   double vcy = vry + (sz * nx - sx * nz);
@@ -31,49 +32,40 @@ inline ContactOut linear_contact(double nx, double ny, double nz, double delta, 
   vcx -= vcn * nx;
   vcy -= vcn * ny;
   vcz -= vcn * nz;
-  // Rotate the spring into the current tangent plane (project, keep its length), then stretch it.
-  // The normal turns by a small angle per step, so hn << |h| and the length-restoring factor
-  // 1/sqrt(1 - hn^2/h^2) is 1 + hn^2/(2 h^2) to fourth order in the angle.
+  // Rotate the spring into the current tangent plane: project it, and restore its length. The
+  // normal turns by a small angle per step, so hn << |h| and 1/sqrt(1 - hn^2/h^2) is
+  // 1 + hn^2/(2 h^2) to fourth order in the angle. Then stretch it by the slip of this step.
   const double h2 = hx * hx + hy * hy + hz * hz;
-  if (h2 > 0) {
-    const double hn = hx * nx + hy * ny + hz * nz;
-    const double s = 1.0 + 0.5 * hn * hn / h2;
-    hx = (hx - hn * nx) * s;
-    hy = (hy - hn * ny) * s;
-    hz = (hz - hn * nz) * s;
-  }
-  hx += vcx * dt;
-  hy += vcy * dt;
-  hz += vcz * dt;
+  const double hn = hx * nx + hy * ny + hz * nz;
+  const double s = 1.0 + 0.5 * hn * hn / (h2 + 1e-300);
+  hx = (hx - hn * nx) * s + vcx * dt;
+  hy = (hy - hn * ny) * s + vcy * dt;
+  hz = (hz - hn * nz) * s + vcz * dt;
   double ftx = -k_t * hx - eta_t * vcx;
   double fty = -k_t * hy - eta_t * vcy;
   double ftz = -k_t * hz - eta_t * vcz;
   // Coulomb: |F_t| <= mu |F_n|; when sliding, cap the force and shorten the spring to match.
   const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
   const double cap = mu * std::fabs(fn);
-  if (ft2 > cap * cap) {
-    const double s = cap / std::sqrt(ft2);
-    ftx *= s;
-    fty *= s;
-    ftz *= s;
-    const double inv_kt = 1.0 / k_t;
-    hx = -ftx * inv_kt;
-    hy = -fty * inv_kt;
-    hz = -ftz * inv_kt;
-  }
-  return {fn * nx + ftx,         fn * ny + fty,         fn * nz + ftz,
+  const bool slide = ft2 > cap * cap;
+  const double scale = slide ? cap / std::sqrt(ft2) : 1.0;
+  ftx *= scale;
+  fty *= scale;
+  ftz *= scale;
+  const double inv_kt = 1.0 / k_t;
+  hx = slide ? -ftx * inv_kt : hx;
+  hy = slide ? -fty * inv_kt : hy;
+  hz = slide ? -ftz * inv_kt : hz;
+  return {fn * nx + ftx,       fn * ny + fty,       fn * nz + ftz,
           ny * ftz - nz * fty, nz * ftx - nx * ftz, nx * fty - ny * ftx};
 }
 
-}  // namespace
-
-namespace {
-
 // kUniform: every particle has the mass 1/p.uniform_inv_mass, so the dashpots are constants.
+// One flat loop over all pairs (each writes only its own slots): vectorised and thread-safe.
 template <bool kUniform>
 ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw& law, double dt,
                          int threads) {
-  const std::size_t n = p.size();
+  const std::size_t npairs = nl.pairs();
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
   const double* __restrict z = p.z.data();
@@ -85,44 +77,53 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
   const double* __restrict wz = p.wz.data();
   const double* __restrict rad = p.radius.data();
   const double* __restrict im = p.inv_mass.data();
-  const std::uint32_t* __restrict rs = nl.row_start.data();
+  const std::uint32_t* __restrict own = nl.owner.data();
   const std::uint32_t* __restrict pj = nl.partner.data();
-  PairHistory* __restrict hist = nl.history.data();
-  PairForce* __restrict pf = nl.force.data();
+  double* __restrict hx = nl.hx.data();
+  double* __restrict hy = nl.hy.data();
+  double* __restrict hz = nl.hz.data();
+  double* __restrict fx = nl.fx.data();
+  double* __restrict fy = nl.fy.data();
+  double* __restrict fz = nl.fz.data();
+  double* __restrict gx = nl.gx.data();
+  double* __restrict gy = nl.gy.data();
+  double* __restrict gz = nl.gz.data();
   const double k_n = law.k_n, k_t = law.k_t, c_n = law.c_n_pp, c_t = law.c_t_pp, mu = law.mu_pp;
   const bool clamp = law.clamp_normal;
   const double sqrt_mstar_uniform = kUniform ? std::sqrt(0.5 / p.uniform_inv_mass) : 0.0;
 
   std::size_t contacts = 0;
   double max_overlap = 0;
-#pragma omp parallel for schedule(static) num_threads(threads) \
+#pragma omp parallel for simd schedule(static) num_threads(threads) \
     reduction(+ : contacts) reduction(max : max_overlap)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double xi = x[i], yi = y[i], zi = z[i], ri = rad[i], imi = im[i];
-    for (std::uint32_t k = rs[i]; k < rs[i + 1]; ++k) {
-      const std::uint32_t j = pj[k];
-      const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
-      const double rsum = ri + rad[j];
-      const double d2 = dx * dx + dy * dy + dz * dz;
-      if (d2 >= rsum * rsum) {
-        hist[k] = {0, 0, 0};
-        pf[k] = {0, 0, 0, 0, 0, 0};
-        continue;
-      }
-      const double dist = std::sqrt(d2);
-      const double inv = 1.0 / dist;
-      const double delta = rsum - dist;
-      const double rj = rad[j];
-      const double sqrt_mstar = kUniform ? sqrt_mstar_uniform : std::sqrt(1.0 / (imi + im[j]));
-      ++contacts;
-      max_overlap = std::max(max_overlap, delta / (2.0 * std::min(ri, rj)));
-      const ContactOut c = linear_contact(
-          dx * inv, dy * inv, dz * inv, delta, vx[i] - vx[j], vy[i] - vy[j], vz[i] - vz[j],
-          ri * wx[i] + rj * wx[j], ri * wy[i] + rj * wy[j], ri * wz[i] + rj * wz[j], k_n,
-          c_n * sqrt_mstar, k_t, c_t * sqrt_mstar, mu, clamp, dt, hist[k].hx, hist[k].hy,
-          hist[k].hz);
-      pf[k] = {c.fx, c.fy, c.fz, c.gx, c.gy, c.gz};
-    }
+  for (std::size_t k = 0; k < npairs; ++k) {
+    const std::uint32_t i = own[k], j = pj[k];
+    const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
+    const double ri = rad[i], rj = rad[j];
+    const double rsum = ri + rj;
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    const bool touching = d2 < rsum * rsum;
+    const double dist = std::sqrt(d2);
+    const double inv = 1.0 / dist;
+    const double delta = rsum - dist;
+    const double sqrt_mstar = kUniform ? sqrt_mstar_uniform : std::sqrt(1.0 / (im[i] + im[j]));
+    double h0 = hx[k], h1 = hy[k], h2 = hz[k];
+    const ContactOut c = linear_contact(
+        dx * inv, dy * inv, dz * inv, delta, vx[i] - vx[j], vy[i] - vy[j], vz[i] - vz[j],
+        ri * wx[i] + rj * wx[j], ri * wy[i] + rj * wy[j], ri * wz[i] + rj * wz[j], k_n,
+        c_n * sqrt_mstar, k_t, c_t * sqrt_mstar, mu, clamp, dt, h0, h1, h2);
+    // A pair out of contact forgets its spring and exerts nothing.
+    hx[k] = touching ? h0 : 0.0;
+    hy[k] = touching ? h1 : 0.0;
+    hz[k] = touching ? h2 : 0.0;
+    fx[k] = touching ? c.fx : 0.0;
+    fy[k] = touching ? c.fy : 0.0;
+    fz[k] = touching ? c.fz : 0.0;
+    gx[k] = touching ? c.gx : 0.0;
+    gy[k] = touching ? c.gy : 0.0;
+    gz[k] = touching ? c.gz : 0.0;
+    contacts += touching ? 1 : 0;
+    max_overlap = std::max(max_overlap, touching ? delta / (2.0 * std::min(ri, rj)) : 0.0);
   }
   ContactStats s;
   s.pp_contacts = contacts;
@@ -142,7 +143,12 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
                             const Box& box, const Vec3& gravity, double dt, bool kick, int threads,
                             ContactStats& stats) {
   const std::size_t n = p.size();
-  const PairForce* __restrict pf = nl.force.data();
+  const double* __restrict pfx = nl.fx.data();
+  const double* __restrict pfy = nl.fy.data();
+  const double* __restrict pfz = nl.fz.data();
+  const double* __restrict pgx = nl.gx.data();
+  const double* __restrict pgy = nl.gy.data();
+  const double* __restrict pgz = nl.gz.data();
   const std::uint32_t* __restrict rs = nl.row_start.data();
   const std::uint32_t* __restrict is = nl.in_start.data();
   const std::uint32_t* __restrict ip = nl.in_pair.data();
@@ -150,7 +156,7 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
   const bool clamp = law.clamp_normal;
   const double half = 0.5 * dt;
   // Walls: outward normal (from the particle to the wall) and the wall coordinate along it.
-  constexpr double kWallN[6][3] = {{-1, 0, 0}, {1, 0, 0}, {0, -1, 0},
+  constexpr double kWallN[6][3] = {{-1, 0, 0}, {1, 0, 0},  {0, -1, 0},
                                    {0, 1, 0},  {0, 0, -1}, {0, 0, 1}};
 
   std::size_t wall_contacts = 0;
@@ -163,21 +169,21 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
     double fx = gravity.x / inv_m, fy = gravity.y / inv_m, fz = gravity.z / inv_m;
     double gx = 0, gy = 0, gz = 0;  // sum of n x F_t over pair contacts (torque / r_i)
     for (std::uint32_t k = rs[i]; k < rs[i + 1]; ++k) {
-      fx += pf[k].fx;
-      fy += pf[k].fy;
-      fz += pf[k].fz;
-      gx += pf[k].gx;
-      gy += pf[k].gy;
-      gz += pf[k].gz;
+      fx += pfx[k];
+      fy += pfy[k];
+      fz += pfz[k];
+      gx += pgx[k];
+      gy += pgy[k];
+      gz += pgz[k];
     }
     for (std::uint32_t q = is[i]; q < is[i + 1]; ++q) {
-      const PairForce& f = pf[ip[q]];
-      fx -= f.fx;
-      fy -= f.fy;
-      fz -= f.fz;
-      gx += f.gx;
-      gy += f.gy;
-      gz += f.gz;
+      const std::uint32_t k = ip[q];
+      fx -= pfx[k];
+      fy -= pfy[k];
+      fz -= pfz[k];
+      gx += pgx[k];
+      gy += pgy[k];
+      gz += pgz[k];
     }
     // Wall contacts: overlaps against the six faces.
     const double pos[3] = {p.x[i], p.y[i], p.z[i]};
@@ -203,10 +209,10 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
         }
         ++wall_contacts;
         max_overlap = std::max(max_overlap, delta[w] / (2.0 * ri));
-        const ContactOut c = linear_contact(
-            kWallN[w][0], kWallN[w][1], kWallN[w][2], delta[w], p.vx[i], p.vy[i], p.vz[i],
-            ri * p.wx[i], ri * p.wy[i], ri * p.wz[i], k_n, c_n * sqrt_m, k_t, c_t * sqrt_m, mu,
-            clamp, dt, h[3 * w], h[3 * w + 1], h[3 * w + 2]);
+        const ContactOut c =
+            linear_contact(kWallN[w][0], kWallN[w][1], kWallN[w][2], delta[w], p.vx[i], p.vy[i],
+                           p.vz[i], ri * p.wx[i], ri * p.wy[i], ri * p.wz[i], k_n, c_n * sqrt_m,
+                           k_t, c_t * sqrt_m, mu, clamp, dt, h[3 * w], h[3 * w + 1], h[3 * w + 2]);
         fx += c.fx;
         fy += c.fy;
         fz += c.fz;
@@ -247,8 +253,10 @@ DriftResult kick_drift(Particles& p, const NeighborList& nl, const Box& box, dou
   double max_d2 = 0;
   int bad = 0;
   const bool have_ref = nl.x0.size() == n;
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(max : max_d2) \
-    reduction(| : bad)
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(max       \
+                                                                         : max_d2) \
+    reduction(|                                                                    \
+              : bad)
   for (std::size_t i = 0; i < n; ++i) {
     const double hm = half * p.inv_mass[i], hi = half * p.inv_inertia[i];
     const double vx = p.vx[i] + hm * p.fx[i];
@@ -266,8 +274,8 @@ DriftResult kick_drift(Particles& p, const NeighborList& nl, const Box& box, dou
     p.z[i] = z;
     // Inside the box up to one radius (contacts push back); NaN fails every comparison.
     const double r = p.radius[i];
-    const bool inside = x > -r && x < box.lx + r && y > -r && y < box.ly + r && z > -r &&
-                        z < box.lz + r;
+    const bool inside =
+        x > -r && x < box.lx + r && y > -r && y < box.ly + r && z > -r && z < box.lz + r;
     bad |= inside ? 0 : 1;
     if (have_ref) {
       const double dx = x - nl.x0[i], dy = y - nl.y0[i], dz = z - nl.z0[i];

@@ -3,11 +3,11 @@
 // Kernels take everything they use as arguments: no hidden global state.
 #pragma once
 
-#include <cstddef>
-
 #include "sim/particles/contact_law.h"
 #include "sim/particles/neighbor_list.h"
 #include "sim/particles/particles.h"
+
+#include <cstddef>
 
 namespace sim {
 
@@ -37,6 +37,7 @@ struct DriftResult {
 };
 
 // v += dt/2 f/m, w += dt/2 t/I, x += dt v.
-DriftResult kick_drift(Particles& p, const NeighborList& nl, const Box& box, double dt, int threads);
+DriftResult kick_drift(Particles& p, const NeighborList& nl, const Box& box, double dt,
+                       int threads);
 
 }  // namespace sim

@@ -1,12 +1,12 @@
 #include "sim/particles/neighbor_list.h"
 
+#include "sim/particles/particles.h"
+
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 #include <utility>
-
-#include "sim/particles/particles.h"
 
 namespace sim {
 
@@ -44,11 +44,6 @@ Grid make_grid(const Box& box, double cell) {
   return g;
 }
 
-struct OpenContact {
-  std::uint32_t a, b;  // new indices
-  PairHistory h;
-};
-
 }  // namespace
 
 void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, double skin,
@@ -60,88 +55,84 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
   const Grid grid = make_grid(box, cutoff);
   const int ncell = grid.nx * grid.ny * grid.nz;
 
-  // 1. Stable counting sort of the particles by cell.
-  std::vector<int> cell(n);
-  std::vector<std::uint32_t> cell_start(static_cast<std::size_t>(ncell) + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    cell[i] = grid.cell_of(p.x[i], p.y[i], p.z[i]);
-    ++cell_start[static_cast<std::size_t>(cell[i]) + 1];
-  }
-  for (int c = 0; c < ncell; ++c) cell_start[c + 1] += cell_start[c];
-  std::vector<std::uint32_t> order(n), new_of_old(n);
-  {
-    std::vector<std::uint32_t> fill(cell_start.begin(), cell_start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::uint32_t k = fill[cell[i]]++;
-      order[k] = static_cast<std::uint32_t>(i);
-      new_of_old[i] = k;
-    }
-  }
+  NeighborScratch& w = nl.scratch;
 
-  // 2. Remember the open contacts (non-zero history) in new indices.
-  std::vector<OpenContact> open;
-  if (nl.row_start.size() == n + 1) {
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::uint32_t k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k) {
-        const PairHistory& h = nl.history[k];
-        if (h.hx != 0 || h.hy != 0 || h.hz != 0) {
-          std::uint32_t a = new_of_old[i], b = new_of_old[nl.partner[k]];
-          PairHistory hh = h;
-          if (a > b) {  // the history is of the first particle relative to the second
-            std::swap(a, b);
-            hh = {-h.hx, -h.hy, -h.hz};
-          }
-          open.push_back({a, b, hh});
-        }
-      }
+  // 1. Stable counting sort of the particles by cell.
+  w.cell.resize(n);
+  w.cell_start.assign(static_cast<std::size_t>(ncell) + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    w.cell[i] = grid.cell_of(p.x[i], p.y[i], p.z[i]);
+    ++w.cell_start[static_cast<std::size_t>(w.cell[i]) + 1];
   }
+  for (int c = 0; c < ncell; ++c) w.cell_start[c + 1] += w.cell_start[c];
+  w.order.resize(n);
+  w.fill.assign(w.cell_start.begin(), w.cell_start.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) w.order[w.fill[w.cell[i]]++] = static_cast<std::uint32_t>(i);
+
+  // 2. Keep the old list (old indices) for carrying the springs over.
+  const bool have_old = nl.row_start.size() == n + 1;
+  std::swap(w.old_row_start, nl.row_start);
+  std::swap(w.old_partner, nl.partner);
+  std::swap(w.old_hx, nl.hx);
+  std::swap(w.old_hy, nl.hy);
+  std::swap(w.old_hz, nl.hz);
 
   // 3. Reorder the particles.
-  p.permute(order);
-  std::vector<int> sorted_cell(n);
-  for (std::size_t k = 0; k < n; ++k) sorted_cell[k] = cell[order[k]];
+  p.permute(w.order, threads);
+  w.sorted_cell.resize(n);
+  for (std::size_t k = 0; k < n; ++k) w.sorted_cell[k] = w.cell[w.order[k]];
+  const std::vector<std::uint32_t>& cell_start = w.cell_start;
+  const std::vector<int>& sorted_cell = w.sorted_cell;
 
-  // 4. Half list: for particle i in cell c, candidates j > i lie in c (after i) and in the 13
-  //    neighbour cells with a larger linear index. Rows are built in thread-contiguous chunks and
-  //    concatenated in order, so the list does not depend on the thread count.
+  // 4. Half list: for particle i in cell c, candidates j > i lie in c (after i), in the cell after
+  //    it and in the 12 neighbour cells of the rows above (all have a larger linear index). Rows
+  //    are built in thread-contiguous chunks and concatenated in order, so the list does not depend
+  //    on the thread count. Candidates are written unconditionally and kept by advancing the count
+  //    (no unpredictable branch).
   const int nt = std::max(1, threads);
-  std::vector<std::vector<std::uint32_t>> local_partner(static_cast<std::size_t>(nt));
-  nl.row_start.assign(n + 1, 0);
+  if (w.partner.size() < static_cast<std::size_t>(nt))
+    w.partner.resize(static_cast<std::size_t>(nt));
+  std::vector<std::size_t> chunk_size(static_cast<std::size_t>(nt), 0);
+  nl.row_start.resize(n + 1);
+  nl.row_start[0] = 0;
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
     const int nth = omp_get_num_threads();
     const std::size_t lo = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nth);
     const std::size_t hi = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nth);
-    std::vector<std::uint32_t>& out = local_partner[static_cast<std::size_t>(t)];
-    out.clear();
-    out.reserve((hi - lo) * 8);
+    std::vector<std::uint32_t>& out = w.partner[static_cast<std::size_t>(t)];
+    if (out.size() < (hi - lo) * 8 + 64) out.resize((hi - lo) * 8 + 64);
+    std::size_t count = 0;
     for (std::size_t i = lo; i < hi; ++i) {
       const int c = sorted_cell[i];
       const int ix = c % grid.nx, iy = (c / grid.nx) % grid.ny, iz = c / (grid.nx * grid.ny);
       const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i] + skin;
-      for (int dz = 0; dz <= 1; ++dz) {
-        const int jz = iz + dz;
-        if (jz >= grid.nz) break;
-        for (int dy = (dz == 0 ? 0 : -1); dy <= 1; ++dy) {
-          const int jy = iy + dy;
-          if (jy < 0 || jy >= grid.ny) continue;
-          for (int dx = (dz == 0 && dy == 0 ? 0 : -1); dx <= 1; ++dx) {
-            const int jx = ix + dx;
-            if (jx < 0 || jx >= grid.nx) continue;
-            const int cj = (jz * grid.ny + jy) * grid.nx + jx;
-            std::uint32_t j0 = cell_start[cj];
-            if (cj == c) j0 = static_cast<std::uint32_t>(i + 1);
-            for (std::uint32_t j = j0; j < cell_start[cj + 1]; ++j) {
-              const double ddx = p.x[j] - xi, ddy = p.y[j] - yi, ddz = p.z[j] - zi;
-              const double rc = ri + p.radius[j];
-              if (ddx * ddx + ddy * ddy + ddz * ddz < rc * rc) out.push_back(j);
-            }
-          }
+      // Cells (jx-1..jx+1, jy, jz) are consecutive in the linear index, so each of the five
+      // forward rows (dz, dy) is one contiguous particle range.
+      const int x_lo = std::max(ix - 1, 0), x_hi = std::min(ix + 1, grid.nx - 1);
+      for (int r = 0; r < 5; ++r) {
+        const int dz = r < 2 ? 0 : 1;
+        const int dy = r == 0 ? 0 : (r == 1 ? 1 : r - 3);
+        const int jz = iz + dz, jy = iy + dy;
+        if (jz >= grid.nz || jy < 0 || jy >= grid.ny) continue;
+        const int row = (jz * grid.ny + jy) * grid.nx;
+        const std::uint32_t j0 =
+            r == 0 ? static_cast<std::uint32_t>(i + 1) : cell_start[row + x_lo];
+        const std::uint32_t j1 = cell_start[row + x_hi + 1];
+        if (j1 <= j0) continue;
+        if (count + (j1 - j0) > out.size()) out.resize(2 * (count + (j1 - j0)));
+        std::uint32_t* __restrict dst = out.data();
+        for (std::uint32_t j = j0; j < j1; ++j) {
+          const double ddx = p.x[j] - xi, ddy = p.y[j] - yi, ddz = p.z[j] - zi;
+          const double rc = ri + p.radius[j];
+          dst[count] = j;
+          count += (ddx * ddx + ddy * ddy + ddz * ddz < rc * rc) ? 1 : 0;
         }
       }
-      nl.row_start[i + 1] = static_cast<std::uint32_t>(out.size());  // local count, fixed below
+      nl.row_start[i + 1] = static_cast<std::uint32_t>(count);  // local count, fixed below
     }
+    chunk_size[static_cast<std::size_t>(t)] = count;
   }
   // Rows within each chunk were recorded as local prefix counts; make them global. Rows come out
   // ascending: cells are visited in ascending linear index and hold contiguous, sorted particles.
@@ -151,8 +142,9 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
     for (int t = 0; t < nt; ++t) {
       const std::size_t lo = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
       const std::size_t hi = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
-      for (std::size_t i = lo; i < hi; ++i) nl.row_start[i + 1] += static_cast<std::uint32_t>(offset);
-      offset += local_partner[static_cast<std::size_t>(t)].size();
+      for (std::size_t i = lo; i < hi; ++i)
+        nl.row_start[i + 1] += static_cast<std::uint32_t>(offset);
+      offset += chunk_size[static_cast<std::size_t>(t)];
     }
     total = offset;
   }
@@ -160,31 +152,56 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
   {
     std::size_t offset = 0;
     for (int t = 0; t < nt; ++t) {
-      const auto& v = local_partner[static_cast<std::size_t>(t)];
-      std::copy(v.begin(), v.end(), nl.partner.begin() + static_cast<std::ptrdiff_t>(offset));
-      offset += v.size();
+      const auto& v = w.partner[static_cast<std::size_t>(t)];
+      const auto len = static_cast<std::ptrdiff_t>(chunk_size[static_cast<std::size_t>(t)]);
+      std::copy(v.begin(), v.begin() + len,
+                nl.partner.begin() + static_cast<std::ptrdiff_t>(offset));
+      offset += chunk_size[static_cast<std::size_t>(t)];
     }
   }
-// 5. Transposed index: for each j, the pairs in which it is the partner, ascending.
+  // 5. Transposed index: for each j, the pairs in which it is the partner, ascending.
   nl.in_start.assign(n + 1, 0);
   for (std::size_t k = 0; k < total; ++k) ++nl.in_start[nl.partner[k] + 1];
   for (std::size_t j = 0; j < n; ++j) nl.in_start[j + 1] += nl.in_start[j];
   nl.in_pair.resize(total);
-  {
-    std::vector<std::uint32_t> fill(nl.in_start.begin(), nl.in_start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::uint32_t k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k)
-        nl.in_pair[fill[nl.partner[k]]++] = k;
-  }
+  w.fill.assign(nl.in_start.begin(), nl.in_start.end() - 1);
+  for (std::size_t k = 0; k < total; ++k)
+    nl.in_pair[w.fill[nl.partner[k]]++] = static_cast<std::uint32_t>(k);
 
-  // 6. Carry the open contacts' history over (a contact always lies within the new cutoff).
-  nl.history.assign(total, PairHistory{0, 0, 0});
-  nl.force.assign(total, PairForce{0, 0, 0, 0, 0, 0});
-  for (const OpenContact& oc : open) {
-    const auto first = nl.partner.begin() + nl.row_start[oc.a];
-    const auto last = nl.partner.begin() + nl.row_start[oc.a + 1];
-    const auto it = std::lower_bound(first, last, oc.b);
-    if (it != last && *it == oc.b) nl.history[static_cast<std::size_t>(it - nl.partner.begin())] = oc.h;
+  // 6. Carry the springs over. Only touching pairs can hold one; look each up in the old list by
+  //    its old indices (the old row of the smaller one, sorted by partner).
+  nl.owner.resize(total);
+  for (std::size_t i = 0; i < n; ++i)
+    std::fill(nl.owner.begin() + nl.row_start[i], nl.owner.begin() + nl.row_start[i + 1],
+              static_cast<std::uint32_t>(i));
+  for (auto* a : {&nl.hx, &nl.hy, &nl.hz, &nl.fx, &nl.fy, &nl.fz, &nl.gx, &nl.gy, &nl.gz})
+    a->resize(total);  // every slot is written below or by the force kernel
+#pragma omp parallel for schedule(static) num_threads(nt)
+  for (std::size_t k = 0; k < total; ++k) {
+    const std::uint32_t i = nl.owner[k], j = nl.partner[k];
+    double hx = 0, hy = 0, hz = 0;
+    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
+    const double rs = p.radius[i] + p.radius[j];
+    if (have_old && dx * dx + dy * dy + dz * dz < rs * rs) {
+      std::uint32_t a = w.order[i], b = w.order[j];
+      double sign = 1;
+      if (a > b) {  // the old spring is of the old first particle relative to the second
+        std::swap(a, b);
+        sign = -1;
+      }
+      const auto first = w.old_partner.begin() + w.old_row_start[a];
+      const auto last = w.old_partner.begin() + w.old_row_start[a + 1];
+      const auto it = std::lower_bound(first, last, b);
+      if (it != last && *it == b) {
+        const auto q = static_cast<std::size_t>(it - w.old_partner.begin());
+        hx = sign * w.old_hx[q];
+        hy = sign * w.old_hy[q];
+        hz = sign * w.old_hz[q];
+      }
+    }
+    nl.hx[k] = hx;
+    nl.hy[k] = hy;
+    nl.hz[k] = hz;
   }
 
   nl.x0 = p.x;

@@ -15,28 +15,34 @@ namespace sim {
 struct Particles;
 
 struct Box {
-  double lx = 0, ly = 0, lz = 0;  // the column: 0<=x<=lx (depth D), 0<=y<=ly (width W), 0<=z<=lz (H)
+  double lx = 0, ly = 0,
+         lz = 0;  // the column: 0<=x<=lx (depth D), 0<=y<=ly (width W), 0<=z<=lz (H)
 };
 
-struct PairHistory {
-  double hx, hy, hz;  // tangential spring displacement of i relative to j, m
+// Work arrays of a rebuild, kept between rebuilds so that no rebuild allocates (and page-faults).
+struct NeighborScratch {
+  std::vector<int> cell, sorted_cell;
+  std::vector<std::uint32_t> cell_start, fill, order;     // order[new index] = old index
+  std::vector<std::uint32_t> old_row_start, old_partner;  // the previous list ...
+  std::vector<double> old_hx, old_hy, old_hz;             // ... and its springs
+  std::vector<std::vector<std::uint32_t>> partner;        // per-thread row chunks
 };
 
-struct PairForce {
-  double fx, fy, fz;  // contact force on i (j gets the opposite), N
-  double gx, gy, gz;  // n x F_t: torque on i is r_i g, on j is r_j g, N
-};
-
+// Per-pair data is stored as structure-of-arrays so the force kernel vectorises over pairs.
 struct NeighborList {
-  std::vector<std::uint32_t> row_start;  // N+1: pairs of particle i are [row_start[i], row_start[i+1])
-  std::vector<std::uint32_t> partner;    // j of each pair, ascending within a row, j > i
-  std::vector<PairHistory> history;      // per pair
-  std::vector<PairForce> force;          // per pair, written by the force kernel each step
-  std::vector<std::uint32_t> in_start;   // N+1: pairs where particle j is the partner ...
-  std::vector<std::uint32_t> in_pair;    // ... their pair indices, ascending
-  std::vector<double> x0, y0, z0;        // positions at the last build, m
-  double skin = 0;                       // skin of the current list, m
-  std::int64_t builds = 0;               // number of builds so far, -
+  std::vector<std::uint32_t>
+      row_start;                     // N+1: pairs of particle i are [row_start[i], row_start[i+1])
+  std::vector<std::uint32_t> owner;  // i of each pair
+  std::vector<std::uint32_t> partner;   // j of each pair, ascending within a row, j > i
+  std::vector<double> hx, hy, hz;       // tangential spring: displacement of i relative to j, m
+  std::vector<double> fx, fy, fz;       // contact force on i this step (j gets -f), N
+  std::vector<double> gx, gy, gz;       // n x F_t: torque on i is r_i g, on j is r_j g, N
+  std::vector<std::uint32_t> in_start;  // N+1: pairs where particle j is the partner ...
+  std::vector<std::uint32_t> in_pair;   // ... their pair indices, ascending
+  std::vector<double> x0, y0, z0;       // positions at the last build, m
+  double skin = 0;                      // skin of the current list, m
+  std::int64_t builds = 0;              // number of builds so far, -
+  NeighborScratch scratch;              // rebuild workspace (not state)
 
   std::size_t pairs() const { return partner.size(); }
 };
@@ -47,6 +53,7 @@ bool needs_rebuild(const Particles& p, const NeighborList& nl);
 
 // Sort the particles by cell, rebuild the list with the given skin, carry the tangential histories
 // of open contacts over to the new pairs. threads: OpenMP threads to use (>= 1).
-void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, double skin, int threads);
+void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, double skin,
+                           int threads);
 
 }  // namespace sim

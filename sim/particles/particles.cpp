@@ -4,9 +4,12 @@ namespace sim {
 
 namespace {
 template <class T>
-void permute_one(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::vector<T>& tmp) {
+void permute_one(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::vector<T>& tmp,
+                 int threads) {
   tmp.resize(a.size());
-  for (std::size_t k = 0; k < order.size(); ++k) tmp[k] = a[order[k]];
+  const std::size_t n = order.size();
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t k = 0; k < n; ++k) tmp[k] = a[order[k]];
   a.swap(tmp);
 }
 }  // namespace
@@ -22,21 +25,28 @@ void Particles::resize(std::size_t n) {
   wall_touch.assign(n, 0);
 }
 
-void Particles::permute(const std::vector<std::uint32_t>& order) {
-  std::vector<double> tmp;
+void Particles::permute(const std::vector<std::uint32_t>& order, int threads) {
+  std::vector<double>& tmp = scratch;
   for (auto* a : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &radius, &inv_mass, &inv_inertia})
-    permute_one(*a, order, tmp);
+    permute_one(*a, order, tmp, threads);
   std::vector<std::int32_t> ti;
-  permute_one(group, order, ti);
+  permute_one(group, order, ti, threads);
   std::vector<std::int64_t> tl;
-  permute_one(id, order, tl);
+  permute_one(id, order, tl, threads);
   std::vector<std::uint8_t> tb;
-  permute_one(wall_touch, order, tb);
-  // Only particles that touch a wall hold wall history; the rest stays zero.
-  tmp.assign(wall_history.size(), 0.0);
-  for (std::size_t k = 0; k < order.size(); ++k)
-    if (wall_touch[k])
-      for (int c = 0; c < 18; ++c) tmp[18 * k + c] = wall_history[18 * order[k] + c];
+  permute_one(wall_touch, order, tb, threads);
+  // Only particles that touch a wall hold wall history; the rest is zero.
+  tmp.resize(wall_history.size());
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    double* dst = &tmp[18 * k];
+    if (wall_touch[k]) {
+      const double* src = &wall_history[18 * order[k]];
+      for (int c = 0; c < 18; ++c) dst[c] = src[c];
+    } else {
+      for (int c = 0; c < 18; ++c) dst[c] = 0.0;
+    }
+  }
   wall_history.swap(tmp);
 }
 

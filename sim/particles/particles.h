@@ -12,13 +12,14 @@ struct Particles {
   std::vector<double> x, y, z;     // position in the column frame, m
   std::vector<double> vx, vy, vz;  // velocity, m/s
   std::vector<double> wx, wy, wz;  // angular velocity, rad/s
-  std::vector<double> fx, fy, fz;  // total force at the current positions (contacts + gravity + ...), N
-  std::vector<double> tx, ty, tz;  // contact torque, N m
-  std::vector<double> radius;      // m
-  std::vector<double> inv_mass;    // 1/kg
-  std::vector<double> inv_inertia; // 1/(kg m^2), I = 2/5 m r^2
-  std::vector<std::int32_t> group; // tracer group, -
-  std::vector<std::int64_t> id;    // stable identity 0..N-1 (index order changes on reordering)
+  std::vector<double> fx, fy,
+      fz;  // total force at the current positions (contacts + gravity + ...), N
+  std::vector<double> tx, ty, tz;   // contact torque, N m
+  std::vector<double> radius;       // m
+  std::vector<double> inv_mass;     // 1/kg
+  std::vector<double> inv_inertia;  // 1/(kg m^2), I = 2/5 m r^2
+  std::vector<std::int32_t> group;  // tracer group, -
+  std::vector<std::int64_t> id;     // stable identity 0..N-1 (index order changes on reordering)
   // Tangential spring history against the six walls (x0, x1, y0, y1, z0, z1), 3 components each,
   // and a bit per wall telling which of them hold history.
   std::vector<double> wall_history;      // 18 per particle, m
@@ -28,9 +29,11 @@ struct Particles {
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n);
+  std::vector<double> scratch;  // reordering workspace (not state), kept to avoid reallocation
   // Reorder the arrays so that new index k holds old particle order[k]. Forces and torques are not
-  // carried (the neighbour list reorders between drift and the force evaluation that overwrites them).
-  void permute(const std::vector<std::uint32_t>& order);
+  // carried (the neighbour list reorders between drift and the force evaluation that overwrites
+  // them).
+  void permute(const std::vector<std::uint32_t>& order, int threads = 1);
 };
 
 }  // namespace sim
