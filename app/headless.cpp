@@ -1,6 +1,7 @@
 #include "app/headless.h"
 
 #include "sim/diagnostics.h"
+#include "sim/snapshot.h"
 #include "sim/step.h"
 
 #include "app/output_files.h"
@@ -49,6 +50,7 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
     const sim::Diagnostics settled = sim::compute_diagnostics(state);
     csv << "settled," << sim::diagnostics_csv_row(settled) << '\n' << std::flush;
     summary["settle"] = settle_json(rep, settled, n);
+    write_particles_csv(options.out_dir / "particles_settled.csv", *sim::take_snapshot(state));
     std::fprintf(stderr,
                  "settled: %s after %.3f s simulated (%lld steps) in %.1f s wall; bed height "
                  "%.4f m, solid fraction %.4f, max overlap %.4f d\n",
@@ -58,7 +60,6 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
 
     // --- Run ---
     const double t0 = state.time;
-    const double t_end = t0 + setup.time.end;
     const std::int64_t out_every =
         std::max<std::int64_t>(1, std::llround(setup.output.every / state.dt));
     const std::int64_t total = std::llround(setup.time.end / state.dt);
@@ -76,7 +77,6 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
                         run_wall > 0 ? n * static_cast<double>(run_steps) / run_wall : 0);
       }
     }
-    (void)t_end;
     run_line.finish();
     run_wall = std::chrono::duration<double>(Clock::now() - run0).count();
     summary["status"] = "ok";
@@ -100,9 +100,12 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
                                    {"contacts", state.timers.contacts},
                                    {"integration", state.timers.integration}};
   summary["final"] = diagnostics_json(sim::compute_diagnostics(state));
+  write_particles_csv(options.out_dir / "particles_final.csv", *sim::take_snapshot(state));
   write_file_atomic(options.out_dir / "summary.json", summary.dump(2) + "\n");
-  std::fprintf(stderr, "wrote %s and %s\n", (options.out_dir / "summary.json").c_str(),
-               csv_path.c_str());
+  std::fprintf(
+      stderr,
+      "wrote %s: summary.json, diagnostics.csv, particles_settled.csv, particles_final.csv\n",
+      options.out_dir.c_str());
   return exit_code;
 }
 

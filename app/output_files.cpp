@@ -1,5 +1,7 @@
 #include "app/output_files.h"
 
+#include "sim/snapshot.h"
+
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -16,6 +18,20 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& tex
     if (!f) throw std::runtime_error("write failed: " + tmp.string());
   }
   std::filesystem::rename(tmp, path);
+}
+
+void write_particles_csv(const std::filesystem::path& path, const sim::Snapshot& s) {
+  std::string text = "id,group,x,y,z,vx,vy,vz,wx,wy,wz,radius\n";
+  text.reserve(text.size() + s.size() * 160);
+  char line[512];
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const int len = std::snprintf(line, sizeof line,
+                                  "%zu,%d,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", k,
+                                  s.group[k], s.x[k], s.y[k], s.z[k], s.vx[k], s.vy[k], s.vz[k],
+                                  s.wx[k], s.wy[k], s.wz[k], s.radius[k]);
+    text.append(line, static_cast<std::size_t>(len));
+  }
+  write_file_atomic(path, text);
 }
 
 ProgressLine::ProgressLine(std::string label, double t_end, bool enabled)

@@ -5,7 +5,14 @@
 #include <filesystem>
 #include <string>
 
+namespace sim {
+struct Snapshot;
+}
+
 namespace app {
+
+// The particles of a snapshot as CSV (id order): id,group,x,y,z,vx,vy,vz,wx,wy,wz,radius. Atomic.
+void write_particles_csv(const std::filesystem::path& path, const sim::Snapshot& snap);
 
 // Write text to path via a temporary file and rename, so a killed run never leaves half a file.
 void write_file_atomic(const std::filesystem::path& path, const std::string& text);

@@ -1,6 +1,7 @@
 // State: everything that changes during a run; touched by the simulation thread only.
 #pragma once
 
+#include "sim/case.h"
 #include "sim/particles/contact_law.h"
 #include "sim/particles/dem.h"
 #include "sim/particles/neighbor_list.h"
@@ -31,7 +32,8 @@ struct State {
   ContactLaw law;
   Box box;
   Controls controls;
-  double dt = 0;               // s
+  double g0 = kGravity;  // gravity magnitude, m/s^2 (0 switches gravity off, for tests)
+  double dt = 0;         // s
   double time = 0;             // simulated time, s
   std::int64_t step = 0;       // DEM steps taken, -
   int threads = 1;             // OpenMP threads, -
@@ -47,6 +49,6 @@ class BlowUpError : public std::runtime_error {
 };
 
 // Gravity in the column frame, model.md section 1: g0 (0, sin theta, -cos theta).
-Vec3 gravity_vector(double angle_deg);
+Vec3 gravity_vector(double angle_deg, double g0 = kGravity);
 
 }  // namespace sim

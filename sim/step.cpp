@@ -63,9 +63,9 @@ void check_particles(const State& s) {
 
 }  // namespace
 
-Vec3 gravity_vector(double angle_deg) {
+Vec3 gravity_vector(double angle_deg, double g0) {
   const double th = angle_deg * M_PI / 180.0;
-  return {0.0, kGravity * std::sin(th), -kGravity * std::cos(th)};
+  return {0.0, g0 * std::sin(th), -g0 * std::cos(th)};
 }
 
 State make_state(const Case& setup) {
@@ -138,11 +138,16 @@ void pour(State& s, const Case& setup) {
     ++placed;
   }
   p.uniform_inv_mass = 1.0 / mass;
+  start(s);
+}
+
+void start(State& s) {
   s.neighbors = NeighborList{};
   rebuild(s);
-  const Vec3 g = gravity_vector(s.controls.angle_deg);
-  s.contact_stats = compute_pair_forces(p, s.neighbors, s.law, s.dt, s.threads);
-  gather_forces_and_kick(p, s.neighbors, s.law, s.box, g, s.dt, false, s.threads, s.contact_stats);
+  const Vec3 g = gravity_vector(s.controls.angle_deg, s.g0);
+  s.contact_stats = compute_pair_forces(s.particles, s.neighbors, s.law, s.dt, s.threads);
+  gather_forces_and_kick(s.particles, s.neighbors, s.law, s.box, g, s.dt, false, s.threads,
+                         s.contact_stats);
 }
 
 void step(State& s) {
@@ -160,7 +165,7 @@ void step(State& s) {
   s.contact_stats = compute_pair_forces(s.particles, s.neighbors, s.law, s.dt, s.threads);
   auto t3 = Clock::now();
   s.timers.contacts += std::chrono::duration<double>(t3 - t1).count();
-  const Vec3 g = gravity_vector(s.controls.angle_deg);
+  const Vec3 g = gravity_vector(s.controls.angle_deg, s.g0);
   gather_forces_and_kick(s.particles, s.neighbors, s.law, s.box, g, s.dt, true, s.threads,
                          s.contact_stats);
   s.timers.integration += seconds_since(t3);

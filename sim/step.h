@@ -15,6 +15,11 @@ State make_state(const Case& setup);
 // solid fraction fill.packing_fraction, lowest first, at rest. Seeded by particles.seed.
 void pour(State& state, const Case& setup);
 
+// After particles were placed (by pour or by hand: positions, velocities, radius, inv_mass,
+// inv_inertia, uniform_inv_mass): build the neighbour list and evaluate the forces, so that step()
+// can start.
+void start(State& state);
+
 // One DEM step of state.dt: kick + drift, list rebuild if needed, forces, kick.
 // Throws BlowUpError (state left as it was after the failed step) on NaN, a particle out of the box
 // or an overlap above half a diameter.
