@@ -32,8 +32,8 @@ struct State {
   ContactLaw law;
   Box box;
   Controls controls;
-  double g0 = kGravity;  // gravity magnitude, m/s^2 (0 switches gravity off, for tests)
-  double dt = 0;         // s
+  double g0 = kGravity;        // gravity magnitude, m/s^2 (0 switches gravity off, for tests)
+  double dt = 0;               // s
   double time = 0;             // simulated time, s
   std::int64_t step = 0;       // DEM steps taken, -
   int threads = 1;             // OpenMP threads, -

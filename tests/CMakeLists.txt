@@ -4,6 +4,10 @@ include(GoogleTest)
 add_executable(test_sim
   sim/test_case_loading.cpp
   sim/test_snapshot.cpp
+  sim/test_contact_model.cpp
+  sim/test_conservation.cpp
+  sim/test_settling.cpp
+  sim/test_neighbor_list.cpp
 )
 target_link_libraries(test_sim PRIVATE sim GTest::gtest_main fluidbed_warnings)
 target_compile_definitions(test_sim PRIVATE FLUIDBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
