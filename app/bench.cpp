@@ -73,7 +73,87 @@ void print_row(const Row& r) {
               100 * r.split.integration / tot);
 }
 
+struct CoupledRow {
+  double dt = 0;
+  int threads = 1;
+  int steps = 0;
+  double wall = 0, gas_solve = 0, coupling = 0, dem = 0;
+};
+
+CoupledRow measure_coupled(sim::State state, double dt, int threads, int steps) {
+  state.threads = threads;
+  state.dt = dt;
+  state.timers = {};
+  const double solve0 = state.gas.stats.solve_seconds, coupling0 = state.gas.stats.coupling_seconds;
+  const auto t0 = Clock::now();
+  for (int k = 0; k < steps; ++k) sim::step(state);
+  CoupledRow r;
+  r.dt = dt;
+  r.threads = threads;
+  r.steps = steps;
+  r.wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  r.gas_solve = state.gas.stats.solve_seconds - solve0;
+  r.coupling = state.gas.stats.coupling_seconds - coupling0;
+  r.dem = r.wall - r.gas_solve - r.coupling;
+  return r;
+}
+
 }  // namespace
+
+int bench_cfd_dem(const sim::Case& setup, const BenchOptions& options) {
+  if (setup.gas.model != sim::GasModel::coupled) {
+    std::fprintf(stderr,
+                 "bench cfd-dem: the case has gas.model = \"none\"; use --set gas.model=coupled\n");
+    return 2;
+  }
+  const std::vector<int> threads =
+      options.threads.empty() ? std::vector<int>{1, 2} : options.threads;
+  sim::State bed = sim::make_state(setup);
+  const sim::SettleReport rep = sim::prepare_bed(bed, setup);
+  sim::enable_gas(bed, setup);
+  // Let the sudden start pass (0.05 s) so that the rows measure the running bed.
+  for (int k = 0; k < static_cast<int>(0.05 / bed.dt); ++k) sim::step(bed);
+  const double n = static_cast<double>(bed.particles.size());
+  std::vector<CoupledRow> rows;
+  for (double dt : {setup.derived.dt, 7.5e-5})
+    for (int t : threads) rows.push_back(measure_coupled(bed, dt, t, options.steps));
+  nlohmann::json out;
+  out["case"] = setup.source;
+  out["particles"] = setup.particles.count;
+  out["gas_cells"] = {setup.gas.cells_y, setup.gas.cells_z};
+  out["inlet_velocity"] = bed.controls.inlet_velocity;
+  out["settle_wall_seconds"] = rep.wall_seconds;
+  out["rows"] = nlohmann::json::array();
+  for (const CoupledRow& r : rows) {
+    const double sim_time = r.dt * r.steps;
+    out["rows"].push_back({{"dt", r.dt},
+                           {"threads", r.threads},
+                           {"steps", r.steps},
+                           {"wall_seconds", r.wall},
+                           {"wall_seconds_per_simulated_second", r.wall / sim_time},
+                           {"particle_steps_per_second", n * r.steps / r.wall},
+                           {"split_fraction",
+                            {{"gas_solve", r.gas_solve / r.wall},
+                             {"void_fraction_and_drag", r.coupling / r.wall},
+                             {"dem", r.dem / r.wall}}}});
+  }
+  if (options.json) {
+    std::cout << out.dump(2) << std::endl;
+    return 0;
+  }
+  std::printf(
+      "fluidbed bench cfd-dem: %s, %d particles, %d x %d gas cells, U = %.2f m/s, %d steps per "
+      "row\n",
+      setup.source.c_str(), setup.particles.count, setup.gas.cells_y, setup.gas.cells_z,
+      bed.controls.inlet_velocity, options.steps);
+  std::printf("%10s %7s %14s %14s   %9s %14s %6s\n", "dt [s]", "threads", "wall s/sim s",
+              "p-steps/s", "gas solve", "void+drag", "DEM");
+  for (const CoupledRow& r : rows)
+    std::printf("%10.3g %7d %14.1f %14.3e   %8.1f%% %13.1f%% %5.1f%%\n", r.dt, r.threads,
+                r.wall / (r.dt * r.steps), n * r.steps / r.wall, 100 * r.gas_solve / r.wall,
+                100 * r.coupling / r.wall, 100 * r.dem / r.wall);
+  return 0;
+}
 
 int bench_dem(const sim::Case& setup, const BenchOptions& options) {
   const std::vector<int> threads =

@@ -58,7 +58,8 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
                  static_cast<long long>(rep.steps), rep.wall_seconds, settled.bed_height,
                  settled.solid_fraction, settled.max_overlap);
 
-    // --- Run ---
+    // --- Run (the gas is switched on now: pour and settle happen in still air without it) ---
+    if (setup.gas.model == sim::GasModel::coupled) sim::enable_gas(state, setup);
     const double t0 = state.time;
     const std::int64_t out_every =
         std::max<std::int64_t>(1, std::llround(setup.output.every / state.dt));
@@ -100,6 +101,12 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
                                    {"contacts", state.timers.contacts},
                                    {"integration", state.timers.integration}};
   summary["final"] = diagnostics_json(sim::compute_diagnostics(state));
+  if (state.gas_on)
+    summary["gas"] = {{"steps", state.gas.stats.steps},
+                      {"coupling_seconds", state.gas.stats.coupling_seconds},
+                      {"solve_seconds", state.gas.stats.solve_seconds},
+                      {"floor_events", state.gas.stats.floor_events},
+                      {"cells", {state.gas.grid.ny, state.gas.grid.nz}}};
   write_particles_csv(options.out_dir / "particles_final.csv", *sim::take_snapshot(state));
   write_file_atomic(options.out_dir / "summary.json", summary.dump(2) + "\n");
   std::fprintf(

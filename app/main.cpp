@@ -54,6 +54,13 @@ int main(int argc, char** argv) {
   bench_dem->add_option("--steps", bench_options.steps, "Steps per row")->capture_default_str();
   bench_dem->add_option("--threads", bench_options.threads, "Thread counts (default 1 2)");
   bench_dem->add_flag("--json", bench_options.json, "Print one JSON object");
+  CLI::App* bench_cfd =
+      bench->add_subcommand("cfd-dem", "Coupled gas + DEM speed on the default bed");
+  bench_cfd->add_option("case", case_path, "Case file (TOML)")->capture_default_str();
+  bench_cfd->add_option("--set", overrides, "Override a key (repeatable)");
+  bench_cfd->add_option("--steps", bench_options.steps, "Steps per row")->capture_default_str();
+  bench_cfd->add_option("--threads", bench_options.threads, "Thread counts (default 1 2)");
+  bench_cfd->add_flag("--json", bench_options.json, "Print one JSON object");
 
   CLI11_PARSE(cli, argc, argv);
 
@@ -69,6 +76,7 @@ int main(int argc, char** argv) {
     }
     if (run->parsed()) return app::run_headless(setup, run_options);
     if (bench_dem->parsed()) return app::bench_dem(setup, bench_options);
+    if (bench_cfd->parsed()) return app::bench_cfd_dem(setup, bench_options);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

@@ -34,7 +34,15 @@ nlohmann::json diagnostics_json(const sim::Diagnostics& d) {
           {"voidage", d.voidage},
           {"com", {d.com_x, d.com_y, d.com_z}},
           {"momentum", {d.momentum_x, d.momentum_y, d.momentum_z}},
-          {"list_builds", d.list_builds}};
+          {"list_builds", d.list_builds},
+          {"inlet_velocity", d.inlet_velocity},
+          {"pressure_drop", d.pressure_drop},
+          {"eps_mean", d.eps_mean},
+          {"eps_min", d.eps_min},
+          {"floor_cells", d.floor_cells},
+          {"mass_residual", d.mass_residual},
+          {"gas_momentum", {d.gas_momentum_y, d.gas_momentum_z}},
+          {"drag", {d.drag_y, d.drag_z}}};
 }
 
 nlohmann::json settle_json(const sim::SettleReport& rep, const sim::Diagnostics& settled,

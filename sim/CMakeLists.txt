@@ -4,6 +4,8 @@ add_library(sim STATIC
   diagnostics.cpp
   snapshot.cpp
   step.cpp
+  coupling/drag_model.cpp
+  fluid/gas.cpp
   particles/contact_law.cpp
   particles/dem.cpp
   particles/neighbor_list.cpp
@@ -12,4 +14,5 @@ add_library(sim STATIC
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim
   PUBLIC tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX
+  PRIVATE Eigen3::Eigen
   PRIVATE fluidbed_warnings fluidbed_arch)

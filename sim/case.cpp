@@ -1,9 +1,11 @@
 // Case files: TOML text -> a validated sim::Case (every problem reported in one pass), the derived
-// numbers of model.md section 2, and the way back to TOML (to_toml) and to a readable report.
+// numbers of model.md section 2 (contact, time step) and sections 3 and 6 (gas grid, u_mf, terminal
+// velocity), the inlet's U(t), and the way back to TOML (to_toml) and to a readable report.
 //
 // --- Index ---
-// Constants and names · Formatting · CaseError · Overrides · Reading (types, unknown keys) ·
-// Validation (ranges, cross-field rules) · load_case · derive · to_toml · describe_derived
+// Constants and names · Formatting · CaseError · Overrides · Reading (types, unknown keys,
+// gas.cells, inlet.schedule) · Validation (ranges, cross-field rules, the gas grid and inlet) ·
+// load_case · gas correlations · inlet_velocity · derive · to_toml · describe_derived
 #include "sim/case.h"
 
 #include <toml++/toml.h>
@@ -33,7 +35,11 @@ constexpr double kSettledSolidFraction = 0.60;   // solid fraction of the settle
 constexpr double kSeedDt = 2.0e-4;               // s, the seed paper's time step
 constexpr double kResolvedStepsPerContact = 20;  // "resolved": dt = t_c / 20
 constexpr std::int64_t kMaxParticles = 5'000'000;
-constexpr std::size_t kHintDistance = 3;  // largest edit distance for a "did you mean" hint
+constexpr std::size_t kHintDistance = 3;     // largest edit distance for a "did you mean" hint
+constexpr std::int64_t kMaxGasCells = 2000;  // most gas cells along one direction
+constexpr double kMaxInletVelocity = 100;    // m/s
+constexpr double kEpsMf = 0.45;              // void fraction at minimum fluidization (model.md 6)
+constexpr double kWenYuC1 = 33.7, kWenYuC2 = 0.0408;  // Wen-Yu u_mf correlation constants
 
 struct SectionKeys {
   std::string_view name;
@@ -48,9 +54,9 @@ const std::vector<SectionKeys>& known_keys() {
       {"contact",
        {"stiffness", "restitution", "friction", "poisson", "wall_restitution", "wall_friction",
         "tangential_damping", "clamp_normal"}},
-      {"gas", {"density", "viscosity"}},
-      {"inlet", {"velocity"}},
-      {"time", {"fidelity", "dt", "end"}},
+      {"gas", {"model", "density", "viscosity", "cells", "cell_size", "drag", "eps_floor"}},
+      {"inlet", {"velocity", "schedule"}},
+      {"time", {"fidelity", "dt", "end", "gas_every"}},
       {"fill", {"packing_fraction", "max_time", "rest_velocity", "max_velocity"}},
       {"numerics", {"skin", "threads"}},
       {"output", {"every"}},
@@ -68,6 +74,11 @@ constexpr Names<TangentialDamping, 2> kDampingNames = {
     {{"mindlin", TangentialDamping::mindlin}, {"normal", TangentialDamping::normal}}};
 constexpr Names<Fidelity, 3> kFidelityNames = {
     {{"seed", Fidelity::seed}, {"resolved", Fidelity::resolved}, {"custom", Fidelity::custom}}};
+constexpr Names<GasModel, 2> kGasModelNames = {
+    {{"none", GasModel::none}, {"coupled", GasModel::coupled}}};
+constexpr Names<DragModel, 3> kDragNames = {{{"seed", DragModel::seed},
+                                             {"gidaspow", DragModel::gidaspow},
+                                             {"gidaspow-smooth", DragModel::gidaspow_smooth}}};
 
 template <class E, std::size_t N>
 std::string_view name_of(const Names<E, N>& names, E value) {
@@ -133,6 +144,22 @@ double floor_two_digits(double value) {
   return std::floor(value / unit * (1 + 1e-12)) * unit;
 }
 
+// The smallest number with two significant digits that is not below value.
+double ceil_two_digits(double value) {
+  if (!(value > 0) || !std::isfinite(value)) return value;
+  const double unit = std::pow(10.0, std::floor(std::log10(value)) - 1);
+  return std::ceil(value / unit * (1 - 1e-12)) * unit;
+}
+
+// A length in m as millimetres for people: 3.0 mm, 10.0 mm, 0.75 mm.
+std::string format_mm(double metres) {
+  const double mm = metres * 1000;
+  if (!(std::fabs(mm) >= 1) || !std::isfinite(mm)) return format_sig(mm, 2) + " mm";
+  std::array<char, 64> buffer{};
+  std::snprintf(buffer.data(), buffer.size(), "%.1f", mm);
+  return std::string(buffer.data()) + " mm";
+}
+
 std::string quote(std::string_view text) {
   std::string out = "\"";
   for (const char c : text) {
@@ -157,6 +184,14 @@ std::string format_node(const toml::node& node) {
   if (const auto* number = node.as_floating_point()) return format_double(number->get());
   if (const auto* flag = node.as_boolean()) return flag->get() ? "true" : "false";
   if (node.is_table()) return "a table";
+  if (const auto* array = node.as_array()) {
+    std::string out = "[";
+    for (const auto& element : *array) {
+      out += out.size() > 1 ? ", " : "";
+      out += format_node(element);
+    }
+    return out + "]";
+  }
   std::ostringstream out;
   node.visit([&out](const auto& concrete) { out << concrete; });
   return out.str();
@@ -193,9 +228,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return previous[b.size()];
 }
 
-// "; did you mean 'x'?" for the closest candidate within kHintDistance, else the list of
-// candidates.
-std::string hint(std::string_view word, const std::vector<std::string_view>& candidates) {
+// The candidate within kHintDistance of word, if any ("" otherwise).
+std::string_view closest(std::string_view word, const std::vector<std::string_view>& candidates) {
   std::string_view best;
   std::size_t best_distance = kHintDistance + 1;
   for (const auto candidate : candidates) {
@@ -205,6 +239,13 @@ std::string hint(std::string_view word, const std::vector<std::string_view>& can
       best_distance = distance;
     }
   }
+  return best;
+}
+
+// "; did you mean 'x'?" for the closest candidate within kHintDistance, else the list of
+// candidates.
+std::string hint(std::string_view word, const std::vector<std::string_view>& candidates) {
+  const std::string_view best = closest(word, candidates);
   if (!best.empty()) return "; did you mean '" + std::string(best) + "'?";
   std::string known;
   for (const auto candidate : candidates) {
@@ -275,6 +316,18 @@ void apply_overrides(toml::table& root, const std::vector<std::string>& override
     }
     if (blocked) continue;
     holder.get("v")->visit([&](const auto& value) { table->insert_or_assign(path.back(), value); });
+    // Keys that are alternatives of each other: overriding one replaces the other from the file
+    // (a sweep may put a schedule on a case that gives a constant velocity).
+    if (path.size() == 2) {
+      static const std::pair<std::string_view, std::string_view> kAlternatives[] = {
+          {"inlet.velocity", "schedule"},
+          {"inlet.schedule", "velocity"},
+          {"gas.cells", "cell_size"},
+          {"gas.cell_size", "cells"}};
+      const std::string dotted = std::string(path[0]) + "." + std::string(path[1]);
+      for (const auto& [set, other] : kAlternatives)
+        if (dotted == set) table->erase(other);
+    }
   }
 }
 
@@ -297,8 +350,19 @@ class CaseReader {
     problems.push_back(std::string(path) + ": " + std::string(message));
     bad_.insert(std::string(path));
   }
+  // Marks a key as refused without a problem of its own (one of its parts had the problem).
+  void mark_bad(std::string_view path) { bad_.insert(std::string(path)); }
   bool bad(std::string_view path) const { return bad_.contains(std::string(path)); }
   bool given(std::string_view path) const { return written_.contains(std::string(path)); }
+  // The value as written in the case (or an override); "" when not given.
+  std::string written(std::string_view path) const {
+    const auto found = written_.find(std::string(path));
+    return found != written_.end() ? found->second : std::string();
+  }
+  // The node of section.key (nullptr when absent) and its path, for values read by hand.
+  std::pair<std::string, const toml::node*> lookup(std::string_view section, std::string_view key) {
+    return find(section, key);
+  }
   // The value as written in the case (or an override), else the value in use.
   std::string got(std::string_view path, double value) const {
     const auto found = written_.find(std::string(path));
@@ -393,11 +457,17 @@ class CaseReader {
       }
     }
     std::string message = "must be one of ";
+    std::vector<std::string_view> candidates;
     for (const auto& [name, value] : names) {
       if (message.back() != ' ') message += ", ";
       message += quote(name);
+      candidates.push_back(name);
     }
     problem(path, message, format_node(*node));
+    if (const auto* text = node->as_string()) {
+      const std::string_view best = closest(text->get(), candidates);
+      if (!best.empty()) problems.back() += "; did you mean '" + std::string(best) + "'?";
+    }
   }
 
  private:
@@ -414,6 +484,97 @@ class CaseReader {
   std::set<std::string> bad_;
   std::map<std::string, std::string> written_;
 };
+
+// A finite number (integer or float), or nothing.
+std::optional<double> number_of(const toml::node& node) {
+  double value = 0;
+  if (const auto* integer = node.as_integer()) {
+    value = static_cast<double>(integer->get());
+  } else if (const auto* floating = node.as_floating_point()) {
+    value = floating->get();
+  } else {
+    return std::nullopt;
+  }
+  if (!std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+// gas.cells = [ny, nz]: two integers, each in 1..kMaxGasCells.
+void read_cells(CaseReader& in, GasConfig& gas) {
+  const auto [path, node] = in.lookup("gas", "cells");
+  if (node == nullptr) return;
+  const auto* array = node->as_array();
+  if (array == nullptr || array->size() != 2 || !(*array)[0].is_integer() ||
+      !(*array)[1].is_integer()) {
+    in.problem(path, "must be an array of two integers [ny, nz] (cells across W, along H)",
+               format_node(*node));
+    return;
+  }
+  const std::int64_t ny = (*array)[0].as_integer()->get();
+  const std::int64_t nz = (*array)[1].as_integer()->get();
+  if (ny < 1 || ny > kMaxGasCells || nz < 1 || nz > kMaxGasCells) {
+    in.problem(path, "each count must be in 1.." + std::to_string(kMaxGasCells),
+               format_node(*node));
+    return;
+  }
+  gas.cells_y = static_cast<int>(ny);
+  gas.cells_z = static_cast<int>(nz);
+}
+
+// inlet.schedule = [[t, U], ...]: each entry two finite numbers, t >= 0 and non-decreasing,
+// 0 <= U <= kMaxInletVelocity. A problem names the entry (0-based); the schedule is then refused.
+void read_schedule(CaseReader& in, InletConfig& inlet) {
+  const auto [path, node] = in.lookup("inlet", "schedule");
+  if (node == nullptr) return;
+  const auto* array = node->as_array();
+  if (array == nullptr) {
+    in.problem(path, "must be an array of [t, U] points (s, m/s), e.g. [[0.0, 4.5], [2.0, 3.0]]",
+               format_node(*node));
+    return;
+  }
+  std::vector<InletPoint> points;
+  bool ok = true;
+  const toml::node* previous_t = nullptr;
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const toml::node& entry = (*array)[i];
+    const std::string entry_path = path + "[" + std::to_string(i) + "]";
+    const auto* pair = entry.as_array();
+    const std::optional<double> t =
+        pair != nullptr && pair->size() == 2 ? number_of((*pair)[0]) : std::nullopt;
+    const std::optional<double> u =
+        pair != nullptr && pair->size() == 2 ? number_of((*pair)[1]) : std::nullopt;
+    if (!t || !u) {
+      in.problem(entry_path, "must be [t, U], two finite numbers (s, m/s)", format_node(entry));
+      ok = false;
+      continue;
+    }
+    const toml::node& t_node = (*pair)[0];
+    const toml::node& u_node = (*pair)[1];
+    if (*t < 0) {
+      in.problem(entry_path, "t must be >= 0 s", "t = " + format_node(t_node));
+      ok = false;
+    } else if (previous_t != nullptr && *t < *number_of(*previous_t)) {
+      in.problem(entry_path, "times must not decrease",
+                 "t = " + format_node(t_node) + " after " + format_node(*previous_t));
+      ok = false;
+    }
+    if (*u < 0) {
+      in.problem(entry_path, "U must be >= 0 m/s", "U = " + format_node(u_node));
+      ok = false;
+    } else if (*u > kMaxInletVelocity) {
+      in.problem(entry_path, "U must be <= " + format_sig(kMaxInletVelocity, 3) + " m/s",
+                 "U = " + format_node(u_node));
+      ok = false;
+    }
+    previous_t = &t_node;
+    points.push_back({*t, *u});
+  }
+  if (ok) {
+    inlet.schedule = std::move(points);
+  } else {
+    in.mark_bad(path);
+  }
+}
 
 void read_values(CaseReader& in, Case& setup) {
   constexpr std::int64_t kIntMax = std::numeric_limits<int>::max();
@@ -438,14 +599,21 @@ void read_values(CaseReader& in, Case& setup) {
   in.choice("contact", "tangential_damping", kDampingNames, setup.contact.tangential_damping);
   in.boolean("contact", "clamp_normal", setup.contact.clamp_normal);
 
+  in.choice("gas", "model", kGasModelNames, setup.gas.model);
   in.number("gas", "density", setup.gas.density);
   in.number("gas", "viscosity", setup.gas.viscosity);
+  read_cells(in, setup.gas);
+  in.number("gas", "cell_size", setup.gas.cell_size);
+  in.choice("gas", "drag", kDragNames, setup.gas.drag);
+  in.number("gas", "eps_floor", setup.gas.eps_floor);
 
   in.number("inlet", "velocity", setup.inlet.velocity);
+  read_schedule(in, setup.inlet);
 
   in.choice("time", "fidelity", kFidelityNames, setup.time.fidelity);
   in.number("time", "dt", setup.time.dt);
   in.number("time", "end", setup.time.end);
+  in.integer("time", "gas_every", 1, 1000, "; 1 = a gas step every DEM step", setup.time.gas_every);
 
   in.number("fill", "packing_fraction", setup.fill.packing_fraction);
   in.number("fill", "max_time", setup.fill.max_time);
@@ -460,6 +628,113 @@ void read_values(CaseReader& in, Case& setup) {
 }
 
 // --- Validation (ranges, cross-field rules) ---
+
+// Cells of about `size` along `length`: max(1, round(length / size)) (may exceed an int).
+double cell_count(double length, double size) { return std::max(1.0, std::round(length / size)); }
+
+// The gas grid (gas.cells / gas.cell_size), the inlet against gas.model, and the cells against
+// the particle size. Resolves gas.cell_size > 0 into gas.cells_y / cells_z.
+void validate_gas(CaseReader& in, Case& setup) {
+  const auto good = [&in](std::initializer_list<std::string_view> paths) {
+    return std::none_of(paths.begin(), paths.end(),
+                        [&in](std::string_view p) { return in.bad(p); });
+  };
+  GasConfig& gas = setup.gas;
+  const ColumnConfig& column = setup.column;
+  const InletConfig& inlet = setup.inlet;
+  const bool size_given = good({"gas.cell_size"}) && gas.cell_size > 0;
+
+  // The grid: either gas.cells or gas.cell_size > 0, not both.
+  bool grid_ok = good({"gas.cells", "gas.cell_size"});
+  if (grid_ok && size_given && in.given("gas.cells")) {
+    in.problem("gas.cell_size",
+               "conflicts with gas.cells = " + in.written("gas.cells") +
+                   "; give one of them (gas.cell_size = 0 uses gas.cells)",
+               in.got("gas.cell_size", gas.cell_size));
+    grid_ok = false;
+  }
+  if (grid_ok && size_given) {
+    if (!good({"column.width", "column.height"})) {
+      grid_ok = false;
+    } else {
+      const double ny = cell_count(column.width, gas.cell_size);
+      const double nz = cell_count(column.height, gas.cell_size);
+      if (ny > kMaxGasCells || nz > kMaxGasCells) {
+        in.problem("gas.cell_size",
+                   "gives " + format_sig(ny, 6) + " x " + format_sig(nz, 6) +
+                       " cells (W/size x H/size); at most " + std::to_string(kMaxGasCells) +
+                       " each way, use a larger gas.cell_size",
+                   in.got("gas.cell_size", gas.cell_size));
+        grid_ok = false;
+      } else {
+        gas.cells_y = static_cast<int>(ny);
+        gas.cells_z = static_cast<int>(nz);
+      }
+    }
+  }
+
+  // The inlet: a velocity or a schedule, and either needs the coupled gas.
+  const bool has_schedule = good({"inlet.schedule"}) && !inlet.schedule.empty();
+  if (has_schedule && in.given("inlet.velocity") && good({"inlet.velocity"})) {
+    in.problem("inlet.velocity",
+               "conflicts with inlet.schedule, which sets U(t); remove one of them",
+               in.got("inlet.velocity", inlet.velocity));
+  }
+  if (good({"gas.model"}) && gas.model == GasModel::none) {
+    const std::string none = " with gas.model = \"none\"";
+    if (good({"inlet.velocity"}) && inlet.velocity > 0) {
+      in.problem("inlet.velocity", "needs gas.model = \"coupled\"",
+                 in.got("inlet.velocity", inlet.velocity) + none);
+    }
+    if (has_schedule) {
+      const std::size_t n = inlet.schedule.size();
+      in.problem("inlet.schedule", "needs gas.model = \"coupled\"",
+                 std::to_string(n) + (n == 1 ? " point" : " points") + none);
+    }
+  }
+
+  // Cells larger than a particle (model.md section 3), for the coupled gas.
+  if (gas.model != GasModel::coupled || !grid_ok ||
+      !good({"gas.model", "column.width", "column.height", "particles.diameter"})) {
+    return;
+  }
+  const double diameter = setup.particles.diameter;
+  const std::string key = size_given ? "gas.cell_size" : "gas.cells";
+  const std::string particle = " is smaller than a particle (" + format_mm(diameter) +
+                               "); cells must be larger than a particle (model.md section 3); ";
+  constexpr double kSlack = 1e-12;  // W/ny may miss d_p by a rounding error when they are equal
+  struct Direction {
+    double length;
+    int cells;
+    const char* name;
+  };
+  std::string smallest;
+  double size_needed = 0;  // the least gas.cell_size that makes every cell large enough
+  for (const Direction& dir : {Direction{column.width, gas.cells_y, "across W"},
+                               Direction{column.height, gas.cells_z, "along H"}}) {
+    const double cell = dir.length / dir.cells;
+    if (cell >= diameter * (1 - kSlack)) continue;
+    const double most = std::floor(dir.length / diameter * (1 + kSlack));
+    if (!size_given) {
+      in.problem(key,
+                 "a cell of " + format_mm(cell) + particle + "use at most " + format_sig(most, 6) +
+                     " cells " + dir.name,
+                 in.given(key) ? in.written(key)
+                               : "[" + std::to_string(gas.cells_y) + ", " +
+                                     std::to_string(gas.cells_z) + "], the default");
+    } else {
+      // round(L/size) <= most needs L/size < most + 1/2: a size above L / (most + 1/2).
+      size_needed = std::max(size_needed, ceil_two_digits(dir.length / (most + 0.5) * 1.001));
+      if (smallest.empty()) smallest = format_mm(cell);
+    }
+  }
+  if (size_given && !smallest.empty()) {
+    in.problem(key,
+               "a cell of " + smallest + particle + "use a gas.cell_size of at least " +
+                   format_mm(size_needed),
+               in.written(key));
+  }
+}
 
 void validate(CaseReader& in, Case& setup) {
   // A rule on a key already refused is skipped: its value in `setup` is the default, not the
@@ -497,10 +772,13 @@ void validate(CaseReader& in, Case& setup) {
   // wall_friction: any value; < 0 means the same as contact.friction.
   require("gas.density", setup.gas.density > 0, "must be > 0 kg/m^3", setup.gas.density);
   require("gas.viscosity", setup.gas.viscosity > 0, "must be > 0 Pa s", setup.gas.viscosity);
+  require("gas.cell_size", setup.gas.cell_size >= 0, "must be >= 0 m; 0 uses gas.cells",
+          setup.gas.cell_size);
+  require("gas.eps_floor", setup.gas.eps_floor >= 0.05 && setup.gas.eps_floor < 0.9,
+          "must be in [0.05, 0.9)", setup.gas.eps_floor);
   require("inlet.velocity", setup.inlet.velocity >= 0, "must be >= 0 m/s", setup.inlet.velocity);
-  require("inlet.velocity", !(setup.inlet.velocity > 0),
-          "the gas solver is not in this build yet; set 0 for a DEM-only run",
-          setup.inlet.velocity);
+  require("inlet.velocity", setup.inlet.velocity <= kMaxInletVelocity,
+          "must be <= " + format_sig(kMaxInletVelocity, 3) + " m/s", setup.inlet.velocity);
   require("time.end", setup.time.end > 0, "must be > 0 s", setup.time.end);
   require("time.dt", setup.time.dt >= 0, "must be >= 0 s; 0 lets time.fidelity choose",
           setup.time.dt);
@@ -533,6 +811,7 @@ void validate(CaseReader& in, Case& setup) {
                 " kg/m^3, or the particles float",
             particles.density);
   }
+  validate_gas(in, setup);
   if (good({"fill.rest_velocity", "fill.max_velocity"})) {
     require("fill.max_velocity", setup.fill.max_velocity >= setup.fill.rest_velocity,
             "must be >= fill.rest_velocity = " + format_double(setup.fill.rest_velocity) + " m/s",
@@ -652,7 +931,71 @@ double stability_limit(double zeta, double omega_n) {
   return 2 * (std::sqrt(1 + zeta * zeta) - zeta) / omega_n;
 }
 
+// Model.md section 6: Ergun's pressure drop equal to the bed weight at minimum fluidization,
+//   (rho_p - rho_g) g (1-eps) = 150 mu (1-eps)^2 U/(eps^3 d^2) + 1.75 rho_g (1-eps) U^2/(eps^3 d),
+// divided by (1-eps): a U^2 + b U = c, solved for the positive root.
+double ergun_umf(double delta_rho, double rho_g, double mu, double diameter, double g, double eps) {
+  const double eps3 = eps * eps * eps;
+  const double a = 1.75 * rho_g / (eps3 * diameter);
+  const double b = 150 * mu * (1 - eps) / (eps3 * diameter * diameter);
+  const double c = delta_rho * g;
+  if (!(a > 0 && b >= 0 && c > 0)) return 0;
+  return 2 * c / (b + std::sqrt(b * b + 4 * a * c));  // (-b + sqrt(b^2 + 4ac)) / 2a, no cancelling
+}
+
+// Wen and Yu (1966): Re_mf = sqrt(C1^2 + C2 Ar) - C1, Ar = rho_g (rho_p - rho_g) g d^3 / mu^2.
+double wen_yu_umf(double delta_rho, double rho_g, double mu, double diameter, double g) {
+  if (!(delta_rho > 0 && rho_g > 0 && mu > 0 && diameter > 0)) return 0;
+  const double archimedes = rho_g * delta_rho * g * diameter * diameter * diameter / (mu * mu);
+  const double re_mf = std::sqrt(kWenYuC1 * kWenYuC1 + kWenYuC2 * archimedes) - kWenYuC1;
+  return re_mf * mu / (rho_g * diameter);
+}
+
+// C_D Re of a single sphere: Schiller-Naumann up to Re = 1000, the constant `newton` above
+// (model.md section 3). Written as C_D Re so that Re = 0 is harmless.
+double drag_coefficient_times_re(double re, double newton) {
+  return re <= 1000 ? 24 * (1 + 0.15 * std::pow(re, 0.687)) : newton * re;
+}
+
+// Terminal velocity of a single sphere in still gas: the drag 0.5 C_D rho_g (pi d^2/4) U^2 =
+// (pi/8) mu d U (C_D Re) balances the weight less buoyancy (rho_p - rho_g) (pi d^3/6) g. Found by
+// bisection: C_D >= 0.43 everywhere (Schiller-Naumann falls to 0.439 at Re = 1000), so the drag at
+// C_D = 0.4's terminal velocity already exceeds the weight.
+double terminal_velocity(double delta_rho, double rho_g, double mu, double diameter, double g,
+                         double newton) {
+  if (!(delta_rho > 0 && rho_g > 0 && mu > 0 && diameter > 0 && g > 0)) return 0;
+  const double weight = delta_rho * std::numbers::pi * diameter * diameter * diameter / 6 * g;
+  const auto drag = [&](double u) {
+    const double re = rho_g * u * diameter / mu;
+    return std::numbers::pi / 8 * mu * diameter * u * drag_coefficient_times_re(re, newton);
+  };
+  double low = 0;
+  double high = std::sqrt(4 * delta_rho * g * diameter / (3 * 0.4 * rho_g));
+  for (int i = 0; i < 200 && high - low > 1e-15 * high; ++i) {
+    const double middle = 0.5 * (low + high);
+    (drag(middle) < weight ? low : high) = middle;
+  }
+  return 0.5 * (low + high);
+}
+
+// C_D of a sphere above Re = 1000 for the drag law (model.md section 3).
+double newton_drag_coefficient(DragModel drag) { return drag == DragModel::seed ? 0.43 : 0.44; }
+
 }  // namespace
+
+// --- inlet_velocity ---
+
+double inlet_velocity(const InletConfig& inlet, double t) {
+  const std::vector<InletPoint>& points = inlet.schedule;
+  if (points.empty()) return inlet.velocity;
+  // The first point later than t; at a step (equal times) that skips to the later point.
+  const auto next = std::upper_bound(points.begin(), points.end(), t,
+                                     [](double time, const InletPoint& p) { return time < p.t; });
+  if (next == points.begin()) return points.front().u;
+  if (next == points.end()) return points.back().u;
+  const InletPoint& before = *(next - 1);
+  return before.u + (next->u - before.u) * (t - before.t) / (next->t - before.t);
+}
 
 // --- CaseError ---
 
@@ -720,6 +1063,25 @@ void derive(Case& setup) {
   d.expected_bed_height = solid_volume / (kSettledSolidFraction * base_area);
   d.bed_weight_per_area = solid_volume * (setup.particles.density - setup.gas.density) * kGravity *
                           std::cos(theta) / base_area;
+
+  // Gas (model.md sections 3 and 6). A gas.cell_size > 0 chooses the grid.
+  GasConfig& gas = setup.gas;
+  if (gas.cell_size > 0 && std::isfinite(gas.cell_size)) {
+    constexpr double kMostCells = 1e9;  // validation allows 2000; this only keeps an int an int
+    gas.cells_y =
+        static_cast<int>(std::min(cell_count(setup.column.width, gas.cell_size), kMostCells));
+    gas.cells_z =
+        static_cast<int>(std::min(cell_count(setup.column.height, gas.cell_size), kMostCells));
+  }
+  d.gas_cell_y = gas.cells_y > 0 ? setup.column.width / gas.cells_y : 0;
+  d.gas_cell_z = gas.cells_z > 0 ? setup.column.height / gas.cells_z : 0;
+  const double delta_rho = setup.particles.density - gas.density;
+  d.umf_ergun = ergun_umf(delta_rho, gas.density, gas.viscosity, diameter, kGravity, kEpsMf);
+  d.umf_ergun_tilted = ergun_umf(delta_rho, gas.density, gas.viscosity, diameter,
+                                 kGravity * std::cos(theta), kEpsMf);
+  d.umf_wen_yu = wen_yu_umf(delta_rho, gas.density, gas.viscosity, diameter, kGravity);
+  d.terminal_velocity = terminal_velocity(delta_rho, gas.density, gas.viscosity, diameter, kGravity,
+                                          newton_drag_coefficient(gas.drag));
 }
 
 // --- to_toml ---
@@ -729,6 +1091,7 @@ std::string to_toml(const Case& setup) {
   const auto line = [&out](std::string_view key, const std::string& value,
                            std::string_view comment) {
     std::string assignment = std::string(key) + " = " + value;
+    if (assignment.size() >= 32) assignment += "  ";  // a long value still gets its gap
     out << std::left << std::setw(32) << assignment << "# " << comment << '\n';
   };
   const auto number = [](double value) { return format_double(value); };
@@ -759,16 +1122,36 @@ std::string to_toml(const Case& setup) {
   line("tangential_damping", text(name_of(kDampingNames, contact.tangential_damping)),
        "mindlin | normal");
   line("clamp_normal", contact.clamp_normal ? "true" : "false", "no attractive normal force");
+  const GasConfig& gas = setup.gas;
   out << "\n[gas]\n";
-  line("density", number(setup.gas.density), "kg/m^3");
-  line("viscosity", number(setup.gas.viscosity), "Pa s");
+  line("model", text(name_of(kGasModelNames, gas.model)), "none (DEM only) | coupled");
+  line("density", number(gas.density), "kg/m^3");
+  line("viscosity", number(gas.viscosity), "Pa s");
+  line("cells", "[" + std::to_string(gas.cells_y) + ", " + std::to_string(gas.cells_z) + "]",
+       "-, [ny across W, nz along H]");
+  // A cell_size given at load has been resolved into cells; writing both would conflict.
+  line("cell_size", number(0.0), "m; 0 = use cells (a size given was resolved into cells)");
+  line("drag", text(name_of(kDragNames, gas.drag)), "seed | gidaspow | gidaspow-smooth");
+  line("eps_floor", number(gas.eps_floor), "-, lowest void fraction the solver sees");
   out << "\n[inlet]\n";
-  line("velocity", number(setup.inlet.velocity), "m/s, superficial gas velocity");
+  if (setup.inlet.schedule.empty()) {
+    line("velocity", number(setup.inlet.velocity), "m/s, superficial gas velocity");
+    line("schedule", "[]", "[[t s, U m/s], ...]; empty: constant velocity");
+  } else {
+    out << "# velocity: not used, the schedule sets U(t)\n";
+    std::string points = "[";
+    for (const InletPoint& point : setup.inlet.schedule) {
+      points += points.size() > 1 ? ", " : "";
+      points += "[" + number(point.t) + ", " + number(point.u) + "]";
+    }
+    line("schedule", points + "]", "[[t s, U m/s], ...], piecewise linear");
+  }
   out << "\n[time]\n";
   const bool custom = setup.time.fidelity == Fidelity::custom;
   line("fidelity", text(name_of(kFidelityNames, setup.time.fidelity)), "seed | resolved | custom");
   line("dt", number(custom ? setup.time.dt : 0.0), "s; 0 = chosen by fidelity");
   line("end", number(setup.time.end), "s of simulated time after settling");
+  line("gas_every", std::to_string(setup.time.gas_every), "-, DEM steps per gas step");
   out << "\n[fill]\n";
   line("packing_fraction", number(setup.fill.packing_fraction), "-, poured cloud, 0.05..0.35");
   line("max_time", number(setup.fill.max_time), "s, give up settling after this");
@@ -823,6 +1206,49 @@ std::string describe_derived(const Case& setup) {
   row("expected bed height", "h_bed", v(d.expected_bed_height), "m", "at solid fraction 0.60");
   row("bed weight per area", "dP", v(d.bed_weight_per_area / 1000), "kPa",
       "fluidized plateau at " + format_sig(resolved.column.angle_deg, 3) + " deg");
+
+  const GasConfig& gas = resolved.gas;
+  const double diameter = resolved.particles.diameter;
+  out << "\nGas (model.md section 3)\n";
+  if (gas.model == GasModel::none) {
+    out << "  gas.model = \"none\": DEM only, no gas is solved; the numbers below are for "
+           "reference\n";
+  }
+  row("gas model", "", std::string(name_of(kGasModelNames, gas.model)), "",
+      "drag \"" + std::string(name_of(kDragNames, gas.drag)) + "\", eps floor " + v(gas.eps_floor));
+  row("grid", "ny x nz", std::to_string(gas.cells_y) + " x " + std::to_string(gas.cells_z), "-");
+  const auto per_particle = [&](double cell) {
+    return diameter > 0 ? "= " + format_sig(cell / diameter, 3) + " d_p" : std::string();
+  };
+  row("cell size across W", "dy", v(d.gas_cell_y * 1000), "mm", per_particle(d.gas_cell_y));
+  row("cell size along H", "dz", v(d.gas_cell_z * 1000), "mm", per_particle(d.gas_cell_z));
+  row("u_mf Ergun", "u_mf", v(d.umf_ergun), "m/s", "eps_mf 0.45, g");
+  row("u_mf Ergun tilted", "u_mf_t", v(d.umf_ergun_tilted), "m/s",
+      "eps_mf 0.45, g cos(" + format_sig(resolved.column.angle_deg, 3) + " deg)");
+  row("u_mf Wen-Yu", "u_mf_WY", v(d.umf_wen_yu), "m/s", "C1 = 33.7, C2 = 0.0408");
+  const double re_t =
+      gas.viscosity > 0 ? gas.density * d.terminal_velocity * diameter / gas.viscosity : 0;
+  row("terminal velocity", "u_t", v(d.terminal_velocity), "m/s",
+      "single sphere, C_D " + format_sig(newton_drag_coefficient(gas.drag), 2) +
+          " above Re 1000; Re = " + format_sig(re_t, 3));
+  const InletConfig& inlet = resolved.inlet;
+  if (inlet.schedule.empty()) {
+    row("inlet velocity", "U", v(inlet.velocity), "m/s",
+        d.umf_ergun > 0 && inlet.velocity > 0
+            ? "= " + format_sig(inlet.velocity / d.umf_ergun, 3) + " u_mf (Ergun)"
+            : std::string());
+  } else {
+    const auto [low, high] =
+        std::minmax_element(inlet.schedule.begin(), inlet.schedule.end(),
+                            [](const InletPoint& a, const InletPoint& b) { return a.u < b.u; });
+    row("inlet velocity", "U(t)", v(low->u) + ".." + v(high->u), "m/s",
+        "schedule of " + std::to_string(inlet.schedule.size()) +
+            (inlet.schedule.size() == 1 ? " point" : " points") +
+            " to t = " + v(inlet.schedule.back().t) + " s");
+  }
+  row("gas time step", "dt_gas", v(d.dt * resolved.time.gas_every), "s",
+      "every " + std::to_string(resolved.time.gas_every) + " DEM step" +
+          (resolved.time.gas_every == 1 ? "" : "s"));
   return out.str();
 }
 

@@ -47,14 +47,37 @@ struct ContactConfig {
   bool clamp_normal = false;  // forbid attractive normal force at the end of a contact
 };
 
+enum class GasModel { none, coupled };
+// seed: Ergun (eps <= 0.8) / Wen-Yu (eps^-2.7, C_D 0.43 above Re 1000), the paper's constants;
+// gidaspow: the standard Gidaspow constants (eps^-2.65, C_D 0.44); gidaspow_smooth: Gidaspow with a
+// smooth blend across eps = 0.8 (case-file string "gidaspow-smooth").
+enum class DragModel { seed, gidaspow, gidaspow_smooth };
+
 struct GasConfig {
-  double density = 1.205;     // rho_g, kg/m^3 (air, ambient)
-  double viscosity = 1.8e-5;  // mu, Pa s
+  GasModel model = GasModel::none;  // none: DEM only; coupled: the locally averaged gas (section 3)
+  double density = 1.205;           // rho_g, kg/m^3 (air, ambient)
+  double viscosity = 1.8e-5;        // mu, Pa s
+  int cells_y = 15;                 // ny, cells across the width W (case key gas.cells = [ny, nz])
+  int cells_z = 100;                // nz, cells along the height H
+  double cell_size = 0.0;           // m; > 0 sets ny = round(W/size), nz = round(H/size)
+  DragModel drag = DragModel::seed;
+  double eps_floor = 0.3;  // lowest void fraction the solver sees (counted when it acts), -
+};
+
+struct InletPoint {
+  double t = 0;  // s since the gas was switched on (the start of the run, after settling)
+  double u = 0;  // superficial velocity, m/s
 };
 
 struct InletConfig {
-  double velocity = 0.0;  // U, superficial gas velocity, m/s (needs the gas solver when > 0)
+  double velocity = 0.0;  // U, superficial gas velocity, m/s (when no schedule is given)
+  // Piecewise-linear U(t): [[t, U], ...], t non-decreasing; two points at one t make a step. Before
+  // the first point U is the first U, after the last the last U. Empty: constant `velocity`.
+  std::vector<InletPoint> schedule;
 };
+
+// U(t) of the inlet (schedule if any, else the constant velocity).
+double inlet_velocity(const InletConfig& inlet, double t);
 
 enum class Fidelity { seed, resolved, custom };
 
@@ -62,8 +85,9 @@ struct TimeConfig {
   // seed: dt = 2e-4 s (the paper; ~3.7 steps per contact); resolved: dt = t_c/20; custom: dt as
   // given.
   Fidelity fidelity = Fidelity::seed;
-  double dt = 0.0;   // s; 0 = chosen by fidelity; a value > 0 selects fidelity "custom"
-  double end = 0.5;  // s of simulated time after the bed has settled
+  double dt = 0.0;    // s; 0 = chosen by fidelity; a value > 0 selects fidelity "custom"
+  double end = 0.5;   // s of simulated time after the bed has settled
+  int gas_every = 1;  // DEM steps per gas step (1 = every DEM step, the paper's choice)
 };
 
 struct FillConfig {
@@ -100,6 +124,12 @@ struct Derived {
   double steps_per_contact = 0;       // t_c / dt, -
   double expected_bed_height = 0;     // m, at solid fraction 0.60
   double bed_weight_per_area = 0;     // N/m^2: the fluidized plateau pressure drop at this angle
+  // Gas (filled whatever gas.model is, for `fluidbed check`):
+  double gas_cell_y = 0, gas_cell_z = 0;  // dy = W/ny, dz = H/nz, m
+  double umf_ergun = 0;                   // u_mf from Ergun with g, eps_mf = 0.45, m/s
+  double umf_ergun_tilted = 0;            // ... with g cos(theta), m/s
+  double umf_wen_yu = 0;                  // Wen-Yu correlation (C1 = 33.7, C2 = 0.0408), m/s
+  double terminal_velocity = 0;           // single particle in still air, C_D per gas.drag, m/s
 };
 
 struct Case {

@@ -113,25 +113,41 @@ Diagnostics compute_diagnostics(const State& s) {
   d.solid_fraction = b.bulk_fraction;
   d.voidage = 1.0 - b.bulk_fraction;
   d.list_builds = nl.builds;
+  if (s.gas_on) {
+    const GasStats& g = s.gas.stats;
+    d.inlet_velocity = g.inlet_velocity;
+    d.pressure_drop = g.pressure_drop;
+    d.eps_mean = g.eps_mean;
+    d.eps_min = g.eps_min;
+    d.floor_cells = g.floor_cells;
+    d.mass_residual = g.mass_residual;
+    d.gas_momentum_y = g.momentum_y;
+    d.gas_momentum_z = g.momentum_z;
+    d.drag_y = g.drag_y;
+    d.drag_z = g.drag_z;
+  }
   return d;
 }
 
 std::string diagnostics_csv_header() {
   return "time,step,kinetic_energy,rotational_energy,rms_speed,max_speed,contacts,wall_contacts,"
          "max_overlap,bottom_overlap,bed_height,solid_fraction,voidage,com_x,com_y,com_z,"
-         "momentum_x,momentum_y,momentum_z,list_builds";
+         "momentum_x,momentum_y,momentum_z,list_builds,inlet_velocity,pressure_drop,eps_mean,"
+         "eps_min,floor_cells,mass_residual,gas_momentum_y,gas_momentum_z,drag_y,drag_z";
 }
 
 std::string diagnostics_csv_row(const Diagnostics& d) {
-  char buf[640];
+  char buf[1024];
   std::snprintf(buf, sizeof buf,
                 "%.6f,%lld,%.9g,%.9g,%.9g,%.9g,%zu,%zu,%.6g,%.6g,%.6g,%.6g,%.6g,%.9g,%.9g,%.9g,"
-                "%.9g,%.9g,%.9g,%lld",
+                "%.9g,%.9g,%.9g,%lld,%.6g,%.9g,%.6g,%.6g,%d,%.3g,%.9g,%.9g,%.9g,%.9g",
                 d.time, static_cast<long long>(d.step), d.kinetic_energy, d.rotational_energy,
                 d.rms_speed, d.max_speed, d.contacts, d.wall_contacts, d.max_overlap,
                 d.bottom_overlap, d.bed_height, d.solid_fraction, d.voidage, d.com_x, d.com_y,
                 d.com_z, d.momentum_x, d.momentum_y, d.momentum_z,
-                static_cast<long long>(d.list_builds));
+                static_cast<long long>(d.list_builds), d.inlet_velocity, d.pressure_drop,
+                d.eps_mean, d.eps_min, d.floor_cells, d.mass_residual, d.gas_momentum_y,
+                d.gas_momentum_z, d.drag_y, d.drag_z);
   return buf;
 }
 

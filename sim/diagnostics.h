@@ -26,6 +26,14 @@ struct Diagnostics {
   double com_x = 0, com_y = 0, com_z = 0;                 // centre of mass, m
   double momentum_x = 0, momentum_y = 0, momentum_z = 0;  // kg m/s
   std::int64_t list_builds = 0;                           // neighbour-list builds so far, -
+  // Gas (zero while the gas is off):
+  double inlet_velocity = 0;                      // U, m/s
+  double pressure_drop = 0;                       // bed pressure drop, inlet minus outlet, Pa
+  double eps_mean = 1, eps_min = 1;               // void fraction over the gas cells, -
+  int floor_cells = 0;                            // cells at the void-fraction floor, -
+  double mass_residual = 0;                       // max |continuity residual| dt, -
+  double gas_momentum_y = 0, gas_momentum_z = 0;  // kg m/s
+  double drag_y = 0, drag_z = 0;                  // total drag on the particles, N
 };
 
 // Bed height and bulk solid fraction from the slab profile of solid volume along Z (spheres split

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "sim/case.h"
+#include "sim/fluid/gas.h"
 #include "sim/particles/contact_law.h"
 #include "sim/particles/dem.h"
 #include "sim/particles/neighbor_list.h"
@@ -40,6 +41,13 @@ struct State {
   double skin = 0;             // neighbour-list skin, m (numerics.skin * d)
   ContactStats contact_stats;  // of the last force evaluation
   StageTimers timers;
+  // The gas (model.md section 3), switched on by enable_gas() after the bed has settled.
+  bool gas_on = false;
+  GasState gas;
+  int gas_every = 1;           // DEM steps per gas step
+  InletConfig inlet;           // the inlet schedule, if any (else controls.inlet_velocity)
+  double gas_time0 = 0;        // simulated time when the gas was switched on, s
+  std::int64_t gas_step0 = 0;  // DEM step when the gas was switched on
 };
 
 // A state that cannot go on: NaN, a particle outside the box, an overlap above half a diameter.

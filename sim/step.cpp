@@ -61,7 +61,31 @@ void check_particles(const State& s) {
   }
 }
 
+void advance_gas(State& s) {
+  if (!s.inlet.schedule.empty())
+    s.controls.inlet_velocity = inlet_velocity(s.inlet, s.time - s.gas_time0);
+  gas_step(s.gas, s.particles, s.dt * s.gas_every, s.controls.inlet_velocity, s.threads);
+  const double dp = s.gas.stats.pressure_drop;
+  if (!std::isfinite(dp) || !(s.gas.stats.mass_residual < 1e-3)) {
+    std::ostringstream os;
+    os << "the gas solution is not finite or does not conserve mass (pressure drop " << dp
+       << " Pa, continuity residual " << s.gas.stats.mass_residual << ")";
+    report_blow_up(s, os.str());
+  }
+}
+
 }  // namespace
+
+void enable_gas(State& s, const Case& setup) {
+  s.gas = make_gas(setup);
+  s.gas_on = true;
+  s.gas_every = setup.time.gas_every;
+  s.inlet = setup.inlet;
+  s.gas_time0 = s.time;
+  s.gas_step0 = s.step;
+  s.controls.inlet_velocity = inlet_velocity(s.inlet, 0.0);
+  advance_gas(s);
+}
 
 Vec3 gravity_vector(double angle_deg, double g0) {
   const double th = angle_deg * M_PI / 180.0;
@@ -171,6 +195,7 @@ void step(State& s) {
   s.timers.integration += seconds_since(t3);
   s.time += s.dt;
   ++s.step;
+  if (s.gas_on && (s.step - s.gas_step0) % s.gas_every == 0) advance_gas(s);
   if (!(s.contact_stats.max_overlap <= 0.5)) {
     std::ostringstream os;
     os << "a contact overlaps by " << s.contact_stats.max_overlap

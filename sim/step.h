@@ -43,6 +43,10 @@ SettleReport settle(State& state, const Case& setup,
 // upper-wall/ lower-wall half across Y).
 void assign_tracer_groups(State& state, const Case& setup);
 
+// Switch the gas on (gas.model = "coupled"): the grid, the inlet, and a first gas step so that the
+// particles feel the gas from the next DEM step on.
+void enable_gas(State& state, const Case& setup);
+
 // Pour + settle + tracers: the bed every run starts from.
 SettleReport prepare_bed(State& state, const Case& setup,
                          const std::function<void(const State&)>& on_progress = {});

@@ -155,6 +155,7 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
   const double k_n = law.k_n, k_t = law.k_t, c_n = law.c_n_pw, c_t = law.c_t_pw, mu = law.mu_pw;
   const bool clamp = law.clamp_normal;
   const double half = 0.5 * dt;
+  const bool ext = p.ext_fx.size() == n;
   // Walls: outward normal (from the particle to the wall) and the wall coordinate along it.
   constexpr double kWallN[6][3] = {{-1, 0, 0}, {1, 0, 0},  {0, -1, 0},
                                    {0, 1, 0},  {0, 0, -1}, {0, 0, 1}};
@@ -167,6 +168,11 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
     const double ri = p.radius[i];
     const double inv_m = p.inv_mass[i];
     double fx = gravity.x / inv_m, fy = gravity.y / inv_m, fz = gravity.z / inv_m;
+    if (ext) {
+      fx += p.ext_fx[i];
+      fy += p.ext_fy[i];
+      fz += p.ext_fz[i];
+    }
     double gx = 0, gy = 0, gz = 0;  // sum of n x F_t over pair contacts (torque / r_i)
     for (std::uint32_t k = rs[i]; k < rs[i + 1]; ++k) {
       fx += pfx[k];

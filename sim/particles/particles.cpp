@@ -29,6 +29,8 @@ void Particles::permute(const std::vector<std::uint32_t>& order, int threads) {
   std::vector<double>& tmp = scratch;
   for (auto* a : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &radius, &inv_mass, &inv_inertia})
     permute_one(*a, order, tmp, threads);
+  if (ext_fx.size() == order.size())
+    for (auto* a : {&ext_fx, &ext_fy, &ext_fz}) permute_one(*a, order, tmp, threads);
   std::vector<std::int32_t> ti;
   permute_one(group, order, ti, threads);
   std::vector<std::int64_t> tl;

@@ -18,6 +18,7 @@ struct Particles {
   std::vector<double> radius;       // m
   std::vector<double> inv_mass;     // 1/kg
   std::vector<double> inv_inertia;  // 1/(kg m^2), I = 2/5 m r^2
+  std::vector<double> ext_fx, ext_fy, ext_fz;  // gas force (drag + pressure), N; empty: no gas
   std::vector<std::int32_t> group;  // tracer group, -
   std::vector<std::int64_t> id;     // stable identity 0..N-1 (index order changes on reordering)
   // Tangential spring history against the six walls (x0, x1, y0, y1, z0, z1), 3 components each,

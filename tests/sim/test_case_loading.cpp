@@ -1,5 +1,6 @@
-// Case files: defaults, the default case, derived numbers (model.md section 2), to_toml round trip,
-// overrides, and a table of malformed or out-of-range cases with the message each must produce.
+// Case files: defaults, the default case, the gas and inlet keys, inlet_velocity(), derived numbers
+// (model.md sections 2, 3 and 6), to_toml round trip, overrides, and a table of malformed or
+// out-of-range cases with the message each must produce.
 #include "sim/case.h"
 
 #include <gtest/gtest.h>
@@ -7,8 +8,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -47,12 +50,24 @@ void expect_same_inputs(const sim::Case& a, const sim::Case& b) {
   EXPECT_EQ(a.contact.wall_friction, b.contact.wall_friction);
   EXPECT_EQ(a.contact.tangential_damping, b.contact.tangential_damping);
   EXPECT_EQ(a.contact.clamp_normal, b.contact.clamp_normal);
+  EXPECT_EQ(a.gas.model, b.gas.model);
   EXPECT_EQ(a.gas.density, b.gas.density);
   EXPECT_EQ(a.gas.viscosity, b.gas.viscosity);
+  EXPECT_EQ(a.gas.cells_y, b.gas.cells_y);
+  EXPECT_EQ(a.gas.cells_z, b.gas.cells_z);
+  EXPECT_EQ(a.gas.cell_size, b.gas.cell_size);
+  EXPECT_EQ(a.gas.drag, b.gas.drag);
+  EXPECT_EQ(a.gas.eps_floor, b.gas.eps_floor);
   EXPECT_EQ(a.inlet.velocity, b.inlet.velocity);
+  ASSERT_EQ(a.inlet.schedule.size(), b.inlet.schedule.size());
+  for (std::size_t i = 0; i < a.inlet.schedule.size(); ++i) {
+    EXPECT_EQ(a.inlet.schedule[i].t, b.inlet.schedule[i].t) << "schedule[" << i << "]";
+    EXPECT_EQ(a.inlet.schedule[i].u, b.inlet.schedule[i].u) << "schedule[" << i << "]";
+  }
   EXPECT_EQ(a.time.fidelity, b.time.fidelity);
   EXPECT_EQ(a.time.dt, b.time.dt);
   EXPECT_EQ(a.time.end, b.time.end);
+  EXPECT_EQ(a.time.gas_every, b.time.gas_every);
   EXPECT_EQ(a.fill.packing_fraction, b.fill.packing_fraction);
   EXPECT_EQ(a.fill.max_time, b.fill.max_time);
   EXPECT_EQ(a.fill.rest_velocity, b.fill.rest_velocity);
@@ -62,6 +77,17 @@ void expect_same_inputs(const sim::Case& a, const sim::Case& b) {
   EXPECT_EQ(a.output.every, b.output.every);
   EXPECT_EQ(a.derived.dt, b.derived.dt);
   EXPECT_EQ(a.derived.stability_limit, b.derived.stability_limit);
+  EXPECT_EQ(a.derived.gas_cell_y, b.derived.gas_cell_y);
+  EXPECT_EQ(a.derived.gas_cell_z, b.derived.gas_cell_z);
+  EXPECT_EQ(a.derived.umf_ergun, b.derived.umf_ergun);
+  EXPECT_EQ(a.derived.terminal_velocity, b.derived.terminal_velocity);
+}
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream file(path);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
 }
 
 // Relative closeness, for numbers quoted to a few digits.
@@ -80,6 +106,12 @@ TEST(CaseLoading, EmptyTextGivesStructDefaults) {
   EXPECT_EQ(setup.source, "<string>");
   EXPECT_EQ(setup.particles.count, 20000);
   EXPECT_EQ(setup.time.fidelity, sim::Fidelity::seed);
+  EXPECT_EQ(setup.gas.model, sim::GasModel::none);
+  EXPECT_EQ(setup.gas.cells_y, 15);
+  EXPECT_EQ(setup.gas.cells_z, 100);
+  EXPECT_EQ(setup.gas.drag, sim::DragModel::seed);
+  EXPECT_TRUE(setup.inlet.schedule.empty());
+  EXPECT_EQ(setup.time.gas_every, 1);
   // The "same as particle-particle" markers are resolved once, at load.
   EXPECT_EQ(setup.contact.wall_restitution, 0.9);
   EXPECT_EQ(setup.contact.wall_friction, 0.3);
@@ -92,14 +124,19 @@ TEST(CaseLoading, DefaultCaseFileLoads) {
   EXPECT_EQ(setup.time.end, 0.5);
   EXPECT_EQ(setup.output.every, 0.01);
   EXPECT_EQ(setup.time.fidelity, sim::Fidelity::seed);
-  EXPECT_EQ(setup.inlet.velocity, 0.0);
+  EXPECT_EQ(setup.gas.model, sim::GasModel::coupled);
+  EXPECT_EQ(setup.inlet.velocity, 4.0);  // the paper's bubbling velocity
+  EXPECT_TRUE(setup.inlet.schedule.empty());
   EXPECT_EQ(setup.contact.wall_restitution, setup.contact.restitution);
   EXPECT_EQ(setup.contact.wall_friction, setup.contact.friction);
-  // Apart from the angle, end time and output interval it holds the struct defaults.
+  // Apart from the angle, end time, output interval, the coupled gas and its velocity it holds the
+  // struct defaults.
   sim::Case expected;
   expected.column.angle_deg = 30.0;
   expected.time.end = 0.5;
   expected.output.every = 0.01;
+  expected.gas.model = sim::GasModel::coupled;
+  expected.inlet.velocity = 4.0;
   sim::derive(expected);
   expect_same_inputs(setup, expected);
 }
@@ -119,6 +156,170 @@ TEST(CaseLoading, CaseErrorJoinsProblemsOneALine) {
   const sim::CaseError error({"a.b: first", "c.d: second"});
   EXPECT_STREQ(error.what(), "a.b: first\nc.d: second");
   EXPECT_EQ(error.problems().size(), 2u);
+}
+
+// --- The gas, inlet and gas_every keys ---
+
+TEST(CaseLoading, GasInletAndGasEveryKeysParse) {
+  const sim::Case setup = sim::load_case_string(R"(
+[gas]
+model = "coupled"
+density = 1.1
+viscosity = 1.7e-5
+cells = [20, 120]
+cell_size = 0.0
+drag = "gidaspow"
+eps_floor = 0.35
+[inlet]
+velocity = 3.5
+[time]
+gas_every = 4
+)");
+  EXPECT_EQ(setup.gas.model, sim::GasModel::coupled);
+  EXPECT_EQ(setup.gas.density, 1.1);
+  EXPECT_EQ(setup.gas.viscosity, 1.7e-5);
+  EXPECT_EQ(setup.gas.cells_y, 20);
+  EXPECT_EQ(setup.gas.cells_z, 120);
+  EXPECT_EQ(setup.gas.cell_size, 0.0);  // explicit 0 with explicit cells: no conflict
+  EXPECT_EQ(setup.gas.drag, sim::DragModel::gidaspow);
+  EXPECT_EQ(setup.gas.eps_floor, 0.35);
+  EXPECT_EQ(setup.inlet.velocity, 3.5);
+  EXPECT_TRUE(setup.inlet.schedule.empty());
+  EXPECT_EQ(setup.time.gas_every, 4);
+  EXPECT_EQ(setup.derived.gas_cell_y, 0.15 / 20);
+  EXPECT_EQ(setup.derived.gas_cell_z, 1.0 / 120);
+}
+
+TEST(CaseLoading, EveryDragNameParses) {
+  const std::vector<std::pair<const char*, sim::DragModel>> names = {
+      {"seed", sim::DragModel::seed},
+      {"gidaspow", sim::DragModel::gidaspow},
+      {"gidaspow-smooth", sim::DragModel::gidaspow_smooth}};
+  for (const auto& [name, drag] : names) {
+    const sim::Case setup = sim::load_case_string(std::string("[gas]\ndrag = \"") + name + "\"\n");
+    EXPECT_EQ(setup.gas.drag, drag) << name;
+    EXPECT_NE(sim::to_toml(setup).find(std::string("drag = \"") + name + "\""), std::string::npos)
+        << name;
+  }
+}
+
+TEST(CaseLoading, CellSizeChoosesTheGrid) {
+  // 7 mm: W/size = 21.4 -> 21, H/size = 142.9 -> 143 (rounded to the nearest count).
+  const sim::Case seven = sim::load_case_string("[gas]\ncell_size = 0.007\n");
+  EXPECT_EQ(seven.gas.cell_size, 0.007);
+  EXPECT_EQ(seven.gas.cells_y, 21);
+  EXPECT_EQ(seven.gas.cells_z, 143);
+  EXPECT_DOUBLE_EQ(seven.derived.gas_cell_y, 0.15 / 21);
+  EXPECT_DOUBLE_EQ(seven.derived.gas_cell_z, 1.0 / 143);
+  // 10 mm gives the default grid; a size wider than W still leaves one cell across.
+  const sim::Case ten = sim::load_case_string("[gas]\ncell_size = 0.01\nmodel = \"coupled\"\n");
+  EXPECT_EQ(ten.gas.cells_y, 15);
+  EXPECT_EQ(ten.gas.cells_z, 100);
+  const sim::Case wide = sim::load_case_string("[gas]\ncell_size = 0.5\n");
+  EXPECT_EQ(wide.gas.cells_y, 1);  // round(0.3) = 0 -> at least 1
+  EXPECT_EQ(wide.gas.cells_z, 2);
+  // derive() resolves the size of a hand-built case the same way.
+  sim::Case hand;
+  hand.gas.cell_size = 0.007;
+  sim::derive(hand);
+  EXPECT_EQ(hand.gas.cells_y, 21);
+  EXPECT_EQ(hand.gas.cells_z, 143);
+}
+
+TEST(CaseLoading, ScheduleParses) {
+  const sim::Case setup = sim::load_case_string(
+      "[gas]\nmodel = \"coupled\"\n[inlet]\nschedule = [[0, 4.5], [2.0, 4.5], [2.0, 3], [5.5, "
+      "0]]\n");
+  ASSERT_EQ(setup.inlet.schedule.size(), 4u);
+  EXPECT_EQ(setup.inlet.schedule[0].t, 0.0);  // integers are read as numbers
+  EXPECT_EQ(setup.inlet.schedule[0].u, 4.5);
+  EXPECT_EQ(setup.inlet.schedule[2].t, 2.0);
+  EXPECT_EQ(setup.inlet.schedule[2].u, 3.0);
+  EXPECT_EQ(setup.inlet.schedule[3].t, 5.5);
+  EXPECT_EQ(setup.inlet.schedule[3].u, 0.0);
+  EXPECT_EQ(setup.inlet.velocity, 0.0);
+  // An empty schedule is a constant velocity, and may sit beside one.
+  const sim::Case empty =
+      sim::load_case_string("[gas]\nmodel = \"coupled\"\n[inlet]\nvelocity = 3.0\nschedule = []\n");
+  EXPECT_TRUE(empty.inlet.schedule.empty());
+  EXPECT_EQ(sim::inlet_velocity(empty.inlet, 1.0), 3.0);
+  // A schedule that stays at 0 is still a schedule and needs nothing more than the coupled gas.
+  EXPECT_NO_THROW(
+      sim::load_case_string("[gas]\nmodel = \"coupled\"\n[inlet]\nschedule = [[0, 0]]\n"));
+}
+
+TEST(CaseLoading, DefaultCaseScheduleExampleLoads) {
+  // The commented schedule in cases/default/case.toml, put in place of its velocity, loads.
+  std::istringstream lines(read_text(kDefaultCase));
+  std::string text;
+  std::string example;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("velocity = ", 0) == 0) continue;
+    if (line.rfind("# schedule = ", 0) == 0) example = line.substr(2);
+    text += line + "\n";
+  }
+  ASSERT_FALSE(example.empty()) << "no '# schedule = ' example in " << kDefaultCase;
+  text.replace(text.find("[inlet]\n"), 8, "[inlet]\n" + example + "\n");
+  const sim::Case setup = sim::load_case_string(text);
+  ASSERT_GE(setup.inlet.schedule.size(), 2u);
+  EXPECT_EQ(sim::inlet_velocity(setup.inlet, 0.0), 4.5);
+  EXPECT_EQ(sim::inlet_velocity(setup.inlet, 1e6), 0.0);
+}
+
+// --- inlet_velocity ---
+
+sim::InletConfig schedule_of(std::vector<sim::InletPoint> points) {
+  sim::InletConfig inlet;
+  inlet.velocity = 99;  // never used once a schedule is given
+  inlet.schedule = std::move(points);
+  return inlet;
+}
+
+TEST(CaseInletVelocity, ConstantWithoutASchedule) {
+  sim::InletConfig inlet;
+  inlet.velocity = 4.0;
+  for (const double t : {-1.0, 0.0, 0.3, 1e9}) EXPECT_EQ(sim::inlet_velocity(inlet, t), 4.0) << t;
+}
+
+TEST(CaseInletVelocity, RampIsLinear) {
+  const sim::InletConfig ramp = schedule_of({{1.0, 0.0}, {3.0, 4.0}});
+  EXPECT_EQ(sim::inlet_velocity(ramp, 1.0), 0.0);
+  EXPECT_DOUBLE_EQ(sim::inlet_velocity(ramp, 1.5), 1.0);
+  EXPECT_DOUBLE_EQ(sim::inlet_velocity(ramp, 2.0), 2.0);
+  EXPECT_DOUBLE_EQ(sim::inlet_velocity(ramp, 2.75), 3.5);
+  EXPECT_EQ(sim::inlet_velocity(ramp, 3.0), 4.0);
+  // A ramp down through three points.
+  const sim::InletConfig down = schedule_of({{0.0, 4.5}, {1.0, 2.5}, {3.0, 0.5}});
+  EXPECT_DOUBLE_EQ(sim::inlet_velocity(down, 0.5), 3.5);
+  EXPECT_DOUBLE_EQ(sim::inlet_velocity(down, 2.0), 1.5);
+}
+
+TEST(CaseInletVelocity, BeforeTheFirstAndAfterTheLastPointItHolds) {
+  const sim::InletConfig inlet = schedule_of({{1.0, 2.0}, {3.0, 4.0}});
+  EXPECT_EQ(sim::inlet_velocity(inlet, 0.0), 2.0);
+  EXPECT_EQ(sim::inlet_velocity(inlet, -5.0), 2.0);
+  EXPECT_EQ(sim::inlet_velocity(inlet, 3.0001), 4.0);
+  EXPECT_EQ(sim::inlet_velocity(inlet, 1e9), 4.0);
+  // One point: a constant.
+  const sim::InletConfig single = schedule_of({{2.0, 1.5}});
+  for (const double t : {0.0, 2.0, 7.0}) EXPECT_EQ(sim::inlet_velocity(single, t), 1.5) << t;
+}
+
+TEST(CaseInletVelocity, AStepTakesTheLaterValueAtItsTime) {
+  // Two points at t = 5: 4.5 before, 4.0 at and after.
+  const sim::InletConfig step = schedule_of({{0.0, 4.5}, {5.0, 4.5}, {5.0, 4.0}, {10.0, 4.0}});
+  EXPECT_EQ(sim::inlet_velocity(step, 4.999), 4.5);
+  EXPECT_EQ(sim::inlet_velocity(step, 5.0), 4.0);
+  EXPECT_EQ(sim::inlet_velocity(step, 5.001), 4.0);
+  // Three points at one time: the last one wins; a step at the very start too.
+  const sim::InletConfig triple = schedule_of({{1.0, 1.0}, {1.0, 2.0}, {1.0, 3.0}, {2.0, 5.0}});
+  EXPECT_EQ(sim::inlet_velocity(triple, 0.5), 1.0);
+  EXPECT_EQ(sim::inlet_velocity(triple, 1.0), 3.0);
+  EXPECT_DOUBLE_EQ(sim::inlet_velocity(triple, 1.5), 4.0);
+  // A step followed by a ramp: the ramp starts from the later value.
+  const sim::InletConfig step_ramp = schedule_of({{0.0, 0.0}, {0.0, 2.0}, {2.0, 4.0}});
+  EXPECT_EQ(sim::inlet_velocity(step_ramp, 0.0), 2.0);
+  EXPECT_DOUBLE_EQ(sim::inlet_velocity(step_ramp, 1.0), 3.0);
 }
 
 // --- Derived numbers (model.md section 2) ---
@@ -212,6 +413,102 @@ TEST(CaseDerived, DescribeDerivedShowsTheNumbersWithUnits) {
   }
 }
 
+// --- Gas numbers (model.md sections 3 and 6) ---
+
+// Ergun's pressure drop per bed weight at minimum fluidization, minus 1 (0 at u_mf).
+double ergun_residual(const sim::Case& c, double u, double g) {
+  const double eps = 0.45;
+  const double d = c.particles.diameter;
+  const double mu = c.gas.viscosity;
+  const double rho_g = c.gas.density;
+  const double drop = 150 * mu * (1 - eps) * (1 - eps) * u / (eps * eps * eps * d * d) +
+                      1.75 * rho_g * (1 - eps) * u * u / (eps * eps * eps * d);
+  return drop / ((c.particles.density - rho_g) * g * (1 - eps)) - 1;
+}
+
+TEST(CaseDerived, GasNumbersMatchModelMd) {
+  // model.md section 6 quotes three significant digits: the tolerance is half a unit in the last
+  // quoted digit (0.005 m/s for u_mf, 0.05 m/s for the terminal velocity).
+  const sim::Case upright = sim::load_case_string("");
+  const sim::Case tilted = sim::load_case(kDefaultCase);  // 30 degrees
+  EXPECT_NEAR(upright.derived.umf_ergun, 2.05, 0.005) << "Ergun u_mf at eps_mf 0.45";
+  EXPECT_NEAR(tilted.derived.umf_ergun, 2.05, 0.005) << "Ergun u_mf uses g, not g cos(theta)";
+  EXPECT_NEAR(tilted.derived.umf_ergun_tilted, 1.90, 0.005) << "Ergun with g cos(30 deg)";
+  EXPECT_EQ(upright.derived.umf_ergun_tilted, upright.derived.umf_ergun);  // cos(0) = 1
+  EXPECT_NEAR(upright.derived.umf_wen_yu, 1.77, 0.005) << "Wen-Yu correlation";
+  EXPECT_NEAR(upright.derived.terminal_velocity, 16.5, 0.05) << "terminal, C_D 0.43 (seed)";
+  for (const char* drag : {"gidaspow", "gidaspow-smooth"}) {
+    const sim::Case gidaspow =
+        sim::load_case_string(std::string("[gas]\ndrag = \"") + drag + "\"\n");
+    EXPECT_NEAR(gidaspow.derived.terminal_velocity, 16.3, 0.05) << "terminal, C_D 0.44, " << drag;
+  }
+  // The default grid: 10 mm cells, 2.5 particle diameters.
+  EXPECT_DOUBLE_EQ(upright.derived.gas_cell_y, 0.01);
+  EXPECT_DOUBLE_EQ(upright.derived.gas_cell_z, 0.01);
+}
+
+TEST(CaseDerived, ErgunRootsSatisfyTheBalance) {
+  // The positive root of the quadratic, to rounding: residual below 1e-12 of the bed weight.
+  for (const double angle : {0.0, 30.0, 60.0}) {
+    sim::Case c;
+    c.column.angle_deg = angle;
+    sim::derive(c);
+    const double g_tilted = 9.81 * std::cos(angle * std::numbers::pi / 180);
+    EXPECT_NEAR(ergun_residual(c, c.derived.umf_ergun, 9.81), 0, 1e-12) << angle;
+    EXPECT_NEAR(ergun_residual(c, c.derived.umf_ergun_tilted, g_tilted), 0, 1e-12) << angle;
+    EXPECT_GT(c.derived.umf_ergun_tilted, 0) << angle;
+  }
+  // Wen-Yu from its definition: Re_mf = sqrt(33.7^2 + 0.0408 Ar) - 33.7.
+  sim::Case c;
+  sim::derive(c);
+  const double ar = 1.205 * (2700 - 1.205) * 9.81 * std::pow(4e-3, 3) / (1.8e-5 * 1.8e-5);
+  const double re_mf = std::sqrt(33.7 * 33.7 + 0.0408 * ar) - 33.7;
+  EXPECT_NEAR(c.derived.umf_wen_yu, re_mf * 1.8e-5 / (1.205 * 4e-3), 1e-12);
+}
+
+TEST(CaseDerived, TerminalVelocityBalancesTheWeightInEveryRegime) {
+  // Drag 0.5 C_D rho_g (pi d^2/4) U^2 against (rho_p - rho_g) V_p g, to 1e-9 of the weight, for a
+  // Stokes-like particle (Re ~ 0.04), an intermediate one (Re ~ 50) and the default (Re ~ 4400).
+  for (const double diameter : {2.0e-5, 3.0e-4, 4.0e-3}) {
+    sim::Case c;
+    c.particles.diameter = diameter;
+    sim::derive(c);
+    const double u = c.derived.terminal_velocity;
+    const double re = 1.205 * u * diameter / 1.8e-5;
+    const double cd = re <= 1000 ? 24 * (1 + 0.15 * std::pow(re, 0.687)) / re : 0.43;
+    const double drag = 0.5 * cd * 1.205 * std::numbers::pi * diameter * diameter / 4 * u * u;
+    const double weight =
+        (2700 - 1.205) * std::numbers::pi * diameter * diameter * diameter / 6 * 9.81;
+    EXPECT_NEAR(drag / weight, 1.0, 1e-9) << "d = " << diameter << ", Re = " << re;
+  }
+  // Above Re 1000 the closed form: U = sqrt(4 (rho_p - rho_g) g d / (3 C_D rho_g)).
+  const sim::Case c = sim::load_case_string("");
+  expect_near_rel(c.derived.terminal_velocity,
+                  std::sqrt(4 * (2700 - 1.205) * 9.81 * 4e-3 / (3 * 0.43 * 1.205)), 1e-12,
+                  "Newton-regime closed form");
+}
+
+TEST(CaseDerived, DescribeDerivedShowsTheGasBlock) {
+  const std::string report = sim::describe_derived(sim::load_case(kDefaultCase));
+  for (const char* expected :
+       {"Gas (model.md section 3)", "coupled", "drag \"seed\"", "15 x 100", "mm", "2.5 d_p",
+        "2.053", "1.905", "g cos(30 deg)", "1.772", "16.51", "C_D 0.43", "m/s", "1.95 u_mf"}) {
+    EXPECT_NE(report.find(expected), std::string::npos) << expected << " not in\n" << report;
+  }
+  EXPECT_EQ(report.find("gas.model = \"none\""), std::string::npos) << report;
+  // DEM only: the block says so, and still lists the numbers.
+  const std::string none = sim::describe_derived(sim::load_case_string(""));
+  EXPECT_NE(none.find("gas.model = \"none\""), std::string::npos) << none;
+  EXPECT_NE(none.find("2.053"), std::string::npos) << none;
+  // A schedule is summarised by its range.
+  const std::string swept = sim::describe_derived(sim::load_case_string(
+      "[gas]\nmodel = \"coupled\"\ndrag = \"gidaspow\"\n[inlet]\nschedule = [[0, 4.5], [6, "
+      "0]]\n"));
+  EXPECT_NE(swept.find("0..4.5"), std::string::npos) << swept;
+  EXPECT_NE(swept.find("schedule of 2 points"), std::string::npos) << swept;
+  EXPECT_NE(swept.find("16.32"), std::string::npos) << swept;
+}
+
 // --- to_toml round trip ---
 
 TEST(CaseToToml, DefaultsRoundTrip) {
@@ -245,11 +542,18 @@ wall_friction = 0.05
 tangential_damping = "normal"
 clamp_normal = true
 [gas]
+model = "coupled"
 density = 1.1
 viscosity = 1.7e-5
+cells = [30, 200]
+drag = "gidaspow-smooth"
+eps_floor = 0.35000000000000003
+[inlet]
+schedule = [[0, 4.5], [0.30000000000000004, 4.5], [0.30000000000000004, 3.3e-1], [1.5, 0]]
 [time]
 dt = 1.2345678901234567e-5
 end = 1.5
+gas_every = 3
 [fill]
 packing_fraction = 0.3
 max_time = 4.25
@@ -263,13 +567,50 @@ every = 0.005
 )";
   const sim::Case first = sim::load_case_string(text);
   ASSERT_EQ(first.time.fidelity, sim::Fidelity::custom);
+  ASSERT_EQ(first.inlet.schedule.size(), 4u);
+  ASSERT_EQ(first.gas.drag, sim::DragModel::gidaspow_smooth);
   const std::string written = sim::to_toml(first);
+  EXPECT_NE(written.find("drag = \"gidaspow-smooth\""), std::string::npos) << written;
+  EXPECT_NE(written.find("cells = [30, 200]"), std::string::npos) << written;
+  EXPECT_NE(written.find("gas_every = 3"), std::string::npos) << written;
+  EXPECT_EQ(written.find("\nvelocity ="), std::string::npos) << "velocity beside a schedule\n"
+                                                             << written;
   for (const char* section : {"[column]", "[particles]", "[contact]", "[gas]", "[inlet]", "[time]",
                               "[fill]", "[numerics]", "[output]"}) {
     EXPECT_NE(written.find(section), std::string::npos) << section;
   }
   const sim::Case second = sim::load_case_string(written);
   expect_same_inputs(first, second);
+  EXPECT_EQ(sim::to_toml(second), written);
+}
+
+TEST(CaseToToml, DefaultCaseRoundTrips) {
+  // Constant velocity, the coupled gas: velocity and an empty schedule are written.
+  const sim::Case first = sim::load_case(kDefaultCase);
+  const std::string written = sim::to_toml(first);
+  for (const char* expected :
+       {"model = \"coupled\"", "cells = [15, 100]", "cell_size = 0.0", "drag = \"seed\"",
+        "eps_floor = 0.3", "velocity = 4.0", "schedule = []", "gas_every = 1"}) {
+    EXPECT_NE(written.find(expected), std::string::npos) << expected << " not in\n" << written;
+  }
+  const sim::Case second = sim::load_case_string(written);
+  expect_same_inputs(first, second);
+  EXPECT_EQ(sim::to_toml(second), written);
+}
+
+TEST(CaseToToml, CellSizeIsWrittenAsTheCellsItChose) {
+  // gas.cell_size is resolved into gas.cells at load; to_toml writes the cells and cell_size = 0
+  // (both > 0 would conflict), so the grid, not the size, survives the round trip.
+  const sim::Case first = sim::load_case_string("[gas]\nmodel = \"coupled\"\ncell_size = 0.007\n");
+  const std::string written = sim::to_toml(first);
+  EXPECT_NE(written.find("cells = [21, 143]"), std::string::npos) << written;
+  EXPECT_NE(written.find("cell_size = 0.0"), std::string::npos) << written;
+  const sim::Case second = sim::load_case_string(written);
+  EXPECT_EQ(second.gas.cells_y, 21);
+  EXPECT_EQ(second.gas.cells_z, 143);
+  EXPECT_EQ(second.gas.cell_size, 0.0);
+  EXPECT_EQ(second.derived.gas_cell_y, first.derived.gas_cell_y);
+  EXPECT_EQ(second.derived.gas_cell_z, first.derived.gas_cell_z);
   EXPECT_EQ(sim::to_toml(second), written);
 }
 
@@ -315,6 +656,51 @@ TEST(CaseOverrides, QuotedStringAndBooleanValues) {
   EXPECT_EQ(setup.contact.tangential_damping, sim::TangentialDamping::normal);
   EXPECT_EQ(setup.time.fidelity, sim::Fidelity::custom);
   EXPECT_EQ(setup.derived.dt, 1e-5);
+}
+
+TEST(CaseOverrides, GasInletAndTimeKeys) {
+  const sim::Case setup = sim::load_case_string(
+      "", {"gas.model=coupled", "gas.cells=[30, 100]", "gas.drag=gidaspow-smooth",
+           "gas.eps_floor=0.4", "inlet.schedule=[[0, 4.5], [1, 2.5]]", "time.gas_every=5"});
+  EXPECT_EQ(setup.gas.model, sim::GasModel::coupled);
+  EXPECT_EQ(setup.gas.cells_y, 30);
+  EXPECT_EQ(setup.gas.cells_z, 100);
+  EXPECT_EQ(setup.gas.drag, sim::DragModel::gidaspow_smooth);  // a bare word with a hyphen
+  EXPECT_EQ(setup.gas.eps_floor, 0.4);
+  ASSERT_EQ(setup.inlet.schedule.size(), 2u);
+  EXPECT_DOUBLE_EQ(sim::inlet_velocity(setup.inlet, 0.5), 3.5);
+  EXPECT_EQ(setup.time.gas_every, 5);
+}
+
+TEST(CaseOverrides, ChangeTheDefaultCaseGas) {
+  const sim::Case faster =
+      sim::load_case(kDefaultCase, {"inlet.velocity=4.5", "gas.cells=[30,200]"});
+  EXPECT_EQ(faster.inlet.velocity, 4.5);
+  EXPECT_EQ(faster.gas.cells_y, 30);
+  EXPECT_EQ(faster.gas.cells_z, 200);
+  // DEM only needs both the model and the velocity (the file's 4 m/s needs the coupled gas).
+  const sim::Case dem = sim::load_case(kDefaultCase, {"gas.model=none", "inlet.velocity=0"});
+  EXPECT_EQ(dem.gas.model, sim::GasModel::none);
+  try {
+    sim::load_case(kDefaultCase, {"gas.model=none"});
+    FAIL() << "expected a CaseError";
+  } catch (const sim::CaseError& error) {
+    ASSERT_EQ(error.problems().size(), 1u) << error.what();
+    EXPECT_EQ(error.problems()[0],
+              "inlet.velocity: needs gas.model = \"coupled\" (got 4.0 with gas.model = \"none\")");
+  }
+}
+
+TEST(CaseOverrides, OverridingAnAlternativeReplacesTheOtherFromTheFile) {
+  // The default case gives gas.cells and inlet.velocity: a cell_size or schedule override replaces
+  // them (a sweep puts a schedule on a case with a constant velocity), it is not a conflict.
+  const sim::Case a = sim::load_case(kDefaultCase, {"gas.cell_size=0.005"});
+  EXPECT_EQ(a.gas.cells_y, 30);
+  EXPECT_EQ(a.gas.cells_z, 200);
+  const sim::Case b = sim::load_case(kDefaultCase, {"inlet.schedule=[[0, 4.5], [2, 0]]"});
+  ASSERT_EQ(b.inlet.schedule.size(), 2u);
+  EXPECT_DOUBLE_EQ(sim::inlet_velocity(b.inlet, 1.0), 2.25);
+  // Given both in one file is still a conflict (see the bad-input table).
 }
 
 TEST(CaseOverrides, AValueThatIsNotOneTomlValueStaysAString) {
@@ -396,7 +782,8 @@ std::vector<BadCase> bad_cases() {
       {"UnknownKeyWithoutHint",
        "[gas]\ntemperature = 300\n",
        {},
-       {"gas.temperature: unknown key (known: density, viscosity)"},
+       {"gas.temperature: unknown key (known: model, density, viscosity, cells, cell_size, drag, "
+        "eps_floor)"},
        1},
       {"UnknownSection",
        "[colum]\nwidth = 0.15\n",
@@ -467,11 +854,220 @@ std::vector<BadCase> bad_cases() {
        {},
        {"column.width: must be at least 1.0 particle diameter"},
        -1},
-      {"InletVelocityNeedsGasSolver",
+      {"InletVelocityNeedsCoupledGas",
        "[inlet]\nvelocity = 4\n",
        {},
-       {"inlet.velocity: the gas solver is not in this build yet; set 0 for a DEM-only run (got "
-        "4)"},
+       {"inlet.velocity: needs gas.model = \"coupled\" (got 4 with gas.model = \"none\")"},
+       1},
+      {"InletVelocityNeedsCoupledGasExplicitNone",
+       "[gas]\nmodel = \"none\"\n",
+       {"inlet.velocity=2.5"},
+       {"inlet.velocity: needs gas.model = \"coupled\" (got 2.5 with gas.model = \"none\")"},
+       1},
+      {"InletScheduleNeedsCoupledGas",
+       "[inlet]\nschedule = [[0, 4.5], [2, 0]]\n",
+       {},
+       {"inlet.schedule: needs gas.model = \"coupled\" (got 2 points with gas.model = \"none\")"},
+       1},
+      {"InletVelocityAbove100",
+       "[gas]\nmodel = \"coupled\"\n[inlet]\nvelocity = 150\n",
+       {},
+       {"inlet.velocity: must be <= 100 m/s (got 150)"},
+       1},
+      {"VelocityAndScheduleBoth",
+       "[gas]\nmodel = \"coupled\"\n[inlet]\nvelocity = 4.0\nschedule = [[0, 4.5]]\n",
+       {},
+       {"inlet.velocity: conflicts with inlet.schedule, which sets U(t); remove one of them (got "
+        "4.0)"},
+       1},
+      {"ZeroVelocityAndScheduleBoth",
+       "[gas]\nmodel = \"coupled\"\n[inlet]\nvelocity = 0\nschedule = [[0, 4.5]]\n",
+       {},
+       {"inlet.velocity: conflicts with inlet.schedule"},
+       1},
+      {"ScheduleDecreasingTime",
+       "[gas]\nmodel = \"coupled\"\n[inlet]\nschedule = [[0, 4.0], [1.0, 3.0], [0.5, 2.0]]\n",
+       {},
+       {"inlet.schedule[2]: times must not decrease (got t = 0.5 after 1.0)"},
+       1},
+      {"ScheduleNegativeVelocity",
+       "[gas]\nmodel = \"coupled\"\n[inlet]\nschedule = [[0, 4.0], [1, -1.0]]\n",
+       {},
+       {"inlet.schedule[1]: U must be >= 0 m/s (got U = -1.0)"},
+       1},
+      {"ScheduleVelocityAbove100",
+       "[gas]\nmodel = \"coupled\"\n[inlet]\nschedule = [[0, 400]]\n",
+       {},
+       {"inlet.schedule[0]: U must be <= 100 m/s (got U = 400)"},
+       1},
+      {"ScheduleNegativeTime",
+       "[gas]\nmodel = \"coupled\"\n[inlet]\nschedule = [[-1.0, 4.0], [1, 4.0]]\n",
+       {},
+       {"inlet.schedule[0]: t must be >= 0 s (got t = -1.0)"},
+       1},
+      {"ScheduleMalformedEntries",
+       "[gas]\nmodel = \"coupled\"\n[inlet]\nschedule = [[0, 4.0], [1], [2, \"x\"], 3, [4, 1, "
+       "2]]\n",
+       {},
+       {"inlet.schedule[1]: must be [t, U], two finite numbers (s, m/s) (got [1])",
+        "inlet.schedule[2]: must be [t, U]", "(got [2, \"x\"])",
+        "inlet.schedule[3]: must be [t, U]", "inlet.schedule[4]: must be [t, U]"},
+       4},
+      {"ScheduleNotFinite",
+       "[gas]\nmodel = \"coupled\"\n[inlet]\nschedule = [[0, nan]]\n",
+       {},
+       {"inlet.schedule[0]: must be [t, U], two finite numbers"},
+       1},
+      {"ScheduleNotAnArray",
+       "[gas]\nmodel = \"coupled\"\n[inlet]\nschedule = 4.5\n",
+       {},
+       {"inlet.schedule: must be an array of [t, U] points (s, m/s)", "(got 4.5)"},
+       1},
+      {"BadScheduleDoesNotCascade",
+       "[inlet]\nvelocity = 2.0\nschedule = [[1, -2]]\n",
+       {},
+       {"inlet.schedule[0]: U must be >= 0", "inlet.velocity: needs gas.model"},
+       2},
+      {"CellsWrongShape",
+       "[gas]\ncells = [15]\n",
+       {},
+       {"gas.cells: must be an array of two integers [ny, nz] (cells across W, along H) (got "
+        "[15])"},
+       1},
+      {"CellsNotIntegers",
+       "[gas]\ncells = [15.0, 100]\n",
+       {},
+       {"gas.cells: must be an array of two integers [ny, nz]", "(got [15.0, 100])"},
+       1},
+      {"CellsNotAnArray",
+       "[gas]\ncells = 15\n",
+       {},
+       {"gas.cells: must be an array of two integers [ny, nz]", "(got 15)"},
+       1},
+      {"CellsThree",
+       "[gas]\ncells = [15, 100, 2]\n",
+       {},
+       {"gas.cells: must be an array of two integers"},
+       1},
+      {"CellsZero",
+       "[gas]\ncells = [0, 100]\n",
+       {},
+       {"gas.cells: each count must be in 1..2000"},
+       1},
+      {"CellsTooMany",
+       "[gas]\ncells = [15, 3000]\n",
+       {},
+       {"gas.cells: each count must be in 1..2000 (got [15, 3000])"},
+       1},
+      {"CellsOverrideWrongShape",
+       "",
+       {"gas.cells=[15, \"a\"]"},
+       {"gas.cells: must be an array of two integers"},
+       1},
+      {"CellsSmallerThanAParticleAcrossW",
+       "[gas]\nmodel = \"coupled\"\ncells = [50, 100]\n",
+       {},
+       {"gas.cells: a cell of 3.0 mm is smaller than a particle (4.0 mm); cells must be larger "
+        "than "
+        "a particle (model.md section 3); use at most 37 cells across W (got [50, 100])"},
+       1},
+      {"CellsSmallerThanAParticleAlongH",
+       "[gas]\nmodel = \"coupled\"\ncells = [15, 300]\n",
+       {},
+       {"gas.cells: a cell of 3.3 mm is smaller than a particle (4.0 mm)",
+        "use at most 250 cells along H (got [15, 300])"},
+       1},
+      {"DefaultCellsSmallerThanAParticle",
+       "[column]\nwidth = 0.05\nheight = 3.0\n[gas]\nmodel = \"coupled\"\n",
+       {},
+       {"gas.cells: a cell of 3.3 mm is smaller than a particle",
+        "use at most 12 cells across W (got [15, 100], the default)"},
+       1},
+      {"CellSizeSmallerThanAParticle",
+       "[gas]\nmodel = \"coupled\"\ncell_size = 0.003\n",
+       {},
+       {"gas.cell_size: a cell of 3.0 mm is smaller than a particle (4.0 mm); cells must be larger "
+        "than a particle (model.md section 3); use a gas.cell_size of at least 4.1 mm (got 0.003)"},
+       1},
+      {"CellSizeOfOneDiameterRoundsBelowIt",
+       "[gas]\nmodel = \"coupled\"\ncell_size = 0.004\n",
+       {},
+       {"gas.cell_size: a cell of 3.9 mm is smaller than a particle",
+        "at least 4.1 mm (got 0.004)"},
+       1},
+      {"CellsAndCellSizeBoth",
+       "[gas]\ncells = [15, 100]\ncell_size = 0.01\n",
+       {},
+       {"gas.cell_size: conflicts with gas.cells = [15, 100]; give one of them (gas.cell_size = 0 "
+        "uses gas.cells) (got 0.01)"},
+       1},
+      {"CellSizeNegative",
+       "[gas]\ncell_size = -0.01\n",
+       {},
+       {"gas.cell_size: must be >= 0 m; 0 uses gas.cells (got -0.01)"},
+       1},
+      {"CellSizeTooManyCells",
+       "[gas]\ncell_size = 1e-4\n",
+       {},
+       {"gas.cell_size: gives 1500 x 10000 cells", "at most 2000 each way"},
+       1},
+      {"UnknownDragWithHint",
+       "[gas]\ndrag = \"gidaspw\"\n",
+       {},
+       {"gas.drag: must be one of \"seed\", \"gidaspow\", \"gidaspow-smooth\" (got \"gidaspw\"); "
+        "did you mean 'gidaspow'?"},
+       1},
+      {"DragWithUnderscore",
+       "[gas]\ndrag = \"gidaspow_smooth\"\n",
+       {},
+       {"gas.drag: must be one of", "did you mean 'gidaspow-smooth'?"},
+       1},
+      {"DragNotAString", "[gas]\ndrag = 1\n", {}, {"gas.drag: must be one of", "(got 1)"}, 1},
+      {"UnknownGasModelWithHint",
+       "[gas]\nmodel = \"coupeld\"\n",
+       {},
+       {"gas.model: must be one of \"none\", \"coupled\" (got \"coupeld\"); did you mean "
+        "'coupled'?"},
+       1},
+      {"UnknownGasModelDoesNotCascade",
+       "[gas]\nmodel = \"on\"\ncells = [50, 100]\n[inlet]\nvelocity = 4.0\n",
+       {},
+       {"gas.model: must be one of"},
+       1},
+      {"UnknownGasKeyWithHint",
+       "[gas]\ncell = [15, 100]\n",
+       {},
+       {"gas.cell: unknown key; did you mean 'cells'?"},
+       1},
+      {"UnknownInletKeyWithHint",
+       "[inlet]\nschedul = []\n",
+       {},
+       {"inlet.schedul: unknown key; did you mean 'schedule'?"},
+       1},
+      {"EpsFloorTooLow",
+       "[gas]\neps_floor = 0.01\n",
+       {},
+       {"gas.eps_floor: must be in [0.05, 0.9) (got 0.01)"},
+       1},
+      {"EpsFloorTooHigh",
+       "[gas]\neps_floor = 0.9\n",
+       {},
+       {"gas.eps_floor: must be in [0.05, 0.9) (got 0.9)"},
+       1},
+      {"GasEveryZero",
+       "[time]\ngas_every = 0\n",
+       {},
+       {"time.gas_every: must be >= 1; 1 = a gas step every DEM step (got 0)"},
+       1},
+      {"GasEveryNotAnInteger",
+       "[time]\ngas_every = 2.5\n",
+       {},
+       {"time.gas_every: must be an integer (got 2.5)"},
+       1},
+      {"GasEveryTooLarge",
+       "[time]\ngas_every = 5000\n",
+       {},
+       {"time.gas_every: must be <= 1000"},
        1},
       {"InletVelocityNegative",
        "[inlet]\nvelocity = -1.0\n",

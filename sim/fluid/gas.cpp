@@ -1,0 +1,560 @@
+// Index of this file:
+// --- Pressure solver (Eigen) ---
+// --- Grid set-up ---
+// --- Deposit: void fraction, stencils, drag coefficients ---
+// --- Momentum predictor ---
+// --- Pressure equation and correction ---
+// --- Force on the particles, diagnostics ---
+#include "sim/fluid/gas.h"
+
+#include "sim/particles/particles.h"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace sim {
+
+// --- Pressure solver (Eigen) ---
+
+class PressureSolver {
+ public:
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  Eigen::SparseMatrix<double> matrix;
+  std::vector<Eigen::Triplet<double>> triplets;
+  Eigen::VectorXd rhs, solution;
+  bool analysed = false;
+};
+
+PressureSolverHandle::PressureSolverHandle() : impl_(std::make_unique<PressureSolver>()) {}
+PressureSolverHandle::~PressureSolverHandle() = default;
+PressureSolverHandle::PressureSolverHandle(const PressureSolverHandle&)
+    : impl_(std::make_unique<PressureSolver>()) {}
+PressureSolverHandle& PressureSolverHandle::operator=(const PressureSolverHandle&) {
+  impl_ = std::make_unique<PressureSolver>();
+  return *this;
+}
+PressureSolverHandle::PressureSolverHandle(PressureSolverHandle&&) noexcept = default;
+PressureSolverHandle& PressureSolverHandle::operator=(PressureSolverHandle&&) noexcept = default;
+PressureSolver& PressureSolverHandle::get() { return *impl_; }
+
+// --- Grid set-up ---
+
+GasState make_gas(const Case& setup) {
+  GasState g;
+  g.grid.ny = setup.gas.cells_y;
+  g.grid.nz = setup.gas.cells_z;
+  g.grid.dy = setup.column.width / g.grid.ny;
+  g.grid.dz = setup.column.height / g.grid.nz;
+  g.grid.depth = setup.column.depth;
+  g.drag = {setup.gas.drag, setup.particles.diameter, setup.gas.density, setup.gas.viscosity};
+  g.density = setup.gas.density;
+  g.eps_floor = setup.gas.eps_floor;
+  const auto nc = static_cast<std::size_t>(g.grid.cells());
+  g.solid.assign(nc, 0.0);
+  g.eps.assign(nc, 1.0);
+  g.eps_old.assign(nc, 1.0);
+  g.p.assign(nc, 0.0);
+  const auto nv = static_cast<std::size_t>((g.grid.ny + 1) * g.grid.nz);
+  const auto nw = static_cast<std::size_t>(g.grid.ny * (g.grid.nz + 1));
+  g.v.assign(nv, 0.0);
+  g.kv.assign(nv, 0.0);
+  g.mv.assign(nv, 0.0);
+  g.w.assign(nw, 0.0);
+  g.kw.assign(nw, 0.0);
+  g.mw.assign(nw, 0.0);
+  return g;
+}
+
+namespace {
+
+// Fraction of a sphere's volume below the plane at signed distance t from its centre.
+inline double sphere_below(double t, double r) {
+  const double s = std::clamp(t / r, -1.0, 1.0);
+  return 0.5 + 0.75 * s - 0.25 * s * s * s;
+}
+
+// Bilinear stencil on a lattice with nodes at (i + shift) * h, i = 0..n-1: base node and the
+// weight of the upper one. Outside the nodes the value is held constant.
+inline void lattice(double x, double h, double shift, int n, int& base, double& wt) {
+  if (n < 2) {
+    base = 0;
+    wt = 0;
+    return;
+  }
+  const double s = x / h - shift;
+  base = std::clamp(static_cast<int>(std::floor(s)), 0, n - 2);
+  wt = std::clamp(s - base, 0.0, 1.0);
+}
+
+// Per-face-type lattice offsets of the upper neighbours (0 where the lattice is one node wide).
+struct Offsets {
+  int oy, oz;
+};
+
+inline double interp(const std::vector<double>& a, int base, double wy, double wz, Offsets o) {
+  return (1 - wy) * (1 - wz) * a[static_cast<std::size_t>(base)] +
+         wy * (1 - wz) * a[static_cast<std::size_t>(base + o.oy)] +
+         (1 - wy) * wz * a[static_cast<std::size_t>(base + o.oz)] +
+         wy * wz * a[static_cast<std::size_t>(base + o.oy + o.oz)];
+}
+
+inline void spread(double* a, int base, double wy, double wz, Offsets o, double q) {
+  a[base] += (1 - wy) * (1 - wz) * q;
+  a[base + o.oy] += wy * (1 - wz) * q;
+  a[base + o.oz] += (1 - wy) * wz * q;
+  a[base + o.oy + o.oz] += wy * wz * q;
+}
+
+Offsets cell_offsets(const GasGrid& g) { return {g.ny > 1 ? 1 : 0, g.nz > 1 ? g.ny : 0}; }
+Offsets vface_offsets(const GasGrid& g) { return {1, g.nz > 1 ? g.ny + 1 : 0}; }
+Offsets wface_offsets(const GasGrid& g) { return {g.ny > 1 ? 1 : 0, g.ny}; }
+
+void stencils(const GasGrid& g, double y, double z, int& cb, double& cwy, double& cwz, int& vb,
+              double& vwy, double& vwz, int& wb, double& wwy, double& wwz) {
+  int jy, kz;
+  // Cells: nodes at ((j + 1/2) dy, (k + 1/2) dz).
+  lattice(y, g.dy, 0.5, g.ny, jy, cwy);
+  lattice(z, g.dz, 0.5, g.nz, kz, cwz);
+  cb = g.cell(jy, kz);
+  // y-faces: nodes at (j dy, (k + 1/2) dz), j = 0..ny.
+  lattice(y, g.dy, 0.0, g.ny + 1, jy, vwy);
+  lattice(z, g.dz, 0.5, g.nz, kz, vwz);
+  vb = g.vface(jy, kz);
+  // z-faces: nodes at ((j + 1/2) dy, k dz), k = 0..nz.
+  lattice(y, g.dy, 0.5, g.ny, jy, wwy);
+  lattice(z, g.dz, 0.0, g.nz + 1, kz, wwz);
+  wb = g.wface(jy, kz);
+}
+
+}  // namespace
+
+// --- Deposit: void fraction, stencils, drag coefficients ---
+
+namespace {
+
+// Deposits are summed per block of kBlock particles into the block's own grid, then the blocks are
+// added in block order: parallel, and the same bits for any thread count.
+constexpr std::size_t kBlock = 1024;
+
+std::size_t blocks_of(std::size_t n) { return (n + kBlock - 1) / kBlock; }
+
+// Sum the per-block grids (block b at [b * len, (b+1) * len)) into out, in block order.
+void reduce_blocks(const std::vector<double>& blocks, std::size_t nb, std::vector<double>& out,
+                   int threads) {
+  const std::size_t len = out.size();
+  const double* src = blocks.data();
+  double* dst = out.data();
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t c = 0; c < len; ++c) {
+    double s = 0;
+    for (std::size_t b = 0; b < nb; ++b) s += src[b * len + c];
+    dst[c] = s;
+  }
+}
+
+void deposit_particle(const GasGrid& g, double y, double z, double r, double* solid) {
+  const double vol = 4.0 / 3.0 * M_PI * r * r * r;
+  // Cells the sphere overlaps in each direction; the outermost cells take what lies beyond the
+  // walls, so the volume is conserved exactly.
+  const int j0 = std::clamp(static_cast<int>(std::floor((y - r) / g.dy)), 0, g.ny - 1);
+  const int j1 = std::clamp(static_cast<int>(std::floor((y + r) / g.dy)), 0, g.ny - 1);
+  const int k0 = std::clamp(static_cast<int>(std::floor((z - r) / g.dz)), 0, g.nz - 1);
+  const int k1 = std::clamp(static_cast<int>(std::floor((z + r) / g.dz)), 0, g.nz - 1);
+  double fy[8], fz[8];
+  const int ny_span = std::min(j1 - j0, 7), nz_span = std::min(k1 - k0, 7);
+  for (int j = j0; j <= j0 + ny_span; ++j) {
+    const double lo = j == 0 ? -1e300 : j * g.dy - y;
+    const double hi = j == g.ny - 1 || j == j0 + ny_span ? 1e300 : (j + 1) * g.dy - y;
+    fy[j - j0] = sphere_below(hi, r) - sphere_below(lo, r);
+  }
+  for (int k = k0; k <= k0 + nz_span; ++k) {
+    const double lo = k == 0 ? -1e300 : k * g.dz - z;
+    const double hi = k == g.nz - 1 || k == k0 + nz_span ? 1e300 : (k + 1) * g.dz - z;
+    fz[k - k0] = sphere_below(hi, r) - sphere_below(lo, r);
+  }
+  for (int k = k0; k <= k0 + nz_span; ++k)
+    for (int j = j0; j <= j0 + ny_span; ++j) solid[g.cell(j, k)] += vol * fy[j - j0] * fz[k - k0];
+}
+
+void deposit_all(GasState& gas, const Particles& p, int threads) {
+  const GasGrid& g = gas.grid;
+  const std::size_t n = p.size(), nb = blocks_of(n), len = gas.solid.size();
+  std::vector<double>& blk = gas.block_scratch;
+  blk.assign(nb * len, 0.0);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t b = 0; b < nb; ++b) {
+    double* solid = blk.data() + b * len;
+    for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i)
+      deposit_particle(g, p.y[i], p.z[i], p.radius[i], solid);
+  }
+  reduce_blocks(blk, nb, gas.solid, threads);
+}
+
+void update_eps(GasState& gas);
+
+}  // namespace
+
+void deposit_solid_volume(GasState& gas, const Particles& p) {
+  deposit_all(gas, p, 1);
+  update_eps(gas);
+}
+
+namespace {
+void update_eps(GasState& gas) {
+  const GasGrid& g = gas.grid;
+  const double vc = g.cell_volume();
+  gas.stats.floor_cells = 0;
+  double sum = 0, mn = 1;
+  for (std::size_t c = 0; c < gas.solid.size(); ++c) {
+    double e = 1.0 - gas.solid[c] / vc;
+    if (e < gas.eps_floor) {
+      e = gas.eps_floor;
+      ++gas.stats.floor_cells;
+    }
+    gas.eps[c] = e;
+    sum += e;
+    mn = std::min(mn, e);
+  }
+  gas.stats.floor_events += gas.stats.floor_cells;
+  gas.stats.eps_mean = sum / static_cast<double>(gas.solid.size());
+  gas.stats.eps_min = mn;
+}
+}  // namespace
+
+void gas_velocity_at(const GasState& gas, double y, double z, double& vy, double& vz) {
+  int cb, vb, wb;
+  double cwy, cwz, vwy, vwz, wwy, wwz;
+  stencils(gas.grid, y, z, cb, cwy, cwz, vb, vwy, vwz, wb, wwy, wwz);
+  vy = interp(gas.v, vb, vwy, vwz, vface_offsets(gas.grid));
+  vz = interp(gas.w, wb, wwy, wwz, wface_offsets(gas.grid));
+}
+
+void gas_step(GasState& gas, Particles& p, double dt, double inlet_velocity, int threads) {
+  const GasGrid& g = gas.grid;
+  const int ny = g.ny, nz = g.nz;
+  const std::size_t n = p.size();
+  const double rho = gas.density, vc = g.cell_volume(), dy = g.dy, dz = g.dz;
+  const Offsets oc = cell_offsets(g), ov = vface_offsets(g), ow = wface_offsets(g);
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+
+  // 1. Void fraction at the new particle positions.
+  if (gas.started) gas.eps_old = gas.eps;
+  deposit_all(gas, p, threads);
+  update_eps(gas);
+  if (!gas.started) {
+    gas.eps_old = gas.eps;
+    // Start from the inlet flow everywhere: w = U / eps at the faces.
+    for (int k = 0; k <= nz; ++k)
+      for (int j = 0; j < ny; ++j) {
+        const int kc = std::min(k, nz - 1);
+        gas.w[static_cast<std::size_t>(g.wface(j, k))] =
+            inlet_velocity / gas.eps[static_cast<std::size_t>(g.cell(j, kc))];
+      }
+    gas.started = true;
+  }
+
+  // 2. Stencils and drag coefficients c_p = V_p beta_p / (1 - eps_p), with the slip to the old
+  //    gas velocity; then c_p and c_p u_p spread to the faces with the interpolation weights.
+  ParticleStencil& st = gas.stencil;
+  for (auto* a : {&st.v_base, &st.w_base, &st.c_base}) a->resize(n);
+  for (auto* a : {&st.v_wy, &st.v_wz, &st.w_wy, &st.w_wz, &st.c_wy, &st.c_wz}) a->resize(n);
+  std::vector<double>& cp = p.scratch;  // c_p per particle
+  cp.resize(n);
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (std::size_t i = 0; i < n; ++i) {
+    int cb, vb, wb;
+    double cwy, cwz, vwy, vwz, wwy, wwz;
+    stencils(g, p.y[i], p.z[i], cb, cwy, cwz, vb, vwy, vwz, wb, wwy, wwz);
+    st.c_base[i] = cb;
+    st.c_wy[i] = cwy;
+    st.c_wz[i] = cwz;
+    st.v_base[i] = vb;
+    st.v_wy[i] = vwy;
+    st.v_wz[i] = vwz;
+    st.w_base[i] = wb;
+    st.w_wy[i] = wwy;
+    st.w_wz[i] = wwz;
+    const double eps = interp(gas.eps, cb, cwy, cwz, oc);
+    const double gy = interp(gas.v, vb, vwy, vwz, ov);
+    const double gz = interp(gas.w, wb, wwy, wwz, ow);
+    const double sx = p.vx[i], sy = gy - p.vy[i], sz = gz - p.vz[i];
+    const double slip = std::sqrt(sx * sx + sy * sy + sz * sz);
+    const double r = p.radius[i];
+    const double vol = 4.0 / 3.0 * M_PI * r * r * r;
+    cp[i] = vol * drag_beta(gas.drag, eps, slip) / std::max(1.0 - eps, 1e-6);
+  }
+  {  // c_p and c_p u_p to the faces, per block, then summed in block order
+    const std::size_t nb = blocks_of(n), lv = gas.kv.size(), lw = gas.kw.size();
+    const std::size_t stride = 2 * lv + 2 * lw;
+    std::vector<double>& blk = gas.block_scratch;
+    blk.assign(nb * stride, 0.0);
+    const double inv_vc = 1.0 / vc;
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (std::size_t b = 0; b < nb; ++b) {
+      double* kv = blk.data() + b * stride;
+      double* mv = kv + lv;
+      double* kw = mv + lv;
+      double* mw = kw + lw;
+      for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
+        const double c = cp[i] * inv_vc;
+        spread(kv, st.v_base[i], st.v_wy[i], st.v_wz[i], ov, c);
+        spread(mv, st.v_base[i], st.v_wy[i], st.v_wz[i], ov, c * p.vy[i]);
+        spread(kw, st.w_base[i], st.w_wy[i], st.w_wz[i], ow, c);
+        spread(mw, st.w_base[i], st.w_wy[i], st.w_wz[i], ow, c * p.vz[i]);
+      }
+    }
+    std::vector<double>* outs[4] = {&gas.kv, &gas.mv, &gas.kw, &gas.mw};
+    const std::size_t offs[4] = {0, lv, 2 * lv, 2 * lv + lw};
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (std::size_t f = 0; f < stride; ++f) {
+      double s = 0;
+      for (std::size_t b = 0; b < nb; ++b) s += blk[b * stride + f];
+      const int a = f < lv ? 0 : (f < 2 * lv ? 1 : (f < 2 * lv + lw ? 2 : 3));
+      (*outs[a])[f - offs[a]] = s;
+    }
+  }
+
+  const auto t1 = Clock::now();
+
+  // --- Momentum predictor ---
+  // u' = u_hat - D grad P', per interior face; convection first-order upwind on the old field.
+  const std::vector<double>& e0 = gas.eps_old;
+  const std::vector<double>& e1 = gas.eps;
+  auto E0 = [&](int j, int k) { return e0[static_cast<std::size_t>(g.cell(j, k))]; };
+  auto E1 = [&](int j, int k) { return e1[static_cast<std::size_t>(g.cell(j, k))]; };
+  auto V = [&](int j, int k) { return gas.v[static_cast<std::size_t>(g.vface(j, k))]; };
+  auto W = [&](int j, int k) { return gas.w[static_cast<std::size_t>(g.wface(j, k))]; };
+  auto upwind = [](double flux, double a, double b) { return flux > 0 ? flux * a : flux * b; };
+  const double U = inlet_velocity;
+
+  std::vector<double> v_hat(gas.v.size(), 0.0), dv(gas.v.size(), 0.0);
+  std::vector<double> w_hat(gas.w.size(), 0.0), dw(gas.w.size(), 0.0);
+  for (int k = 0; k < nz; ++k)
+    for (int j = 1; j < ny; ++j) {  // interior y-faces (walls: v = 0)
+      const std::size_t f = static_cast<std::size_t>(g.vface(j, k));
+      const double ef0 = 0.5 * (E0(j - 1, k) + E0(j, k)), ef1 = 0.5 * (E1(j - 1, k) + E1(j, k));
+      // y-fluxes at the cell centres j-1 (west) and j (east) of this face's control volume.
+      const double fe = E0(j, k) * 0.5 * (V(j, k) + V(j + 1, k));
+      const double fw = E0(j - 1, k) * 0.5 * (V(j - 1, k) + V(j, k));
+      // z-fluxes at the corners (j dy, (k+1) dz) and (j dy, k dz).
+      double fn, vn_up, vn_dn, fs, vs_up, vs_dn;
+      if (k + 1 < nz) {
+        const double ec = 0.25 * (E0(j - 1, k) + E0(j, k) + E0(j - 1, k + 1) + E0(j, k + 1));
+        fn = ec * 0.5 * (W(j - 1, k + 1) + W(j, k + 1));
+        vn_up = V(j, k);
+        vn_dn = V(j, k + 1);
+      } else {  // outlet: zero gradient
+        fn = 0.5 * (E0(j - 1, k) * W(j - 1, k + 1) + E0(j, k) * W(j, k + 1));
+        vn_up = vn_dn = V(j, k);
+      }
+      if (k > 0) {
+        const double ec = 0.25 * (E0(j - 1, k - 1) + E0(j, k - 1) + E0(j - 1, k) + E0(j, k));
+        fs = ec * 0.5 * (W(j - 1, k) + W(j, k));
+        vs_up = V(j, k - 1);
+        vs_dn = V(j, k);
+      } else {  // inlet: gas enters with no y-velocity
+        fs = U;
+        vs_up = 0.0;
+        vs_dn = V(j, k);
+      }
+      const double conv =
+          (upwind(fe, V(j, k), V(j + 1, k)) - upwind(fw, V(j - 1, k), V(j, k))) / dy +
+          (upwind(fn, vn_up, vn_dn) - upwind(fs, vs_up, vs_dn)) / dz;
+      const double a = 1.0 / (ef1 / dt + gas.kv[f] / rho);
+      v_hat[f] = a * (ef0 * gas.v[f] / dt - conv + gas.mv[f] / rho);
+      dv[f] = a * ef1 / rho;
+    }
+  for (int k = 1; k <= nz; ++k)
+    for (int j = 0; j < ny; ++j) {  // interior z-faces and the outlet face (inlet: w = U/eps)
+      const std::size_t f = static_cast<std::size_t>(g.wface(j, k));
+      const bool top = k == nz;
+      const double ef0 = top ? E0(j, k - 1) : 0.5 * (E0(j, k - 1) + E0(j, k));
+      const double ef1 = top ? E1(j, k - 1) : 0.5 * (E1(j, k - 1) + E1(j, k));
+      // z-fluxes at the cell centres k-1 (south) and k (north).
+      const double fs = E0(j, k - 1) * 0.5 * (W(j, k - 1) + W(j, k));
+      const double fn = top ? E0(j, k - 1) * W(j, k) : E0(j, k) * 0.5 * (W(j, k) + W(j, k + 1));
+      const double wn_dn = top ? W(j, k) : W(j, k + 1);
+      // y-fluxes at the corners ((j+1) dy, k dz) and (j dy, k dz); zero through the walls.
+      const int kn = top ? k - 1 : k;
+      double fe = 0, fw = 0;
+      if (j + 1 < ny) {
+        const double ec = 0.25 * (E0(j, k - 1) + E0(j + 1, k - 1) + E0(j, kn) + E0(j + 1, kn));
+        fe = ec * 0.5 * (V(j + 1, k - 1) + V(j + 1, kn));
+      }
+      if (j > 0) {
+        const double ec = 0.25 * (E0(j - 1, k - 1) + E0(j, k - 1) + E0(j - 1, kn) + E0(j, kn));
+        fw = ec * 0.5 * (V(j, k - 1) + V(j, kn));
+      }
+      const double we_dn = j + 1 < ny ? W(j + 1, k) : W(j, k);
+      const double ww_up = j > 0 ? W(j - 1, k) : W(j, k);
+      const double conv = (upwind(fe, W(j, k), we_dn) - upwind(fw, ww_up, W(j, k))) / dy +
+                          (upwind(fn, W(j, k), wn_dn) - upwind(fs, W(j, k - 1), W(j, k))) / dz;
+      const double a = 1.0 / (ef1 / dt + gas.kw[f] / rho);
+      w_hat[f] = a * (ef0 * gas.w[f] / dt - conv + gas.mw[f] / rho);
+      dw[f] = a * ef1 / rho;
+    }
+
+  // --- Pressure equation and correction ---
+  // (sum a) P_C - sum a_nb P_nb = -(eps' - eps)/dt - div(eps' u_hat), a_f = eps'_f D_f / h^2.
+  PressureSolver& ps = gas.solver.get();
+  const int nc = g.cells();
+  ps.triplets.clear();
+  ps.rhs.resize(nc);
+  auto ev = [&](int j, int k) { return 0.5 * (E1(j - 1, k) + E1(j, k)); };  // y-face eps'
+  auto ew = [&](int j, int k) { return k == nz ? E1(j, k - 1) : 0.5 * (E1(j, k - 1) + E1(j, k)); };
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j) {
+      const int c = g.cell(j, k);
+      double diag = 0, div = 0;
+      if (j + 1 < ny) {  // east face (j+1)
+        const std::size_t f = static_cast<std::size_t>(g.vface(j + 1, k));
+        const double a = ev(j + 1, k) * dv[f] / (dy * dy);
+        diag += a;
+        ps.triplets.emplace_back(c, g.cell(j + 1, k), -a);
+        div += ev(j + 1, k) * v_hat[f] / dy;
+      }
+      if (j > 0) {  // west face (j)
+        const std::size_t f = static_cast<std::size_t>(g.vface(j, k));
+        const double a = ev(j, k) * dv[f] / (dy * dy);
+        diag += a;
+        ps.triplets.emplace_back(c, g.cell(j - 1, k), -a);
+        div -= ev(j, k) * v_hat[f] / dy;
+      }
+      {  // north face (k+1): interior, or the outlet with P = 0 half a cell above the centre
+        const std::size_t f = static_cast<std::size_t>(g.wface(j, k + 1));
+        if (k + 1 < nz) {
+          const double a = ew(j, k + 1) * dw[f] / (dz * dz);
+          diag += a;
+          ps.triplets.emplace_back(c, g.cell(j, k + 1), -a);
+        } else {
+          diag += ew(j, k + 1) * dw[f] / (0.5 * dz * dz);
+        }
+        div += ew(j, k + 1) * w_hat[f] / dz;
+      }
+      if (k > 0) {  // south face (k)
+        const std::size_t f = static_cast<std::size_t>(g.wface(j, k));
+        const double a = ew(j, k) * dw[f] / (dz * dz);
+        diag += a;
+        ps.triplets.emplace_back(c, g.cell(j, k - 1), -a);
+        div -= ew(j, k) * w_hat[f] / dz;
+      } else {  // inlet: fixed superficial flux U
+        div -= U / dz;
+      }
+      ps.triplets.emplace_back(c, c, diag);
+      ps.rhs[c] = -(E1(j, k) - E0(j, k)) / dt - div;
+    }
+  ps.matrix.resize(nc, nc);
+  ps.matrix.setFromTriplets(ps.triplets.begin(), ps.triplets.end());
+  if (!ps.analysed) {
+    ps.ldlt.analyzePattern(ps.matrix);
+    ps.analysed = true;
+  }
+  ps.ldlt.factorize(ps.matrix);
+  if (ps.ldlt.info() != Eigen::Success)
+    throw std::runtime_error(
+        "gas: the pressure matrix could not be factorised (NaN in the state?)");
+  ps.solution = ps.ldlt.solve(ps.rhs);
+  for (int c = 0; c < nc; ++c) gas.p[static_cast<std::size_t>(c)] = ps.solution[c];
+  auto P = [&](int j, int k) { return gas.p[static_cast<std::size_t>(g.cell(j, k))]; };
+
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j <= ny; ++j) {
+      const std::size_t f = static_cast<std::size_t>(g.vface(j, k));
+      gas.v[f] = (j == 0 || j == ny) ? 0.0 : v_hat[f] - dv[f] * (P(j, k) - P(j - 1, k)) / dy;
+    }
+  for (int j = 0; j < ny; ++j) {
+    gas.w[static_cast<std::size_t>(g.wface(j, 0))] = U / E1(j, 0);
+    for (int k = 1; k <= nz; ++k) {
+      const std::size_t f = static_cast<std::size_t>(g.wface(j, k));
+      gas.w[f] = k == nz ? w_hat[f] - dw[f] * (0.0 - P(j, k - 1)) / (0.5 * dz)
+                         : w_hat[f] - dw[f] * (P(j, k) - P(j, k - 1)) / dz;
+    }
+  }
+
+  const auto t2 = Clock::now();
+
+  // --- Force on the particles, diagnostics ---
+  // Pressure gradient at the faces: walls 0; outlet against P = 0 half a cell up; inlet against the
+  // pressure extrapolated to z = 0.
+  std::vector<double> gpy(gas.v.size(), 0.0), gpz(gas.w.size(), 0.0);
+  for (int k = 0; k < nz; ++k)
+    for (int j = 1; j < ny; ++j)
+      gpy[static_cast<std::size_t>(g.vface(j, k))] = (P(j, k) - P(j - 1, k)) / dy;
+  double p_inlet = 0;
+  for (int j = 0; j < ny; ++j) {
+    const double p_in = nz > 1 ? P(j, 0) + 0.5 * (P(j, 0) - P(j, 1)) : P(j, 0) * 2.0;
+    p_inlet += p_in;
+    gpz[static_cast<std::size_t>(g.wface(j, 0))] = (P(j, 0) - p_in) / (0.5 * dz);
+    for (int k = 1; k < nz; ++k)
+      gpz[static_cast<std::size_t>(g.wface(j, k))] = (P(j, k) - P(j, k - 1)) / dz;
+    gpz[static_cast<std::size_t>(g.wface(j, nz))] = (0.0 - P(j, nz - 1)) / (0.5 * dz);
+  }
+  if (p.ext_fx.size() != n) {
+    p.ext_fx.assign(n, 0.0);
+    p.ext_fy.assign(n, 0.0);
+    p.ext_fz.assign(n, 0.0);
+  }
+  double drag_y = 0, drag_z = 0;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : drag_y, drag_z)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double gy = interp(gas.v, st.v_base[i], st.v_wy[i], st.v_wz[i], ov);
+    const double gz = interp(gas.w, st.w_base[i], st.w_wy[i], st.w_wz[i], ow);
+    const double dpy = interp(gpy, st.v_base[i], st.v_wy[i], st.v_wz[i], ov);
+    const double dpz = interp(gpz, st.w_base[i], st.w_wy[i], st.w_wz[i], ow);
+    const double r = p.radius[i];
+    const double vol = 4.0 / 3.0 * M_PI * r * r * r;
+    const double fy = cp[i] * (gy - p.vy[i]), fz = cp[i] * (gz - p.vz[i]);
+    drag_y += fy;
+    drag_z += fz;
+    p.ext_fx[i] = -cp[i] * p.vx[i];  // the depth-averaged gas has no X velocity
+    p.ext_fy[i] = fy - vol * dpy;
+    p.ext_fz[i] = fz - vol * dpz;
+  }
+
+  GasStats& s = gas.stats;
+  s.inlet_velocity = U;
+  s.pressure_drop = p_inlet / ny;
+  s.drag_y = drag_y;
+  s.drag_z = drag_z;
+  double dgy = 0, dgz = 0, my = 0, mz = 0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j <= ny; ++j) {
+      const std::size_t f = static_cast<std::size_t>(g.vface(j, k));
+      dgy -= (gas.kv[f] * gas.v[f] - gas.mv[f]) * vc;
+      if (j > 0 && j < ny) my += rho * ev(j, k) * gas.v[f] * vc;
+    }
+  for (int k = 0; k <= nz; ++k)
+    for (int j = 0; j < ny; ++j) {
+      const std::size_t f = static_cast<std::size_t>(g.wface(j, k));
+      dgz -= (gas.kw[f] * gas.w[f] - gas.mw[f]) * vc;
+      if (k > 0 && k < nz) mz += rho * ew(j, k) * gas.w[f] * vc;
+    }
+  s.drag_on_gas_y = dgy;
+  s.drag_on_gas_z = dgz;
+  s.momentum_y = my;
+  s.momentum_z = mz;
+  // Continuity residual of the corrected field, per cell, times dt (dimensionless).
+  double res = 0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j) {
+      const double fe = j + 1 < ny ? ev(j + 1, k) * V(j + 1, k) : 0.0;
+      const double fw = j > 0 ? ev(j, k) * V(j, k) : 0.0;
+      const double fn = ew(j, k + 1) * W(j, k + 1);
+      const double fs = k > 0 ? ew(j, k) * W(j, k) : U;
+      const double r = (E1(j, k) - E0(j, k)) / dt + (fe - fw) / dy + (fn - fs) / dz;
+      res = std::max(res, std::fabs(r) * dt);
+    }
+  s.mass_residual = res;
+  ++s.steps;
+  const auto t3 = Clock::now();
+  s.coupling_seconds += std::chrono::duration<double>((t1 - t0) + (t3 - t2)).count();
+  s.solve_seconds += std::chrono::duration<double>(t2 - t1).count();
+}
+
+}  // namespace sim
