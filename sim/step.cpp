@@ -61,6 +61,24 @@ void check_particles(const State& s) {
   }
 }
 
+// The reference displacement of the list for the next step: the mean displacement of every 16th
+// particle (serial, a fixed order: the same for any thread count).
+void follow_common_motion(State& s) {
+  const Particles& p = s.particles;
+  NeighborList& nl = s.neighbors;
+  double sx = 0, sy = 0, sz = 0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < p.size(); i += 16, ++count) {
+    sx += p.x[i] - nl.x0[i];
+    sy += p.y[i] - nl.y0[i];
+    sz += p.z[i] - nl.z0[i];
+  }
+  if (count == 0) return;
+  nl.shift_x = sx / static_cast<double>(count);
+  nl.shift_y = sy / static_cast<double>(count);
+  nl.shift_z = sz / static_cast<double>(count);
+}
+
 void advance_gas(State& s) {
   if (!s.inlet.schedule.empty())
     s.controls.inlet_velocity = inlet_velocity(s.inlet, s.time - s.gas_time0);
@@ -185,6 +203,8 @@ void step(State& s) {
     auto t2 = Clock::now();
     s.timers.neighbors += std::chrono::duration<double>(t2 - t1).count();
     t1 = t2;
+  } else {
+    follow_common_motion(s);
   }
   s.contact_stats = compute_pair_forces(s.particles, s.neighbors, s.law, s.dt, s.threads);
   auto t3 = Clock::now();

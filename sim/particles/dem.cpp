@@ -284,7 +284,8 @@ DriftResult kick_drift(Particles& p, const NeighborList& nl, const Box& box, dou
         x > -r && x < box.lx + r && y > -r && y < box.ly + r && z > -r && z < box.lz + r;
     bad |= inside ? 0 : 1;
     if (have_ref) {
-      const double dx = x - nl.x0[i], dy = y - nl.y0[i], dz = z - nl.z0[i];
+      const double dx = x - nl.x0[i] - nl.shift_x, dy = y - nl.y0[i] - nl.shift_y,
+                   dz = z - nl.z0[i] - nl.shift_z;
       max_d2 = std::max(max_d2, dx * dx + dy * dy + dz * dz);
     } else {
       max_d2 = 1e300;

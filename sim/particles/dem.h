@@ -32,7 +32,7 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
                             ContactStats& stats);
 
 struct DriftResult {
-  double max_displacement2 = 0;  // largest squared displacement since the last list build, m^2
+  double max_displacement2 = 0;  // largest |displacement since the list build - nl.shift|^2, m^2
   bool out_of_box = false;       // a particle left the box (or a coordinate became NaN)
 };
 

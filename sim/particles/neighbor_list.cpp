@@ -208,6 +208,7 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
   nl.y0 = p.y;
   nl.z0 = p.z;
   nl.skin = skin;
+  nl.shift_x = nl.shift_y = nl.shift_z = 0;
   ++nl.builds;
 }
 

@@ -41,6 +41,10 @@ struct NeighborList {
   std::vector<std::uint32_t> in_pair;   // ... their pair indices, ascending
   std::vector<double> x0, y0, z0;       // positions at the last build, m
   double skin = 0;                      // skin of the current list, m
+  // Reference displacement: pairs stay valid while every particle's displacement since the build
+  // differs from it by less than skin/2 (|d_i - d_j| <= |d_i - s| + |d_j - s|, any s). Following
+  // the bed's common motion (a rising plug, a sloshing bed) saves rebuilds; walls need no list.
+  double shift_x = 0, shift_y = 0, shift_z = 0;  // m
   std::int64_t builds = 0;              // number of builds so far, -
   NeighborScratch scratch;              // rebuild workspace (not state)
 
