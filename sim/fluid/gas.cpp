@@ -137,62 +137,111 @@ void stencils(const GasGrid& g, double y, double z, int& cb, double& cwy, double
 
 namespace {
 
-// Deposits are summed per block of kBlock particles into the block's own grid, then the blocks are
-// added in block order: parallel, and the same bits for any thread count.
+// Deposits are summed per block of kBlock particles into the block's own band of grid rows (the
+// DEM keeps particles sorted by cell, z slowest, so a block covers a few rows), then each row adds
+// the bands that cover it in block order: parallel, and the same bits for any thread count.
 constexpr std::size_t kBlock = 1024;
 
 std::size_t blocks_of(std::size_t n) { return (n + kBlock - 1) / kBlock; }
 
-// Sum the per-block grids (block b at [b * len, (b+1) * len)) into out, in block order.
-void reduce_blocks(const std::vector<double>& blocks, std::size_t nb, std::vector<double>& out,
-                   int threads) {
-  const std::size_t len = out.size();
-  const double* src = blocks.data();
-  double* dst = out.data();
+// Rows [k0, k1] (0..nz, covering cells, y-face rows and z-face rows) touched by each block.
+void block_bands(const GasGrid& g, const Particles& p, std::vector<int>& k0, std::vector<int>& k1,
+                 int threads) {
+  const std::size_t n = p.size(), nb = blocks_of(n);
+  k0.resize(nb);
+  k1.resize(nb);
 #pragma omp parallel for schedule(static) num_threads(threads)
-  for (std::size_t c = 0; c < len; ++c) {
-    double s = 0;
-    for (std::size_t b = 0; b < nb; ++b) s += src[b * len + c];
-    dst[c] = s;
+  for (std::size_t b = 0; b < nb; ++b) {
+    double lo = 1e300, hi = -1e300;
+    for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
+      lo = std::min(lo, p.z[i] - p.radius[i]);
+      hi = std::max(hi, p.z[i] + p.radius[i]);
+    }
+    k0[b] = std::clamp(static_cast<int>(std::floor(lo / g.dz)) - 1, 0, g.nz);
+    k1[b] = std::clamp(static_cast<int>(std::floor(hi / g.dz)) + 1, 0, g.nz);
   }
 }
 
-void deposit_particle(const GasGrid& g, double y, double z, double r, double* solid) {
+// Start of each block's band in a buffer with row_len values per row.
+std::size_t band_offsets(const std::vector<int>& k0, const std::vector<int>& k1,
+                         std::size_t row_len, std::vector<std::size_t>& start) {
+  start.resize(k0.size() + 1);
+  start[0] = 0;
+  for (std::size_t b = 0; b < k0.size(); ++b)
+    start[b + 1] = start[b] + static_cast<std::size_t>(k1[b] - k0[b] + 1) * row_len;
+  return start.back();
+}
+
+// out[row k, column q] (row length row_len) = sum over the blocks covering k, in block order, of
+// band[b][(k - k0[b]) * row_len + column_offset + q], for rows 0..rows-1 and q < cols.
+void reduce_bands(const std::vector<double>& band, const std::vector<std::size_t>& start,
+                  const std::vector<int>& k0, const std::vector<int>& k1, std::size_t row_len,
+                  std::size_t column_offset, std::size_t cols, int rows, double* out, int threads) {
+  const std::size_t nb = k0.size();
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (int k = 0; k < rows; ++k) {
+    double* dst = out + static_cast<std::size_t>(k) * cols;
+    for (std::size_t q = 0; q < cols; ++q) dst[q] = 0.0;
+    for (std::size_t b = 0; b < nb; ++b) {
+      if (k < k0[b] || k > k1[b]) continue;
+      const double* src =
+          band.data() + start[b] + static_cast<std::size_t>(k - k0[b]) * row_len + column_offset;
+      for (std::size_t q = 0; q < cols; ++q) dst[q] += src[q];
+    }
+  }
+}
+
+void deposit_particle(const GasGrid& g, double y, double z, double r, double* solid, int off) {
   const double vol = 4.0 / 3.0 * M_PI * r * r * r;
-  // Cells the sphere overlaps in each direction; the outermost cells take what lies beyond the
-  // walls, so the volume is conserved exactly.
-  const int j0 = std::clamp(static_cast<int>(std::floor((y - r) / g.dy)), 0, g.ny - 1);
-  const int j1 = std::clamp(static_cast<int>(std::floor((y + r) / g.dy)), 0, g.ny - 1);
-  const int k0 = std::clamp(static_cast<int>(std::floor((z - r) / g.dz)), 0, g.nz - 1);
-  const int k1 = std::clamp(static_cast<int>(std::floor((z + r) / g.dz)), 0, g.nz - 1);
+  // Cells the sphere overlaps in each direction (at most 8); the outermost of them take what lies
+  // beyond (walls included), so the volume is conserved exactly. The fraction in cell j is
+  // F(face j+1) - F(face j), F the sphere's volume fraction below a plane, 0 and 1 at the ends.
+  const double inv_dy = 1.0 / g.dy, inv_dz = 1.0 / g.dz;
+  const int j0 = std::clamp(static_cast<int>(std::floor((y - r) * inv_dy)), 0, g.ny - 1);
+  const int j1 =
+      std::min(std::clamp(static_cast<int>(std::floor((y + r) * inv_dy)), 0, g.ny - 1), j0 + 7);
+  const int k0 = std::clamp(static_cast<int>(std::floor((z - r) * inv_dz)), 0, g.nz - 1);
+  const int k1 =
+      std::min(std::clamp(static_cast<int>(std::floor((z + r) * inv_dz)), 0, g.nz - 1), k0 + 7);
   double fy[8], fz[8];
-  const int ny_span = std::min(j1 - j0, 7), nz_span = std::min(k1 - k0, 7);
-  for (int j = j0; j <= j0 + ny_span; ++j) {
-    const double lo = j == 0 ? -1e300 : j * g.dy - y;
-    const double hi = j == g.ny - 1 || j == j0 + ny_span ? 1e300 : (j + 1) * g.dy - y;
-    fy[j - j0] = sphere_below(hi, r) - sphere_below(lo, r);
+  double below = 0;
+  for (int j = j0; j < j1; ++j) {
+    const double f = sphere_below((j + 1) * g.dy - y, r);
+    fy[j - j0] = f - below;
+    below = f;
   }
-  for (int k = k0; k <= k0 + nz_span; ++k) {
-    const double lo = k == 0 ? -1e300 : k * g.dz - z;
-    const double hi = k == g.nz - 1 || k == k0 + nz_span ? 1e300 : (k + 1) * g.dz - z;
-    fz[k - k0] = sphere_below(hi, r) - sphere_below(lo, r);
+  fy[j1 - j0] = 1.0 - below;
+  below = 0;
+  for (int k = k0; k < k1; ++k) {
+    const double f = sphere_below((k + 1) * g.dz - z, r);
+    fz[k - k0] = f - below;
+    below = f;
   }
-  for (int k = k0; k <= k0 + nz_span; ++k)
-    for (int j = j0; j <= j0 + ny_span; ++j) solid[g.cell(j, k)] += vol * fy[j - j0] * fz[k - k0];
+  fz[k1 - k0] = 1.0 - below;
+  for (int k = k0; k <= k1; ++k) {
+    double* row = solid + (g.cell(0, k) - off);
+    const double vz = vol * fz[k - k0];
+    for (int j = j0; j <= j1; ++j) row[j] += vz * fy[j - j0];
+  }
 }
 
 void deposit_all(GasState& gas, const Particles& p, int threads) {
   const GasGrid& g = gas.grid;
-  const std::size_t n = p.size(), nb = blocks_of(n), len = gas.solid.size();
+  const std::size_t n = p.size(), nb = blocks_of(n);
+  const auto row = static_cast<std::size_t>(g.ny);
+  block_bands(g, p, gas.band_k0, gas.band_k1, threads);
+  const std::size_t total = band_offsets(gas.band_k0, gas.band_k1, row, gas.band_start);
   std::vector<double>& blk = gas.block_scratch;
-  blk.assign(nb * len, 0.0);
+  blk.assign(total, 0.0);
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t b = 0; b < nb; ++b) {
-    double* solid = blk.data() + b * len;
+    double* solid = blk.data() + gas.band_start[b];
+    const int off = gas.band_k0[b] * g.ny;
     for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i)
-      deposit_particle(g, p.y[i], p.z[i], p.radius[i], solid);
+      deposit_particle(g, p.y[i], p.z[i], p.radius[i], solid, off);
   }
-  reduce_blocks(blk, nb, gas.solid, threads);
+  reduce_bands(blk, gas.band_start, gas.band_k0, gas.band_k1, row, 0, row, g.nz, gas.solid.data(),
+               threads);
 }
 
 void update_eps(GasState& gas);
@@ -289,35 +338,50 @@ void gas_step(GasState& gas, Particles& p, double dt, double inlet_velocity, int
     const double vol = 4.0 / 3.0 * M_PI * r * r * r;
     cp[i] = vol * drag_beta(gas.drag, eps, slip) / std::max(1.0 - eps, 1e-6);
   }
-  {  // c_p and c_p u_p to the faces, per block, then summed in block order
-    const std::size_t nb = blocks_of(n), lv = gas.kv.size(), lw = gas.kw.size();
-    const std::size_t stride = 2 * lv + 2 * lw;
+  {  // c_p and c_p u_p to the faces, per block band, then summed in block order
+    const std::size_t nb = blocks_of(n);
+    const auto nv = static_cast<std::size_t>(ny + 1), nw = static_cast<std::size_t>(ny);
+    const std::size_t row = 2 * nv + 2 * nw;  // kv | mv | kw | mw per row
+    const std::size_t total = band_offsets(gas.band_k0, gas.band_k1, row, gas.band_start);
     std::vector<double>& blk = gas.block_scratch;
-    blk.assign(nb * stride, 0.0);
+    blk.assign(total, 0.0);
     const double inv_vc = 1.0 / vc;
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (std::size_t b = 0; b < nb; ++b) {
-      double* kv = blk.data() + b * stride;
-      double* mv = kv + lv;
-      double* kw = mv + lv;
-      double* mw = kw + lw;
+      const int k0 = gas.band_k0[b], rows = gas.band_k1[b] - k0 + 1;
+      // The band holds rows k0.. of each quantity as [row][kv | mv | kw | mw]; spread() indexes by
+      // global face number, so scatter through a row-major local copy per quantity.
+      double* base = blk.data() + gas.band_start[b];
+      std::vector<double> kv(static_cast<std::size_t>(rows) * nv, 0.0), mv(kv.size(), 0.0);
+      std::vector<double> kw(static_cast<std::size_t>(rows) * nw, 0.0), mw(kw.size(), 0.0);
+      const int ov_off = k0 * (ny + 1), ow_off = k0 * ny;
       for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
         const double c = cp[i] * inv_vc;
-        spread(kv, st.v_base[i], st.v_wy[i], st.v_wz[i], ov, c);
-        spread(mv, st.v_base[i], st.v_wy[i], st.v_wz[i], ov, c * p.vy[i]);
-        spread(kw, st.w_base[i], st.w_wy[i], st.w_wz[i], ow, c);
-        spread(mw, st.w_base[i], st.w_wy[i], st.w_wz[i], ow, c * p.vz[i]);
+        spread(kv.data(), st.v_base[i] - ov_off, st.v_wy[i], st.v_wz[i], ov, c);
+        spread(mv.data(), st.v_base[i] - ov_off, st.v_wy[i], st.v_wz[i], ov, c * p.vy[i]);
+        spread(kw.data(), st.w_base[i] - ow_off, st.w_wy[i], st.w_wz[i], ow, c);
+        spread(mw.data(), st.w_base[i] - ow_off, st.w_wy[i], st.w_wz[i], ow, c * p.vz[i]);
+      }
+      for (int r = 0; r < rows; ++r) {
+        double* dst = base + static_cast<std::size_t>(r) * row;
+        const auto rv = static_cast<std::size_t>(r) * nv, rw = static_cast<std::size_t>(r) * nw;
+        std::copy(kv.begin() + static_cast<std::ptrdiff_t>(rv),
+                  kv.begin() + static_cast<std::ptrdiff_t>(rv + nv), dst);
+        std::copy(mv.begin() + static_cast<std::ptrdiff_t>(rv),
+                  mv.begin() + static_cast<std::ptrdiff_t>(rv + nv), dst + nv);
+        std::copy(kw.begin() + static_cast<std::ptrdiff_t>(rw),
+                  kw.begin() + static_cast<std::ptrdiff_t>(rw + nw), dst + 2 * nv);
+        std::copy(mw.begin() + static_cast<std::ptrdiff_t>(rw),
+                  mw.begin() + static_cast<std::ptrdiff_t>(rw + nw), dst + 2 * nv + nw);
       }
     }
-    std::vector<double>* outs[4] = {&gas.kv, &gas.mv, &gas.kw, &gas.mw};
-    const std::size_t offs[4] = {0, lv, 2 * lv, 2 * lv + lw};
-#pragma omp parallel for schedule(static) num_threads(threads)
-    for (std::size_t f = 0; f < stride; ++f) {
-      double s = 0;
-      for (std::size_t b = 0; b < nb; ++b) s += blk[b * stride + f];
-      const int a = f < lv ? 0 : (f < 2 * lv ? 1 : (f < 2 * lv + lw ? 2 : 3));
-      (*outs[a])[f - offs[a]] = s;
-    }
+    const auto& s = gas.band_start;
+    const auto& b0 = gas.band_k0;
+    const auto& b1 = gas.band_k1;
+    reduce_bands(blk, s, b0, b1, row, 0, nv, nz, gas.kv.data(), threads);
+    reduce_bands(blk, s, b0, b1, row, nv, nv, nz, gas.mv.data(), threads);
+    reduce_bands(blk, s, b0, b1, row, 2 * nv, nw, nz + 1, gas.kw.data(), threads);
+    reduce_bands(blk, s, b0, b1, row, 2 * nv + nw, nw, nz + 1, gas.mw.data(), threads);
   }
 
   const auto t1 = Clock::now();
