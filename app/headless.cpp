@@ -35,6 +35,7 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
   sim::State state = sim::make_state(setup);
   const double n = static_cast<double>(setup.particles.count);
   int exit_code = 0;
+  std::shared_ptr<const sim::Snapshot> last_good;  // taken at every output time
   std::int64_t run_steps = 0;
   double run_wall = 0;
   try {
@@ -71,8 +72,9 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
       sim::step(state);
       ++run_steps;
       if (k % out_every == 0 || k == total) {
-        csv << "run," << sim::diagnostics_csv_row(sim::compute_diagnostics(state)) << '\n'
-            << std::flush;
+        last_good = sim::take_snapshot(state);
+        csv << "run," << sim::diagnostics_csv_row(last_good->diagnostics) << '\n' << std::flush;
+        if (state.gas_on) write_gas_csv(options.out_dir / "gas_final.csv", state.gas);
         run_wall = std::chrono::duration<double>(Clock::now() - run0).count();
         run_line.update(state.time - t0,
                         run_wall > 0 ? n * static_cast<double>(run_steps) / run_wall : 0);
@@ -87,9 +89,28 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
     summary["status"] = "blow_up";
     summary["error"] = e.what();
     exit_code = 3;
+    if (last_good) {
+      write_particles_csv(options.out_dir / "particles_last_good.csv", *last_good);
+      summary["last_good_time"] = last_good->time;
+      std::fprintf(stderr, "kept the last good state (t = %.4f s) in %s\n", last_good->time,
+                   (options.out_dir / "particles_last_good.csv").c_str());
+    }
   }
   const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
   summary["steps"] = state.step;
+  {  // particles outside the column or not finite at the end (0 unless the run blew up)
+    const sim::Particles& p = state.particles;
+    std::size_t lost = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double r = p.radius[i];
+      const bool inside = p.x[i] > -r && p.x[i] < state.box.lx + r && p.y[i] > -r &&
+                          p.y[i] < state.box.ly + r && p.z[i] > -r && p.z[i] < state.box.lz + r &&
+                          std::isfinite(p.vx[i] + p.vy[i] + p.vz[i]);
+      lost += inside ? 0 : 1;
+    }
+    summary["lost_particles"] = lost;
+    summary["finite"] = lost == 0 && std::isfinite(sim::compute_diagnostics(state).kinetic_energy);
+  }
   summary["run_steps"] = run_steps;
   summary["simulated_time"] = state.time;
   summary["wall_seconds"] = wall;

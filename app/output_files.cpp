@@ -1,5 +1,6 @@
 #include "app/output_files.h"
 
+#include "sim/fluid/gas.h"
 #include "sim/snapshot.h"
 
 #include <cstdio>
@@ -31,6 +32,25 @@ void write_particles_csv(const std::filesystem::path& path, const sim::Snapshot&
                                   s.wx[k], s.wy[k], s.wz[k], s.radius[k]);
     text.append(line, static_cast<std::size_t>(len));
   }
+  write_file_atomic(path, text);
+}
+
+void write_gas_csv(const std::filesystem::path& path, const sim::GasState& gas) {
+  const sim::GasGrid& g = gas.grid;
+  std::string text = "j,k,y,z,eps,p,vy,vz\n";
+  char line[256];
+  for (int k = 0; k < g.nz; ++k)
+    for (int j = 0; j < g.ny; ++j) {
+      const auto c = static_cast<std::size_t>(g.cell(j, k));
+      const double vy = 0.5 * (gas.v[static_cast<std::size_t>(g.vface(j, k))] +
+                               gas.v[static_cast<std::size_t>(g.vface(j + 1, k))]);
+      const double vz = 0.5 * (gas.w[static_cast<std::size_t>(g.wface(j, k))] +
+                               gas.w[static_cast<std::size_t>(g.wface(j, k + 1))]);
+      const int len = std::snprintf(line, sizeof line, "%d,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", j,
+                                    k, (j + 0.5) * g.dy, (k + 0.5) * g.dz, gas.eps[c], gas.p[c],
+                                    vy, vz);
+      text.append(line, static_cast<std::size_t>(len));
+    }
   write_file_atomic(path, text);
 }
 

@@ -7,12 +7,16 @@
 
 namespace sim {
 struct Snapshot;
+struct GasState;
 }
 
 namespace app {
 
 // The particles of a snapshot as CSV (id order): id,group,x,y,z,vx,vy,vz,wx,wy,wz,radius. Atomic.
 void write_particles_csv(const std::filesystem::path& path, const sim::Snapshot& snap);
+
+// The gas cells as CSV: j,k,y,z,eps,p,vy,vz (cell centres; velocities averaged from the faces).
+void write_gas_csv(const std::filesystem::path& path, const sim::GasState& gas);
 
 // Write text to path via a temporary file and rename, so a killed run never leaves half a file.
 void write_file_atomic(const std::filesystem::path& path, const std::string& text);
