@@ -102,11 +102,9 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
     const sim::Particles& p = state.particles;
     std::size_t lost = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {
-      const double r = p.radius[i];
-      const bool inside = p.x[i] > -r && p.x[i] < state.box.lx + r && p.y[i] > -r &&
-                          p.y[i] < state.box.ly + r && p.z[i] > -r && p.z[i] < state.box.lz + r &&
-                          std::isfinite(p.vx[i] + p.vy[i] + p.vz[i]);
-      lost += inside ? 0 : 1;
+      const bool ok = sim::inside(state.box, p.x[i], p.y[i], p.z[i], p.radius[i]) &&
+                      std::isfinite(p.vx[i] + p.vy[i] + p.vz[i]);
+      lost += ok ? 0 : 1;
     }
     summary["lost_particles"] = lost;
     summary["finite"] = lost == 0 && std::isfinite(sim::compute_diagnostics(state).kinetic_energy);

@@ -46,9 +46,9 @@ void write_gas_csv(const std::filesystem::path& path, const sim::GasState& gas) 
                                gas.v[static_cast<std::size_t>(g.vface(j + 1, k))]);
       const double vz = 0.5 * (gas.w[static_cast<std::size_t>(g.wface(j, k))] +
                                gas.w[static_cast<std::size_t>(g.wface(j, k + 1))]);
-      const int len = std::snprintf(line, sizeof line, "%d,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", j,
-                                    k, (j + 0.5) * g.dy, (k + 0.5) * g.dz, gas.eps[c], gas.p[c],
-                                    vy, vz);
+      const int len =
+          std::snprintf(line, sizeof line, "%d,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", j, k,
+                        (j + 0.5) * g.dy, (k + 0.5) * g.dz, gas.eps[c], gas.p[c], vy, vz);
       text.append(line, static_cast<std::size_t>(len));
     }
   write_file_atomic(path, text);

@@ -8,22 +8,8 @@ usage: plot_bed.py particles.csv out.png --angle 30 [--width 0.15 --height 0.5 -
 import argparse
 import csv
 import math
-import struct
-import zlib
 
-COLOURS = [(230, 159, 0), (86, 180, 233), (0, 158, 115), (240, 228, 66)]  # Okabe-Ito, as render/
-
-
-def write_png(path, w, h, rows):
-    raw = b"".join(b"\x00" + bytes(r) for r in rows)
-    def chunk(tag, data):
-        c = struct.pack(">I", len(data)) + tag + data
-        return c + struct.pack(">I", zlib.crc32(tag + data) & 0xFFFFFFFF)
-    with open(path, "wb") as f:
-        f.write(b"\x89PNG\r\n\x1a\n")
-        f.write(chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0)))
-        f.write(chunk(b"IDAT", zlib.compress(raw, 9)))
-        f.write(chunk(b"IEND", b""))
+from pngimage import GROUP_COLOURS as COLOURS, Canvas
 
 
 def main():
@@ -47,7 +33,7 @@ def main():
     ymax = max(p[1] for p in corners) + 0.01
     k = a.px_per_m
     W, H = int((xmax - xmin) * k), int((ymax - ymin) * k)
-    img = [[255, 255, 255] * W for _ in range(H)]
+    img = Canvas(W, H)
     depth = []
     with open(a.csv) as f:
         for r in csv.DictReader(f):
@@ -60,15 +46,7 @@ def main():
         cx, cy, rp = (u - xmin) * k, (ymax - v) * k, rad * k
         col = COLOURS[g % len(COLOURS)]
         shade = 0.75 + 0.25 * (1 - x / 0.02)
-        for py in range(max(0, int(cy - rp)), min(H, int(cy + rp) + 1)):
-            dy = py + 0.5 - cy
-            half = rp * rp - dy * dy
-            if half < 0:
-                continue
-            half = math.sqrt(half)
-            row = img[py]
-            for px in range(max(0, int(cx - half)), min(W, int(cx + half) + 1)):
-                row[3 * px:3 * px + 3] = [int(ch * shade) for ch in col]
+        img.disc(cx, cy, rp, [int(ch * shade) for ch in col])
     # Column outline.
     for i in range(4):
         (x0, y0), (x1, y1) = corners[i], corners[(i + 1) % 4]
@@ -77,9 +55,8 @@ def main():
             px = int((x0 + (x1 - x0) * t / n - xmin) * k)
             py = int((ymax - (y0 + (y1 - y0) * t / n)) * k)
             for ox in (0, 1):
-                if 0 <= px + ox < W and 0 <= py < H:
-                    img[py][3 * (px + ox):3 * (px + ox) + 3] = [40, 40, 40]
-    write_png(a.png, W, H, img)
+                img.put(px + ox, py, (40, 40, 40))
+    img.save(a.png)
 
 
 if __name__ == "__main__":

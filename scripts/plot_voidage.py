@@ -8,11 +8,9 @@ usage: plot_voidage.py particles.csv gas.csv out.png [--width 0.15 --height 0.8 
 """
 import argparse
 import csv
-import math
-import struct
-import zlib
 
-COLOURS = [(230, 159, 0), (86, 180, 233), (0, 158, 115), (240, 228, 66)]
+from pngimage import GROUP_COLOURS as COLOURS, Canvas
+
 VIRIDIS = [(68, 1, 84), (58, 82, 139), (32, 144, 140), (94, 201, 98), (253, 231, 37)]
 
 
@@ -21,18 +19,6 @@ def viridis(t):
     i = min(int(t), len(VIRIDIS) - 2)
     w = t - i
     return tuple(int(VIRIDIS[i][c] * (1 - w) + VIRIDIS[i + 1][c] * w) for c in range(3))
-
-
-def write_png(path, w, h, rows):
-    raw = b"".join(b"\x00" + bytes(r) for r in rows)
-    def chunk(tag, data):
-        c = struct.pack(">I", len(data)) + tag + data
-        return c + struct.pack(">I", zlib.crc32(tag + data) & 0xFFFFFFFF)
-    with open(path, "wb") as f:
-        f.write(b"\x89PNG\r\n\x1a\n")
-        f.write(chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0)))
-        f.write(chunk(b"IDAT", zlib.compress(raw, 9)))
-        f.write(chunk(b"IEND", b""))
 
 
 def main():
@@ -47,11 +33,8 @@ def main():
     k = a.px_per_m
     pw, ph, gap = int(a.width * k), int(a.height * k), 20
     W, H = 2 * pw + 3 * gap, ph + 2 * gap
-    img = [[255, 255, 255] * W for _ in range(H)]
-
-    def put(px, py, col):
-        if 0 <= px < W and 0 <= py < H:
-            img[py][3 * px:3 * px + 3] = list(col)
+    img = Canvas(W, H)
+    put = img.put
 
     # Panel 1: particles, far ones first.
     parts = []
@@ -66,13 +49,7 @@ def main():
         cx, cy, rp = ox + y * k, oy + (a.height - z) * k, max(rad * k, 0.8)
         col = COLOURS[g % len(COLOURS)]
         shade = 0.75 + 0.25 * (1 - x / 0.02)
-        for py in range(int(cy - rp), int(cy + rp) + 1):
-            dy = py + 0.5 - cy
-            if rp * rp - dy * dy < 0:
-                continue
-            half = math.sqrt(rp * rp - dy * dy)
-            for px in range(int(cx - half), int(cx + half) + 1):
-                put(px, py, [int(ch * shade) for ch in col])
+        img.disc(cx, cy, rp, [int(ch * shade) for ch in col])
     # Panel 2: void fraction per cell.
     cells = {}
     with open(a.gas) as f:
@@ -109,7 +86,7 @@ def main():
         for py in range(gap, gap + ph):
             put(ox_, py, (40, 40, 40))
             put(ox_ + pw - 1, py, (40, 40, 40))
-    write_png(a.png, W, H, img)
+    img.save(a.png)
 
 
 if __name__ == "__main__":

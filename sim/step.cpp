@@ -1,5 +1,7 @@
 #include "sim/step.h"
 
+#include "sim/random.h"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -17,23 +19,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// SplitMix64-seeded xorshift-free generator with a portable double in [0, 1): std's distributions
-// are implementation-defined, this is the same on every platform.
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : s_(seed ^ 0x9e3779b97f4a7c15ULL) {}
-  std::uint64_t next() {
-    std::uint64_t z = (s_ += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-
- private:
-  std::uint64_t s_;
-};
-
 void rebuild(State& s) {
   rebuild_neighbor_list(s.particles, s.neighbors, s.box, s.skin, s.threads);
 }
@@ -49,10 +34,7 @@ void rebuild(State& s) {
 void check_particles(const State& s) {
   const Particles& p = s.particles;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const double r = p.radius[i];
-    const bool inside = p.x[i] > -r && p.x[i] < s.box.lx + r && p.y[i] > -r &&
-                        p.y[i] < s.box.ly + r && p.z[i] > -r && p.z[i] < s.box.lz + r;
-    if (!inside) {
+    if (!inside(s.box, p.x[i], p.y[i], p.z[i], p.radius[i])) {
       std::ostringstream os;
       os << "particle " << p.id[i] << " is at (" << p.x[i] << ", " << p.y[i] << ", " << p.z[i]
          << ") m, outside the column";

@@ -279,10 +279,7 @@ DriftResult kick_drift(Particles& p, const NeighborList& nl, const Box& box, dou
     p.y[i] = y;
     p.z[i] = z;
     // Inside the box up to one radius (contacts push back); NaN fails every comparison.
-    const double r = p.radius[i];
-    const bool inside =
-        x > -r && x < box.lx + r && y > -r && y < box.ly + r && z > -r && z < box.lz + r;
-    bad |= inside ? 0 : 1;
+    bad |= inside(box, x, y, z, p.radius[i]) ? 0 : 1;
     if (have_ref) {
       const double dx = x - nl.x0[i] - nl.shift_x, dy = y - nl.y0[i] - nl.shift_y,
                    dz = z - nl.z0[i] - nl.shift_z;

@@ -19,6 +19,12 @@ struct Box {
          lz = 0;  // the column: 0<=x<=lx (depth D), 0<=y<=ly (width W), 0<=z<=lz (H)
 };
 
+// Inside the box up to one radius (further out, a wall contact would overlap by more than half a
+// diameter); false for NaN coordinates.
+inline bool inside(const Box& b, double x, double y, double z, double r) {
+  return x > -r && x < b.lx + r && y > -r && y < b.ly + r && z > -r && z < b.lz + r;
+}
+
 // Work arrays of a rebuild, kept between rebuilds so that no rebuild allocates (and page-faults).
 struct NeighborScratch {
   std::vector<int> cell, sorted_cell;
@@ -45,8 +51,8 @@ struct NeighborList {
   // differs from it by less than skin/2 (|d_i - d_j| <= |d_i - s| + |d_j - s|, any s). Following
   // the bed's common motion (a rising plug, a sloshing bed) saves rebuilds; walls need no list.
   double shift_x = 0, shift_y = 0, shift_z = 0;  // m
-  std::int64_t builds = 0;              // number of builds so far, -
-  NeighborScratch scratch;              // rebuild workspace (not state)
+  std::int64_t builds = 0;                       // number of builds so far, -
+  NeighborScratch scratch;                       // rebuild workspace (not state)
 
   std::size_t pairs() const { return partner.size(); }
 };

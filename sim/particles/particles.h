@@ -14,13 +14,13 @@ struct Particles {
   std::vector<double> wx, wy, wz;  // angular velocity, rad/s
   std::vector<double> fx, fy,
       fz;  // total force at the current positions (contacts + gravity + ...), N
-  std::vector<double> tx, ty, tz;   // contact torque, N m
-  std::vector<double> radius;       // m
-  std::vector<double> inv_mass;     // 1/kg
-  std::vector<double> inv_inertia;  // 1/(kg m^2), I = 2/5 m r^2
+  std::vector<double> tx, ty, tz;              // contact torque, N m
+  std::vector<double> radius;                  // m
+  std::vector<double> inv_mass;                // 1/kg
+  std::vector<double> inv_inertia;             // 1/(kg m^2), I = 2/5 m r^2
   std::vector<double> ext_fx, ext_fy, ext_fz;  // gas force (drag + pressure), N; empty: no gas
-  std::vector<std::int32_t> group;  // tracer group, -
-  std::vector<std::int64_t> id;     // stable identity 0..N-1 (index order changes on reordering)
+  std::vector<std::int32_t> group;             // tracer group, -
+  std::vector<std::int64_t> id;  // stable identity 0..N-1 (index order changes on reordering)
   // Tangential spring history against the six walls (x0, x1, y0, y1, z0, z1), 3 components each,
   // and a bit per wall telling which of them hold history.
   std::vector<double> wall_history;      // 18 per particle, m

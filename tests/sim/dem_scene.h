@@ -4,6 +4,7 @@
 #pragma once
 
 #include "sim/case.h"
+#include "sim/random.h"
 #include "sim/state.h"
 #include "sim/step.h"
 
@@ -15,6 +16,16 @@
 #include <vector>
 
 namespace fbtest {
+
+// Portable uniform [0, 1) for test scenes (sim::Random started at the raw seed).
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed) : r_(seed ^ 0x9e3779b97f4a7c15ULL) {}
+  double uniform() { return r_.uniform(); }
+
+ private:
+  sim::Random r_;
+};
 
 // Defaults of model.md section 4 (d = 4 mm, rho = 2700, k_n = 800, nu = 0.3), gravity and walls
 // as in the column; a short column (0.02 x 0.15 x 0.1 m) so that a scene in its middle is >= 8 mm

@@ -24,20 +24,7 @@ using fbtest::scene_case;
 
 constexpr double kR = 2.0e-3;
 
-// Portable uniform [0, 1) (SplitMix64): the scenes do not depend on the standard library.
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : s_(seed) {}
-  double uniform() {
-    std::uint64_t z = (s_ += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
-  }
-
- private:
-  std::uint64_t s_;
-};
+using fbtest::Rng;
 
 // n non-overlapping spheres (radius kR) at random in [lo, hi] (centres), velocities uniform in
 // [-v, v] per component, spins uniform in [-w, w].

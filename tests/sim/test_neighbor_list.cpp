@@ -30,19 +30,7 @@ using fbtest::scene_case;
 
 using IdPair = std::pair<std::int64_t, std::int64_t>;
 
-class Rng {
- public:
-  explicit Rng(std::uint64_t seed) : s_(seed) {}
-  double uniform() {
-    std::uint64_t z = (s_ += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
-  }
-
- private:
-  std::uint64_t s_;
-};
+using fbtest::Rng;
 
 // 500 polydisperse spheres (r in 1.5..2.5 mm, overlaps allowed) anywhere in the box, including a
 // few on and just beyond its faces (a particle may be up to a radius outside before a blow-up).
