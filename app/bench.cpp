@@ -78,6 +78,7 @@ struct CoupledRow {
   int threads = 1;
   int steps = 0;
   double wall = 0, gas_solve = 0, coupling = 0, dem = 0;
+  double rebuilds_per_step = 0;
 };
 
 CoupledRow measure_coupled(sim::State state, double dt, int threads, int steps) {
@@ -85,6 +86,7 @@ CoupledRow measure_coupled(sim::State state, double dt, int threads, int steps) 
   state.dt = dt;
   state.timers = {};
   const double solve0 = state.gas.stats.solve_seconds, coupling0 = state.gas.stats.coupling_seconds;
+  const std::int64_t builds0 = state.neighbors.builds;
   const auto t0 = Clock::now();
   for (int k = 0; k < steps; ++k) sim::step(state);
   CoupledRow r;
@@ -95,6 +97,7 @@ CoupledRow measure_coupled(sim::State state, double dt, int threads, int steps) 
   r.gas_solve = state.gas.stats.solve_seconds - solve0;
   r.coupling = state.gas.stats.coupling_seconds - coupling0;
   r.dem = r.wall - r.gas_solve - r.coupling;
+  r.rebuilds_per_step = static_cast<double>(state.neighbors.builds - builds0) / steps;
   return r;
 }
 
@@ -132,6 +135,7 @@ int bench_cfd_dem(const sim::Case& setup, const BenchOptions& options) {
                            {"wall_seconds", r.wall},
                            {"wall_seconds_per_simulated_second", r.wall / sim_time},
                            {"particle_steps_per_second", n * r.steps / r.wall},
+                           {"rebuilds_per_step", r.rebuilds_per_step},
                            {"split_fraction",
                             {{"gas_solve", r.gas_solve / r.wall},
                              {"void_fraction_and_drag", r.coupling / r.wall},
@@ -146,12 +150,12 @@ int bench_cfd_dem(const sim::Case& setup, const BenchOptions& options) {
       "row\n",
       setup.source.c_str(), setup.particles.count, setup.gas.cells_y, setup.gas.cells_z,
       bed.controls.inlet_velocity, options.steps);
-  std::printf("%10s %7s %14s %14s   %9s %14s %6s\n", "dt [s]", "threads", "wall s/sim s",
-              "p-steps/s", "gas solve", "void+drag", "DEM");
+  std::printf("%10s %7s %14s %14s   %9s %14s %6s %11s\n", "dt [s]", "threads", "wall s/sim s",
+              "p-steps/s", "gas solve", "void+drag", "DEM", "rebuild/st");
   for (const CoupledRow& r : rows)
-    std::printf("%10.3g %7d %14.1f %14.3e   %8.1f%% %13.1f%% %5.1f%%\n", r.dt, r.threads,
+    std::printf("%10.3g %7d %14.1f %14.3e   %8.1f%% %13.1f%% %5.1f%% %11.3f\n", r.dt, r.threads,
                 r.wall / (r.dt * r.steps), n * r.steps / r.wall, 100 * r.gas_solve / r.wall,
-                100 * r.coupling / r.wall, 100 * r.dem / r.wall);
+                100 * r.coupling / r.wall, 100 * r.dem / r.wall, r.rebuilds_per_step);
   return 0;
 }
 
