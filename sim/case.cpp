@@ -852,13 +852,14 @@ void validate(CaseReader& in, Case& setup) {
     const std::string suggestion = format_sig(floor_two_digits(d.stability_limit), 2);
     if (setup.time.fidelity == Fidelity::custom) {
       in.problem("time.dt", format_sig(d.dt, 3) + " s is above the stability limit " + limit +
-                                " s of this contact law; use <= " + suggestion +
+                                " s of this contact law in a packed bed; use <= " + suggestion +
                                 " s or time.fidelity = \"resolved\" (and no time.dt)");
     } else {
       in.problem("time.fidelity",
                  quote(name_of(kFidelityNames, setup.time.fidelity)) + " uses dt = " +
                      format_sig(d.dt, 3) + " s, above the stability limit " + limit +
-                     " s of this contact law; use time.fidelity = \"resolved\", or time.dt <= " +
+                     " s of this contact law in a packed bed; use time.fidelity = \"resolved\", "
+                     "a softer contact.stiffness, or time.dt <= " +
                      suggestion + " s");
     }
   }
@@ -924,6 +925,9 @@ double contact_time(double stiffness, double mass, double eta) {
   const double damped = stiffness / mass - (eta / (2 * mass)) * (eta / (2 * mass));
   return std::numbers::pi / std::sqrt(damped);
 }
+
+// Contacts of a particle in a packed bed, for the packed-bed stability limit.
+constexpr double kPackedNeighbours = 6.0;
 
 // Largest stable step of velocity Verlet on a damped oscillator: 2 (sqrt(1 + zeta^2) - zeta) /
 // omega_n.
@@ -1053,8 +1057,15 @@ void derive(Case& setup) {
       d.dt = setup.time.dt;
       break;
   }
-  d.stability_limit = std::min(stability_limit(d.zeta_pp, std::sqrt(k_n / d.reduced_mass_pp)),
-                               stability_limit(d.zeta_pw, std::sqrt(k_n / d.particle_mass)));
+  // One pair (model.md section 2) and, stricter, a particle pressed by kPackedNeighbours
+  // neighbours in a packed bed (omega^2 = Z k_n / m): at the pair limit a settled bed blows up
+  // (measured at dt 2e-4 s: k_n 2500 N/m and up blow up, 1200 N/m settles; Z = 6 puts the limit at
+  // 1410 N/m for the defaults).
+  d.stability_limit_pair = std::min(stability_limit(d.zeta_pp, std::sqrt(k_n / d.reduced_mass_pp)),
+                                    stability_limit(d.zeta_pw, std::sqrt(k_n / d.particle_mass)));
+  d.stability_limit =
+      std::min(d.stability_limit_pair,
+               stability_limit(d.zeta_pp, std::sqrt(kPackedNeighbours * k_n / d.particle_mass)));
   d.steps_per_contact = d.dt > 0 ? d.contact_time_pp / d.dt : 0;
 
   const double base_area = setup.column.width * setup.column.depth;
@@ -1202,7 +1213,9 @@ std::string describe_derived(const Case& setup) {
   row("dt / t_c_pp", "", v(d.contact_time_pp > 0 ? d.dt / d.contact_time_pp : 0), "-",
       v(d.steps_per_contact) + " steps per p-p contact");
   row("stability limit", "dt_max", v(d.stability_limit), "s",
-      "margin dt_max / dt = " + v(d.dt > 0 ? d.stability_limit / d.dt : 0));
+      "packed bed (6 contacts); margin dt_max / dt = " +
+          v(d.dt > 0 ? d.stability_limit / d.dt : 0));
+  row("  one pair", "", v(d.stability_limit_pair), "s", "model.md section 2");
   row("expected bed height", "h_bed", v(d.expected_bed_height), "m", "at solid fraction 0.60");
   row("bed weight per area", "dP", v(d.bed_weight_per_area / 1000), "kPa",
       "fluidized plateau at " + format_sig(resolved.column.angle_deg, 3) + " deg");

@@ -120,7 +120,8 @@ struct Derived {
   double contact_time_pw = 0;         // t_c particle-wall, s
   double tsuji_dt = 0;                // T/10 = 2 pi sqrt(m/k_n)/10, s
   double dt = 0;                      // the time step in use, s
-  double stability_limit = 0;         // largest stable dt of the damped oscillator, s
+  double stability_limit = 0;         // largest stable dt: packed bed (6 contacts) and pair, s
+  double stability_limit_pair = 0;    // ... of one isolated pair or particle-wall contact, s
   double steps_per_contact = 0;       // t_c / dt, -
   double expected_bed_height = 0;     // m, at solid fraction 0.60
   double bed_weight_per_area = 0;     // N/m^2: the fluidized plateau pressure drop at this angle

@@ -42,3 +42,37 @@ if(TARGET fluidbed)
   set_tests_properties(cli.run_tiny PROPERTIES FIXTURES_SETUP tiny_run)
   set_tests_properties(cli.run_tiny_outputs PROPERTIES FIXTURES_REQUIRED tiny_run)
 endif()
+
+# --- Hard cases through the real executable (tests/cases/hard/): each must finish "ok" with no
+# lost particle, finite, and a continuity residual below 1e-9 in every diagnostics row; one case
+# must blow up and be reported as such (exit code 3, status "blow_up", last good state kept). ---
+if(TARGET fluidbed)
+  set(hard_dir ${CMAKE_CURRENT_SOURCE_DIR}/cases/hard)
+  foreach(hard sudden_start fine_cells eps_floor stiff_spring)
+    set(hard_out ${CMAKE_CURRENT_BINARY_DIR}/hard_${hard})
+    set(hard_floor OFF)
+    if(hard STREQUAL "eps_floor")
+      set(hard_floor ON)
+    endif()
+    add_test(NAME cli.hard.${hard}
+             COMMAND fluidbed run ${hard_dir}/${hard}.toml --out ${hard_out} --no-progress)
+    add_test(NAME cli.hard.${hard}_outputs
+             COMMAND ${CMAKE_COMMAND} -DOUT=${hard_out} -DREQUIRE_FLOOR=${hard_floor}
+                     -P ${hard_dir}/check_hard_run.cmake)
+    set_tests_properties(cli.hard.${hard} PROPERTIES FIXTURES_SETUP hard_${hard})
+    set_tests_properties(cli.hard.${hard}_outputs PROPERTIES FIXTURES_REQUIRED hard_${hard})
+  endforeach()
+
+  # The stiffest spring `fluidbed check` accepts at the seed dt (2e-4 s) is 1410 N/m (packed-bed
+  # limit); the case uses it, 1411 N/m is refused with the stability limit named.
+  add_test(NAME cli.hard.check_accepts_stiff_spring
+           COMMAND fluidbed check ${hard_dir}/stiff_spring.toml)
+  add_test(NAME cli.hard.check_refuses_stiffer_spring
+           COMMAND fluidbed check ${hard_dir}/stiff_spring.toml --set contact.stiffness=1411)
+  set_tests_properties(cli.hard.check_refuses_stiffer_spring PROPERTIES
+                       PASS_REGULAR_EXPRESSION "above the stability limit")
+
+  add_test(NAME cli.hard.blow_up_is_reported
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:fluidbed> -DCASE=${hard_dir}/blow_up.toml
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/hard_blow_up -P ${hard_dir}/run_blow_up.cmake)
+endif()

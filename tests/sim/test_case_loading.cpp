@@ -345,7 +345,9 @@ TEST(CaseDerived, DefaultsMatchTheQuotedNumbers) {
   expect_near_rel(d.particle_mass, 9.048e-5, 1e-4, "particle mass 9.048e-5 kg");
   expect_near_rel(d.contact_time_pp, 7.47e-4, 1e-3, "t_c p-p 7.47e-4 s");
   expect_near_rel(d.tsuji_dt, 2.11e-4, 3e-3, "Tsuji T/10 2.11e-4 s");
-  expect_near_rel(d.stability_limit, 4.6e-4, 1e-2, "stability limit 4.6e-4 s");
+  expect_near_rel(d.stability_limit_pair, 4.6e-4, 1e-2, "pair stability limit 4.6e-4 s");
+  // Packed bed: 2 (sqrt(1 + zeta^2) - zeta) / sqrt(6 k_n / m) = 2.656e-4 s.
+  expect_near_rel(d.stability_limit, 2.656e-4, 1e-3, "packed-bed stability limit 2.656e-4 s");
   expect_near_rel(d.expected_bed_height, 0.372, 2e-3, "expected bed height 0.372 m");
   expect_near_rel(d.bed_weight_per_area, 5.9e3, 1e-2, "plateau 5.9 kPa");
   expect_near_rel(d.steps_per_contact, 3.7, 1.5e-2, "~3.7 steps per contact");
@@ -813,7 +815,9 @@ std::vector<BadCase> bad_cases() {
       {"DtAboveStabilityLimit",
        "[time]\ndt = 0.001\n",
        {},
-       {"time.dt: 0.001 s is above the stability limit 4.6e-4 s of this contact law; use <=",
+       {"time.dt: 0.001 s is above the stability limit 2.7e-4 s of this contact law in a packed "
+        "bed; "
+        "use <=",
         "time.fidelity = \"resolved\""},
        1},
       {"SeedDtTooCoarseForStiffSpring",
