@@ -8,7 +8,7 @@
 namespace sim {
 struct Snapshot;
 struct GasState;
-}
+}  // namespace sim
 
 namespace app {
 
