@@ -275,14 +275,6 @@ void update_eps(GasState& gas) {
 }
 }  // namespace
 
-void gas_velocity_at(const GasState& gas, double y, double z, double& vy, double& vz) {
-  int cb, vb, wb;
-  double cwy, cwz, vwy, vwz, wwy, wwz;
-  stencils(gas.grid, y, z, cb, cwy, cwz, vb, vwy, vwz, wb, wwy, wwz);
-  vy = interp(gas.v, vb, vwy, vwz, vface_offsets(gas.grid));
-  vz = interp(gas.w, wb, wwy, wwz, wface_offsets(gas.grid));
-}
-
 void gas_step(GasState& gas, Particles& p, double dt, double inlet_velocity, int threads) {
   const GasGrid& g = gas.grid;
   const int ny = g.ny, nz = g.nz;
@@ -311,8 +303,8 @@ void gas_step(GasState& gas, Particles& p, double dt, double inlet_velocity, int
   // 2. Stencils and drag coefficients c_p = V_p beta_p / (1 - eps_p), with the slip to the old
   //    gas velocity; then c_p and c_p u_p spread to the faces with the interpolation weights.
   ParticleStencil& st = gas.stencil;
-  for (auto* a : {&st.v_base, &st.w_base, &st.c_base}) a->resize(n);
-  for (auto* a : {&st.v_wy, &st.v_wz, &st.w_wy, &st.w_wz, &st.c_wy, &st.c_wz}) a->resize(n);
+  for (auto* a : {&st.v_base, &st.w_base}) a->resize(n);
+  for (auto* a : {&st.v_wy, &st.v_wz, &st.w_wy, &st.w_wz}) a->resize(n);
   std::vector<double>& cp = p.scratch;  // c_p per particle
   cp.resize(n);
 #pragma omp parallel for schedule(static) num_threads(threads)
@@ -320,9 +312,6 @@ void gas_step(GasState& gas, Particles& p, double dt, double inlet_velocity, int
     int cb, vb, wb;
     double cwy, cwz, vwy, vwz, wwy, wwz;
     stencils(g, p.y[i], p.z[i], cb, cwy, cwz, vb, vwy, vwz, wb, wwy, wwz);
-    st.c_base[i] = cb;
-    st.c_wy[i] = cwy;
-    st.c_wz[i] = cwz;
     st.v_base[i] = vb;
     st.v_wy[i] = vwy;
     st.v_wz[i] = vwz;

@@ -72,8 +72,8 @@ class PressureSolverHandle {
 
 // Per-particle interpolation stencil, kept between the deposit and the force on the particle.
 struct ParticleStencil {
-  std::vector<int> v_base, w_base, c_base;  // lower-left face/cell of the bilinear stencils
-  std::vector<double> v_wy, v_wz, w_wy, w_wz, c_wy, c_wz;  // weights of the upper neighbours, -
+  std::vector<int> v_base, w_base;             // lower-left face of the bilinear stencils
+  std::vector<double> v_wy, v_wz, w_wy, w_wz;  // weights of the upper neighbours, -
 };
 
 struct GasState {
@@ -104,8 +104,5 @@ void gas_step(GasState& gas, Particles& p, double dt, double inlet_velocity, int
 
 // Only the void fraction (solid volume per cell and eps), e.g. for tests and output.
 void deposit_solid_volume(GasState& gas, const Particles& p);
-
-// Bilinear interpolation of the face velocities to a point (x is not used: depth-averaged).
-void gas_velocity_at(const GasState& gas, double y, double z, double& vy, double& vz);
 
 }  // namespace sim

@@ -10,16 +10,6 @@
 
 namespace sim {
 
-bool needs_rebuild(const Particles& p, const NeighborList& nl) {
-  if (nl.x0.size() != p.size()) return true;
-  const double lim2 = 0.25 * nl.skin * nl.skin;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double dx = p.x[i] - nl.x0[i], dy = p.y[i] - nl.y0[i], dz = p.z[i] - nl.z0[i];
-    if (dx * dx + dy * dy + dz * dz > lim2) return true;
-  }
-  return false;
-}
-
 namespace {
 
 struct Grid {

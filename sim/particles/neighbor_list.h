@@ -57,10 +57,6 @@ struct NeighborList {
   std::size_t pairs() const { return partner.size(); }
 };
 
-// True when some particle has moved more than half the skin since the last build.
-// (The drift loop tracks this itself; this is the stand-alone form.)
-bool needs_rebuild(const Particles& p, const NeighborList& nl);
-
 // Sort the particles by cell, rebuild the list with the given skin, carry the tangential histories
 // of open contacts over to the new pairs. threads: OpenMP threads to use (>= 1).
 void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, double skin,
