@@ -65,6 +65,8 @@ GasState make_gas(const Case& setup) {
   g.kv.assign(nv, 0.0);
   g.mv.assign(nv, 0.0);
   g.w.assign(nw, 0.0);
+  for (auto* a : {&g.work.v_hat, &g.work.dv, &g.work.gpy}) a->assign(nv, 0.0);
+  for (auto* a : {&g.work.w_hat, &g.work.dw, &g.work.gpz}) a->assign(nw, 0.0);
   g.kw.assign(nw, 0.0);
   g.mw.assign(nw, 0.0);
   return g;
@@ -172,11 +174,12 @@ std::size_t band_offsets(const std::vector<int>& k0, const std::vector<int>& k1,
   return start.back();
 }
 
-// out[row k, column q] (row length row_len) = sum over the blocks covering k, in block order, of
-// band[b][(k - k0[b]) * row_len + column_offset + q], for rows 0..rows-1 and q < cols.
+// A block's band stacks its quantities: quantity Q (rows of cols values) starts after the earlier
+// ones, lead = the summed row length of those (so at lead * band rows into the band).
+// out[k][q] = sum over the blocks covering row k, in block order, of that quantity's value.
 void reduce_bands(const std::vector<double>& band, const std::vector<std::size_t>& start,
-                  const std::vector<int>& k0, const std::vector<int>& k1, std::size_t row_len,
-                  std::size_t column_offset, std::size_t cols, int rows, double* out, int threads) {
+                  const std::vector<int>& k0, const std::vector<int>& k1, std::size_t lead,
+                  std::size_t cols, int rows, double* out, int threads) {
   const std::size_t nb = k0.size();
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (int k = 0; k < rows; ++k) {
@@ -184,8 +187,9 @@ void reduce_bands(const std::vector<double>& band, const std::vector<std::size_t
     for (std::size_t q = 0; q < cols; ++q) dst[q] = 0.0;
     for (std::size_t b = 0; b < nb; ++b) {
       if (k < k0[b] || k > k1[b]) continue;
+      const auto band_rows = static_cast<std::size_t>(k1[b] - k0[b] + 1);
       const double* src =
-          band.data() + start[b] + static_cast<std::size_t>(k - k0[b]) * row_len + column_offset;
+          band.data() + start[b] + band_rows * lead + static_cast<std::size_t>(k - k0[b]) * cols;
       for (std::size_t q = 0; q < cols; ++q) dst[q] += src[q];
     }
   }
@@ -240,7 +244,7 @@ void deposit_all(GasState& gas, const Particles& p, int threads) {
     for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i)
       deposit_particle(g, p.y[i], p.z[i], p.radius[i], solid, off);
   }
-  reduce_bands(blk, gas.band_start, gas.band_k0, gas.band_k1, row, 0, row, g.nz, gas.solid.data(),
+  reduce_bands(blk, gas.band_start, gas.band_k0, gas.band_k1, 0, row, g.nz, gas.solid.data(),
                threads);
 }
 
@@ -330,47 +334,35 @@ void gas_step(GasState& gas, Particles& p, double dt, double inlet_velocity, int
   {  // c_p and c_p u_p to the faces, per block band, then summed in block order
     const std::size_t nb = blocks_of(n);
     const auto nv = static_cast<std::size_t>(ny + 1), nw = static_cast<std::size_t>(ny);
-    const std::size_t row = 2 * nv + 2 * nw;  // kv | mv | kw | mw per row
+    const std::size_t row = 2 * nv + 2 * nw;  // a band stacks kv, mv (nv per row), kw, mw (nw)
     const std::size_t total = band_offsets(gas.band_k0, gas.band_k1, row, gas.band_start);
     std::vector<double>& blk = gas.block_scratch;
     blk.assign(total, 0.0);
     const double inv_vc = 1.0 / vc;
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (std::size_t b = 0; b < nb; ++b) {
-      const int k0 = gas.band_k0[b], rows = gas.band_k1[b] - k0 + 1;
-      // The band holds rows k0.. of each quantity as [row][kv | mv | kw | mw]; spread() indexes by
-      // global face number, so scatter through a row-major local copy per quantity.
-      double* base = blk.data() + gas.band_start[b];
-      std::vector<double> kv(static_cast<std::size_t>(rows) * nv, 0.0), mv(kv.size(), 0.0);
-      std::vector<double> kw(static_cast<std::size_t>(rows) * nw, 0.0), mw(kw.size(), 0.0);
-      const int ov_off = k0 * (ny + 1), ow_off = k0 * ny;
+      const int k0 = gas.band_k0[b];
+      const auto rows = static_cast<std::size_t>(gas.band_k1[b] - k0 + 1);
+      double* kv = blk.data() + gas.band_start[b];
+      double* mv = kv + rows * nv;
+      double* kw = mv + rows * nv;
+      double* mw = kw + rows * nw;
+      const int ov_off = k0 * (ny + 1), ow_off = k0 * ny;  // global face index -> band index
       for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
         const double c = cp[i] * inv_vc;
-        spread(kv.data(), st.v_base[i] - ov_off, st.v_wy[i], st.v_wz[i], ov, c);
-        spread(mv.data(), st.v_base[i] - ov_off, st.v_wy[i], st.v_wz[i], ov, c * p.vy[i]);
-        spread(kw.data(), st.w_base[i] - ow_off, st.w_wy[i], st.w_wz[i], ow, c);
-        spread(mw.data(), st.w_base[i] - ow_off, st.w_wy[i], st.w_wz[i], ow, c * p.vz[i]);
-      }
-      for (int r = 0; r < rows; ++r) {
-        double* dst = base + static_cast<std::size_t>(r) * row;
-        const auto rv = static_cast<std::size_t>(r) * nv, rw = static_cast<std::size_t>(r) * nw;
-        std::copy(kv.begin() + static_cast<std::ptrdiff_t>(rv),
-                  kv.begin() + static_cast<std::ptrdiff_t>(rv + nv), dst);
-        std::copy(mv.begin() + static_cast<std::ptrdiff_t>(rv),
-                  mv.begin() + static_cast<std::ptrdiff_t>(rv + nv), dst + nv);
-        std::copy(kw.begin() + static_cast<std::ptrdiff_t>(rw),
-                  kw.begin() + static_cast<std::ptrdiff_t>(rw + nw), dst + 2 * nv);
-        std::copy(mw.begin() + static_cast<std::ptrdiff_t>(rw),
-                  mw.begin() + static_cast<std::ptrdiff_t>(rw + nw), dst + 2 * nv + nw);
+        spread(kv, st.v_base[i] - ov_off, st.v_wy[i], st.v_wz[i], ov, c);
+        spread(mv, st.v_base[i] - ov_off, st.v_wy[i], st.v_wz[i], ov, c * p.vy[i]);
+        spread(kw, st.w_base[i] - ow_off, st.w_wy[i], st.w_wz[i], ow, c);
+        spread(mw, st.w_base[i] - ow_off, st.w_wy[i], st.w_wz[i], ow, c * p.vz[i]);
       }
     }
     const auto& s = gas.band_start;
     const auto& b0 = gas.band_k0;
     const auto& b1 = gas.band_k1;
-    reduce_bands(blk, s, b0, b1, row, 0, nv, nz, gas.kv.data(), threads);
-    reduce_bands(blk, s, b0, b1, row, nv, nv, nz, gas.mv.data(), threads);
-    reduce_bands(blk, s, b0, b1, row, 2 * nv, nw, nz + 1, gas.kw.data(), threads);
-    reduce_bands(blk, s, b0, b1, row, 2 * nv + nw, nw, nz + 1, gas.mw.data(), threads);
+    reduce_bands(blk, s, b0, b1, 0, nv, nz, gas.kv.data(), threads);
+    reduce_bands(blk, s, b0, b1, nv, nv, nz, gas.mv.data(), threads);
+    reduce_bands(blk, s, b0, b1, 2 * nv, nw, nz + 1, gas.kw.data(), threads);
+    reduce_bands(blk, s, b0, b1, 2 * nv + nw, nw, nz + 1, gas.mw.data(), threads);
   }
 
   const auto t1 = Clock::now();
@@ -386,8 +378,10 @@ void gas_step(GasState& gas, Particles& p, double dt, double inlet_velocity, int
   auto upwind = [](double flux, double a, double b) { return flux > 0 ? flux * a : flux * b; };
   const double U = inlet_velocity;
 
-  std::vector<double> v_hat(gas.v.size(), 0.0), dv(gas.v.size(), 0.0);
-  std::vector<double> w_hat(gas.w.size(), 0.0), dw(gas.w.size(), 0.0);
+  std::vector<double>& v_hat = gas.work.v_hat;  // zero on the boundary faces, never written there
+  std::vector<double>& dv = gas.work.dv;
+  std::vector<double>& w_hat = gas.work.w_hat;
+  std::vector<double>& dw = gas.work.dw;
   for (int k = 0; k < nz; ++k)
     for (int j = 1; j < ny; ++j) {  // interior y-faces (walls: v = 0)
       const std::size_t f = static_cast<std::size_t>(g.vface(j, k));
@@ -535,7 +529,8 @@ void gas_step(GasState& gas, Particles& p, double dt, double inlet_velocity, int
   // --- Force on the particles, diagnostics ---
   // Pressure gradient at the faces: walls 0; outlet against P = 0 half a cell up; inlet against the
   // pressure extrapolated to z = 0.
-  std::vector<double> gpy(gas.v.size(), 0.0), gpz(gas.w.size(), 0.0);
+  std::vector<double>& gpy = gas.work.gpy;  // zero on the wall faces, never written there
+  std::vector<double>& gpz = gas.work.gpz;
   for (int k = 0; k < nz; ++k)
     for (int j = 1; j < ny; ++j)
       gpy[static_cast<std::size_t>(g.vface(j, k))] = (P(j, k) - P(j - 1, k)) / dy;

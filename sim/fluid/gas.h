@@ -87,6 +87,10 @@ struct GasState {
   std::vector<double> v, w;            // interstitial gas velocity at y-faces / z-faces, m/s
   std::vector<double> kv, mv, kw, mw;  // sum w c_p / V and sum w c_p u_p / V at the faces
   ParticleStencil stencil;
+  struct Work {  // per-step workspace (not state), kept so that a gas step does not allocate
+    std::vector<double> v_hat, dv, w_hat, dw;  // momentum predictor u_hat and D per face
+    std::vector<double> gpy, gpz;              // pressure gradient at the faces
+  } work;
   std::vector<double> block_scratch;    // per-block deposit bands (workspace, not state)
   std::vector<int> band_k0, band_k1;    // grid rows covered by each particle block
   std::vector<std::size_t> band_start;  // start of each block's band in block_scratch
