@@ -28,20 +28,31 @@ struct Row {
   sim::StageTimers split;
 };
 
-Row measure(sim::State state, const std::string& phase, int threads, int steps) {
+// Steps a copy of the state on `threads` threads (timers reset); wall time and rebuilds per step.
+struct Timed {
+  double wall = 0;
+  double rebuilds_per_step = 0;
+};
+Timed time_steps(sim::State& state, int threads, int steps) {
   state.threads = threads;
   state.timers = {};
   const std::int64_t builds0 = state.neighbors.builds;
   const auto t0 = Clock::now();
   for (int k = 0; k < steps; ++k) sim::step(state);
+  return {std::chrono::duration<double>(Clock::now() - t0).count(),
+          static_cast<double>(state.neighbors.builds - builds0) / steps};
+}
+
+Row measure(sim::State state, const std::string& phase, int threads, int steps) {
+  const Timed t = time_steps(state, threads, steps);
   Row r;
   r.phase = phase;
   r.threads = threads;
   r.steps = steps;
-  r.wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  r.wall = t.wall;
   const double n = static_cast<double>(state.particles.size());
   r.rate = n * steps / r.wall;
-  r.rebuilds_per_step = static_cast<double>(state.neighbors.builds - builds0) / steps;
+  r.rebuilds_per_step = t.rebuilds_per_step;
   r.pairs_per_particle = static_cast<double>(state.neighbors.pairs()) / n;
   r.contacts_per_particle = static_cast<double>(state.contact_stats.pp_contacts) / n;
   r.split = state.timers;
@@ -82,22 +93,18 @@ struct CoupledRow {
 };
 
 CoupledRow measure_coupled(sim::State state, double dt, int threads, int steps) {
-  state.threads = threads;
   state.dt = dt;
-  state.timers = {};
   const double solve0 = state.gas.stats.solve_seconds, coupling0 = state.gas.stats.coupling_seconds;
-  const std::int64_t builds0 = state.neighbors.builds;
-  const auto t0 = Clock::now();
-  for (int k = 0; k < steps; ++k) sim::step(state);
+  const Timed t = time_steps(state, threads, steps);
   CoupledRow r;
   r.dt = dt;
   r.threads = threads;
   r.steps = steps;
-  r.wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  r.wall = t.wall;
   r.gas_solve = state.gas.stats.solve_seconds - solve0;
   r.coupling = state.gas.stats.coupling_seconds - coupling0;
   r.dem = r.wall - r.gas_solve - r.coupling;
-  r.rebuilds_per_step = static_cast<double>(state.neighbors.builds - builds0) / steps;
+  r.rebuilds_per_step = t.rebuilds_per_step;
   return r;
 }
 
