@@ -48,10 +48,11 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
       csv << "fill," << sim::diagnostics_csv_row(sim::compute_diagnostics(s)) << '\n';
     });
     fill_line.finish();
-    const sim::Diagnostics settled = sim::compute_diagnostics(state);
+    const auto settled_snap = sim::take_snapshot(state);
+    const sim::Diagnostics& settled = settled_snap->diagnostics;
     csv << "settled," << sim::diagnostics_csv_row(settled) << '\n' << std::flush;
     summary["settle"] = settle_json(rep, settled, n);
-    write_particles_csv(options.out_dir / "particles_settled.csv", *sim::take_snapshot(state));
+    write_particles_csv(options.out_dir / "particles_settled.csv", *settled_snap);
     std::fprintf(stderr,
                  "settled: %s after %.3f s simulated (%lld steps) in %.1f s wall; bed height "
                  "%.4f m, solid fraction %.4f, max overlap %.4f d\n",
@@ -67,7 +68,7 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
     const std::int64_t total = std::llround(setup.time.end / state.dt);
     ProgressLine run_line("run", setup.time.end, options.progress);
     const auto run0 = Clock::now();
-    csv << "run," << sim::diagnostics_csv_row(settled) << '\n';
+    csv << "run," << sim::diagnostics_csv_row(sim::compute_diagnostics(state)) << '\n';  // gas on
     for (std::int64_t k = 1; k <= total; ++k) {
       sim::step(state);
       ++run_steps;
@@ -107,8 +108,10 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
       lost += ok ? 0 : 1;
     }
     summary["lost_particles"] = lost;
-    summary["finite"] = lost == 0 && std::isfinite(sim::compute_diagnostics(state).kinetic_energy);
   }
+  const auto final_snap = sim::take_snapshot(state);
+  summary["finite"] =
+      summary["lost_particles"] == 0 && std::isfinite(final_snap->diagnostics.kinetic_energy);
   summary["run_steps"] = run_steps;
   summary["simulated_time"] = state.time;
   summary["wall_seconds"] = wall;
@@ -119,14 +122,14 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
   summary["time_split_seconds"] = {{"neighbors", state.timers.neighbors},
                                    {"contacts", state.timers.contacts},
                                    {"integration", state.timers.integration}};
-  summary["final"] = diagnostics_json(sim::compute_diagnostics(state));
+  summary["final"] = diagnostics_json(final_snap->diagnostics);
   if (state.gas_on)
     summary["gas"] = {{"steps", state.gas.stats.steps},
                       {"coupling_seconds", state.gas.stats.coupling_seconds},
                       {"solve_seconds", state.gas.stats.solve_seconds},
                       {"floor_events", state.gas.stats.floor_events},
                       {"cells", {state.gas.grid.ny, state.gas.grid.nz}}};
-  write_particles_csv(options.out_dir / "particles_final.csv", *sim::take_snapshot(state));
+  write_particles_csv(options.out_dir / "particles_final.csv", *final_snap);
   write_file_atomic(options.out_dir / "summary.json", summary.dump(2) + "\n");
   std::fprintf(
       stderr,
