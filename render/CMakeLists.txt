@@ -1,4 +1,24 @@
-#render : reads sim snapshots; the only folder that will include VTK.
-add_library(render STATIC palette.cpp)
-    target_include_directories(render PUBLIC ${PROJECT_SOURCE_DIR})
-        target_link_libraries(render PUBLIC sim PRIVATE fluidbed_warnings)
+# render: reads sim snapshots; the only folder that includes VTK or GL. VTK headers stay in the
+# .cpp files (pimpl) so that nothing outside render/ pays for them.
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonColor CommonTransforms
+  FiltersCore FiltersSources FiltersGeometry
+  RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType
+  IOImage IOXML IOXMLParser)
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+find_library(EGL_LIBRARY EGL REQUIRED)
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+
+add_library(render STATIC
+  headless_context.cpp
+  palette.cpp
+  scene.cpp
+)
+target_include_directories(render PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(render PRIVATE ${OSMESA_INCLUDE_DIR})
+# OSMesa first: its gl* entry points must win symbol lookup over glvnd's libGL (else the image is
+# silently black, ../shared/docs/toolchain.md section 3).
+target_link_libraries(render
+  PUBLIC sim ${OSMESA_LIBRARY} ${EGL_LIBRARY}
+  PRIVATE ${VTK_LIBRARIES} fluidbed_warnings)
+vtk_module_autoinit(TARGETS render MODULES ${VTK_LIBRARIES})

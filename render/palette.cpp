@@ -34,4 +34,20 @@ Rgb sequential_colour(double t) {
   return c;
 }
 
+Rgb diverging_colour(double t) {
+  // Piecewise-linear through the end and middle points of ColorBrewer's RdBu (reversed).
+  static constexpr std::array<Rgb, 5> kStops = {{{0.129f, 0.400f, 0.675f},
+                                                 {0.573f, 0.773f, 0.871f},
+                                                 {0.969f, 0.969f, 0.969f},
+                                                 {0.957f, 0.647f, 0.510f},
+                                                 {0.698f, 0.094f, 0.169f}}};
+  t = std::clamp(std::isfinite(t) ? t : 0.0, -1.0, 1.0);
+  const double s = (t + 1.0) * 0.5 * (kStops.size() - 1);
+  const auto i = std::min(static_cast<std::size_t>(s), kStops.size() - 2);
+  const auto w = static_cast<float>(s - static_cast<double>(i));
+  Rgb c;
+  for (int k = 0; k < 3; ++k) c[k] = kStops[i][k] * (1 - w) + kStops[i + 1][k] * w;
+  return c;
+}
+
 }  // namespace render

@@ -15,4 +15,7 @@ Rgb group_colour(std::int32_t group);
 // Viridis-like sequential map of t in [0, 1] (clamped), for speeds and void fraction.
 Rgb sequential_colour(double t);
 
+// Diverging map of t in [-1, 1] (clamped): blue (negative), near-white (0), red (positive).
+Rgb diverging_colour(double t);
+
 }  // namespace render

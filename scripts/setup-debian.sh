@@ -6,6 +6,12 @@ packages=(
   cmake ninja-build g++ ccache pkg-config clang-format
   libtomlplusplus-dev libcli11-dev libeigen3-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev
+  # rendering and export (render/): VTK 9.1, headless GL through OSMesa and EGL (Mesa llvmpipe)
+  libvtk9-dev libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
+  # the interactive application (app/ui): Dear ImGui 1.86 + GLFW
+  libimgui-dev libstb-dev libglfw3-dev
+  # movies, the UI smoke test under a virtual X server (xauth: xvfb-run needs it), screenshots
+  ffmpeg xvfb xauth x11-apps imagemagick
 )
 
 missing=()

@@ -2,6 +2,43 @@
 
 namespace sim {
 
+GasField gas_field(const GasState& gas) {
+  const GasGrid& g = gas.grid;
+  GasField f;
+  f.ny = g.ny;
+  f.nz = g.nz;
+  f.dy = g.dy;
+  f.dz = g.dz;
+  const auto n = static_cast<std::size_t>(g.cells());
+  f.eps.assign(gas.eps.begin(), gas.eps.end());
+  f.pressure.assign(gas.p.begin(), gas.p.end());
+  for (auto* a : {&f.uy, &f.uz, &f.drag_y, &f.drag_z}) a->assign(n, 0.0);
+  if (gas.v.empty() || gas.w.empty()) return f;
+  const bool coupled = !gas.kv.empty() && !gas.kw.empty();
+  // Drag on the gas per volume at a face: sum w c_p (u_p - u) / V = m - k u.
+  const auto face_drag = [](const std::vector<double>& k, const std::vector<double>& m,
+                            const std::vector<double>& u, int face) {
+    const auto i = static_cast<std::size_t>(face);
+    return m[i] - k[i] * u[i];
+  };
+  for (int k = 0; k < g.nz; ++k) {
+    for (int j = 0; j < g.ny; ++j) {
+      const auto c = static_cast<std::size_t>(g.cell(j, k));
+      const int v0 = g.vface(j, k), v1 = g.vface(j + 1, k);
+      const int w0 = g.wface(j, k), w1 = g.wface(j, k + 1);
+      f.uy[c] = 0.5 * (gas.v[static_cast<std::size_t>(v0)] + gas.v[static_cast<std::size_t>(v1)]);
+      f.uz[c] = 0.5 * (gas.w[static_cast<std::size_t>(w0)] + gas.w[static_cast<std::size_t>(w1)]);
+      if (coupled) {
+        f.drag_y[c] =
+            0.5 * (face_drag(gas.kv, gas.mv, gas.v, v0) + face_drag(gas.kv, gas.mv, gas.v, v1));
+        f.drag_z[c] =
+            0.5 * (face_drag(gas.kw, gas.mw, gas.w, w0) + face_drag(gas.kw, gas.mw, gas.w, w1));
+      }
+    }
+  }
+  return f;
+}
+
 std::shared_ptr<const Snapshot> take_snapshot(const State& s) {
   auto snap = std::make_shared<Snapshot>();
   const Particles& p = s.particles;
@@ -12,7 +49,7 @@ std::shared_ptr<const Snapshot> take_snapshot(const State& s) {
   snap->inlet_velocity = s.controls.inlet_velocity;
   snap->box = s.box;
   for (auto* a : {&snap->x, &snap->y, &snap->z, &snap->vx, &snap->vy, &snap->vz, &snap->wx,
-                  &snap->wy, &snap->wz, &snap->radius})
+                  &snap->wy, &snap->wz, &snap->fx, &snap->fy, &snap->fz, &snap->radius})
     a->resize(n);
   snap->group.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -26,9 +63,13 @@ std::shared_ptr<const Snapshot> take_snapshot(const State& s) {
     snap->wx[k] = p.wx[i];
     snap->wy[k] = p.wy[i];
     snap->wz[k] = p.wz[i];
+    snap->fx[k] = p.fx[i];
+    snap->fy[k] = p.fy[i];
+    snap->fz[k] = p.fz[i];
     snap->radius[k] = p.radius[i];
     snap->group[k] = p.group[i];
   }
+  if (s.gas_on) snap->gas = gas_field(s.gas);
   snap->diagnostics = compute_diagnostics(s);
   return snap;
 }

@@ -11,6 +11,19 @@
 
 namespace sim {
 
+// The gas on its 2-D grid (model.md section 3), cell-centred, row-major with j across W (Y) and
+// k up H (Z): index k * ny + j. Empty (ny = nz = 0) when the gas is off.
+struct GasField {
+  int ny = 0, nz = 0;                  // cells across W and along H
+  double dy = 0, dz = 0;               // cell size, m
+  std::vector<double> eps;             // void fraction (after the floor), -
+  std::vector<double> pressure;        // P without hydrostatics, Pa
+  std::vector<double> uy, uz;          // interstitial gas velocity, m/s (face values averaged)
+  std::vector<double> drag_y, drag_z;  // drag of the particles on the gas per volume, N/m^3
+  bool empty() const { return eps.empty(); }
+  std::size_t cells() const { return eps.size(); }
+};
+
 struct Snapshot {
   double time = 0;            // s
   std::int64_t step = 0;      // -
@@ -20,12 +33,17 @@ struct Snapshot {
   std::vector<double> x, y, z;      // m
   std::vector<double> vx, vy, vz;   // m/s
   std::vector<double> wx, wy, wz;   // rad/s
+  std::vector<double> fx, fy, fz;   // total force of the last step (contacts, gravity, gas), N
   std::vector<double> radius;       // m
   std::vector<std::int32_t> group;  // tracer group
+  GasField gas;
   Diagnostics diagnostics;
   std::size_t size() const { return x.size(); }
 };
 
 std::shared_ptr<const Snapshot> take_snapshot(const State& state);
+
+// The cell-centred gas field of a gas state (also used by tests).
+GasField gas_field(const GasState& gas);
 
 }  // namespace sim

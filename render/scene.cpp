@@ -1,0 +1,696 @@
+#include "render/scene.h"
+
+#include "render/palette.h"
+
+#include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkArrowSource.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkContourFilter.h>
+#include <vtkCoordinate.h>
+#include <vtkDataSetMapper.h>
+#include <vtkFloatArray.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkImageData.h>
+#include <vtkLegendBoxActor.h>
+#include <vtkLookupTable.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
+#include <vtkPNGWriter.h>
+#include <vtkPointData.h>
+#include <vtkPointGaussianMapper.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkProperty2D.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSmartPointer.h>
+#include <vtkSphereSource.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkTransform.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <stdexcept>
+
+namespace render {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kEpsLow = 0.3, kEpsHigh = 1.0;  // range of the void-fraction colour map
+
+// Sphere splat: discard outside the unit disc (TriangleScale 1 makes the disc the true radius),
+// shade as a sphere lit from the viewer.
+constexpr const char* kSphereSplat =
+    "//VTK::Color::Impl\n"
+    "float r2 = dot(offsetVCVSOutput.xy, offsetVCVSOutput.xy);\n"
+    "if (r2 > 1.0) { discard; }\n"
+    "float shade = 0.35 + 0.65 * sqrt(1.0 - r2);\n"
+    "ambientColor *= shade;\n"
+    "diffuseColor *= shade;\n";
+
+vtkSmartPointer<vtkLookupTable> sequential_table(double low, double high) {
+  auto t = vtkSmartPointer<vtkLookupTable>::New();
+  t->SetNumberOfTableValues(256);
+  t->SetRange(low, high);
+  for (int i = 0; i < 256; ++i) {
+    const Rgb c = sequential_colour(i / 255.0);
+    t->SetTableValue(i, c[0], c[1], c[2], 1.0);
+  }
+  t->Build();
+  return t;
+}
+
+vtkSmartPointer<vtkLookupTable> diverging_table(double half_range) {
+  auto t = vtkSmartPointer<vtkLookupTable>::New();
+  t->SetNumberOfTableValues(256);
+  t->SetRange(-half_range, half_range);
+  for (int i = 0; i < 256; ++i) {
+    const Rgb c = diverging_colour(2.0 * i / 255.0 - 1.0);
+    t->SetTableValue(i, c[0], c[1], c[2], 1.0);
+  }
+  t->Build();
+  return t;
+}
+
+std::uint8_t to_byte(float c) {
+  return static_cast<std::uint8_t>(std::lround(std::clamp(c, 0.0f, 1.0f) * 255.0f));
+}
+
+void style_text(vtkTextProperty* p, int size) {
+  p->SetFontSize(size);
+  p->SetColor(0.1, 0.1, 0.1);
+  p->SetFontFamilyToArial();
+}
+
+// A closed rectangle y in [y0, y1], z in [z0, z1] at depth x, as a polyline.
+vtkSmartPointer<vtkPolyData> rectangle(double x, double y0, double y1, double z0, double z1) {
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->InsertNextPoint(x, y0, z0);
+  points->InsertNextPoint(x, y1, z0);
+  points->InsertNextPoint(x, y1, z1);
+  points->InsertNextPoint(x, y0, z1);
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  const vtkIdType ids[5] = {0, 1, 2, 3, 0};
+  lines->InsertNextCell(5, ids);
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetLines(lines);
+  return poly;
+}
+
+// A filled rectangle (the distributor plate).
+vtkSmartPointer<vtkPolyData> filled_rectangle(double x, double y0, double y1, double z0,
+                                              double z1) {
+  auto poly = rectangle(x, y0, y1, z0, z1);
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  const vtkIdType ids[4] = {0, 1, 2, 3};
+  polys->InsertNextCell(4, ids);
+  poly->SetLines(nullptr);
+  poly->SetPolys(polys);
+  return poly;
+}
+
+vtkSmartPointer<vtkPolyData> segment(double x, double y0, double z0, double y1, double z1) {
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->InsertNextPoint(x, y0, z0);
+  points->InsertNextPoint(x, y1, z1);
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  const vtkIdType ids[2] = {0, 1};
+  lines->InsertNextCell(2, ids);
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetLines(lines);
+  return poly;
+}
+
+vtkSmartPointer<vtkActor> line_actor(vtkPolyData* poly, vtkTransform* transform, double r, double g,
+                                     double b, double width) {
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(poly);
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->SetUserTransform(transform);
+  actor->GetProperty()->SetColor(r, g, b);
+  actor->GetProperty()->SetLineWidth(static_cast<float>(width));
+  actor->GetProperty()->LightingOff();
+  return actor;
+}
+
+// A round scale-bar length near a tenth of the width: 10, 20, 50 mm ...
+double scale_bar_length(double width) {
+  const double target = 0.3 * width;
+  const double decade = std::pow(10.0, std::floor(std::log10(target)));
+  for (double m : {5.0, 2.0, 1.0})
+    if (m * decade <= target) return m * decade;
+  return decade;
+}
+
+std::string format(const char* fmt, double a) {
+  char text[64];
+  std::snprintf(text, sizeof text, fmt, a);
+  return text;
+}
+
+}  // namespace
+
+struct Scene::Impl {
+  ViewOptions options;
+  std::unique_ptr<HeadlessContext> context;
+  vtkNew<vtkGenericOpenGLRenderWindow> window;
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkCallbackCommand> make_current;
+  vtkNew<vtkCallbackCommand> is_current;
+
+  // Transforms: column frame -> lab (rotation about X), and the panels' offsets.
+  vtkNew<vtkTransform> lab;
+  vtkNew<vtkTransform> front;  // particle panel overlays, just in front of the particles
+  vtkNew<vtkTransform> map;    // the void-fraction panel beside the column
+
+  // Particles.
+  vtkNew<vtkPolyData> particles;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkFloatArray> radius;
+  vtkNew<vtkUnsignedCharArray> colours;
+  vtkNew<vtkPointGaussianMapper> particle_mapper;
+  vtkNew<vtkActor> particle_actor;
+
+  // Gas.
+  vtkNew<vtkImageData> cells;    // cell data eps, for the map
+  vtkNew<vtkImageData> centres;  // point data eps at the cell centres, for the outlines
+  vtkNew<vtkDataSetMapper> map_mapper;
+  vtkNew<vtkActor> map_actor;
+  vtkNew<vtkContourFilter> contour;
+  vtkSmartPointer<vtkActor> outline_on_particles, outline_on_map;
+  vtkSmartPointer<vtkLookupTable> eps_table = sequential_table(kEpsLow, kEpsHigh);
+
+  // Frame, captions, bars.
+  std::vector<vtkSmartPointer<vtkActor>> frame_actors;
+  vtkNew<vtkActor> gravity_arrow;
+  vtkNew<vtkTextActor> caption;
+  vtkNew<vtkTextActor> scale_label;
+  vtkNew<vtkTextActor> gravity_label;
+  vtkNew<vtkTextActor> particle_title;
+  vtkNew<vtkTextActor> map_title;
+  vtkNew<vtkScalarBarActor> eps_bar;
+  vtkNew<vtkScalarBarActor> velocity_bar;
+  vtkNew<vtkLegendBoxActor> legend;
+  vtkSmartPointer<vtkLookupTable> velocity_table;
+
+  // Geometry of the last frame.
+  sim::Box box;
+  double map_offset = 0;  // Y offset of the void-fraction panel, m
+  double angle_deg = 0;
+  bool built = false;
+  sim::Box built_box;
+  bool built_map = false;
+
+  explicit Impl(const ViewOptions& o) : options(o) {
+    context = std::make_unique<HeadlessContext>(o.backend, o.width, o.height);
+    window->SetSize(o.width, o.height);
+    window->SetMultiSamples(0);  // 2-3x faster on llvmpipe (toolchain.md section 3)
+    window->SetOwnContext(false);
+    window->SetReadyForRendering(true);
+    window->SetIsCurrent(true);
+    make_current->SetClientData(context.get());
+    make_current->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+      static_cast<HeadlessContext*>(client)->make_current();
+    });
+    window->AddObserver(vtkCommand::WindowMakeCurrentEvent, make_current);
+    is_current->SetCallback([](vtkObject*, unsigned long, void*, void* call) {
+      *static_cast<bool*>(call) = true;  // one context per thread, and it is ours
+    });
+    window->AddObserver(vtkCommand::WindowIsCurrentEvent, is_current);
+    window->AddRenderer(renderer);
+    renderer->SetBackground(1.0, 1.0, 1.0);
+    window->InitializeFromCurrentContext();
+
+    particles->SetPoints(points);
+    radius->SetName("radius");
+    colours->SetName("colour");
+    colours->SetNumberOfComponents(3);
+    particles->GetPointData()->AddArray(radius);
+    particles->GetPointData()->SetScalars(colours);
+    particle_mapper->SetInputData(particles);
+    particle_mapper->SetScaleArray("radius");
+    particle_mapper->SetScaleFactor(1.0);
+    particle_mapper->SetSplatShaderCode(kSphereSplat);
+    particle_mapper->SetTriangleScale(1.0f);
+    particle_mapper->EmissiveOff();
+    particle_mapper->SetColorModeToDirectScalars();
+    particle_mapper->ScalarVisibilityOn();
+    particle_actor->SetMapper(particle_mapper);
+    particle_actor->SetUserTransform(lab);
+    renderer->AddActor(particle_actor);
+
+    map_mapper->SetInputData(cells);
+    map_mapper->SetLookupTable(eps_table);
+    map_mapper->SetScalarModeToUseCellData();
+    map_mapper->SetScalarRange(kEpsLow, kEpsHigh);
+    map_mapper->UseLookupTableScalarRangeOn();
+    map_actor->SetMapper(map_mapper);
+    map_actor->SetUserTransform(map);
+    map_actor->GetProperty()->LightingOff();
+    contour->SetInputData(centres);
+    outline_on_particles = line_actor(nullptr, front, 1.0, 1.0, 1.0, 2.0);
+    outline_on_map = line_actor(nullptr, map, 1.0, 1.0, 1.0, 2.0);
+    for (auto* a : {outline_on_particles.Get(), outline_on_map.Get()}) {
+      static_cast<vtkPolyDataMapper*>(a->GetMapper())->SetInputConnection(contour->GetOutputPort());
+    }
+
+    for (auto* t : {caption.Get(), scale_label.Get(), gravity_label.Get(), particle_title.Get(),
+                    map_title.Get()})
+      renderer->AddActor2D(t);
+    caption->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    caption->SetPosition(0.01, 0.955);
+    for (auto* t : {scale_label.Get(), gravity_label.Get(), particle_title.Get(), map_title.Get()})
+      t->GetPositionCoordinate()->SetCoordinateSystemToWorld();
+    for (auto* t : {particle_title.Get(), map_title.Get(), scale_label.Get()})
+      t->GetTextProperty()->SetJustificationToCentered();
+
+    for (auto* bar : {eps_bar.Get(), velocity_bar.Get()}) {
+      bar->SetNumberOfLabels(5);
+      bar->SetOrientationToVertical();
+      bar->SetWidth(0.06);
+      bar->SetHeight(0.4);
+      bar->SetLabelFormat("%.2f");
+      bar->UnconstrainedFontSizeOn();
+      renderer->AddActor2D(bar);
+    }
+    eps_bar->SetLookupTable(eps_table);
+    eps_bar->SetTitle("void fraction");
+    eps_bar->SetPosition(0.91, 0.5);
+    velocity_bar->SetPosition(0.91, 0.05);
+    renderer->AddActor2D(legend);
+    legend->SetPosition(0.88, 0.05);
+    legend->SetPosition2(0.11, 0.15);
+    legend->BorderOff();
+
+    vtkNew<vtkArrowSource> arrow;
+    arrow->SetShaftRadius(0.04);
+    arrow->SetTipRadius(0.12);
+    arrow->SetTipLength(0.3);
+    vtkNew<vtkPolyDataMapper> arrow_mapper;
+    arrow_mapper->SetInputConnection(arrow->GetOutputPort());
+    gravity_arrow->SetMapper(arrow_mapper);
+    gravity_arrow->GetProperty()->SetColor(0.2, 0.2, 0.2);
+    gravity_arrow->GetProperty()->LightingOff();
+    renderer->AddActor(gravity_arrow);
+    apply_text_sizes();
+  }
+
+  void apply_text_sizes() {
+    const int size = std::max(8, options.height / 32);
+    for (auto* t : {caption.Get(), scale_label.Get(), gravity_label.Get(), particle_title.Get(),
+                    map_title.Get()})
+      style_text(t->GetTextProperty(), size);
+    for (auto* bar : {eps_bar.Get(), velocity_bar.Get()}) {
+      style_text(bar->GetLabelTextProperty(), std::max(7, size * 3 / 4));
+      style_text(bar->GetTitleTextProperty(), std::max(7, size * 3 / 4));
+      bar->GetLabelTextProperty()->ItalicOff();
+      bar->GetTitleTextProperty()->ItalicOff();
+      bar->GetLabelTextProperty()->ShadowOff();
+      bar->GetTitleTextProperty()->ShadowOff();
+      bar->GetTitleTextProperty()->BoldOff();
+    }
+    style_text(legend->GetEntryTextProperty(), std::max(7, size * 3 / 4));
+  }
+
+  // Column outline, distributor, scale bar and titles for a box (rebuilt when the box changes).
+  void build_frame(const sim::Box& b, bool with_map) {
+    for (auto& a : frame_actors) renderer->RemoveActor(a);
+    frame_actors.clear();
+    const double W = b.ly, H = b.lz, D = b.lx;
+    const double x_front = D * 1.01;
+    const double plate = 0.015 * H;  // distributor plate thickness as drawn
+    const auto add = [&](vtkSmartPointer<vtkActor> a) {
+      frame_actors.push_back(a);
+      renderer->AddActor(a);
+    };
+    add(line_actor(rectangle(x_front, 0, W, 0, H), lab, 0.15, 0.15, 0.15, 2.0));
+    add(line_actor(filled_rectangle(x_front, -0.02 * W, 1.02 * W, -plate, 0), lab, 0.45, 0.45, 0.45,
+                   1.0));
+    if (with_map) {
+      add(line_actor(rectangle(x_front, map_offset, map_offset + W, 0, H), lab, 0.15, 0.15, 0.15,
+                     2.0));
+      add(line_actor(
+          filled_rectangle(x_front, map_offset - 0.02 * W, map_offset + 1.02 * W, -plate, 0), lab,
+          0.45, 0.45, 0.45, 1.0));
+    }
+    const double bar = scale_bar_length(W);
+    const double z_bar = -plate - 0.035 * H;
+    add(line_actor(segment(x_front, 0, z_bar, bar, z_bar), lab, 0.1, 0.1, 0.1, 3.0));
+    scale_label->SetInput(bar >= 0.01 ? format("%.0f mm", bar * 1000).c_str()
+                                      : format("%.1f mm", bar * 1000).c_str());
+    double p[3] = {x_front, 0.5 * bar, z_bar - 0.045 * H};
+    lab->TransformPoint(p, p);
+    scale_label->GetPositionCoordinate()->SetValue(p[0], p[1], p[2]);
+    double t1[3] = {x_front, 0.5 * W, H * 1.015};
+    lab->TransformPoint(t1, t1);
+    particle_title->SetInput("particles");
+    particle_title->GetPositionCoordinate()->SetValue(t1[0], t1[1], t1[2]);
+    map_title->SetVisibility(with_map);
+    double t2[3] = {x_front, map_offset + 0.5 * W, H * 1.015};
+    lab->TransformPoint(t2, t2);
+    map_title->SetInput("gas void fraction");
+    map_title->GetPositionCoordinate()->SetValue(t2[0], t2[1], t2[2]);
+  }
+
+  void update_transforms(double angle) {
+    lab->Identity();
+    if (options.frame == ViewFrame::lab) lab->RotateX(-angle);  // column-frame gravity -> -Z
+    front->Identity();
+    front->Concatenate(lab);
+    front->Translate(box.lx * 1.005, 0, 0);
+    map->Identity();
+    map->Concatenate(lab);
+    map->Translate(0, map_offset, 0);
+  }
+
+  void update_particles(const sim::Snapshot& s) {
+    const auto n = static_cast<vtkIdType>(s.size());
+    points->SetDataTypeToFloat();
+    points->SetNumberOfPoints(n);
+    radius->SetNumberOfTuples(n);
+    colours->SetNumberOfTuples(n);
+    auto* xyz = static_cast<float*>(points->GetVoidPointer(0));
+    float* r = radius->GetPointer(0);
+    std::uint8_t* rgb = colours->GetPointer(0);
+    const double a = s.angle_deg * kPi / 180.0;
+    const double up_y = -std::sin(a), up_z = std::cos(a);  // -g direction in the column frame
+    double top = options.speed_max;
+    if (top <= 0 && options.colour_by != ColourBy::group) {
+      // The 98th percentile of |value|, so that a few fast particles do not wash out the rest.
+      std::vector<double> v(s.size());
+      for (std::size_t i = 0; i < s.size(); ++i)
+        v[i] = options.colour_by == ColourBy::speed
+                   ? std::sqrt(s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i])
+                   : std::abs(s.vy[i] * up_y + s.vz[i] * up_z);
+      if (!v.empty()) {
+        const auto k = static_cast<std::ptrdiff_t>(0.98 * static_cast<double>(v.size() - 1));
+        std::nth_element(v.begin(), v.begin() + k, v.end());
+        top = v[static_cast<std::size_t>(k)];
+      }
+      top = std::max(top, 0.05);
+    }
+    for (vtkIdType i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      xyz[3 * k] = static_cast<float>(s.x[k]);
+      xyz[3 * k + 1] = static_cast<float>(s.y[k]);
+      xyz[3 * k + 2] = static_cast<float>(s.z[k]);
+      r[k] = static_cast<float>(s.radius[k]);
+      Rgb c;
+      switch (options.colour_by) {
+        case ColourBy::group:
+          c = group_colour(s.group[k]);
+          break;
+        case ColourBy::speed:
+          c = sequential_colour(
+              std::sqrt(s.vx[k] * s.vx[k] + s.vy[k] * s.vy[k] + s.vz[k] * s.vz[k]) / top);
+          break;
+        case ColourBy::vertical_velocity:
+          c = diverging_colour((s.vy[k] * up_y + s.vz[k] * up_z) / top);
+          break;
+      }
+      rgb[3 * k] = to_byte(c[0]);
+      rgb[3 * k + 1] = to_byte(c[1]);
+      rgb[3 * k + 2] = to_byte(c[2]);
+    }
+    points->Modified();
+    radius->Modified();
+    colours->Modified();
+    particles->Modified();
+
+    legend->SetVisibility(options.caption && options.colour_by == ColourBy::group);
+    velocity_bar->SetVisibility(options.caption && options.colour_by != ColourBy::group);
+    if (options.colour_by == ColourBy::group) {
+      const std::set<std::int32_t> groups(s.group.begin(), s.group.end());
+      const int shown = static_cast<int>(std::min<std::size_t>(groups.size(), 8));
+      legend->SetNumberOfEntries(shown);
+      vtkNew<vtkSphereSource> dot;
+      dot->SetThetaResolution(16);
+      dot->Update();
+      int e = 0;
+      for (std::int32_t g : groups) {
+        if (e >= shown) break;
+        const Rgb c = group_colour(g);
+        double colour[3] = {c[0], c[1], c[2]};
+        legend->SetEntry(e++, dot->GetOutput(), ("group " + std::to_string(g)).c_str(), colour);
+      }
+      legend->SetPosition2(0.11, 0.04 * shown + 0.02);
+    } else {
+      velocity_table =
+          options.colour_by == ColourBy::speed ? sequential_table(0, top) : diverging_table(top);
+      velocity_bar->SetLookupTable(velocity_table);
+      velocity_bar->SetTitle(options.colour_by == ColourBy::speed ? "speed, m/s"
+                                                                  : "vertical velocity, m/s");
+    }
+  }
+
+  void update_gas(const sim::GasField& g) {
+    const bool show = options.voidage_map && !g.empty();
+    map_actor->SetVisibility(show);
+    eps_bar->SetVisibility(show && options.caption);
+    const bool outlines = !g.empty() && options.bubble_eps > 0 && options.bubble_eps < 1;
+    outline_on_particles->SetVisibility(outlines);
+    outline_on_map->SetVisibility(outlines && show);
+    if (g.empty()) return;
+    cells->SetDimensions(1, g.ny + 1, g.nz + 1);
+    cells->SetSpacing(1, g.dy, g.dz);
+    cells->SetOrigin(0, 0, 0);
+    vtkNew<vtkFloatArray> eps;
+    eps->SetName("eps");
+    eps->SetNumberOfTuples(static_cast<vtkIdType>(g.cells()));
+    for (std::size_t c = 0; c < g.cells(); ++c)
+      eps->SetValue(static_cast<vtkIdType>(c), static_cast<float>(g.eps[c]));
+    cells->GetCellData()->SetScalars(eps);
+    cells->Modified();
+    centres->SetDimensions(1, g.ny, g.nz);
+    centres->SetSpacing(1, g.dy, g.dz);
+    centres->SetOrigin(0, 0.5 * g.dy, 0.5 * g.dz);
+    centres->GetPointData()->SetScalars(eps);
+    centres->Modified();
+    contour->SetValue(0, options.bubble_eps);
+  }
+
+  void place_camera() {
+    // Bounds of the drawn column(s) in the lab frame, plus margins for titles and the scale bar.
+    const double W = box.ly, H = box.lz;
+    const double y1 = map_actor->GetVisibility() ? map_offset + W : W;
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for (double y : {-0.02 * W, y1 + 0.02 * W})
+      for (double z : {-0.12 * H, 1.06 * H}) {
+        double p[3] = {0, y, z};
+        lab->TransformPoint(p, p);
+        for (int d = 0; d < 3; ++d) {
+          lo[d] = std::min(lo[d], p[d]);
+          hi[d] = std::max(hi[d], p[d]);
+        }
+      }
+    // Room on the right for the colour bars and the gravity arrow (about 18% of the width).
+    const double aspect = static_cast<double>(options.width) / options.height;
+    const double half_h = 0.5 * (hi[2] - lo[2]);
+    const double half_w = 0.5 * (hi[1] - lo[1]);
+    const double scale = std::max(half_h, half_w / (0.78 * aspect)) * 1.02;
+    const double centre_y = 0.5 * (lo[1] + hi[1]) + 0.18 * scale * aspect;
+    const double centre_z = 0.5 * (lo[2] + hi[2]);
+    vtkCamera* cam = renderer->GetActiveCamera();
+    cam->SetFocalPoint(0.5 * box.lx, centre_y, centre_z);
+    cam->SetPosition(0.5 * box.lx + 10 * H, centre_y, centre_z);
+    cam->SetViewUp(0, 0, 1);
+    if (options.three_d) {
+      cam->ParallelProjectionOff();
+      cam->SetViewAngle(30);
+      const double distance = scale / std::tan(15.0 * kPi / 180.0);
+      cam->SetPosition(0.5 * box.lx + distance, centre_y, centre_z);
+      cam->Azimuth(options.azimuth_deg);
+      cam->Elevation(options.elevation_deg);
+      cam->OrthogonalizeViewUp();
+    } else {
+      cam->ParallelProjectionOn();
+      cam->SetParallelScale(scale);
+    }
+    cam->Zoom(options.zoom);
+    renderer->ResetCameraClippingRange();
+
+    // The gravity arrow right of the columns: unit arrow along +X rotated to -Z (lab).
+    const double length = 0.12 * H;
+    gravity_arrow->SetVisibility(options.caption);
+    gravity_arrow->SetOrientation(0, 0, 0);
+    gravity_arrow->SetScale(length, length, length);
+    const double ax = 0.5 * box.lx, ay = hi[1] + 0.1 * scale * aspect, az = 0.45 * H;
+    if (options.frame == ViewFrame::lab) {
+      gravity_arrow->SetPosition(ax, ay, az + 0.5 * length);
+      gravity_arrow->RotateY(90);  // +X -> -Z
+    } else {
+      // In the column frame gravity is g0 (0, sin theta, -cos theta).
+      const double a = angle_deg * kPi / 180.0;
+      gravity_arrow->SetPosition(ax, ay - 0.5 * length * std::sin(a),
+                                 az + 0.5 * length * std::cos(a));
+      gravity_arrow->RotateY(90);
+      gravity_arrow->RotateX(-angle_deg);
+    }
+    gravity_label->SetVisibility(options.caption);
+    gravity_label->SetInput("g");
+    gravity_label->GetPositionCoordinate()->SetValue(ax, ay + 0.03 * H, az + 0.6 * length);
+  }
+
+  void to_pixel(const double column[3], vtkTransform* t, PixelPoint& out) const {
+    double p[3] = {column[0], column[1], column[2]};
+    t->TransformPoint(p, p);
+    renderer->SetWorldPoint(p[0], p[1], p[2], 1.0);
+    renderer->WorldToDisplay();
+    double d[3];
+    renderer->GetDisplayPoint(d);
+    out.x = d[0];
+    out.y = options.height - 1 - d[1];
+  }
+};
+
+Scene::Scene(const ViewOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+Scene::~Scene() {
+  impl_->context->make_current();
+  impl_->window->Finalize();
+}
+
+void Scene::set_options(const ViewOptions& options) {
+  if (options.backend != impl_->options.backend)
+    throw std::invalid_argument("Scene::set_options: the backend is fixed when the scene is made");
+  const bool resized =
+      options.width != impl_->options.width || options.height != impl_->options.height;
+  impl_->options = options;
+  if (resized) {
+    impl_->context->resize(options.width, options.height);
+    impl_->window->SetSize(options.width, options.height);
+  }
+  impl_->apply_text_sizes();
+  impl_->built = false;
+}
+
+const ViewOptions& Scene::options() const { return impl_->options; }
+Backend Scene::backend() const { return impl_->options.backend; }
+
+Image Scene::render(const sim::Snapshot& s) {
+  Impl& m = *impl_;
+  m.context->make_current();
+  const bool with_map = m.options.voidage_map && !s.gas.empty();
+  m.box = s.box;
+  m.angle_deg = s.angle_deg;
+  m.map_offset = s.box.ly * 1.3;
+  m.update_transforms(s.angle_deg);
+  if (!m.built || m.built_box.ly != s.box.ly || m.built_box.lz != s.box.lz ||
+      m.built_box.lx != s.box.lx || m.built_map != with_map) {
+    m.build_frame(s.box, with_map);
+    m.built = true;
+    m.built_box = s.box;
+    m.built_map = with_map;
+  } else {
+    m.build_frame(s.box, with_map);  // the titles follow the (possibly new) angle
+  }
+  m.update_particles(s);
+  m.update_gas(s.gas);
+  m.particle_actor->Modified();
+  m.map_actor->Modified();
+  m.caption->SetVisibility(m.options.caption);
+  m.scale_label->SetVisibility(m.options.caption);
+  m.particle_title->SetVisibility(m.options.caption);
+  m.map_title->SetVisibility(m.options.caption && with_map);
+  char text[160];
+  std::snprintf(text, sizeof text, "t = %.3f s    U = %.2f m/s    angle = %.1f deg    N = %zu",
+                s.time, s.inlet_velocity, s.angle_deg, s.size());
+  m.caption->SetInput(text);
+  if (with_map && !m.renderer->HasViewProp(m.map_actor)) {
+    m.renderer->AddActor(m.map_actor);
+  }
+  if (!with_map && m.renderer->HasViewProp(m.map_actor)) m.renderer->RemoveActor(m.map_actor);
+  for (auto* a : {m.outline_on_particles.Get(), m.outline_on_map.Get()})
+    if (!m.renderer->HasViewProp(a)) m.renderer->AddActor(a);
+  m.place_camera();
+  m.window->Render();
+
+  Image image;
+  image.width = m.options.width;
+  image.height = m.options.height;
+  image.rgba.resize(static_cast<std::size_t>(image.width) * image.height * 4);
+  vtkNew<vtkUnsignedCharArray> data;
+  m.window->GetRGBACharPixelData(0, 0, image.width - 1, image.height - 1, 0, data);
+  const std::size_t row = static_cast<std::size_t>(image.width) * 4;
+  for (int y = 0; y < image.height; ++y)  // GL rows are bottom-up
+    std::copy_n(data->GetPointer(static_cast<vtkIdType>((image.height - 1 - y) * row)), row,
+                image.rgba.data() + static_cast<std::size_t>(y) * row);
+  return image;
+}
+
+PixelPoint Scene::particle_pixel(double y, double z) const {
+  PixelPoint out;
+  const double p[3] = {0.5 * impl_->box.lx, y, z};
+  impl_->to_pixel(p, impl_->lab, out);
+  return out;
+}
+
+PixelPoint Scene::voidage_pixel(double y, double z) const {
+  PixelPoint out;
+  const double p[3] = {0, y, z};
+  impl_->to_pixel(p, impl_->map, out);
+  return out;
+}
+
+void write_png(const Image& image, const std::filesystem::path& path, int compression) {
+  vtkNew<vtkImageData> data;
+  data->SetDimensions(image.width, image.height, 1);
+  data->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+  auto* out = static_cast<std::uint8_t*>(data->GetScalarPointer());
+  const std::size_t row = static_cast<std::size_t>(image.width) * 4;
+  for (int y = 0; y < image.height; ++y)  // VTK images are bottom-up
+    std::copy_n(image.rgba.data() + static_cast<std::size_t>(y) * row, row,
+                out + static_cast<std::size_t>(image.height - 1 - y) * row);
+  const std::filesystem::path tmp = path.string() + ".tmp.png";
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetCompressionLevel(compression);
+  writer->SetInputData(data);
+  writer->SetFileName(tmp.c_str());
+  writer->Write();
+  if (writer->GetErrorCode() != 0)
+    throw std::runtime_error("cannot write " + path.string() + " (disk full or not writable?)");
+  std::filesystem::rename(tmp, path);
+}
+
+Image read_png(const std::filesystem::path& path) {
+  vtkNew<vtkPNGReader> reader;
+  if (!reader->CanReadFile(path.c_str()))
+    throw std::runtime_error("not a readable PNG: " + path.string());
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* data = reader->GetOutput();
+  int dims[3];
+  data->GetDimensions(dims);
+  const int comps = data->GetNumberOfScalarComponents();
+  Image image;
+  image.width = dims[0];
+  image.height = dims[1];
+  image.rgba.resize(static_cast<std::size_t>(dims[0]) * dims[1] * 4);
+  const auto* in = static_cast<const std::uint8_t*>(data->GetScalarPointer());
+  for (int y = 0; y < dims[1]; ++y)
+    for (int x = 0; x < dims[0]; ++x) {
+      const std::uint8_t* src =
+          in + (static_cast<std::size_t>(dims[1] - 1 - y) * dims[0] + x) * comps;
+      std::uint8_t* dst = image.pixel(x, y);
+      for (int c = 0; c < 4; ++c)
+        dst[c] = c < comps ? src[c] : (c == 3 ? 255 : src[comps == 1 ? 0 : comps - 1]);
+      if (comps < 3) dst[1] = dst[2] = src[0];
+    }
+  return image;
+}
+
+}  // namespace render

@@ -1,0 +1,88 @@
+// Scene: the VTK picture of one sim::Snapshot, rendered offscreen into an RGBA image.
+//
+// What is drawn (column frame: X depth, Y across with Y = 0 the upper wall, Z up the column):
+//   - the particles as sphere splats of their true radius, seen along X, coloured by tracer group
+//     (legend), speed or vertical velocity (colour bar);
+//   - beside them the gas void fraction as a map of the gas cells (colour bar), with the bubbles
+//     outlined by the iso-line eps = bubble_eps on both panels;
+//   - the column outline and the distributor; a caption (time, U, angle) and a scale bar.
+// In the lab frame the column is drawn tilted by its angle with gravity pointing down the picture;
+// in the column frame it stands upright and an arrow shows gravity.
+//
+// A Scene owns its headless GL context: make it, use it and destroy it on one thread.
+#pragma once
+
+#include "sim/snapshot.h"
+
+#include "render/headless_context.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace render {
+
+enum class ColourBy { group, speed, vertical_velocity };
+enum class ViewFrame { lab, column };
+
+struct ViewOptions {
+  int width = 1280, height = 720;  // pixels
+  ColourBy colour_by = ColourBy::group;
+  ViewFrame frame = ViewFrame::lab;
+  bool voidage_map = true;   // the void-fraction panel beside the particles
+  double bubble_eps = 0.8;   // outline level; <= 0 or >= 1: no outlines
+  double speed_max = 0;      // m/s, top of the speed / velocity colour bar; 0 = from the snapshot
+  bool three_d = false;      // perspective view that can orbit, instead of the front view
+  double azimuth_deg = 0;    // 3-D camera orbit about the lab vertical, degrees
+  double elevation_deg = 0;  // 3-D camera elevation, degrees
+  double zoom = 1;           // > 1 magnifies
+  bool caption = true;       // time, U, angle, scale bar, legend / colour bars
+  Backend backend = Backend::osmesa;
+};
+
+// Pixels with the top row first, 4 bytes (RGBA) each.
+struct Image {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;
+  std::uint8_t* pixel(int x, int y) {
+    return rgba.data() + 4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                              static_cast<std::size_t>(x));
+  }
+  const std::uint8_t* pixel(int x, int y) const { return const_cast<Image*>(this)->pixel(x, y); }
+};
+
+// Where things land in the image: pixel position (x right, y down from the top) of a point in
+// the column frame, for tests and overlays. Valid after render().
+struct PixelPoint {
+  double x = 0, y = 0;
+};
+
+class Scene {
+ public:
+  explicit Scene(const ViewOptions& options);
+  ~Scene();
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+
+  void set_options(const ViewOptions& options);  // a new size resizes the context
+  const ViewOptions& options() const;
+  Backend backend() const;
+
+  Image render(const sim::Snapshot& snapshot);
+  // The particle panel's point (y, z) at depth x = D/2, and the same point on the void-fraction
+  // panel, in the last rendered image.
+  PixelPoint particle_pixel(double y, double z) const;
+  PixelPoint voidage_pixel(double y, double z) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// PNG through VTK's writer, written to a temporary name and renamed (atomic). compression 0-9.
+void write_png(const Image& image, const std::filesystem::path& path, int compression = 4);
+Image read_png(const std::filesystem::path& path);
+
+}  // namespace render
