@@ -3,6 +3,8 @@ add_library(fluidbed_app STATIC
   bench.cpp
   headless.cpp
   output_files.cpp
+  output_worker.cpp
+  rerender.cpp
   summary.cpp
 )
 target_include_directories(fluidbed_app PUBLIC ${PROJECT_SOURCE_DIR})
@@ -12,3 +14,5 @@ target_link_libraries(fluidbed_app
 
 add_executable(fluidbed main.cpp)
 target_link_libraries(fluidbed PRIVATE fluidbed_app CLI11::CLI11 fluidbed_warnings)
+# The GLEW interposers in render/headless_context.cpp must be exported from the executable.
+set_target_properties(fluidbed PROPERTIES ENABLE_EXPORTS ON)

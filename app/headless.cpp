@@ -5,6 +5,7 @@
 #include "sim/step.h"
 
 #include "app/output_files.h"
+#include "app/output_worker.h"
 #include "app/summary.h"
 
 #include <nlohmann/json.hpp>
@@ -38,6 +39,15 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
   std::shared_ptr<const sim::Snapshot> last_good;  // taken at every output time
   std::int64_t run_steps = 0;
   double run_wall = 0;
+  // Frames and ParaView files, written by a worker thread in the order the run takes them.
+  const OutputPlan plan = output_plan(setup, options.out_dir);
+  std::unique_ptr<OutputWorker> output;
+  if (!plan.frames_dir.empty() || !plan.vtk_dir.empty()) {
+    // A previous run's frames would end up in this run's movie.
+    if (!plan.frames_dir.empty()) fs::remove_all(plan.frames_dir);
+    if (!plan.vtk_dir.empty()) fs::remove_all(plan.vtk_dir);
+    output = std::make_unique<OutputWorker>(plan);
+  }
   try {
     // --- Pour and settle ---
     ProgressLine fill_line("settling", setup.fill.max_time, options.progress);
@@ -66,14 +76,26 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
     const std::int64_t out_every =
         std::max<std::int64_t>(1, std::llround(setup.output.every / state.dt));
     const std::int64_t total = std::llround(setup.time.end / state.dt);
+    const auto steps_of = [&](double every) {
+      return every > 0 ? std::max<std::int64_t>(1, std::llround(every / state.dt)) : 0;
+    };
+    const std::int64_t frame_every = steps_of(setup.output.frame_every);
+    const std::int64_t vtk_every = steps_of(setup.output.vtk_every);
+    if (output) output->push(sim::take_snapshot(state), frame_every > 0, vtk_every > 0);
     ProgressLine run_line("run", setup.time.end, options.progress);
     const auto run0 = Clock::now();
     csv << "run," << sim::diagnostics_csv_row(sim::compute_diagnostics(state)) << '\n';  // gas on
     for (std::int64_t k = 1; k <= total; ++k) {
       sim::step(state);
       ++run_steps;
-      if (k % out_every == 0 || k == total) {
+      const bool frame = frame_every > 0 && k % frame_every == 0;
+      const bool vtk = vtk_every > 0 && k % vtk_every == 0;
+      if (output && (frame || vtk)) {
         last_good = sim::take_snapshot(state);
+        output->push(last_good, frame, vtk);
+      }
+      if (k % out_every == 0 || k == total) {
+        if (!last_good || last_good->step != state.step) last_good = sim::take_snapshot(state);
         csv << "run," << sim::diagnostics_csv_row(last_good->diagnostics) << '\n' << std::flush;
         if (state.gas_on) write_gas_csv(options.out_dir / "gas_final.csv", state.gas);
         run_wall = std::chrono::duration<double>(Clock::now() - run0).count();
@@ -96,6 +118,43 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
       std::fprintf(stderr, "kept the last good state (t = %.4f s) in %s\n", last_good->time,
                    (options.out_dir / "particles_last_good.csv").c_str());
     }
+  }
+  if (output) {  // drain the queue: every output time taken is written, also after a blow-up
+    try {
+      output->finish();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "\nerror writing frames / VTK files: %s\n", e.what());
+      summary["output_error"] = e.what();
+      if (exit_code == 0) exit_code = 4;
+    }
+    const OutputStats st = output->stats();
+    nlohmann::json out = {{"frames", st.frames},
+                          {"vtk_snapshots", st.vtk_files},
+                          {"render_seconds", st.render_seconds},
+                          {"png_seconds", st.png_seconds},
+                          {"vtk_seconds", st.vtk_seconds},
+                          {"first_frame_seconds", st.first_frame_seconds},
+                          {"simulation_waited_seconds", st.wait_seconds},
+                          {"backend", sim::name_of(setup.output.backend)}};
+    if (st.frames > 0 && setup.output.movie) {
+      const fs::path mp4 = options.out_dir / "movie.mp4";
+      const std::string problem = make_movie(plan.frames_dir, mp4, setup.output.movie_fps);
+      if (problem.empty()) {
+        out["movie"] = mp4.filename().string();
+        std::fprintf(stderr, "movie: %s (%zu frames at %d fps)\n", mp4.c_str(), st.frames,
+                     setup.output.movie_fps);
+      } else {
+        out["movie_problem"] = problem;
+        std::fprintf(stderr, "movie: %s\n", problem.c_str());
+      }
+    }
+    summary["output"] = out;
+    std::fprintf(stderr,
+                 "output: %zu frames (%.1f ms render + %.1f ms PNG each), %zu VTK snapshots "
+                 "(%.1f ms each); the simulation waited %.2f s for the writer\n",
+                 st.frames, st.frames ? 1e3 * st.render_seconds / st.frames : 0.0,
+                 st.frames ? 1e3 * st.png_seconds / st.frames : 0.0, st.vtk_files,
+                 st.vtk_files ? 1e3 * st.vtk_seconds / st.vtk_files : 0.0, st.wait_seconds);
   }
   const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
   summary["steps"] = state.step;

@@ -3,11 +3,13 @@
 
 #include "app/bench.h"
 #include "app/headless.h"
+#include "app/rerender.h"
 
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
 #include <iostream>
+#include <map>
 
 namespace {
 
@@ -62,7 +64,82 @@ int main(int argc, char** argv) {
   bench_cfd->add_option("--threads", bench_options.threads, "Thread counts (default 1 2)");
   bench_cfd->add_flag("--json", bench_options.json, "Print one JSON object");
 
+  CLI::App* bench_render =
+      bench->add_subcommand("render", "Frame (render + PNG) and export cost, both GL backends");
+  app::RenderBenchOptions render_bench;
+  bench_render->add_option("case", case_path, "Case file (TOML)")->capture_default_str();
+  bench_render->add_option("--set", overrides, "Override a key (repeatable)");
+  bench_render->add_option("--frames", render_bench.frames, "Timed frames per row")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000));
+  bench_render->add_flag("--json", render_bench.json, "Print one JSON object");
+
+  // fluidbed render DIR: frames again from a run's ParaView files, other view options.
+  app::RerenderOptions rerender;
+  std::string colour = "group", view = "lab", backend = "osmesa", resolution = "1280x720";
+  bool no_map = false;
+  CLI::App* render_cmd = cli.add_subcommand(
+      "render", "Render frames and a movie again from a run's vtk/ files (no simulation)");
+  render_cmd->add_option("dir", rerender.run_dir, "Output folder of a run (holds vtk/)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  render_cmd->add_option("--out", rerender.out_dir,
+                         "Where frames/ and movie.mp4 go (default DIR/rerender)");
+  render_cmd->add_option("--colour-by", colour, "group | speed | vertical_velocity")
+      ->check(CLI::IsMember({"group", "speed", "vertical_velocity"}))
+      ->capture_default_str();
+  render_cmd->add_option("--view", view, "lab (tilted, gravity down) | column (upright)")
+      ->check(CLI::IsMember({"lab", "column"}))
+      ->capture_default_str();
+  render_cmd->add_option("--backend", backend, "osmesa | egl")
+      ->check(CLI::IsMember({"osmesa", "egl"}))
+      ->capture_default_str();
+  render_cmd->add_option("--resolution", resolution, "WIDTHxHEIGHT in pixels")
+      ->capture_default_str();
+  render_cmd->add_flag("--no-map", no_map, "No void-fraction map");
+  render_cmd->add_option("--bubble-eps", rerender.view.bubble_eps, "Bubble outline level (0: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.999));
+  render_cmd->add_flag("--three-d", rerender.view.three_d,
+                       "Perspective view instead of the front view");
+  render_cmd->add_option("--azimuth", rerender.view.azimuth_deg, "3-D camera azimuth, degrees");
+  render_cmd->add_option("--elevation", rerender.view.elevation_deg,
+                         "3-D camera elevation, degrees");
+  render_cmd->add_option("--fps", rerender.movie_fps, "Movie frames per second")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 120));
+  render_cmd->add_flag("!--no-movie", rerender.movie, "Frames only");
+  render_cmd->add_flag("!--no-progress", rerender.progress, "No progress line");
+
   CLI11_PARSE(cli, argc, argv);
+
+  if (render_cmd->parsed()) {
+    int w = 0, h = 0;
+    char x = 0;
+    if (std::sscanf(resolution.c_str(), "%d%c%d", &w, &x, &h) != 3 || x != 'x' || w < 16 ||
+        h < 16 || w > 7680 || h > 7680) {
+      std::fprintf(stderr,
+                   "error: --resolution %s: expected WIDTHxHEIGHT, each 16..7680 (e.g. 640x360)\n",
+                   resolution.c_str());
+      return 2;
+    }
+    rerender.view.width = w;
+    rerender.view.height = h;
+    const std::map<std::string, render::ColourBy> colours = {
+        {"group", render::ColourBy::group},
+        {"speed", render::ColourBy::speed},
+        {"vertical_velocity", render::ColourBy::vertical_velocity}};
+    rerender.view.colour_by = colours.at(colour);
+    rerender.view.frame = view == "lab" ? render::ViewFrame::lab : render::ViewFrame::column;
+    rerender.view.backend = backend == "egl" ? render::Backend::egl : render::Backend::osmesa;
+    rerender.view.voidage_map = !no_map;
+    try {
+      return app::rerender(rerender);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return 1;
+    }
+  }
 
   bool ok = false;
   const sim::Case setup = load_or_report(case_path, overrides, ok);
@@ -77,6 +154,7 @@ int main(int argc, char** argv) {
     if (run->parsed()) return app::run_headless(setup, run_options);
     if (bench_dem->parsed()) return app::bench_dem(setup, bench_options);
     if (bench_cfd->parsed()) return app::bench_cfd_dem(setup, bench_options);
+    if (bench_render->parsed()) return app::bench_render(setup, render_bench);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

@@ -13,6 +13,7 @@ add_library(render STATIC
   headless_context.cpp
   palette.cpp
   scene.cpp
+  vtk_export.cpp
 )
 target_include_directories(render PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(render PRIVATE ${OSMESA_INCLUDE_DIR})

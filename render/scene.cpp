@@ -148,9 +148,9 @@ vtkSmartPointer<vtkActor> line_actor(vtkPolyData* poly, vtkTransform* transform,
   return actor;
 }
 
-// A round scale-bar length near a tenth of the width: 10, 20, 50 mm ...
+// A round scale-bar length up to 0.6 of the column width: 10, 20, 50, 100 mm ...
 double scale_bar_length(double width) {
-  const double target = 0.3 * width;
+  const double target = 0.6 * width;
   const double decade = std::pow(10.0, std::floor(std::log10(target)));
   for (double m : {5.0, 2.0, 1.0})
     if (m * decade <= target) return m * decade;
@@ -175,8 +175,12 @@ struct Scene::Impl {
 
   // Transforms: column frame -> lab (rotation about X), and the panels' offsets.
   vtkNew<vtkTransform> lab;
-  vtkNew<vtkTransform> front;  // particle panel overlays, just in front of the particles
-  vtkNew<vtkTransform> map;    // the void-fraction panel beside the column
+  vtkNew<vtkTransform> front;      // particle panel overlays, just in front of the particles
+  vtkNew<vtkTransform> map;        // the void-fraction panel beside the column
+  vtkNew<vtkTransform> map_front;  // overlays on that panel
+  vtkNew<vtkTransform> identity;   // lab-frame overlays (scale bar)
+  vtkSmartPointer<vtkPolyData> scale_bar = segment(0, 0, 0, 1, 0);
+  vtkSmartPointer<vtkActor> scale_bar_actor;
 
   // Particles.
   vtkNew<vtkPolyData> particles;
@@ -264,7 +268,9 @@ struct Scene::Impl {
     map_actor->GetProperty()->LightingOff();
     contour->SetInputData(centres);
     outline_on_particles = line_actor(nullptr, front, 1.0, 1.0, 1.0, 2.0);
-    outline_on_map = line_actor(nullptr, map, 1.0, 1.0, 1.0, 2.0);
+    outline_on_map = line_actor(nullptr, map_front, 1.0, 1.0, 1.0, 2.0);
+    scale_bar_actor = line_actor(scale_bar, identity, 0.1, 0.1, 0.1, 3.0);
+    renderer->AddActor(scale_bar_actor);
     for (auto* a : {outline_on_particles.Get(), outline_on_map.Get()}) {
       static_cast<vtkPolyDataMapper*>(a->GetMapper())->SetInputConnection(contour->GetOutputPort());
     }
@@ -272,6 +278,8 @@ struct Scene::Impl {
     for (auto* t : {caption.Get(), scale_label.Get(), gravity_label.Get(), particle_title.Get(),
                     map_title.Get()})
       renderer->AddActor2D(t);
+    particle_title->SetInput("particles");
+    map_title->SetInput("gas void fraction");
     caption->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
     caption->SetPosition(0.01, 0.955);
     for (auto* t : {scale_label.Get(), gravity_label.Get(), particle_title.Get(), map_title.Get()})
@@ -348,23 +356,6 @@ struct Scene::Impl {
           filled_rectangle(x_front, map_offset - 0.02 * W, map_offset + 1.02 * W, -plate, 0), lab,
           0.45, 0.45, 0.45, 1.0));
     }
-    const double bar = scale_bar_length(W);
-    const double z_bar = -plate - 0.035 * H;
-    add(line_actor(segment(x_front, 0, z_bar, bar, z_bar), lab, 0.1, 0.1, 0.1, 3.0));
-    scale_label->SetInput(bar >= 0.01 ? format("%.0f mm", bar * 1000).c_str()
-                                      : format("%.1f mm", bar * 1000).c_str());
-    double p[3] = {x_front, 0.5 * bar, z_bar - 0.045 * H};
-    lab->TransformPoint(p, p);
-    scale_label->GetPositionCoordinate()->SetValue(p[0], p[1], p[2]);
-    double t1[3] = {x_front, 0.5 * W, H * 1.015};
-    lab->TransformPoint(t1, t1);
-    particle_title->SetInput("particles");
-    particle_title->GetPositionCoordinate()->SetValue(t1[0], t1[1], t1[2]);
-    map_title->SetVisibility(with_map);
-    double t2[3] = {x_front, map_offset + 0.5 * W, H * 1.015};
-    lab->TransformPoint(t2, t2);
-    map_title->SetInput("gas void fraction");
-    map_title->GetPositionCoordinate()->SetValue(t2[0], t2[1], t2[2]);
   }
 
   void update_transforms(double angle) {
@@ -376,6 +367,9 @@ struct Scene::Impl {
     map->Identity();
     map->Concatenate(lab);
     map->Translate(0, map_offset, 0);
+    map_front->Identity();
+    map_front->Concatenate(map);
+    map_front->Translate(box.lx * 1.005, 0, 0);
   }
 
   void update_particles(const sim::Snapshot& s) {
@@ -490,7 +484,7 @@ struct Scene::Impl {
     const double y1 = map_actor->GetVisibility() ? map_offset + W : W;
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
     for (double y : {-0.02 * W, y1 + 0.02 * W})
-      for (double z : {-0.12 * H, 1.06 * H}) {
+      for (double z : {-0.02 * H, 1.0 * H}) {
         double p[3] = {0, y, z};
         lab->TransformPoint(p, p);
         for (int d = 0; d < 3; ++d) {
@@ -500,6 +494,8 @@ struct Scene::Impl {
       }
     // Room on the right for the colour bars and the gravity arrow (about 18% of the width).
     const double aspect = static_cast<double>(options.width) / options.height;
+    lo[2] -= 0.14 * H;  // titles and the scale bar below, the caption above
+    hi[2] += 0.06 * H;
     const double half_h = 0.5 * (hi[2] - lo[2]);
     const double half_w = 0.5 * (hi[1] - lo[1]);
     const double scale = std::max(half_h, half_w / (0.78 * aspect)) * 1.02;
@@ -523,6 +519,26 @@ struct Scene::Impl {
     }
     cam->Zoom(options.zoom);
     renderer->ResetCameraClippingRange();
+
+    // Scale bar: horizontal in the picture, below the lowest point, from the leftmost point.
+    const double bar = scale_bar_length(W);
+    const double z_bar = lo[2] + 0.035 * H;
+    vtkPoints* bp = scale_bar->GetPoints();
+    bp->SetPoint(0, box.lx * 1.01, lo[1], z_bar);
+    bp->SetPoint(1, box.lx * 1.01, lo[1] + bar, z_bar);
+    bp->Modified();
+    scale_bar->Modified();
+    scale_bar_actor->SetVisibility(options.caption);
+    scale_label->SetInput(format("%.0f mm", bar * 1000).c_str());
+    scale_label->GetPositionCoordinate()->SetValue(box.lx, lo[1] + 0.5 * bar, z_bar - 0.05 * H);
+    // Titles under the distributors.
+    const auto under = [&](vtkTransform* t, vtkTextActor* text) {
+      double p[3] = {box.lx, 0.5 * W, -0.015 * H};
+      t->TransformPoint(p, p);
+      text->GetPositionCoordinate()->SetValue(p[0], p[1], p[2] - 0.06 * H);
+    };
+    under(lab, particle_title);
+    under(map, map_title);
 
     // The gravity arrow right of the columns: unit arrow along +X rotated to -Z (lab).
     const double length = 0.12 * H;
@@ -595,8 +611,6 @@ Image Scene::render(const sim::Snapshot& s) {
     m.built = true;
     m.built_box = s.box;
     m.built_map = with_map;
-  } else {
-    m.build_frame(s.box, with_map);  // the titles follow the (possibly new) angle
   }
   m.update_particles(s);
   m.update_gas(s.gas);

@@ -5,7 +5,8 @@
 // --- Index ---
 // Constants and names · Formatting · CaseError · Overrides · Reading (types, unknown keys,
 // gas.cells, inlet.schedule) · Validation (ranges, cross-field rules, the gas grid and inlet) ·
-// load_case · gas correlations · inlet_velocity · derive · to_toml · describe_derived
+// load_case · gas correlations · output choice names · inlet_velocity · derive · to_toml ·
+// describe_derived
 #include "sim/case.h"
 
 #include <toml++/toml.h>
@@ -41,6 +42,9 @@ constexpr double kMaxInletVelocity = 100;    // m/s
 constexpr double kEpsMf = 0.45;              // void fraction at minimum fluidization (model.md 6)
 constexpr double kWenYuC1 = 33.7, kWenYuC2 = 0.0408;  // Wen-Yu u_mf correlation constants
 
+constexpr std::int64_t kMinPixels = 16, kMaxPixels = 7680;  // output.resolution, each way
+constexpr std::int64_t kMaxMovieFps = 120;                  // output.movie_fps
+
 struct SectionKeys {
   std::string_view name;
   std::vector<std::string_view> keys;
@@ -59,7 +63,9 @@ const std::vector<SectionKeys>& known_keys() {
       {"time", {"fidelity", "dt", "end", "gas_every"}},
       {"fill", {"packing_fraction", "max_time", "rest_velocity", "max_velocity"}},
       {"numerics", {"skin", "threads"}},
-      {"output", {"every"}},
+      {"output",
+       {"every", "frame_every", "vtk_every", "resolution", "colour_by", "view", "voidage_map",
+        "bubble_eps", "movie", "movie_fps", "backend", "vtk_compression"}},
   };
   return sections;
 }
@@ -79,6 +85,16 @@ constexpr Names<GasModel, 2> kGasModelNames = {
 constexpr Names<DragModel, 3> kDragNames = {{{"seed", DragModel::seed},
                                              {"gidaspow", DragModel::gidaspow},
                                              {"gidaspow-smooth", DragModel::gidaspow_smooth}}};
+
+constexpr Names<ColourMode, 3> kColourNames = {
+    {{"group", ColourMode::group},
+     {"speed", ColourMode::speed},
+     {"vertical_velocity", ColourMode::vertical_velocity}}};
+constexpr Names<ViewMode, 2> kViewNames = {{{"lab", ViewMode::lab}, {"column", ViewMode::column}}};
+constexpr Names<RenderBackend, 2> kBackendNames = {
+    {{"osmesa", RenderBackend::osmesa}, {"egl", RenderBackend::egl}}};
+constexpr Names<VtkCompression, 3> kCompressionNames = {
+    {{"zlib", VtkCompression::zlib}, {"lz4", VtkCompression::lz4}, {"none", VtkCompression::none}}};
 
 template <class E, std::size_t N>
 std::string_view name_of(const Names<E, N>& names, E value) {
@@ -521,6 +537,30 @@ void read_cells(CaseReader& in, GasConfig& gas) {
   gas.cells_z = static_cast<int>(nz);
 }
 
+// output.resolution = [width, height]: two integers, each in kMinPixels..kMaxPixels.
+void read_resolution(CaseReader& in, OutputConfig& output) {
+  const auto [path, node] = in.lookup("output", "resolution");
+  if (node == nullptr) return;
+  const auto* array = node->as_array();
+  if (array == nullptr || array->size() != 2 || !(*array)[0].is_integer() ||
+      !(*array)[1].is_integer()) {
+    in.problem(path, "must be an array of two integers [width, height] in pixels, e.g. [1280, 720]",
+               format_node(*node));
+    return;
+  }
+  const std::int64_t width = (*array)[0].as_integer()->get();
+  const std::int64_t height = (*array)[1].as_integer()->get();
+  if (width < kMinPixels || width > kMaxPixels || height < kMinPixels || height > kMaxPixels) {
+    in.problem(path,
+               "each size must be in " + std::to_string(kMinPixels) + ".." +
+                   std::to_string(kMaxPixels) + " pixels",
+               format_node(*node));
+    return;
+  }
+  output.width = static_cast<int>(width);
+  output.height = static_cast<int>(height);
+}
+
 // inlet.schedule = [[t, U], ...]: each entry two finite numbers, t >= 0 and non-decreasing,
 // 0 <= U <= kMaxInletVelocity. A problem names the entry (0-based); the schedule is then refused.
 void read_schedule(CaseReader& in, InletConfig& inlet) {
@@ -624,7 +664,19 @@ void read_values(CaseReader& in, Case& setup) {
   in.integer("numerics", "threads", 0, kIntMax, "; 0 means all available cores",
              setup.numerics.threads);
 
-  in.number("output", "every", setup.output.every);
+  OutputConfig& output = setup.output;
+  in.number("output", "every", output.every);
+  in.number("output", "frame_every", output.frame_every);
+  in.number("output", "vtk_every", output.vtk_every);
+  read_resolution(in, output);
+  in.choice("output", "colour_by", kColourNames, output.colour_by);
+  in.choice("output", "view", kViewNames, output.view);
+  in.boolean("output", "voidage_map", output.voidage_map);
+  in.number("output", "bubble_eps", output.bubble_eps);
+  in.boolean("output", "movie", output.movie);
+  in.integer("output", "movie_fps", 1, kMaxMovieFps, " frames per second", output.movie_fps);
+  in.choice("output", "backend", kBackendNames, output.backend);
+  in.choice("output", "vtk_compression", kCompressionNames, output.vtk_compression);
 }
 
 // --- Validation (ranges, cross-field rules) ---
@@ -791,6 +843,14 @@ void validate(CaseReader& in, Case& setup) {
   require("numerics.skin", setup.numerics.skin >= 0.05 && setup.numerics.skin <= 1.0,
           "must be in [0.05, 1.0] particle diameters", setup.numerics.skin);
   require("output.every", setup.output.every > 0, "must be > 0 s", setup.output.every);
+  require("output.frame_every", setup.output.frame_every >= 0, "must be >= 0 s; 0 = no frames",
+          setup.output.frame_every);
+  require("output.vtk_every", setup.output.vtk_every >= 0, "must be >= 0 s; 0 = no ParaView files",
+          setup.output.vtk_every);
+  require(
+      "output.bubble_eps",
+      setup.output.bubble_eps == 0 || (setup.output.bubble_eps > 0 && setup.output.bubble_eps < 1),
+      "must be in (0, 1), or 0 for no bubble outlines", setup.output.bubble_eps);
 
   // Pairs of values.
   if (good({"column.depth", "particles.diameter"})) {
@@ -820,6 +880,14 @@ void validate(CaseReader& in, Case& setup) {
   if (good({"output.every", "time.end"})) {
     require("output.every", setup.output.every <= setup.time.end,
             "must be <= time.end = " + format_double(setup.time.end) + " s", setup.output.every);
+  }
+  for (const auto& [path, every] :
+       {std::pair<std::string_view, double>{"output.frame_every", setup.output.frame_every},
+        {"output.vtk_every", setup.output.vtk_every}}) {
+    if (good({path, "time.end"})) {
+      require(path, every <= setup.time.end,
+              "must be <= time.end = " + format_double(setup.time.end) + " s; 0 = none", every);
+    }
   }
   if (good({"time.dt", "time.fidelity"})) {
     const bool fidelity_given = in.given("time.fidelity");
@@ -861,6 +929,24 @@ void validate(CaseReader& in, Case& setup) {
                      " s of this contact law in a packed bed; use time.fidelity = \"resolved\", "
                      "a softer contact.stiffness, or time.dt <= " +
                      suggestion + " s");
+    }
+  }
+  // Frames and ParaView files at most once per step.
+  const std::string step_in_use =
+      "the time step dt = " + format_sig(d.dt, 3) + " s (" +
+      (setup.time.fidelity == Fidelity::custom
+           ? std::string("time.dt")
+           : "time.fidelity = " + quote(name_of(kFidelityNames, setup.time.fidelity))) +
+      ")";
+  for (const auto& [path, every] :
+       {std::pair<std::string_view, double>{"output.frame_every", setup.output.frame_every},
+        {"output.vtk_every", setup.output.vtk_every}}) {
+    if (every > 0 && every < d.dt && !in.bad(path)) {
+      in.problem(path,
+                 "is shorter than " + step_in_use + "; raise " + std::string(path) +
+                     " to at least dt = " + format_sig(ceil_two_digits(d.dt), 2) +
+                     " s (or 0 for none)",
+                 in.got(path, every));
     }
   }
   if (d.expected_bed_height >= column.height) {
@@ -986,6 +1072,15 @@ double terminal_velocity(double delta_rho, double rho_g, double mu, double diame
 double newton_drag_coefficient(DragModel drag) { return drag == DragModel::seed ? 0.43 : 0.44; }
 
 }  // namespace
+
+// --- Names of the output choices ---
+
+std::string_view name_of(ColourMode mode) { return name_of(kColourNames, mode); }
+std::string_view name_of(ViewMode mode) { return name_of(kViewNames, mode); }
+std::string_view name_of(RenderBackend backend) { return name_of(kBackendNames, backend); }
+std::string_view name_of(VtkCompression compression) {
+  return name_of(kCompressionNames, compression);
+}
 
 // --- inlet_velocity ---
 
@@ -1172,7 +1267,24 @@ std::string to_toml(const Case& setup) {
   line("skin", number(setup.numerics.skin), "-, neighbour-list skin in diameters");
   line("threads", std::to_string(setup.numerics.threads), "-, OpenMP threads; 0 = all");
   out << "\n[output]\n";
-  line("every", number(setup.output.every), "s of simulated time between outputs");
+  const OutputConfig& output = setup.output;
+  line("every", number(output.every), "s of simulated time between outputs");
+  line("frame_every", number(output.frame_every), "s between rendered frames (PNG); 0 = none");
+  line("vtk_every", number(output.vtk_every), "s between ParaView files (.vtp/.vti); 0 = none");
+  line("resolution",
+       "[" + std::to_string(output.width) + ", " + std::to_string(output.height) + "]",
+       "pixels, [width, height], each 16..7680");
+  line("colour_by", text(name_of(kColourNames, output.colour_by)),
+       "group | speed | vertical_velocity");
+  line("view", text(name_of(kViewNames, output.view)),
+       "lab (tilted, gravity down) | column (upright)");
+  line("voidage_map", output.voidage_map ? "true" : "false", "void-fraction map beside the bed");
+  line("bubble_eps", number(output.bubble_eps), "-, void fraction of bubble outlines; 0 = none");
+  line("movie", output.movie ? "true" : "false", "frames -> movie.mp4 (ffmpeg, if installed)");
+  line("movie_fps", std::to_string(output.movie_fps), "frames per second of the movie, 1..120");
+  line("backend", text(name_of(kBackendNames, output.backend)), "osmesa | egl (headless GL)");
+  line("vtk_compression", text(name_of(kCompressionNames, output.vtk_compression)),
+       "zlib | lz4 | none");
   return out.str();
 }
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace sim {
@@ -103,9 +104,33 @@ struct NumericsConfig {
   int threads = 0;     // OpenMP threads; 0 = all available
 };
 
+// Rendering and export: plain values here; render/ and app/ map them onto VTK and GL.
+enum class ColourMode { group, speed, vertical_velocity };  // what colours the particles
+enum class ViewMode { lab, column };       // lab: drawn tilted, gravity down; column: upright
+enum class RenderBackend { osmesa, egl };  // headless GL
+enum class VtkCompression { none, zlib, lz4 };
+
 struct OutputConfig {
-  double every = 0.01;  // s of simulated time between diagnostics rows and snapshots
+  double every = 0.01;     // s of simulated time between diagnostics rows and snapshots
+  double frame_every = 0;  // s between rendered frames (PNG); 0 = no frames
+  double vtk_every = 0;    // s between ParaView files (.vtp/.vti + .pvd); 0 = none
+  int width = 1280;        // pixels, 16..7680 (case key output.resolution = [width, height])
+  int height = 720;        // pixels, 16..7680
+  ColourMode colour_by = ColourMode::group;  // "group" | "speed" | "vertical_velocity"
+  ViewMode view = ViewMode::lab;             // "lab" (column tilted) | "column" (upright)
+  bool voidage_map = true;                   // draw the gas void-fraction map beside the particles
+  double bubble_eps = 0.8;  // void fraction of the bubble outlines, in (0, 1); 0 = no outlines
+  bool movie = true;        // assemble the frames into movie.mp4 with ffmpeg when installed
+  int movie_fps = 25;       // frames per second of the movie, 1..120
+  RenderBackend backend = RenderBackend::osmesa;          // "osmesa" | "egl"
+  VtkCompression vtk_compression = VtkCompression::zlib;  // "zlib" | "lz4" | "none"
 };
+
+// The case-file spelling of each choice ("vertical_velocity", "egl", ...).
+std::string_view name_of(ColourMode mode);
+std::string_view name_of(ViewMode mode);
+std::string_view name_of(RenderBackend backend);
+std::string_view name_of(VtkCompression compression);
 
 // Derived numbers of the contact law and time step (model.md section 2), filled by derive().
 struct Derived {

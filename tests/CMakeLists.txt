@@ -15,9 +15,17 @@ target_link_libraries(test_sim PRIVATE sim GTest::gtest_main fluidbed_warnings)
 target_compile_definitions(test_sim PRIVATE FLUIDBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_sim DISCOVERY_TIMEOUT 60)
 
-add_executable(test_render render/test_palette.cpp)
+add_executable(test_render render/test_palette.cpp
+  render/test_scene.cpp
+  render/test_export.cpp
+)
 target_link_libraries(test_render PRIVATE render GTest::gtest_main fluidbed_warnings)
-gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)
+target_compile_definitions(test_render PRIVATE FLUIDBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The GLEW interposers in render/headless_context.cpp must be exported from the executable.
+set_target_properties(test_render PROPERTIES ENABLE_EXPORTS ON)
+# Mesa and VTK keep allocations alive until exit (caches, the llvmpipe JIT): not our leaks.
+gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 
 # --- Command-line smoke tests (the real executable) ---
 if(TARGET fluidbed)

@@ -1,6 +1,6 @@
-// Case files: defaults, the default case, the gas and inlet keys, inlet_velocity(), derived numbers
-// (model.md sections 2, 3 and 6), to_toml round trip, overrides, and a table of malformed or
-// out-of-range cases with the message each must produce.
+// Case files: defaults, the default case, the gas, inlet and output keys, inlet_velocity(), derived
+// numbers (model.md sections 2, 3 and 6), to_toml round trip, overrides, and a table of malformed
+// or out-of-range cases with the message each must produce.
 #include "sim/case.h"
 
 #include <gtest/gtest.h>
@@ -13,6 +13,7 @@
 #include <ostream>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace {
@@ -75,6 +76,18 @@ void expect_same_inputs(const sim::Case& a, const sim::Case& b) {
   EXPECT_EQ(a.numerics.skin, b.numerics.skin);
   EXPECT_EQ(a.numerics.threads, b.numerics.threads);
   EXPECT_EQ(a.output.every, b.output.every);
+  EXPECT_EQ(a.output.frame_every, b.output.frame_every);
+  EXPECT_EQ(a.output.vtk_every, b.output.vtk_every);
+  EXPECT_EQ(a.output.width, b.output.width);
+  EXPECT_EQ(a.output.height, b.output.height);
+  EXPECT_EQ(a.output.colour_by, b.output.colour_by);
+  EXPECT_EQ(a.output.view, b.output.view);
+  EXPECT_EQ(a.output.voidage_map, b.output.voidage_map);
+  EXPECT_EQ(a.output.bubble_eps, b.output.bubble_eps);
+  EXPECT_EQ(a.output.movie, b.output.movie);
+  EXPECT_EQ(a.output.movie_fps, b.output.movie_fps);
+  EXPECT_EQ(a.output.backend, b.output.backend);
+  EXPECT_EQ(a.output.vtk_compression, b.output.vtk_compression);
   EXPECT_EQ(a.derived.dt, b.derived.dt);
   EXPECT_EQ(a.derived.stability_limit, b.derived.stability_limit);
   EXPECT_EQ(a.derived.gas_cell_y, b.derived.gas_cell_y);
@@ -115,6 +128,19 @@ TEST(CaseLoading, EmptyTextGivesStructDefaults) {
   // The "same as particle-particle" markers are resolved once, at load.
   EXPECT_EQ(setup.contact.wall_restitution, 0.9);
   EXPECT_EQ(setup.contact.wall_friction, 0.3);
+  // Rendering and export: nothing is drawn or exported unless asked for.
+  EXPECT_EQ(setup.output.frame_every, 0.0);
+  EXPECT_EQ(setup.output.vtk_every, 0.0);
+  EXPECT_EQ(setup.output.width, 1280);
+  EXPECT_EQ(setup.output.height, 720);
+  EXPECT_EQ(setup.output.colour_by, sim::ColourMode::group);
+  EXPECT_EQ(setup.output.view, sim::ViewMode::lab);
+  EXPECT_TRUE(setup.output.voidage_map);
+  EXPECT_EQ(setup.output.bubble_eps, 0.8);
+  EXPECT_TRUE(setup.output.movie);
+  EXPECT_EQ(setup.output.movie_fps, 25);
+  EXPECT_EQ(setup.output.backend, sim::RenderBackend::osmesa);
+  EXPECT_EQ(setup.output.vtk_compression, sim::VtkCompression::zlib);
 }
 
 TEST(CaseLoading, DefaultCaseFileLoads) {
@@ -123,18 +149,23 @@ TEST(CaseLoading, DefaultCaseFileLoads) {
   EXPECT_EQ(setup.column.angle_deg, 30.0);
   EXPECT_EQ(setup.time.end, 0.5);
   EXPECT_EQ(setup.output.every, 0.01);
+  EXPECT_EQ(setup.output.frame_every, 0.005);  // frames and ParaView files are on
+  EXPECT_EQ(setup.output.vtk_every, 0.01);
   EXPECT_EQ(setup.time.fidelity, sim::Fidelity::seed);
   EXPECT_EQ(setup.gas.model, sim::GasModel::coupled);
   EXPECT_EQ(setup.inlet.velocity, 4.0);  // the paper's bubbling velocity
   EXPECT_TRUE(setup.inlet.schedule.empty());
   EXPECT_EQ(setup.contact.wall_restitution, setup.contact.restitution);
   EXPECT_EQ(setup.contact.wall_friction, setup.contact.friction);
-  // Apart from the angle, end time, output interval, the coupled gas and its velocity it holds the
+  // Apart from the angle, end time, output intervals, the coupled gas and its velocity it holds the
   // struct defaults.
   sim::Case expected;
   expected.column.angle_deg = 30.0;
   expected.time.end = 0.5;
   expected.output.every = 0.01;
+  expected.output.frame_every = 0.005;
+  expected.output.vtk_every = 0.01;
+  expected.output.vtk_compression = sim::VtkCompression::lz4;
   expected.gas.model = sim::GasModel::coupled;
   expected.inlet.velocity = 4.0;
   sim::derive(expected);
@@ -264,6 +295,99 @@ TEST(CaseLoading, DefaultCaseScheduleExampleLoads) {
   ASSERT_GE(setup.inlet.schedule.size(), 2u);
   EXPECT_EQ(sim::inlet_velocity(setup.inlet, 0.0), 4.5);
   EXPECT_EQ(sim::inlet_velocity(setup.inlet, 1e6), 0.0);
+}
+
+// --- The output (rendering and export) keys ---
+
+TEST(CaseLoading, OutputKeysParse) {
+  const sim::Case setup = sim::load_case_string(R"(
+[output]
+every = 0.02
+frame_every = 0.04
+vtk_every = 0.1
+resolution = [640, 360]
+colour_by = "vertical_velocity"
+view = "column"
+voidage_map = false
+bubble_eps = 0.7
+movie = false
+movie_fps = 30
+backend = "egl"
+vtk_compression = "lz4"
+)");
+  const sim::OutputConfig& output = setup.output;
+  EXPECT_EQ(output.every, 0.02);
+  EXPECT_EQ(output.frame_every, 0.04);
+  EXPECT_EQ(output.vtk_every, 0.1);
+  EXPECT_EQ(output.width, 640);
+  EXPECT_EQ(output.height, 360);
+  EXPECT_EQ(output.colour_by, sim::ColourMode::vertical_velocity);
+  EXPECT_EQ(output.view, sim::ViewMode::column);
+  EXPECT_FALSE(output.voidage_map);
+  EXPECT_EQ(output.bubble_eps, 0.7);
+  EXPECT_FALSE(output.movie);
+  EXPECT_EQ(output.movie_fps, 30);
+  EXPECT_EQ(output.backend, sim::RenderBackend::egl);
+  EXPECT_EQ(output.vtk_compression, sim::VtkCompression::lz4);
+}
+
+TEST(CaseLoading, OutputLimitsThemselvesLoad) {
+  // The ends of each range are allowed: integers for the intervals, 0 = off, one frame per step.
+  const sim::Case low = sim::load_case_string(R"(
+[output]
+frame_every = 2e-4
+vtk_every = 0
+resolution = [16, 16]
+bubble_eps = 0
+movie_fps = 1
+)");
+  EXPECT_EQ(low.output.frame_every, 2e-4);  // = dt of fidelity "seed"
+  EXPECT_EQ(low.output.width, 16);
+  EXPECT_EQ(low.output.bubble_eps, 0.0);
+  EXPECT_EQ(low.output.movie_fps, 1);
+  const sim::Case high = sim::load_case_string(R"(
+[time]
+end = 2
+[output]
+frame_every = 2
+vtk_every = 2
+resolution = [7680, 7680]
+bubble_eps = 0.999
+movie_fps = 120
+)");
+  EXPECT_EQ(high.output.frame_every, 2.0);
+  EXPECT_EQ(high.output.vtk_every, 2.0);
+  EXPECT_EQ(high.output.height, 7680);
+  EXPECT_EQ(high.output.movie_fps, 120);
+}
+
+TEST(CaseLoading, EveryOutputChoiceParsesAndIsWrittenBack) {
+  // Each case-file name maps to its enum value, name_of() gives the name back, and to_toml writes
+  // it so that it reads back the same.
+  const auto check = [](const std::string& key, std::string_view name, auto value) {
+    const std::string assignment = key + " = \"" + std::string(name) + "\"";
+    const sim::Case setup = sim::load_case_string("[output]\n" + assignment + "\n");
+    const std::string written = sim::to_toml(setup);
+    EXPECT_NE(written.find(assignment), std::string::npos) << assignment << " not in\n" << written;
+    EXPECT_EQ(sim::name_of(value), name);
+    expect_same_inputs(setup, sim::load_case_string(written));
+    return setup.output;
+  };
+  EXPECT_EQ(check("colour_by", "group", sim::ColourMode::group).colour_by, sim::ColourMode::group);
+  EXPECT_EQ(check("colour_by", "speed", sim::ColourMode::speed).colour_by, sim::ColourMode::speed);
+  EXPECT_EQ(check("colour_by", "vertical_velocity", sim::ColourMode::vertical_velocity).colour_by,
+            sim::ColourMode::vertical_velocity);
+  EXPECT_EQ(check("view", "lab", sim::ViewMode::lab).view, sim::ViewMode::lab);
+  EXPECT_EQ(check("view", "column", sim::ViewMode::column).view, sim::ViewMode::column);
+  EXPECT_EQ(check("backend", "osmesa", sim::RenderBackend::osmesa).backend,
+            sim::RenderBackend::osmesa);
+  EXPECT_EQ(check("backend", "egl", sim::RenderBackend::egl).backend, sim::RenderBackend::egl);
+  EXPECT_EQ(check("vtk_compression", "none", sim::VtkCompression::none).vtk_compression,
+            sim::VtkCompression::none);
+  EXPECT_EQ(check("vtk_compression", "zlib", sim::VtkCompression::zlib).vtk_compression,
+            sim::VtkCompression::zlib);
+  EXPECT_EQ(check("vtk_compression", "lz4", sim::VtkCompression::lz4).vtk_compression,
+            sim::VtkCompression::lz4);
 }
 
 // --- inlet_velocity ---
@@ -566,15 +690,35 @@ skin = 0.5
 threads = 7
 [output]
 every = 0.005
+frame_every = 0.030000000000000002
+vtk_every = 0.1
+resolution = [641, 359]
+colour_by = "speed"
+view = "column"
+voidage_map = false
+bubble_eps = 0.65
+movie = false
+movie_fps = 60
+backend = "egl"
+vtk_compression = "none"
 )";
   const sim::Case first = sim::load_case_string(text);
   ASSERT_EQ(first.time.fidelity, sim::Fidelity::custom);
+  ASSERT_EQ(first.output.frame_every, 0.030000000000000002);
+  ASSERT_EQ(first.output.width, 641);
+  ASSERT_EQ(first.output.vtk_compression, sim::VtkCompression::none);
   ASSERT_EQ(first.inlet.schedule.size(), 4u);
   ASSERT_EQ(first.gas.drag, sim::DragModel::gidaspow_smooth);
   const std::string written = sim::to_toml(first);
   EXPECT_NE(written.find("drag = \"gidaspow-smooth\""), std::string::npos) << written;
   EXPECT_NE(written.find("cells = [30, 200]"), std::string::npos) << written;
   EXPECT_NE(written.find("gas_every = 3"), std::string::npos) << written;
+  for (const char* expected :
+       {"frame_every = 0.030000000000000002", "vtk_every = 0.1", "resolution = [641, 359]",
+        "colour_by = \"speed\"", "view = \"column\"", "voidage_map = false", "bubble_eps = 0.65",
+        "movie = false", "movie_fps = 60", "backend = \"egl\"", "vtk_compression = \"none\""}) {
+    EXPECT_NE(written.find(expected), std::string::npos) << expected << " not in\n" << written;
+  }
   EXPECT_EQ(written.find("\nvelocity ="), std::string::npos) << "velocity beside a schedule\n"
                                                              << written;
   for (const char* section : {"[column]", "[particles]", "[contact]", "[gas]", "[inlet]", "[time]",
@@ -703,6 +847,31 @@ TEST(CaseOverrides, OverridingAnAlternativeReplacesTheOtherFromTheFile) {
   ASSERT_EQ(b.inlet.schedule.size(), 2u);
   EXPECT_DOUBLE_EQ(sim::inlet_velocity(b.inlet, 1.0), 2.25);
   // Given both in one file is still a conflict (see the bad-input table).
+}
+
+TEST(CaseOverrides, OutputKeys) {
+  // --set output.resolution=[640,360] is a TOML array; bare words are the choices.
+  const sim::Case setup = sim::load_case(
+      kDefaultCase, {"output.resolution=[640,360]", "output.colour_by=speed", "output.view=column",
+                     "output.backend=egl", "output.vtk_compression=lz4", "output.movie=false",
+                     "output.movie_fps=50", "output.frame_every=0.02", "output.vtk_every=0.05",
+                     "output.bubble_eps=0", "output.voidage_map=false"});
+  EXPECT_EQ(setup.output.width, 640);
+  EXPECT_EQ(setup.output.height, 360);
+  EXPECT_EQ(setup.output.colour_by, sim::ColourMode::speed);
+  EXPECT_EQ(setup.output.view, sim::ViewMode::column);
+  EXPECT_EQ(setup.output.backend, sim::RenderBackend::egl);
+  EXPECT_EQ(setup.output.vtk_compression, sim::VtkCompression::lz4);
+  EXPECT_FALSE(setup.output.movie);
+  EXPECT_EQ(setup.output.movie_fps, 50);
+  EXPECT_EQ(setup.output.frame_every, 0.02);
+  EXPECT_EQ(setup.output.vtk_every, 0.05);
+  EXPECT_EQ(setup.output.bubble_eps, 0.0);
+  EXPECT_FALSE(setup.output.voidage_map);
+  // With spaces, as a shell passes a quoted argument.
+  const sim::Case spaced = sim::load_case_string("", {"output.resolution = [ 1920, 1080 ]"});
+  EXPECT_EQ(spaced.output.width, 1920);
+  EXPECT_EQ(spaced.output.height, 1080);
 }
 
 TEST(CaseOverrides, AValueThatIsNotOneTomlValueStaysAString) {
@@ -1104,6 +1273,221 @@ std::vector<BadCase> bad_cases() {
        {},
        {"output.every: must be <= time.end = 0.01 s (got 0.1)"},
        1},
+      // --- output: rendering and export ---
+      {"FrameEveryNotANumber",
+       "[output]\nframe_every = \"often\"\n",
+       {},
+       {"output.frame_every: must be a number (got \"often\")"},
+       1},
+      {"FrameEveryNegative",
+       "[output]\nframe_every = -0.01\n",
+       {},
+       {"output.frame_every: must be >= 0 s; 0 = no frames (got -0.01)"},
+       1},
+      {"FrameEveryAfterEnd",
+       "[time]\nend = 0.01\n[output]\nevery = 0.01\nframe_every = 0.1\n",
+       {},
+       {"output.frame_every: must be <= time.end = 0.01 s; 0 = none (got 0.1)"},
+       1},
+      {"FrameEveryBelowSeedDt",
+       "[output]\nframe_every = 1e-4\n",
+       {},
+       {"output.frame_every: is shorter than the time step dt = 2e-4 s (time.fidelity = \"seed\"); "
+        "raise output.frame_every to at least dt = 2e-4 s (or 0 for none) (got 1e-4)"},
+       1},
+      {"FrameEveryBelowResolvedDt",
+       "[time]\nfidelity = \"resolved\"\n[output]\nframe_every = 1e-5\n",
+       {},
+       {"output.frame_every: is shorter than the time step dt = 3.74e-5 s (time.fidelity = "
+        "\"resolved\"); raise output.frame_every to at least dt = 3.8e-5 s",
+        "(got 1e-5)"},
+       1},
+      {"FrameEveryBelowDtByOverride",
+       "",
+       {"output.frame_every=5e-5"},
+       {"output.frame_every: is shorter than the time step dt = 2e-4 s", "(got 5e-5)"},
+       1},
+      {"VtkEveryNotFinite",
+       "[output]\nvtk_every = inf\n",
+       {},
+       {"output.vtk_every: must be a finite number (got inf)"},
+       1},
+      {"VtkEveryNegative",
+       "[output]\nvtk_every = -1\n",
+       {},
+       {"output.vtk_every: must be >= 0 s; 0 = no ParaView files (got -1)"},
+       1},
+      {"VtkEveryAfterEnd",
+       "[output]\nvtk_every = 0.75\n",
+       {},
+       {"output.vtk_every: must be <= time.end = 0.5 s; 0 = none (got 0.75)"},
+       1},
+      {"VtkEveryBelowCustomDt",
+       "[time]\ndt = 1e-4\n[output]\nvtk_every = 5e-5\n",
+       {},
+       {"output.vtk_every: is shorter than the time step dt = 1e-4 s (time.dt); raise "
+        "output.vtk_every to at least dt = 1e-4 s (or 0 for none) (got 5e-5)"},
+       1},
+      {"FrameAndVtkEveryBothBelowDt",
+       "[output]\nframe_every = 1e-4\nvtk_every = 1e-4\n",
+       {},
+       {"output.frame_every: is shorter than", "output.vtk_every: is shorter than"},
+       2},
+      {"BadDtSkipsTheFrameRule",
+       "[time]\ndt = -1\n[output]\nframe_every = 1e-6\n",
+       {},
+       {"time.dt: must be >= 0 s"},
+       1},
+      {"ResolutionOneNumber",
+       "[output]\nresolution = [1280]\n",
+       {},
+       {"output.resolution: must be an array of two integers [width, height] in pixels, e.g. "
+        "[1280, 720] (got [1280])"},
+       1},
+      {"ResolutionThreeNumbers",
+       "[output]\nresolution = [1280, 720, 3]\n",
+       {},
+       {"output.resolution: must be an array of two integers [width, height] in pixels",
+        "(got [1280, 720, 3])"},
+       1},
+      {"ResolutionFloats",
+       "[output]\nresolution = [1280.0, 720]\n",
+       {},
+       {"output.resolution: must be an array of two integers", "(got [1280.0, 720])"},
+       1},
+      {"ResolutionNotAnArray",
+       "[output]\nresolution = \"1280x720\"\n",
+       {},
+       {"output.resolution: must be an array of two integers", "(got \"1280x720\")"},
+       1},
+      {"ResolutionOverrideNotAnArray",
+       "",
+       {"output.resolution=640x360"},
+       {"output.resolution: must be an array of two integers", "(got \"640x360\")"},
+       1},
+      {"ResolutionTooSmall",
+       "[output]\nresolution = [8, 720]\n",
+       {},
+       {"output.resolution: each size must be in 16..7680 pixels (got [8, 720])"},
+       1},
+      {"ResolutionTooLarge",
+       "[output]\nresolution = [1280, 8000]\n",
+       {},
+       {"output.resolution: each size must be in 16..7680 pixels (got [1280, 8000])"},
+       1},
+      {"ColourByUnknownWithHint",
+       "[output]\ncolour_by = \"sped\"\n",
+       {},
+       {"output.colour_by: must be one of \"group\", \"speed\", \"vertical_velocity\" (got "
+        "\"sped\"); did you mean 'speed'?"},
+       1},
+      {"ColourByWithHyphen",
+       "[output]\ncolour_by = \"vertical-velocity\"\n",
+       {},
+       {"output.colour_by: must be one of", "did you mean 'vertical_velocity'?"},
+       1},
+      {"ColourByNotAString",
+       "[output]\ncolour_by = 2\n",
+       {},
+       {"output.colour_by: must be one of", "(got 2)"},
+       1},
+      {"ColorBySpelledAmerican",
+       "[output]\ncolor_by = \"speed\"\n",
+       {},
+       {"output.color_by: unknown key; did you mean 'colour_by'?"},
+       1},
+      {"ViewUnknownWithHint",
+       "[output]\nview = \"colum\"\n",
+       {},
+       {"output.view: must be one of \"lab\", \"column\" (got \"colum\"); did you mean "
+        "'column'?"},
+       1},
+      {"ViewUnknownWithoutHint",
+       "[output]\nview = \"perspective\"\n",
+       {},
+       {"output.view: must be one of \"lab\", \"column\" (got \"perspective\")"},
+       1},
+      {"VoidageMapNotABoolean",
+       "[output]\nvoidage_map = \"yes\"\n",
+       {},
+       {"output.voidage_map: must be true or false (got \"yes\")"},
+       1},
+      {"BubbleEpsOne",
+       "[output]\nbubble_eps = 1.0\n",
+       {},
+       {"output.bubble_eps: must be in (0, 1), or 0 for no bubble outlines (got 1.0)"},
+       1},
+      {"BubbleEpsNegative",
+       "[output]\nbubble_eps = -0.2\n",
+       {},
+       {"output.bubble_eps: must be in (0, 1), or 0 for no bubble outlines (got -0.2)"},
+       1},
+      {"BubbleEpsNotANumber",
+       "[output]\nbubble_eps = true\n",
+       {},
+       {"output.bubble_eps: must be a number (got true)"},
+       1},
+      {"MovieNotABoolean",
+       "[output]\nmovie = 1\n",
+       {},
+       {"output.movie: must be true or false (got 1)"},
+       1},
+      {"MovieFpsZero",
+       "[output]\nmovie_fps = 0\n",
+       {},
+       {"output.movie_fps: must be >= 1 frames per second (got 0)"},
+       1},
+      {"MovieFpsTooHigh",
+       "[output]\nmovie_fps = 240\n",
+       {},
+       {"output.movie_fps: must be <= 120 frames per second (got 240)"},
+       1},
+      {"MovieFpsNotAnInteger",
+       "[output]\nmovie_fps = 29.97\n",
+       {},
+       {"output.movie_fps: must be an integer (got 29.97)"},
+       1},
+      {"BackendUnknownWithHint",
+       "[output]\nbackend = \"osmsa\"\n",
+       {},
+       {"output.backend: must be one of \"osmesa\", \"egl\" (got \"osmsa\"); did you mean "
+        "'osmesa'?"},
+       1},
+      {"BackendNotAString",
+       "[output]\nbackend = [\"egl\"]\n",
+       {},
+       {"output.backend: must be one of", "(got [\"egl\"])"},
+       1},
+      {"VtkCompressionUnknownWithHint",
+       "[output]\nvtk_compression = \"lz5\"\n",
+       {},
+       {"output.vtk_compression: must be one of \"zlib\", \"lz4\", \"none\" (got \"lz5\"); did "
+        "you mean 'lz4'?"},
+       1},
+      {"VtkCompressionNotAString",
+       "[output]\nvtk_compression = false\n",
+       {},
+       {"output.vtk_compression: must be one of", "(got false)"},
+       1},
+      {"UnknownOutputKeyWithHint",
+       "[output]\nframe_evry = 0.01\n",
+       {},
+       {"output.frame_evry: unknown key; did you mean 'frame_every'?"},
+       1},
+      {"UnknownOutputKeyWithoutHint",
+       "[output]\nformat = \"png\"\n",
+       {},
+       {"output.format: unknown key (known: every, frame_every, vtk_every, resolution, colour_by, "
+        "view, voidage_map, bubble_eps, movie, movie_fps, backend, vtk_compression)"},
+       1},
+      {"SeveralOutputProblemsAllReported",
+       "[output]\nframe_every = -1\nresolution = [0, 0]\ncolour_by = \"rainbow\"\nmovie_fps = "
+       "0\n",
+       {"output.backend=glx", "output.bubble_eps=2"},
+       {"output.frame_every: must be >= 0", "output.resolution: each size", "output.colour_by",
+        "output.movie_fps: must be >= 1", "output.backend: must be one of",
+        "output.bubble_eps: must be in (0, 1)"},
+       6},
       {"SkinOutOfRange",
        "[numerics]\nskin = 2.0\n",
        {},

@@ -1,0 +1,286 @@
+// Offscreen rendering on both headless backends (OSMesa, EGL surfaceless): the picture is not
+// blank, the tracer groups and a known bubble appear where they are, a splat has the particle's
+// true radius, both backends agree, and a small scene matches its golden image.
+//
+// Golden image: tests/render/golden/scene_320x180.png, made by this test with
+// FLUIDBED_UPDATE_GOLDEN=1. Mesa is pinned by Debian 12 and repeated renders are bit-identical,
+// but the tolerance (mean |difference| <= 1 level of 255, <= 0.5% of pixels off by > 40) leaves
+// room for a rasteriser update that moves edge pixels.
+#include "render/palette.h"
+#include "render/scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+namespace {
+
+using render::Backend;
+
+sim::Snapshot column(double width = 0.15, double depth = 0.02, double height = 1.0) {
+  sim::Snapshot s;
+  s.box.lx = depth;
+  s.box.ly = width;
+  s.box.lz = height;
+  return s;
+}
+
+void add_particle(sim::Snapshot& s, double x, double y, double z, double r, int group,
+                  double vz = 0) {
+  for (auto* a : {&s.vx, &s.vy, &s.wx, &s.wy, &s.wz, &s.fx, &s.fy, &s.fz}) a->push_back(0);
+  s.x.push_back(x);
+  s.y.push_back(y);
+  s.z.push_back(z);
+  s.vz.push_back(vz);
+  s.radius.push_back(r);
+  s.group.push_back(group);
+}
+
+// A packed layer of 4 mm particles filling y in [0, W], z in [0, h]: group 0 left, 1 right.
+sim::Snapshot split_bed(double h = 0.3) {
+  sim::Snapshot s = column();
+  const double d = 0.004;
+  for (double z = d / 2; z < h; z += d)
+    for (double y = d / 2; y < s.box.ly; y += d)
+      for (double x = d / 2; x < s.box.lx; x += d)
+        add_particle(s, x, y, z, d / 2, y < s.box.ly / 2 ? 0 : 1);
+  return s;
+}
+
+// A gas field of 15 x 100 cells at eps 0.42 with one bubble of eps 1 around (y0, z0).
+sim::GasField gas_with_bubble(const sim::Snapshot& s, double y0, double z0, double radius) {
+  sim::GasField g;
+  g.ny = 15;
+  g.nz = 100;
+  g.dy = s.box.ly / g.ny;
+  g.dz = s.box.lz / g.nz;
+  for (int k = 0; k < g.nz; ++k)
+    for (int j = 0; j < g.ny; ++j) {
+      const double y = (j + 0.5) * g.dy, z = (k + 0.5) * g.dz;
+      g.eps.push_back(std::hypot(y - y0, z - z0) < radius ? 1.0 : 0.42);
+    }
+  for (auto* a : {&g.pressure, &g.uy, &g.uz, &g.drag_y, &g.drag_z}) a->assign(g.eps.size(), 0);
+  return g;
+}
+
+double luminance(const std::uint8_t* p) {
+  return (0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2]) / 255.0;
+}
+
+double luminance_stddev(const render::Image& im) {
+  double sum = 0, sum2 = 0;
+  const double n = static_cast<double>(im.width) * im.height;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x) {
+      const double l = luminance(im.pixel(x, y));
+      sum += l;
+      sum2 += l * l;
+    }
+  const double mean = sum / n;
+  return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+}
+
+// Mean colour (0..1) of a (2h+1)^2 window around a pixel.
+render::Rgb window_mean(const render::Image& im, render::PixelPoint p, int h = 2) {
+  render::Rgb c{0, 0, 0};
+  int count = 0;
+  for (int dy = -h; dy <= h; ++dy)
+    for (int dx = -h; dx <= h; ++dx) {
+      const int x = static_cast<int>(std::lround(p.x)) + dx;
+      const int y = static_cast<int>(std::lround(p.y)) + dy;
+      if (x < 0 || y < 0 || x >= im.width || y >= im.height) continue;
+      for (int k = 0; k < 3; ++k) c[k] += im.pixel(x, y)[k] / 255.0f;
+      ++count;
+    }
+  for (auto& v : c) v /= static_cast<float>(std::max(count, 1));
+  return c;
+}
+
+// Cosine similarity of two colours as directions (shading scales a colour, not its direction).
+double similarity(const render::Rgb& a, const render::Rgb& b) {
+  const double dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  const double na = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+  const double nb = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
+  return dot / std::max(na * nb, 1e-12);
+}
+
+// Of the coloured pixels (not near-white background) in a (2h+1)^2 window, the fraction whose
+// colour direction is nearer to `a` than to `b`.
+double fraction_nearer(const render::Image& im, render::PixelPoint p, const render::Rgb& a,
+                       const render::Rgb& b, int h = 4) {
+  int nearer = 0, coloured = 0;
+  for (int dy = -h; dy <= h; ++dy)
+    for (int dx = -h; dx <= h; ++dx) {
+      const int x = static_cast<int>(std::lround(p.x)) + dx;
+      const int y = static_cast<int>(std::lround(p.y)) + dy;
+      if (x < 0 || y < 0 || x >= im.width || y >= im.height) continue;
+      const std::uint8_t* q = im.pixel(x, y);
+      const render::Rgb c{q[0] / 255.0f, q[1] / 255.0f, q[2] / 255.0f};
+      if (c[0] + c[1] + c[2] > 2.7f) continue;  // background between the spheres
+      ++coloured;
+      nearer += similarity(c, a) > similarity(c, b) ? 1 : 0;
+    }
+  return coloured > 0 ? static_cast<double>(nearer) / coloured : 0.0;
+}
+
+double distance(const render::Rgb& a, const render::Rgb& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                   (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+render::ViewOptions small(Backend backend) {
+  render::ViewOptions o;
+  o.backend = backend;
+  o.width = 320;
+  o.height = 180;
+  return o;
+}
+
+class SceneOn : public ::testing::TestWithParam<Backend> {};
+
+TEST_P(SceneOn, ImageIsNotBlank) {
+  render::Scene scene(small(GetParam()));
+  sim::Snapshot s = split_bed();
+  s.gas = gas_with_bubble(s, 0.05, 0.15, 0.03);
+  const render::Image im = scene.render(s);
+  ASSERT_EQ(im.width, 320);
+  ASSERT_EQ(im.height, 180);
+  // Silent failures (e.g. glvnd's libGL ahead of OSMesa) give an all-black image: std 0.
+  EXPECT_GT(luminance_stddev(im), 0.05);
+}
+
+TEST_P(SceneOn, GroupColoursAppearWhereTheirParticlesAre) {
+  render::ViewOptions o = small(GetParam());
+  o.width = 400;
+  o.height = 400;
+  o.frame = render::ViewFrame::column;
+  o.voidage_map = false;
+  o.caption = false;
+  render::Scene scene(o);
+  const sim::Snapshot s = split_bed();
+  const render::Image im = scene.render(s);
+  const render::Rgb g0 = render::group_colour(0), g1 = render::group_colour(1);
+  for (double z : {0.05, 0.15, 0.25}) {
+    // Every coloured pixel of a 9 x 9 window a quarter width in from either wall.
+    EXPECT_EQ(fraction_nearer(im, scene.particle_pixel(0.25 * s.box.ly, z), g0, g1), 1.0)
+        << "z = " << z;
+    EXPECT_EQ(fraction_nearer(im, scene.particle_pixel(0.75 * s.box.ly, z), g1, g0), 1.0)
+        << "z = " << z;
+  }
+  // Above the bed: background (white).
+  const render::Rgb above = window_mean(im, scene.particle_pixel(0.5 * s.box.ly, 0.6));
+  EXPECT_GT(above[0] + above[1] + above[2], 2.9);
+}
+
+TEST_P(SceneOn, VoidFractionMapShowsTheBubbleWhereItIs) {
+  render::ViewOptions o = small(GetParam());
+  o.width = 640;
+  o.height = 360;
+  o.caption = false;
+  o.bubble_eps = 0;  // no outline over the sampled pixels
+  for (const auto frame : {render::ViewFrame::column, render::ViewFrame::lab}) {
+    o.frame = frame;
+    render::Scene scene(o);
+    sim::Snapshot s = split_bed(0.2);
+    s.angle_deg = 30;
+    const double y0 = 0.04, z0 = 0.12;
+    s.gas = gas_with_bubble(s, y0, z0, 0.03);
+    const render::Image im = scene.render(s);
+    const render::Rgb bubble = render::sequential_colour(1.0);
+    const render::Rgb dense = render::sequential_colour((0.42 - 0.3) / 0.7);
+    EXPECT_LT(distance(window_mean(im, scene.voidage_pixel(y0, z0)), bubble), 0.05);
+    EXPECT_LT(distance(window_mean(im, scene.voidage_pixel(0.12, 0.12)), dense), 0.05);
+    EXPECT_LT(distance(window_mean(im, scene.voidage_pixel(y0, 0.3)), dense), 0.05);
+  }
+}
+
+TEST_P(SceneOn, SplatHasTheTrueRadius) {
+  render::ViewOptions o = small(GetParam());
+  o.width = o.height = 400;
+  o.frame = render::ViewFrame::column;
+  o.voidage_map = false;
+  o.caption = false;
+  render::Scene scene(o);
+  sim::Snapshot s = column(0.15, 0.02, 0.3);
+  add_particle(s, 0.01, 0.075, 0.15, 0.03, 2);
+  const render::Image im = scene.render(s);
+  const render::PixelPoint c = scene.particle_pixel(0.075, 0.15);
+  const render::PixelPoint e = scene.particle_pixel(0.075 + 0.03, 0.15);
+  const double expected = std::abs(e.x - c.x);
+  ASSERT_GT(expected, 10.0);
+  // Walk right from the centre until the pixel is background (white).
+  const int y = static_cast<int>(std::lround(c.y));
+  int x = static_cast<int>(std::lround(c.x));
+  while (x < im.width - 1 && luminance(im.pixel(x, y)) < 0.95) ++x;
+  EXPECT_NEAR(x - c.x, expected, 1.5) << "expected radius " << expected << " px";
+}
+
+TEST_P(SceneOn, SpeedColouringAndThreeDViewRender) {
+  render::ViewOptions o = small(GetParam());
+  o.colour_by = render::ColourBy::vertical_velocity;
+  o.three_d = true;
+  o.azimuth_deg = 35;
+  o.elevation_deg = 20;
+  render::Scene scene(o);
+  sim::Snapshot s = column();
+  for (int i = 0; i < 400; ++i) add_particle(s, 0.01, 0.01 + 0.0003 * i, 0.1, 0.002, 0, i - 200.0);
+  EXPECT_GT(luminance_stddev(scene.render(s)), 0.05);
+  o.colour_by = render::ColourBy::speed;
+  o.width = 200;  // a resize keeps the scene usable
+  scene.set_options(o);
+  const render::Image im = scene.render(s);
+  EXPECT_EQ(im.width, 200);
+  EXPECT_GT(luminance_stddev(im), 0.05);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, SceneOn, ::testing::Values(Backend::osmesa, Backend::egl),
+                         [](const auto& param_info) {
+                           return std::string(backend_name(param_info.param));
+                         });
+
+// A small tilted scene with gas, the caption and the legend, on the given backend.
+render::Image golden_scene(Backend backend) {
+  render::Scene scene(small(backend));
+  sim::Snapshot s = split_bed(0.25);
+  s.angle_deg = 20;
+  s.time = 0.125;
+  s.inlet_velocity = 4;
+  s.gas = gas_with_bubble(s, 0.05, 0.12, 0.035);
+  return scene.render(s);
+}
+
+TEST(Golden, BothBackendsMatchTheGoldenImage) {
+  const std::filesystem::path golden =
+      std::filesystem::path(FLUIDBED_SOURCE_DIR) / "tests/render/golden/scene_320x180.png";
+  const render::Image osmesa = golden_scene(Backend::osmesa);
+  if (std::getenv("FLUIDBED_UPDATE_GOLDEN") != nullptr) {
+    std::filesystem::create_directories(golden.parent_path());
+    render::write_png(osmesa, golden, 9);
+    GTEST_SKIP() << "wrote " << golden;
+  }
+  const render::Image expected = render::read_png(golden);
+  for (const auto backend : {Backend::osmesa, Backend::egl}) {
+    const render::Image im = backend == Backend::osmesa ? osmesa : golden_scene(backend);
+    ASSERT_EQ(im.width, expected.width);
+    ASSERT_EQ(im.height, expected.height);
+    double sum = 0;
+    std::size_t off = 0;
+    for (std::size_t i = 0; i < im.rgba.size(); i += 4) {
+      int worst = 0;
+      for (int k = 0; k < 3; ++k) {
+        const int d = std::abs(im.rgba[i + k] - expected.rgba[i + k]);
+        sum += d;
+        worst = std::max(worst, d);
+      }
+      off += worst > 40 ? 1 : 0;
+    }
+    const double pixels = static_cast<double>(im.rgba.size() / 4);
+    EXPECT_LE(sum / (3 * pixels), 1.0) << backend_name(backend);
+    EXPECT_LE(static_cast<double>(off) / pixels, 0.005) << backend_name(backend);
+  }
+}
+
+}  // namespace
