@@ -27,6 +27,12 @@ set_target_properties(test_render PROPERTIES ENABLE_EXPORTS ON)
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60
                      PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 
+add_executable(test_app app/test_output_worker.cpp)
+target_link_libraries(test_app PRIVATE fluidbed_app GTest::gtest_main fluidbed_warnings)
+set_target_properties(test_app PROPERTIES ENABLE_EXPORTS ON)
+gtest_discover_tests(test_app DISCOVERY_TIMEOUT 60
+                     PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+
 # --- Command-line smoke tests (the real executable) ---
 if(TARGET fluidbed)
   add_test(NAME cli.check_default COMMAND fluidbed check ${PROJECT_SOURCE_DIR}/cases/default/case.toml)
@@ -49,6 +55,37 @@ if(TARGET fluidbed)
   set_tests_properties(cli.run_tiny_outputs PROPERTIES DEPENDS cli.run_tiny)
   set_tests_properties(cli.run_tiny PROPERTIES FIXTURES_SETUP tiny_run)
   set_tests_properties(cli.run_tiny_outputs PROPERTIES FIXTURES_REQUIRED tiny_run)
+
+  # Frames, movie and ParaView files from a run with gas (EGL), then re-rendered from the VTK
+  # files with other view options (OSMesa): 5 output times (t = 0, 5, 10, 15, 20 ms of the run).
+  set(render_out ${CMAKE_CURRENT_BINARY_DIR}/tiny_render)
+  add_test(NAME cli.run_tiny_frames
+           COMMAND fluidbed run ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny.toml --out ${render_out}
+                   --no-progress --set gas.model=coupled --set gas.cells=[15,20] --set inlet.velocity=1.0
+                   --set output.frame_every=0.005 --set output.vtk_every=0.005
+                   --set output.resolution=[320,180] --set output.backend=egl)
+  add_test(NAME cli.run_tiny_frames_outputs
+           COMMAND ${CMAKE_COMMAND} -DOUT=${render_out} -DFRAMES=5
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_render_outputs.cmake)
+  add_test(NAME cli.render_from_vtk
+           COMMAND fluidbed render ${render_out} --colour-by speed --view column
+                   --resolution 200x300 --backend osmesa --no-progress)
+  add_test(NAME cli.render_from_vtk_outputs
+           COMMAND ${CMAKE_COMMAND} -DOUT=${render_out} -DFRAMES=5 -DRERENDER=ON
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_render_outputs.cmake)
+  add_test(NAME cli.render_without_vtk_names_the_key
+           COMMAND fluidbed render ${CMAKE_CURRENT_SOURCE_DIR}/cases --no-progress)
+  set_tests_properties(cli.render_without_vtk_names_the_key PROPERTIES
+                       PASS_REGULAR_EXPRESSION "output.vtk_every")
+  set_tests_properties(cli.run_tiny_frames PROPERTIES FIXTURES_SETUP tiny_frames)
+  set_tests_properties(cli.run_tiny_frames_outputs cli.render_from_vtk PROPERTIES
+                       FIXTURES_REQUIRED tiny_frames)
+  set_tests_properties(cli.render_from_vtk PROPERTIES FIXTURES_SETUP tiny_rerender)
+  set_tests_properties(cli.render_from_vtk_outputs PROPERTIES FIXTURES_REQUIRED
+                       "tiny_frames;tiny_rerender")
+  # Mesa and VTK keep allocations until exit: not our leaks (ASan builds).
+  set_tests_properties(cli.run_tiny_frames cli.render_from_vtk PROPERTIES
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 endif()
 
 # --- Hard cases through the real executable (tests/cases/hard/): each must finish "ok" with no

@@ -1,0 +1,112 @@
+// The output worker: every snapshot pushed is written, in order; a full queue holds the producer
+// back; a failure on the worker reaches the producer with the path named.
+#include "render/vtk_export.h"
+
+#include "app/output_worker.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::shared_ptr<const sim::Snapshot> snapshot_at(double time, int n = 50) {
+  auto s = std::make_shared<sim::Snapshot>();
+  s->time = time;
+  s->box.lx = 0.02;
+  s->box.ly = 0.15;
+  s->box.lz = 0.3;
+  for (int i = 0; i < n; ++i) {
+    for (auto* a : {&s->vx, &s->vy, &s->vz, &s->wx, &s->wy, &s->wz, &s->fx, &s->fy, &s->fz})
+      a->push_back(0);
+    s->x.push_back(0.01);
+    s->y.push_back(0.005 + 0.0028 * i);
+    s->z.push_back(0.01 + time);  // the bed rises with time: frames differ
+    s->radius.push_back(0.002);
+    s->group.push_back(i % 2);
+  }
+  return s;
+}
+
+class OutputWorkerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("fluidbed_worker_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  app::OutputPlan plan(bool frames, bool vtk, std::size_t capacity) const {
+    app::OutputPlan p;
+    if (frames) p.frames_dir = dir_ / "frames";
+    if (vtk) p.vtk_dir = dir_ / "vtk";
+    p.view.width = 96;
+    p.view.height = 64;
+    p.vtk.compression = render::Compression::none;
+    p.queue_capacity = capacity;
+    return p;
+  }
+  fs::path dir_;
+};
+
+TEST_F(OutputWorkerTest, EverySnapshotIsWrittenInOrder) {
+  app::OutputWorker worker(plan(true, true, 2));
+  const int n = 12;
+  for (int k = 0; k < n; ++k) worker.push(snapshot_at(0.01 * k), k % 3 == 0, true);
+  worker.finish();
+  const app::OutputStats st = worker.stats();
+  EXPECT_EQ(st.frames, 4u);  // k = 0, 3, 6, 9
+  EXPECT_EQ(st.vtk_files, static_cast<std::size_t>(n));
+  const auto entries = render::PvdSeries::read(dir_ / "vtk" / "particles.pvd");
+  ASSERT_EQ(entries.size(), static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    EXPECT_EQ(entries[static_cast<std::size_t>(k)].time, 0.01 * k);
+    const auto back = render::read_particles_vtp(dir_ / "vtk" / entries[k].file);
+    EXPECT_EQ(back->time, 0.01 * k);
+  }
+  for (int f = 0; f < 4; ++f)
+    EXPECT_TRUE(fs::exists(dir_ / "frames" / app::frame_name(static_cast<std::size_t>(f))));
+  EXPECT_FALSE(fs::exists(dir_ / "frames" / app::frame_name(4)));
+}
+
+TEST_F(OutputWorkerTest, AFullQueueHoldsTheProducerBack) {
+  // One slot, frames that take milliseconds each (the first also sets up the GL context): the
+  // producer, which pushes at once, must wait; nothing is dropped.
+  app::OutputWorker worker(plan(true, false, 1));
+  for (int k = 0; k < 6; ++k) worker.push(snapshot_at(0.01 * k, 2000), true, false);
+  worker.finish();
+  const app::OutputStats st = worker.stats();
+  EXPECT_EQ(st.frames, 6u);
+  EXPECT_GT(st.wait_seconds, 0.0);
+  EXPECT_GT(st.render_seconds, 0.0);
+}
+
+TEST_F(OutputWorkerTest, AWorkerFailureReachesTheProducerWithThePath) {
+  std::ofstream(dir_ / "blocker") << "a file where the vtk folder should go";
+  app::OutputPlan p = plan(false, true, 2);
+  p.vtk_dir = dir_ / "blocker" / "vtk";
+  app::OutputWorker worker(p);
+  worker.push(snapshot_at(0), false, true);
+  try {
+    worker.finish();
+    FAIL() << "finish() did not report the failure";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("blocker"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(worker.finish());  // reported once
+}
+
+TEST_F(OutputWorkerTest, NothingAskedNothingWritten) {
+  app::OutputWorker worker(plan(false, false, 2));
+  worker.push(snapshot_at(0), true, true);  // no folders planned: ignored
+  worker.finish();
+  EXPECT_EQ(worker.stats().frames, 0u);
+  EXPECT_EQ(worker.stats().vtk_files, 0u);
+}
+
+}  // namespace
