@@ -5,12 +5,18 @@ add_library(fluidbed_app STATIC
   output_files.cpp
   output_worker.cpp
   rerender.cpp
+  runner.cpp
   summary.cpp
+  ui_app.cpp
+  ui_panel.cpp
 )
 target_include_directories(fluidbed_app PUBLIC ${PROJECT_SOURCE_DIR})
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Debian's 1.86: one libimgui.a with backends
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 target_link_libraries(fluidbed_app
-  PUBLIC render sim nlohmann_json::nlohmann_json
-  PRIVATE fluidbed_warnings)
+  PUBLIC render sim nlohmann_json::nlohmann_json PkgConfig::IMGUI
+  PRIVATE PkgConfig::GLFW fluidbed_warnings ${CMAKE_DL_LIBS})
 
 add_executable(fluidbed main.cpp)
 target_link_libraries(fluidbed PRIVATE fluidbed_app CLI11::CLI11 fluidbed_warnings)

@@ -4,6 +4,7 @@
 #include "app/bench.h"
 #include "app/headless.h"
 #include "app/rerender.h"
+#include "app/ui_app.h"
 
 #include <CLI/CLI.hpp>
 
@@ -111,6 +112,18 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("!--no-movie", rerender.movie, "Frames only");
   render_cmd->add_flag("!--no-progress", rerender.progress, "No progress line");
 
+  app::UiOptions ui_options;
+  CLI::App* ui = cli.add_subcommand(
+      "ui", "Interactive window: tilt the column and turn the gas while it runs (needs a display)");
+  ui->add_option("case", case_path, "Case file (TOML)")->capture_default_str();
+  ui->add_option("--set", overrides, "Override a key (repeatable)");
+  ui->add_option("--script", ui_options.script,
+                 "Scripted actions 'T:action[=value];...' (angle, u, pause, resume, step, reset, "
+                 "record, stoprecord, snapshot, screenshot, quit), T in s after the run starts");
+  ui->add_option("--width", ui_options.width, "Window width")->capture_default_str();
+  ui->add_option("--height", ui_options.height, "Window height")->capture_default_str();
+  ui->add_flag("!--no-settle", ui_options.settle, "Start from the poured cloud (no settling)");
+
   CLI11_PARSE(cli, argc, argv);
 
   if (render_cmd->parsed()) {
@@ -155,6 +168,7 @@ int main(int argc, char** argv) {
     if (bench_dem->parsed()) return app::bench_dem(setup, bench_options);
     if (bench_cfd->parsed()) return app::bench_cfd_dem(setup, bench_options);
     if (bench_render->parsed()) return app::bench_render(setup, render_bench);
+    if (ui->parsed()) return app::run_ui(setup, ui_options);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

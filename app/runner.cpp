@@ -97,6 +97,7 @@ struct Runner::Loop {
   Phase preparing = Phase::starting;  // what !ready means: starting or settling
   double run_t0 = 0;                  // state.time when the run began (gas on), s
   Clock::time_point last_publish{};
+  bool publish_pending = false;  // a command was applied after the last published snapshot
   int resets = 0;
   std::string error, note;
 
@@ -174,12 +175,15 @@ void Runner::run() {
         for (std::size_t i = 0; i < batch.size() && !stop_flag_; ++i)
           apply(batch[i], batch[i].kind == Command::Kind::reset && i != last_reset);
         if (stop_flag_) break;
-        if (L.ready && !L.failed)
+        // Show the commands: paused, at once; running, after the next step (so that Snapshot::step
+        // strictly increases while running). A failed state is not published: the last good
+        // snapshot stays.
+        if (!L.ready || L.failed)
+          publish_status(L.state);
+        else if (L.publish_pending && L.paused)
           take_and_publish();
-        else
-          publish_status(L.state);  // a failed state is not published: the last good one stays
       }
-      if (L.ready && !L.failed && !L.paused) advance(false);
+      if (L.ready && !L.failed && !L.paused) advance(L.publish_pending);
     }
   } catch (const std::exception& e) {  // not expected: stepping and output errors are caught
     L.failed = true;
@@ -212,6 +216,7 @@ void Runner::apply(Command& command, bool superseded_reset) {
   Loop& L = *loop_;
   const double v = command.value;
   using Kind = Command::Kind;
+  L.publish_pending = true;  // before the command: a step_once publishes (and clears it) itself
   switch (command.kind) {
     case Kind::pause:
       L.paused = true;
@@ -269,6 +274,7 @@ void Runner::apply(Command& command, bool superseded_reset) {
       save_snapshot(command.path);
       break;
   }
+  publish_status(L.state);  // before the log: a command in applied() shows in status()
   Command logged{command.kind, command.value, command.path, std::nullopt};
   std::lock_guard lock(applied_mutex_);
   applied_.push_back(std::move(logged));
@@ -297,9 +303,10 @@ void Runner::rebuild(sim::Case setup) {
       sim::settle(s, setup, [&](const sim::State& st) {
         if (interrupted()) throw Interrupted{};
         if (since(L.last_publish) >= options_.publish_every_seconds) {
-          snapshots_.publish(sim::take_snapshot(st));
-          L.last_publish = Clock::now();
+          auto snapshot = sim::take_snapshot(st);
           publish_status(st);
+          snapshots_.publish(std::move(snapshot));
+          L.last_publish = Clock::now();
         }
       });
     }
@@ -346,17 +353,20 @@ void Runner::advance(bool force_publish) {
   }
   if (force_publish || since(L.last_publish) >= options_.publish_every_seconds) {
     if (!snapshot) snapshot = sim::take_snapshot(L.state);
-    snapshots_.publish(snapshot);
-    L.last_publish = Clock::now();
+    L.publish_pending = false;
     publish_status(L.state);
+    snapshots_.publish(std::move(snapshot));
+    L.last_publish = Clock::now();
   }
 }
 
 void Runner::take_and_publish() {
   Loop& L = *loop_;
-  snapshots_.publish(sim::take_snapshot(L.state));
-  L.last_publish = Clock::now();
+  auto snapshot = sim::take_snapshot(L.state);
+  L.publish_pending = false;
   publish_status(L.state);
+  snapshots_.publish(std::move(snapshot));
+  L.last_publish = Clock::now();
 }
 
 void Runner::publish_status(const sim::State& state) {

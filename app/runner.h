@@ -126,7 +126,8 @@ struct RunnerStatus {
 
 struct RunnerOptions {
   // Wall seconds between published snapshots while running (at most ~60 a second by default).
-  // A snapshot is also published after every batch of commands and after each step_once.
+  // A snapshot is also published after each step_once and after every batch of commands (while
+  // running, after the step that follows it, so that Snapshot::step strictly increases).
   double publish_every_seconds = 1.0 / 60;
   bool start_paused = false;  // prepare the bed, publish it, then wait for resume / step_once
   bool settle = true;         // pour + settle before the gas goes on; false: pour only (tests)
@@ -150,6 +151,8 @@ class Runner {
   std::uint64_t snapshot_version() const { return snapshots_.version(); }
   Mailbox<sim::Snapshot>::Entry read() const { return snapshots_.read(); }
 
+  // Published before the snapshot it describes, and after every command: once a snapshot or a
+  // command in applied() is visible, status() is at least that new.
   RunnerStatus status() const;
 
   // Asks the thread to end and joins it. The thread checks between steps, and every 0.01 s of

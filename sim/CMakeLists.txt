@@ -2,6 +2,7 @@
 add_library(sim STATIC
   case.cpp
   diagnostics.cpp
+  mixing.cpp
   snapshot.cpp
   step.cpp
   coupling/drag_model.cpp

@@ -10,6 +10,7 @@ add_executable(test_sim
   sim/test_settling.cpp
   sim/test_neighbor_list.cpp
   sim/test_fluidization.cpp
+  sim/test_mixing.cpp
 )
 target_link_libraries(test_sim PRIVATE sim GTest::gtest_main fluidbed_warnings)
 target_compile_definitions(test_sim PRIVATE FLUIDBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -27,7 +28,9 @@ set_target_properties(test_render PROPERTIES ENABLE_EXPORTS ON)
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60
                      PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 
-add_executable(test_app app/test_output_worker.cpp)
+add_executable(test_app app/test_output_worker.cpp app/test_runner.cpp
+  app/test_ui_panel.cpp
+)
 target_link_libraries(test_app PRIVATE fluidbed_app GTest::gtest_main fluidbed_warnings)
 set_target_properties(test_app PROPERTIES ENABLE_EXPORTS ON)
 gtest_discover_tests(test_app DISCOVERY_TIMEOUT 60
@@ -83,6 +86,22 @@ if(TARGET fluidbed)
   set_tests_properties(cli.render_from_vtk PROPERTIES FIXTURES_SETUP tiny_rerender)
   set_tests_properties(cli.render_from_vtk_outputs PROPERTIES FIXTURES_REQUIRED
                        "tiny_frames;tiny_rerender")
+  # The interactive app: without a display it says what to do; under Xvfb it runs a script.
+  add_test(NAME cli.ui_without_display_names_xvfb
+           COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:fluidbed> ui
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny.toml)
+  set_tests_properties(cli.ui_without_display_names_xvfb PROPERTIES
+                       PASS_REGULAR_EXPRESSION "xvfb-run.*fluidbed run CASE --out DIR")
+  find_program(XVFB_RUN xvfb-run)
+  if(XVFB_RUN)
+    add_test(NAME cli.ui_smoke_under_xvfb
+             COMMAND ${CMAKE_COMMAND} -DXVFB_RUN=${XVFB_RUN} -DEXE=$<TARGET_FILE:fluidbed>
+                     -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny.toml
+                     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/ui_smoke
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/ui_smoke.cmake)
+    set_tests_properties(cli.ui_smoke_under_xvfb PROPERTIES
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" RUN_SERIAL TRUE)
+  endif()
   # Mesa and VTK keep allocations until exit: not our leaks (ASan builds).
   set_tests_properties(cli.run_tiny_frames cli.render_from_vtk PROPERTIES
                        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")

@@ -1,0 +1,465 @@
+#include "app/ui_app.h"
+
+#include "sim/mixing.h"
+
+#include "render/scene.h"
+
+#include "app/runner.h"
+#include "app/ui_panel.h"
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <nlohmann/json.hpp>
+
+#include <GL/gl.h>
+#include <algorithm>
+#include <atomic>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+namespace app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr float kPanelWidth = 420;
+constexpr float kStatusHeight = 24;
+
+// --- The view renderer thread ---
+
+class ViewRenderer {
+ public:
+  ViewRenderer(const Runner& runner, const render::ViewOptions& view)
+      : runner_(runner), view_(view) {
+    view_.backend = render::Backend::egl;  // beside the GLFW/GLX window (toolchain.md 3, 7)
+    thread_ = std::thread([this] { run(); });
+  }
+  ~ViewRenderer() {
+    stop_ = true;
+    if (thread_.joinable()) thread_.join();
+  }
+  void set_view(const render::ViewOptions& view) {
+    std::lock_guard lock(mutex_);
+    view_ = view;
+    view_.backend = render::Backend::egl;
+    ++view_version_;
+  }
+  Mailbox<render::Image>::Entry frame() const { return frames_.read(); }
+  double fps() const { return fps_.load(); }
+  std::string error() const {
+    std::lock_guard lock(mutex_);
+    return error_;
+  }
+
+ private:
+  void run() {
+    try {
+      std::unique_ptr<render::Scene> scene;
+      std::uint64_t shown_snapshot = 0, shown_view = 0;
+      auto window_start = Clock::now();
+      int frames_in_window = 0;
+      while (!stop_) {
+        const auto snap = runner_.read();
+        render::ViewOptions view;
+        std::uint64_t view_version;
+        {
+          std::lock_guard lock(mutex_);
+          view = view_;
+          view_version = view_version_;
+        }
+        if (!snap.value || (snap.version == shown_snapshot && view_version == shown_view)) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(4));
+          continue;
+        }
+        if (!scene)
+          scene = std::make_unique<render::Scene>(view);
+        else if (view_version != shown_view)
+          scene->set_options(view);
+        frames_.publish(std::make_shared<const render::Image>(scene->render(*snap.value)));
+        shown_snapshot = snap.version;
+        shown_view = view_version;
+        ++frames_in_window;
+        const double dt = std::chrono::duration<double>(Clock::now() - window_start).count();
+        if (dt > 1.0) {
+          fps_ = frames_in_window / dt;
+          frames_in_window = 0;
+          window_start = Clock::now();
+        }
+      }
+    } catch (const std::exception& e) {
+      std::lock_guard lock(mutex_);
+      error_ = e.what();
+    }
+  }
+
+  const Runner& runner_;
+  mutable std::mutex mutex_;
+  render::ViewOptions view_;
+  std::uint64_t view_version_ = 1;
+  std::string error_;
+  Mailbox<render::Image> frames_;
+  std::atomic<double> fps_{0};
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+// --- GL entry points of the UI context, through GLFW (not the process's first libGL/OSMesa) ---
+
+struct Gl {
+  void (*GenTextures)(GLsizei, GLuint*) = nullptr;
+  void (*BindTexture)(GLenum, GLuint) = nullptr;
+  void (*TexParameteri)(GLenum, GLenum, GLint) = nullptr;
+  void (*TexImage2D)(GLenum, GLint, GLint, GLsizei, GLsizei, GLint, GLenum, GLenum,
+                     const void*) = nullptr;
+  void (*TexSubImage2D)(GLenum, GLint, GLint, GLint, GLsizei, GLsizei, GLenum, GLenum,
+                        const void*) = nullptr;
+  void (*PixelStorei)(GLenum, GLint) = nullptr;
+  void (*ReadPixels)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void*) = nullptr;
+  void (*Viewport)(GLint, GLint, GLsizei, GLsizei) = nullptr;
+  void (*ClearColor)(GLfloat, GLfloat, GLfloat, GLfloat) = nullptr;
+  void (*Clear)(GLbitfield) = nullptr;
+  template <class F>
+  static void load(F& f, const char* name) {
+    f = reinterpret_cast<F>(glfwGetProcAddress(name));
+    if (f == nullptr) throw std::runtime_error(std::string("no GL function ") + name);
+  }
+  void load_all() {
+    load(GenTextures, "glGenTextures");
+    load(BindTexture, "glBindTexture");
+    load(TexParameteri, "glTexParameteri");
+    load(TexImage2D, "glTexImage2D");
+    load(TexSubImage2D, "glTexSubImage2D");
+    load(PixelStorei, "glPixelStorei");
+    load(ReadPixels, "glReadPixels");
+    load(Viewport, "glViewport");
+    load(ClearColor, "glClearColor");
+    load(Clear, "glClear");
+  }
+};
+
+// --- The script ---
+
+struct Action {
+  double at = 0;  // wall s after the bed started running
+  std::string name, value;
+};
+
+std::vector<Action> parse_script(const std::string& text) {
+  std::vector<Action> actions;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ';')) {
+    if (item.find_first_not_of(" \t") == std::string::npos) continue;
+    const auto colon = item.find(':');
+    Action a;
+    try {
+      if (colon == std::string::npos) throw std::invalid_argument("no ':'");
+      a.at = std::stod(item.substr(0, colon));
+    } catch (const std::exception&) {
+      throw std::invalid_argument("--script: '" + item +
+                                  "' must be T:action[=value], T in seconds (e.g. 2:angle=30)");
+    }
+    const std::string rest = item.substr(colon + 1);
+    const auto eq = rest.find('=');
+    a.name = rest.substr(0, eq);
+    a.value = eq == std::string::npos ? "" : rest.substr(eq + 1);
+    static const std::vector<std::string> known = {"angle",    "u",          "pause",  "resume",
+                                                   "step",     "reset",      "record", "stoprecord",
+                                                   "snapshot", "screenshot", "quit"};
+    if (std::find(known.begin(), known.end(), a.name) == known.end())
+      throw std::invalid_argument("--script: unknown action '" + a.name +
+                                  "' (known: angle, u, pause, resume, step, reset, record, "
+                                  "stoprecord, snapshot, screenshot, quit)");
+    actions.push_back(a);
+  }
+  std::stable_sort(actions.begin(), actions.end(),
+                   [](const Action& x, const Action& y) { return x.at < y.at; });
+  return actions;
+}
+
+void write_screenshot(const Gl& gl, int w, int h, const std::string& path,
+                      const std::shared_ptr<const sim::Snapshot>& snap,
+                      const RunnerStatus& status) {
+  render::Image image;
+  image.width = w;
+  image.height = h;
+  std::vector<std::uint8_t> rows(static_cast<std::size_t>(w) * h * 4);
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+  image.rgba.resize(rows.size());
+  const std::size_t row = static_cast<std::size_t>(w) * 4;
+  for (int y = 0; y < h; ++y)
+    std::copy_n(rows.data() + static_cast<std::size_t>(h - 1 - y) * row, row,
+                image.rgba.data() + static_cast<std::size_t>(y) * row);
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
+  render::write_png(image, path);
+  nlohmann::json j = {{"run_time", status.run_time},
+                      {"angle_deg", status.angle_deg},
+                      {"inlet_velocity", status.inlet_velocity},
+                      {"phase", name_of(status.phase)}};
+  if (snap && snap->size() > 0) {
+    double my = 0, mz = 0;
+    for (std::size_t i = 0; i < snap->size(); ++i) {
+      my += snap->y[i];
+      mz += snap->z[i];
+    }
+    j["particles"] = snap->size();
+    j["mean_y"] = my / static_cast<double>(snap->size());
+    j["mean_z"] = mz / static_cast<double>(snap->size());
+    j["snapshot_angle_deg"] = snap->angle_deg;
+  }
+  std::ofstream(path + ".json") << j.dump(2) << "\n";
+}
+
+}  // namespace
+
+int run_ui(const sim::Case& setup, const UiOptions& options) {
+  std::vector<Action> script;
+  try {
+    script = parse_script(options.script);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 2;
+  }
+  const char* display = std::getenv("DISPLAY");
+  const bool no_display = (display == nullptr || *display == '\0');
+  glfwSetErrorCallback(
+      [](int code, const char* text) { std::fprintf(stderr, "GLFW error %d: %s\n", code, text); });
+  if (no_display || !glfwInit()) {
+    std::fprintf(stderr,
+                 "error: `fluidbed ui` needs a display (%s). Without one, run it under a virtual "
+                 "X server:\n  xvfb-run -a -s \"-screen 0 1600x900x24\" fluidbed ui %s\nor use "
+                 "the headless commands:\n  fluidbed run CASE --out DIR   (frames, movie.mp4, "
+                 "ParaView files)\n  fluidbed render DIR           (frames again, other view "
+                 "options)\n",
+                 no_display ? "DISPLAY is not set" : "GLFW could not open it",
+                 setup.source.c_str());
+    return 2;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  GLFWwindow* window = glfwCreateWindow(options.width, options.height,
+                                        "FluidBed - inclined fluidized bed", nullptr, nullptr);
+  if (window == nullptr) {
+    std::fprintf(stderr, "error: could not open a GL 3.3 core window on DISPLAY=%s\n", display);
+    glfwTerminate();
+    return 2;
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(0);  // paced below: Xvfb has no vsync
+  Gl gl;
+  gl.load_all();
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;
+  ImGui::StyleColorsLight();
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330");
+
+  UiState st;
+  st.angle_deg = static_cast<float>(setup.column.angle_deg);
+  st.inlet_velocity = static_cast<float>(
+      setup.inlet.schedule.empty() ? setup.inlet.velocity : setup.inlet.schedule.front().u);
+  st.umf = setup.derived.umf_ergun;
+  st.gas = setup.gas.model == sim::GasModel::coupled;
+  st.fidelity = fidelity_line(setup);
+  st.view.caption = true;
+  st.view.width = std::max(64, options.width - static_cast<int>(kPanelWidth));
+  st.view.height = std::max(64, options.height - static_cast<int>(kStatusHeight));
+
+  RunnerOptions runner_options;
+  runner_options.settle = options.settle;
+  // The view renderer and the UI need a core: with numerics.threads = 0 (all cores) the
+  // simulation's OpenMP threads would spin against them (measured: a 500-particle bed ran at
+  // 0.1 simulated s per wall s with 2 OpenMP threads on 2 cores, 0.45 with 1).
+  sim::Case sim_case = setup;
+  if (sim_case.numerics.threads == 0)
+    sim_case.numerics.threads =
+        std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1);
+  Runner runner(sim_case, runner_options);
+  ViewRenderer view(runner, st.view);
+
+  GLuint texture = 0;
+  gl.GenTextures(1, &texture);
+  int tex_w = 0, tex_h = 0;
+  std::uint64_t shown_frame = 0, plotted_snapshot = 0;
+  std::size_t next_action = 0;
+  Clock::time_point running_since{};
+  bool running_seen = false;
+  auto fps_start = Clock::now();
+  int fps_frames = 0;
+  int exit_code = 0;
+  bool quit = false;
+
+  while (!quit && !glfwWindowShouldClose(window)) {
+    const auto frame_start = Clock::now();
+    glfwPollEvents();
+    const RunnerStatus status = runner.status();
+    if (!running_seen && status.phase == Phase::running) {
+      running_seen = true;
+      running_since = Clock::now();
+    }
+
+    // Newest rendered view -> texture.
+    const auto frame = view.frame();
+    if (frame.value && frame.version != shown_frame) {
+      const render::Image& im = *frame.value;
+      gl.BindTexture(GL_TEXTURE_2D, texture);
+      gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      if (im.width != tex_w || im.height != tex_h) {
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, im.width, im.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                      im.rgba.data());
+        tex_w = im.width;
+        tex_h = im.height;
+      } else {
+        gl.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, im.width, im.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                         im.rgba.data());
+      }
+      shown_frame = frame.version;
+    }
+    // Live plots from each new snapshot.
+    const auto snap = runner.read();
+    if (snap.value && snap.version != plotted_snapshot) {
+      const sim::Snapshot& s = *snap.value;
+      st.plots.add(status.run_time, s.diagnostics.pressure_drop, s.diagnostics.bed_height,
+                   sim::lacey_index(s, 5, 20));
+      plotted_snapshot = snap.version;
+    }
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    const ImGuiIO& io = ImGui::GetIO();
+    // The view: left of the panel; drag orbits (3-D), the wheel zooms.
+    ImGui::SetNextWindowPos(ImVec2(0, 0));
+    ImGui::SetNextWindowSize(
+        ImVec2(io.DisplaySize.x - kPanelWidth, io.DisplaySize.y - kStatusHeight));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+    ImGui::Begin("view", nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                     ImGuiWindowFlags_NoBringToFrontOnFocus);
+    if (tex_w > 0)
+      ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::intptr_t>(texture)),
+                   ImVec2(static_cast<float>(tex_w), static_cast<float>(tex_h)));
+    else
+      ImGui::TextUnformatted("  preparing the bed (pour, settle) ...");
+    bool view_changed = false;
+    if (ImGui::IsWindowHovered()) {
+      if (io.MouseWheel != 0) {
+        st.view.zoom = std::clamp(st.view.zoom * std::pow(1.1, io.MouseWheel), 0.5, 4.0);
+        view_changed = true;
+      }
+      if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+        const ImVec2 d = ImGui::GetMouseDragDelta(ImGuiMouseButton_Left);
+        st.view.three_d = true;
+        st.view.azimuth_deg += 0.3 * d.x;
+        st.view.elevation_deg = std::clamp(st.view.elevation_deg + 0.3 * d.y, -80.0, 80.0);
+        ImGui::ResetMouseDragDelta(ImGuiMouseButton_Left);
+        view_changed = true;
+      }
+    }
+    ImGui::End();
+    ImGui::PopStyleVar();
+    st.view_fps = view.fps();
+    PanelResult panel = draw_panels(st, status, setup, kPanelWidth);
+    ImGui::Render();
+
+    // The window size sets the view size (re-rendered at the new size).
+    int fb_w = 0, fb_h = 0;
+    glfwGetFramebufferSize(window, &fb_w, &fb_h);
+    const int want_w = std::max(64, fb_w - static_cast<int>(kPanelWidth));
+    const int want_h = std::max(64, fb_h - static_cast<int>(kStatusHeight));
+    if (want_w != st.view.width || want_h != st.view.height) {
+      st.view.width = want_w;
+      st.view.height = want_h;
+      view_changed = true;
+    }
+    if (panel.view_changed || view_changed) view.set_view(st.view);
+
+    // Script actions due now, through the same command path as the panels.
+    std::string screenshot;
+    while (running_seen && next_action < script.size() &&
+           std::chrono::duration<double>(Clock::now() - running_since).count() >=
+               script[next_action].at) {
+      const Action& a = script[next_action++];
+      Command c;
+      if (a.name == "angle") {
+        c.kind = Command::Kind::set_angle;
+        c.value = std::stod(a.value);
+        st.angle_deg = static_cast<float>(c.value);
+      } else if (a.name == "u") {
+        c.kind = Command::Kind::set_inlet_velocity;
+        c.value = std::stod(a.value);
+        st.inlet_velocity = static_cast<float>(c.value);
+      } else if (a.name == "pause") {
+        c.kind = Command::Kind::pause;
+      } else if (a.name == "resume") {
+        c.kind = Command::Kind::resume;
+      } else if (a.name == "step") {
+        c.kind = Command::Kind::step_once;
+      } else if (a.name == "reset") {
+        c.kind = Command::Kind::reset;
+      } else if (a.name == "record") {
+        c.kind = Command::Kind::start_recording;
+        c.path = a.value;
+      } else if (a.name == "stoprecord") {
+        c.kind = Command::Kind::stop_recording;
+      } else if (a.name == "snapshot") {
+        c.kind = Command::Kind::save_snapshot;
+        c.path = a.value;
+      } else if (a.name == "screenshot") {
+        screenshot = a.value;
+        continue;
+      } else if (a.name == "quit") {
+        quit = true;
+        continue;
+      }
+      panel.commands.push_back(c);
+    }
+    for (auto& c : panel.commands) runner.send(std::move(c));
+    quit = quit || panel.quit;
+
+    gl.Viewport(0, 0, fb_w, fb_h);
+    gl.ClearColor(0.95f, 0.95f, 0.95f, 1.0f);
+    gl.Clear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (!screenshot.empty()) write_screenshot(gl, fb_w, fb_h, screenshot, runner.latest(), status);
+    glfwSwapBuffers(window);
+
+    ++fps_frames;
+    const double fps_dt = std::chrono::duration<double>(Clock::now() - fps_start).count();
+    if (fps_dt > 1.0) {
+      st.ui_fps = fps_frames / fps_dt;
+      fps_frames = 0;
+      fps_start = Clock::now();
+    }
+    if (const std::string e = view.error(); !e.empty()) {
+      std::fprintf(stderr, "error: the view renderer failed: %s\n", e.c_str());
+      exit_code = 1;
+      break;
+    }
+    // About 60 UI frames a second at most; the UI never waits for the simulation or the view.
+    std::this_thread::sleep_until(frame_start + std::chrono::microseconds(16000));
+  }
+  runner.stop();
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return exit_code;
+}
+
+}  // namespace app

@@ -1,0 +1,231 @@
+#include "app/ui_panel.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace app {
+
+const std::vector<BedPreset>& bed_presets() {
+  static const std::vector<BedPreset> presets = {
+      {"2,000 x 4 mm (demo, fast)", 2000, 4e-3},
+      {"5,000 x 4 mm (demo)", 5000, 4e-3},
+      {"20,000 x 4 mm (the paper)", 20000, 4e-3},
+      {"8,000 x 3 mm", 8000, 3e-3},
+  };
+  return presets;
+}
+
+void LivePlots::add(double t, double dp, double height, double lacey) {
+  time.push_back(static_cast<float>(t));
+  pressure_drop.push_back(static_cast<float>(dp));
+  bed_height.push_back(static_cast<float>(height));
+  mixing.push_back(static_cast<float>(lacey));
+  while (!time.empty() && time.back() - time.front() > window) {
+    time.pop_front();
+    pressure_drop.pop_front();
+    bed_height.pop_front();
+    mixing.pop_front();
+  }
+}
+
+void LivePlots::clear() {
+  time.clear();
+  pressure_drop.clear();
+  bed_height.clear();
+  mixing.clear();
+}
+
+std::string fidelity_line(const sim::Case& setup) {
+  const sim::Derived& d = setup.derived;
+  char text[200];
+  const char* realised = "";
+  if (setup.time.fidelity == sim::Fidelity::seed)
+    realised = "; realised e 0.80-1.03 for 0.9 (measured)";
+  else if (d.steps_per_contact >= 19.5)
+    realised = "; realised e within 0.01";
+  std::snprintf(text, sizeof text, "dt %.2g s = t_c/%.1f%s", d.dt, d.steps_per_contact, realised);
+  return text;
+}
+
+namespace {
+
+Command command(Command::Kind kind) {
+  Command c;
+  c.kind = kind;
+  return c;
+}
+
+WidgetRect last_item(bool slider) {
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  return {lo.x, lo.y, slider ? ImGui::CalcItemWidth() : hi.x - lo.x, hi.y - lo.y};
+}
+
+void plot(const char* label, const std::deque<float>& values, const char* unit) {
+  if (values.empty()) {
+    ImGui::TextDisabled("%s: no data yet", label);
+    return;
+  }
+  const std::vector<float> v(values.begin(), values.end());
+  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  char overlay[64];
+  std::snprintf(overlay, sizeof overlay, "%.3g %s", v.back(), unit);
+  ImGui::PlotLines(label, v.data(), static_cast<int>(v.size()), 0, overlay, *lo,
+                   *hi > *lo ? *hi : *lo + 1e-6f, ImVec2(0, 60));
+}
+
+}  // namespace
+
+PanelResult draw_panels(UiState& st, const RunnerStatus& status, const sim::Case& setup,
+                        float panel_width) {
+  PanelResult out;
+  const render::ViewOptions before = st.view;
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - panel_width, 0));
+  ImGui::SetNextWindowSize(ImVec2(panel_width, io.DisplaySize.y - 24));
+  ImGui::Begin("FluidBed", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+
+  // --- Run control ---
+  if (ImGui::CollapsingHeader("Run", ImGuiTreeNodeFlags_DefaultOpen)) {
+    const bool paused = status.phase == Phase::paused;
+    if (ImGui::Button(paused ? "Resume" : "Pause")) {
+      out.commands.push_back(command(paused ? Command::Kind::resume : Command::Kind::pause));
+    }
+    out.pause = last_item(false);
+    ImGui::SameLine();
+    if (ImGui::Button("Step")) out.commands.push_back(command(Command::Kind::step_once));
+    ImGui::SameLine();
+    if (ImGui::Button("Reset")) out.commands.push_back(command(Command::Kind::reset));
+    ImGui::SameLine();
+    if (ImGui::Button("Quit")) out.quit = true;
+    if (!status.recording) {
+      if (ImGui::Button("Record")) {
+        Command c = command(Command::Kind::start_recording);
+        c.path = st.record_dir;
+        out.commands.push_back(c);
+      }
+    } else if (ImGui::Button("Stop recording")) {
+      out.commands.push_back(command(Command::Kind::stop_recording));
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Save snapshot")) {
+      Command c = command(Command::Kind::save_snapshot);
+      c.path = st.snapshot_path;
+      out.commands.push_back(c);
+    }
+    if (status.recording)
+      ImGui::Text("recording to %s: %zu frames", status.recording_dir.c_str(),
+                  status.frames_recorded);
+  }
+
+  // --- Physics ---
+  if (ImGui::CollapsingHeader("Physics", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::PushItemWidth(panel_width * 0.55f);
+    if (ImGui::SliderFloat("angle, deg", &st.angle_deg, 0.0f, 60.0f, "%.1f")) {
+      Command c = command(Command::Kind::set_angle);
+      c.value = st.angle_deg;
+      out.commands.push_back(c);
+    }
+    out.angle = last_item(true);
+    if (st.gas) {
+      if (ImGui::SliderFloat("U, m/s", &st.inlet_velocity, 0.0f, 6.0f, "%.2f")) {
+        Command c = command(Command::Kind::set_inlet_velocity);
+        c.value = st.inlet_velocity;
+        out.commands.push_back(c);
+      }
+      out.inlet_velocity = last_item(true);
+      // u_mf marked under the slider: a tick at its position along the frame.
+      const ImVec2 lo = ImGui::GetItemRectMin();
+      const float frame = ImGui::CalcItemWidth();
+      const float x = lo.x + frame * static_cast<float>(std::clamp(st.umf / 6.0, 0.0, 1.0));
+      const float y = ImGui::GetItemRectMax().y;
+      ImGui::GetWindowDrawList()->AddTriangleFilled(
+          ImVec2(x, y - 6), ImVec2(x - 4, y + 2), ImVec2(x + 4, y + 2), IM_COL32(230, 80, 40, 255));
+      ImGui::Text("u_mf (Ergun, eps 0.45) = %.2f m/s%s", st.umf,
+                  st.inlet_velocity > st.umf ? ": fluidized" : ": fixed bed");
+    } else {
+      ImGui::TextDisabled("no gas in this case (gas.model = \"none\")");
+    }
+    const auto& presets = bed_presets();
+    const char* current = st.preset < 0 ? "the case's bed" : presets[st.preset].name.c_str();
+    if (ImGui::BeginCombo("bed", current)) {
+      for (int i = 0; i < static_cast<int>(presets.size()); ++i) {
+        if (ImGui::Selectable(presets[i].name.c_str(), i == st.preset)) {
+          st.preset = i;
+          sim::Case next = setup;
+          next.particles.count = presets[i].count;
+          next.particles.diameter = presets[i].diameter;
+          Command c = command(Command::Kind::reset);
+          c.reset_case = next;
+          out.commands.push_back(c);
+          st.plots.clear();
+        }
+      }
+      ImGui::EndCombo();
+    }
+    ImGui::PopItemWidth();
+  }
+
+  // --- View ---
+  if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) {
+    int colour = static_cast<int>(st.view.colour_by);
+    ImGui::RadioButton("group", &colour, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("speed", &colour, 1);
+    ImGui::SameLine();
+    ImGui::RadioButton("vertical v", &colour, 2);
+    st.view.colour_by = static_cast<render::ColourBy>(colour);
+    ImGui::Checkbox("void fraction map", &st.view.voidage_map);
+    ImGui::SameLine();
+    bool outlines = st.view.bubble_eps > 0;
+    if (ImGui::Checkbox("bubbles", &outlines)) st.view.bubble_eps = outlines ? 0.8 : 0.0;
+    ImGui::Checkbox("3-D", &st.view.three_d);
+    ImGui::SameLine();
+    bool lab = st.view.frame == render::ViewFrame::lab;
+    if (ImGui::Checkbox("lab frame", &lab))
+      st.view.frame = lab ? render::ViewFrame::lab : render::ViewFrame::column;
+    if (st.view.three_d) {
+      float az = static_cast<float>(st.view.azimuth_deg);
+      float el = static_cast<float>(st.view.elevation_deg);
+      if (ImGui::SliderFloat("azimuth", &az, -180.0f, 180.0f, "%.0f")) st.view.azimuth_deg = az;
+      if (ImGui::SliderFloat("elevation", &el, -80.0f, 80.0f, "%.0f")) st.view.elevation_deg = el;
+    }
+    float zoom = static_cast<float>(st.view.zoom);
+    if (ImGui::SliderFloat("zoom", &zoom, 0.5f, 4.0f, "%.2f")) st.view.zoom = zoom;
+  }
+
+  // --- Live plots ---
+  if (ImGui::CollapsingHeader("Plots", ImGuiTreeNodeFlags_DefaultOpen)) {
+    plot("dP, Pa", st.plots.pressure_drop, "Pa");
+    plot("bed height", st.plots.bed_height, "m");
+    plot("mixing (Lacey)", st.plots.mixing, "");
+  }
+  ImGui::End();
+
+  // --- Status line (bottom of the display) ---
+  ImGui::SetNextWindowPos(ImVec2(0, io.DisplaySize.y - 24));
+  ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x, 24));
+  ImGui::Begin(
+      "status", nullptr,
+      ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);
+  ImGui::Text(
+      "%s | t %.3f s | sim/wall %.3f | %.2g particle-steps/s | UI %.0f fps | view %.0f "
+      "fps | %zu particles | %s%s%s",
+      std::string(name_of(status.phase)).c_str(), status.run_time, status.sim_speed,
+      status.particle_steps_per_second, st.ui_fps, st.view_fps, status.particles,
+      st.fidelity.c_str(), status.error.empty() ? "" : " | ERROR: ", status.error.c_str());
+  ImGui::End();
+
+  const render::ViewOptions& a = before;
+  const render::ViewOptions& b = st.view;
+  out.view_changed = a.colour_by != b.colour_by || a.voidage_map != b.voidage_map ||
+                     a.bubble_eps != b.bubble_eps || a.three_d != b.three_d || a.frame != b.frame ||
+                     a.azimuth_deg != b.azimuth_deg || a.elevation_deg != b.elevation_deg ||
+                     a.zoom != b.zoom;
+  return out;
+}
+
+}  // namespace app

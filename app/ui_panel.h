@@ -1,0 +1,71 @@
+// The ImGui panels of `fluidbed ui`: run control, physics, view, live plots and the status line.
+// GL-free: draw_panels() only builds ImGui widgets and returns what the user asked for (runner
+// commands, a new view), so it is tested with synthetic input and no renderer.
+#pragma once
+
+#include "sim/case.h"
+
+#include "render/scene.h"
+
+#include "app/runner.h"
+
+#include <deque>
+#include <string>
+#include <vector>
+
+namespace app {
+
+// A bed the physics panel can reset to (particle count and size); the rest from the case.
+struct BedPreset {
+  std::string name;
+  std::int64_t count;
+  double diameter;  // m
+};
+const std::vector<BedPreset>& bed_presets();
+
+// Rolling history for the live plots (the last `window` seconds of simulated time).
+struct LivePlots {
+  double window = 2.0;  // s
+  std::deque<float> time, pressure_drop, bed_height, mixing;
+  void add(double t, double dp, double height, double lacey);
+  void clear();
+};
+
+// What the UI shows and edits; the UI thread owns it.
+struct UiState {
+  float angle_deg = 0;       // slider, 0-60
+  float inlet_velocity = 0;  // slider, 0-6 m/s
+  double umf = 0;            // marked on the U slider (Ergun with the case's eps_mf), m/s
+  bool gas = true;           // the case has a gas
+  int preset = -1;           // index into bed_presets(); -1: the case's bed
+  render::ViewOptions view;  // colour, map, outlines, 3-D, camera
+  std::string record_dir = "recording";
+  std::string snapshot_path = "snapshot";
+  LivePlots plots;
+  // What the status line shows about speed and fidelity.
+  double ui_fps = 0, view_fps = 0;
+  std::string fidelity;  // e.g. "seed dt 2e-4 s = t_c/3.7, realised e 0.80-1.03"
+};
+
+// Where a widget was drawn (screen pixels): for scripted input and tests. `width` is the frame
+// of a slider without its label.
+struct WidgetRect {
+  float x = 0, y = 0, width = 0, height = 0;
+};
+
+struct PanelResult {
+  std::vector<Command> commands;  // for the runner, in order
+  bool view_changed = false;      // state.view differs from before: re-render
+  bool quit = false;
+  WidgetRect pause, angle, inlet_velocity;  // hit targets of this frame
+};
+
+// Builds the panels in the current ImGui frame (between NewFrame and Render) at the right of a
+// display of the given size. Reads the runner's status; edits `state`.
+PanelResult draw_panels(UiState& state, const RunnerStatus& status, const sim::Case& setup,
+                        float panel_width);
+
+// A fidelity line for the status bar: dt, steps per contact, the realised restitution band.
+std::string fidelity_line(const sim::Case& setup);
+
+}  // namespace app

@@ -1,0 +1,112 @@
+// The ImGui panels without a renderer: synthetic mouse input drags the sliders and presses the
+// buttons, and the commands the panels emit are checked.
+#include "app/ui_panel.h"
+
+#include <gtest/gtest.h>
+#include <imgui.h>
+
+namespace {
+
+class PanelTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(1280, 800);
+    io.DeltaTime = 1.0f / 60;
+    io.IniFilename = nullptr;
+    unsigned char* pixels = nullptr;
+    int w = 0, h = 0;
+    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);  // the atlas is built; never uploaded
+    setup_.gas.model = sim::GasModel::coupled;
+    sim::derive(setup_);
+    state_.umf = setup_.derived.umf_ergun;
+    status_.phase = app::Phase::running;
+  }
+  void TearDown() override { ImGui::DestroyContext(); }
+
+  // One frame with the mouse at (x, y), button down or up.
+  app::PanelResult frame(float x, float y, bool down) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = ImVec2(x, y);
+    io.MouseDown[0] = down;
+    ImGui::NewFrame();
+    app::PanelResult r = app::draw_panels(state_, status_, setup_, 420);
+    ImGui::Render();
+    for (const auto& c : r.commands) emitted_.push_back(c);
+    return r;
+  }
+  app::PanelResult idle() { return frame(-100, -100, false); }
+
+  sim::Case setup_;
+  app::UiState state_;
+  app::RunnerStatus status_;
+  std::vector<app::Command> emitted_;
+};
+
+TEST_F(PanelTest, NothingHappensWithoutInput) {
+  for (int k = 0; k < 3; ++k) idle();
+  EXPECT_TRUE(emitted_.empty());
+}
+
+TEST_F(PanelTest, DraggingTheAngleSliderSetsTheAngle) {
+  idle();
+  const app::WidgetRect r = idle().angle;
+  ASSERT_GT(r.width, 50);
+  const float y = r.y + r.height / 2;
+  frame(r.x + 2, y, false);  // hover the left end
+  frame(r.x + 2, y, true);   // press: the value jumps to the left end (0 deg)
+  for (float f = 0.1f; f <= 0.751f; f += 0.05f) frame(r.x + f * r.width, y, true);
+  frame(r.x + 0.75f * r.width, y, false);  // release
+  ASSERT_FALSE(emitted_.empty());
+  for (const auto& c : emitted_) EXPECT_EQ(c.kind, app::Command::Kind::set_angle);
+  // 75% along a 0-60 slider is 45 deg, less half a grab's width either way.
+  EXPECT_NEAR(emitted_.back().value, 45.0, 3.0);
+  EXPECT_NEAR(state_.angle_deg, emitted_.back().value, 1e-9);
+  // The values increase as the mouse moves right.
+  for (std::size_t k = 1; k < emitted_.size(); ++k)
+    EXPECT_GE(emitted_[k].value, emitted_[k - 1].value);
+}
+
+TEST_F(PanelTest, DraggingTheGasSliderSetsTheInletVelocity) {
+  idle();
+  const app::WidgetRect r = idle().inlet_velocity;
+  ASSERT_GT(r.width, 50);
+  const float y = r.y + r.height / 2;
+  frame(r.x + 0.5f * r.width, y, false);
+  frame(r.x + 0.5f * r.width, y, true);
+  frame(r.x + 0.5f * r.width, y, false);
+  ASSERT_FALSE(emitted_.empty());
+  EXPECT_EQ(emitted_.back().kind, app::Command::Kind::set_inlet_velocity);
+  EXPECT_NEAR(emitted_.back().value, 3.0, 0.5);  // the middle of 0-6 m/s
+}
+
+TEST_F(PanelTest, PressingPauseThenResume) {
+  idle();
+  app::WidgetRect r = idle().pause;
+  frame(r.x + r.width / 2, r.y + r.height / 2, false);
+  frame(r.x + r.width / 2, r.y + r.height / 2, true);
+  frame(r.x + r.width / 2, r.y + r.height / 2, false);  // a click fires on release
+  ASSERT_EQ(emitted_.size(), 1u);
+  EXPECT_EQ(emitted_[0].kind, app::Command::Kind::pause);
+  status_.phase = app::Phase::paused;  // the runner took it: the button now says Resume
+  r = idle().pause;
+  frame(r.x + r.width / 2, r.y + r.height / 2, false);
+  frame(r.x + r.width / 2, r.y + r.height / 2, true);
+  frame(r.x + r.width / 2, r.y + r.height / 2, false);
+  ASSERT_EQ(emitted_.size(), 2u);
+  EXPECT_EQ(emitted_[1].kind, app::Command::Kind::resume);
+}
+
+TEST(FidelityLine, NamesStepsPerContactAndRestitution) {
+  sim::Case c;
+  sim::derive(c);
+  const std::string seed = app::fidelity_line(c);
+  EXPECT_NE(seed.find("t_c/3.7"), std::string::npos) << seed;
+  EXPECT_NE(seed.find("0.80-1.03"), std::string::npos) << seed;
+  c.time.fidelity = sim::Fidelity::resolved;
+  sim::derive(c);
+  EXPECT_NE(app::fidelity_line(c).find("t_c/20"), std::string::npos) << app::fidelity_line(c);
+}
+
+}  // namespace
