@@ -124,7 +124,39 @@ int main(int argc, char** argv) {
   ui->add_option("--height", ui_options.height, "Window height")->capture_default_str();
   ui->add_flag("!--no-settle", ui_options.settle, "Start from the poured cloud (no settling)");
 
+  ui->add_flag("--offscreen", ui_options.offscreen,
+               "No window: draw the UI into an EGL pbuffer (tests, benchmarks; use --script)");
+  ui->add_option("--seconds", ui_options.max_seconds, "Quit after this many seconds of running");
+
+  CLI::App* bench_ui = bench->add_subcommand(
+      "ui", "UI fps, view fps and simulated/wall ratio of the offscreen UI on demo cases");
+  std::vector<std::string> ui_cases = {"cases/demo/case.toml", "cases/demo_5k/case.toml",
+                                       "cases/default/case.toml"};
+  double ui_seconds = 10;
+  bool ui_json = false;
+  bench_ui->add_option("cases", ui_cases, "Case files")->capture_default_str();
+  bench_ui->add_option("--seconds", ui_seconds, "Wall seconds of running per case")
+      ->capture_default_str()
+      ->check(CLI::Range(2.0, 600.0));
+  bench_ui->add_option("--set", overrides, "Override a key in every case (repeatable)");
+  bench_ui->add_flag("--json", ui_json, "Print one JSON object");
+
   CLI11_PARSE(cli, argc, argv);
+
+  if (bench_ui->parsed()) {
+    std::vector<sim::Case> cases;
+    for (const auto& path : ui_cases) {
+      bool loaded = false;
+      cases.push_back(load_or_report(path, overrides, loaded));
+      if (!loaded) return 2;
+    }
+    try {
+      return app::bench_ui(cases, ui_seconds, ui_json);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return 1;
+    }
+  }
 
   if (render_cmd->parsed()) {
     int w = 0, h = 0;

@@ -24,7 +24,7 @@ double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-constexpr double kMaxInletVelocity = 100;   // m/s: the case-file limit (inlet.velocity, case.cpp)
+constexpr double kMaxInletVelocity = 100;    // m/s: the case-file limit (inlet.velocity, case.cpp)
 constexpr double kDefaultFrameEvery = 0.02;  // s: frames of a recording when the case asks none
 constexpr double kRateWindow = 1.0;          // wall s over which the speeds are measured
 
@@ -88,12 +88,12 @@ std::string_view name_of(Phase phase) {
 // --- The simulation thread's own data ---
 
 struct Runner::Loop {
-  sim::Case setup;   // the bed now (the last reset_case, else the constructor's)
-  sim::State state;  // valid for stepping when ready && !failed
-  bool ready = false;    // state holds a prepared bed
-  bool failed = false;   // a blow-up or a bed that could not be made; reset clears it
+  sim::Case setup;      // the bed now (the last reset_case, else the constructor's)
+  sim::State state;     // valid for stepping when ready && !failed
+  bool ready = false;   // state holds a prepared bed
+  bool failed = false;  // a blow-up or a bed that could not be made; reset clears it
   bool paused = false;
-  bool stopped = false;  // the thread is ending
+  bool stopped = false;               // the thread is ending
   Phase preparing = Phase::starting;  // what !ready means: starting or settling
   double run_t0 = 0;                  // state.time when the run began (gas on), s
   Clock::time_point last_publish{};

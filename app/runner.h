@@ -105,13 +105,13 @@ std::string_view name_of(Phase phase);
 
 struct RunnerStatus {
   Phase phase = Phase::starting;
-  double run_time = 0;       // simulated s since the run began (the gas went on), s
-  double time = 0;           // simulated s since pouring (as Snapshot::time), s
-  std::int64_t step = 0;     // DEM steps since pouring (as Snapshot::step; restarts on a reset), -
-  std::size_t particles = 0; // -
-  double angle_deg = 0;      // the controls now, deg
-  double inlet_velocity = 0; // m/s
-  double sim_speed = 0;      // simulated s per wall s over the last ~1 s of stepping (0: paused)
+  double run_time = 0;        // simulated s since the run began (the gas went on), s
+  double time = 0;            // simulated s since pouring (as Snapshot::time), s
+  std::int64_t step = 0;      // DEM steps since pouring (as Snapshot::step; restarts on a reset), -
+  std::size_t particles = 0;  // -
+  double angle_deg = 0;       // the controls now, deg
+  double inlet_velocity = 0;  // m/s
+  double sim_speed = 0;       // simulated s per wall s over the last ~1 s of stepping (0: paused)
   double particle_steps_per_second = 0;  // over the same window
   bool recording = false;
   std::filesystem::path recording_dir;  // of the current (or last) recording
@@ -186,9 +186,9 @@ class Runner {
   mutable std::mutex queue_mutex_;
   std::condition_variable queue_changed_;
   std::deque<Command> queue_;
-  bool stop_requested_ = false;          // under queue_mutex_ (for the wait)
-  std::atomic<bool> stop_flag_{false};   // the same, read between steps without the lock
-  std::atomic<int> queued_resets_{0};    // resets in queue_: they cut short a bed being settled
+  bool stop_requested_ = false;         // under queue_mutex_ (for the wait)
+  std::atomic<bool> stop_flag_{false};  // the same, read between steps without the lock
+  std::atomic<int> queued_resets_{0};   // resets in queue_: they cut short a bed being settled
 
   // simulation thread -> UI
   Mailbox<sim::Snapshot> snapshots_;

@@ -54,6 +54,7 @@ class ViewRenderer {
   }
   Mailbox<render::Image>::Entry frame() const { return frames_.read(); }
   double fps() const { return fps_.load(); }
+  std::uint64_t frames_rendered() const { return frames_.version(); }
   std::string error() const {
     std::lock_guard lock(mutex_);
     return error_;
@@ -111,8 +112,9 @@ class ViewRenderer {
   std::thread thread_;
 };
 
-// --- GL entry points of the UI context, through GLFW (not the process's first libGL/OSMesa) ---
+// --- GL entry points of the UI context (not the process's first libGL, which is OSMesa) ---
 
+// Loaded through the window's (GLFW) or the pbuffer's (EGL) own loader.
 struct Gl {
   void (*GenTextures)(GLsizei, GLuint*) = nullptr;
   void (*BindTexture)(GLenum, GLuint) = nullptr;
@@ -126,12 +128,15 @@ struct Gl {
   void (*Viewport)(GLint, GLint, GLsizei, GLsizei) = nullptr;
   void (*ClearColor)(GLfloat, GLfloat, GLfloat, GLfloat) = nullptr;
   void (*Clear)(GLbitfield) = nullptr;
+  using Loader = void* (*)(const char*);
+  Loader loader = nullptr;
   template <class F>
-  static void load(F& f, const char* name) {
-    f = reinterpret_cast<F>(glfwGetProcAddress(name));
+  void load(F& f, const char* name) {
+    f = reinterpret_cast<F>(loader(name));
     if (f == nullptr) throw std::runtime_error(std::string("no GL function ") + name);
   }
-  void load_all() {
+  void load_all(Loader l) {
+    loader = l;
     load(GenTextures, "glGenTextures");
     load(BindTexture, "glBindTexture");
     load(TexParameteri, "glTexParameteri");
@@ -219,9 +224,55 @@ void write_screenshot(const Gl& gl, int w, int h, const std::string& path,
   std::ofstream(path + ".json") << j.dump(2) << "\n";
 }
 
+// Where the UI is drawn: a GLFW window (events, vsync-less swap) or an EGL pbuffer (offscreen).
+struct Platform {
+  GLFWwindow* window = nullptr;
+  std::unique_ptr<render::HeadlessContext> pbuffer;
+  int width = 0, height = 0;
+  Clock::time_point last_frame = Clock::now();
+
+  bool should_close() const { return window != nullptr && glfwWindowShouldClose(window); }
+  void new_frame() {
+    if (window != nullptr) {
+      glfwPollEvents();
+      ImGui_ImplGlfw_NewFrame();
+    } else {  // no platform backend: size and clock by hand (ImGui 1.86 API)
+      ImGuiIO& io = ImGui::GetIO();
+      io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
+      const auto now = Clock::now();
+      io.DeltaTime = std::max(1e-4f, std::chrono::duration<float>(now - last_frame).count());
+      last_frame = now;
+    }
+  }
+  void framebuffer_size(int& w, int& h) const {
+    if (window != nullptr) {
+      glfwGetFramebufferSize(window, &w, &h);
+    } else {
+      w = width;
+      h = height;
+    }
+  }
+  void swap() {
+    if (window != nullptr) glfwSwapBuffers(window);
+  }
+  void shutdown() {
+    if (window != nullptr) {
+      ImGui_ImplGlfw_Shutdown();
+      glfwDestroyWindow(window);
+      glfwTerminate();
+    }
+    pbuffer.reset();
+  }
+};
+
+void* glfw_proc(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
+void* egl_proc(const char* name) {
+  return render::HeadlessContext::proc_address(render::Backend::egl, name);
+}
+
 }  // namespace
 
-int run_ui(const sim::Case& setup, const UiOptions& options) {
+int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) {
   std::vector<Action> script;
   try {
     script = parse_script(options.script);
@@ -229,41 +280,51 @@ int run_ui(const sim::Case& setup, const UiOptions& options) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
   }
-  const char* display = std::getenv("DISPLAY");
-  const bool no_display = (display == nullptr || *display == '\0');
-  glfwSetErrorCallback(
-      [](int code, const char* text) { std::fprintf(stderr, "GLFW error %d: %s\n", code, text); });
-  if (no_display || !glfwInit()) {
-    std::fprintf(stderr,
-                 "error: `fluidbed ui` needs a display (%s). Without one, run it under a virtual "
-                 "X server:\n  xvfb-run -a -s \"-screen 0 1600x900x24\" fluidbed ui %s\nor use "
-                 "the headless commands:\n  fluidbed run CASE --out DIR   (frames, movie.mp4, "
-                 "ParaView files)\n  fluidbed render DIR           (frames again, other view "
-                 "options)\n",
-                 no_display ? "DISPLAY is not set" : "GLFW could not open it",
-                 setup.source.c_str());
-    return 2;
-  }
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  GLFWwindow* window = glfwCreateWindow(options.width, options.height,
-                                        "FluidBed - inclined fluidized bed", nullptr, nullptr);
-  if (window == nullptr) {
-    std::fprintf(stderr, "error: could not open a GL 3.3 core window on DISPLAY=%s\n", display);
-    glfwTerminate();
-    return 2;
-  }
-  glfwMakeContextCurrent(window);
-  glfwSwapInterval(0);  // paced below: Xvfb has no vsync
+  Platform platform;
   Gl gl;
-  gl.load_all();
+  if (options.offscreen) {
+    platform.pbuffer = std::make_unique<render::HeadlessContext>(render::Backend::egl,
+                                                                 options.width, options.height);
+    platform.width = options.width;
+    platform.height = options.height;
+    gl.load_all(egl_proc);
+  } else {
+    const char* display = std::getenv("DISPLAY");
+    const bool no_display = (display == nullptr || *display == '\0');
+    glfwSetErrorCallback([](int code, const char* text) {
+      std::fprintf(stderr, "GLFW error %d: %s\n", code, text);
+    });
+    if (no_display || !glfwInit()) {
+      std::fprintf(stderr,
+                   "error: `fluidbed ui` needs a display (%s). Without one, run it under a "
+                   "virtual X server:\n  xvfb-run -a -s \"-screen 0 1600x900x24\" fluidbed ui "
+                   "%s\nor use the headless commands:\n  fluidbed run CASE --out DIR   (frames, "
+                   "movie.mp4, ParaView files)\n  fluidbed render DIR           (frames again, "
+                   "other view options)\n",
+                   no_display ? "DISPLAY is not set" : "GLFW could not open it",
+                   setup.source.c_str());
+      return 2;
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    platform.window = glfwCreateWindow(options.width, options.height,
+                                       "FluidBed - inclined fluidized bed", nullptr, nullptr);
+    if (platform.window == nullptr) {
+      std::fprintf(stderr, "error: could not open a GL 3.3 core window on DISPLAY=%s\n", display);
+      glfwTerminate();
+      return 2;
+    }
+    glfwMakeContextCurrent(platform.window);
+    glfwSwapInterval(0);  // paced below: Xvfb has no vsync
+    gl.load_all(glfw_proc);
+  }
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;
   ImGui::StyleColorsLight();
-  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  if (platform.window != nullptr) ImGui_ImplGlfw_InitForOpenGL(platform.window, true);
   ImGui_ImplOpenGL3_Init("#version 330");
 
   UiState st;
@@ -301,9 +362,14 @@ int run_ui(const sim::Case& setup, const UiOptions& options) {
   int exit_code = 0;
   bool quit = false;
 
-  while (!quit && !glfwWindowShouldClose(window)) {
+  // Measured while the bed runs: UI frames per 1-s window, view frames, simulated time.
+  double stat_seconds = 0, stat_sim0 = 0, stat_min_fps = 1e300;
+  std::size_t stat_frames = 0;
+  std::uint64_t stat_view0 = 0;
+  double stat_psteps = 0;
+  int stat_windows = 0;
+  while (!quit && !platform.should_close()) {
     const auto frame_start = Clock::now();
-    glfwPollEvents();
     const RunnerStatus status = runner.status();
     if (!running_seen && status.phase == Phase::running) {
       running_seen = true;
@@ -339,7 +405,7 @@ int run_ui(const sim::Case& setup, const UiOptions& options) {
     }
 
     ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
+    platform.new_frame();
     ImGui::NewFrame();
     const ImGuiIO& io = ImGui::GetIO();
     // The view: left of the panel; drag orbits (3-D), the wheel zooms.
@@ -378,7 +444,7 @@ int run_ui(const sim::Case& setup, const UiOptions& options) {
 
     // The window size sets the view size (re-rendered at the new size).
     int fb_w = 0, fb_h = 0;
-    glfwGetFramebufferSize(window, &fb_w, &fb_h);
+    platform.framebuffer_size(fb_w, fb_h);
     const int want_w = std::max(64, fb_w - static_cast<int>(kPanelWidth));
     const int want_h = std::max(64, fb_h - static_cast<int>(kStatusHeight));
     if (want_w != st.view.width || want_h != st.view.height) {
@@ -436,15 +502,40 @@ int run_ui(const sim::Case& setup, const UiOptions& options) {
     gl.Clear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     if (!screenshot.empty()) write_screenshot(gl, fb_w, fb_h, screenshot, runner.latest(), status);
-    glfwSwapBuffers(window);
+    platform.swap();
 
     ++fps_frames;
     const double fps_dt = std::chrono::duration<double>(Clock::now() - fps_start).count();
     if (fps_dt > 1.0) {
       st.ui_fps = fps_frames / fps_dt;
+      if (running_seen && status.phase == Phase::running) {
+        if (stat_windows == 0) {  // the first full window after the run began
+          stat_sim0 = status.run_time;
+          stat_view0 = view.frames_rendered();
+        } else {
+          stat_seconds += fps_dt;
+          stat_frames += static_cast<std::size_t>(fps_frames);
+          stat_min_fps = std::min(stat_min_fps, st.ui_fps);
+          stat_psteps = status.particle_steps_per_second;
+          if (stats != nullptr) {
+            stats->seconds = stat_seconds;
+            stats->ui_fps = static_cast<double>(stat_frames) / stat_seconds;
+            stats->ui_fps_min = stat_min_fps;
+            stats->view_fps =
+                static_cast<double>(view.frames_rendered() - stat_view0) / stat_seconds;
+            stats->sim_speed = (status.run_time - stat_sim0) / stat_seconds;
+            stats->particle_steps_per_second = stat_psteps;
+            stats->particles = status.particles;
+          }
+        }
+        ++stat_windows;
+      }
       fps_frames = 0;
       fps_start = Clock::now();
     }
+    if (options.max_seconds > 0 && running_seen &&
+        std::chrono::duration<double>(Clock::now() - running_since).count() > options.max_seconds)
+      quit = true;
     if (const std::string e = view.error(); !e.empty()) {
       std::fprintf(stderr, "error: the view renderer failed: %s\n", e.c_str());
       exit_code = 1;
@@ -455,11 +546,53 @@ int run_ui(const sim::Case& setup, const UiOptions& options) {
   }
   runner.stop();
   ImGui_ImplOpenGL3_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
+  platform.shutdown();
   ImGui::DestroyContext();
-  glfwDestroyWindow(window);
-  glfwTerminate();
   return exit_code;
+}
+
+}  // namespace app
+
+namespace app {
+
+int bench_ui(const std::vector<sim::Case>& cases, double seconds, bool json) {
+  nlohmann::json rows = nlohmann::json::array();
+  if (!json)
+    std::printf(
+        "# bench ui: offscreen UI (ImGui OpenGL3 on an EGL pbuffer, 1280x720) + view "
+        "(EGL) + simulation, %.0f s of running each, from the poured cloud; the script "
+        "tilts to 45 deg and sets U = 3 m/s half-way\n%-32s %9s %9s %11s %9s %12s %12s\n",
+        seconds, "case", "particles", "UI fps", "UI fps min", "view fps", "sim/wall", "p-steps/s");
+  for (const sim::Case& c : cases) {
+    UiOptions o;
+    o.offscreen = true;
+    o.width = 1280;
+    o.height = 720;
+    o.settle = false;
+    o.max_seconds = seconds;
+    char script[96];
+    std::snprintf(script, sizeof script, "%.2f:angle=45;%.2f:u=3", 0.5 * seconds,
+                  0.5 * seconds + 0.1);
+    o.script = script;
+    UiRunStats st;
+    const int rc = run_ui(c, o, &st);
+    if (rc != 0) return rc;
+    rows.push_back({{"case", c.source},
+                    {"particles", st.particles},
+                    {"ui_fps", st.ui_fps},
+                    {"ui_fps_min", st.ui_fps_min},
+                    {"view_fps", st.view_fps},
+                    {"simulated_per_wall_second", st.sim_speed},
+                    {"particle_steps_per_second", st.particle_steps_per_second},
+                    {"seconds", st.seconds}});
+    if (!json)
+      std::printf("%-32s %9zu %9.1f %11.1f %9.1f %12.3f %12.3g\n",
+                  c.source.substr(c.source.size() > 32 ? c.source.size() - 32 : 0).c_str(),
+                  st.particles, st.ui_fps, st.ui_fps_min, st.view_fps, st.sim_speed,
+                  st.particle_steps_per_second);
+  }
+  if (json) std::printf("%s\n", nlohmann::json({{"bench", "ui"}, {"rows", rows}}).dump(2).c_str());
+  return 0;
 }
 
 }  // namespace app

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace app {
 
@@ -21,10 +22,29 @@ struct UiOptions {
   std::string script;
   int width = 1600, height = 900;  // window, pixels
   bool settle = true;              // pour + settle first (false: start from the poured cloud)
+  // No window: the UI is drawn by ImGui's OpenGL3 backend into an EGL pbuffer (no X server, no
+  // input but the script). For the rendered-UI test and `fluidbed bench ui`.
+  bool offscreen = false;
+  double max_seconds = 0;  // > 0: quit this many wall seconds after the bed started running
+};
+
+// Measured by a run of the UI (over the time the bed was running).
+struct UiRunStats {
+  double ui_fps = 0;      // UI frames per wall second, mean
+  double ui_fps_min = 0;  // the slowest 1-s window
+  double view_fps = 0;    // view frames per wall second, mean
+  double sim_speed = 0;   // simulated s per wall s, mean
+  double particle_steps_per_second = 0;
+  double seconds = 0;  // wall s measured
+  std::size_t particles = 0;
 };
 
 // Returns the exit code: 0 closed, 2 no display (the message names xvfb-run and the headless
 // commands) or a bad script.
-int run_ui(const sim::Case& setup, const UiOptions& options);
+int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats = nullptr);
+
+// `fluidbed bench ui`: the offscreen UI on each case for `seconds` of running (the script tilts
+// the column and changes U half-way), printing UI fps, view fps and simulated/wall ratio.
+int bench_ui(const std::vector<sim::Case>& cases, double seconds, bool json);
 
 }  // namespace app

@@ -178,6 +178,11 @@ void HeadlessContext::make_current() {
   any_current = true;
 }
 
+void* HeadlessContext::proc_address(Backend backend, const char* name) {
+  return backend == Backend::osmesa ? reinterpret_cast<void*>(OSMesaGetProcAddress(name))
+                                    : reinterpret_cast<void*>(eglGetProcAddress(name));
+}
+
 std::string HeadlessContext::gl_version() const {
   using GetString = const unsigned char* (*)(unsigned int);
   const auto get_string =

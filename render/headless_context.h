@@ -34,6 +34,9 @@ class HeadlessContext {
   int width() const { return width_; }
   int height() const { return height_; }
   std::string gl_version() const;  // GL_VERSION and GL_RENDERER of the current context
+  // A GL entry point of this backend (OSMesaGetProcAddress / eglGetProcAddress), for code that
+  // draws into the context itself (the offscreen UI).
+  static void* proc_address(Backend backend, const char* name);
 
  private:
   struct Impl;

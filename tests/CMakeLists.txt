@@ -92,6 +92,13 @@ if(TARGET fluidbed)
                    ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny.toml)
   set_tests_properties(cli.ui_without_display_names_xvfb PROPERTIES
                        PASS_REGULAR_EXPRESSION "xvfb-run.*fluidbed run CASE --out DIR")
+  add_test(NAME cli.ui_offscreen_snapshot
+           COMMAND ${CMAKE_COMMAND} -DOFFSCREEN=ON -DEXE=$<TARGET_FILE:fluidbed>
+                   -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny.toml
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/ui_offscreen
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/ui_smoke.cmake)
+  set_tests_properties(cli.ui_offscreen_snapshot PROPERTIES
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" RUN_SERIAL TRUE)
   find_program(XVFB_RUN xvfb-run)
   if(XVFB_RUN)
     add_test(NAME cli.ui_smoke_under_xvfb

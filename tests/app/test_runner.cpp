@@ -166,7 +166,8 @@ TEST_F(RunnerTest, ControlsAreClampedAndTheInletNeedsGas) {
   app::Runner runner(tiny(), pour_only(true));  // tiny.toml: gas.model = none
   runner.send(command(Kind::set_inlet_velocity, 1.0));
   ASSERT_TRUE(eventually([&] { return runner.applied().size() == 1; }));
-  ASSERT_TRUE(eventually([&] { return runner.status().note.find("ignored") != std::string::npos; }));
+  ASSERT_TRUE(
+      eventually([&] { return runner.status().note.find("ignored") != std::string::npos; }));
   EXPECT_NE(runner.status().note.find("gas.model"), std::string::npos) << runner.status().note;
 
   runner.send(command(Kind::set_angle, 120));
@@ -224,7 +225,8 @@ TEST_F(RunnerTest, SnapshotsArriveInOrder) {
 
 TEST_F(RunnerTest, PauseStopsTheStepsStepOnceTakesOneResumeGoesOn) {
   app::Runner runner(tiny(), pour_only(true));
-  ASSERT_TRUE(eventually([&] { return runner.status().phase == Phase::paused && runner.latest(); }));
+  ASSERT_TRUE(
+      eventually([&] { return runner.status().phase == Phase::paused && runner.latest(); }));
   const std::int64_t s0 = runner.latest()->step;
   const std::uint64_t v0 = runner.snapshot_version();
   std::this_thread::sleep_for(200ms);
@@ -378,9 +380,9 @@ TEST_F(RunnerTest, ResetWithAnotherParticleCount) {
 // VTK files only (no frames: TSan is not run over Mesa): every 10 steps from the start of the
 // recording, in order; save_snapshot writes one .vtp/.vti pair.
 TEST_F(RunnerTest, RecordingAndSavingWriteVtkFiles) {
-  app::Runner runner(
-      tiny(with_gas({"output.vtk_every=0.002", "output.vtk_compression=none", "inlet.velocity=0.5"})),
-      pour_only(true));
+  app::Runner runner(tiny(with_gas({"output.vtk_every=0.002", "output.vtk_compression=none",
+                                    "inlet.velocity=0.5"})),
+                     pour_only(true));
   ASSERT_TRUE(eventually([&] { return runner.latest() != nullptr; }));
   const double t0 = runner.latest()->time;
   runner.send(command(Kind::start_recording, 0, dir_ / "rec"));

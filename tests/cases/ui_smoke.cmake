@@ -6,8 +6,16 @@
 # loose bed slumps by about 60 mm in 3 s).
 file(REMOVE_RECURSE "${OUT}")
 file(MAKE_DIRECTORY "${OUT}")
+# OFFSCREEN: the same without X, the UI drawn by ImGui's OpenGL3 backend into an EGL pbuffer.
+if(OFFSCREEN)
+  set(launcher "")
+  set(offscreen_flag --offscreen)
+else()
+  set(launcher ${XVFB_RUN} -a -s "-screen 0 1280x720x24")
+  set(offscreen_flag "")
+endif()
 execute_process(
-  COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${EXE} ui ${CASE} --width 1280 --height 720
+  COMMAND ${launcher} ${EXE} ui ${CASE} --width 1280 --height 720 ${offscreen_flag}
           --set gas.model=coupled --set gas.cells=[15,20] --set inlet.velocity=1.0
           --set column.angle_deg=0
           --script "1:screenshot=${OUT}/before.png;1.2:angle=45;1.3:u=2.5;4:screenshot=${OUT}/after.png;4.5:quit"
