@@ -137,7 +137,7 @@ class Runner {
  public:
   // Starts the simulation thread, which makes the bed (pour, settle, gas on) and then steps.
   // Stepping uses the case's numerics.threads.
-  Runner(sim::Case setup, RunnerOptions options = {});
+  explicit Runner(sim::Case setup, RunnerOptions options = {});
   ~Runner();  // stop() + join
   Runner(const Runner&) = delete;
   Runner& operator=(const Runner&) = delete;

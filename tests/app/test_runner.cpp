@@ -299,17 +299,19 @@ TEST_F(RunnerTest, StopIsPrompt) {
 }
 
 // Gravity in the column frame is g0 (0, sin theta, -cos theta): tilted, the poured cloud falls
-// towards the lower wall at Y = W. 0.1 s at 60 degrees: free sliding would move it 4 cm; it must
-// move at least 5 mm (against walls, contacts and the fall along Z). Upright, it does not drift.
+// towards the lower wall at Y = W. 500 steps (0.1 s) at 60 degrees: free sliding would move it
+// 4 cm; it must move at least 5 mm (against walls, contacts and the fall along Z). Upright, it
+// does not drift. Stepped with step_once, so the result does not depend on the machine's speed.
 TEST_F(RunnerTest, TiltingMovesTheBedTowardsTheLowerWall) {
   auto drift = [](double angle) {
     app::Runner runner(tiny({"column.angle_deg=0"}), pour_only(true));
     EXPECT_TRUE(eventually([&] { return runner.latest() != nullptr; }));
     const auto s0 = runner.latest();
     runner.send(command(Kind::set_angle, angle));
-    runner.send(command(Kind::resume));
-    EXPECT_TRUE(eventually([&] { return runner.latest()->time >= s0->time + 0.1; }));
+    for (int k = 0; k < 500; ++k) runner.send(command(Kind::step_once));
+    EXPECT_TRUE(eventually([&] { return runner.latest()->step == s0->step + 500; }));
     const auto s1 = runner.latest();
+    EXPECT_NEAR(s1->time - s0->time, 0.1, 1e-9);
     EXPECT_EQ(s1->angle_deg, angle);
     return mean(s1->y) - mean(s0->y);
   };
