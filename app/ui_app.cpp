@@ -32,6 +32,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr float kPanelWidth = 420;
 constexpr float kStatusHeight = 24;
+constexpr double kMaxViewFps = 20;  // view frames per second, at most
 
 // --- The view renderer thread ---
 
@@ -66,6 +67,7 @@ class ViewRenderer {
       std::unique_ptr<render::Scene> scene;
       std::uint64_t shown_snapshot = 0, shown_view = 0;
       auto window_start = Clock::now();
+      auto last_render = Clock::now() - std::chrono::seconds(1);
       int frames_in_window = 0;
       while (!stop_) {
         const auto snap = runner_.read();
@@ -80,6 +82,15 @@ class ViewRenderer {
           std::this_thread::sleep_for(std::chrono::milliseconds(4));
           continue;
         }
+        // At most kMaxViewFps frames a second: on 2 cores an unthrottled software renderer
+        // takes the time the UI thread needs to stay above 30 fps.
+        const auto since_last = Clock::now() - last_render;
+        if (since_last < std::chrono::duration<double>(1.0 / kMaxViewFps)) {
+          std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / kMaxViewFps) -
+                                      since_last);
+          continue;
+        }
+        last_render = Clock::now();
         if (!scene)
           scene = std::make_unique<render::Scene>(view);
         else if (view_version != shown_view)

@@ -1,5 +1,6 @@
 # sim: the physics. Knows nothing of VTK, ImGui, GL or threads beyond OpenMP.
 add_library(sim STATIC
+  analysis.cpp
   case.cpp
   diagnostics.cpp
   mixing.cpp

@@ -9,6 +9,8 @@
 // describe_derived
 #include "sim/case.h"
 
+#include "sim/analysis.h"
+
 #include <toml++/toml.h>
 
 #include <algorithm>
@@ -40,7 +42,6 @@ constexpr std::size_t kHintDistance = 3;     // largest edit distance for a "did
 constexpr std::int64_t kMaxGasCells = 2000;  // most gas cells along one direction
 constexpr double kMaxInletVelocity = 100;    // m/s
 constexpr double kEpsMf = 0.45;              // void fraction at minimum fluidization (model.md 6)
-constexpr double kWenYuC1 = 33.7, kWenYuC2 = 0.0408;  // Wen-Yu u_mf correlation constants
 
 constexpr std::int64_t kMinPixels = 16, kMaxPixels = 7680;  // output.resolution, each way
 constexpr std::int64_t kMaxMovieFps = 120;                  // output.movie_fps
@@ -1021,24 +1022,15 @@ double stability_limit(double zeta, double omega_n) {
   return 2 * (std::sqrt(1 + zeta * zeta) - zeta) / omega_n;
 }
 
-// Model.md section 6: Ergun's pressure drop equal to the bed weight at minimum fluidization,
-//   (rho_p - rho_g) g (1-eps) = 150 mu (1-eps)^2 U/(eps^3 d^2) + 1.75 rho_g (1-eps) U^2/(eps^3 d),
-// divided by (1-eps): a U^2 + b U = c, solved for the positive root.
-double ergun_umf(double delta_rho, double rho_g, double mu, double diameter, double g, double eps) {
-  const double eps3 = eps * eps * eps;
-  const double a = 1.75 * rho_g / (eps3 * diameter);
-  const double b = 150 * mu * (1 - eps) / (eps3 * diameter * diameter);
-  const double c = delta_rho * g;
-  if (!(a > 0 && b >= 0 && c > 0)) return 0;
-  return 2 * c / (b + std::sqrt(b * b + 4 * a * c));  // (-b + sqrt(b^2 + 4ac)) / 2a, no cancelling
-}
-
-// Wen and Yu (1966): Re_mf = sqrt(C1^2 + C2 Ar) - C1, Ar = rho_g (rho_p - rho_g) g d^3 / mu^2.
-double wen_yu_umf(double delta_rho, double rho_g, double mu, double diameter, double g) {
-  if (!(delta_rho > 0 && rho_g > 0 && mu > 0 && diameter > 0)) return 0;
-  const double archimedes = rho_g * delta_rho * g * diameter * diameter * diameter / (mu * mu);
-  const double re_mf = std::sqrt(kWenYuC1 * kWenYuC1 + kWenYuC2 * archimedes) - kWenYuC1;
-  return re_mf * mu / (rho_g * diameter);
+// The u_mf correlations live in sim/analysis.cpp (ergun_umf, wen_yu_umf); derive() also runs on
+// cases that failed validation, where they refuse the inputs: the Derived value is then 0.
+template <class Correlation>
+double umf_or_zero(Correlation correlation) {
+  try {
+    return correlation();
+  } catch (const std::invalid_argument&) {
+    return 0;
+  }
 }
 
 // C_D Re of a single sphere: Schiller-Naumann up to Re = 1000, the constant `newton` above
@@ -1182,10 +1174,11 @@ void derive(Case& setup) {
   d.gas_cell_y = gas.cells_y > 0 ? setup.column.width / gas.cells_y : 0;
   d.gas_cell_z = gas.cells_z > 0 ? setup.column.height / gas.cells_z : 0;
   const double delta_rho = setup.particles.density - gas.density;
-  d.umf_ergun = ergun_umf(delta_rho, gas.density, gas.viscosity, diameter, kGravity, kEpsMf);
-  d.umf_ergun_tilted = ergun_umf(delta_rho, gas.density, gas.viscosity, diameter,
-                                 kGravity * std::cos(theta), kEpsMf);
-  d.umf_wen_yu = wen_yu_umf(delta_rho, gas.density, gas.viscosity, diameter, kGravity);
+  const BedMaterial material{diameter, setup.particles.density, gas.density, gas.viscosity};
+  d.umf_ergun = umf_or_zero([&] { return ergun_umf(material, kEpsMf, kGravity); });
+  d.umf_ergun_tilted =
+      umf_or_zero([&] { return ergun_umf(material, kEpsMf, kGravity * std::cos(theta)); });
+  d.umf_wen_yu = umf_or_zero([&] { return wen_yu_umf(material, kGravity); });
   d.terminal_velocity = terminal_velocity(delta_rho, gas.density, gas.viscosity, diameter, kGravity,
                                           newton_drag_coefficient(gas.drag));
 }

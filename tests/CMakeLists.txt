@@ -11,6 +11,7 @@ add_executable(test_sim
   sim/test_neighbor_list.cpp
   sim/test_fluidization.cpp
   sim/test_mixing.cpp
+  sim/test_analysis.cpp
 )
 target_link_libraries(test_sim PRIVATE sim GTest::gtest_main fluidbed_warnings)
 target_compile_definitions(test_sim PRIVATE FLUIDBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
