@@ -30,7 +30,7 @@ struct OutputPlan {
   render::ViewOptions view;
   render::ExportOptions vtk;
   std::size_t queue_capacity = 4;  // snapshots waiting at most (each ~1.8 MB at 20,000 particles)
-  int png_compression = 4;         // 0-9
+  int png_compression = 1;         // 0-9 (1: 25 ms a 1280x720 frame here, 4: 35 ms)
 };
 
 struct OutputStats {

@@ -83,6 +83,9 @@ int bench_render(const sim::Case& setup, const RenderBenchOptions& options) {
   sim::start(state);
   sim::assign_tracer_groups(state, setup);
   if (setup.gas.model == sim::GasModel::coupled) sim::enable_gas(state, setup);
+  // 0.05 s of the falling cloud: moving particles and a gas field, as in a run (a bed at rest
+  // would flatter the compression of the velocity and force arrays).
+  for (int k = 0; k < 250; ++k) sim::step(state);
   const auto snapshot = sim::take_snapshot(state);
   const fs::path tmp =
       fs::temp_directory_path() / ("fluidbed_bench_render_" + std::to_string(::getpid()));
@@ -93,8 +96,8 @@ int bench_render(const sim::Case& setup, const RenderBenchOptions& options) {
     std::printf("# bench render: %zu particles, gas %s, %d timed frames per row\n",
                 snapshot->size(), snapshot->gas.empty() ? "off" : "on", options.frames);
   if (!options.json)
-    std::printf("%-8s %-10s %12s %12s %12s %14s\n", "backend", "size", "first ms", "render ms",
-                "png ms", "frame total ms");
+    std::printf("%-8s %-10s %10s %10s %14s %14s %14s\n", "backend", "size", "first ms",
+                "render ms", "png ms (lvl 4)", "png ms (lvl 1)", "frame total ms");
   for (const auto backend : {render::Backend::osmesa, render::Backend::egl}) {
     for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{640, 360}}) {
       render::ViewOptions view = view_options(setup.output);
@@ -105,7 +108,7 @@ int bench_render(const sim::Case& setup, const RenderBenchOptions& options) {
       render::Scene scene(view);
       render::Image image = scene.render(*snapshot);
       const double first = since(t0);
-      double render_s = 0, png_s = 0;
+      double render_s = 0, png_s = 0, png1_s = 0;
       for (int k = 0; k < options.frames; ++k) {
         t0 = Clock::now();
         image = scene.render(*snapshot);
@@ -113,8 +116,12 @@ int bench_render(const sim::Case& setup, const RenderBenchOptions& options) {
         t0 = Clock::now();
         render::write_png(image, tmp / "frame.png");
         png_s += since(t0);
+        t0 = Clock::now();
+        render::write_png(image, tmp / "frame1.png", 1);
+        png1_s += since(t0);
       }
       const double r = 1e3 * render_s / options.frames, p = 1e3 * png_s / options.frames;
+      const double p1 = 1e3 * png1_s / options.frames;
       rows.push_back({{"kind", "frame"},
                       {"backend", render::backend_name(backend)},
                       {"width", w},
@@ -122,11 +129,12 @@ int bench_render(const sim::Case& setup, const RenderBenchOptions& options) {
                       {"first_frame_ms", 1e3 * first},
                       {"render_ms", r},
                       {"png_ms", p},
+                      {"png_level1_ms", p1},
                       {"frame_ms", r + p}});
       if (!options.json)
-        std::printf("%-8s %4dx%-5d %12.1f %12.1f %12.1f %14.1f\n",
+        std::printf("%-8s %4dx%-5d %10.1f %10.1f %14.1f %14.1f %14.1f\n",
                     std::string(render::backend_name(backend)).c_str(), w, h, 1e3 * first, r, p,
-                    r + p);
+                    p1, r + p);
     }
   }
   if (!options.json)

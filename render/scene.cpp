@@ -319,7 +319,7 @@ struct Scene::Impl {
   }
 
   void apply_text_sizes() {
-    const int size = std::max(8, options.height / 32);
+    const int size = std::max(8, std::min(options.height / 32, options.width / 48));
     for (auto* t : {caption.Get(), scale_label.Get(), gravity_label.Get(), particle_title.Get(),
                     map_title.Get()})
       style_text(t->GetTextProperty(), size);
