@@ -119,7 +119,8 @@ int main(int argc, char** argv) {
   ui->add_option("--set", overrides, "Override a key (repeatable)");
   ui->add_option("--script", ui_options.script,
                  "Scripted actions 'T:action[=value];...' (angle, u, pause, resume, step, reset, "
-                 "record, stoprecord, snapshot, screenshot, quit), T in s after the run starts");
+                 "record, stoprecord, snapshot, screenshot, quit), T in wall s after the run "
+                 "starts, @T in simulated s");
   ui->add_option("--width", ui_options.width, "Window width")->capture_default_str();
   ui->add_option("--height", ui_options.height, "Window height")->capture_default_str();
   ui->add_flag("!--no-settle", ui_options.settle, "Start from the poured cloud (no settling)");

@@ -96,8 +96,8 @@ int bench_render(const sim::Case& setup, const RenderBenchOptions& options) {
     std::printf("# bench render: %zu particles, gas %s, %d timed frames per row\n",
                 snapshot->size(), snapshot->gas.empty() ? "off" : "on", options.frames);
   if (!options.json)
-    std::printf("%-8s %-10s %10s %10s %14s %14s %14s\n", "backend", "size", "first ms",
-                "render ms", "png ms (lvl 4)", "png ms (lvl 1)", "frame total ms");
+    std::printf("%-8s %-10s %10s %10s %14s %14s %14s\n", "backend", "size", "first ms", "render ms",
+                "png ms (lvl 4)", "png ms (lvl 1)", "frame total ms");
   for (const auto backend : {render::Backend::osmesa, render::Backend::egl}) {
     for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{640, 360}}) {
       render::ViewOptions view = view_options(setup.output);
@@ -133,8 +133,8 @@ int bench_render(const sim::Case& setup, const RenderBenchOptions& options) {
                       {"frame_ms", r + p}});
       if (!options.json)
         std::printf("%-8s %4dx%-5d %10.1f %10.1f %14.1f %14.1f %14.1f\n",
-                    std::string(render::backend_name(backend)).c_str(), w, h, 1e3 * first, r, p,
-                    p1, r + p);
+                    std::string(render::backend_name(backend)).c_str(), w, h, 1e3 * first, r, p, p1,
+                    r + p);
     }
   }
   if (!options.json)

@@ -164,7 +164,8 @@ struct Gl {
 // --- The script ---
 
 struct Action {
-  double at = 0;  // wall s after the bed started running
+  double at = 0;           // wall s after the bed started running, or (simulated) s of run time
+  bool simulated = false;  // "@T:": at T s of simulated run time (independent of the speed)
   std::string name, value;
 };
 
@@ -178,10 +179,14 @@ std::vector<Action> parse_script(const std::string& text) {
     Action a;
     try {
       if (colon == std::string::npos) throw std::invalid_argument("no ':'");
-      a.at = std::stod(item.substr(0, colon));
+      std::string when = item.substr(0, colon);
+      when.erase(0, when.find_first_not_of(" \t"));
+      a.simulated = !when.empty() && when[0] == '@';
+      a.at = std::stod(a.simulated ? when.substr(1) : when);
     } catch (const std::exception&) {
       throw std::invalid_argument("--script: '" + item +
-                                  "' must be T:action[=value], T in seconds (e.g. 2:angle=30)");
+                                  "' must be T:action[=value], T in wall seconds or @T in "
+                                  "simulated seconds (e.g. 2:angle=30, @0.5:quit)");
     }
     const std::string rest = item.substr(colon + 1);
     const auto eq = rest.find('=');
@@ -196,9 +201,7 @@ std::vector<Action> parse_script(const std::string& text) {
                                   "stoprecord, snapshot, screenshot, quit)");
     actions.push_back(a);
   }
-  std::stable_sort(actions.begin(), actions.end(),
-                   [](const Action& x, const Action& y) { return x.at < y.at; });
-  return actions;
+  return actions;  // in the order written; each waits for its time
 }
 
 void write_screenshot(const Gl& gl, int w, int h, const std::string& path,
@@ -467,9 +470,14 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
 
     // Script actions due now, through the same command path as the panels.
     std::string screenshot;
-    while (running_seen && next_action < script.size() &&
-           std::chrono::duration<double>(Clock::now() - running_since).count() >=
-               script[next_action].at) {
+    const auto due = [&](const Action& a) {
+      return a.simulated
+                 ? status.run_time >= a.at
+                 : std::chrono::duration<double>(Clock::now() - running_since).count() >= a.at;
+    };
+    while (running_seen && next_action < script.size() && due(script[next_action])) {
+      // A screenshot waits for the first view frame (and the actions after it wait in turn).
+      if (script[next_action].name == "screenshot" && tex_w == 0) break;
       const Action& a = script[next_action++];
       Command c;
       if (a.name == "angle") {

@@ -15,9 +15,11 @@
 namespace app {
 
 struct UiOptions {
-  // Scripted actions, "T:action[=value];..." with T in wall seconds after the bed started running:
+  // Scripted actions, "T:action[=value];..." in order, each at T wall seconds after the bed started
+  // running, or "@T:..." at T simulated seconds of the run:
   // angle=DEG, u=M/S, pause, resume, step, reset, record=DIR, stoprecord, snapshot=PATH,
-  // screenshot=PNG (also writes PNG.json with the time, controls and mean particle position),
+  // screenshot=PNG (also writes PNG.json with the time, controls and mean particle position; it
+  // waits for the first view frame),
   // quit. For demos and the smoke test.
   std::string script;
   int width = 1600, height = 900;  // window, pixels

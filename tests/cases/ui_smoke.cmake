@@ -1,9 +1,12 @@
 # End-to-end smoke test of `fluidbed ui` under a virtual X server: a small bed with gas, upright;
-# the script takes a screenshot, tilts the column to 45 degrees and raises U, takes another and
-# quits. Checks: both screenshots are PNGs of the window size and not blank, the second shows the
-# panels (the right part differs from the background) and the bed moved towards the lower wall
+# the script takes a screenshot at 0.05 s of run time, tilts the column to 45 degrees and raises
+# U, takes another at 0.6 s and quits. Checks: both screenshots are PNGs of the window size and
+# not blank; with ImageMagick, the view (left) and the panels (right 420 px) each have a grey-level
+# standard deviation above 0.05 (a blank or uniform area is 0); and the bed moved towards the
+# lower wall
 # (mean y from below 80 mm, the centre being 75 mm, to above 90 mm: tilted 45 degrees the
-# loose bed slumps by about 60 mm in 3 s).
+# loose bed slumps by about 60 mm in 0.55 s; the script runs on simulated time, so a slow
+# machine or a sanitizer build only makes it take longer).
 file(REMOVE_RECURSE "${OUT}")
 file(MAKE_DIRECTORY "${OUT}")
 # OFFSCREEN: the same without X, the UI drawn by ImGui's OpenGL3 backend into an EGL pbuffer.
@@ -18,7 +21,7 @@ execute_process(
   COMMAND ${launcher} ${EXE} ui ${CASE} --width 1280 --height 720 ${offscreen_flag}
           --set gas.model=coupled --set gas.cells=[15,20] --set inlet.velocity=1.0
           --set column.angle_deg=0
-          --script "1:screenshot=${OUT}/before.png;1.2:angle=45;1.3:u=2.5;4:screenshot=${OUT}/after.png;4.5:quit"
+          --script "@0.05:screenshot=${OUT}/before.png;@0.05:angle=45;@0.05:u=2.5;@0.6:screenshot=${OUT}/after.png;@0.6:quit"
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 240)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "fluidbed ui exited with ${rc}:\n${out}\n${err}")
@@ -40,6 +43,17 @@ foreach(shot before after)
   # A blank 1280x720 PNG compresses to a few kB; the view + panels are > 30 kB.
   if(bytes LESS 30000)
     message(FATAL_ERROR "${shot}.png is only ${bytes} bytes: blank?")
+  endif()
+  find_program(CONVERT convert)
+  if(CONVERT)
+    foreach(area "420x690+860+0" "860x690+0+0")
+      execute_process(COMMAND ${CONVERT} "${OUT}/${shot}.png" -crop ${area} -colorspace Gray
+                              -format "%[fx:standard_deviation]" info:
+                      OUTPUT_VARIABLE sd RESULT_VARIABLE crc)
+      if(NOT crc EQUAL 0 OR NOT sd GREATER 0.05)
+        message(FATAL_ERROR "${shot}.png area ${area}: grey-level standard deviation '${sd}' (blank?)")
+      endif()
+    endforeach()
   endif()
   file(READ "${OUT}/${shot}.png.json" json)
   string(JSON mean_y_${shot} GET "${json}" mean_y)
