@@ -411,7 +411,8 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
     }
     // Live plots from each new snapshot.
     const auto snap = runner.read();
-    if (snap.value && snap.version != plotted_snapshot) {
+    if (snap.value && snap.version != plotted_snapshot &&
+        (status.phase == Phase::running || status.phase == Phase::paused)) {
       const sim::Snapshot& s = *snap.value;
       st.plots.add(status.run_time, s.diagnostics.pressure_drop, s.diagnostics.bed_height,
                    sim::lacey_index(s, 5, 20));

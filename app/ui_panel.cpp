@@ -69,11 +69,17 @@ void plot(const char* label, const std::deque<float>& values, const char* unit) 
     return;
   }
   const std::vector<float> v(values.begin(), values.end());
-  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  float lo = 1e30f, hi = -1e30f;  // the scale of the finite values (a NaN would blank the plot)
+  for (float x : v)
+    if (std::isfinite(x)) {
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+  if (lo > hi) lo = hi = 0;
   char overlay[64];
   std::snprintf(overlay, sizeof overlay, "%.3g %s", v.back(), unit);
-  ImGui::PlotLines(label, v.data(), static_cast<int>(v.size()), 0, overlay, *lo,
-                   *hi > *lo ? *hi : *lo + 1e-6f, ImVec2(0, 60));
+  ImGui::PlotLines(label, v.data(), static_cast<int>(v.size()), 0, overlay, lo,
+                   hi > lo ? hi : lo + 1e-6f, ImVec2(0, 60));
 }
 
 }  // namespace
