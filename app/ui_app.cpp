@@ -1,5 +1,6 @@
 #include "app/ui_app.h"
 
+#include "sim/analysis.h"
 #include "sim/mixing.h"
 
 #include "render/scene.h"
@@ -368,6 +369,8 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
   gl.GenTextures(1, &texture);
   int tex_w = 0, tex_h = 0;
   std::uint64_t shown_frame = 0, plotted_snapshot = 0;
+  double dm_height = 0;  // reference bed height of the DM sampling boxes, m
+  int dm_resets = 0;
   std::size_t next_action = 0;
   Clock::time_point running_since{};
   bool running_seen = false;
@@ -414,8 +417,16 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
     if (snap.value && snap.version != plotted_snapshot &&
         (status.phase == Phase::running || status.phase == Phase::paused)) {
       const sim::Snapshot& s = *snap.value;
+      // DM's boxes sit in the bed as it was when the run (or the last reset) began.
+      if (status.resets != dm_resets || dm_height <= 0) {
+        dm_height = s.diagnostics.bed_height;
+        dm_resets = status.resets;
+      }
+      const double dm = dm_height > 0
+                            ? sim::degree_of_mixing(s, sim::default_sampling_boxes(), dm_height).dm
+                            : std::nan("");
       st.plots.add(status.run_time, s.diagnostics.pressure_drop, s.diagnostics.bed_height,
-                   sim::lacey_index(s, 5, 20));
+                   sim::lacey_index(s, 5, 20), dm);
       plotted_snapshot = snap.version;
     }
 

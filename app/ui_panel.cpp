@@ -18,16 +18,18 @@ const std::vector<BedPreset>& bed_presets() {
   return presets;
 }
 
-void LivePlots::add(double t, double dp, double height, double lacey) {
+void LivePlots::add(double t, double dp, double height, double lacey, double degree_of_mixing) {
   time.push_back(static_cast<float>(t));
   pressure_drop.push_back(static_cast<float>(dp));
   bed_height.push_back(static_cast<float>(height));
   mixing.push_back(static_cast<float>(lacey));
+  dm.push_back(static_cast<float>(degree_of_mixing));
   while (!time.empty() && time.back() - time.front() > window) {
     time.pop_front();
     pressure_drop.pop_front();
     bed_height.pop_front();
     mixing.pop_front();
+    dm.pop_front();
   }
 }
 
@@ -36,6 +38,7 @@ void LivePlots::clear() {
   pressure_drop.clear();
   bed_height.clear();
   mixing.clear();
+  dm.clear();
 }
 
 std::string fidelity_line(const sim::Case& setup) {
@@ -207,6 +210,7 @@ PanelResult draw_panels(UiState& st, const RunnerStatus& status, const sim::Case
   if (ImGui::CollapsingHeader("Plots", ImGuiTreeNodeFlags_DefaultOpen)) {
     plot("dP, Pa", st.plots.pressure_drop, "Pa");
     plot("bed height", st.plots.bed_height, "m");
+    plot("DM (seed Eq. 15)", st.plots.dm, "");
     plot("mixing (Lacey)", st.plots.mixing, "");
   }
   ImGui::End();

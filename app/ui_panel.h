@@ -26,8 +26,8 @@ const std::vector<BedPreset>& bed_presets();
 // Rolling history for the live plots (the last `window` seconds of simulated time).
 struct LivePlots {
   double window = 2.0;  // s
-  std::deque<float> time, pressure_drop, bed_height, mixing;
-  void add(double t, double dp, double height, double lacey);
+  std::deque<float> time, pressure_drop, bed_height, mixing, dm;
+  void add(double t, double dp, double height, double lacey, double degree_of_mixing);
   void clear();
 };
 
