@@ -4,12 +4,14 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonColor CommonTransforms
   FiltersCore FiltersSources FiltersGeometry
   RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType
-  IOImage IOXML IOXMLParser)
+  IOImage IOXML IOXMLParser
+  ChartsCore RenderingContext2D RenderingContextOpenGL2)
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 find_library(EGL_LIBRARY EGL REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 
 add_library(render STATIC
+  chart.cpp
   headless_context.cpp
   palette.cpp
   scene.cpp

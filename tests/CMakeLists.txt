@@ -18,6 +18,7 @@ target_compile_definitions(test_sim PRIVATE FLUIDBED_SOURCE_DIR="${PROJECT_SOURC
 gtest_discover_tests(test_sim DISCOVERY_TIMEOUT 60)
 
 add_executable(test_render render/test_palette.cpp
+  render/test_chart.cpp
   render/test_scene.cpp
   render/test_export.cpp
 )

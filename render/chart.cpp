@@ -1,0 +1,168 @@
+#include "render/chart.h"
+
+#include "render/palette.h"
+#include "render/scene.h"
+
+#include <vtkAxis.h>
+#include <vtkCallbackCommand.h>
+#include <vtkChartLegend.h>
+#include <vtkChartXY.h>
+#include <vtkContextActor.h>
+#include <vtkContextScene.h>
+#include <vtkDoubleArray.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkNew.h>
+#include <vtkPen.h>
+#include <vtkPlot.h>
+#include <vtkPlotLine.h>
+#include <vtkPlotPoints.h>
+#include <vtkRenderer.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace render {
+
+namespace {
+
+vtkSmartPointer<vtkTable> table_of(const std::vector<double>& x, const std::vector<double>& y) {
+  auto table = vtkSmartPointer<vtkTable>::New();
+  vtkNew<vtkDoubleArray> xs, ys;
+  xs->SetName("x");
+  ys->SetName("y");
+  table->AddColumn(xs);
+  table->AddColumn(ys);
+  table->SetNumberOfRows(static_cast<vtkIdType>(x.size()));
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    table->SetValue(static_cast<vtkIdType>(i), 0, x[i]);
+    table->SetValue(static_cast<vtkIdType>(i), 1, y[i]);
+  }
+  return table;
+}
+
+void colour_plot(vtkPlot* plot, int colour, float width) {
+  const Rgb c = group_colour(colour);
+  plot->SetColor(static_cast<unsigned char>(c[0] * 255), static_cast<unsigned char>(c[1] * 255),
+                 static_cast<unsigned char>(c[2] * 255), 255);
+  plot->SetWidth(width);
+}
+
+}  // namespace
+
+void write_chart(const Chart& chart, const std::filesystem::path& png, Backend backend) {
+  HeadlessContext context(backend, chart.width, chart.height);
+  vtkNew<vtkGenericOpenGLRenderWindow> window;
+  window->SetSize(chart.width, chart.height);
+  window->SetMultiSamples(0);
+  window->SetOwnContext(false);
+  window->SetReadyForRendering(true);
+  window->SetIsCurrent(true);
+  vtkNew<vtkCallbackCommand> make_current;
+  make_current->SetClientData(&context);
+  make_current->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+    static_cast<HeadlessContext*>(client)->make_current();
+  });
+  window->AddObserver(vtkCommand::WindowMakeCurrentEvent, make_current);
+  vtkNew<vtkCallbackCommand> is_current;
+  is_current->SetCallback(
+      [](vtkObject*, unsigned long, void*, void* call) { *static_cast<bool*>(call) = true; });
+  window->AddObserver(vtkCommand::WindowIsCurrentEvent, is_current);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1, 1, 1);
+  window->AddRenderer(renderer);
+  window->InitializeFromCurrentContext();
+
+  vtkNew<vtkChartXY> xy;
+  vtkNew<vtkContextScene> scene;
+  vtkNew<vtkContextActor> actor;
+  scene->AddItem(xy);
+  actor->SetScene(scene);
+  renderer->AddActor(actor);
+  scene->SetRenderer(renderer);
+
+  xy->SetTitle(chart.title);
+  xy->GetTitleProperties()->SetFontSize(18);
+  xy->GetAxis(vtkAxis::BOTTOM)->SetTitle(chart.x_label);
+  xy->GetAxis(vtkAxis::LEFT)->SetTitle(chart.y_label);
+  for (int a : {vtkAxis::BOTTOM, vtkAxis::LEFT}) {
+    xy->GetAxis(a)->GetTitleProperties()->SetFontSize(16);
+    xy->GetAxis(a)->GetLabelProperties()->SetFontSize(14);
+  }
+  xy->SetShowLegend(true);
+  xy->GetLegend()->GetLabelProperties()->SetFontSize(14);
+  xy->GetLegend()->SetVerticalAlignment(vtkChartLegend::BOTTOM);  // data mostly rise to the right
+
+  double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300;
+  std::vector<vtkSmartPointer<vtkTable>> tables;  // alive while the chart draws
+  for (const Series& s : chart.series) {
+    if (s.x.size() != s.y.size() || (!s.y_error.empty() && s.y_error.size() != s.y.size()))
+      throw std::invalid_argument("chart '" + chart.title + "', series '" + s.label +
+                                  "': x, y (and y_error) must have the same length");
+    if (s.x.empty()) continue;
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      const double e = s.y_error.empty() ? 0.0 : s.y_error[i];
+      x_lo = std::min(x_lo, s.x[i]);
+      x_hi = std::max(x_hi, s.x[i]);
+      y_lo = std::min(y_lo, s.y[i] - e);
+      y_hi = std::max(y_hi, s.y[i] + e);
+    }
+    tables.push_back(table_of(s.x, s.y));
+    if (s.line) {
+      vtkPlot* line = xy->AddPlot(vtkChart::LINE);
+      line->SetInputData(tables.back(), 0, 1);
+      line->SetLabel(s.label);
+      colour_plot(line, s.colour, 2.0f);
+      static_cast<vtkPlotPoints*>(line)->SetMarkerStyle(s.points ? vtkPlotPoints::CIRCLE
+                                                                 : vtkPlotPoints::NONE);
+    }
+    if (s.points && !s.line) {
+      vtkPlot* points = xy->AddPlot(vtkChart::POINTS);
+      points->SetInputData(tables.back(), 0, 1);
+      points->SetLabel(s.label);
+      colour_plot(points, s.colour, 2.0f);
+    }
+    if (!s.y_error.empty()) {  // vertical segments: pairs of points, drawn as separate lines
+      std::vector<double> ex, ey;
+      for (std::size_t i = 0; i < s.x.size(); ++i) {
+        ex.insert(ex.end(), {s.x[i], s.x[i]});
+        ey.insert(ey.end(), {s.y[i] - s.y_error[i], s.y[i] + s.y_error[i]});
+      }
+      tables.push_back(table_of(ex, ey));
+      auto* bars = vtkPlotLine::SafeDownCast(xy->AddPlot(vtkChart::LINE));
+      bars->SetInputData(tables.back(), 0, 1);
+      bars->SetPolyLine(false);
+      bars->SetMarkerStyle(vtkPlotPoints::NONE);
+      bars->SetLegendVisibility(false);
+      colour_plot(bars, s.colour, 1.5f);
+    }
+  }
+  if (x_lo <= x_hi) {
+    if (chart.x_from_zero) x_lo = std::min(0.0, x_lo);
+    if (chart.y_from_zero) y_lo = std::min(0.0, y_lo);
+    const double xm = 0.03 * std::max(x_hi - x_lo, 1e-12), ym = 0.05 * std::max(y_hi - y_lo, 1e-12);
+    xy->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
+    xy->GetAxis(vtkAxis::BOTTOM)->SetRange(x_lo - (chart.x_from_zero ? 0 : xm), x_hi + xm);
+    xy->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
+    xy->GetAxis(vtkAxis::LEFT)->SetRange(y_lo - (chart.y_from_zero ? 0 : ym), y_hi + ym);
+  }
+  window->Render();
+
+  Image image;
+  image.width = chart.width;
+  image.height = chart.height;
+  image.rgba.resize(static_cast<std::size_t>(chart.width) * chart.height * 4);
+  vtkNew<vtkUnsignedCharArray> data;
+  window->GetRGBACharPixelData(0, 0, chart.width - 1, chart.height - 1, 0, data);
+  const std::size_t row = static_cast<std::size_t>(chart.width) * 4;
+  for (int y = 0; y < chart.height; ++y)
+    std::copy_n(data->GetPointer(static_cast<vtkIdType>((chart.height - 1 - y) * row)), row,
+                image.rgba.data() + static_cast<std::size_t>(y) * row);
+  write_png(image, png, 4);
+  context.make_current();
+  window->Finalize();
+}
+
+}  // namespace render

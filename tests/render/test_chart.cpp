@@ -1,0 +1,57 @@
+// Line charts to PNG (the report's figures): the file is a PNG of the asked size, not blank, and
+// each series' colour is drawn; inconsistent series are refused.
+#include "render/chart.h"
+#include "render/palette.h"
+#include "render/scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Pixels within 40 levels (per channel) of a palette colour.
+std::size_t pixels_of(const render::Image& im, int colour) {
+  const render::Rgb c = render::group_colour(colour);
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < im.rgba.size(); i += 4) {
+    bool near = true;
+    for (int k = 0; k < 3; ++k) near = near && std::abs(im.rgba[i + k] - c[k] * 255.0f) < 40;
+    n += near ? 1 : 0;
+  }
+  return n;
+}
+
+TEST(Chart, DrawsEverySeriesInItsColour) {
+  const fs::path png = fs::temp_directory_path() / "fluidbed_chart_test.png";
+  render::Chart chart;
+  chart.title = "pressure drop against U";
+  chart.x_label = "U, m/s";
+  chart.y_label = "dP, Pa";
+  chart.width = 400;
+  chart.height = 300;
+  render::Series a{"0 deg", {0, 1, 2, 3, 4}, {0, 2000, 5000, 5900, 5900}, {}, true, true, 0};
+  render::Series b{"30 deg", {0, 1, 2, 3, 4}, {0, 1500, 4000, 5100, 5100}, {50, 50, 80, 60, 60}};
+  b.colour = 4;
+  chart.series = {a, b};
+  render::write_chart(chart, png);
+  const render::Image im = render::read_png(png);
+  EXPECT_EQ(im.width, 400);
+  EXPECT_EQ(im.height, 300);
+  EXPECT_GT(pixels_of(im, 0), 100u);  // a 2-pixel line across most of the plot
+  EXPECT_GT(pixels_of(im, 4), 100u);
+  if (std::getenv("FLUIDBED_KEEP_CHART") == nullptr) fs::remove(png);
+}
+
+TEST(Chart, RefusesSeriesOfDifferentLengths) {
+  render::Chart chart;
+  chart.series = {render::Series{"bad", {0, 1}, {0}, {}, true, true, 0}};
+  EXPECT_THROW(render::write_chart(chart, fs::temp_directory_path() / "never.png"),
+               std::invalid_argument);
+}
+
+}  // namespace
