@@ -1,6 +1,7 @@
 # app: wires sim and render; the command line, headless runs, benchmarks (and later the UI).
 add_library(fluidbed_app STATIC
   bench.cpp
+  experiments.cpp
   headless.cpp
   output_files.cpp
   output_worker.cpp

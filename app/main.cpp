@@ -2,6 +2,7 @@
 #include "sim/case.h"
 
 #include "app/bench.h"
+#include "app/experiments.h"
 #include "app/headless.h"
 #include "app/rerender.h"
 #include "app/ui_app.h"
@@ -142,6 +143,28 @@ int main(int argc, char** argv) {
   bench_ui->add_option("--set", overrides, "Override a key in every case (repeatable)");
   bench_ui->add_flag("--json", ui_json, "Print one JSON object");
 
+  CLI::App* experiment = cli.add_subcommand("experiment", "The paper's experiments, one by one");
+  experiment->require_subcommand(1);
+  app::ExperimentOptions experiment_options;
+  std::filesystem::path experiment_out = "out/umf";
+  CLI::App* experiment_umf = experiment->add_subcommand(
+      "umf", "Defluidization sweep per angle: dP against U, u_mf, eps_mf, plateau (paper Fig. 2)");
+  experiment_umf->add_option("case", case_path, "Case file (TOML): the bed")->required();
+  experiment_umf->add_option("--angles", experiment_options.angles, "Angles, degrees")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 90.0));
+  experiment_umf->add_option("--out", experiment_out, "Output folder")->capture_default_str();
+  experiment_umf->add_option("--set", overrides, "Override a key (repeatable)");
+  experiment_umf->add_flag("--quick", experiment_options.quick,
+                           "Reduced sweep (8 levels of 0.3 s) for CI");
+  experiment_umf
+      ->add_option("--jobs", experiment_options.jobs,
+                   "Angles run at once (threads split between them)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  experiment_umf->add_flag("!--no-progress", experiment_options.progress, "No progress line");
+
   CLI11_PARSE(cli, argc, argv);
 
   if (bench_ui->parsed()) {
@@ -202,6 +225,8 @@ int main(int argc, char** argv) {
     if (bench_cfd->parsed()) return app::bench_cfd_dem(setup, bench_options);
     if (bench_render->parsed()) return app::bench_render(setup, render_bench);
     if (ui->parsed()) return app::run_ui(setup, ui_options);
+    if (experiment_umf->parsed())
+      return app::experiment_umf(setup, experiment_options, experiment_out);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

@@ -88,6 +88,19 @@ if(TARGET fluidbed)
   set_tests_properties(cli.render_from_vtk PROPERTIES FIXTURES_SETUP tiny_rerender)
   set_tests_properties(cli.render_from_vtk_outputs PROPERTIES FIXTURES_REQUIRED
                        "tiny_frames;tiny_rerender")
+  # The u_mf experiment end to end on the quick bed (issue 6): files, finite numbers, u_mf(0 deg)
+  # within 20% of Ergun with the run's own eps_mf.
+  set(umf_out ${CMAKE_CURRENT_BINARY_DIR}/umf_quick)
+  add_test(NAME cli.experiment_umf_quick
+           COMMAND fluidbed experiment umf ${PROJECT_SOURCE_DIR}/cases/umf_quick/case.toml --quick
+                   --angles 0 --out ${umf_out} --no-progress)
+  add_test(NAME cli.experiment_umf_quick_results
+           COMMAND ${CMAKE_COMMAND} -DOUT=${umf_out}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_umf_quick.cmake)
+  set_tests_properties(cli.experiment_umf_quick PROPERTIES FIXTURES_SETUP umf_quick
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  set_tests_properties(cli.experiment_umf_quick_results PROPERTIES FIXTURES_REQUIRED umf_quick)
+
   # The interactive app: without a display it says what to do; under Xvfb it runs a script.
   add_test(NAME cli.ui_without_display_names_xvfb
            COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:fluidbed> ui

@@ -1,0 +1,305 @@
+#include "app/experiments.h"
+
+#include "sim/diagnostics.h"
+#include "sim/step.h"
+
+#include "render/chart.h"
+
+#include "app/output_files.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <future>
+#include <numeric>
+#include <sstream>
+
+namespace app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kPi = 3.14159265358979323846;
+
+// The paper's u_mf (model.md section 5): 2.1 m/s at 0 deg falling to 1.5 m/s at 30 deg.
+std::string paper_umf(double angle) {
+  if (std::abs(angle) < 1e-9) return "2.1";
+  if (std::abs(angle - 30) < 1e-9) return "1.5";
+  return "-";
+}
+
+double mean_of(const std::vector<double>& v, std::size_t a, std::size_t b) {
+  if (b <= a) return std::nan("");
+  return std::accumulate(v.begin() + static_cast<std::ptrdiff_t>(a),
+                         v.begin() + static_cast<std::ptrdiff_t>(b), 0.0) /
+         static_cast<double>(b - a);
+}
+
+// Standard error of the mean of a correlated series by batch means.
+double batch_se(const std::vector<double>& v, int batches) {
+  const std::size_t n = v.size();
+  const auto b = static_cast<std::size_t>(std::max(2, batches));
+  if (n < 2 * b) return std::nan("");
+  std::vector<double> means;
+  for (std::size_t k = 0; k < b; ++k) means.push_back(mean_of(v, k * n / b, (k + 1) * n / b));
+  const double m = mean_of(means, 0, means.size());
+  double s2 = 0;
+  for (double x : means) s2 += (x - m) * (x - m);
+  return std::sqrt(s2 / static_cast<double>(b - 1) / static_cast<double>(b));
+}
+
+std::string fixed(double v, int digits) {
+  if (!std::isfinite(v)) return "-";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f", digits, v);
+  return text;
+}
+
+}  // namespace
+
+UmfSweep UmfSweep::quick() {
+  UmfSweep s;
+  s.fluidize_time = 0.4;
+  s.levels = {4.5, 3.5, 3.0, 2.5, 2.0, 1.5, 1.0, 0.5};
+  s.hold = 0.3;
+  s.skip = 0.1;
+  s.batches = 6;
+  return s;
+}
+
+UmfAngle run_umf_sweep(const sim::Case& bed, double angle_deg, const UmfSweep& sweep,
+                       bool progress) {
+  const auto wall0 = Clock::now();
+  sim::Case c = bed;
+  c.column.angle_deg = angle_deg;
+  c.gas.model = sim::GasModel::coupled;
+  c.inlet.schedule.clear();
+  c.inlet.velocity = sweep.fluidize_velocity;
+  sim::derive(c);
+  UmfAngle out;
+  out.angle_deg = angle_deg;
+  out.weight_per_area = c.derived.bed_weight_per_area / std::cos(angle_deg * kPi / 180.0);
+
+  sim::State state = sim::make_state(c);
+  const sim::SettleReport settle = sim::prepare_bed(state, c);
+  out.settled = settle.settled;
+  sim::enable_gas(state, c);
+  const auto steps_for = [&](double seconds) {
+    return std::max<std::int64_t>(1, std::llround(seconds / state.dt));
+  };
+  char label[48];
+  std::snprintf(label, sizeof label, "u_mf sweep %g deg", angle_deg);
+  const double total_time =
+      sweep.fluidize_time + sweep.hold * static_cast<double>(sweep.levels.size());
+  ProgressLine line(label, total_time, progress);
+  const double t0 = state.time;
+  state.controls.inlet_velocity = sweep.fluidize_velocity;
+  for (std::int64_t k = 0, n = steps_for(sweep.fluidize_time); k < n; ++k) sim::step(state);
+
+  for (double u : sweep.levels) {
+    state.controls.inlet_velocity = u;
+    for (std::int64_t k = 0, n = steps_for(sweep.skip); k < n; ++k) sim::step(state);
+    std::vector<double> dp;
+    for (std::int64_t k = 0, n = steps_for(sweep.hold - sweep.skip); k < n; ++k) {
+      sim::step(state);
+      dp.push_back(state.gas.stats.pressure_drop);
+    }
+    UmfLevel level;
+    level.u = u;
+    level.dp = mean_of(dp, 0, dp.size());
+    level.dp_se = batch_se(dp, sweep.batches);
+    level.dp_first_half = mean_of(dp, 0, dp.size() / 2);
+    level.dp_second_half = mean_of(dp, dp.size() / 2, dp.size());
+    const sim::Diagnostics d = sim::compute_diagnostics(state);
+    level.voidage = 1.0 - d.solid_fraction;
+    level.bed_height = d.bed_height;
+    out.levels.push_back(level);
+    line.update(state.time - t0, 0);
+  }
+  line.finish();
+
+  // The curve with U = 0 (no gas, no drop) and every held level; detect_umf sorts by U.
+  std::vector<sim::PressureLevel> curve = {{0.0, 0.0, 0.0}};
+  bool have_se = true;
+  for (const auto& l : out.levels) have_se = have_se && std::isfinite(l.dp_se) && l.dp_se > 0;
+  for (const auto& l : out.levels) curve.push_back({l.u, l.dp, have_se ? l.dp_se : 0.0});
+  if (have_se) {  // U = 0 is exact; give it the smallest stated error so the weights stay finite
+    double smallest = 1e300;
+    for (const auto& l : out.levels) smallest = std::min(smallest, l.dp_se);
+    curve[0].dp_se = smallest;
+  }
+  out.fit = sim::detect_umf(curve);
+  // eps_mf: the voidage interpolated at u_mf between the levels around it.
+  std::vector<UmfLevel> by_u = out.levels;
+  std::sort(by_u.begin(), by_u.end(), [](const auto& a, const auto& b) { return a.u < b.u; });
+  out.eps_mf = by_u.front().voidage;
+  for (std::size_t i = 1; i < by_u.size(); ++i) {
+    if (by_u[i].u >= out.fit.umf) {
+      const double w = (out.fit.umf - by_u[i - 1].u) / (by_u[i].u - by_u[i - 1].u);
+      out.eps_mf =
+          by_u[i - 1].voidage + std::clamp(w, 0.0, 1.0) * (by_u[i].voidage - by_u[i - 1].voidage);
+      break;
+    }
+    out.eps_mf = by_u[i].voidage;
+  }
+  const sim::BedMaterial material{c.particles.diameter, c.particles.density, c.gas.density,
+                                  c.gas.viscosity};
+  out.ergun_g = sim::ergun_umf(material, out.eps_mf, sim::kGravity);
+  out.ergun_g_cos =
+      sim::ergun_umf(material, out.eps_mf, sim::kGravity * std::cos(angle_deg * kPi / 180.0));
+  out.wen_yu = sim::wen_yu_umf(material, sim::kGravity);
+  out.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+  return out;
+}
+
+int experiment_umf(const sim::Case& bed, const ExperimentOptions& options,
+                   const std::filesystem::path& out_dir) {
+  namespace fs = std::filesystem;
+  fs::create_directories(out_dir);
+  const UmfSweep sweep = options.quick ? UmfSweep::quick() : UmfSweep{};
+  const auto wall0 = Clock::now();
+  std::vector<UmfAngle> results(options.angles.size());
+  const int jobs = std::clamp(options.jobs, 1, static_cast<int>(options.angles.size()));
+  sim::Case per_job = bed;
+  if (jobs > 1) {
+    const int threads = bed.numerics.threads > 0
+                            ? bed.numerics.threads
+                            : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    per_job.numerics.threads = std::max(1, threads / jobs);
+  }
+  for (std::size_t first = 0; first < options.angles.size(); first += jobs) {
+    std::vector<std::future<UmfAngle>> running;
+    for (std::size_t k = first; k < std::min(options.angles.size(), first + jobs); ++k)
+      running.push_back(std::async(std::launch::async, run_umf_sweep, std::cref(per_job),
+                                   options.angles[k], std::cref(sweep),
+                                   options.progress && jobs == 1));
+    for (std::size_t k = 0; k < running.size(); ++k) results[first + k] = running[k].get();
+  }
+  const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+
+  // --- results.json ---
+  nlohmann::json umf = nlohmann::json::array();
+  for (const UmfAngle& r : results) {
+    nlohmann::json levels = nlohmann::json::array();
+    for (const auto& l : r.levels)
+      levels.push_back({{"u", l.u},
+                        {"dp", l.dp},
+                        {"dp_se", l.dp_se},
+                        {"dp_first_half", l.dp_first_half},
+                        {"dp_second_half", l.dp_second_half},
+                        {"voidage", l.voidage},
+                        {"bed_height", l.bed_height}});
+    const double cos_t = std::cos(r.angle_deg * kPi / 180.0);
+    umf.push_back({{"angle_deg", r.angle_deg},
+                   {"umf", r.fit.umf},
+                   {"umf_uncertainty", r.fit.umf_uncertainty},
+                   {"eps_mf", r.eps_mf},
+                   {"plateau_dp", r.fit.plateau_dp},
+                   {"plateau_dp_uncertainty", r.fit.plateau_dp_uncertainty},
+                   {"plateau_over_weight", r.fit.plateau_dp / r.weight_per_area},
+                   {"plateau_over_weight_cos", r.fit.plateau_dp / (r.weight_per_area * cos_t)},
+                   {"weight_per_area", r.weight_per_area},
+                   {"ergun_umf_g", r.ergun_g},
+                   {"umf_over_ergun", r.fit.umf / r.ergun_g},
+                   {"ergun_umf_g_cos", r.ergun_g_cos},
+                   {"wen_yu_umf", r.wen_yu},
+                   {"break_in_gap", r.fit.break_in_gap},
+                   {"settled", r.settled},
+                   {"wall_seconds", r.wall_seconds},
+                   {"levels", levels}});
+  }
+  nlohmann::json j = {{"umf", umf},
+                      {"wall_seconds", wall},
+                      {"jobs", jobs},
+                      {"quick", options.quick},
+                      {"sweep",
+                       {{"fluidize_velocity", sweep.fluidize_velocity},
+                        {"fluidize_time", sweep.fluidize_time},
+                        {"levels", sweep.levels},
+                        {"hold", sweep.hold},
+                        {"skip", sweep.skip},
+                        {"batches", sweep.batches}}},
+                      {"case", bed.source},
+                      {"particles", bed.particles.count}};
+  write_file_atomic(out_dir / "results.json", j.dump(2) + "\n");
+
+  // --- Figure: dP against U, one curve per angle (paper Fig. 2) ---
+  render::Chart chart;
+  chart.title = "Bed pressure drop during defluidization";
+  chart.x_label = "U, m/s";
+  chart.y_label = "pressure drop, Pa";
+  chart.x_from_zero = chart.y_from_zero = true;
+  int colour = 0;
+  for (const UmfAngle& r : results) {
+    render::Series s;
+    char name[32];
+    std::snprintf(name, sizeof name, "%g deg", r.angle_deg);
+    s.label = name;
+    s.colour = colour++ == 3 ? 4 : colour - 1;  // skip the yellow of the palette
+    for (const auto& l : r.fit.levels) {
+      s.x.push_back(l.u);
+      s.y.push_back(l.dp);
+      s.y_error.push_back(l.dp_se);
+    }
+    chart.series.push_back(s);
+  }
+  write_chart(chart, out_dir / "dp_vs_u.png");
+
+  // --- report.md ---
+  std::ostringstream md;
+  md << "# Minimum fluidization against inclination\n\n"
+     << "Case `" << bed.source << "`: " << bed.particles.count << " particles of "
+     << bed.particles.diameter * 1e3 << " mm, column " << bed.column.width << " x "
+     << bed.column.depth << " x " << bed.column.height << " m, dt " << bed.derived.dt << " s (t_c/"
+     << fixed(bed.derived.steps_per_contact, 1) << ")"
+     << (options.quick ? ", **quick sweep** (CI)" : "") << ".\n\n"
+     << "Procedure (model.md section 5): pour and settle in the tilted column, fluidize at "
+     << sweep.fluidize_velocity << " m/s for " << sweep.fluidize_time
+     << " s, then hold each of U = ";
+  for (std::size_t i = 0; i < sweep.levels.size(); ++i) md << (i ? ", " : "") << sweep.levels[i];
+  md << " m/s for " << sweep.hold << " s, discard the first " << sweep.skip
+     << " s and average the bed pressure drop over the rest (standard error from " << sweep.batches
+     << " batch means). u_mf: the Ergun-form fixed-bed fit (a U + b U^2 through the origin) meets "
+        "the plateau (least-squares break point; 1-sigma from the fits).\n\n"
+     << "![dP against U](dp_vs_u.png)\n\n"
+     << "| angle | u_mf FluidBed | paper | Ergun (eps_mf, g) | Ergun (eps_mf, g cos) | Wen-Yu | "
+        "eps_mf | plateau dP | plateau / weight | plateau / (weight cos) |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const UmfAngle& r : results) {
+    const double cos_t = std::cos(r.angle_deg * kPi / 180.0);
+    md << "| " << r.angle_deg << " | " << fixed(r.fit.umf, 2) << " +- "
+       << fixed(r.fit.umf_uncertainty, 2) << " | " << paper_umf(r.angle_deg) << " | "
+       << fixed(r.ergun_g, 2) << " | " << fixed(r.ergun_g_cos, 2) << " | " << fixed(r.wen_yu, 2)
+       << " | " << fixed(r.eps_mf, 3) << " | " << fixed(r.fit.plateau_dp, 0) << " +- "
+       << fixed(r.fit.plateau_dp_uncertainty, 0) << " Pa | "
+       << fixed(r.fit.plateau_dp / r.weight_per_area, 3) << " | "
+       << fixed(r.fit.plateau_dp / (r.weight_per_area * cos_t), 3) << " |\n";
+  }
+  md << "\nConvergence of the held levels (mean of the first half of the averaged window against "
+        "the second; a level that was still drifting shows a difference well above its "
+        "standard error):\n\n| angle | U | dP | +- | first half | second half | voidage |\n"
+        "|---|---|---|---|---|---|---|\n";
+  for (const UmfAngle& r : results)
+    for (const auto& l : r.levels)
+      md << "| " << r.angle_deg << " | " << l.u << " | " << fixed(l.dp, 0) << " | "
+         << fixed(l.dp_se, 0) << " | " << fixed(l.dp_first_half, 0) << " | "
+         << fixed(l.dp_second_half, 0) << " | " << fixed(l.voidage, 3) << " |\n";
+  md << "\nWall time: " << fixed(wall, 1) << " s (" << jobs << " angle" << (jobs > 1 ? "s" : "")
+     << " at a time).\n";
+  write_file_atomic(out_dir / "report.md", md.str());
+  std::fprintf(stderr, "wrote %s: results.json, report.md, dp_vs_u.png (%.1f s)\n", out_dir.c_str(),
+               wall);
+  for (const UmfAngle& r : results)
+    std::fprintf(stderr,
+                 "  %4.0f deg: u_mf %.2f +- %.2f m/s (Ergun %.2f with eps_mf %.3f), plateau "
+                 "%.0f Pa = %.3f of the weight\n",
+                 r.angle_deg, r.fit.umf, r.fit.umf_uncertainty, r.ergun_g, r.eps_mf,
+                 r.fit.plateau_dp, r.fit.plateau_dp / r.weight_per_area);
+  return 0;
+}
+
+}  // namespace app

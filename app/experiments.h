@@ -1,0 +1,62 @@
+// The paper's experiments (issue 6), run headless on any bed a case file describes.
+// `fluidbed experiment umf CASE --angles 0,30 --out DIR`: the defluidization sweep of the seed's
+// Fig. 2 at each angle, u_mf detected from it, next to Ergun (with the measured eps_mf, with g and
+// with g cos theta) and Wen-Yu; DIR/results.json, DIR/report.md and DIR/dp_vs_u.png.
+#pragma once
+
+#include "sim/analysis.h"
+#include "sim/case.h"
+
+#include <filesystem>
+#include <vector>
+
+namespace app {
+
+struct UmfSweep {
+  double fluidize_velocity = 4.5;  // m/s, to loosen the settled bed first (the paper)
+  double fluidize_time = 1.0;      // s at that velocity
+  // Held levels, from high to low (the defluidization branch), m/s.
+  std::vector<double> levels = {4.5,  4.0, 3.5,  3.0, 2.75, 2.5, 2.25, 2.0,
+                                1.75, 1.5, 1.25, 1.0, 0.75, 0.5, 0.25};
+  double hold = 0.6;  // s each level is held
+  double skip = 0.2;  // s of it discarded (the transient after the step in U)
+  int batches = 8;    // batch means of the averaged part: the standard error of dP
+  // The reduced sweep for CI (`--quick`): fewer levels, shorter holds.
+  static UmfSweep quick();
+};
+
+struct UmfLevel {
+  double u = 0;               // m/s
+  double dp = 0, dp_se = 0;   // mean bed pressure drop over the averaged part, its error, Pa
+  double dp_first_half = 0;   // mean over the first and the second half of the averaged part:
+  double dp_second_half = 0;  // their difference shows whether the level had converged, Pa
+  double voidage = 0;         // bed voidage 1 - solid fraction at the end of the level, -
+  double bed_height = 0;      // m
+};
+
+struct UmfAngle {
+  double angle_deg = 0;
+  std::vector<UmfLevel> levels;  // in the order held (high to low U)
+  sim::UmfFit fit;               // detect_umf on the levels (Ergun-form fixed branch)
+  double eps_mf = 0;             // bed voidage at u_mf (interpolated between the levels), -
+  double weight_per_area = 0;    // buoyant bed weight / cross-section, Pa (vertical)
+  double ergun_g = 0, ergun_g_cos = 0, wen_yu = 0;  // u_mf correlations with eps_mf, m/s
+  double wall_seconds = 0;
+  bool settled = false;
+};
+
+UmfAngle run_umf_sweep(const sim::Case& bed, double angle_deg, const UmfSweep& sweep,
+                       bool progress);
+
+struct ExperimentOptions {
+  std::vector<double> angles = {0, 10, 20, 30};
+  bool quick = false;
+  bool progress = true;
+  int jobs = 1;  // angles run at once (each on numerics.threads / jobs threads)
+};
+
+// Writes DIR/results.json ("umf": [...], "wall_seconds"), DIR/report.md and DIR/dp_vs_u.png.
+int experiment_umf(const sim::Case& bed, const ExperimentOptions& options,
+                   const std::filesystem::path& out_dir);
+
+}  // namespace app
