@@ -1,5 +1,6 @@
 #include "render/chart.h"
 
+#include "render/offscreen_window.h"
 #include "render/palette.h"
 #include "render/scene.h"
 
@@ -54,26 +55,12 @@ void colour_plot(vtkPlot* plot, int colour, float width) {
 
 void write_chart(const Chart& chart, const std::filesystem::path& png, Backend backend) {
   HeadlessContext context(backend, chart.width, chart.height);
-  vtkNew<vtkGenericOpenGLRenderWindow> window;
-  window->SetSize(chart.width, chart.height);
-  window->SetMultiSamples(0);
-  window->SetOwnContext(false);
-  window->SetReadyForRendering(true);
-  window->SetIsCurrent(true);
-  vtkNew<vtkCallbackCommand> make_current;
-  make_current->SetClientData(&context);
-  make_current->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
-    static_cast<HeadlessContext*>(client)->make_current();
-  });
-  window->AddObserver(vtkCommand::WindowMakeCurrentEvent, make_current);
-  vtkNew<vtkCallbackCommand> is_current;
-  is_current->SetCallback(
-      [](vtkObject*, unsigned long, void*, void* call) { *static_cast<bool*>(call) = true; });
-  window->AddObserver(vtkCommand::WindowIsCurrentEvent, is_current);
+  detail::OffscreenWindow offscreen;
+  vtkGenericOpenGLRenderWindow* window = offscreen.window;
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1, 1, 1);
   window->AddRenderer(renderer);
-  window->InitializeFromCurrentContext();
+  offscreen.attach(context, chart.width, chart.height);
 
   vtkNew<vtkChartXY> xy;
   vtkNew<vtkContextScene> scene;
@@ -150,16 +137,7 @@ void write_chart(const Chart& chart, const std::filesystem::path& png, Backend b
   }
   window->Render();
 
-  Image image;
-  image.width = chart.width;
-  image.height = chart.height;
-  image.rgba.resize(static_cast<std::size_t>(chart.width) * chart.height * 4);
-  vtkNew<vtkUnsignedCharArray> data;
-  window->GetRGBACharPixelData(0, 0, chart.width - 1, chart.height - 1, 0, data);
-  const std::size_t row = static_cast<std::size_t>(chart.width) * 4;
-  for (int y = 0; y < chart.height; ++y)
-    std::copy_n(data->GetPointer(static_cast<vtkIdType>((chart.height - 1 - y) * row)), row,
-                image.rgba.data() + static_cast<std::size_t>(y) * row);
+  const Image image = offscreen.read(chart.width, chart.height);
   write_png(image, png, 4);
   context.make_current();
   window->Finalize();

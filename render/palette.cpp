@@ -18,6 +18,21 @@ Rgb group_colour(std::int32_t group) {
   return kOkabeIto[k];
 }
 
+namespace {
+
+// Piecewise-linear through equally spaced stops, s in [0, 1].
+template <std::size_t N>
+Rgb through(const std::array<Rgb, N>& stops, double s) {
+  const double x = s * (N - 1);
+  const auto i = std::min(static_cast<std::size_t>(x), N - 2);
+  const auto w = static_cast<float>(x - static_cast<double>(i));
+  Rgb c;
+  for (int k = 0; k < 3; ++k) c[k] = stops[i][k] * (1 - w) + stops[i + 1][k] * w;
+  return c;
+}
+
+}  // namespace
+
 Rgb sequential_colour(double t) {
   // Piecewise-linear through viridis control points.
   static constexpr std::array<Rgb, 5> kStops = {{{0.267f, 0.005f, 0.329f},
@@ -25,13 +40,7 @@ Rgb sequential_colour(double t) {
                                                  {0.128f, 0.567f, 0.551f},
                                                  {0.369f, 0.789f, 0.383f},
                                                  {0.993f, 0.906f, 0.144f}}};
-  t = std::clamp(std::isfinite(t) ? t : 0.0, 0.0, 1.0);
-  const double s = t * (kStops.size() - 1);
-  const auto i = std::min(static_cast<std::size_t>(s), kStops.size() - 2);
-  const auto w = static_cast<float>(s - static_cast<double>(i));
-  Rgb c;
-  for (int k = 0; k < 3; ++k) c[k] = kStops[i][k] * (1 - w) + kStops[i + 1][k] * w;
-  return c;
+  return through(kStops, std::clamp(std::isfinite(t) ? t : 0.0, 0.0, 1.0));
 }
 
 Rgb diverging_colour(double t) {
@@ -41,13 +50,7 @@ Rgb diverging_colour(double t) {
                                                  {0.969f, 0.969f, 0.969f},
                                                  {0.957f, 0.647f, 0.510f},
                                                  {0.698f, 0.094f, 0.169f}}};
-  t = std::clamp(std::isfinite(t) ? t : 0.0, -1.0, 1.0);
-  const double s = (t + 1.0) * 0.5 * (kStops.size() - 1);
-  const auto i = std::min(static_cast<std::size_t>(s), kStops.size() - 2);
-  const auto w = static_cast<float>(s - static_cast<double>(i));
-  Rgb c;
-  for (int k = 0; k < 3; ++k) c[k] = kStops[i][k] * (1 - w) + kStops[i + 1][k] * w;
-  return c;
+  return through(kStops, (std::clamp(std::isfinite(t) ? t : 0.0, -1.0, 1.0) + 1.0) * 0.5);
 }
 
 }  // namespace render

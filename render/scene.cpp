@@ -1,5 +1,6 @@
 #include "render/scene.h"
 
+#include "render/offscreen_window.h"
 #include "render/palette.h"
 
 #include <vtkActor.h>
@@ -168,10 +169,9 @@ std::string format(const char* fmt, double a) {
 struct Scene::Impl {
   ViewOptions options;
   std::unique_ptr<HeadlessContext> context;
-  vtkNew<vtkGenericOpenGLRenderWindow> window;
+  detail::OffscreenWindow offscreen;
+  vtkGenericOpenGLRenderWindow* window = offscreen.window;
   vtkNew<vtkRenderer> renderer;
-  vtkNew<vtkCallbackCommand> make_current;
-  vtkNew<vtkCallbackCommand> is_current;
 
   // Transforms: column frame -> lab (rotation about X), and the panels' offsets.
   vtkNew<vtkTransform> lab;
@@ -222,23 +222,9 @@ struct Scene::Impl {
 
   explicit Impl(const ViewOptions& o) : options(o) {
     context = std::make_unique<HeadlessContext>(o.backend, o.width, o.height);
-    window->SetSize(o.width, o.height);
-    window->SetMultiSamples(0);  // 2-3x faster on llvmpipe (toolchain.md section 3)
-    window->SetOwnContext(false);
-    window->SetReadyForRendering(true);
-    window->SetIsCurrent(true);
-    make_current->SetClientData(context.get());
-    make_current->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
-      static_cast<HeadlessContext*>(client)->make_current();
-    });
-    window->AddObserver(vtkCommand::WindowMakeCurrentEvent, make_current);
-    is_current->SetCallback([](vtkObject*, unsigned long, void*, void* call) {
-      *static_cast<bool*>(call) = true;  // one context per thread, and it is ours
-    });
-    window->AddObserver(vtkCommand::WindowIsCurrentEvent, is_current);
     window->AddRenderer(renderer);
     renderer->SetBackground(1.0, 1.0, 1.0);
-    window->InitializeFromCurrentContext();
+    offscreen.attach(*context, o.width, o.height);
 
     particles->SetPoints(points);
     radius->SetName("radius");
@@ -633,17 +619,7 @@ Image Scene::render(const sim::Snapshot& s) {
   m.place_camera();
   m.window->Render();
 
-  Image image;
-  image.width = m.options.width;
-  image.height = m.options.height;
-  image.rgba.resize(static_cast<std::size_t>(image.width) * image.height * 4);
-  vtkNew<vtkUnsignedCharArray> data;
-  m.window->GetRGBACharPixelData(0, 0, image.width - 1, image.height - 1, 0, data);
-  const std::size_t row = static_cast<std::size_t>(image.width) * 4;
-  for (int y = 0; y < image.height; ++y)  // GL rows are bottom-up
-    std::copy_n(data->GetPointer(static_cast<vtkIdType>((image.height - 1 - y) * row)), row,
-                image.rgba.data() + static_cast<std::size_t>(y) * row);
-  return image;
+  return m.offscreen.read(m.options.width, m.options.height);
 }
 
 PixelPoint Scene::particle_pixel(double y, double z) const {
