@@ -507,18 +507,16 @@ std::shared_ptr<sim::Snapshot> read_particles_vtp(const std::filesystem::path& p
     gather(xyz, 1, order, s->y);
     gather(xyz, 2, order, s->z);
   }
-  vtkDataArray* v = require_array(pd, "velocity", 3, n, path);
-  gather(v, 0, order, s->vx);
-  gather(v, 1, order, s->vy);
-  gather(v, 2, order, s->vz);
-  vtkDataArray* w = require_array(pd, "angular_velocity", 3, n, path);
-  gather(w, 0, order, s->wx);
-  gather(w, 1, order, s->wy);
-  gather(w, 2, order, s->wz);
-  vtkDataArray* f = require_array(pd, "force", 3, n, path);
-  gather(f, 0, order, s->fx);
-  gather(f, 1, order, s->fy);
-  gather(f, 2, order, s->fz);
+  const auto vector = [&](const char* name, std::vector<double>& a, std::vector<double>& b,
+                          std::vector<double>& c) {
+    vtkDataArray* array = require_array(pd, name, 3, n, path);
+    gather(array, 0, order, a);
+    gather(array, 1, order, b);
+    gather(array, 2, order, c);
+  };
+  vector("velocity", s->vx, s->vy, s->vz);
+  vector("angular_velocity", s->wx, s->wy, s->wz);
+  vector("force", s->fx, s->fy, s->fz);
   gather(require_array(pd, "radius", 1, n, path), 0, order, s->radius);
   vtkDataArray* group = require_array(pd, "group", 1, n, path);
   s->group.resize(static_cast<std::size_t>(n));
