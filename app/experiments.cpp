@@ -24,6 +24,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kLidSupported = 1.2;  // dP / (weight per area x cos theta) above: lid-supported
 
 // The paper's u_mf (model.md section 5): 2.1 m/s at 0 deg falling to 1.5 m/s at 30 deg.
 std::string paper_umf(double angle) {
@@ -122,19 +123,26 @@ UmfAngle run_umf_sweep(const sim::Case& bed, double angle_deg, const UmfSweep& s
   }
   line.finish();
 
-  // The curve with U = 0 (no gas, no drop) and every held level; detect_umf sorts by U.
+  // The curve with U = 0 (no gas, no drop) and every held level that the bed itself carried;
+  // detect_umf sorts by U.
+  const double weight_cos = out.weight_per_area * std::cos(angle_deg * kPi / 180.0);
+  for (auto& l : out.levels) l.lid_supported = l.dp > kLidSupported * weight_cos;
   std::vector<sim::PressureLevel> curve = {{0.0, 0.0, 0.0}};
   bool have_se = true;
-  for (const auto& l : out.levels) have_se = have_se && std::isfinite(l.dp_se) && l.dp_se > 0;
-  for (const auto& l : out.levels) curve.push_back({l.u, l.dp, have_se ? l.dp_se : 0.0});
-  if (have_se) {  // U = 0 is exact; give it the smallest stated error so the weights stay finite
-    double smallest = 1e300;
-    for (const auto& l : out.levels) smallest = std::min(smallest, l.dp_se);
-    curve[0].dp_se = smallest;
+  for (const auto& l : out.levels)
+    if (!l.lid_supported) have_se = have_se && std::isfinite(l.dp_se) && l.dp_se > 0;
+  double smallest = 1e300;
+  for (const auto& l : out.levels) {
+    if (l.lid_supported) continue;
+    curve.push_back({l.u, l.dp, have_se ? l.dp_se : 0.0});
+    smallest = std::min(smallest, l.dp_se);
   }
+  if (have_se) curve[0].dp_se = smallest;  // U = 0 is exact; the smallest error keeps it finite
   out.fit = sim::detect_umf(curve);
   // eps_mf: the voidage interpolated at u_mf between the levels around it.
-  std::vector<UmfLevel> by_u = out.levels;
+  std::vector<UmfLevel> by_u;
+  for (const auto& l : out.levels)
+    if (!l.lid_supported) by_u.push_back(l);
   std::sort(by_u.begin(), by_u.end(), [](const auto& a, const auto& b) { return a.u < b.u; });
   out.eps_mf = by_u.front().voidage;
   for (std::size_t i = 1; i < by_u.size(); ++i) {
@@ -192,7 +200,8 @@ int experiment_umf(const sim::Case& bed, const ExperimentOptions& options,
                         {"dp_first_half", l.dp_first_half},
                         {"dp_second_half", l.dp_second_half},
                         {"voidage", l.voidage},
-                        {"bed_height", l.bed_height}});
+                        {"bed_height", l.bed_height},
+                        {"lid_supported", l.lid_supported}});
     const double cos_t = std::cos(r.angle_deg * kPi / 180.0);
     umf.push_back({{"angle_deg", r.angle_deg},
                    {"umf", r.fit.umf},
@@ -279,6 +288,14 @@ int experiment_umf(const sim::Case& bed, const ExperimentOptions& options,
        << fixed(r.fit.plateau_dp / r.weight_per_area, 3) << " | "
        << fixed(r.fit.plateau_dp / (r.weight_per_area * cos_t), 3) << " |\n";
   }
+  bool any_lid = false;
+  for (const UmfAngle& r : results)
+    for (const auto& l : r.levels) any_lid = any_lid || l.lid_supported;
+  if (any_lid)
+    md << "\n**Lid-supported levels.** Where the mean pressure drop exceeds 1.2x the bed weight "
+          "per area (times cos theta) the gas has pushed the bed up against the lid as a plug, "
+          "which the lid then holds: the pressure drop is that of a packed bed, not of a fluidized "
+          "one. Those levels (marked `lid` below) are drawn but left out of the u_mf fit.\n";
   md << "\nConvergence of the held levels (mean of the first half of the averaged window against "
         "the second; a level that was still drifting shows a difference well above its "
         "standard error):\n\n| angle | U | dP | +- | first half | second half | voidage |\n"
@@ -287,7 +304,8 @@ int experiment_umf(const sim::Case& bed, const ExperimentOptions& options,
     for (const auto& l : r.levels)
       md << "| " << r.angle_deg << " | " << l.u << " | " << fixed(l.dp, 0) << " | "
          << fixed(l.dp_se, 0) << " | " << fixed(l.dp_first_half, 0) << " | "
-         << fixed(l.dp_second_half, 0) << " | " << fixed(l.voidage, 3) << " |\n";
+         << fixed(l.dp_second_half, 0) << " | " << fixed(l.voidage, 3)
+         << (l.lid_supported ? " (lid)" : "") << " |\n";
   md << "\nWall time: " << fixed(wall, 1) << " s (" << jobs << " angle" << (jobs > 1 ? "s" : "")
      << " at a time).\n";
   write_file_atomic(out_dir / "report.md", md.str());

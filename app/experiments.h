@@ -32,6 +32,10 @@ struct UmfLevel {
   double dp_second_half = 0;  // their difference shows whether the level had converged, Pa
   double voidage = 0;         // bed voidage 1 - solid fraction at the end of the level, -
   double bed_height = 0;      // m
+  // dP above 1.2x the bed weight per area (times cos theta): the gas pushes the bed against the
+  // lid, which then carries the excess (a fluidized bed cannot hold more than its weight). Such a
+  // level is kept in the results but left out of the u_mf fit.
+  bool lid_supported = false;
 };
 
 struct UmfAngle {
