@@ -35,7 +35,7 @@ struct UmfLevel {
   // dP above 1.2x the bed weight per area (times cos theta): the gas pushes the bed against the
   // lid, which then carries the excess (a fluidized bed cannot hold more than its weight). Such a
   // level is kept in the results but left out of the u_mf fit.
-  bool lid_supported = false;
+  bool lid_supported = false;  // (and out of the figure)
 };
 
 struct UmfAngle {
