@@ -295,7 +295,8 @@ int experiment_umf(const sim::Case& bed, const ExperimentOptions& options,
     md << "\n**Lid-supported levels.** Where the mean pressure drop exceeds 1.2x the bed weight "
           "per area (times cos theta) the gas has pushed the bed up against the lid as a plug, "
           "which the lid then holds: the pressure drop is that of a packed bed, not of a fluidized "
-          "one. Those levels (marked `lid` below) are left out of the u_mf fit and of the figure.\n";
+          "one. Those levels (marked `lid` below) are left out of the u_mf fit and of the "
+          "figure.\n";
   md << "\nConvergence of the held levels (mean of the first half of the averaged window against "
         "the second; a level that was still drifting shows a difference well above its "
         "standard error):\n\n| angle | U | dP | +- | first half | second half | voidage |\n"
