@@ -1,9 +1,11 @@
 #include "app/experiments.h"
 
 #include "sim/diagnostics.h"
+#include "sim/snapshot.h"
 #include "sim/step.h"
 
 #include "render/chart.h"
+#include "render/scene.h"
 
 #include "app/output_files.h"
 
@@ -17,6 +19,7 @@
 #include <future>
 #include <numeric>
 #include <sstream>
+#include <thread>
 
 namespace app {
 
@@ -318,6 +321,220 @@ int experiment_umf(const sim::Case& bed, const ExperimentOptions& options,
                  "%.0f Pa = %.3f of the weight\n",
                  r.angle_deg, r.fit.umf, r.fit.umf_uncertainty, r.ergun_g, r.eps_mf,
                  r.fit.plateau_dp, r.fit.plateau_dp / r.weight_per_area);
+  return 0;
+}
+
+// --- Bubbles ---
+
+BubbleRun BubbleRun::quick() {
+  BubbleRun r;
+  r.warmup = 0.2;
+  r.duration = 0.4;
+  r.pictures = 2;
+  return r;
+}
+
+VoidKind classify_voids(const sim::GasField& g, double bed_height, double angle_deg, double width,
+                        double bubble_eps) {
+  if (g.empty()) return VoidKind::none;
+  const double tan_t = std::tan(angle_deg * kPi / 180.0);
+  // In the bed: below the naturally level surface z = h + (y - W/2) tan(theta).
+  const auto in_bed = [&](int j, int k) {
+    const double y = (j + 0.5) * g.dy, z = (k + 0.5) * g.dz;
+    return z < bed_height + (y - 0.5 * width) * tan_t;
+  };
+  const auto idx = [&](int j, int k) { return static_cast<std::size_t>(k) * g.ny + j; };
+  std::vector<int> label(g.cells(), -1);
+  VoidKind worst = VoidKind::none;
+  int regions = 0;
+  std::vector<std::pair<int, int>> stack;
+  for (int k = 0; k < g.nz; ++k)
+    for (int j = 0; j < g.ny; ++j) {
+      if (label[idx(j, k)] >= 0 || g.eps[idx(j, k)] < bubble_eps || !in_bed(j, k)) continue;
+      // Flood fill one region (4-neighbours).
+      std::vector<bool> columns(static_cast<std::size_t>(g.ny), false);
+      bool touches_bottom = false;
+      stack.assign(1, {j, k});
+      label[idx(j, k)] = regions;
+      while (!stack.empty()) {
+        const auto [a, b] = stack.back();
+        stack.pop_back();
+        columns[static_cast<std::size_t>(a)] = true;
+        touches_bottom = touches_bottom || b == 0;
+        const std::pair<int, int> next[4] = {{a + 1, b}, {a - 1, b}, {a, b + 1}, {a, b - 1}};
+        for (const auto& [c, d] : next) {
+          if (c < 0 || d < 0 || c >= g.ny || d >= g.nz) continue;
+          if (label[idx(c, d)] >= 0 || g.eps[idx(c, d)] < bubble_eps || !in_bed(c, d)) continue;
+          label[idx(c, d)] = regions;
+          stack.push_back({c, d});
+        }
+      }
+      ++regions;
+      const double span = static_cast<double>(std::count(columns.begin(), columns.end(), true)) /
+                          static_cast<double>(g.ny);
+      const VoidKind kind = span >= 0.9 && touches_bottom ? VoidKind::plug
+                            : span >= 0.6                 ? VoidKind::slug
+                                                          : VoidKind::bubbles;
+      worst = std::max(worst, kind);
+    }
+  return worst;
+}
+
+BubbleAngle run_bubbles(const sim::Case& bed, double angle_deg, const BubbleRun& run,
+                        bool progress) {
+  const auto wall0 = Clock::now();
+  sim::Case c = bed;
+  c.column.angle_deg = angle_deg;
+  c.gas.model = sim::GasModel::coupled;
+  c.inlet.schedule.clear();
+  c.inlet.velocity = run.velocity;
+  sim::derive(c);
+  sim::State state = sim::make_state(c);
+  sim::prepare_bed(state, c);
+  sim::enable_gas(state, c);
+  char label[48];
+  std::snprintf(label, sizeof label, "bubbles %g deg", angle_deg);
+  ProgressLine line(label, run.warmup + run.duration, progress);
+  const double t0 = state.time;
+  const auto steps_for = [&](double seconds) {
+    return std::max<std::int64_t>(1, std::llround(seconds / state.dt));
+  };
+  for (std::int64_t k = 0, n = steps_for(run.warmup); k < n; ++k) sim::step(state);
+  BubbleAngle out;
+  out.angle_deg = angle_deg;
+  sim::WallSideVoidageAccumulator side;
+  const std::int64_t every = steps_for(run.sample_every);
+  const std::int64_t total = steps_for(run.duration);
+  const std::int64_t picture_every = std::max<std::int64_t>(1, total / std::max(1, run.pictures));
+  for (std::int64_t k = 1; k <= total; ++k) {
+    sim::step(state);
+    if (k % every == 0) {
+      const auto snap = sim::take_snapshot(state);
+      side.add(*snap);
+      ++out.snapshots;
+      switch (classify_voids(snap->gas, snap->diagnostics.bed_height, angle_deg, c.column.width)) {
+        case VoidKind::none:
+          ++out.none;
+          break;
+        case VoidKind::bubbles:
+          ++out.bubbles;
+          break;
+        case VoidKind::slug:
+          ++out.slugs;
+          break;
+        case VoidKind::plug:
+          ++out.plugs;
+          break;
+      }
+      if (k % picture_every < every && static_cast<int>(out.pictures.size()) < run.pictures)
+        out.pictures.push_back(snap);
+      line.update(state.time - t0, 0);
+    }
+  }
+  line.finish();
+  out.side = side.result();
+  out.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+  return out;
+}
+
+int experiment_bubbles(const sim::Case& bed, const ExperimentOptions& options,
+                       const std::filesystem::path& out_dir) {
+  namespace fs = std::filesystem;
+  fs::create_directories(out_dir);
+  const BubbleRun run = options.quick ? BubbleRun::quick() : BubbleRun{};
+  const auto wall0 = Clock::now();
+  std::vector<BubbleAngle> results(options.angles.size());
+  const int jobs = std::clamp(options.jobs, 1, static_cast<int>(options.angles.size()));
+  sim::Case per_job = bed;
+  if (jobs > 1) {
+    const int threads = bed.numerics.threads > 0
+                            ? bed.numerics.threads
+                            : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    per_job.numerics.threads = std::max(1, threads / jobs);
+  }
+  for (std::size_t first = 0; first < options.angles.size(); first += jobs) {
+    std::vector<std::future<BubbleAngle>> running;
+    for (std::size_t k = first; k < std::min(options.angles.size(), first + jobs); ++k)
+      running.push_back(std::async(std::launch::async, run_bubbles, std::cref(per_job),
+                                   options.angles[k], std::cref(run),
+                                   options.progress && jobs == 1));
+    for (std::size_t k = 0; k < running.size(); ++k) results[first + k] = running[k].get();
+  }
+  // Pictures, on this thread (one GL context).
+  render::ViewOptions view;
+  view.width = 960;
+  view.height = 540;
+  render::Scene scene(view);
+  std::vector<std::vector<std::string>> names(results.size());
+  for (std::size_t a = 0; a < results.size(); ++a)
+    for (std::size_t k = 0; k < results[a].pictures.size(); ++k) {
+      char name[64];
+      std::snprintf(name, sizeof name, "bubbles_%gdeg_%zu.png", results[a].angle_deg, k);
+      render::write_png(scene.render(*results[a].pictures[k]), out_dir / name);
+      names[a].push_back(name);
+    }
+  const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+
+  nlohmann::json bubbles = nlohmann::json::array();
+  for (const BubbleAngle& r : results)
+    bubbles.push_back({{"angle_deg", r.angle_deg},
+                       {"upper_to_lower_voidage_ratio", r.side.ratio},
+                       {"ratio_uncertainty", r.side.ratio_se},
+                       {"upper_voidage", r.side.upper_voidage},
+                       {"lower_voidage", r.side.lower_voidage},
+                       {"bubble_area_upper_share", r.side.bubble_upper_share},
+                       {"snapshots", r.snapshots},
+                       {"snapshots_with_bubbles", r.bubbles},
+                       {"snapshots_with_slugs", r.slugs},
+                       {"snapshots_with_plugs", r.plugs},
+                       {"snapshots_without_voids", r.none},
+                       {"wall_seconds", r.wall_seconds}});
+  nlohmann::json j = {{"bubbles", bubbles},
+                      {"wall_seconds", wall},
+                      {"jobs", jobs},
+                      {"quick", options.quick},
+                      {"run",
+                       {{"velocity", run.velocity},
+                        {"warmup", run.warmup},
+                        {"duration", run.duration},
+                        {"sample_every", run.sample_every}}},
+                      {"case", bed.source},
+                      {"particles", bed.particles.count}};
+  write_file_atomic(out_dir / "results.json", j.dump(2) + "\n");
+
+  std::ostringstream md;
+  md << "# Where the voids rise\n\nCase `" << bed.source << "`: " << bed.particles.count
+     << " particles, U = " << run.velocity << " m/s" << (options.quick ? ", **quick** (CI)" : "")
+     << ". After settling, the gas runs " << run.warmup << " s, then " << run.duration
+     << " s are sampled every " << run.sample_every
+     << " s. The upper-to-lower ratio is the time-averaged void fraction of the bed in the "
+        "upper-wall half (Y < W/2) over that of the lower-wall half, cells below the naturally "
+        "level bed surface only: > 1 puts the voids on the upper-wall side (the paper at 30 deg), "
+        "~1 central (the paper at 0 deg). A snapshot's voids (connected cells with eps >= 0.8 in "
+        "the bed) are a plug when one spans >= 0.9 W and touches the distributor, a slug when one "
+        "spans >= 0.6 W, else bubbles.\n\n"
+     << "| angle | upper / lower voidage | upper half | lower half | bubble area on the upper "
+        "side | snapshots: bubbles / slugs / plugs / none |\n|---|---|---|---|---|---|\n";
+  for (const BubbleAngle& r : results)
+    md << "| " << r.angle_deg << " | " << fixed(r.side.ratio, 3) << " +- "
+       << fixed(r.side.ratio_se, 3) << " | " << fixed(r.side.upper_voidage, 3) << " | "
+       << fixed(r.side.lower_voidage, 3) << " | " << fixed(r.side.bubble_upper_share, 2) << " | "
+       << r.bubbles << " / " << r.slugs << " / " << r.plugs << " / " << r.none << " |\n";
+  md << "\n";
+  for (std::size_t a = 0; a < results.size(); ++a) {
+    md << "**" << results[a].angle_deg << " deg:**";
+    for (const auto& n : names[a]) md << " ![" << n << "](" << n << ")";
+    md << "\n\n";
+  }
+  md << "Wall time: " << fixed(wall, 1) << " s.\n";
+  write_file_atomic(out_dir / "report.md", md.str());
+  std::fprintf(stderr, "wrote %s: results.json, report.md, %zu pictures (%.1f s)\n",
+               out_dir.c_str(), names.empty() ? 0 : names.size() * names[0].size(), wall);
+  for (const BubbleAngle& r : results)
+    std::fprintf(stderr,
+                 "  %4.0f deg: upper/lower voidage %.3f +- %.3f; snapshots bubbles %d, slugs %d, "
+                 "plugs %d, none %d\n",
+                 r.angle_deg, r.side.ratio, r.side.ratio_se, r.bubbles, r.slugs, r.plugs, r.none);
   return 0;
 }
 

@@ -6,8 +6,10 @@
 
 #include "sim/analysis.h"
 #include "sim/case.h"
+#include "sim/snapshot.h"
 
 #include <filesystem>
+#include <memory>
 #include <vector>
 
 namespace app {
@@ -52,6 +54,36 @@ struct UmfAngle {
 UmfAngle run_umf_sweep(const sim::Case& bed, double angle_deg, const UmfSweep& sweep,
                        bool progress);
 
+// --- Bubbles (paper Fig. 3): where the voids rise, and what they are ---
+
+struct BubbleRun {
+  double velocity = 4.0;       // m/s (the paper's bubbling velocity)
+  double warmup = 0.5;         // s after the gas goes on, not averaged
+  double duration = 2.0;       // s averaged after that
+  double sample_every = 0.02;  // s between the snapshots fed to the averages
+  int pictures = 4;            // snapshots drawn, evenly over the averaged time
+  static BubbleRun quick();
+};
+
+// What the voids of one snapshot look like: connected regions of cells with eps >= 0.8 below the
+// (naturally level) bed surface. A region as wide as the column (>= 0.9 W) that touches the
+// distributor has lifted the bed off it: a plug; >= 0.6 W: a slug; narrower: a bubble.
+enum class VoidKind { none, bubbles, slug, plug };
+VoidKind classify_voids(const sim::GasField& gas, double bed_height, double angle_deg, double width,
+                        double bubble_eps = 0.8);
+
+struct BubbleAngle {
+  double angle_deg = 0;
+  sim::WallSideVoidage side;  // upper- against lower-wall half of the bed
+  int snapshots = 0;
+  int none = 0, bubbles = 0, slugs = 0, plugs = 0;  // snapshots of each kind
+  std::vector<std::shared_ptr<const sim::Snapshot>> pictures;
+  double wall_seconds = 0;
+};
+
+BubbleAngle run_bubbles(const sim::Case& bed, double angle_deg, const BubbleRun& run,
+                        bool progress);
+
 struct ExperimentOptions {
   std::vector<double> angles = {0, 10, 20, 30};
   bool quick = false;
@@ -62,5 +94,10 @@ struct ExperimentOptions {
 // Writes DIR/results.json ("umf": [...], "wall_seconds"), DIR/report.md and DIR/dp_vs_u.png.
 int experiment_umf(const sim::Case& bed, const ExperimentOptions& options,
                    const std::filesystem::path& out_dir);
+
+// Writes DIR/results.json ("bubbles": [{angle_deg, upper_to_lower_voidage_ratio, ...}]),
+// DIR/report.md and DIR/bubbles_<angle>deg_<k>.png (particles beside the void fraction).
+int experiment_bubbles(const sim::Case& bed, const ExperimentOptions& options,
+                       const std::filesystem::path& out_dir);
 
 }  // namespace app
