@@ -102,6 +102,18 @@ if(TARGET fluidbed)
                        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   set_tests_properties(cli.experiment_umf_quick_results PROPERTIES FIXTURES_REQUIRED umf_quick)
 
+  set(bubbles_out ${CMAKE_CURRENT_BINARY_DIR}/bubbles_quick)
+  add_test(NAME cli.experiment_bubbles_quick
+           COMMAND fluidbed experiment bubbles ${PROJECT_SOURCE_DIR}/cases/umf_quick/case.toml
+                   --quick --angles 30 --out ${bubbles_out} --no-progress)
+  add_test(NAME cli.experiment_bubbles_quick_results
+           COMMAND ${CMAKE_COMMAND} -DOUT=${bubbles_out}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_bubbles_quick.cmake)
+  set_tests_properties(cli.experiment_bubbles_quick PROPERTIES FIXTURES_SETUP bubbles_quick
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  set_tests_properties(cli.experiment_bubbles_quick_results PROPERTIES
+                       FIXTURES_REQUIRED bubbles_quick)
+
   # The interactive app: without a display it says what to do; under Xvfb it runs a script.
   add_test(NAME cli.ui_without_display_names_xvfb
            COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:fluidbed> ui

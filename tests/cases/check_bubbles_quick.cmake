@@ -1,0 +1,22 @@
+# Checks `fluidbed experiment bubbles cases/umf_quick/case.toml --quick --angles 30` in OUT: the
+# files are there, the ratio is a finite positive number, every sampled snapshot was classified,
+# and the tilted bed puts its voids on the upper-wall side (ratio > 1; measured 1.36 +- 0.02).
+include(${CMAKE_CURRENT_LIST_DIR}/run_checks.cmake)
+require_files("${OUT}" results.json report.md bubbles_30deg_0.png bubbles_30deg_1.png)
+file(READ "${OUT}/results.json" json)
+string(JSON ratio GET "${json}" bubbles 0 upper_to_lower_voidage_ratio)
+string(JSON n GET "${json}" bubbles 0 snapshots)
+set(classified 0)
+foreach(kind bubbles slugs plugs)
+  string(JSON c GET "${json}" bubbles 0 snapshots_with_${kind})
+  math(EXPR classified "${classified} + ${c}")
+endforeach()
+string(JSON c GET "${json}" bubbles 0 snapshots_without_voids)
+math(EXPR classified "${classified} + ${c}")
+if(NOT ratio GREATER 1.0 OR NOT ratio LESS 3.0)
+  message(FATAL_ERROR "upper/lower voidage ratio ${ratio}: expected > 1 at 30 degrees")
+endif()
+if(NOT n GREATER 10 OR NOT classified EQUAL n)
+  message(FATAL_ERROR "${n} snapshots, ${classified} classified")
+endif()
+message(STATUS "quick bubbles at 30 deg: ratio ${ratio}, ${n} snapshots")
