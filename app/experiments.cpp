@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <future>
 #include <numeric>
 #include <sstream>
@@ -380,9 +381,14 @@ VoidKind classify_voids(const sim::GasField& g, double bed_height, double angle_
   return worst;
 }
 
-BubbleAngle run_bubbles(const sim::Case& bed, double angle_deg, const BubbleRun& run,
-                        bool progress) {
-  const auto wall0 = Clock::now();
+namespace {
+
+// Pour, settle and run a bed at `angle_deg` with the gas at run.velocity: run.warmup s discarded,
+// then run.duration s with `sample` called every run.sample_every s on a snapshot.
+void sampled_run(const sim::Case& bed, double angle_deg, const BubbleRun& run, bool progress,
+                 const char* what,
+                 const std::function<void(const std::shared_ptr<const sim::Snapshot>&,
+                                          const sim::Case&, std::int64_t, std::int64_t)>& sample) {
   sim::Case c = bed;
   c.column.angle_deg = angle_deg;
   c.gas.model = sim::GasModel::coupled;
@@ -393,45 +399,61 @@ BubbleAngle run_bubbles(const sim::Case& bed, double angle_deg, const BubbleRun&
   sim::prepare_bed(state, c);
   sim::enable_gas(state, c);
   char label[48];
-  std::snprintf(label, sizeof label, "bubbles %g deg", angle_deg);
+  std::snprintf(label, sizeof label, "%s %g deg", what, angle_deg);
   ProgressLine line(label, run.warmup + run.duration, progress);
   const double t0 = state.time;
   const auto steps_for = [&](double seconds) {
     return std::max<std::int64_t>(1, std::llround(seconds / state.dt));
   };
   for (std::int64_t k = 0, n = steps_for(run.warmup); k < n; ++k) sim::step(state);
-  BubbleAngle out;
-  out.angle_deg = angle_deg;
-  sim::WallSideVoidageAccumulator side;
   const std::int64_t every = steps_for(run.sample_every);
   const std::int64_t total = steps_for(run.duration);
-  const std::int64_t picture_every = std::max<std::int64_t>(1, total / std::max(1, run.pictures));
   for (std::int64_t k = 1; k <= total; ++k) {
     sim::step(state);
     if (k % every == 0) {
-      const auto snap = sim::take_snapshot(state);
-      side.add(*snap);
-      ++out.snapshots;
-      switch (classify_voids(snap->gas, snap->diagnostics.bed_height, angle_deg, c.column.width)) {
-        case VoidKind::none:
-          ++out.none;
-          break;
-        case VoidKind::bubbles:
-          ++out.bubbles;
-          break;
-        case VoidKind::slug:
-          ++out.slugs;
-          break;
-        case VoidKind::plug:
-          ++out.plugs;
-          break;
-      }
-      if (k % picture_every < every && static_cast<int>(out.pictures.size()) < run.pictures)
-        out.pictures.push_back(snap);
+      sample(sim::take_snapshot(state), c, k, total);
       line.update(state.time - t0, 0);
     }
   }
   line.finish();
+}
+
+}  // namespace
+
+BubbleAngle run_bubbles(const sim::Case& bed, double angle_deg, const BubbleRun& run,
+                        bool progress) {
+  const auto wall0 = Clock::now();
+  BubbleAngle out;
+  out.angle_deg = angle_deg;
+  sim::WallSideVoidageAccumulator side;
+  const std::int64_t every =
+      std::max<std::int64_t>(1, std::llround(run.sample_every / bed.derived.dt));
+  sampled_run(
+      bed, angle_deg, run, progress, "bubbles",
+      [&](const std::shared_ptr<const sim::Snapshot>& snap, const sim::Case& c, std::int64_t k,
+          std::int64_t total) {
+        side.add(*snap);
+        ++out.snapshots;
+        switch (
+            classify_voids(snap->gas, snap->diagnostics.bed_height, angle_deg, c.column.width)) {
+          case VoidKind::none:
+            ++out.none;
+            break;
+          case VoidKind::bubbles:
+            ++out.bubbles;
+            break;
+          case VoidKind::slug:
+            ++out.slugs;
+            break;
+          case VoidKind::plug:
+            ++out.plugs;
+            break;
+        }
+        const std::int64_t picture_every =
+            std::max<std::int64_t>(1, total / std::max(1, run.pictures));
+        if (k % picture_every < every && static_cast<int>(out.pictures.size()) < run.pictures)
+          out.pictures.push_back(snap);
+      });
   out.side = side.result();
   out.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
   return out;
@@ -535,6 +557,183 @@ int experiment_bubbles(const sim::Case& bed, const ExperimentOptions& options,
                  "  %4.0f deg: upper/lower voidage %.3f +- %.3f; snapshots bubbles %d, slugs %d, "
                  "plugs %d, none %d\n",
                  r.angle_deg, r.side.ratio, r.side.ratio_se, r.bubbles, r.slugs, r.plugs, r.none);
+  return 0;
+}
+
+// --- Profiles ---
+
+ProfilesAngle run_profiles(const sim::Case& bed, double angle_deg, const BubbleRun& run,
+                           const std::vector<double>& heights, bool progress) {
+  const auto wall0 = Clock::now();
+  ProfilesAngle out;
+  out.angle_deg = angle_deg;
+  out.heights = heights;
+  const double half = 1.5 * bed.particles.diameter;
+  std::vector<sim::VelocityProfile> profiles;
+  for (double h : heights) profiles.emplace_back(h, half, 15);
+  out.field_ny = std::max(1, static_cast<int>(std::lround(bed.column.width / 0.01)));
+  out.field_nz = std::max(1, static_cast<int>(std::lround(bed.column.height / 0.02)));
+  sim::VelocityField field(out.field_ny, out.field_nz);
+  sampled_run(bed, angle_deg, run, progress, "profiles",
+              [&](const std::shared_ptr<const sim::Snapshot>& snap, const sim::Case&, std::int64_t,
+                  std::int64_t) {
+                for (auto& p : profiles) p.add(*snap);
+                field.add(*snap);
+                ++out.snapshots;
+              });
+  for (const auto& p : profiles) out.profiles.push_back(p.bins());
+  out.field = field.cells();
+  out.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+  return out;
+}
+
+int experiment_profiles(const sim::Case& bed, const ExperimentOptions& options,
+                        const std::filesystem::path& out_dir) {
+  namespace fs = std::filesystem;
+  fs::create_directories(out_dir);
+  const BubbleRun run = options.quick ? BubbleRun::quick() : BubbleRun{};
+  // The paper's heights where the column reaches them; a short column gets thirds of its bed.
+  std::vector<double> heights;
+  for (double h : {0.09, 0.49, 0.69})
+    if (h < bed.column.height) heights.push_back(h);
+  if (heights.empty())
+    for (double f : {0.25, 0.5, 0.75}) heights.push_back(f * bed.column.height);
+  const auto wall0 = Clock::now();
+  std::vector<ProfilesAngle> results(options.angles.size());
+  const int jobs = std::clamp(options.jobs, 1, static_cast<int>(options.angles.size()));
+  sim::Case per_job = bed;
+  if (jobs > 1) {
+    const int threads = bed.numerics.threads > 0
+                            ? bed.numerics.threads
+                            : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    per_job.numerics.threads = std::max(1, threads / jobs);
+  }
+  for (std::size_t first = 0; first < options.angles.size(); first += jobs) {
+    std::vector<std::future<ProfilesAngle>> running;
+    for (std::size_t k = first; k < std::min(options.angles.size(), first + jobs); ++k)
+      running.push_back(std::async(std::launch::async, run_profiles, std::cref(per_job),
+                                   options.angles[k], std::cref(run), std::cref(heights),
+                                   options.progress && jobs == 1));
+    for (std::size_t k = 0; k < running.size(); ++k) results[first + k] = running[k].get();
+  }
+  const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+
+  const auto finite_or_null = [](double v) -> nlohmann::json {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+  };
+  nlohmann::json profiles = nlohmann::json::array();
+  for (const ProfilesAngle& r : results) {
+    nlohmann::json per_height = nlohmann::json::array();
+    for (std::size_t h = 0; h < r.heights.size(); ++h) {
+      nlohmann::json y, vy, vy_se, vz, vz_se, count;
+      for (const auto& b : r.profiles[h]) {
+        y.push_back(b.y);
+        vy.push_back(finite_or_null(b.stats.mean_vy));
+        vy_se.push_back(finite_or_null(b.stats.se_vy));
+        vz.push_back(finite_or_null(b.stats.mean_vz));
+        vz_se.push_back(finite_or_null(b.stats.se_vz));
+        count.push_back(b.stats.count);
+      }
+      per_height.push_back({{"height", r.heights[h]},
+                            {"y", y},
+                            {"vy", vy},
+                            {"vy_se", vy_se},
+                            {"vz", vz},
+                            {"vz_se", vz_se},
+                            {"count", count}});
+    }
+    nlohmann::json field = nlohmann::json::array();
+    for (const auto& c : r.field)
+      if (c.stats.count > 0)
+        field.push_back({{"y", c.y},
+                         {"z", c.z},
+                         {"vy", finite_or_null(c.stats.mean_vy)},
+                         {"vz", finite_or_null(c.stats.mean_vz)},
+                         {"count", c.stats.count}});
+    profiles.push_back({{"angle_deg", r.angle_deg},
+                        {"snapshots", r.snapshots},
+                        {"heights", per_height},
+                        {"field_cells", {r.field_ny, r.field_nz}},
+                        {"field", field},
+                        {"wall_seconds", r.wall_seconds}});
+  }
+  nlohmann::json j = {{"profiles", profiles},
+                      {"wall_seconds", wall},
+                      {"jobs", jobs},
+                      {"quick", options.quick},
+                      {"run",
+                       {{"velocity", run.velocity},
+                        {"warmup", run.warmup},
+                        {"duration", run.duration},
+                        {"sample_every", run.sample_every}}},
+                      {"case", bed.source},
+                      {"particles", bed.particles.count}};
+  write_file_atomic(out_dir / "results.json", j.dump(2) + "\n");
+
+  // Figures: v_z and v_y against Y, one curve per height and angle (paper Fig. 4).
+  for (const bool vertical : {true, false}) {
+    render::Chart chart;
+    chart.title = vertical ? "Particle v_z against Y (time-averaged)"
+                           : "Particle v_y against Y (time-averaged)";
+    chart.x_label = "Y, m (0: upper wall)";
+    chart.y_label = vertical ? "v_z, m/s" : "v_y, m/s";
+    int colour = 0;
+    for (const ProfilesAngle& r : results)
+      for (std::size_t h = 0; h < r.heights.size(); ++h) {
+        render::Series s;
+        char name[48];
+        std::snprintf(name, sizeof name, "%g deg, H = %.2f m", r.angle_deg, r.heights[h]);
+        s.label = name;
+        s.colour = colour == 3 ? 4 : colour;
+        colour = colour == 3 ? 5 : colour + 1;
+        for (const auto& b : r.profiles[h]) {
+          const double v = vertical ? b.stats.mean_vz : b.stats.mean_vy;
+          const double e = vertical ? b.stats.se_vz : b.stats.se_vy;
+          if (!std::isfinite(v)) continue;
+          s.x.push_back(b.y);
+          s.y.push_back(v);
+          s.y_error.push_back(std::isfinite(e) ? e : 0.0);
+        }
+        chart.series.push_back(s);
+      }
+    write_chart(chart, out_dir / (vertical ? "profile_vz.png" : "profile_vy.png"));
+  }
+
+  std::ostringstream md;
+  md << "# Particle velocity profiles\n\nCase `" << bed.source << "`: " << bed.particles.count
+     << " particles, U = " << run.velocity << " m/s" << (options.quick ? ", **quick** (CI)" : "")
+     << ". After settling, the gas runs " << run.warmup << " s, then " << run.duration
+     << " s are sampled every " << run.sample_every
+     << " s. Time-averaged particle velocities in slabs of +-" << 1.5 * bed.particles.diameter
+     << " m around each height (column Z), 15 bins across W; standard errors treat each "
+        "snapshot as one sample (snapshots 0.02 s apart are correlated: read them as lower "
+        "bounds). The whole field (10 x 20 mm cells) is in results.json.\n\n"
+     << "![v_z against Y](profile_vz.png)\n![v_y against Y](profile_vy.png)\n\n"
+     << "| angle | H | mean v_z, upper-wall third | middle third | lower-wall third | particles "
+        "sampled |\n|---|---|---|---|---|---|\n";
+  for (const ProfilesAngle& r : results)
+    for (std::size_t h = 0; h < r.heights.size(); ++h) {
+      double sum[3] = {0, 0, 0};
+      std::int64_t n[3] = {0, 0, 0}, total = 0;
+      const auto& bins = r.profiles[h];
+      for (std::size_t b = 0; b < bins.size(); ++b) {
+        const std::size_t third = std::min<std::size_t>(2, 3 * b / bins.size());
+        if (bins[b].stats.count > 0 && std::isfinite(bins[b].stats.mean_vz)) {
+          sum[third] += bins[b].stats.mean_vz * static_cast<double>(bins[b].stats.count);
+          n[third] += bins[b].stats.count;
+        }
+        total += bins[b].stats.count;
+      }
+      md << "| " << r.angle_deg << " | " << r.heights[h];
+      for (int t = 0; t < 3; ++t)
+        md << " | " << (n[t] > 0 ? fixed(sum[t] / static_cast<double>(n[t]), 3) : "-");
+      md << " | " << total << " |\n";
+    }
+  md << "\nWall time: " << fixed(wall, 1) << " s.\n";
+  write_file_atomic(out_dir / "report.md", md.str());
+  std::fprintf(stderr,
+               "wrote %s: results.json, report.md, profile_vz.png, profile_vy.png (%.1f s)\n",
+               out_dir.c_str(), wall);
   return 0;
 }
 

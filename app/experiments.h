@@ -84,6 +84,22 @@ struct BubbleAngle {
 BubbleAngle run_bubbles(const sim::Case& bed, double angle_deg, const BubbleRun& run,
                         bool progress);
 
+// --- Particle velocity profiles (paper Figs. 4, 5) ---
+
+struct ProfilesAngle {
+  double angle_deg = 0;
+  std::vector<double> heights;                         // column Z of the slabs, m
+  std::vector<std::vector<sim::ProfileBin>> profiles;  // per height: v_y, v_z against Y
+  std::vector<sim::FieldCell> field;                   // the time-averaged velocity field
+  int field_ny = 0, field_nz = 0;
+  std::int64_t snapshots = 0;
+  double wall_seconds = 0;
+};
+
+// Heights as in the paper (0.09, 0.49, 0.69 m), slabs of +-1.5 particle diameters, 15 bins.
+ProfilesAngle run_profiles(const sim::Case& bed, double angle_deg, const BubbleRun& run,
+                           const std::vector<double>& heights, bool progress);
+
 struct ExperimentOptions {
   std::vector<double> angles = {0, 10, 20, 30};
   bool quick = false;
@@ -94,6 +110,11 @@ struct ExperimentOptions {
 // Writes DIR/results.json ("umf": [...], "wall_seconds"), DIR/report.md and DIR/dp_vs_u.png.
 int experiment_umf(const sim::Case& bed, const ExperimentOptions& options,
                    const std::filesystem::path& out_dir);
+
+// Writes DIR/results.json ("profiles": [{angle_deg, heights: [{height, y, vy, vy_se, vz, vz_se,
+// count}]}], "field"), DIR/report.md, DIR/profile_vz.png and DIR/profile_vy.png.
+int experiment_profiles(const sim::Case& bed, const ExperimentOptions& options,
+                        const std::filesystem::path& out_dir);
 
 // Writes DIR/results.json ("bubbles": [{angle_deg, upper_to_lower_voidage_ratio, ...}]),
 // DIR/report.md and DIR/bubbles_<angle>deg_<k>.png (particles beside the void fraction).

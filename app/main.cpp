@@ -164,6 +164,20 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
   experiment_umf->add_flag("!--no-progress", experiment_options.progress, "No progress line");
+  CLI::App* experiment_profiles = experiment->add_subcommand(
+      "profiles", "Time-averaged particle velocities against Y at 3 heights (paper Figs. 4, 5)");
+  experiment_profiles->add_option("case", case_path, "Case file (TOML): the bed")->required();
+  experiment_profiles->add_option("--angles", experiment_options.angles, "Angles, degrees")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 90.0));
+  experiment_profiles->add_option("--out", experiment_out, "Output folder")->capture_default_str();
+  experiment_profiles->add_option("--set", overrides, "Override a key (repeatable)");
+  experiment_profiles->add_flag("--quick", experiment_options.quick, "0.4 s sampled (CI)");
+  experiment_profiles->add_option("--jobs", experiment_options.jobs, "Angles run at once")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  experiment_profiles->add_flag("!--no-progress", experiment_options.progress, "No progress line");
   CLI::App* experiment_bubbles = experiment->add_subcommand(
       "bubbles", "Where the voids rise at 4 m/s, and what they are (paper Fig. 3)");
   experiment_bubbles->add_option("case", case_path, "Case file (TOML): the bed")->required();
@@ -241,6 +255,8 @@ int main(int argc, char** argv) {
     if (ui->parsed()) return app::run_ui(setup, ui_options);
     if (experiment_umf->parsed())
       return app::experiment_umf(setup, experiment_options, experiment_out);
+    if (experiment_profiles->parsed())
+      return app::experiment_profiles(setup, experiment_options, experiment_out);
     if (experiment_bubbles->parsed())
       return app::experiment_bubbles(setup, experiment_options, experiment_out);
   } catch (const std::exception& e) {

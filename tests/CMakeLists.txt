@@ -114,6 +114,18 @@ if(TARGET fluidbed)
   set_tests_properties(cli.experiment_bubbles_quick_results PROPERTIES
                        FIXTURES_REQUIRED bubbles_quick)
 
+  set(profiles_out ${CMAKE_CURRENT_BINARY_DIR}/profiles_quick)
+  add_test(NAME cli.experiment_profiles_quick
+           COMMAND fluidbed experiment profiles ${PROJECT_SOURCE_DIR}/cases/umf_quick/case.toml
+                   --quick --angles 30 --out ${profiles_out} --no-progress)
+  add_test(NAME cli.experiment_profiles_quick_results
+           COMMAND ${CMAKE_COMMAND} -DOUT=${profiles_out}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_profiles_quick.cmake)
+  set_tests_properties(cli.experiment_profiles_quick PROPERTIES FIXTURES_SETUP profiles_quick
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  set_tests_properties(cli.experiment_profiles_quick_results PROPERTIES
+                       FIXTURES_REQUIRED profiles_quick)
+
   # The interactive app: without a display it says what to do; under Xvfb it runs a script.
   add_test(NAME cli.ui_without_display_names_xvfb
            COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:fluidbed> ui
