@@ -64,6 +64,31 @@ std::string fixed(double v, int digits) {
   return text;
 }
 
+// Runs `one(bed, angle, progress)` for every angle, `jobs` angles at a time (each on the case's
+// threads divided among them); results in the order of the angles.
+template <class Result, class Fn>
+std::vector<Result> for_each_angle(const sim::Case& bed, const ExperimentOptions& options, Fn one) {
+  std::vector<Result> results(options.angles.size());
+  if (options.angles.empty()) return results;
+  const int jobs = std::clamp(options.jobs, 1, static_cast<int>(options.angles.size()));
+  sim::Case per_job = bed;
+  if (jobs > 1) {
+    const int threads = bed.numerics.threads > 0
+                            ? bed.numerics.threads
+                            : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    per_job.numerics.threads = std::max(1, threads / jobs);
+  }
+  const bool progress = options.progress && jobs == 1;
+  for (std::size_t first = 0; first < options.angles.size(); first += jobs) {
+    std::vector<std::future<Result>> running;
+    for (std::size_t k = first; k < std::min(options.angles.size(), first + jobs); ++k)
+      running.push_back(std::async(std::launch::async,
+                                   [&, k] { return one(per_job, options.angles[k], progress); }));
+    for (std::size_t k = 0; k < running.size(); ++k) results[first + k] = running[k].get();
+  }
+  return results;
+}
+
 }  // namespace
 
 UmfSweep UmfSweep::quick() {
@@ -174,23 +199,12 @@ int experiment_umf(const sim::Case& bed, const ExperimentOptions& options,
   fs::create_directories(out_dir);
   const UmfSweep sweep = options.quick ? UmfSweep::quick() : UmfSweep{};
   const auto wall0 = Clock::now();
-  std::vector<UmfAngle> results(options.angles.size());
-  const int jobs = std::clamp(options.jobs, 1, static_cast<int>(options.angles.size()));
-  sim::Case per_job = bed;
-  if (jobs > 1) {
-    const int threads = bed.numerics.threads > 0
-                            ? bed.numerics.threads
-                            : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    per_job.numerics.threads = std::max(1, threads / jobs);
-  }
-  for (std::size_t first = 0; first < options.angles.size(); first += jobs) {
-    std::vector<std::future<UmfAngle>> running;
-    for (std::size_t k = first; k < std::min(options.angles.size(), first + jobs); ++k)
-      running.push_back(std::async(std::launch::async, run_umf_sweep, std::cref(per_job),
-                                   options.angles[k], std::cref(sweep),
-                                   options.progress && jobs == 1));
-    for (std::size_t k = 0; k < running.size(); ++k) results[first + k] = running[k].get();
-  }
+  const std::vector<UmfAngle> results =
+      for_each_angle<UmfAngle>(bed, options, [&](const sim::Case& b, double angle, bool progress) {
+        return run_umf_sweep(b, angle, sweep, progress);
+      });
+  const int jobs = std::clamp(options.jobs, 1,
+                              static_cast<int>(std::max<std::size_t>(1, options.angles.size())));
   const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
 
   // --- results.json ---
@@ -465,23 +479,12 @@ int experiment_bubbles(const sim::Case& bed, const ExperimentOptions& options,
   fs::create_directories(out_dir);
   const BubbleRun run = options.quick ? BubbleRun::quick() : BubbleRun{};
   const auto wall0 = Clock::now();
-  std::vector<BubbleAngle> results(options.angles.size());
-  const int jobs = std::clamp(options.jobs, 1, static_cast<int>(options.angles.size()));
-  sim::Case per_job = bed;
-  if (jobs > 1) {
-    const int threads = bed.numerics.threads > 0
-                            ? bed.numerics.threads
-                            : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    per_job.numerics.threads = std::max(1, threads / jobs);
-  }
-  for (std::size_t first = 0; first < options.angles.size(); first += jobs) {
-    std::vector<std::future<BubbleAngle>> running;
-    for (std::size_t k = first; k < std::min(options.angles.size(), first + jobs); ++k)
-      running.push_back(std::async(std::launch::async, run_bubbles, std::cref(per_job),
-                                   options.angles[k], std::cref(run),
-                                   options.progress && jobs == 1));
-    for (std::size_t k = 0; k < running.size(); ++k) results[first + k] = running[k].get();
-  }
+  const std::vector<BubbleAngle> results = for_each_angle<BubbleAngle>(
+      bed, options, [&](const sim::Case& b, double angle, bool progress) {
+        return run_bubbles(b, angle, run, progress);
+      });
+  const int jobs = std::clamp(options.jobs, 1,
+                              static_cast<int>(std::max<std::size_t>(1, options.angles.size())));
   // Pictures, on this thread (one GL context).
   render::ViewOptions view;
   view.width = 960;
@@ -599,23 +602,12 @@ int experiment_profiles(const sim::Case& bed, const ExperimentOptions& options,
   if (heights.empty())
     for (double f : {0.25, 0.5, 0.75}) heights.push_back(f * bed.column.height);
   const auto wall0 = Clock::now();
-  std::vector<ProfilesAngle> results(options.angles.size());
-  const int jobs = std::clamp(options.jobs, 1, static_cast<int>(options.angles.size()));
-  sim::Case per_job = bed;
-  if (jobs > 1) {
-    const int threads = bed.numerics.threads > 0
-                            ? bed.numerics.threads
-                            : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    per_job.numerics.threads = std::max(1, threads / jobs);
-  }
-  for (std::size_t first = 0; first < options.angles.size(); first += jobs) {
-    std::vector<std::future<ProfilesAngle>> running;
-    for (std::size_t k = first; k < std::min(options.angles.size(), first + jobs); ++k)
-      running.push_back(std::async(std::launch::async, run_profiles, std::cref(per_job),
-                                   options.angles[k], std::cref(run), std::cref(heights),
-                                   options.progress && jobs == 1));
-    for (std::size_t k = 0; k < running.size(); ++k) results[first + k] = running[k].get();
-  }
+  const std::vector<ProfilesAngle> results = for_each_angle<ProfilesAngle>(
+      bed, options, [&](const sim::Case& b, double angle, bool progress) {
+        return run_profiles(b, angle, run, heights, progress);
+      });
+  const int jobs = std::clamp(options.jobs, 1,
+                              static_cast<int>(std::max<std::size_t>(1, options.angles.size())));
   const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
 
   const auto finite_or_null = [](double v) -> nlohmann::json {
