@@ -64,13 +64,33 @@ std::string fixed(double v, int digits) {
   return text;
 }
 
+// Angles run at once: options.jobs, at most one per angle.
+int angle_jobs(const ExperimentOptions& options) {
+  return std::clamp(options.jobs, 1,
+                    static_cast<int>(std::max<std::size_t>(1, options.angles.size())));
+}
+
+// The keys every experiment's results.json starts with.
+nlohmann::json results_envelope(const sim::Case& bed, const ExperimentOptions& options,
+                                double wall) {
+  return {{"wall_seconds", wall},
+          {"jobs", angle_jobs(options)},
+          {"quick", options.quick},
+          {"case", bed.source},
+          {"particles", bed.particles.count}};
+}
+
+// Palette index of the k-th curve of a chart: the group colours without the yellow (index 3),
+// which is hard to read on white.
+int curve_colour(int k) { return k < 3 ? k : k + 1; }
+
 // Runs `one(bed, angle, progress)` for every angle, `jobs` angles at a time (each on the case's
 // threads divided among them); results in the order of the angles.
 template <class Result, class Fn>
 std::vector<Result> for_each_angle(const sim::Case& bed, const ExperimentOptions& options, Fn one) {
   std::vector<Result> results(options.angles.size());
   if (options.angles.empty()) return results;
-  const int jobs = std::clamp(options.jobs, 1, static_cast<int>(options.angles.size()));
+  const int jobs = angle_jobs(options);
   sim::Case per_job = bed;
   if (jobs > 1) {
     const int threads = bed.numerics.threads > 0
@@ -203,8 +223,7 @@ int experiment_umf(const sim::Case& bed, const ExperimentOptions& options,
       for_each_angle<UmfAngle>(bed, options, [&](const sim::Case& b, double angle, bool progress) {
         return run_umf_sweep(b, angle, sweep, progress);
       });
-  const int jobs = std::clamp(options.jobs, 1,
-                              static_cast<int>(std::max<std::size_t>(1, options.angles.size())));
+  const int jobs = angle_jobs(options);
   const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
 
   // --- results.json ---
@@ -239,19 +258,14 @@ int experiment_umf(const sim::Case& bed, const ExperimentOptions& options,
                    {"wall_seconds", r.wall_seconds},
                    {"levels", levels}});
   }
-  nlohmann::json j = {{"umf", umf},
-                      {"wall_seconds", wall},
-                      {"jobs", jobs},
-                      {"quick", options.quick},
-                      {"sweep",
-                       {{"fluidize_velocity", sweep.fluidize_velocity},
-                        {"fluidize_time", sweep.fluidize_time},
-                        {"levels", sweep.levels},
-                        {"hold", sweep.hold},
-                        {"skip", sweep.skip},
-                        {"batches", sweep.batches}}},
-                      {"case", bed.source},
-                      {"particles", bed.particles.count}};
+  nlohmann::json j = results_envelope(bed, options, wall);
+  j["umf"] = umf;
+  j["sweep"] = nlohmann::json({{"fluidize_velocity", sweep.fluidize_velocity},
+                               {"fluidize_time", sweep.fluidize_time},
+                               {"levels", sweep.levels},
+                               {"hold", sweep.hold},
+                               {"skip", sweep.skip},
+                               {"batches", sweep.batches}});
   write_file_atomic(out_dir / "results.json", j.dump(2) + "\n");
 
   // --- Figure: dP against U, one curve per angle (paper Fig. 2) ---
@@ -266,7 +280,7 @@ int experiment_umf(const sim::Case& bed, const ExperimentOptions& options,
     char name[32];
     std::snprintf(name, sizeof name, "%g deg", r.angle_deg);
     s.label = name;
-    s.colour = colour++ == 3 ? 4 : colour - 1;  // skip the yellow of the palette
+    s.colour = curve_colour(colour++);
     for (const auto& l : r.fit.levels) {
       s.x.push_back(l.u);
       s.y.push_back(l.dp);
@@ -340,6 +354,17 @@ int experiment_umf(const sim::Case& bed, const ExperimentOptions& options,
 }
 
 // --- Bubbles ---
+
+namespace {
+
+nlohmann::json run_json(const BubbleRun& run) {
+  return {{"velocity", run.velocity},
+          {"warmup", run.warmup},
+          {"duration", run.duration},
+          {"sample_every", run.sample_every}};
+}
+
+}  // namespace
 
 BubbleRun BubbleRun::quick() {
   BubbleRun r;
@@ -483,8 +508,6 @@ int experiment_bubbles(const sim::Case& bed, const ExperimentOptions& options,
       bed, options, [&](const sim::Case& b, double angle, bool progress) {
         return run_bubbles(b, angle, run, progress);
       });
-  const int jobs = std::clamp(options.jobs, 1,
-                              static_cast<int>(std::max<std::size_t>(1, options.angles.size())));
   // Pictures, on this thread (one GL context).
   render::ViewOptions view;
   view.width = 960;
@@ -514,17 +537,9 @@ int experiment_bubbles(const sim::Case& bed, const ExperimentOptions& options,
                        {"snapshots_with_plugs", r.plugs},
                        {"snapshots_without_voids", r.none},
                        {"wall_seconds", r.wall_seconds}});
-  nlohmann::json j = {{"bubbles", bubbles},
-                      {"wall_seconds", wall},
-                      {"jobs", jobs},
-                      {"quick", options.quick},
-                      {"run",
-                       {{"velocity", run.velocity},
-                        {"warmup", run.warmup},
-                        {"duration", run.duration},
-                        {"sample_every", run.sample_every}}},
-                      {"case", bed.source},
-                      {"particles", bed.particles.count}};
+  nlohmann::json j = results_envelope(bed, options, wall);
+  j["bubbles"] = bubbles;
+  j["run"] = run_json(run);
   write_file_atomic(out_dir / "results.json", j.dump(2) + "\n");
 
   std::ostringstream md;
@@ -606,8 +621,6 @@ int experiment_profiles(const sim::Case& bed, const ExperimentOptions& options,
       bed, options, [&](const sim::Case& b, double angle, bool progress) {
         return run_profiles(b, angle, run, heights, progress);
       });
-  const int jobs = std::clamp(options.jobs, 1,
-                              static_cast<int>(std::max<std::size_t>(1, options.angles.size())));
   const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
 
   const auto finite_or_null = [](double v) -> nlohmann::json {
@@ -649,17 +662,9 @@ int experiment_profiles(const sim::Case& bed, const ExperimentOptions& options,
                         {"field", field},
                         {"wall_seconds", r.wall_seconds}});
   }
-  nlohmann::json j = {{"profiles", profiles},
-                      {"wall_seconds", wall},
-                      {"jobs", jobs},
-                      {"quick", options.quick},
-                      {"run",
-                       {{"velocity", run.velocity},
-                        {"warmup", run.warmup},
-                        {"duration", run.duration},
-                        {"sample_every", run.sample_every}}},
-                      {"case", bed.source},
-                      {"particles", bed.particles.count}};
+  nlohmann::json j = results_envelope(bed, options, wall);
+  j["profiles"] = profiles;
+  j["run"] = run_json(run);
   write_file_atomic(out_dir / "results.json", j.dump(2) + "\n");
 
   // Figures: v_z and v_y against Y, one curve per height and angle (paper Fig. 4).
@@ -676,8 +681,7 @@ int experiment_profiles(const sim::Case& bed, const ExperimentOptions& options,
         char name[48];
         std::snprintf(name, sizeof name, "%g deg, H = %.2f m", r.angle_deg, r.heights[h]);
         s.label = name;
-        s.colour = colour == 3 ? 4 : colour;
-        colour = colour == 3 ? 5 : colour + 1;
+        s.colour = curve_colour(colour++);
         for (const auto& b : r.profiles[h]) {
           const double v = vertical ? b.stats.mean_vz : b.stats.mean_vy;
           const double e = vertical ? b.stats.se_vz : b.stats.se_vy;

@@ -147,51 +147,34 @@ int main(int argc, char** argv) {
   experiment->require_subcommand(1);
   app::ExperimentOptions experiment_options;
   std::filesystem::path experiment_out = "out/umf";
-  CLI::App* experiment_umf = experiment->add_subcommand(
-      "umf", "Defluidization sweep per angle: dP against U, u_mf, eps_mf, plateau (paper Fig. 2)");
-  experiment_umf->add_option("case", case_path, "Case file (TOML): the bed")->required();
-  experiment_umf->add_option("--angles", experiment_options.angles, "Angles, degrees")
-      ->delimiter(',')
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 90.0));
-  experiment_umf->add_option("--out", experiment_out, "Output folder")->capture_default_str();
-  experiment_umf->add_option("--set", overrides, "Override a key (repeatable)");
-  experiment_umf->add_flag("--quick", experiment_options.quick,
-                           "Reduced sweep (8 levels of 0.3 s) for CI");
-  experiment_umf
-      ->add_option("--jobs", experiment_options.jobs,
-                   "Angles run at once (threads split between them)")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 64));
-  experiment_umf->add_flag("!--no-progress", experiment_options.progress, "No progress line");
-  CLI::App* experiment_profiles = experiment->add_subcommand(
-      "profiles", "Time-averaged particle velocities against Y at 3 heights (paper Figs. 4, 5)");
-  experiment_profiles->add_option("case", case_path, "Case file (TOML): the bed")->required();
-  experiment_profiles->add_option("--angles", experiment_options.angles, "Angles, degrees")
-      ->delimiter(',')
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 90.0));
-  experiment_profiles->add_option("--out", experiment_out, "Output folder")->capture_default_str();
-  experiment_profiles->add_option("--set", overrides, "Override a key (repeatable)");
-  experiment_profiles->add_flag("--quick", experiment_options.quick, "0.4 s sampled (CI)");
-  experiment_profiles->add_option("--jobs", experiment_options.jobs, "Angles run at once")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 64));
-  experiment_profiles->add_flag("!--no-progress", experiment_options.progress, "No progress line");
-  CLI::App* experiment_bubbles = experiment->add_subcommand(
-      "bubbles", "Where the voids rise at 4 m/s, and what they are (paper Fig. 3)");
-  experiment_bubbles->add_option("case", case_path, "Case file (TOML): the bed")->required();
-  experiment_bubbles->add_option("--angles", experiment_options.angles, "Angles, degrees")
-      ->delimiter(',')
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 90.0));
-  experiment_bubbles->add_option("--out", experiment_out, "Output folder")->capture_default_str();
-  experiment_bubbles->add_option("--set", overrides, "Override a key (repeatable)");
-  experiment_bubbles->add_flag("--quick", experiment_options.quick, "0.4 s sampled (CI)");
-  experiment_bubbles->add_option("--jobs", experiment_options.jobs, "Angles run at once")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 64));
-  experiment_bubbles->add_flag("!--no-progress", experiment_options.progress, "No progress line");
+  // The experiments share their options: the bed, the angles, the output folder, a quick variant
+  // for CI and the angles run at once.
+  const auto add_experiment = [&](const char* name, const char* what, const char* quick_help) {
+    CLI::App* e = experiment->add_subcommand(name, what);
+    e->add_option("case", case_path, "Case file (TOML): the bed")->required();
+    e->add_option("--angles", experiment_options.angles, "Angles, degrees")
+        ->delimiter(',')
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 90.0));
+    e->add_option("--out", experiment_out, "Output folder")->capture_default_str();
+    e->add_option("--set", overrides, "Override a key (repeatable)");
+    e->add_flag("--quick", experiment_options.quick, quick_help);
+    e->add_option("--jobs", experiment_options.jobs,
+                  "Angles run at once (threads split between them)")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 64));
+    e->add_flag("!--no-progress", experiment_options.progress, "No progress line");
+    return e;
+  };
+  CLI::App* experiment_umf = add_experiment(
+      "umf", "Defluidization sweep per angle: dP against U, u_mf, eps_mf, plateau (paper Fig. 2)",
+      "Reduced sweep (8 levels of 0.3 s) for CI");
+  CLI::App* experiment_profiles = add_experiment(
+      "profiles", "Time-averaged particle velocities against Y at 3 heights (paper Figs. 4, 5)",
+      "0.4 s sampled (CI)");
+  CLI::App* experiment_bubbles =
+      add_experiment("bubbles", "Where the voids rise at 4 m/s, and what they are (paper Fig. 3)",
+                     "0.4 s sampled (CI)");
 
   CLI11_PARSE(cli, argc, argv);
 

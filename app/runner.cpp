@@ -24,7 +24,6 @@ double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-constexpr double kMaxInletVelocity = 100;    // m/s: the case-file limit (inlet.velocity, case.cpp)
 constexpr double kDefaultFrameEvery = 0.02;  // s: frames of a recording when the case asks none
 constexpr double kRateWindow = 1.0;          // wall s over which the speeds are measured
 
@@ -257,7 +256,7 @@ void Runner::apply(Command& command, bool superseded_reset) {
       } else if (!std::isfinite(v)) {
         L.note = "set_inlet_velocity ignored: not a finite velocity";
       } else {
-        L.state.controls.inlet_velocity = std::clamp(v, 0.0, kMaxInletVelocity);
+        L.state.controls.inlet_velocity = std::clamp(v, 0.0, sim::kMaxInletVelocity);
         L.state.inlet.schedule.clear();  // the user's U replaces the case's U(t)
         if (L.state.controls.inlet_velocity != v)
           L.note = "set_inlet_velocity " + number(v) + " clamped to " +

@@ -40,7 +40,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <set>
 #include <stdexcept>
 
 namespace render {
@@ -210,6 +209,9 @@ struct Scene::Impl {
   vtkNew<vtkScalarBarActor> eps_bar;
   vtkNew<vtkScalarBarActor> velocity_bar;
   vtkNew<vtkLegendBoxActor> legend;
+  vtkNew<vtkSphereSource> legend_dot;       // the legend's symbol
+  std::vector<std::int32_t> groups_seen;    // distinct groups of the snapshot being drawn
+  std::vector<std::int32_t> legend_groups;  // those the legend shows
   vtkSmartPointer<vtkLookupTable> velocity_table;
 
   // Geometry of the last frame.
@@ -290,6 +292,8 @@ struct Scene::Impl {
     legend->SetPosition(0.88, 0.05);
     legend->SetPosition2(0.11, 0.15);
     legend->BorderOff();
+    legend_dot->SetThetaResolution(16);
+    legend_dot->Update();
 
     vtkNew<vtkArrowSource> arrow;
     arrow->SetShaftRadius(0.04);
@@ -359,6 +363,7 @@ struct Scene::Impl {
   }
 
   void update_particles(const sim::Snapshot& s) {
+    groups_seen.clear();
     const auto n = static_cast<vtkIdType>(s.size());
     points->SetDataTypeToFloat();
     points->SetNumberOfPoints(n);
@@ -415,20 +420,22 @@ struct Scene::Impl {
     legend->SetVisibility(options.caption && options.colour_by == ColourBy::group);
     velocity_bar->SetVisibility(options.caption && options.colour_by != ColourBy::group);
     if (options.colour_by == ColourBy::group) {
-      const std::set<std::int32_t> groups(s.group.begin(), s.group.end());
-      const int shown = static_cast<int>(std::min<std::size_t>(groups.size(), 8));
-      legend->SetNumberOfEntries(shown);
-      vtkNew<vtkSphereSource> dot;
-      dot->SetThetaResolution(16);
-      dot->Update();
-      int e = 0;
-      for (std::int32_t g : groups) {
-        if (e >= shown) break;
-        const Rgb c = group_colour(g);
-        double colour[3] = {c[0], c[1], c[2]};
-        legend->SetEntry(e++, dot->GetOutput(), ("group " + std::to_string(g)).c_str(), colour);
+      // The distinct groups, from the colouring loop above; the legend is rebuilt only when they
+      // change (not every frame).
+      std::sort(groups_seen.begin(), groups_seen.end());
+      if (groups_seen != legend_groups) {
+        legend_groups = groups_seen;
+        const int shown = static_cast<int>(std::min<std::size_t>(legend_groups.size(), 8));
+        legend->SetNumberOfEntries(shown);
+        for (int e = 0; e < shown; ++e) {
+          const std::int32_t g = legend_groups[static_cast<std::size_t>(e)];
+          const Rgb c = group_colour(g);
+          double colour[3] = {c[0], c[1], c[2]};
+          legend->SetEntry(e, legend_dot->GetOutput(), ("group " + std::to_string(g)).c_str(),
+                           colour);
+        }
+        legend->SetPosition2(0.11, 0.04 * shown + 0.02);
       }
-      legend->SetPosition2(0.11, 0.04 * shown + 0.02);
     } else {
       velocity_table =
           options.colour_by == ColourBy::speed ? sequential_table(0, top) : diverging_table(top);

@@ -40,7 +40,6 @@ constexpr double kResolvedStepsPerContact = 20;  // "resolved": dt = t_c / 20
 constexpr std::int64_t kMaxParticles = 5'000'000;
 constexpr std::size_t kHintDistance = 3;     // largest edit distance for a "did you mean" hint
 constexpr std::int64_t kMaxGasCells = 2000;  // most gas cells along one direction
-constexpr double kMaxInletVelocity = 100;    // m/s
 constexpr double kEpsMf = 0.45;              // void fraction at minimum fluidization (model.md 6)
 
 constexpr std::int64_t kMinPixels = 16, kMaxPixels = 7680;  // output.resolution, each way

@@ -11,7 +11,8 @@
 
 namespace sim {
 
-inline constexpr double kGravity = 9.81;  // g0, m/s^2
+inline constexpr double kGravity = 9.81;          // g0, m/s^2
+inline constexpr double kMaxInletVelocity = 100;  // m/s, the largest inlet velocity a case accepts
 
 // --- Sections of a case file ---
 

@@ -89,42 +89,25 @@ if(TARGET fluidbed)
   set_tests_properties(cli.render_from_vtk PROPERTIES FIXTURES_SETUP tiny_rerender)
   set_tests_properties(cli.render_from_vtk_outputs PROPERTIES FIXTURES_REQUIRED
                        "tiny_frames;tiny_rerender")
-  # The u_mf experiment end to end on the quick bed (issue 6): files, finite numbers, u_mf(0 deg)
-  # within 20% of Ergun with the run's own eps_mf.
-  set(umf_out ${CMAKE_CURRENT_BINARY_DIR}/umf_quick)
-  add_test(NAME cli.experiment_umf_quick
-           COMMAND fluidbed experiment umf ${PROJECT_SOURCE_DIR}/cases/umf_quick/case.toml --quick
-                   --angles 0 --out ${umf_out} --no-progress)
-  add_test(NAME cli.experiment_umf_quick_results
-           COMMAND ${CMAKE_COMMAND} -DOUT=${umf_out}
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_umf_quick.cmake)
-  set_tests_properties(cli.experiment_umf_quick PROPERTIES FIXTURES_SETUP umf_quick
-                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
-  set_tests_properties(cli.experiment_umf_quick_results PROPERTIES FIXTURES_REQUIRED umf_quick)
-
-  set(bubbles_out ${CMAKE_CURRENT_BINARY_DIR}/bubbles_quick)
-  add_test(NAME cli.experiment_bubbles_quick
-           COMMAND fluidbed experiment bubbles ${PROJECT_SOURCE_DIR}/cases/umf_quick/case.toml
-                   --quick --angles 30 --out ${bubbles_out} --no-progress)
-  add_test(NAME cli.experiment_bubbles_quick_results
-           COMMAND ${CMAKE_COMMAND} -DOUT=${bubbles_out}
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_bubbles_quick.cmake)
-  set_tests_properties(cli.experiment_bubbles_quick PROPERTIES FIXTURES_SETUP bubbles_quick
-                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
-  set_tests_properties(cli.experiment_bubbles_quick_results PROPERTIES
-                       FIXTURES_REQUIRED bubbles_quick)
-
-  set(profiles_out ${CMAKE_CURRENT_BINARY_DIR}/profiles_quick)
-  add_test(NAME cli.experiment_profiles_quick
-           COMMAND fluidbed experiment profiles ${PROJECT_SOURCE_DIR}/cases/umf_quick/case.toml
-                   --quick --angles 30 --out ${profiles_out} --no-progress)
-  add_test(NAME cli.experiment_profiles_quick_results
-           COMMAND ${CMAKE_COMMAND} -DOUT=${profiles_out}
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_profiles_quick.cmake)
-  set_tests_properties(cli.experiment_profiles_quick PROPERTIES FIXTURES_SETUP profiles_quick
-                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
-  set_tests_properties(cli.experiment_profiles_quick_results PROPERTIES
-                       FIXTURES_REQUIRED profiles_quick)
+  # The experiments end to end on the quick bed (issue 6): `fluidbed experiment NAME --quick`, then
+  # tests/cases/check_NAME_quick.cmake on its output. u_mf: files, finite numbers, u_mf(0 deg)
+  # within 20% of Ergun with the run's own eps_mf; bubbles: voids on the upper-wall side at 30 deg;
+  # profiles: every bin of the lowest slab filled.
+  foreach(exp_angles IN ITEMS "umf;0" "bubbles;30" "profiles;30")
+    list(GET exp_angles 0 exp)
+    list(GET exp_angles 1 angles)
+    set(exp_out ${CMAKE_CURRENT_BINARY_DIR}/${exp}_quick)
+    add_test(NAME cli.experiment_${exp}_quick
+             COMMAND fluidbed experiment ${exp} ${PROJECT_SOURCE_DIR}/cases/umf_quick/case.toml
+                     --quick --angles ${angles} --out ${exp_out} --no-progress)
+    add_test(NAME cli.experiment_${exp}_quick_results
+             COMMAND ${CMAKE_COMMAND} -DOUT=${exp_out}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_${exp}_quick.cmake)
+    set_tests_properties(cli.experiment_${exp}_quick PROPERTIES FIXTURES_SETUP ${exp}_quick
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    set_tests_properties(cli.experiment_${exp}_quick_results PROPERTIES
+                         FIXTURES_REQUIRED ${exp}_quick)
+  endforeach()
 
   # The interactive app: without a display it says what to do; under Xvfb it runs a script.
   add_test(NAME cli.ui_without_display_names_xvfb
