@@ -54,15 +54,20 @@ struct UmfAngle {
 UmfAngle run_umf_sweep(const sim::Case& bed, double angle_deg, const UmfSweep& sweep,
                        bool progress);
 
-// --- Bubbles (paper Fig. 3): where the voids rise, and what they are ---
+// --- Runs at the bubbling velocity: bubbles, profiles, fractional fluidization, mixing ---
 
-struct BubbleRun {
+// One run per pouring (seed) and angle: pour and settle in the tilted column, switch the gas on at
+// `velocity`, sample every `sample_every` s. The mixing indices are sampled from the moment the
+// gas goes on; the time averages (voids, velocity profiles, gas velocity) start after `warmup`.
+struct FluidizedRun {
   double velocity = 4.0;       // m/s (the paper's bubbling velocity)
-  double warmup = 0.5;         // s after the gas goes on, not averaged
-  double duration = 2.0;       // s averaged after that
+  double warmup = 0.5;         // s after the gas goes on, not time-averaged
+  double duration = 2.5;       // s time-averaged after that
   double sample_every = 0.02;  // s between the snapshots fed to the averages
-  int pictures = 4;            // snapshots drawn, evenly over the averaged time
-  static BubbleRun quick();
+  int pictures = 4;            // snapshots drawn (first seed), evenly over the averaged time
+  int seeds = 1;               // pourings per angle: particles.seed, seed + 1, ...
+  static FluidizedRun quick();
+  double total() const { return warmup + duration; }
 };
 
 // What the voids of one snapshot look like: connected regions of cells with eps >= 0.8 below the
@@ -72,39 +77,57 @@ enum class VoidKind { none, bubbles, slug, plug };
 VoidKind classify_voids(const sim::GasField& gas, double bed_height, double angle_deg, double width,
                         double bubble_eps = 0.8);
 
-struct BubbleAngle {
-  double angle_deg = 0;
-  sim::WallSideVoidage side;  // upper- against lower-wall half of the bed
-  int snapshots = 0;
-  int none = 0, bubbles = 0, slugs = 0, plugs = 0;  // snapshots of each kind
-  std::vector<std::shared_ptr<const sim::Snapshot>> pictures;
-  double wall_seconds = 0;
+// DM (seed Eq. 15, boxes A-D of sim::default_sampling_boxes) and the Lacey index against time
+// since the gas went on, for one pouring.
+struct MixingSeries {
+  std::uint64_t seed = 0;
+  double settled_height = 0;  // m, the reference height of the sampling boxes
+  std::vector<double> t, dm, dm_random, lacey;
+  double lacey_particles_per_cell = 0;               // n of the Lacey cells, time-averaged
+  double dm_plateau = 0, lacey_plateau = 0;          // means over the second half of the run
+  double dm_third_quarter = 0, dm_last_quarter = 0;  // means over its third and fourth quarters
 };
 
-BubbleAngle run_bubbles(const sim::Case& bed, double angle_deg, const BubbleRun& run,
-                        bool progress);
+// The Lacey cells: 5 x 20 over the column's Y-Z plane (as the UI's live plot).
+inline constexpr int kLaceyCellsY = 5, kLaceyCellsZ = 20;
 
-// --- Particle velocity profiles (paper Figs. 4, 5) ---
-
-struct ProfilesAngle {
+struct FluidizedAngle {
   double angle_deg = 0;
+  int seeds = 0;
+  // Where the voids rise (paper Fig. 3), all seeds pooled.
+  sim::WallSideVoidage side;                        // upper- against lower-wall half of the bed
+  int snapshots = 0;                                // snapshots averaged
+  int none = 0, bubbles = 0, slugs = 0, plugs = 0;  // of which each kind
+  std::vector<std::shared_ptr<const sim::Snapshot>> pictures;
+  // Particle velocity profiles (Fig. 4) and field (Fig. 5), all seeds pooled.
   std::vector<double> heights;                         // column Z of the slabs, m
   std::vector<std::vector<sim::ProfileBin>> profiles;  // per height: v_y, v_z against Y
   std::vector<sim::FieldCell> field;                   // the time-averaged velocity field
   int field_ny = 0, field_nz = 0;
-  std::int64_t snapshots = 0;
+  // The naturally vertical superficial gas velocity against Y (Fig. 6), averaged over
+  // z in [gas_z_lo, gas_z_hi] (0.25-0.75 of the first pouring's settled height), all seeds.
+  std::vector<double> gas_y, gas_u, gas_u_se;
+  double gas_z_lo = 0, gas_z_hi = 0, width = 0;
+  // Mixing (Fig. 9), one series per seed.
+  std::vector<MixingSeries> mixing;
   double wall_seconds = 0;
 };
 
-// Heights as in the paper (0.09, 0.49, 0.69 m), slabs of +-1.5 particle diameters, 15 bins.
-ProfilesAngle run_profiles(const sim::Case& bed, double angle_deg, const BubbleRun& run,
-                           const std::vector<double>& heights, bool progress);
+// The paper's heights (0.09, 0.49, 0.69 m) where the column reaches them, else 1/4, 1/2, 3/4 of
+// the column.
+std::vector<double> profile_heights(const sim::Case& bed);
+
+// Slabs of +-1.5 particle diameters, 15 bins; field cells of 10 x 20 mm.
+FluidizedAngle run_fluidized(const sim::Case& bed, double angle_deg, const FluidizedRun& run,
+                             const std::vector<double>& heights, bool progress);
 
 struct ExperimentOptions {
   std::vector<double> angles = {0, 10, 20, 30};
   bool quick = false;
   bool progress = true;
-  int jobs = 1;  // angles run at once (each on numerics.threads / jobs threads)
+  int jobs = 0;    // angles run at once (each on numerics.threads / jobs threads); 0 = one per core
+  int seeds = 0;   // pourings per angle for the runs at 4 m/s; 0 = the experiment's default
+  double umf = 0;  // u_mf of the vertical bed for the fluidized fraction, m/s; 0 = Ergun (0.45)
 };
 
 // Writes DIR/results.json ("umf": [...], "wall_seconds"), DIR/report.md and DIR/dp_vs_u.png.
@@ -115,6 +138,21 @@ int experiment_umf(const sim::Case& bed, const ExperimentOptions& options,
 // count}]}], "field"), DIR/report.md, DIR/profile_vz.png and DIR/profile_vy.png.
 int experiment_profiles(const sim::Case& bed, const ExperimentOptions& options,
                         const std::filesystem::path& out_dir);
+
+// Writes DIR/results.json ("fluidized_fraction": [{angle_deg, fraction, ...}], "gas_profiles"),
+// DIR/report.md, DIR/gas_vz_vs_y.png (Fig. 6) and DIR/fraction_vs_angle.png (Fig. 7).
+int experiment_fraction(const sim::Case& bed, const ExperimentOptions& options,
+                        const std::filesystem::path& out_dir);
+
+// Writes DIR/results.json ("mixing": [{angle_deg, dm_plateau, dm_spread, lacey_plateau, ...}],
+// "mixing_series"), DIR/report.md, DIR/dm_vs_t.png and DIR/lacey_vs_t.png (Fig. 9).
+int experiment_mixing(const sim::Case& bed, const ExperimentOptions& options,
+                      const std::filesystem::path& out_dir);
+
+// Every experiment above on one bed, one results.json ("umf", "mixing", "fluidized_fraction",
+// "bubbles", "profiles", "wall_seconds", ...) and one report.md set beside the paper's numbers.
+int reproduce(const sim::Case& bed, const ExperimentOptions& options,
+              const std::filesystem::path& out_dir);
 
 // Writes DIR/results.json ("bubbles": [{angle_deg, upper_to_lower_voidage_ratio, ...}]),
 // DIR/report.md and DIR/bubbles_<angle>deg_<k>.png (particles beside the void fraction).

@@ -160,21 +160,64 @@ int main(int argc, char** argv) {
     e->add_option("--set", overrides, "Override a key (repeatable)");
     e->add_flag("--quick", experiment_options.quick, quick_help);
     e->add_option("--jobs", experiment_options.jobs,
-                  "Angles run at once (threads split between them)")
-        ->capture_default_str()
+                  "Angles run at once, threads split between them (default: one per core)")
         ->check(CLI::Range(1, 64));
     e->add_flag("!--no-progress", experiment_options.progress, "No progress line");
     return e;
+  };
+  // Options of the runs at the bubbling velocity.
+  const auto add_seeds = [&](CLI::App* e, const char* what) {
+    e->add_option("--seeds", experiment_options.seeds, what)->check(CLI::Range(1, 100));
+  };
+  const auto add_umf = [&](CLI::App* e) {
+    e->add_option("--umf", experiment_options.umf,
+                  "u_mf of the vertical bed for the fluidized fraction, m/s (default: Ergun with "
+                  "eps_mf 0.45; reproduce: the measured one)")
+        ->check(CLI::Range(0.001, 100.0));
   };
   CLI::App* experiment_umf = add_experiment(
       "umf", "Defluidization sweep per angle: dP against U, u_mf, eps_mf, plateau (paper Fig. 2)",
       "Reduced sweep (8 levels of 0.3 s) for CI");
   CLI::App* experiment_profiles = add_experiment(
       "profiles", "Time-averaged particle velocities against Y at 3 heights (paper Figs. 4, 5)",
-      "0.4 s sampled (CI)");
+      "1.3 s sampled (CI)");
   CLI::App* experiment_bubbles =
       add_experiment("bubbles", "Where the voids rise at 4 m/s, and what they are (paper Fig. 3)",
-                     "0.4 s sampled (CI)");
+                     "1.3 s sampled (CI)");
+  CLI::App* experiment_fraction = add_experiment(
+      "fraction", "Vertical gas velocity across the bed and the fluidized fraction (Figs. 6, 7)",
+      "1.3 s sampled (CI)");
+  add_umf(experiment_fraction);
+  CLI::App* experiment_mixing = add_experiment(
+      "mixing", "DM (seed Eq. 15) and Lacey index against time, several pourings (Fig. 9)",
+      "1.5 s of gas, 2 pourings (CI)");
+  add_seeds(experiment_mixing, "Pourings per angle (default 3; --quick 2)");
+  for (CLI::App* e : {experiment_bubbles, experiment_profiles, experiment_fraction})
+    add_seeds(e, "Pourings per angle, pooled (default 1)");
+
+  // fluidbed reproduce: every experiment on one bed, one report.
+  CLI::App* reproduce = cli.add_subcommand(
+      "reproduce", "Every result of the seed paper on one bed: DIR/report.md + results.json");
+  std::string reproduce_case;
+  std::filesystem::path reproduce_out = "out/reproduce";
+  reproduce->add_option("case", reproduce_case,
+                        "Case file (default cases/default/case.toml; --quick: "
+                        "cases/umf_quick/case.toml)");
+  reproduce->add_option("--out", reproduce_out, "Output folder")->capture_default_str();
+  reproduce->add_option("--angles", experiment_options.angles, "Angles, degrees")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 90.0));
+  reproduce->add_option("--set", overrides, "Override a key (repeatable)");
+  reproduce->add_flag("--quick", experiment_options.quick,
+                      "Reduced: the 2,000-particle bed, 8 u_mf levels of 0.3 s, 1.5 s at 4 m/s, "
+                      "2 pourings (CI)");
+  reproduce
+      ->add_option("--jobs", experiment_options.jobs, "Angles run at once (default: one per core)")
+      ->check(CLI::Range(1, 64));
+  add_seeds(reproduce, "Pourings per angle for mixing (default 3; --quick 2)");
+  add_umf(reproduce);
+  reproduce->add_flag("!--no-progress", experiment_options.progress, "No progress line");
 
   CLI11_PARSE(cli, argc, argv);
 
@@ -221,6 +264,10 @@ int main(int argc, char** argv) {
     }
   }
 
+  if (reproduce->parsed())
+    case_path = !reproduce_case.empty()    ? reproduce_case
+                : experiment_options.quick ? "cases/umf_quick/case.toml"
+                                           : "cases/default/case.toml";
   bool ok = false;
   const sim::Case setup = load_or_report(case_path, overrides, ok);
   if (!ok) return 2;
@@ -242,6 +289,11 @@ int main(int argc, char** argv) {
       return app::experiment_profiles(setup, experiment_options, experiment_out);
     if (experiment_bubbles->parsed())
       return app::experiment_bubbles(setup, experiment_options, experiment_out);
+    if (experiment_fraction->parsed())
+      return app::experiment_fraction(setup, experiment_options, experiment_out);
+    if (experiment_mixing->parsed())
+      return app::experiment_mixing(setup, experiment_options, experiment_out);
+    if (reproduce->parsed()) return app::reproduce(setup, experiment_options, reproduce_out);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

@@ -97,6 +97,19 @@ void write_chart(const Chart& chart, const std::filesystem::path& png, Backend b
       y_hi = std::max(y_hi, s.y[i] + e);
     }
     tables.push_back(table_of(s.x, s.y));
+    if (s.segments) {
+      if (s.x.size() % 2 != 0)
+        throw std::invalid_argument("chart '" + chart.title + "', series '" + s.label +
+                                    "': segments need an even number of points");
+      auto* segments = vtkPlotLine::SafeDownCast(xy->AddPlot(vtkChart::LINE));
+      segments->SetInputData(tables.back(), 0, 1);
+      segments->SetPolyLine(false);
+      segments->SetMarkerStyle(vtkPlotPoints::NONE);
+      segments->SetLabel(s.label);
+      segments->SetLegendVisibility(!s.label.empty());
+      colour_plot(segments, s.colour, 1.5f);
+      continue;
+    }
     if (s.line) {
       vtkPlot* line = xy->AddPlot(vtkChart::LINE);
       line->SetInputData(tables.back(), 0, 1);

@@ -17,6 +17,7 @@ struct Series {
   bool points = true;           // markers at the data
   bool line = true;             // lines between them
   int colour = 0;               // index into the group palette (palette.h)
+  bool segments = false;        // x, y hold point pairs: disjoint segments (arrows), no markers
 };
 
 struct Chart {

@@ -91,9 +91,9 @@ if(TARGET fluidbed)
                        "tiny_frames;tiny_rerender")
   # The experiments end to end on the quick bed (issue 6): `fluidbed experiment NAME --quick`, then
   # tests/cases/check_NAME_quick.cmake on its output. u_mf: files, finite numbers, u_mf(0 deg)
-  # within 20% of Ergun with the run's own eps_mf; bubbles: voids on the upper-wall side at 30 deg;
-  # profiles: every bin of the lowest slab filled.
-  foreach(exp_angles IN ITEMS "umf;0" "bubbles;30" "profiles;30")
+  # within 20% of Ergun with the run's own eps_mf; mixing: two pourings that start segregated and
+  # mix. Bubbles, profiles and fraction run the same code as `reproduce` (below).
+  foreach(exp_angles IN ITEMS "umf;0" "mixing;10")
     list(GET exp_angles 0 exp)
     list(GET exp_angles 1 angles)
     set(exp_out ${CMAKE_CURRENT_BINARY_DIR}/${exp}_quick)
@@ -108,6 +108,18 @@ if(TARGET fluidbed)
     set_tests_properties(cli.experiment_${exp}_quick_results PROPERTIES
                          FIXTURES_REQUIRED ${exp}_quick)
   endforeach()
+
+  # `fluidbed reproduce --quick` end to end: every file, finite numbers, u_mf(0 deg) within 20% of
+  # Ergun, voids on the upper-wall side and a smaller fluidized fraction at 30 deg, DM rising.
+  add_test(NAME cli.reproduce_quick
+           COMMAND fluidbed reproduce ${PROJECT_SOURCE_DIR}/cases/umf_quick/case.toml --quick
+                   --angles 0,30 --out ${CMAKE_CURRENT_BINARY_DIR}/reproduce_quick --no-progress)
+  add_test(NAME cli.reproduce_quick_results
+           COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reproduce_quick
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_reproduce_quick.cmake)
+  set_tests_properties(cli.reproduce_quick PROPERTIES FIXTURES_SETUP reproduce_quick
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  set_tests_properties(cli.reproduce_quick_results PROPERTIES FIXTURES_REQUIRED reproduce_quick)
 
   # The interactive app: without a display it says what to do; under Xvfb it runs a script.
   add_test(NAME cli.ui_without_display_names_xvfb

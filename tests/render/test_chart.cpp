@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 
@@ -44,6 +46,51 @@ TEST(Chart, DrawsEverySeriesInItsColour) {
   EXPECT_EQ(im.height, 300);
   EXPECT_GT(pixels_of(im, 0), 100u);  // a 2-pixel line across most of the plot
   EXPECT_GT(pixels_of(im, 4), 100u);
+  if (std::getenv("FLUIDBED_KEEP_CHART") == nullptr) fs::remove(png);
+}
+
+// Arrows of a velocity field: each pair of points one segment, nothing drawn between the pairs.
+TEST(Chart, SegmentsJoinOnlyTheirPairs) {
+  const fs::path png = fs::temp_directory_path() / "fluidbed_chart_segments.png";
+  render::Chart chart;
+  chart.width = 400;
+  chart.height = 300;
+  render::Series arrows;
+  arrows.segments = true;
+  arrows.colour = 4;
+  arrows.x = {0, 1, 3, 4};  // two horizontal strokes with a gap between x = 1 and 3
+  arrows.y = {1, 1, 1, 1};
+  render::Series frame{"frame", {0, 4}, {0, 2}, {}, true, false, 0};
+  chart.series = {frame, arrows};
+  render::write_chart(chart, png);
+  const render::Image im = render::read_png(png);
+  // The row holding most pixels of colour 4, then its runs: two strokes, a gap between them.
+  const render::Rgb c = render::group_colour(4);
+  const auto is_arrow = [&](int x, int y) {
+    const std::uint8_t* p = &im.rgba[4 * (static_cast<std::size_t>(y) * im.width + x)];
+    bool near = true;
+    for (int k = 0; k < 3; ++k) near = near && std::abs(p[k] - c[k] * 255.0f) < 40;
+    return near;
+  };
+  int row = 0, best = 0;
+  for (int y = 0; y < im.height; ++y) {
+    int n = 0;
+    for (int x = 0; x < im.width; ++x) n += is_arrow(x, y) ? 1 : 0;
+    if (n > best) best = n, row = y;
+  }
+  ASSERT_GT(best, 60);
+  int first = -1, last = -1, widest_gap = 0;
+  for (int x = 0; x < im.width; ++x) {
+    if (!is_arrow(x, row)) continue;
+    if (first < 0) first = x;
+    if (last >= 0) widest_gap = std::max(widest_gap, x - last);
+    last = x;
+  }
+  EXPECT_GT(last - first, 200);  // from x = 0 to 4: most of the plot's width
+  EXPECT_GT(widest_gap, 40) << "the pairs were joined";
+  chart.series[1].x.pop_back();
+  chart.series[1].y.pop_back();
+  EXPECT_THROW(render::write_chart(chart, png), std::invalid_argument);
   if (std::getenv("FLUIDBED_KEEP_CHART") == nullptr) fs::remove(png);
 }
 
