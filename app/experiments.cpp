@@ -120,6 +120,16 @@ std::vector<Result> for_each_angle(const sim::Case& bed, const ExperimentOptions
 
 }  // namespace
 
+UmfSweep UmfSweep::of(const sim::ExperimentConfig& e) {
+  UmfSweep s;
+  s.fluidize_velocity = e.fluidize_velocity;
+  s.fluidize_time = e.fluidize_time;
+  s.levels = e.umf_levels;
+  s.hold = e.umf_hold;
+  s.skip = e.umf_skip;
+  return s;
+}
+
 UmfSweep UmfSweep::quick() {
   UmfSweep s;
   s.fluidize_time = 0.4;
@@ -405,10 +415,31 @@ void finish_report(Report& r, const sim::Case& bed, const ExperimentOptions& opt
 
 }  // namespace
 
+namespace {
+
+// The run of the case's [experiment] section (or the quick one), with `seeds` pourings unless the
+// command line gave a number.
+FluidizedRun fluidized_run(const sim::Case& bed, const ExperimentOptions& options, int seeds) {
+  FluidizedRun run = options.quick ? FluidizedRun::quick(bed.experiment.velocity)
+                                   : FluidizedRun::of(bed.experiment);
+  run.seeds = options.seeds > 0 ? options.seeds : seeds;
+  return run;
+}
+
+UmfSweep umf_sweep(const sim::Case& bed, const ExperimentOptions& options) {
+  return options.quick ? UmfSweep::quick() : UmfSweep::of(bed.experiment);
+}
+
+int mixing_seeds(const sim::Case& bed, const ExperimentOptions& options) {
+  return options.quick ? 2 : bed.experiment.seeds;
+}
+
+}  // namespace
+
 int experiment_umf(const sim::Case& bed, const ExperimentOptions& options,
                    const std::filesystem::path& out_dir) {
   std::filesystem::create_directories(out_dir);
-  const UmfSweep sweep = options.quick ? UmfSweep::quick() : UmfSweep{};
+  const UmfSweep sweep = umf_sweep(bed, options);
   const auto wall0 = Clock::now();
   const std::vector<UmfAngle> results =
       for_each_angle<UmfAngle>(bed, options, [&](const sim::Case& b, double angle, bool progress) {
@@ -428,8 +459,18 @@ int experiment_umf(const sim::Case& bed, const ExperimentOptions& options,
 
 // --- Runs at the bubbling velocity ---
 
-FluidizedRun FluidizedRun::quick() {
+FluidizedRun FluidizedRun::of(const sim::ExperimentConfig& e) {
   FluidizedRun r;
+  r.velocity = e.velocity;
+  r.warmup = e.warmup;
+  r.duration = e.duration;
+  r.sample_every = e.sample_every;
+  return r;
+}
+
+FluidizedRun FluidizedRun::quick(double velocity) {
+  FluidizedRun r;
+  r.velocity = velocity;
   r.warmup = 0.2;
   r.duration = 1.3;
   r.pictures = 2;
@@ -1106,12 +1147,6 @@ std::vector<FluidizedAngle> run_all_fluidized(const sim::Case& bed,
                                         });
 }
 
-FluidizedRun fluidized_run(const ExperimentOptions& options, int default_seeds) {
-  FluidizedRun run = options.quick ? FluidizedRun::quick() : FluidizedRun{};
-  run.seeds = options.seeds > 0 ? options.seeds : default_seeds;
-  return run;
-}
-
 // u_mf of the vertical bed for the fluidized fraction: given, else Ergun with eps_mf = 0.45.
 std::pair<double, std::string> fraction_threshold(const sim::Case& bed,
                                                   const ExperimentOptions& options) {
@@ -1127,7 +1162,7 @@ std::pair<double, std::string> fraction_threshold(const sim::Case& bed,
 int experiment_bubbles(const sim::Case& bed, const ExperimentOptions& options,
                        const std::filesystem::path& out_dir) {
   std::filesystem::create_directories(out_dir);
-  const FluidizedRun run = fluidized_run(options, 1);
+  const FluidizedRun run = fluidized_run(bed, options, 1);
   const auto wall0 = Clock::now();
   const auto results = run_all_fluidized(bed, options, run);
   Report r;
@@ -1151,7 +1186,7 @@ int experiment_bubbles(const sim::Case& bed, const ExperimentOptions& options,
 int experiment_profiles(const sim::Case& bed, const ExperimentOptions& options,
                         const std::filesystem::path& out_dir) {
   std::filesystem::create_directories(out_dir);
-  const FluidizedRun run = fluidized_run(options, 1);
+  const FluidizedRun run = fluidized_run(bed, options, 1);
   const auto wall0 = Clock::now();
   const auto results = run_all_fluidized(bed, options, run);
   Report r;
@@ -1172,7 +1207,7 @@ int experiment_profiles(const sim::Case& bed, const ExperimentOptions& options,
 int experiment_fraction(const sim::Case& bed, const ExperimentOptions& options,
                         const std::filesystem::path& out_dir) {
   std::filesystem::create_directories(out_dir);
-  const FluidizedRun run = fluidized_run(options, 1);
+  const FluidizedRun run = fluidized_run(bed, options, 1);
   const auto [umf0, source] = fraction_threshold(bed, options);
   const auto wall0 = Clock::now();
   const auto results = run_all_fluidized(bed, options, run);
@@ -1195,7 +1230,7 @@ int experiment_fraction(const sim::Case& bed, const ExperimentOptions& options,
 int experiment_mixing(const sim::Case& bed, const ExperimentOptions& options,
                       const std::filesystem::path& out_dir) {
   std::filesystem::create_directories(out_dir);
-  const FluidizedRun run = fluidized_run(options, options.quick ? 2 : 3);
+  const FluidizedRun run = fluidized_run(bed, options, mixing_seeds(bed, options));
   const auto wall0 = Clock::now();
   const auto results = run_all_fluidized(bed, options, run);
   Report r;
@@ -1220,8 +1255,8 @@ int reproduce(const sim::Case& bed, const ExperimentOptions& options,
               const std::filesystem::path& out_dir) {
   std::filesystem::create_directories(out_dir);
   const auto wall0 = Clock::now();
-  const UmfSweep sweep = options.quick ? UmfSweep::quick() : UmfSweep{};
-  const FluidizedRun run = fluidized_run(options, options.quick ? 2 : 3);
+  const UmfSweep sweep = umf_sweep(bed, options);
+  const FluidizedRun run = fluidized_run(bed, options, mixing_seeds(bed, options));
   std::fprintf(stderr, "reproduce: u_mf sweeps at %zu angle(s)\n", options.angles.size());
   const std::vector<UmfAngle> umf =
       for_each_angle<UmfAngle>(bed, options, [&](const sim::Case& b, double angle, bool progress) {

@@ -25,6 +25,8 @@ struct UmfSweep {
   int batches = 8;    // batch means of the averaged part: the standard error of dP
   // The reduced sweep for CI (`--quick`): fewer levels, shorter holds.
   static UmfSweep quick();
+  // The sweep a case's [experiment] section describes.
+  static UmfSweep of(const sim::ExperimentConfig& experiment);
 };
 
 struct UmfLevel {
@@ -66,7 +68,8 @@ struct FluidizedRun {
   double sample_every = 0.02;  // s between the snapshots fed to the averages
   int pictures = 4;            // snapshots drawn (first seed), evenly over the averaged time
   int seeds = 1;               // pourings per angle: particles.seed, seed + 1, ...
-  static FluidizedRun quick();
+  static FluidizedRun quick(double velocity = 4.0);  // 0.2 s + 1.3 s, 2 pictures (CI)
+  static FluidizedRun of(const sim::ExperimentConfig& experiment);  // seeds = 1
   double total() const { return warmup + duration; }
 };
 
@@ -121,8 +124,9 @@ std::vector<double> profile_heights(const sim::Case& bed);
 FluidizedAngle run_fluidized(const sim::Case& bed, double angle_deg, const FluidizedRun& run,
                              const std::vector<double>& heights, bool progress);
 
+// What the command line sets; the rest comes from the case's [experiment] section.
 struct ExperimentOptions {
-  std::vector<double> angles = {0, 10, 20, 30};
+  std::vector<double> angles = {0, 10, 20, 30};  // the command line's, else experiment.angles
   bool quick = false;
   bool progress = true;
   int jobs = 0;    // angles run at once (each on numerics.threads / jobs threads); 0 = one per core

@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -147,15 +148,16 @@ int main(int argc, char** argv) {
   experiment->require_subcommand(1);
   app::ExperimentOptions experiment_options;
   std::filesystem::path experiment_out = "out/umf";
+  std::vector<CLI::Option*> angle_options;  // --angles of each experiment
   // The experiments share their options: the bed, the angles, the output folder, a quick variant
   // for CI and the angles run at once.
   const auto add_experiment = [&](const char* name, const char* what, const char* quick_help) {
     CLI::App* e = experiment->add_subcommand(name, what);
     e->add_option("case", case_path, "Case file (TOML): the bed")->required();
-    e->add_option("--angles", experiment_options.angles, "Angles, degrees")
-        ->delimiter(',')
-        ->capture_default_str()
-        ->check(CLI::Range(0.0, 90.0));
+    angle_options.push_back(e->add_option("--angles", experiment_options.angles,
+                                          "Angles, degrees (default: the case's experiment.angles)")
+                                ->delimiter(',')
+                                ->check(CLI::Range(0.0, 90.0)));
     e->add_option("--out", experiment_out, "Output folder")->capture_default_str();
     e->add_option("--set", overrides, "Override a key (repeatable)");
     e->add_flag("--quick", experiment_options.quick, quick_help);
@@ -191,7 +193,7 @@ int main(int argc, char** argv) {
   CLI::App* experiment_mixing = add_experiment(
       "mixing", "DM (seed Eq. 15) and Lacey index against time, several pourings (Fig. 9)",
       "1.5 s of gas, 2 pourings (CI)");
-  add_seeds(experiment_mixing, "Pourings per angle (default 3; --quick 2)");
+  add_seeds(experiment_mixing, "Pourings per angle (default experiment.seeds; --quick 2)");
   for (CLI::App* e : {experiment_bubbles, experiment_profiles, experiment_fraction})
     add_seeds(e, "Pourings per angle, pooled (default 1)");
 
@@ -204,10 +206,12 @@ int main(int argc, char** argv) {
                         "Case file (default cases/default/case.toml; --quick: "
                         "cases/umf_quick/case.toml)");
   reproduce->add_option("--out", reproduce_out, "Output folder")->capture_default_str();
-  reproduce->add_option("--angles", experiment_options.angles, "Angles, degrees")
-      ->delimiter(',')
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 90.0));
+  angle_options.push_back(
+      reproduce
+          ->add_option("--angles", experiment_options.angles,
+                       "Angles, degrees (default: the case's experiment.angles)")
+          ->delimiter(',')
+          ->check(CLI::Range(0.0, 90.0)));
   reproduce->add_option("--set", overrides, "Override a key (repeatable)");
   reproduce->add_flag("--quick", experiment_options.quick,
                       "Reduced: the 2,000-particle bed, 8 u_mf levels of 0.3 s, 1.5 s at 4 m/s, "
@@ -215,7 +219,7 @@ int main(int argc, char** argv) {
   reproduce
       ->add_option("--jobs", experiment_options.jobs, "Angles run at once (default: one per core)")
       ->check(CLI::Range(1, 64));
-  add_seeds(reproduce, "Pourings per angle for mixing (default 3; --quick 2)");
+  add_seeds(reproduce, "Pourings per angle (default experiment.seeds; --quick 2)");
   add_umf(reproduce);
   reproduce->add_flag("!--no-progress", experiment_options.progress, "No progress line");
 
@@ -271,6 +275,9 @@ int main(int argc, char** argv) {
   bool ok = false;
   const sim::Case setup = load_or_report(case_path, overrides, ok);
   if (!ok) return 2;
+  const bool angles_given = std::any_of(angle_options.begin(), angle_options.end(),
+                                        [](const CLI::Option* o) { return o->count() > 0; });
+  if (!angles_given) experiment_options.angles = setup.experiment.angles;
   try {
     if (check->parsed()) {
       std::cout << "# " << case_path << ": OK\n"

@@ -66,6 +66,9 @@ const std::vector<SectionKeys>& known_keys() {
       {"output",
        {"every", "frame_every", "vtk_every", "resolution", "colour_by", "view", "voidage_map",
         "bubble_eps", "movie", "movie_fps", "backend", "vtk_compression"}},
+      {"experiment",
+       {"angles", "velocity", "warmup", "duration", "sample_every", "seeds", "fluidize_velocity",
+        "fluidize_time", "umf_levels", "umf_hold", "umf_skip"}},
   };
   return sections;
 }
@@ -616,6 +619,42 @@ void read_schedule(CaseReader& in, InletConfig& inlet) {
   }
 }
 
+// A list of numbers, e.g. experiment.angles = [0, 10, 20, 30]: at least `min_size` finite
+// numbers, each in [lo, hi]. A problem names the entry (0-based); the list is then refused.
+void read_number_list(CaseReader& in, std::string_view section, std::string_view key,
+                      std::size_t min_size, double lo, double hi, std::string_view unit,
+                      std::vector<double>& out) {
+  const auto [path, node] = in.lookup(section, key);
+  if (node == nullptr) return;
+  const auto* array = node->as_array();
+  const std::string range =
+      "[" + format_double(lo) + ", " + format_double(hi) + "]" + std::string(unit);
+  if (array == nullptr || array->size() < min_size) {
+    in.problem(path,
+               "must be an array of at least " + std::to_string(min_size) + " number" +
+                   (min_size == 1 ? "" : "s") + " in " + range,
+               format_node(*node));
+    return;
+  }
+  std::vector<double> values;
+  bool ok = true;
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const std::optional<double> v = number_of((*array)[i]);
+    if (!v || *v < lo || *v > hi) {
+      in.problem(path + "[" + std::to_string(i) + "]", "must be a number in " + range,
+                 format_node((*array)[i]));
+      ok = false;
+      continue;
+    }
+    values.push_back(*v);
+  }
+  if (ok) {
+    out = std::move(values);
+  } else {
+    in.mark_bad(path);
+  }
+}
+
 void read_values(CaseReader& in, Case& setup) {
   constexpr std::int64_t kIntMax = std::numeric_limits<int>::max();
   in.number("column", "width", setup.column.width);
@@ -677,6 +716,20 @@ void read_values(CaseReader& in, Case& setup) {
   in.integer("output", "movie_fps", 1, kMaxMovieFps, " frames per second", output.movie_fps);
   in.choice("output", "backend", kBackendNames, output.backend);
   in.choice("output", "vtk_compression", kCompressionNames, output.vtk_compression);
+
+  ExperimentConfig& experiment = setup.experiment;
+  read_number_list(in, "experiment", "angles", 1, 0, 90, " degrees", experiment.angles);
+  in.number("experiment", "velocity", experiment.velocity);
+  in.number("experiment", "warmup", experiment.warmup);
+  in.number("experiment", "duration", experiment.duration);
+  in.number("experiment", "sample_every", experiment.sample_every);
+  in.integer("experiment", "seeds", 1, 100, " pourings per angle", experiment.seeds);
+  in.number("experiment", "fluidize_velocity", experiment.fluidize_velocity);
+  in.number("experiment", "fluidize_time", experiment.fluidize_time);
+  read_number_list(in, "experiment", "umf_levels", 4, 0, kMaxInletVelocity, " m/s",
+                   experiment.umf_levels);
+  in.number("experiment", "umf_hold", experiment.umf_hold);
+  in.number("experiment", "umf_skip", experiment.umf_skip);
 }
 
 // --- Validation (ranges, cross-field rules) ---
@@ -877,6 +930,31 @@ void validate(CaseReader& in, Case& setup) {
             "must be >= fill.rest_velocity = " + format_double(setup.fill.rest_velocity) + " m/s",
             setup.fill.max_velocity);
   }
+  const ExperimentConfig& experiment = setup.experiment;
+  const std::string max_u = format_double(kMaxInletVelocity);
+  require("experiment.velocity",
+          experiment.velocity > 0 && experiment.velocity <= kMaxInletVelocity,
+          "must be in (0, " + max_u + "] m/s", experiment.velocity);
+  require("experiment.warmup", experiment.warmup >= 0, "must be >= 0 s", experiment.warmup);
+  require("experiment.duration", experiment.duration > 0, "must be > 0 s", experiment.duration);
+  require("experiment.sample_every", experiment.sample_every > 0, "must be > 0 s",
+          experiment.sample_every);
+  if (good({"experiment.sample_every", "experiment.duration"}))
+    require("experiment.sample_every", experiment.sample_every <= 0.5 * experiment.duration,
+            "must be <= half of experiment.duration = " + format_double(experiment.duration) +
+                " s (at least two averaged snapshots)",
+            experiment.sample_every);
+  require("experiment.fluidize_velocity",
+          experiment.fluidize_velocity > 0 && experiment.fluidize_velocity <= kMaxInletVelocity,
+          "must be in (0, " + max_u + "] m/s", experiment.fluidize_velocity);
+  require("experiment.fluidize_time", experiment.fluidize_time >= 0, "must be >= 0 s",
+          experiment.fluidize_time);
+  require("experiment.umf_skip", experiment.umf_skip >= 0, "must be >= 0 s", experiment.umf_skip);
+  if (good({"experiment.umf_hold", "experiment.umf_skip"}))
+    require("experiment.umf_hold", experiment.umf_hold > experiment.umf_skip,
+            "must be > experiment.umf_skip = " + format_double(experiment.umf_skip) +
+                " s (something left to average)",
+            experiment.umf_hold);
   if (good({"output.every", "time.end"})) {
     require("output.every", setup.output.every <= setup.time.end,
             "must be <= time.end = " + format_double(setup.time.end) + " s", setup.output.every);
@@ -1277,6 +1355,24 @@ std::string to_toml(const Case& setup) {
   line("backend", text(name_of(kBackendNames, output.backend)), "osmesa | egl (headless GL)");
   line("vtk_compression", text(name_of(kCompressionNames, output.vtk_compression)),
        "zlib | lz4 | none");
+  const ExperimentConfig& experiment = setup.experiment;
+  const auto list = [&number](const std::vector<double>& values) {
+    std::string written = "[";
+    for (std::size_t i = 0; i < values.size(); ++i) written += (i ? ", " : "") + number(values[i]);
+    return written + "]";
+  };
+  out << "\n[experiment]\n";
+  line("angles", list(experiment.angles), "degrees, the angles swept");
+  line("velocity", number(experiment.velocity), "m/s, runs at the bubbling velocity");
+  line("warmup", number(experiment.warmup), "s after the gas goes on, not time-averaged");
+  line("duration", number(experiment.duration), "s time-averaged after that");
+  line("sample_every", number(experiment.sample_every), "s between analysed snapshots");
+  line("seeds", std::to_string(experiment.seeds), "-, pourings per angle for mixing");
+  line("fluidize_velocity", number(experiment.fluidize_velocity), "m/s, u_mf sweep start");
+  line("fluidize_time", number(experiment.fluidize_time), "s at that velocity");
+  line("umf_levels", list(experiment.umf_levels), "m/s, held from high to low");
+  line("umf_hold", number(experiment.umf_hold), "s each level is held");
+  line("umf_skip", number(experiment.umf_skip), "s of each level discarded");
   return out.str();
 }
 

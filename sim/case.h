@@ -127,6 +127,25 @@ struct OutputConfig {
   VtkCompression vtk_compression = VtkCompression::zlib;  // "zlib" | "lz4" | "none"
 };
 
+// The paper's experiments on this bed (`fluidbed experiment ...`, `fluidbed reproduce`; issue 6).
+// Plain values; app/experiments maps them onto its runs. Command-line options override them.
+struct ExperimentConfig {
+  std::vector<double> angles = {0, 10, 20, 30};  // degrees, each 0..90
+  // The runs at the bubbling velocity (bubbles, profiles, fractional fluidization, mixing).
+  double velocity = 4.0;       // m/s
+  double warmup = 0.5;         // s after the gas goes on, not time-averaged
+  double duration = 2.5;       // s time-averaged after that
+  double sample_every = 0.02;  // s between analysed snapshots
+  int seeds = 3;               // pourings per angle for mixing (particles.seed, seed + 1, ...)
+  // The u_mf sweep (defluidization): fluidize, then hold each level from high to low.
+  double fluidize_velocity = 4.5;  // m/s
+  double fluidize_time = 1.0;      // s
+  std::vector<double> umf_levels = {4.5,  4.0, 3.5,  3.0, 2.75, 2.5, 2.25, 2.0,
+                                    1.75, 1.5, 1.25, 1.0, 0.75, 0.5, 0.25};  // m/s
+  double umf_hold = 0.6;                                                     // s each level is held
+  double umf_skip = 0.2;  // s of it discarded (the transient after the step)
+};
+
 // The case-file spelling of each choice ("vertical_velocity", "egl", ...).
 std::string_view name_of(ColourMode mode);
 std::string_view name_of(ViewMode mode);
@@ -169,6 +188,7 @@ struct Case {
   FillConfig fill;
   NumericsConfig numerics;
   OutputConfig output;
+  ExperimentConfig experiment;
   Derived derived;     // filled by derive(); never read from the file
   std::string source;  // path (or "<string>") the case came from
 };

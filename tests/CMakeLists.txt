@@ -99,7 +99,8 @@ if(TARGET fluidbed)
     set(exp_out ${CMAKE_CURRENT_BINARY_DIR}/${exp}_quick)
     add_test(NAME cli.experiment_${exp}_quick
              COMMAND fluidbed experiment ${exp} ${PROJECT_SOURCE_DIR}/cases/umf_quick/case.toml
-                     --quick --angles ${angles} --out ${exp_out} --no-progress)
+                     --quick --angles ${angles} --out ${exp_out} --no-progress
+                     --set numerics.threads=1)
     add_test(NAME cli.experiment_${exp}_quick_results
              COMMAND ${CMAKE_COMMAND} -DOUT=${exp_out}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_${exp}_quick.cmake)

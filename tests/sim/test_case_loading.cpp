@@ -88,6 +88,17 @@ void expect_same_inputs(const sim::Case& a, const sim::Case& b) {
   EXPECT_EQ(a.output.movie_fps, b.output.movie_fps);
   EXPECT_EQ(a.output.backend, b.output.backend);
   EXPECT_EQ(a.output.vtk_compression, b.output.vtk_compression);
+  EXPECT_EQ(a.experiment.angles, b.experiment.angles);
+  EXPECT_EQ(a.experiment.velocity, b.experiment.velocity);
+  EXPECT_EQ(a.experiment.warmup, b.experiment.warmup);
+  EXPECT_EQ(a.experiment.duration, b.experiment.duration);
+  EXPECT_EQ(a.experiment.sample_every, b.experiment.sample_every);
+  EXPECT_EQ(a.experiment.seeds, b.experiment.seeds);
+  EXPECT_EQ(a.experiment.fluidize_velocity, b.experiment.fluidize_velocity);
+  EXPECT_EQ(a.experiment.fluidize_time, b.experiment.fluidize_time);
+  EXPECT_EQ(a.experiment.umf_levels, b.experiment.umf_levels);
+  EXPECT_EQ(a.experiment.umf_hold, b.experiment.umf_hold);
+  EXPECT_EQ(a.experiment.umf_skip, b.experiment.umf_skip);
   EXPECT_EQ(a.derived.dt, b.derived.dt);
   EXPECT_EQ(a.derived.stability_limit, b.derived.stability_limit);
   EXPECT_EQ(a.derived.gas_cell_y, b.derived.gas_cell_y);
@@ -701,8 +712,24 @@ movie = false
 movie_fps = 60
 backend = "egl"
 vtk_compression = "none"
+
+[experiment]
+angles = [0, 7.5, 45]
+velocity = 3.25
+warmup = 0.1
+duration = 0.30000000000000004
+sample_every = 0.01
+seeds = 5
+fluidize_velocity = 5
+fluidize_time = 0.5
+umf_levels = [5, 4, 3, 2.5, 1]
+umf_hold = 0.4
+umf_skip = 0.15
 )";
   const sim::Case first = sim::load_case_string(text);
+  ASSERT_EQ(first.experiment.angles, (std::vector<double>{0, 7.5, 45}));
+  ASSERT_EQ(first.experiment.umf_levels.size(), 5u);
+  ASSERT_EQ(first.experiment.seeds, 5);
   ASSERT_EQ(first.time.fidelity, sim::Fidelity::custom);
   ASSERT_EQ(first.output.frame_every, 0.030000000000000002);
   ASSERT_EQ(first.output.width, 641);
@@ -719,10 +746,16 @@ vtk_compression = "none"
         "movie = false", "movie_fps = 60", "backend = \"egl\"", "vtk_compression = \"none\""}) {
     EXPECT_NE(written.find(expected), std::string::npos) << expected << " not in\n" << written;
   }
-  EXPECT_EQ(written.find("\nvelocity ="), std::string::npos) << "velocity beside a schedule\n"
-                                                             << written;
+  const std::string inlet =
+      written.substr(written.find("[inlet]"), written.find("[time]") - written.find("[inlet]"));
+  EXPECT_EQ(inlet.find("\nvelocity ="), std::string::npos) << "velocity beside a schedule\n"
+                                                           << written;
+  for (const char* expected : {"angles = [0.0, 7.5, 45.0]", "seeds = 5",
+                               "umf_levels = [5.0, 4.0, 3.0, 2.5, 1.0]", "velocity = 3.25"}) {
+    EXPECT_NE(written.find(expected), std::string::npos) << expected << " not in\n" << written;
+  }
   for (const char* section : {"[column]", "[particles]", "[contact]", "[gas]", "[inlet]", "[time]",
-                              "[fill]", "[numerics]", "[output]"}) {
+                              "[fill]", "[numerics]", "[output]", "[experiment]"}) {
     EXPECT_NE(written.find(section), std::string::npos) << section;
   }
   const sim::Case second = sim::load_case_string(written);
@@ -935,6 +968,42 @@ std::vector<BadCase> bad_cases() {
        {"column.width: must be a finite number (got nan)"},
        1},
       {"SectionNotATable", "column = 3\n", {}, {"column: must be a table"}, 1},
+      {"ExperimentAngleOutOfRange",
+       "[experiment]\nangles = [0, 30, 120]\n",
+       {},
+       {"experiment.angles[2]: must be a number in [0.0, 90.0] degrees (got 120)"},
+       1},
+      {"ExperimentAnglesNotAList",
+       "[experiment]\nangles = 30\n",
+       {},
+       {"experiment.angles: must be an array of at least 1 number in [0.0, 90.0] degrees (got 30)"},
+       1},
+      {"ExperimentTooFewUmfLevels",
+       "[experiment]\numf_levels = [3, 2, 1]\n",
+       {},
+       {"experiment.umf_levels: must be an array of at least 4 numbers in [0.0, 100.0] m/s"},
+       1},
+      {"ExperimentNegativeUmfLevel",
+       "[experiment]\numf_levels = [3, 2, 1, -1]\n",
+       {},
+       {"experiment.umf_levels[3]: must be a number in [0.0, 100.0] m/s (got -1)"},
+       1},
+      {"ExperimentHoldNotAboveSkip",
+       "[experiment]\numf_hold = 0.2\numf_skip = 0.3\n",
+       {},
+       {"experiment.umf_hold: must be > experiment.umf_skip = 0.3 s"},
+       1},
+      {"ExperimentSampleEveryAboveHalfDuration",
+       "[experiment]\nduration = 0.1\nsample_every = 0.08\n",
+       {},
+       {"experiment.sample_every: must be <= half of experiment.duration = 0.1 s"},
+       1},
+      {"ExperimentZeroVelocity",
+       "[experiment]\nvelocity = 0\n",
+       {},
+       {"experiment.velocity: must be in (0, 100.0] m/s (got 0)"},
+       1},
+      {"ExperimentSeedsZero", "[experiment]\nseeds = 0\n", {}, {"experiment.seeds: must be"}, 1},
       {"NegativeDiameterNoCascade",
        "[particles]\ndiameter = -0.004\n",
        {},
