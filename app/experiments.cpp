@@ -1159,94 +1159,80 @@ std::pair<double, std::string> fraction_threshold(const sim::Case& bed,
 
 }  // namespace
 
-int experiment_bubbles(const sim::Case& bed, const ExperimentOptions& options,
-                       const std::filesystem::path& out_dir) {
+namespace {
+
+// An experiment on the runs at the bubbling velocity: every angle with `seeds` pourings, then
+// `section(report, results, run)` writes its part of results.json and report.md.
+template <class Section>
+int fluidized_experiment(const sim::Case& bed, const ExperimentOptions& options,
+                         const std::filesystem::path& out_dir, int seeds, const char* title,
+                         const char* what, Section section) {
   std::filesystem::create_directories(out_dir);
-  const FluidizedRun run = fluidized_run(bed, options, 1);
+  const FluidizedRun run = fluidized_run(bed, options, seeds);
   const auto wall0 = Clock::now();
   const auto results = run_all_fluidized(bed, options, run);
   Report r;
   r.dir = out_dir;
-  r.md << "# Where the voids rise\n\n";
+  r.md << "# " << title << "\n\n";
   describe_bed(r.md, bed, options.quick);
   describe_run(r.md, run);
   r.heading = "##";
-  bubbles_section(r, results);
+  section(r, results, run);
   r.json["run"] = run_json(run);
-  finish_report(r, bed, options, std::chrono::duration<double>(Clock::now() - wall0).count(),
-                "bubbles");
-  for (const FluidizedAngle& a : results)
-    std::fprintf(stderr,
-                 "  %4.0f deg: upper/lower voidage %.3f +- %.3f; snapshots bubbles %d, slugs %d, "
-                 "plugs %d, none %d\n",
-                 a.angle_deg, a.side.ratio, a.side.ratio_se, a.bubbles, a.slugs, a.plugs, a.none);
+  finish_report(r, bed, options, std::chrono::duration<double>(Clock::now() - wall0).count(), what);
   return 0;
+}
+
+}  // namespace
+
+int experiment_bubbles(const sim::Case& bed, const ExperimentOptions& options,
+                       const std::filesystem::path& out_dir) {
+  return fluidized_experiment(
+      bed, options, out_dir, 1, "Where the voids rise", "bubbles",
+      [](Report& r, const std::vector<FluidizedAngle>& results, const FluidizedRun&) {
+        bubbles_section(r, results);
+        for (const FluidizedAngle& a : results)
+          std::fprintf(stderr,
+                       "  %4.0f deg: upper/lower voidage %.3f +- %.3f; snapshots bubbles %d, "
+                       "slugs %d, plugs %d, none %d\n",
+                       a.angle_deg, a.side.ratio, a.side.ratio_se, a.bubbles, a.slugs, a.plugs,
+                       a.none);
+      });
 }
 
 int experiment_profiles(const sim::Case& bed, const ExperimentOptions& options,
                         const std::filesystem::path& out_dir) {
-  std::filesystem::create_directories(out_dir);
-  const FluidizedRun run = fluidized_run(bed, options, 1);
-  const auto wall0 = Clock::now();
-  const auto results = run_all_fluidized(bed, options, run);
-  Report r;
-  r.dir = out_dir;
-  r.md << "# Particle velocity profiles\n\n";
-  describe_bed(r.md, bed, options.quick);
-  describe_run(r.md, run);
-  r.heading = "##";
-  std::vector<const FluidizedAngle*> all;
-  for (const auto& a : results) all.push_back(&a);
-  profiles_report(r, all, bed.particles.diameter);
-  r.json["run"] = run_json(run);
-  finish_report(r, bed, options, std::chrono::duration<double>(Clock::now() - wall0).count(),
-                "profiles");
-  return 0;
+  return fluidized_experiment(
+      bed, options, out_dir, 1, "Particle velocity profiles", "profiles",
+      [&](Report& r, const std::vector<FluidizedAngle>& results, const FluidizedRun&) {
+        std::vector<const FluidizedAngle*> all;
+        for (const auto& a : results) all.push_back(&a);
+        profiles_report(r, all, bed.particles.diameter);
+      });
 }
 
 int experiment_fraction(const sim::Case& bed, const ExperimentOptions& options,
                         const std::filesystem::path& out_dir) {
-  std::filesystem::create_directories(out_dir);
-  const FluidizedRun run = fluidized_run(bed, options, 1);
   const auto [umf0, source] = fraction_threshold(bed, options);
-  const auto wall0 = Clock::now();
-  const auto results = run_all_fluidized(bed, options, run);
-  Report r;
-  r.dir = out_dir;
-  r.md << "# Fractional fluidization\n\n";
-  describe_bed(r.md, bed, options.quick);
-  describe_run(r.md, run);
-  r.heading = "##";
-  const auto fractions = fraction_section(r, results, umf0, source);
-  r.json["run"] = run_json(run);
-  finish_report(r, bed, options, std::chrono::duration<double>(Clock::now() - wall0).count(),
-                "fraction");
-  for (const auto& f : fractions)
-    std::fprintf(stderr, "  %4.0f deg: fluidized fraction %.3f (u_mf %.2f m/s)\n", f.angle_deg,
-                 f.fraction, umf0);
-  return 0;
+  return fluidized_experiment(
+      bed, options, out_dir, 1, "Fractional fluidization", "fraction",
+      [&, umf0 = umf0, source = source](Report& r, const std::vector<FluidizedAngle>& results,
+                                        const FluidizedRun&) {
+        for (const auto& f : fraction_section(r, results, umf0, source))
+          std::fprintf(stderr, "  %4.0f deg: fluidized fraction %.3f (u_mf %.2f m/s)\n",
+                       f.angle_deg, f.fraction, umf0);
+      });
 }
 
 int experiment_mixing(const sim::Case& bed, const ExperimentOptions& options,
                       const std::filesystem::path& out_dir) {
-  std::filesystem::create_directories(out_dir);
-  const FluidizedRun run = fluidized_run(bed, options, mixing_seeds(bed, options));
-  const auto wall0 = Clock::now();
-  const auto results = run_all_fluidized(bed, options, run);
-  Report r;
-  r.dir = out_dir;
-  r.md << "# Mixing against inclination\n\n";
-  describe_bed(r.md, bed, options.quick);
-  describe_run(r.md, run);
-  r.heading = "##";
-  const auto mixing = mixing_section(r, results, run);
-  r.json["run"] = run_json(run);
-  finish_report(r, bed, options, std::chrono::duration<double>(Clock::now() - wall0).count(),
-                "mixing");
-  for (const auto& m : mixing)
-    std::fprintf(stderr, "  %4.0f deg: DM plateau %.3f +- %.3f (random %.3f), Lacey %.3f\n",
-                 m.angle_deg, m.dm_plateau, m.dm_spread, m.dm_random, m.lacey_plateau);
-  return 0;
+  return fluidized_experiment(
+      bed, options, out_dir, mixing_seeds(bed, options), "Mixing against inclination", "mixing",
+      [](Report& r, const std::vector<FluidizedAngle>& results, const FluidizedRun& run) {
+        for (const auto& m : mixing_section(r, results, run))
+          std::fprintf(stderr, "  %4.0f deg: DM plateau %.3f +- %.3f (random %.3f), Lacey %.3f\n",
+                       m.angle_deg, m.dm_plateau, m.dm_spread, m.dm_random, m.lacey_plateau);
+      });
 }
 
 // --- fluidbed reproduce ---

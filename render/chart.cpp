@@ -110,7 +110,8 @@ void write_chart(const Chart& chart, const std::filesystem::path& png, Backend b
       colour_plot(segments, s.colour, 1.5f);
       continue;
     }
-    if (s.line) {
+    const bool joined = s.line && s.x.size() >= 2;  // VTK refuses a line of one point
+    if (joined) {
       vtkPlot* line = xy->AddPlot(vtkChart::LINE);
       line->SetInputData(tables.back(), 0, 1);
       line->SetLabel(s.label);
@@ -118,7 +119,7 @@ void write_chart(const Chart& chart, const std::filesystem::path& png, Backend b
       static_cast<vtkPlotPoints*>(line)->SetMarkerStyle(s.points ? vtkPlotPoints::CIRCLE
                                                                  : vtkPlotPoints::NONE);
     }
-    if (s.points && !s.line) {
+    if ((s.points || s.line) && !joined) {
       vtkPlot* points = xy->AddPlot(vtkChart::POINTS);
       points->SetInputData(tables.back(), 0, 1);
       points->SetLabel(s.label);

@@ -94,6 +94,19 @@ TEST(Chart, SegmentsJoinOnlyTheirPairs) {
   if (std::getenv("FLUIDBED_KEEP_CHART") == nullptr) fs::remove(png);
 }
 
+// One angle gives a one-point series: drawn as a marker (VTK cannot draw a line of one point).
+TEST(Chart, OnePointIsAMarker) {
+  const fs::path png = fs::temp_directory_path() / "fluidbed_chart_one_point.png";
+  render::Chart chart;
+  chart.width = 300;
+  chart.height = 200;
+  render::Series one{"one", {10}, {0.8}, {}, false, true, 4};
+  chart.series = {one};
+  render::write_chart(chart, png);
+  EXPECT_GT(pixels_of(render::read_png(png), 4), 4u);
+  if (std::getenv("FLUIDBED_KEEP_CHART") == nullptr) fs::remove(png);
+}
+
 TEST(Chart, RefusesSeriesOfDifferentLengths) {
   render::Chart chart;
   chart.series = {render::Series{"bad", {0, 1}, {0}, {}, true, true, 0}};
