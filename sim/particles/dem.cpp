@@ -191,6 +191,13 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
       gy += pgy[k];
       gz += pgz[k];
     }
+    // Wall histories are sparse in memory (18 values a particle, read only at a wall): fetch those
+    // of a particle a few iterations ahead that touched a wall last step.
+    if (i + 8 < n && p.wall_touch[i + 8]) {
+      __builtin_prefetch(&p.wall_history[18 * (i + 8)]);
+      __builtin_prefetch(&p.wall_history[18 * (i + 8) + 8]);
+      __builtin_prefetch(&p.wall_history[18 * (i + 8) + 17]);
+    }
     // Wall contacts: overlaps against the six faces.
     const double pos[3] = {p.x[i], p.y[i], p.z[i]};
     const double len[3] = {box.lx, box.ly, box.lz};

@@ -4,6 +4,11 @@
 
 #include <omp.h>
 
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+#include <immintrin.h>
+#define FLUIDBED_AVX512_SEARCH 1
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -32,6 +37,45 @@ Grid make_grid(const Box& box, double cell) {
   g.inv_cy = g.ny / box.ly;
   g.inv_cz = g.nz / box.lz;
   return g;
+}
+
+// Appends to dst[count...] the particles j in [j0, j1) closer to (xi, yi, zi) than ri + r_j
+// (ascending); returns the new count. dst must have room for (j1 - j0) + 8 more entries (the vector
+// path stores whole lanes). Pure function of its arguments.
+inline std::size_t append_within(const double* __restrict x, const double* __restrict y,
+                                 const double* __restrict z, const double* __restrict rad,
+                                 std::uint32_t j0, std::uint32_t j1, double xi, double yi,
+                                 double zi, double ri, std::uint32_t* __restrict dst,
+                                 std::size_t count) {
+#ifdef FLUIDBED_AVX512_SEARCH
+  const __m512d vx = _mm512_set1_pd(xi), vy = _mm512_set1_pd(yi), vz = _mm512_set1_pd(zi),
+                vr = _mm512_set1_pd(ri);
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  for (std::uint32_t j = j0; j < j1; j += 8) {
+    const std::uint32_t left = j1 - j;
+    const __mmask8 m =
+        left >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << left) - 1u);
+    const __m512d dx = _mm512_sub_pd(_mm512_maskz_loadu_pd(m, x + j), vx);
+    const __m512d dy = _mm512_sub_pd(_mm512_maskz_loadu_pd(m, y + j), vy);
+    const __m512d dz = _mm512_sub_pd(_mm512_maskz_loadu_pd(m, z + j), vz);
+    const __m512d rc = _mm512_add_pd(vr, _mm512_maskz_loadu_pd(m, rad + j));
+    const __m512d d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)),
+                                     _mm512_mul_pd(dz, dz));
+    const __mmask8 hit = _mm512_mask_cmp_pd_mask(m, d2, _mm512_mul_pd(rc, rc), _CMP_LT_OQ);
+    const __m256i idx = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(j)), lane);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(dst + count),
+                        _mm256_maskz_compress_epi32(hit, idx));
+    count += static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(hit)));
+  }
+#else
+  for (std::uint32_t j = j0; j < j1; ++j) {
+    const double ddx = x[j] - xi, ddy = y[j] - yi, ddz = z[j] - zi;
+    const double rc = ri + rad[j];
+    dst[count] = j;
+    count += (ddx * ddx + ddy * ddy + ddz * ddz < rc * rc) ? 1 : 0;
+  }
+#endif
+  return count;
 }
 
 }  // namespace
@@ -94,6 +138,10 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
     std::vector<std::uint32_t>& out = w.partner[static_cast<std::size_t>(t)];
     if (out.size() < (hi - lo) * 8 + 64) out.resize((hi - lo) * 8 + 64);
     std::size_t count = 0;
+    const double* px = p.x.data();
+    const double* py = p.y.data();
+    const double* pz = p.z.data();
+    const double* pr = p.radius.data();
     for (std::size_t i = lo; i < hi; ++i) {
       const int c = sorted_cell[i];
       const int ix = c % grid.nx, iy = (c / grid.nx) % grid.ny, iz = c / (grid.nx * grid.ny);
@@ -111,14 +159,8 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
             r == 0 ? static_cast<std::uint32_t>(i + 1) : cell_start[row + x_lo];
         const std::uint32_t j1 = cell_start[row + x_hi + 1];
         if (j1 <= j0) continue;
-        if (count + (j1 - j0) > out.size()) out.resize(2 * (count + (j1 - j0)));
-        std::uint32_t* __restrict dst = out.data();
-        for (std::uint32_t j = j0; j < j1; ++j) {
-          const double ddx = p.x[j] - xi, ddy = p.y[j] - yi, ddz = p.z[j] - zi;
-          const double rc = ri + p.radius[j];
-          dst[count] = j;
-          count += (ddx * ddx + ddy * ddy + ddz * ddz < rc * rc) ? 1 : 0;
-        }
+        if (count + (j1 - j0) + 8 > out.size()) out.resize(2 * (count + (j1 - j0) + 8));
+        count = append_within(px, py, pz, pr, j0, j1, xi, yi, zi, ri, out.data(), count);
       }
       nl.row_start[i + 1] = static_cast<std::uint32_t>(count);  // local count, fixed below
     }
