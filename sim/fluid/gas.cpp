@@ -229,6 +229,28 @@ void deposit_particle(const GasGrid& g, double y, double z, double r, double* so
   }
 }
 
+// deposit_particle for a sphere no wider than a cell (2 r <= dy, dz): it overlaps at most two
+// cells each way, so a fixed 2 x 2 stencil with no data-dependent branch gives the same sums (the
+// second cell gets exactly 0 when the sphere does not reach it, 1 - 1 in F).
+inline void deposit_small(const GasGrid& g, double inv_dy, double inv_dz, double y, double z,
+                          double r, double* solid, int off) {
+  const double vol = 4.0 / 3.0 * M_PI * r * r * r;
+  const int j0 = std::clamp(static_cast<int>(std::floor((y - r) * inv_dy)), 0, g.ny - 1);
+  const int k0 = std::clamp(static_cast<int>(std::floor((z - r) * inv_dz)), 0, g.nz - 1);
+  const bool j_in = j0 + 1 < g.ny, k_in = k0 + 1 < g.nz;  // else the last cell takes it all
+  const double fy0 = j_in ? sphere_below((j0 + 1) * g.dy - y, r) : 1.0;
+  const double fz0 = k_in ? sphere_below((k0 + 1) * g.dz - z, r) : 1.0;
+  const double fy1 = 1.0 - fy0, fz1 = 1.0 - fz0;
+  const int j1 = j_in ? j0 + 1 : j0, k1 = k_in ? k0 + 1 : k0;
+  double* row0 = solid + (g.cell(0, k0) - off);
+  double* row1 = solid + (g.cell(0, k1) - off);
+  const double v0 = vol * fz0, v1 = vol * fz1;
+  row0[j0] += v0 * fy0;
+  row0[j1] += v0 * fy1;
+  row1[j0] += v1 * fy0;
+  row1[j1] += v1 * fy1;
+}
+
 void deposit_all(GasState& gas, const Particles& p, int threads) {
   const GasGrid& g = gas.grid;
   const std::size_t n = p.size(), nb = blocks_of(n);
@@ -241,8 +263,17 @@ void deposit_all(GasState& gas, const Particles& p, int threads) {
   for (std::size_t b = 0; b < nb; ++b) {
     double* solid = blk.data() + gas.band_start[b];
     const int off = gas.band_k0[b] * g.ny;
-    for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i)
-      deposit_particle(g, p.y[i], p.z[i], p.radius[i], solid, off);
+    const std::size_t i0 = b * kBlock, i1 = std::min(n, (b + 1) * kBlock);
+    double rmax = 0;
+    for (std::size_t i = i0; i < i1; ++i) rmax = std::max(rmax, p.radius[i]);
+    if (2.0 * rmax <= std::min(g.dy, g.dz)) {
+      const double inv_dy = 1.0 / g.dy, inv_dz = 1.0 / g.dz;
+      for (std::size_t i = i0; i < i1; ++i)
+        deposit_small(g, inv_dy, inv_dz, p.y[i], p.z[i], p.radius[i], solid, off);
+    } else {
+      for (std::size_t i = i0; i < i1; ++i)
+        deposit_particle(g, p.y[i], p.z[i], p.radius[i], solid, off);
+    }
   }
   reduce_bands(blk, gas.band_start, gas.band_k0, gas.band_k1, 0, row, g.nz, gas.solid.data(),
                threads);
