@@ -980,6 +980,8 @@ struct MixingSummary {
   double angle_deg = 0;
   double dm_plateau = 0, dm_spread = 0, dm_random = 0, lacey_plateau = 0, lacey_spread = 0;
   double particles_per_box = 0, lacey_particles_per_cell = 0;
+  double dm_rise = 0;   // mean over the pourings of DM(fourth quarter) - DM(third quarter)
+  bool rising = false;  // that rise exceeds the spread (or 0.05 with one pouring): no plateau yet
   int seeds = 0;
 };
 
@@ -1007,7 +1009,11 @@ std::vector<MixingSummary> mixing_section(Report& r, const std::vector<Fluidized
       random.push_back(mean_of(s.dm_random, s.dm_random.size() / 2, s.dm_random.size()));
       per_cell.push_back(s.lacey_particles_per_cell);
     }
+    std::vector<double> rise;
+    for (const auto& s : a.mixing) rise.push_back(s.dm_last_quarter - s.dm_third_quarter);
+    m.dm_rise = mean_sd(rise, nullptr);
     m.dm_plateau = mean_sd(dm_p, &m.dm_spread);
+    m.rising = m.dm_rise > (std::isfinite(m.dm_spread) ? std::max(m.dm_spread, 0.02) : 0.05);
     m.lacey_plateau = mean_sd(lacey_p, &m.lacey_spread);
     m.dm_random = mean_sd(random, nullptr);
     m.lacey_particles_per_cell = mean_sd(per_cell, nullptr);
@@ -1031,6 +1037,8 @@ std::vector<MixingSummary> mixing_section(Report& r, const std::vector<Fluidized
                       {"lacey_plateau", finite_or_null(m.lacey_plateau)},
                       {"lacey_spread", finite_or_null(m.lacey_spread)},
                       {"lacey_particles_per_cell", finite_or_null(m.lacey_particles_per_cell)},
+                      {"dm_rise_last_quarter", finite_or_null(m.dm_rise)},
+                      {"still_rising", m.rising},
                       {"seeds", m.seeds},
                       {"per_seed", per_seed}});
     // Mean and spread over the seeds at each sample time (the runs share their sample times).
@@ -1098,12 +1106,18 @@ std::vector<MixingSummary> mixing_section(Report& r, const std::vector<Fluidized
      << " s), spread: its standard deviation between the pourings.\n\n"
      << "![DM against time](dm_vs_t.png)\n![Lacey against time](lacey_vs_t.png)\n\n"
      << "| angle | DM plateau | spread (sd, " << seeds
-     << " seeds) | random-mixture DM | Lacey plateau | spread | particles per Lacey cell |\n"
-        "|---|---|---|---|---|---|---|\n";
+     << " seeds) | rise, 3rd to 4th quarter | random-mixture DM | Lacey plateau | spread | "
+        "particles per Lacey cell |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& m : out)
     md << "| " << m.angle_deg << " | " << fixed(m.dm_plateau, 3) << " | " << fixed(m.dm_spread, 3)
-       << " | " << fixed(m.dm_random, 3) << " | " << fixed(m.lacey_plateau, 3) << " | "
+       << " | " << fixed(m.dm_rise, 3) << (m.rising ? " (still rising)" : "") << " | "
+       << fixed(m.dm_random, 3) << " | " << fixed(m.lacey_plateau, 3) << " | "
        << fixed(m.lacey_spread, 3) << " | " << fixed(m.lacey_particles_per_cell, 0) << " |\n";
+  if (std::any_of(out.begin(), out.end(), [](const MixingSummary& m) { return m.rising; }))
+    md << "\n**Not a plateau everywhere.** Where DM still rises from the third to the fourth "
+          "quarter of the run by more than the spread, the \"plateau\" is the mean of a rising "
+          "curve: the run was shorter than the mixing time there (`experiment.duration` sets "
+          "it).\n";
   md << "\nConvergence (DM, third against fourth quarter of each run):\n\n"
         "| angle | seed | third quarter | fourth quarter |\n|---|---|---|---|\n";
   for (const FluidizedAngle& a : results)
@@ -1361,14 +1375,21 @@ int reproduce(const sim::Case& bed, const ExperimentOptions& options,
     // How close the plateaus come to a random mixture's DM (1 - 1/sqrt(n) for n per box).
     double lowest = 1e300;
     for (const auto& m : mixing) lowest = std::min(lowest, m.dm_plateau / m.dm_random);
+    int rising = 0;
+    for (const auto& m : mixing) rising += m.rising ? 1 : 0;
     const std::string saturation =
-        lowest > 0.9 ? "Every plateau is within 10% of the random-mixture level 1 - 1/sqrt(n) of "
-                       "its boxes: DM saturates there, and the differences between the angles "
-                       "are differences in how fast they got there."
-                     : "The lowest plateau is " + fixed(100 * lowest, 0) +
-                           "% of the random-mixture level 1 - 1/sqrt(n): not every angle mixed "
-                           "fully in " +
-                           fixed(run.total(), 1) + " s.";
+        (rising > 0 ? "DM still rises at the end of the run at " + std::to_string(rising) + " of " +
+                          std::to_string(mixing.size()) +
+                          " angles: the order is that of the mixing rates over " +
+                          fixed(run.total(), 1) + " s, not of final states. "
+                    : std::string()) +
+        (lowest > 0.9 ? "Every plateau is within 10% of the random-mixture level 1 - 1/sqrt(n) of "
+                        "its boxes: DM saturates there, and the differences between the angles "
+                        "are differences in how fast they got there."
+                      : "The lowest plateau is " + fixed(100 * lowest, 0) +
+                            "% of the random-mixture level 1 - 1/sqrt(n): not every angle mixed "
+                            "fully in " +
+                            fixed(run.total(), 1) + " s.");
     top << "- **Mixing is best at 10 deg.** FluidBed mixes best at " << best << " deg, ahead by "
         << fixed(margin, 3) << " in DM"
         << (spread.is_null()
