@@ -1124,28 +1124,33 @@ std::vector<MixingSummary> mixing_section(Report& r, const std::vector<Fluidized
     for (const auto& s : a.mixing)
       md << "| " << a.angle_deg << " | " << s.seed << " | " << fixed(s.dm_third_quarter, 3) << " | "
          << fixed(s.dm_last_quarter, 3) << " |\n";
-  // Which angle mixes best, and is it more than the seed-to-seed spread?
+  // Which angle mixes best, and is it more than the seed-to-seed spread? By DM, then by Lacey.
   if (out.size() > 1) {
-    std::vector<std::size_t> order(out.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(),
-              [&](std::size_t a, std::size_t b) { return out[a].dm_plateau > out[b].dm_plateau; });
-    const MixingSummary &best = out[order[0]], &next = out[order[1]];
-    const double diff = best.dm_plateau - next.dm_plateau;
-    const double spread = std::hypot(std::isfinite(best.dm_spread) ? best.dm_spread : 0.0,
-                                     std::isfinite(next.dm_spread) ? next.dm_spread : 0.0);
-    md << "\nBest mixed: " << best.angle_deg << " deg (DM " << fixed(best.dm_plateau, 3)
-       << "), then " << next.angle_deg << " deg (" << fixed(next.dm_plateau, 3)
-       << "): a difference of " << fixed(diff, 3) << " against a combined seed-to-seed spread of "
-       << fixed(spread, 3) << " ("
-       << (seeds < 2           ? "one pouring per angle: no spread to compare with"
-           : diff > 2 * spread ? "larger than twice the spread"
-           : diff > spread     ? "larger than the spread, less than twice it"
-                               : "within the spread: not resolved")
-       << "). The paper: highest at 10 deg.\n";
-    r.json["mixing_best_angle_deg"] = best.angle_deg;
-    r.json["mixing_best_margin"] = diff;
-    r.json["mixing_best_margin_spread"] = finite_or_null(seeds < 2 ? std::nan("") : spread);
+    const auto rank = [&](const char* index, double MixingSummary::*value,
+                          double MixingSummary::*sd, const std::string& key) {
+      std::vector<std::size_t> order(out.size());
+      std::iota(order.begin(), order.end(), 0);
+      std::sort(order.begin(), order.end(),
+                [&](std::size_t a, std::size_t b) { return out[a].*value > out[b].*value; });
+      const MixingSummary &best = out[order[0]], &next = out[order[1]];
+      const double diff = best.*value - next.*value;
+      const double spread = std::hypot(std::isfinite(best.*sd) ? best.*sd : 0.0,
+                                       std::isfinite(next.*sd) ? next.*sd : 0.0);
+      md << "\nBest mixed by " << index << ": " << best.angle_deg << " deg ("
+         << fixed(best.*value, 3) << "), then " << next.angle_deg << " deg ("
+         << fixed(next.*value, 3) << "): a difference of " << fixed(diff, 3)
+         << " against a combined seed-to-seed spread of " << fixed(spread, 3) << " ("
+         << (seeds < 2           ? "one pouring per angle: no spread to compare with"
+             : diff > 2 * spread ? "larger than twice the spread"
+             : diff > spread     ? "larger than the spread, less than twice it"
+                                 : "within the spread: not resolved")
+         << "). The paper: highest at 10 deg.\n";
+      r.json[key] = {{"angle_deg", best.angle_deg},
+                     {"margin", diff},
+                     {"margin_spread", finite_or_null(seeds < 2 ? std::nan("") : spread)}};
+    };
+    rank("DM", &MixingSummary::dm_plateau, &MixingSummary::dm_spread, "mixing_best_dm");
+    rank("Lacey", &MixingSummary::lacey_plateau, &MixingSummary::lacey_spread, "mixing_best_lacey");
   }
   md << "\n";
   return out;
@@ -1368,37 +1373,43 @@ int reproduce(const sim::Case& bed, const ExperimentOptions& options,
                       ": the trend agrees, the size does not (the paper: slightly)")
         << " (threshold u_mf " << fixed(umf0, 2) << " m/s, " << source << ").\n";
   }
-  if (mixing.size() > 1 && r.json.contains("mixing_best_angle_deg")) {
-    const double best = r.json["mixing_best_angle_deg"].get<double>();
-    const double margin = r.json["mixing_best_margin"].get<double>();
-    const auto& spread = r.json["mixing_best_margin_spread"];
+  if (mixing.size() > 1 && r.json.contains("mixing_best_dm")) {
     // How close the plateaus come to a random mixture's DM (1 - 1/sqrt(n) for n per box).
     double lowest = 1e300;
-    for (const auto& m : mixing) lowest = std::min(lowest, m.dm_plateau / m.dm_random);
     int rising = 0;
-    for (const auto& m : mixing) rising += m.rising ? 1 : 0;
-    const std::string saturation =
-        (rising > 0 ? "DM still rises at the end of the run at " + std::to_string(rising) + " of " +
-                          std::to_string(mixing.size()) +
-                          " angles: the order is that of the mixing rates over " +
-                          fixed(run.total(), 1) + " s, not of final states. "
-                    : std::string()) +
-        (lowest > 0.9 ? "Every plateau is within 10% of the random-mixture level 1 - 1/sqrt(n) of "
-                        "its boxes: DM saturates there, and the differences between the angles "
-                        "are differences in how fast they got there."
-                      : "The lowest plateau is " + fixed(100 * lowest, 0) +
-                            "% of the random-mixture level 1 - 1/sqrt(n): not every angle mixed "
-                            "fully in " +
-                            fixed(run.total(), 1) + " s.");
-    top << "- **Mixing is best at 10 deg.** FluidBed mixes best at " << best << " deg, ahead by "
-        << fixed(margin, 3) << " in DM"
-        << (spread.is_null()
-                ? std::string(" (no seed spread: one pouring)")
-                : " against a seed-to-seed spread of " + fixed(spread.get<double>(), 3))
-        << ": " << (std::abs(best - 10) < 1e-9 ? "agrees" : "does not agree")
-        << (spread.is_null() || margin > spread.get<double>() ? ""
-                                                              : ", and the order is not resolved")
-        << ". " << saturation << "\n";
+    for (const auto& m : mixing) {
+      lowest = std::min(lowest, m.dm_plateau / m.dm_random);
+      rising += m.rising ? 1 : 0;
+    }
+    const auto claim = [&](const char* index, const nlohmann::json& b) {
+      const double best = b["angle_deg"].get<double>(), margin = b["margin"].get<double>();
+      const auto& spread = b["margin_spread"];
+      std::ostringstream text;
+      text << "by " << index << " at " << best << " deg, ahead by " << fixed(margin, 3)
+           << (spread.is_null()
+                   ? std::string(" (no seed spread: one pouring)")
+                   : " against a seed-to-seed spread of " + fixed(spread.get<double>(), 3))
+           << " (" << (std::abs(best - 10) < 1e-9 ? "agrees" : "does not agree")
+           << (spread.is_null() || margin > spread.get<double>() ? ""
+                                                                 : "; the order is not resolved")
+           << ")";
+      return text.str();
+    };
+    top << "- **Mixing is best at 10 deg.** FluidBed mixes best "
+        << claim("DM", r.json["mixing_best_dm"]) << ", and "
+        << claim("the Lacey index", r.json["mixing_best_lacey"]) << ". "
+        << (rising > 0 ? "DM still rises at the end of the run at " + std::to_string(rising) +
+                             " of " + std::to_string(mixing.size()) +
+                             " angles: the order is that of the mixing over " +
+                             fixed(run.total(), 1) + " s, not of final states. "
+                       : std::string())
+        << (lowest > 0.9 ? "Every plateau is within 10% of the random-mixture level 1 - "
+                           "1/sqrt(n) of its boxes: DM saturates there."
+                         : "The lowest plateau is " + fixed(100 * lowest, 0) +
+                               "% of the random-mixture level 1 - 1/sqrt(n): not every angle "
+                               "mixed fully in " +
+                               fixed(run.total(), 1) + " s.")
+        << "\n";
   }
   if (i10 < 0 && i0 < 0)
     top << "- (Angles 0 and 10 deg were not run: the comparison needs them.)\n";
