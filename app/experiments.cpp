@@ -22,6 +22,7 @@
 #include <optional>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 namespace app {
 
@@ -37,11 +38,6 @@ double paper_umf_value(double angle) {
   if (std::abs(angle) < 1e-9) return 2.1;
   if (std::abs(angle - 30) < 1e-9) return 1.5;
   return std::nan("");
-}
-
-std::string paper_umf(double angle) {
-  const double u = paper_umf_value(angle);
-  return std::isfinite(u) ? (u == 2.1 ? "2.1" : "1.5") : "-";
 }
 
 double mean_of(const std::vector<double>& v, std::size_t a, std::size_t b) {
@@ -71,11 +67,22 @@ std::string fixed(double v, int digits) {
   return text;
 }
 
+std::string paper_umf(double angle) { return fixed(paper_umf_value(angle), 1); }
+
+// Mean of the finite values of v[a, b) (NaN when there are none).
+double finite_mean(const std::vector<double>& v, std::size_t a, std::size_t b) {
+  double sum = 0;
+  int count = 0;
+  for (std::size_t i = a; i < b; ++i)
+    if (std::isfinite(v[i])) sum += v[i], ++count;
+  return count > 0 ? sum / count : std::nan("");
+}
+
+int cores() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+
 // Angles run at once: options.jobs (0: one per core), at most one per angle.
 int angle_jobs(const ExperimentOptions& options) {
-  const int jobs = options.jobs > 0
-                       ? options.jobs
-                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = options.jobs > 0 ? options.jobs : cores();
   return std::clamp(jobs, 1, static_cast<int>(std::max<std::size_t>(1, options.angles.size())));
 }
 
@@ -102,9 +109,7 @@ std::vector<Result> for_each_angle(const sim::Case& bed, const ExperimentOptions
   const int jobs = angle_jobs(options);
   sim::Case per_job = bed;
   if (jobs > 1) {
-    const int threads = bed.numerics.threads > 0
-                            ? bed.numerics.threads
-                            : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const int threads = bed.numerics.threads > 0 ? bed.numerics.threads : cores();
     per_job.numerics.threads = std::max(1, threads / jobs);
   }
   const bool progress = options.progress && jobs == 1;
@@ -116,6 +121,37 @@ std::vector<Result> for_each_angle(const sim::Case& bed, const ExperimentOptions
     for (std::size_t k = 0; k < running.size(); ++k) results[first + k] = running[k].get();
   }
   return results;
+}
+
+// A bed poured and settled in the column tilted to angle_deg, with the coupled gas switched on at
+// `velocity`: where every experiment's run starts. particles.seed is the case's plus seed_offset.
+struct GasRun {
+  sim::Case c;
+  sim::State state;
+  sim::SettleReport settle;
+  double settled_height = 0;  // m, before the gas went on
+  double t0 = 0;              // s, simulated time when the gas went on
+  std::int64_t steps_for(double seconds) const {
+    return std::max<std::int64_t>(1, std::llround(seconds / state.dt));
+  }
+};
+
+GasRun start_gas_run(const sim::Case& bed, double angle_deg, double velocity,
+                     std::uint64_t seed_offset = 0) {
+  GasRun run{bed, {}, {}, 0, 0};
+  sim::Case& c = run.c;
+  c.column.angle_deg = angle_deg;
+  c.particles.seed = bed.particles.seed + seed_offset;
+  c.gas.model = sim::GasModel::coupled;
+  c.inlet.schedule.clear();
+  c.inlet.velocity = velocity;
+  sim::derive(c);
+  run.state = sim::make_state(c);
+  run.settle = sim::prepare_bed(run.state, c);
+  run.settled_height = sim::compute_diagnostics(run.state).bed_height;
+  sim::enable_gas(run.state, c);
+  run.t0 = run.state.time;
+  return run;
 }
 
 }  // namespace
@@ -143,30 +179,19 @@ UmfSweep UmfSweep::quick() {
 UmfAngle run_umf_sweep(const sim::Case& bed, double angle_deg, const UmfSweep& sweep,
                        bool progress) {
   const auto wall0 = Clock::now();
-  sim::Case c = bed;
-  c.column.angle_deg = angle_deg;
-  c.gas.model = sim::GasModel::coupled;
-  c.inlet.schedule.clear();
-  c.inlet.velocity = sweep.fluidize_velocity;
-  sim::derive(c);
+  GasRun run = start_gas_run(bed, angle_deg, sweep.fluidize_velocity);
+  const sim::Case& c = run.c;
+  sim::State& state = run.state;
+  const auto steps_for = [&](double seconds) { return run.steps_for(seconds); };
   UmfAngle out;
   out.angle_deg = angle_deg;
   out.weight_per_area = c.derived.bed_weight_per_area / std::cos(angle_deg * kPi / 180.0);
-
-  sim::State state = sim::make_state(c);
-  const sim::SettleReport settle = sim::prepare_bed(state, c);
-  out.settled = settle.settled;
-  sim::enable_gas(state, c);
-  const auto steps_for = [&](double seconds) {
-    return std::max<std::int64_t>(1, std::llround(seconds / state.dt));
-  };
+  out.settled = run.settle.settled;
   char label[48];
   std::snprintf(label, sizeof label, "u_mf sweep %g deg", angle_deg);
   const double total_time =
       sweep.fluidize_time + sweep.hold * static_cast<double>(sweep.levels.size());
   ProgressLine line(label, total_time, progress);
-  const double t0 = state.time;
-  state.controls.inlet_velocity = sweep.fluidize_velocity;
   for (std::int64_t k = 0, n = steps_for(sweep.fluidize_time); k < n; ++k) sim::step(state);
 
   for (double u : sweep.levels) {
@@ -187,7 +212,7 @@ UmfAngle run_umf_sweep(const sim::Case& bed, double angle_deg, const UmfSweep& s
     level.voidage = 1.0 - d.solid_fraction;
     level.bed_height = d.bed_height;
     out.levels.push_back(level);
-    line.update(state.time - t0, 0);
+    line.update(state.time - run.t0, 0);
   }
   line.finish();
 
@@ -241,7 +266,6 @@ struct Report {
   std::filesystem::path dir;
   nlohmann::json json;
   std::ostringstream md;
-  std::string heading = "#";  // "#" for an experiment's own report, "##" inside `reproduce`
   std::vector<std::string> figures;
   void figure(const render::Chart& chart, const std::string& name) {
     write_chart(chart, dir / name);
@@ -332,7 +356,7 @@ void umf_section(Report& r, const sim::Case& bed, const ExperimentOptions& optio
   r.figure(chart, "dp_vs_u.png");
 
   std::ostringstream& md = r.md;
-  md << r.heading << " Minimum fluidization against inclination (paper Fig. 2)\n\n"
+  md << "## Minimum fluidization against inclination (paper Fig. 2)\n\n"
      << "Procedure (model.md section 5): pour and settle in the tilted column, fluidize at "
      << sweep.fluidize_velocity << " m/s for " << sweep.fluidize_time
      << " s, then hold each of U = ";
@@ -405,8 +429,7 @@ void finish_report(Report& r, const sim::Case& bed, const ExperimentOptions& opt
   j.update(r.json);
   write_file_atomic(r.dir / "results.json", j.dump(2) + "\n");
   r.md << "Wall time: " << fixed(wall, 1) << " s (" << angle_jobs(options)
-       << " angle run(s) at a time, " << std::max(1u, std::thread::hardware_concurrency())
-       << " cores).\n";
+       << " angle run(s) at a time, " << cores() << " cores).\n";
   write_file_atomic(r.dir / "report.md", r.md.str());
   std::fprintf(stderr, "wrote %s: results.json, report.md", r.dir.c_str());
   for (const auto& f : r.figures) std::fprintf(stderr, ", %s", f.c_str());
@@ -449,7 +472,6 @@ int experiment_umf(const sim::Case& bed, const ExperimentOptions& options,
   r.dir = out_dir;
   r.md << "# Minimum fluidization against inclination\n\n";
   describe_bed(r.md, bed, options.quick);
-  r.heading = "##";
   umf_section(r, bed, options, sweep, results);
   finish_report(r, bed, options, std::chrono::duration<double>(Clock::now() - wall0).count(),
                 "u_mf");
@@ -553,38 +575,31 @@ FluidizedAngle run_fluidized(const sim::Case& bed, double angle_deg, const Fluid
   const std::vector<sim::SamplingBox> boxes = sim::default_sampling_boxes();
 
   for (int s = 0; s < out.seeds; ++s) {
-    sim::Case c = bed;
-    c.column.angle_deg = angle_deg;
-    c.particles.seed = bed.particles.seed + static_cast<std::uint64_t>(s);
-    c.gas.model = sim::GasModel::coupled;
-    c.inlet.schedule.clear();
-    c.inlet.velocity = run.velocity;
-    sim::derive(c);
-    sim::State state = sim::make_state(c);
-    sim::prepare_bed(state, c);
+    GasRun gas_run = start_gas_run(bed, angle_deg, run.velocity, static_cast<std::uint64_t>(s));
+    const sim::Case& c = gas_run.c;
+    sim::State& state = gas_run.state;
     MixingSeries mix;
     mix.seed = c.particles.seed;
-    mix.settled_height = sim::compute_diagnostics(state).bed_height;
-    if (!gas_profile) gas_profile.emplace(0.25 * mix.settled_height, 0.75 * mix.settled_height);
-    sim::enable_gas(state, c);
+    mix.settled_height = gas_run.settled_height;
+    if (!gas_profile) {  // the band of the first pouring (the grid is the same for all)
+      out.gas_z_lo = 0.25 * mix.settled_height;
+      out.gas_z_hi = 0.75 * mix.settled_height;
+      gas_profile.emplace(out.gas_z_lo, out.gas_z_hi);
+    }
     char label[64];
     std::snprintf(label, sizeof label, "at %g m/s, %g deg, seed %llu", run.velocity, angle_deg,
                   static_cast<unsigned long long>(c.particles.seed));
     ProgressLine line(label, run.total(), progress);
-    const double t0 = state.time;
-    const auto steps_for = [&](double seconds) {
-      return std::max<std::int64_t>(1, std::llround(seconds / state.dt));
-    };
-    const std::int64_t every = steps_for(run.sample_every);
-    const std::int64_t total = steps_for(run.total());
-    const std::int64_t averaged_from = steps_for(run.warmup);
+    const std::int64_t every = gas_run.steps_for(run.sample_every);
+    const std::int64_t total = gas_run.steps_for(run.total());
+    const std::int64_t averaged_from = gas_run.steps_for(run.warmup);
     int next_picture = 0;
     double lacey_n = 0;
     for (std::int64_t k = 0; k <= total; ++k) {
       if (k > 0) sim::step(state);
       if (k % every != 0) continue;
       const auto snap = sim::take_snapshot(state);
-      const double t = state.time - t0;
+      const double t = state.time - gas_run.t0;
       const sim::MixingResult m = sim::degree_of_mixing(*snap, boxes, mix.settled_height);
       const sim::LaceyResult l = sim::lacey_mixing(*snap, kLaceyCellsY, kLaceyCellsZ);
       mix.t.push_back(t);
@@ -625,13 +640,6 @@ FluidizedAngle run_fluidized(const sim::Case& bed, double angle_deg, const Fluid
     line.finish();
     // Plateau: the second half of the run; its third and fourth quarters show whether it is one.
     const std::size_t n = mix.t.size();
-    const auto finite_mean = [](const std::vector<double>& v, std::size_t a, std::size_t b) {
-      double sum = 0;
-      int count = 0;
-      for (std::size_t i = a; i < b; ++i)
-        if (std::isfinite(v[i])) sum += v[i], ++count;
-      return count > 0 ? sum / count : std::nan("");
-    };
     mix.dm_plateau = finite_mean(mix.dm, n / 2, n);
     mix.lacey_plateau = finite_mean(mix.lacey, n / 2, n);
     mix.dm_third_quarter = finite_mean(mix.dm, n / 2, 3 * n / 4);
@@ -645,8 +653,6 @@ FluidizedAngle run_fluidized(const sim::Case& bed, double angle_deg, const Fluid
   out.gas_y = gas_profile->y();
   out.gas_u = gas_profile->mean();
   out.gas_u_se = gas_profile->standard_error();
-  out.gas_z_lo = 0.25 * out.mixing.front().settled_height;
-  out.gas_z_hi = 0.75 * out.mixing.front().settled_height;
   out.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
   return out;
 }
@@ -701,7 +707,7 @@ void bubbles_section(Report& r, const std::vector<FluidizedAngle>& results) {
   r.json["bubbles"] = bubbles;
 
   std::ostringstream& md = r.md;
-  md << r.heading << " Where the voids rise (paper Fig. 3)\n\n"
+  md << "## Where the voids rise (paper Fig. 3)\n\n"
      << "The upper-to-lower ratio is the time-averaged void fraction of the bed in the "
         "upper-wall half (Y < W/2) over that of the lower-wall half, cells below the naturally "
         "level bed surface only: > 1 puts the voids on the upper-wall side (the paper at 30 deg), "
@@ -855,7 +861,7 @@ void profiles_report(Report& r, const std::vector<const FluidizedAngle*>& result
   }
 
   std::ostringstream& md = r.md;
-  md << r.heading << " Particle velocity profiles and circulation (paper Figs. 4, 5)\n\n"
+  md << "## Particle velocity profiles and circulation (paper Figs. 4, 5)\n\n"
      << "Time-averaged particle velocities in slabs of +-" << 1.5 * diameter
      << " m around each height (column Z), 15 bins across W; standard errors treat each "
         "snapshot as one sample (snapshots 0.02 s apart are correlated: read them as lower "
@@ -955,7 +961,7 @@ std::vector<FractionResult> fraction_section(Report& r, const std::vector<Fluidi
   r.figure(versus, "fraction_vs_angle.png");
 
   std::ostringstream& md = r.md;
-  md << r.heading << " Fractional fluidization (paper Figs. 6, 7)\n\n"
+  md << "## Fractional fluidization (paper Figs. 6, 7)\n\n"
      << "The naturally vertical superficial gas velocity eps (u_z cos theta - u_y sin theta), "
         "time-averaged and averaged over the gas cells between 0.25 and 0.75 of the settled bed "
         "height (the paper: it hardly changes with height), against Y. The fluidized fraction is "
@@ -985,9 +991,42 @@ struct MixingSummary {
   int seeds = 0;
 };
 
-std::vector<MixingSummary> mixing_section(Report& r, const std::vector<FluidizedAngle>& results,
-                                          const FluidizedRun& run) {
-  std::vector<MixingSummary> out;
+// The best-mixed angle by one index, and its lead over the next against their combined spread.
+struct MixingRanking {
+  double angle_deg = 0, next_angle_deg = 0;
+  double best = 0, next = 0;  // the index at the two angles
+  double margin = 0;          // best - next
+  double spread = 0;          // hypot of their seed-to-seed sd; NaN with one pouring
+};
+
+struct MixingReport {
+  std::vector<MixingSummary> angles;
+  std::optional<MixingRanking> by_dm, by_lacey;  // with two angles or more
+};
+
+MixingRanking rank_mixing(const std::vector<MixingSummary>& out, double MixingSummary::*value,
+                          double MixingSummary::*sd, int seeds) {
+  std::vector<std::size_t> order(out.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return out[a].*value > out[b].*value; });
+  const MixingSummary &best = out[order[0]], &next = out[order[1]];
+  MixingRanking k;
+  k.angle_deg = best.angle_deg;
+  k.next_angle_deg = next.angle_deg;
+  k.best = best.*value;
+  k.next = next.*value;
+  k.margin = k.best - k.next;
+  k.spread = seeds < 2 ? std::nan("")
+                       : std::hypot(std::isfinite(best.*sd) ? best.*sd : 0.0,
+                                    std::isfinite(next.*sd) ? next.*sd : 0.0);
+  return k;
+}
+
+MixingReport mixing_section(Report& r, const std::vector<FluidizedAngle>& results,
+                            const FluidizedRun& run) {
+  MixingReport report;
+  std::vector<MixingSummary>& out = report.angles;
   nlohmann::json mixing = nlohmann::json::array(), series = nlohmann::json::array();
   render::Chart dm_chart, lacey_chart;
   dm_chart.title = "Degree of mixedness (seed Eq. 15), boxes A-D";
@@ -1090,7 +1129,7 @@ std::vector<MixingSummary> mixing_section(Report& r, const std::vector<Fluidized
 
   std::ostringstream& md = r.md;
   const int seeds = std::max(1, run.seeds);
-  md << r.heading << " Mixing (paper Fig. 9)\n\n"
+  md << "## Mixing (paper Fig. 9)\n\n"
      << "Two tracer groups (the lower and upper halves of the settled bed along gravity, "
         "`particles.tracer = \"lower_upper\"`; the paper's Fig. 8 is missing from our copy). "
         "Sampling boxes A-D, one in each quadrant of the settled bed: Y 0.1-0.4 and 0.6-0.9 of "
@@ -1126,34 +1165,28 @@ std::vector<MixingSummary> mixing_section(Report& r, const std::vector<Fluidized
          << fixed(s.dm_last_quarter, 3) << " |\n";
   // Which angle mixes best, and is it more than the seed-to-seed spread? By DM, then by Lacey.
   if (out.size() > 1) {
-    const auto rank = [&](const char* index, double MixingSummary::*value,
-                          double MixingSummary::*sd, const std::string& key) {
-      std::vector<std::size_t> order(out.size());
-      std::iota(order.begin(), order.end(), 0);
-      std::sort(order.begin(), order.end(),
-                [&](std::size_t a, std::size_t b) { return out[a].*value > out[b].*value; });
-      const MixingSummary &best = out[order[0]], &next = out[order[1]];
-      const double diff = best.*value - next.*value;
-      const double spread = std::hypot(std::isfinite(best.*sd) ? best.*sd : 0.0,
-                                       std::isfinite(next.*sd) ? next.*sd : 0.0);
-      md << "\nBest mixed by " << index << ": " << best.angle_deg << " deg ("
-         << fixed(best.*value, 3) << "), then " << next.angle_deg << " deg ("
-         << fixed(next.*value, 3) << "): a difference of " << fixed(diff, 3)
-         << " against a combined seed-to-seed spread of " << fixed(spread, 3) << " ("
-         << (seeds < 2           ? "one pouring per angle: no spread to compare with"
-             : diff > 2 * spread ? "larger than twice the spread"
-             : diff > spread     ? "larger than the spread, less than twice it"
-                                 : "within the spread: not resolved")
+    report.by_dm = rank_mixing(out, &MixingSummary::dm_plateau, &MixingSummary::dm_spread, seeds);
+    report.by_lacey =
+        rank_mixing(out, &MixingSummary::lacey_plateau, &MixingSummary::lacey_spread, seeds);
+    for (const auto& [index, key, k] :
+         {std::tuple{"DM", "mixing_best_dm", *report.by_dm},
+          std::tuple{"Lacey", "mixing_best_lacey", *report.by_lacey}}) {
+      md << "\nBest mixed by " << index << ": " << k.angle_deg << " deg (" << fixed(k.best, 3)
+         << "), then " << k.next_angle_deg << " deg (" << fixed(k.next, 3) << "): a difference of "
+         << fixed(k.margin, 3) << " against a combined seed-to-seed spread of "
+         << fixed(k.spread, 3) << " ("
+         << (!std::isfinite(k.spread)  ? "one pouring per angle: no spread to compare with"
+             : k.margin > 2 * k.spread ? "larger than twice the spread"
+             : k.margin > k.spread     ? "larger than the spread, less than twice it"
+                                       : "within the spread: not resolved")
          << "). The paper: highest at 10 deg.\n";
-      r.json[key] = {{"angle_deg", best.angle_deg},
-                     {"margin", diff},
-                     {"margin_spread", finite_or_null(seeds < 2 ? std::nan("") : spread)}};
-    };
-    rank("DM", &MixingSummary::dm_plateau, &MixingSummary::dm_spread, "mixing_best_dm");
-    rank("Lacey", &MixingSummary::lacey_plateau, &MixingSummary::lacey_spread, "mixing_best_lacey");
+      r.json[key] = {{"angle_deg", k.angle_deg},
+                     {"margin", k.margin},
+                     {"margin_spread", finite_or_null(k.spread)}};
+    }
   }
   md << "\n";
-  return out;
+  return report;
 }
 
 std::vector<FluidizedAngle> run_all_fluidized(const sim::Case& bed,
@@ -1195,7 +1228,6 @@ int fluidized_experiment(const sim::Case& bed, const ExperimentOptions& options,
   r.md << "# " << title << "\n\n";
   describe_bed(r.md, bed, options.quick);
   describe_run(r.md, run);
-  r.heading = "##";
   section(r, results, run);
   r.json["run"] = run_json(run);
   finish_report(r, bed, options, std::chrono::duration<double>(Clock::now() - wall0).count(), what);
@@ -1248,7 +1280,7 @@ int experiment_mixing(const sim::Case& bed, const ExperimentOptions& options,
   return fluidized_experiment(
       bed, options, out_dir, mixing_seeds(bed, options), "Mixing against inclination", "mixing",
       [](Report& r, const std::vector<FluidizedAngle>& results, const FluidizedRun& run) {
-        for (const auto& m : mixing_section(r, results, run))
+        for (const auto& m : mixing_section(r, results, run).angles)
           std::fprintf(stderr, "  %4.0f deg: DM plateau %.3f +- %.3f (random %.3f), Lacey %.3f\n",
                        m.angle_deg, m.dm_plateau, m.dm_spread, m.dm_random, m.lacey_plateau);
       });
@@ -1284,7 +1316,6 @@ int reproduce(const sim::Case& bed, const ExperimentOptions& options,
 
   Report r;
   r.dir = out_dir;
-  r.heading = "##";
   umf_section(r, bed, options, sweep, umf);
   describe_run(r.md, run);
   bubbles_section(r, fluid);
@@ -1295,7 +1326,8 @@ int reproduce(const sim::Case& bed, const ExperimentOptions& options,
     for (const auto& a : fluid) profiled.push_back(&a);
   profiles_report(r, profiled, bed.particles.diameter);
   const auto fractions = fraction_section(r, fluid, umf0, source);
-  const auto mixing = mixing_section(r, fluid, run);
+  const MixingReport mixing_report = mixing_section(r, fluid, run);
+  const std::vector<MixingSummary>& mixing = mixing_report.angles;
   r.json["run"] = run_json(run);
   const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
   r.json["wall_seconds_umf"] = umf_wall;
@@ -1308,8 +1340,7 @@ int reproduce(const sim::Case& bed, const ExperimentOptions& options,
   top << "Made by `fluidbed reproduce`" << (options.quick ? " --quick" : "") << " in "
       << fixed(wall, 0) << " s of wall time (u_mf sweeps " << fixed(umf_wall, 0) << " s, runs at "
       << run.velocity << " m/s " << fixed(fluid_wall, 0) << " s; " << angle_jobs(options)
-      << " angle(s) at a time on " << std::max(1u, std::thread::hardware_concurrency())
-      << " cores).\n\n"
+      << " angle(s) at a time on " << cores() << " cores).\n\n"
       << "| angle | u_mf FluidBed, m/s | paper | Ergun (eps_mf) | DM plateau +- spread | Lacey | "
          "fluidized fraction | upper / lower voidage |\n|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < options.angles.size(); ++i)
@@ -1373,7 +1404,7 @@ int reproduce(const sim::Case& bed, const ExperimentOptions& options,
                       ": the trend agrees, the size does not (the paper: slightly)")
         << " (threshold u_mf " << fixed(umf0, 2) << " m/s, " << source << ").\n";
   }
-  if (mixing.size() > 1 && r.json.contains("mixing_best_dm")) {
+  if (mixing_report.by_dm && mixing_report.by_lacey) {
     // How close the plateaus come to a random mixture's DM (1 - 1/sqrt(n) for n per box).
     double lowest = 1e300;
     int rising = 0;
@@ -1381,23 +1412,19 @@ int reproduce(const sim::Case& bed, const ExperimentOptions& options,
       lowest = std::min(lowest, m.dm_plateau / m.dm_random);
       rising += m.rising ? 1 : 0;
     }
-    const auto claim = [&](const char* index, const nlohmann::json& b) {
-      const double best = b["angle_deg"].get<double>(), margin = b["margin"].get<double>();
-      const auto& spread = b["margin_spread"];
+    const auto claim = [&](const char* index, const MixingRanking& k) {
       std::ostringstream text;
-      text << "by " << index << " at " << best << " deg, ahead by " << fixed(margin, 3)
-           << (spread.is_null()
-                   ? std::string(" (no seed spread: one pouring)")
-                   : " against a seed-to-seed spread of " + fixed(spread.get<double>(), 3))
-           << " (" << (std::abs(best - 10) < 1e-9 ? "agrees" : "does not agree")
-           << (spread.is_null() || margin > spread.get<double>() ? ""
-                                                                 : "; the order is not resolved")
+      text << "by " << index << " at " << k.angle_deg << " deg, ahead by " << fixed(k.margin, 3)
+           << (std::isfinite(k.spread) ? " against a seed-to-seed spread of " + fixed(k.spread, 3)
+                                       : std::string(" (no seed spread: one pouring)"))
+           << " (" << (std::abs(k.angle_deg - 10) < 1e-9 ? "agrees" : "does not agree")
+           << (!std::isfinite(k.spread) || k.margin > k.spread ? "" : "; the order is not resolved")
            << ")";
       return text.str();
     };
     top << "- **Mixing is best at 10 deg.** FluidBed mixes best "
-        << claim("DM", r.json["mixing_best_dm"]) << ", and "
-        << claim("the Lacey index", r.json["mixing_best_lacey"]) << ". "
+        << claim("DM", *mixing_report.by_dm) << ", and "
+        << claim("the Lacey index", *mixing_report.by_lacey) << ". "
         << (rising > 0 ? "DM still rises at the end of the run at " + std::to_string(rising) +
                              " of " + std::to_string(mixing.size()) +
                              " angles: the order is that of the mixing over " +
@@ -1413,8 +1440,8 @@ int reproduce(const sim::Case& bed, const ExperimentOptions& options,
   }
   if (i10 < 0 && i0 < 0)
     top << "- (Angles 0 and 10 deg were not run: the comparison needs them.)\n";
-  top << "\n**Why they differ.** The seed dt (2e-4 s) resolves a contact with only "
-      << fixed(bed.derived.steps_per_contact, 1)
+  top << "\n**Why they differ.** The DEM dt (" << bed.derived.dt
+      << " s) resolves a contact with only " << fixed(bed.derived.steps_per_contact, 1)
       << " steps (the realised restitution differs from the set 0.9); the bed is only "
       << fixed(bed.column.depth / bed.particles.diameter, 1)
       << " diameters deep with one gas cell through it, so the walls carry part of the bed and "

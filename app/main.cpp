@@ -149,22 +149,26 @@ int main(int argc, char** argv) {
   app::ExperimentOptions experiment_options;
   std::filesystem::path experiment_out = "out/umf";
   std::vector<CLI::Option*> angle_options;  // --angles of each experiment
-  // The experiments share their options: the bed, the angles, the output folder, a quick variant
-  // for CI and the angles run at once.
-  const auto add_experiment = [&](const char* name, const char* what, const char* quick_help) {
-    CLI::App* e = experiment->add_subcommand(name, what);
-    e->add_option("case", case_path, "Case file (TOML): the bed")->required();
+  // The experiments and `reproduce` share their options: the angles, the output folder, a quick
+  // variant for CI and the angles run at once.
+  const auto add_run_options = [&](CLI::App* e, std::filesystem::path& out,
+                                   const char* quick_help) {
     angle_options.push_back(e->add_option("--angles", experiment_options.angles,
                                           "Angles, degrees (default: the case's experiment.angles)")
                                 ->delimiter(',')
                                 ->check(CLI::Range(0.0, 90.0)));
-    e->add_option("--out", experiment_out, "Output folder")->capture_default_str();
+    e->add_option("--out", out, "Output folder")->capture_default_str();
     e->add_option("--set", overrides, "Override a key (repeatable)");
     e->add_flag("--quick", experiment_options.quick, quick_help);
     e->add_option("--jobs", experiment_options.jobs,
                   "Angles run at once, threads split between them (default: one per core)")
         ->check(CLI::Range(1, 64));
     e->add_flag("!--no-progress", experiment_options.progress, "No progress line");
+  };
+  const auto add_experiment = [&](const char* name, const char* what, const char* quick_help) {
+    CLI::App* e = experiment->add_subcommand(name, what);
+    e->add_option("case", case_path, "Case file (TOML): the bed")->required();
+    add_run_options(e, experiment_out, quick_help);
     return e;
   };
   // Options of the runs at the bubbling velocity.
@@ -205,23 +209,11 @@ int main(int argc, char** argv) {
   reproduce->add_option("case", reproduce_case,
                         "Case file (default cases/default/case.toml; --quick: "
                         "cases/umf_quick/case.toml)");
-  reproduce->add_option("--out", reproduce_out, "Output folder")->capture_default_str();
-  angle_options.push_back(
-      reproduce
-          ->add_option("--angles", experiment_options.angles,
-                       "Angles, degrees (default: the case's experiment.angles)")
-          ->delimiter(',')
-          ->check(CLI::Range(0.0, 90.0)));
-  reproduce->add_option("--set", overrides, "Override a key (repeatable)");
-  reproduce->add_flag("--quick", experiment_options.quick,
-                      "Reduced: the 2,000-particle bed, 8 u_mf levels of 0.3 s, 1.5 s at 4 m/s, "
-                      "2 pourings (CI)");
-  reproduce
-      ->add_option("--jobs", experiment_options.jobs, "Angles run at once (default: one per core)")
-      ->check(CLI::Range(1, 64));
+  add_run_options(reproduce, reproduce_out,
+                  "Reduced: the 2,000-particle bed, 8 u_mf levels of 0.3 s, 1.5 s at 4 m/s, 2 "
+                  "pourings (CI)");
   add_seeds(reproduce, "Pourings per angle (default experiment.seeds; --quick 2)");
   add_umf(reproduce);
-  reproduce->add_flag("!--no-progress", experiment_options.progress, "No progress line");
 
   CLI11_PARSE(cli, argc, argv);
 

@@ -191,12 +191,12 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
       gy += pgy[k];
       gz += pgz[k];
     }
-    // Wall histories are sparse in memory (18 values a particle, read only at a wall): fetch those
-    // of a particle a few iterations ahead that touched a wall last step.
+    // Wall histories are sparse in memory (kWallHistory values a particle, read only at a wall):
+    // fetch those of a particle a few iterations ahead that touched a wall last step.
     if (i + 8 < n && p.wall_touch[i + 8]) {
-      __builtin_prefetch(&p.wall_history[18 * (i + 8)]);
-      __builtin_prefetch(&p.wall_history[18 * (i + 8) + 8]);
-      __builtin_prefetch(&p.wall_history[18 * (i + 8) + 17]);
+      __builtin_prefetch(&p.wall_history[kWallHistory * (i + 8)]);
+      __builtin_prefetch(&p.wall_history[kWallHistory * (i + 8) + 8]);
+      __builtin_prefetch(&p.wall_history[kWallHistory * (i + 8) + kWallHistory - 1]);
     }
     // Wall contacts: overlaps against the six faces.
     const double pos[3] = {p.x[i], p.y[i], p.z[i]};
@@ -211,7 +211,7 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
     }
     const std::uint8_t had = p.wall_touch[i];
     if (touch | had) {
-      double* h = &p.wall_history[18 * i];
+      double* h = &p.wall_history[kWallHistory * i];
       const double sqrt_m = std::sqrt(1.0 / inv_m);
       double twx = 0, twy = 0, twz = 0;
       for (int w = 0; w < 6; ++w) {

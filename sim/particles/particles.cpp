@@ -21,7 +21,7 @@ void Particles::resize(std::size_t n) {
   group.assign(n, 0);
   id.resize(n);
   for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<std::int64_t>(i);
-  wall_history.assign(18 * n, 0.0);
+  wall_history.assign(kWallHistory * n, 0.0);
   wall_touch.assign(n, 0);
 }
 
@@ -41,12 +41,12 @@ void Particles::permute(const std::vector<std::uint32_t>& order, int threads) {
   tmp.resize(wall_history.size());
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t k = 0; k < order.size(); ++k) {
-    double* dst = &tmp[18 * k];
+    double* dst = &tmp[kWallHistory * k];
     if (wall_touch[k]) {
-      const double* src = &wall_history[18 * order[k]];
-      for (int c = 0; c < 18; ++c) dst[c] = src[c];
+      const double* src = &wall_history[kWallHistory * order[k]];
+      for (std::size_t c = 0; c < kWallHistory; ++c) dst[c] = src[c];
     } else {
-      for (int c = 0; c < 18; ++c) dst[c] = 0.0;
+      for (std::size_t c = 0; c < kWallHistory; ++c) dst[c] = 0.0;
     }
   }
   wall_history.swap(tmp);

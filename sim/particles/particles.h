@@ -8,6 +8,9 @@
 
 namespace sim {
 
+// Wall tangential-spring history: 3 components for each of the 6 faces, per particle.
+inline constexpr std::size_t kWallHistory = 18;
+
 struct Particles {
   std::vector<double> x, y, z;     // position in the column frame, m
   std::vector<double> vx, vy, vz;  // velocity, m/s
@@ -23,7 +26,7 @@ struct Particles {
   std::vector<std::int64_t> id;  // stable identity 0..N-1 (index order changes on reordering)
   // Tangential spring history against the six walls (x0, x1, y0, y1, z0, z1), 3 components each,
   // and a bit per wall telling which of them hold history.
-  std::vector<double> wall_history;      // 18 per particle, m
+  std::vector<double> wall_history;      // kWallHistory per particle, m
   std::vector<std::uint8_t> wall_touch;  // bit w set: wall w in contact, -
 
   double uniform_inv_mass = 0;  // 1/kg when every particle has this mass (fast path), else 0

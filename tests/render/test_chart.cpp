@@ -16,15 +16,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Pixels within 40 levels (per channel) of a palette colour.
-std::size_t pixels_of(const render::Image& im, int colour) {
+// The RGBA pixel at p lies within 40 levels (per channel) of a palette colour.
+bool is_colour(const std::uint8_t* p, int colour) {
   const render::Rgb c = render::group_colour(colour);
+  bool near = true;
+  for (int k = 0; k < 3; ++k) near = near && std::abs(p[k] - c[k] * 255.0f) < 40;
+  return near;
+}
+
+std::size_t pixels_of(const render::Image& im, int colour) {
   std::size_t n = 0;
-  for (std::size_t i = 0; i < im.rgba.size(); i += 4) {
-    bool near = true;
-    for (int k = 0; k < 3; ++k) near = near && std::abs(im.rgba[i + k] - c[k] * 255.0f) < 40;
-    n += near ? 1 : 0;
-  }
+  for (std::size_t i = 0; i < im.rgba.size(); i += 4) n += is_colour(&im.rgba[i], colour) ? 1 : 0;
   return n;
 }
 
@@ -65,12 +67,8 @@ TEST(Chart, SegmentsJoinOnlyTheirPairs) {
   render::write_chart(chart, png);
   const render::Image im = render::read_png(png);
   // The row holding most pixels of colour 4, then its runs: two strokes, a gap between them.
-  const render::Rgb c = render::group_colour(4);
   const auto is_arrow = [&](int x, int y) {
-    const std::uint8_t* p = &im.rgba[4 * (static_cast<std::size_t>(y) * im.width + x)];
-    bool near = true;
-    for (int k = 0; k < 3; ++k) near = near && std::abs(p[k] - c[k] * 255.0f) < 40;
-    return near;
+    return is_colour(&im.rgba[4 * (static_cast<std::size_t>(y) * im.width + x)], 4);
   };
   int row = 0, best = 0;
   for (int y = 0; y < im.height; ++y) {

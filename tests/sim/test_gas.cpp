@@ -42,7 +42,7 @@ void add_particle(sim::Particles& p, double x, double y, double z, double r, dou
   p.group.push_back(0);
   p.id.push_back(static_cast<std::int64_t>(p.id.size()));
   p.wall_touch.push_back(0);
-  for (int c = 0; c < 18; ++c) p.wall_history.push_back(0.0);
+  p.wall_history.insert(p.wall_history.end(), sim::kWallHistory, 0.0);
 }
 
 // Deterministic pseudo-random numbers in [0, 1) for test scenes.
