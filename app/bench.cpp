@@ -88,23 +88,36 @@ struct CoupledRow {
   double dt = 0;
   int threads = 1;
   int steps = 0;
-  double wall = 0, gas_solve = 0, coupling = 0, dem = 0;
+  double wall = 0, gas_solve = 0, coupling = 0, dem = 0;  // of the fastest run, s
+  std::vector<double> walls;                              // every run, s
   double rebuilds_per_step = 0;
+  double pairs_per_particle = 0, contacts_per_particle = 0;
+  sim::StageTimers split;  // DEM stages of the fastest run
 };
 
-CoupledRow measure_coupled(sim::State state, double dt, int threads, int steps) {
-  state.dt = dt;
-  const double solve0 = state.gas.stats.solve_seconds, coupling0 = state.gas.stats.coupling_seconds;
-  const Timed t = time_steps(state, threads, steps);
+CoupledRow measure_coupled(const sim::State& bed, double dt, int threads, int steps, int repeat) {
   CoupledRow r;
   r.dt = dt;
   r.threads = threads;
   r.steps = steps;
-  r.wall = t.wall;
-  r.gas_solve = state.gas.stats.solve_seconds - solve0;
-  r.coupling = state.gas.stats.coupling_seconds - coupling0;
-  r.dem = r.wall - r.gas_solve - r.coupling;
-  r.rebuilds_per_step = t.rebuilds_per_step;
+  for (int run = 0; run < repeat; ++run) {
+    sim::State state = bed;
+    state.dt = dt;
+    const double solve0 = state.gas.stats.solve_seconds;
+    const double coupling0 = state.gas.stats.coupling_seconds;
+    const Timed t = time_steps(state, threads, steps);
+    r.walls.push_back(t.wall);
+    if (run > 0 && t.wall >= r.wall) continue;
+    r.wall = t.wall;
+    r.gas_solve = state.gas.stats.solve_seconds - solve0;
+    r.coupling = state.gas.stats.coupling_seconds - coupling0;
+    r.dem = r.wall - r.gas_solve - r.coupling;
+    r.rebuilds_per_step = t.rebuilds_per_step;
+    const double n = static_cast<double>(state.particles.size());
+    r.pairs_per_particle = static_cast<double>(state.neighbors.pairs()) / n;
+    r.contacts_per_particle = static_cast<double>(state.contact_stats.pp_contacts) / n;
+    r.split = state.timers;
+  }
   return r;
 }
 
@@ -124,9 +137,12 @@ int bench_cfd_dem(const sim::Case& setup, const BenchOptions& options) {
   // Let the sudden start pass (0.05 s) so that the rows measure the running bed.
   for (int k = 0; k < static_cast<int>(0.05 / bed.dt); ++k) sim::step(bed);
   const double n = static_cast<double>(bed.particles.size());
+  const std::vector<double> dts =
+      options.dts.empty() ? std::vector<double>{setup.derived.dt, 7.5e-5} : options.dts;
   std::vector<CoupledRow> rows;
-  for (double dt : {setup.derived.dt, 7.5e-5})
-    for (int t : threads) rows.push_back(measure_coupled(bed, dt, t, options.steps));
+  for (double dt : dts)
+    for (int t : threads)
+      rows.push_back(measure_coupled(bed, dt, t, options.steps, options.repeat));
   nlohmann::json out;
   out["case"] = setup.source;
   out["particles"] = setup.particles.count;
@@ -142,11 +158,17 @@ int bench_cfd_dem(const sim::Case& setup, const BenchOptions& options) {
                            {"wall_seconds", r.wall},
                            {"wall_seconds_per_simulated_second", r.wall / sim_time},
                            {"particle_steps_per_second", n * r.steps / r.wall},
+                           {"wall_seconds_all_runs", r.walls},
                            {"rebuilds_per_step", r.rebuilds_per_step},
+                           {"pairs_per_particle", r.pairs_per_particle},
+                           {"contacts_per_particle", r.contacts_per_particle},
                            {"split_fraction",
                             {{"gas_solve", r.gas_solve / r.wall},
                              {"void_fraction_and_drag", r.coupling / r.wall},
-                             {"dem", r.dem / r.wall}}}});
+                             {"dem", r.dem / r.wall},
+                             {"dem_neighbors", r.split.neighbors / r.wall},
+                             {"dem_pair_forces", r.split.contacts / r.wall},
+                             {"dem_gather_walls_kicks", r.split.integration / r.wall}}}});
   }
   if (options.json) {
     std::cout << out.dump(2) << std::endl;
@@ -154,15 +176,22 @@ int bench_cfd_dem(const sim::Case& setup, const BenchOptions& options) {
   }
   std::printf(
       "fluidbed bench cfd-dem: %s, %d particles, %d x %d gas cells, U = %.2f m/s, %d steps per "
-      "row\n",
+      "row%s\n",
       setup.source.c_str(), setup.particles.count, setup.gas.cells_y, setup.gas.cells_z,
-      bed.controls.inlet_velocity, options.steps);
-  std::printf("%10s %7s %14s %14s   %9s %14s %6s %11s\n", "dt [s]", "threads", "wall s/sim s",
-              "p-steps/s", "gas solve", "void+drag", "DEM", "rebuild/st");
+      bed.controls.inlet_velocity, options.steps,
+      options.repeat > 1 ? (", fastest of " + std::to_string(options.repeat) + " runs").c_str()
+                         : "");
+  std::printf("%10s %7s %14s %14s   %9s %10s %6s  %-22s %10s %8s\n", "dt [s]", "threads",
+              "wall s/sim s", "p-steps/s", "gas solve", "void+drag", "DEM",
+              "(rebuild/pairs/gather)", "rebuild/st", "cont/p");
   for (const CoupledRow& r : rows)
-    std::printf("%10.3g %7d %14.1f %14.3e   %8.1f%% %13.1f%% %5.1f%% %11.3f\n", r.dt, r.threads,
-                r.wall / (r.dt * r.steps), n * r.steps / r.wall, 100 * r.gas_solve / r.wall,
-                100 * r.coupling / r.wall, 100 * r.dem / r.wall, r.rebuilds_per_step);
+    std::printf(
+        "%10.3g %7d %14.1f %14.3e   %8.1f%% %9.1f%% %5.1f%%  (%4.1f%% / %4.1f%% / %4.1f%%) %10.3f "
+        "%8.2f\n",
+        r.dt, r.threads, r.wall / (r.dt * r.steps), n * r.steps / r.wall,
+        100 * r.gas_solve / r.wall, 100 * r.coupling / r.wall, 100 * r.dem / r.wall,
+        100 * r.split.neighbors / r.wall, 100 * r.split.contacts / r.wall,
+        100 * r.split.integration / r.wall, r.rebuilds_per_step, r.contacts_per_particle);
   return 0;
 }
 

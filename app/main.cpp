@@ -66,6 +66,15 @@ int main(int argc, char** argv) {
   bench_cfd->add_option("--steps", bench_options.steps, "Steps per row")->capture_default_str();
   bench_cfd->add_option("--threads", bench_options.threads, "Thread counts (default 1 2)");
   bench_cfd->add_flag("--json", bench_options.json, "Print one JSON object");
+  bench_cfd
+      ->add_option("--repeat", bench_options.repeat,
+                   "Runs per row from the same state; the fastest is reported")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  bench_cfd
+      ->add_option("--dt", bench_options.dts,
+                   "Time steps to measure, s (default: case dt and 7.5e-5)")
+      ->check(CLI::PositiveNumber);
 
   CLI::App* bench_render =
       bench->add_subcommand("render", "Frame (render + PNG) and export cost, both GL backends");

@@ -6,7 +6,6 @@ add_library(sim STATIC
   mixing.cpp
   snapshot.cpp
   step.cpp
-  coupling/drag_model.cpp
   fluid/gas.cpp
   particles/contact_law.cpp
   particles/dem.cpp

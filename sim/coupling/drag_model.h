@@ -4,6 +4,8 @@
 
 #include "sim/case.h"
 
+#include <cmath>
+
 namespace sim {
 
 struct DragParameters {
@@ -21,9 +23,42 @@ struct DragParameters {
 //                       0.44.
 //  gidaspow_smooth: phi Wen-Yu + (1-phi) Ergun, phi = 1/2 + atan(262.5 (eps - 0.8))/pi
 //                   (the blend of Huilin and Gidaspow 2003).
-double drag_beta(const DragParameters& q, double eps, double slip);
+// Inline: the coupling calls it once per particle and gas step.
+inline double drag_beta(const DragParameters& q, double eps, double slip);
 
 // The single-sphere drag coefficient times Re (finite as Re -> 0).
-double drag_cd_re(DragModel model, double re);
+inline double drag_cd_re(DragModel model, double re) {
+  const double c_inf = model == DragModel::seed ? 0.43 : 0.44;
+  return re <= 1000.0 ? 24.0 * (1.0 + 0.15 * std::pow(re, 0.687)) : c_inf * re;
+}
+
+namespace drag_detail {
+
+inline double ergun(const DragParameters& q, double eps, double re) {
+  return q.viscosity * (1.0 - eps) / (q.diameter * q.diameter * eps) *
+         (150.0 * (1.0 - eps) + 1.75 * re);
+}
+
+inline double wen_yu(const DragParameters& q, double eps, double re) {
+  const double n = q.model == DragModel::seed ? 2.7 : 2.65;
+  return 0.75 * drag_cd_re(q.model, re) * q.viscosity * (1.0 - eps) / (q.diameter * q.diameter) *
+         std::pow(eps, -n);
+}
+
+}  // namespace drag_detail
+
+inline double drag_beta(const DragParameters& q, double eps, double slip) {
+  const double re = eps * q.density * std::fabs(slip) * q.diameter / q.viscosity;
+  switch (q.model) {
+    case DragModel::seed:
+    case DragModel::gidaspow:
+      return eps <= 0.8 ? drag_detail::ergun(q, eps, re) : drag_detail::wen_yu(q, eps, re);
+    case DragModel::gidaspow_smooth: {
+      const double phi = 0.5 + std::atan(262.5 * (eps - 0.8)) / M_PI;
+      return phi * drag_detail::wen_yu(q, eps, re) + (1.0 - phi) * drag_detail::ergun(q, eps, re);
+    }
+  }
+  return 0.0;
+}
 
 }  // namespace sim

@@ -74,23 +74,21 @@ GasState make_gas(const Case& setup) {
 
 namespace {
 
-// Fraction of a sphere's volume below the plane at signed distance t from its centre.
-inline double sphere_below(double t, double r) {
-  const double s = std::clamp(t / r, -1.0, 1.0);
+// Fraction of a sphere's volume below the plane at signed distance t from its centre (inv_r =
+// 1/r). Branch-free (min/max), so that the per-particle loops vectorise.
+inline double sphere_below(double t, double inv_r) {
+  const double s = std::min(1.0, std::max(-1.0, t * inv_r));
   return 0.5 + 0.75 * s - 0.25 * s * s * s;
 }
 
-// Bilinear stencil on a lattice with nodes at (i + shift) * h, i = 0..n-1: base node and the
-// weight of the upper one. Outside the nodes the value is held constant.
-inline void lattice(double x, double h, double shift, int n, int& base, double& wt) {
-  if (n < 2) {
-    base = 0;
-    wt = 0;
-    return;
-  }
-  const double s = x / h - shift;
-  base = std::clamp(static_cast<int>(std::floor(s)), 0, n - 2);
-  wt = std::clamp(s - base, 0.0, 1.0);
+// Bilinear stencil on a lattice with nodes at (i + shift) h, i = 0..n-1 (inv_h = 1/h): base node
+// and the weight of the upper one. Outside the nodes the value is held constant; a lattice of one
+// node gives weight 0. Branch-free.
+inline void lattice(double x, double inv_h, double shift, int n, int& base, double& wt) {
+  const double s = x * inv_h - shift;
+  const int b = std::min(std::max(static_cast<int>(std::floor(s)), 0), std::max(n - 2, 0));
+  base = b;
+  wt = n < 2 ? 0.0 : std::min(1.0, std::max(0.0, s - b));
 }
 
 // Per-face-type lattice offsets of the upper neighbours (0 where the lattice is one node wide).
@@ -98,11 +96,9 @@ struct Offsets {
   int oy, oz;
 };
 
-inline double interp(const std::vector<double>& a, int base, double wy, double wz, Offsets o) {
-  return (1 - wy) * (1 - wz) * a[static_cast<std::size_t>(base)] +
-         wy * (1 - wz) * a[static_cast<std::size_t>(base + o.oy)] +
-         (1 - wy) * wz * a[static_cast<std::size_t>(base + o.oz)] +
-         wy * wz * a[static_cast<std::size_t>(base + o.oy + o.oz)];
+inline double interp(const double* a, int base, double wy, double wz, Offsets o) {
+  return (1 - wy) * (1 - wz) * a[base] + wy * (1 - wz) * a[base + o.oy] +
+         (1 - wy) * wz * a[base + o.oz] + wy * wz * a[base + o.oy + o.oz];
 }
 
 inline void spread(double* a, int base, double wy, double wz, Offsets o, double q) {
@@ -116,20 +112,22 @@ Offsets cell_offsets(const GasGrid& g) { return {g.ny > 1 ? 1 : 0, g.nz > 1 ? g.
 Offsets vface_offsets(const GasGrid& g) { return {1, g.nz > 1 ? g.ny + 1 : 0}; }
 Offsets wface_offsets(const GasGrid& g) { return {g.ny > 1 ? 1 : 0, g.ny}; }
 
-void stencils(const GasGrid& g, double y, double z, int& cb, double& cwy, double& cwz, int& vb,
-              double& vwy, double& vwz, int& wb, double& wwy, double& wwz) {
+// The three bilinear stencils of a point: cells, y-faces, z-faces (base index, upper weights).
+inline void stencils(const GasGrid& g, double inv_dy, double inv_dz, double y, double z, int& cb,
+                     double& cwy, double& cwz, int& vb, double& vwy, double& vwz, int& wb,
+                     double& wwy, double& wwz) {
   int jy, kz;
   // Cells: nodes at ((j + 1/2) dy, (k + 1/2) dz).
-  lattice(y, g.dy, 0.5, g.ny, jy, cwy);
-  lattice(z, g.dz, 0.5, g.nz, kz, cwz);
+  lattice(y, inv_dy, 0.5, g.ny, jy, cwy);
+  lattice(z, inv_dz, 0.5, g.nz, kz, cwz);
   cb = g.cell(jy, kz);
   // y-faces: nodes at (j dy, (k + 1/2) dz), j = 0..ny.
-  lattice(y, g.dy, 0.0, g.ny + 1, jy, vwy);
-  lattice(z, g.dz, 0.5, g.nz, kz, vwz);
+  lattice(y, inv_dy, 0.0, g.ny + 1, jy, vwy);
+  lattice(z, inv_dz, 0.5, g.nz, kz, vwz);
   vb = g.vface(jy, kz);
   // z-faces: nodes at ((j + 1/2) dy, k dz), k = 0..nz.
-  lattice(y, g.dy, 0.5, g.ny, jy, wwy);
-  lattice(z, g.dz, 0.0, g.nz + 1, kz, wwz);
+  lattice(y, inv_dy, 0.5, g.ny, jy, wwy);
+  lattice(z, inv_dz, 0.0, g.nz + 1, kz, wwz);
   wb = g.wface(jy, kz);
 }
 
@@ -207,17 +205,18 @@ void deposit_particle(const GasGrid& g, double y, double z, double r, double* so
   const int k0 = std::clamp(static_cast<int>(std::floor((z - r) * inv_dz)), 0, g.nz - 1);
   const int k1 =
       std::min(std::clamp(static_cast<int>(std::floor((z + r) * inv_dz)), 0, g.nz - 1), k0 + 7);
+  const double inv_r = 1.0 / r;
   double fy[8], fz[8];
   double below = 0;
   for (int j = j0; j < j1; ++j) {
-    const double f = sphere_below((j + 1) * g.dy - y, r);
+    const double f = sphere_below((j + 1) * g.dy - y, inv_r);
     fy[j - j0] = f - below;
     below = f;
   }
   fy[j1 - j0] = 1.0 - below;
   below = 0;
   for (int k = k0; k < k1; ++k) {
-    const double f = sphere_below((k + 1) * g.dz - z, r);
+    const double f = sphere_below((k + 1) * g.dz - z, inv_r);
     fz[k - k0] = f - below;
     below = f;
   }
@@ -229,26 +228,43 @@ void deposit_particle(const GasGrid& g, double y, double z, double r, double* so
   }
 }
 
-// deposit_particle for a sphere no wider than a cell (2 r <= dy, dz): it overlaps at most two
-// cells each way, so a fixed 2 x 2 stencil with no data-dependent branch gives the same sums (the
-// second cell gets exactly 0 when the sphere does not reach it, 1 - 1 in F).
-inline void deposit_small(const GasGrid& g, double inv_dy, double inv_dz, double y, double z,
-                          double r, double* solid, int off) {
-  const double vol = 4.0 / 3.0 * M_PI * r * r * r;
-  const int j0 = std::clamp(static_cast<int>(std::floor((y - r) * inv_dy)), 0, g.ny - 1);
-  const int k0 = std::clamp(static_cast<int>(std::floor((z - r) * inv_dz)), 0, g.nz - 1);
-  const bool j_in = j0 + 1 < g.ny, k_in = k0 + 1 < g.nz;  // else the last cell takes it all
-  const double fy0 = j_in ? sphere_below((j0 + 1) * g.dy - y, r) : 1.0;
-  const double fz0 = k_in ? sphere_below((k0 + 1) * g.dz - z, r) : 1.0;
-  const double fy1 = 1.0 - fy0, fz1 = 1.0 - fz0;
-  const int j1 = j_in ? j0 + 1 : j0, k1 = k_in ? k0 + 1 : k0;
-  double* row0 = solid + (g.cell(0, k0) - off);
-  double* row1 = solid + (g.cell(0, k1) - off);
-  const double v0 = vol * fz0, v1 = vol * fz1;
-  row0[j0] += v0 * fy0;
-  row0[j1] += v0 * fy1;
-  row1[j0] += v1 * fy0;
-  row1[j1] += v1 * fy1;
+// deposit_particle for spheres no wider than a cell (2 r <= dy, dz), n of them from index i0: each
+// overlaps at most two cells each way, so a fixed 2 x 2 stencil gives the same sums (the second
+// cell gets exactly 0 when the sphere does not reach it, 1 - 1 in F). The stencils are worked out
+// in a vector loop, then added in particle order.
+void deposit_small(const GasGrid& g, const double* __restrict py, const double* __restrict pz,
+                   const double* __restrict pr, std::size_t i0, std::size_t n, double* solid,
+                   int off) {
+  const double inv_dy = 1.0 / g.dy, inv_dz = 1.0 / g.dz, dy = g.dy, dz = g.dz;
+  const int ny = g.ny, nz = g.nz;
+  int c00[kBlock], cj[kBlock], ck[kBlock];  // cell of the lower corner (band index), steps
+  double w00[kBlock], w01[kBlock], w10[kBlock], w11[kBlock];
+#pragma omp simd
+  for (std::size_t q = 0; q < n; ++q) {
+    const std::size_t i = i0 + q;
+    const double y = py[i], z = pz[i], r = pr[i], inv_r = 1.0 / r;
+    const double vol = 4.0 / 3.0 * M_PI * r * r * r;
+    const int j0 = std::min(std::max(static_cast<int>(std::floor((y - r) * inv_dy)), 0), ny - 1);
+    const int k0 = std::min(std::max(static_cast<int>(std::floor((z - r) * inv_dz)), 0), nz - 1);
+    const bool j_in = j0 + 1 < ny, k_in = k0 + 1 < nz;  // else the last cell takes it all
+    const double fy0 = j_in ? sphere_below((j0 + 1) * dy - y, inv_r) : 1.0;
+    const double fz0 = k_in ? sphere_below((k0 + 1) * dz - z, inv_r) : 1.0;
+    const double v0 = vol * fz0, v1 = vol * (1.0 - fz0);
+    c00[q] = k0 * ny + j0 - off;
+    cj[q] = j_in ? 1 : 0;
+    ck[q] = k_in ? ny : 0;
+    w00[q] = v0 * fy0;
+    w01[q] = v0 * (1.0 - fy0);
+    w10[q] = v1 * fy0;
+    w11[q] = v1 * (1.0 - fy0);
+  }
+  for (std::size_t q = 0; q < n; ++q) {
+    double* c = solid + c00[q];
+    c[0] += w00[q];
+    c[cj[q]] += w01[q];
+    c[ck[q]] += w10[q];
+    c[ck[q] + cj[q]] += w11[q];
+  }
 }
 
 void deposit_all(GasState& gas, const Particles& p, int threads) {
@@ -267,9 +283,7 @@ void deposit_all(GasState& gas, const Particles& p, int threads) {
     double rmax = 0;
     for (std::size_t i = i0; i < i1; ++i) rmax = std::max(rmax, p.radius[i]);
     if (2.0 * rmax <= std::min(g.dy, g.dz)) {
-      const double inv_dy = 1.0 / g.dy, inv_dz = 1.0 / g.dz;
-      for (std::size_t i = i0; i < i1; ++i)
-        deposit_small(g, inv_dy, inv_dz, p.y[i], p.z[i], p.radius[i], solid, off);
+      deposit_small(g, p.y.data(), p.z.data(), p.radius.data(), i0, i1 - i0, solid, off);
     } else {
       for (std::size_t i = i0; i < i1; ++i)
         deposit_particle(g, p.y[i], p.z[i], p.radius[i], solid, off);
@@ -342,25 +356,55 @@ void gas_step(GasState& gas, Particles& p, double dt, double inlet_velocity, int
   for (auto* a : {&st.v_wy, &st.v_wz, &st.w_wy, &st.w_wz}) a->resize(n);
   std::vector<double>& cp = p.scratch;  // c_p per particle
   cp.resize(n);
+  gas.work.eps_p.resize(n);
+  gas.work.slip_p.resize(n);
+  {
+    // Stencils, void fraction and slip at each particle (a vector loop), then c_p (drag_beta
+    // branches between Ergun and Wen-Yu and calls pow in dilute cells).
+    int* __restrict vbase = st.v_base.data();
+    int* __restrict wbase = st.w_base.data();
+    double* __restrict v_wy = st.v_wy.data();
+    double* __restrict v_wz = st.v_wz.data();
+    double* __restrict w_wy = st.w_wy.data();
+    double* __restrict w_wz = st.w_wz.data();
+    double* __restrict eps_p = gas.work.eps_p.data();
+    double* __restrict slip_p = gas.work.slip_p.data();
+    const double* __restrict py = p.y.data();
+    const double* __restrict pz = p.z.data();
+    const double* __restrict pvx = p.vx.data();
+    const double* __restrict pvy = p.vy.data();
+    const double* __restrict pvz = p.vz.data();
+    const double* __restrict ge = gas.eps.data();
+    const double* __restrict gv = gas.v.data();
+    const double* __restrict gw = gas.w.data();
+    const double inv_dy = 1.0 / dy, inv_dz = 1.0 / dz;
+#pragma omp parallel for simd schedule(static) num_threads(threads)
+    for (std::size_t i = 0; i < n; ++i) {
+      int cb, vb, wb;
+      double cwy, cwz, vwy, vwz, wwy, wwz;
+      stencils(g, inv_dy, inv_dz, py[i], pz[i], cb, cwy, cwz, vb, vwy, vwz, wb, wwy, wwz);
+      vbase[i] = vb;
+      v_wy[i] = vwy;
+      v_wz[i] = vwz;
+      wbase[i] = wb;
+      w_wy[i] = wwy;
+      w_wz[i] = wwz;
+      const double eps = interp(ge, cb, cwy, cwz, oc);
+      const double gy = interp(gv, vb, vwy, vwz, ov);
+      const double gz = interp(gw, wb, wwy, wwz, ow);
+      const double sx = pvx[i], sy = gy - pvy[i], sz = gz - pvz[i];
+      eps_p[i] = eps;
+      slip_p[i] = std::sqrt(sx * sx + sy * sy + sz * sz);
+    }
+    const DragParameters drag = gas.drag;
+    const double* __restrict pr = p.radius.data();
+    double* __restrict c = cp.data();
 #pragma omp parallel for schedule(static) num_threads(threads)
-  for (std::size_t i = 0; i < n; ++i) {
-    int cb, vb, wb;
-    double cwy, cwz, vwy, vwz, wwy, wwz;
-    stencils(g, p.y[i], p.z[i], cb, cwy, cwz, vb, vwy, vwz, wb, wwy, wwz);
-    st.v_base[i] = vb;
-    st.v_wy[i] = vwy;
-    st.v_wz[i] = vwz;
-    st.w_base[i] = wb;
-    st.w_wy[i] = wwy;
-    st.w_wz[i] = wwz;
-    const double eps = interp(gas.eps, cb, cwy, cwz, oc);
-    const double gy = interp(gas.v, vb, vwy, vwz, ov);
-    const double gz = interp(gas.w, wb, wwy, wwz, ow);
-    const double sx = p.vx[i], sy = gy - p.vy[i], sz = gz - p.vz[i];
-    const double slip = std::sqrt(sx * sx + sy * sy + sz * sz);
-    const double r = p.radius[i];
-    const double vol = 4.0 / 3.0 * M_PI * r * r * r;
-    cp[i] = vol * drag_beta(gas.drag, eps, slip) / std::max(1.0 - eps, 1e-6);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double r = pr[i], eps = eps_p[i];
+      const double vol = 4.0 / 3.0 * M_PI * r * r * r;
+      c[i] = vol * drag_beta(drag, eps, slip_p[i]) / std::max(1.0 - eps, 1e-6);
+    }
   }
   {  // c_p and c_p u_p to the faces, per block band, then summed in block order
     const std::size_t nb = blocks_of(n);
@@ -379,12 +423,20 @@ void gas_step(GasState& gas, Particles& p, double dt, double inlet_velocity, int
       double* kw = mv + rows * nv;
       double* mw = kw + rows * nw;
       const int ov_off = k0 * (ny + 1), ow_off = k0 * ny;  // global face index -> band index
+      const int* __restrict vbase = st.v_base.data();
+      const int* __restrict wbase = st.w_base.data();
+      const double* __restrict v_wy = st.v_wy.data();
+      const double* __restrict v_wz = st.v_wz.data();
+      const double* __restrict w_wy = st.w_wy.data();
+      const double* __restrict w_wz = st.w_wz.data();
+      const double* __restrict pvy = p.vy.data();
+      const double* __restrict pvz = p.vz.data();
       for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
         const double c = cp[i] * inv_vc;
-        spread(kv, st.v_base[i] - ov_off, st.v_wy[i], st.v_wz[i], ov, c);
-        spread(mv, st.v_base[i] - ov_off, st.v_wy[i], st.v_wz[i], ov, c * p.vy[i]);
-        spread(kw, st.w_base[i] - ow_off, st.w_wy[i], st.w_wz[i], ow, c);
-        spread(mw, st.w_base[i] - ow_off, st.w_wy[i], st.w_wz[i], ow, c * p.vz[i]);
+        spread(kv, vbase[i] - ov_off, v_wy[i], v_wz[i], ov, c);
+        spread(mv, vbase[i] - ov_off, v_wy[i], v_wz[i], ov, c * pvy[i]);
+        spread(kw, wbase[i] - ow_off, w_wy[i], w_wz[i], ow, c);
+        spread(mw, wbase[i] - ow_off, w_wy[i], w_wz[i], ow, c * pvz[i]);
       }
     }
     const auto& s = gas.band_start;
@@ -580,20 +632,40 @@ void gas_step(GasState& gas, Particles& p, double dt, double inlet_velocity, int
     p.ext_fz.assign(n, 0.0);
   }
   double drag_y = 0, drag_z = 0;
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : drag_y, drag_z)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double gy = interp(gas.v, st.v_base[i], st.v_wy[i], st.v_wz[i], ov);
-    const double gz = interp(gas.w, st.w_base[i], st.w_wy[i], st.w_wz[i], ow);
-    const double dpy = interp(gpy, st.v_base[i], st.v_wy[i], st.v_wz[i], ov);
-    const double dpz = interp(gpz, st.w_base[i], st.w_wy[i], st.w_wz[i], ow);
-    const double r = p.radius[i];
-    const double vol = 4.0 / 3.0 * M_PI * r * r * r;
-    const double fy = cp[i] * (gy - p.vy[i]), fz = cp[i] * (gz - p.vz[i]);
-    drag_y += fy;
-    drag_z += fz;
-    p.ext_fx[i] = -cp[i] * p.vx[i];  // the depth-averaged gas has no X velocity
-    p.ext_fy[i] = fy - vol * dpy;
-    p.ext_fz[i] = fz - vol * dpz;
+  {
+    const int* __restrict vbase = st.v_base.data();
+    const int* __restrict wbase = st.w_base.data();
+    const double* __restrict v_wy = st.v_wy.data();
+    const double* __restrict v_wz = st.v_wz.data();
+    const double* __restrict w_wy = st.w_wy.data();
+    const double* __restrict w_wz = st.w_wz.data();
+    const double* __restrict gv = gas.v.data();
+    const double* __restrict gw = gas.w.data();
+    const double* __restrict ggy = gpy.data();
+    const double* __restrict ggz = gpz.data();
+    const double* __restrict c = cp.data();
+    const double* __restrict pr = p.radius.data();
+    const double* __restrict pvx = p.vx.data();
+    const double* __restrict pvy = p.vy.data();
+    const double* __restrict pvz = p.vz.data();
+    double* __restrict efx = p.ext_fx.data();
+    double* __restrict efy = p.ext_fy.data();
+    double* __restrict efz = p.ext_fz.data();
+#pragma omp parallel for simd schedule(static) num_threads(threads) reduction(+ : drag_y, drag_z)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double gy = interp(gv, vbase[i], v_wy[i], v_wz[i], ov);
+      const double gz = interp(gw, wbase[i], w_wy[i], w_wz[i], ow);
+      const double dpy = interp(ggy, vbase[i], v_wy[i], v_wz[i], ov);
+      const double dpz = interp(ggz, wbase[i], w_wy[i], w_wz[i], ow);
+      const double r = pr[i];
+      const double vol = 4.0 / 3.0 * M_PI * r * r * r;
+      const double fy = c[i] * (gy - pvy[i]), fz = c[i] * (gz - pvz[i]);
+      drag_y += fy;
+      drag_z += fz;
+      efx[i] = -c[i] * pvx[i];  // the depth-averaged gas has no X velocity
+      efy[i] = fy - vol * dpy;
+      efz[i] = fz - vol * dpz;
+    }
   }
 
   GasStats& s = gas.stats;

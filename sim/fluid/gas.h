@@ -90,6 +90,7 @@ struct GasState {
   struct Work {  // per-step workspace (not state), kept so that a gas step does not allocate
     std::vector<double> v_hat, dv, w_hat, dw;  // momentum predictor u_hat and D per face
     std::vector<double> gpy, gpz;              // pressure gradient at the faces
+    std::vector<double> eps_p, slip_p;         // void fraction and slip speed at each particle
   } work;
   std::vector<double> block_scratch;    // per-block deposit bands (workspace, not state)
   std::vector<int> band_k0, band_k1;    // grid rows covered by each particle block

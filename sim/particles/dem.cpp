@@ -60,12 +60,17 @@ inline ContactOut linear_contact(double nx, double ny, double nz, double delta, 
           ny * ftz - nz * fty, nz * ftx - nx * ftz, nx * fty - ny * ftx};
 }
 
+// Pairs are taken in chunks: a first pass finds the touching ones (and lets the others forget
+// their springs), the contact law runs on those only (in a fluidized bed most listed pairs are
+// apart), and their forces are added into the block's band in pair order.
+constexpr std::size_t kChunk = 256;
+
 // kUniform: every particle has the mass 1/p.uniform_inv_mass, so the dashpots are constants.
-// One flat loop over all pairs (each writes only its own slots): vectorised and thread-safe.
 template <bool kUniform>
 ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw& law, double dt,
                          int threads) {
-  const std::size_t npairs = nl.pairs();
+  const std::size_t n = p.size(), npairs = nl.pairs();
+  const std::size_t nb = nl.block_reach.size();
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
   const double* __restrict z = p.z.data();
@@ -79,51 +84,112 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
   const double* __restrict im = p.inv_mass.data();
   const std::uint32_t* __restrict own = nl.owner.data();
   const std::uint32_t* __restrict pj = nl.partner.data();
+  const std::uint32_t* __restrict rs = nl.row_start.data();
   double* __restrict hx = nl.hx.data();
   double* __restrict hy = nl.hy.data();
   double* __restrict hz = nl.hz.data();
-  double* __restrict fx = nl.fx.data();
-  double* __restrict fy = nl.fy.data();
-  double* __restrict fz = nl.fz.data();
-  double* __restrict gx = nl.gx.data();
-  double* __restrict gy = nl.gy.data();
-  double* __restrict gz = nl.gz.data();
   const double k_n = law.k_n, k_t = law.k_t, c_n = law.c_n_pp, c_t = law.c_t_pp, mu = law.mu_pp;
   const bool clamp = law.clamp_normal;
   const double sqrt_mstar_uniform = kUniform ? std::sqrt(0.5 / p.uniform_inv_mass) : 0.0;
 
+  nl.band_start.resize(nb + 1);
+  nl.band_start[0] = 0;
+  for (std::size_t b = 0; b < nb; ++b)
+    nl.band_start[b + 1] = nl.band_start[b] + 6 * (nl.block_reach[b] + 1 - b * kPairBlock);
+  nl.band.resize(nl.band_start[nb]);
+  const bool record = nl.record_pair_forces;
+  if (record)
+    for (auto* a : {&nl.fx, &nl.fy, &nl.fz, &nl.gx, &nl.gy, &nl.gz}) a->assign(npairs, 0.0);
+
   std::size_t contacts = 0;
   double max_overlap = 0;
-#pragma omp parallel for simd schedule(static) num_threads(threads) \
+#pragma omp parallel for schedule(static) num_threads(threads) \
     reduction(+ : contacts) reduction(max : max_overlap)
-  for (std::size_t k = 0; k < npairs; ++k) {
-    const std::uint32_t i = own[k], j = pj[k];
-    const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
-    const double ri = rad[i], rj = rad[j];
-    const double rsum = ri + rj;
-    const double d2 = dx * dx + dy * dy + dz * dz;
-    const bool touching = d2 < rsum * rsum;
-    const double dist = std::sqrt(d2);
-    const double inv = 1.0 / dist;
-    const double delta = rsum - dist;
-    const double sqrt_mstar = kUniform ? sqrt_mstar_uniform : std::sqrt(1.0 / (im[i] + im[j]));
-    double h0 = hx[k], h1 = hy[k], h2 = hz[k];
-    const ContactOut c = linear_contact(
-        dx * inv, dy * inv, dz * inv, delta, vx[i] - vx[j], vy[i] - vy[j], vz[i] - vz[j],
-        ri * wx[i] + rj * wx[j], ri * wy[i] + rj * wy[j], ri * wz[i] + rj * wz[j], k_n,
-        c_n * sqrt_mstar, k_t, c_t * sqrt_mstar, mu, clamp, dt, h0, h1, h2);
-    // A pair out of contact forgets its spring and exerts nothing.
-    hx[k] = touching ? h0 : 0.0;
-    hy[k] = touching ? h1 : 0.0;
-    hz[k] = touching ? h2 : 0.0;
-    fx[k] = touching ? c.fx : 0.0;
-    fy[k] = touching ? c.fy : 0.0;
-    fz[k] = touching ? c.fz : 0.0;
-    gx[k] = touching ? c.gx : 0.0;
-    gy[k] = touching ? c.gy : 0.0;
-    gz[k] = touching ? c.gz : 0.0;
-    contacts += touching ? 1 : 0;
-    max_overlap = std::max(max_overlap, touching ? delta / (2.0 * std::min(ri, rj)) : 0.0);
+  for (std::size_t b = 0; b < nb; ++b) {
+    const std::size_t base = b * kPairBlock;
+    double* __restrict acc = nl.band.data() + nl.band_start[b];
+    std::fill(acc, nl.band.data() + nl.band_start[b + 1], 0.0);
+    const std::size_t k_end = rs[std::min(n, base + kPairBlock)];
+    for (std::size_t k0 = rs[base]; k0 < k_end; k0 += kChunk) {
+      const std::size_t len = std::min(kChunk, k_end - k0);
+      // 1. Which pairs touch; a pair out of contact forgets its spring.
+      std::uint8_t touch[kChunk];
+#pragma omp simd
+      for (std::size_t q = 0; q < len; ++q) {
+        const std::size_t k = k0 + q;
+        const std::uint32_t i = own[k], j = pj[k];
+        const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
+        const double rsum = rad[i] + rad[j];
+        const bool t = dx * dx + dy * dy + dz * dz < rsum * rsum;
+        touch[q] = t ? 1 : 0;
+        hx[k] = t ? hx[k] : 0.0;
+        hy[k] = t ? hy[k] : 0.0;
+        hz[k] = t ? hz[k] : 0.0;
+      }
+      std::uint32_t tk[kChunk];
+      std::size_t nt = 0;
+      for (std::size_t q = 0; q < len; ++q) {
+        tk[nt] = static_cast<std::uint32_t>(k0 + q);
+        nt += touch[q];
+      }
+      // 2. The contact law on the touching pairs.
+      double ofx[kChunk], ofy[kChunk], ofz[kChunk], ogx[kChunk], ogy[kChunk], ogz[kChunk];
+#pragma omp simd reduction(max : max_overlap)
+      for (std::size_t t = 0; t < nt; ++t) {
+        const std::uint32_t k = tk[t];
+        const std::uint32_t i = own[k], j = pj[k];
+        const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
+        const double ri = rad[i], rj = rad[j];
+        const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
+        const double inv = 1.0 / dist;
+        const double delta = ri + rj - dist;
+        const double sqrt_mstar = kUniform ? sqrt_mstar_uniform : std::sqrt(1.0 / (im[i] + im[j]));
+        double h0 = hx[k], h1 = hy[k], h2 = hz[k];
+        const ContactOut c = linear_contact(
+            dx * inv, dy * inv, dz * inv, delta, vx[i] - vx[j], vy[i] - vy[j], vz[i] - vz[j],
+            ri * wx[i] + rj * wx[j], ri * wy[i] + rj * wy[j], ri * wz[i] + rj * wz[j], k_n,
+            c_n * sqrt_mstar, k_t, c_t * sqrt_mstar, mu, clamp, dt, h0, h1, h2);
+        hx[k] = h0;
+        hy[k] = h1;
+        hz[k] = h2;
+        ofx[t] = c.fx;
+        ofy[t] = c.fy;
+        ofz[t] = c.fz;
+        ogx[t] = c.gx;
+        ogy[t] = c.gy;
+        ogz[t] = c.gz;
+        max_overlap = std::max(max_overlap, delta / (2.0 * std::min(ri, rj)));
+      }
+      contacts += nt;
+      // 3. Into the band, in pair order: i gets f, j gets -f, both get n x F_t.
+      for (std::size_t t = 0; t < nt; ++t) {
+        const std::uint32_t k = tk[t];
+        double* ai = acc + 6 * (own[k] - base);
+        double* aj = acc + 6 * (pj[k] - base);
+        ai[0] += ofx[t];
+        ai[1] += ofy[t];
+        ai[2] += ofz[t];
+        ai[3] += ogx[t];
+        ai[4] += ogy[t];
+        ai[5] += ogz[t];
+        aj[0] -= ofx[t];
+        aj[1] -= ofy[t];
+        aj[2] -= ofz[t];
+        aj[3] += ogx[t];
+        aj[4] += ogy[t];
+        aj[5] += ogz[t];
+      }
+      if (record)
+        for (std::size_t t = 0; t < nt; ++t) {
+          const std::uint32_t k = tk[t];
+          nl.fx[k] = ofx[t];
+          nl.fy[k] = ofy[t];
+          nl.fz[k] = ofz[t];
+          nl.gx[k] = ogx[t];
+          nl.gy[k] = ogy[t];
+          nl.gz[k] = ogz[t];
+        }
+    }
   }
   ContactStats s;
   s.pp_contacts = contacts;
@@ -143,15 +209,10 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
                             const Box& box, const Vec3& gravity, double dt, bool kick, int threads,
                             ContactStats& stats) {
   const std::size_t n = p.size();
-  const double* __restrict pfx = nl.fx.data();
-  const double* __restrict pfy = nl.fy.data();
-  const double* __restrict pfz = nl.fz.data();
-  const double* __restrict pgx = nl.gx.data();
-  const double* __restrict pgy = nl.gy.data();
-  const double* __restrict pgz = nl.gz.data();
-  const std::uint32_t* __restrict rs = nl.row_start.data();
-  const std::uint32_t* __restrict is = nl.in_start.data();
-  const std::uint32_t* __restrict ip = nl.in_pair.data();
+  const double* __restrict band = nl.band.data();
+  const std::size_t* __restrict band_start = nl.band_start.data();
+  const std::uint32_t* __restrict reach = nl.block_reach.data();
+  const std::uint32_t* __restrict cover = nl.block_cover.data();
   const double k_n = law.k_n, k_t = law.k_t, c_n = law.c_n_pw, c_t = law.c_t_pw, mu = law.mu_pw;
   const bool clamp = law.clamp_normal;
   const double half = 0.5 * dt;
@@ -174,22 +235,16 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
       fz += p.ext_fz[i];
     }
     double gx = 0, gy = 0, gz = 0;  // sum of n x F_t over pair contacts (torque / r_i)
-    for (std::uint32_t k = rs[i]; k < rs[i + 1]; ++k) {
-      fx += pfx[k];
-      fy += pfy[k];
-      fz += pfz[k];
-      gx += pgx[k];
-      gy += pgy[k];
-      gz += pgz[k];
-    }
-    for (std::uint32_t q = is[i]; q < is[i + 1]; ++q) {
-      const std::uint32_t k = ip[q];
-      fx -= pfx[k];
-      fy -= pfy[k];
-      fz -= pfz[k];
-      gx += pgx[k];
-      gy += pgy[k];
-      gz += pgz[k];
+    const std::size_t b = i / kPairBlock;
+    for (std::size_t c = cover[b]; c <= b; ++c) {  // the bands holding i, in block order
+      if (i > reach[c]) continue;
+      const double* a = band + band_start[c] + 6 * (i - c * kPairBlock);
+      fx += a[0];
+      fy += a[1];
+      fz += a[2];
+      gx += a[3];
+      gy += a[4];
+      gz += a[5];
     }
     // Wall histories are sparse in memory (kWallHistory values a particle, read only at a wall):
     // fetch those of a particle a few iterations ahead that touched a wall last step.

@@ -21,12 +21,13 @@ struct ContactStats {
   double max_overlap = 0;       // largest overlap / smaller diameter of the pair, -
 };
 
-// Pair forces into nl.force, tangential histories updated (spring increment v_s dt).
+// Pair forces summed into the block bands nl.band (and per pair into nl.fx ... if
+// nl.record_pair_forces), tangential histories updated (spring increment v_s dt).
 ContactStats compute_pair_forces(const Particles& p, NeighborList& nl, const ContactLaw& law,
                                  double dt, int threads);
 
-// Per particle: gather pair forces in a fixed order, add wall contacts and gravity, store f and t,
-// then (if kick) v += dt/2 f/m, w += dt/2 t/I. Adds wall contacts to stats.
+// Per particle: add up its bands' pair forces in block order, add wall contacts and gravity, store
+// f and t, then (if kick) v += dt/2 f/m, w += dt/2 t/I. Adds wall contacts to stats.
 void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactLaw& law,
                             const Box& box, const Vec3& gravity, double dt, bool kick, int threads,
                             ContactStats& stats);

@@ -191,14 +191,23 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
       offset += chunk_size[static_cast<std::size_t>(t)];
     }
   }
-  // 5. Transposed index: for each j, the pairs in which it is the partner, ascending.
-  nl.in_start.assign(n + 1, 0);
-  for (std::size_t k = 0; k < total; ++k) ++nl.in_start[nl.partner[k] + 1];
-  for (std::size_t j = 0; j < n; ++j) nl.in_start[j + 1] += nl.in_start[j];
-  nl.in_pair.resize(total);
-  w.fill.assign(nl.in_start.begin(), nl.in_start.end() - 1);
-  for (std::size_t k = 0; k < total; ++k)
-    nl.in_pair[w.fill[nl.partner[k]]++] = static_cast<std::uint32_t>(k);
+  // 5. Force blocks: how far each block's pairs reach, and the first block reaching into each.
+  const std::size_t nb = (n + kPairBlock - 1) / kPairBlock;
+  nl.block_reach.resize(nb);
+  nl.block_cover.resize(nb);
+  for (std::size_t b = 0; b < nb; ++b) {
+    const std::size_t lo = b * kPairBlock, hi = std::min(n, lo + kPairBlock);
+    std::uint32_t reach = static_cast<std::uint32_t>(hi - 1);
+    for (std::size_t i = lo; i < hi; ++i)
+      if (nl.row_start[i + 1] > nl.row_start[i])
+        reach = std::max(reach, nl.partner[nl.row_start[i + 1] - 1]);  // rows ascend
+    nl.block_reach[b] = reach;
+  }
+  for (std::size_t b = 0; b < nb; ++b) {
+    std::size_t c = 0;
+    while (nl.block_reach[c] < b * kPairBlock) ++c;  // ends at c = b at the latest
+    nl.block_cover[b] = static_cast<std::uint32_t>(c);
+  }
 
   // 6. Carry the springs over. Only touching pairs can hold one; look each up in the old list by
   //    its old indices (the old row of the smaller one, sorted by partner).
@@ -206,8 +215,7 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
   for (std::size_t i = 0; i < n; ++i)
     std::fill(nl.owner.begin() + nl.row_start[i], nl.owner.begin() + nl.row_start[i + 1],
               static_cast<std::uint32_t>(i));
-  for (auto* a : {&nl.hx, &nl.hy, &nl.hz, &nl.fx, &nl.fy, &nl.fz, &nl.gx, &nl.gy, &nl.gz})
-    a->resize(total);  // every slot is written below or by the force kernel
+  for (auto* a : {&nl.hx, &nl.hy, &nl.hz}) a->resize(total);  // every slot is written below
 #pragma omp parallel for schedule(static) num_threads(nt)
   for (std::size_t k = 0; k < total; ++k) {
     const std::uint32_t i = nl.owner[k], j = nl.partner[k];

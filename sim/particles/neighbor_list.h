@@ -1,12 +1,14 @@
 // NeighborList: Verlet half list (pairs i < j within r_i + r_j + skin) built on a cell grid,
-// with the per-pair tangential spring history and per-pair force buffers.
+// with the per-pair tangential spring history.
 //
-// Determinism: every parallel loop writes only its own rows/pairs/particles, and each particle sums
-// its pair forces in a fixed order (its own row, then the pairs where it is the partner), so the
-// result is bit-identical for any thread count. Rebuilds sort particles by cell (stable counting
-// sort), which keeps neighbours close in memory.
+// Pair forces are summed per block of kPairBlock owners (fixed, not per thread) into the block's
+// own band of particles [first owner, reach]; each particle then adds the bands that cover it in
+// block order. Every parallel loop writes only its own block, rows or particles, and each sum runs
+// in a fixed order, so the result is bit-identical for any thread count. Rebuilds sort particles
+// by cell (stable counting sort), which keeps neighbours close in memory and the bands short.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -25,6 +27,10 @@ inline bool inside(const Box& b, double x, double y, double z, double r) {
   return x > -r && x < b.lx + r && y > -r && y < b.ly + r && z > -r && z < b.lz + r;
 }
 
+// Owners per force block (see above): a band of 2048 particles plus its reach (a row of cells, a
+// few hundred particles) stays in the L2 cache while its pairs are summed.
+inline constexpr std::size_t kPairBlock = 2048;
+
 // Work arrays of a rebuild, kept between rebuilds so that no rebuild allocates (and page-faults).
 struct NeighborScratch {
   std::vector<int> cell, sorted_cell;
@@ -39,14 +45,21 @@ struct NeighborList {
   std::vector<std::uint32_t>
       row_start;                     // N+1: pairs of particle i are [row_start[i], row_start[i+1])
   std::vector<std::uint32_t> owner;  // i of each pair
-  std::vector<std::uint32_t> partner;   // j of each pair, ascending within a row, j > i
-  std::vector<double> hx, hy, hz;       // tangential spring: displacement of i relative to j, m
-  std::vector<double> fx, fy, fz;       // contact force on i this step (j gets -f), N
-  std::vector<double> gx, gy, gz;       // n x F_t: torque on i is r_i g, on j is r_j g, N
-  std::vector<std::uint32_t> in_start;  // N+1: pairs where particle j is the partner ...
-  std::vector<std::uint32_t> in_pair;   // ... their pair indices, ascending
-  std::vector<double> x0, y0, z0;       // positions at the last build, m
-  double skin = 0;                      // skin of the current list, m
+  std::vector<std::uint32_t> partner;  // j of each pair, ascending within a row, j > i
+  std::vector<double> hx, hy, hz;      // tangential spring: displacement of i relative to j, m
+  // Force blocks: block b holds the pairs of owners [b kPairBlock, (b+1) kPairBlock).
+  std::vector<std::uint32_t> block_reach;  // largest particle index its pairs touch
+  std::vector<std::uint32_t> block_cover;  // first block whose band reaches into block b
+  // Pair force sums per block band: 6 values (f on the particle, sum of n x F_t) per particle of
+  // [b kPairBlock, reach]; band b starts at band_start[b]. Written by compute_pair_forces.
+  std::vector<double> band;
+  std::vector<std::size_t> band_start;
+  // Per-pair forces, only when record_pair_forces is set (diagnostics and tests; it costs six
+  // stores per pair): force on i (j gets -f) and n x F_t (torque on i is r_i g, on j r_j g), N.
+  bool record_pair_forces = false;
+  std::vector<double> fx, fy, fz, gx, gy, gz;
+  std::vector<double> x0, y0, z0;  // positions at the last build, m
+  double skin = 0;                 // skin of the current list, m
   // Reference displacement: pairs stay valid while every particle's displacement since the build
   // differs from it by less than skin/2 (|d_i - d_j| <= |d_i - s| + |d_j - s|, any s). Following
   // the bed's common motion (a rising plug, a sloshing bed) saves rebuilds; walls need no list.

@@ -195,6 +195,7 @@ std::vector<std::array<double, 3>> spins_by_id(const sim::Particles& q) {
 }
 
 Balance run_and_check_balance(sim::State& s, int steps, bool require_no_walls) {
+  s.neighbors.record_pair_forces = true;  // for overlap_torque
   const Totals t0 = totals(s.particles);
   const auto w0 = spins_by_id(s.particles);
   double tau_prev[3];

@@ -66,7 +66,7 @@ std::set<IdPair> brute_force_pairs(const sim::Particles& p, double skin) {
   return pairs;
 }
 
-// The list's structure: rows, owners, ascending partners > i, the transposed index, each pair
+// The list's structure: rows, owners, ascending partners > i, the force blocks, each pair
 // once and inside the cutoff. Returns the pairs by id.
 std::set<IdPair> checked_list_pairs(const sim::Particles& p, const sim::NeighborList& nl,
                                     double skin) {
@@ -92,16 +92,27 @@ std::set<IdPair> checked_list_pairs(const sim::Particles& p, const sim::Neighbor
       EXPECT_TRUE(fresh) << "pair listed twice";
     }
   }
-  // Transposed index: the pairs in which j is the partner, ascending.
-  EXPECT_EQ(nl.in_start.size(), n + 1);
-  EXPECT_EQ(nl.in_pair.size(), nl.pairs());
-  for (std::size_t j = 0; j < n; ++j)
-    for (std::uint32_t q = nl.in_start[j]; q < nl.in_start[j + 1]; ++q) {
-      EXPECT_EQ(nl.partner[nl.in_pair[q]], j);
-      if (q > nl.in_start[j]) {
-        EXPECT_GT(nl.in_pair[q], nl.in_pair[q - 1]);
+  // Force blocks: each block's band reaches every partner of its rows (and no further than the
+  // farthest), and the first block covering a block is the first whose band reaches into it.
+  const std::size_t nb = (n + sim::kPairBlock - 1) / sim::kPairBlock;
+  EXPECT_EQ(nl.block_reach.size(), nb);
+  EXPECT_EQ(nl.block_cover.size(), nb);
+  for (std::size_t b = 0; b < nb; ++b) {
+    const std::size_t lo = b * sim::kPairBlock, hi = std::min(n, lo + sim::kPairBlock);
+    std::uint32_t farthest = static_cast<std::uint32_t>(hi - 1);
+    for (std::uint32_t k = nl.row_start[lo]; k < nl.row_start[hi]; ++k)
+      farthest = std::max(farthest, nl.partner[k]);
+    EXPECT_EQ(nl.block_reach[b], farthest) << "block " << b;
+    for (std::size_t c = 0; c < nb; ++c) {
+      const bool reaches = c <= b && nl.block_reach[c] >= lo;
+      if (c < nl.block_cover[b]) {
+        EXPECT_FALSE(reaches) << "block " << c << " reaches into " << b << " before its cover";
+      }
+      if (c == nl.block_cover[b]) {
+        EXPECT_TRUE(reaches) << "cover of block " << b;
       }
     }
+  }
   return pairs;
 }
 
@@ -141,7 +152,8 @@ TEST(NeighborList, ListDoesNotDependOnThreadCount) {
   EXPECT_EQ(a.id, b.id);
   EXPECT_EQ(la.row_start, lb.row_start);
   EXPECT_EQ(la.partner, lb.partner);
-  EXPECT_EQ(la.in_pair, lb.in_pair);
+  EXPECT_EQ(la.owner, lb.owner);
+  EXPECT_EQ(la.block_reach, lb.block_reach);
 }
 
 // --- Tangential springs across a rebuild ---
