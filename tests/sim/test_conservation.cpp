@@ -277,6 +277,28 @@ TEST(MomentumConservation, FrictionalPairConservesMomentumAndAngularMomentumUpTo
   EXPECT_LE(b.dl, b.max_overlap * b.spin_change);
 }
 
+TEST(MomentumConservation, ClusterSpanningSeveralForceBlocksConservesMomentum) {
+  // 6000 spheres (solid fraction 0.20) in a 10 cm cube in the middle of a 0.3 m box: three force
+  // blocks of sim::kPairBlock owners whose bands overlap (pairs reach into the next block), so a
+  // particle near a block edge sums two bands. Same checks as the small cluster: momentum to
+  // round-off, the velocity-Verlet angular balance, and the per-particle forces' torque against
+  // the recorded per-pair forces (a contribution lost or doubled between bands fails all three).
+  sim::Case setup = scene_case(0.9, 0.3);
+  setup.column.width = 0.3;
+  setup.column.depth = 0.3;
+  setup.column.height = 0.3;
+  sim::derive(setup);
+  const double lo[3] = {0.1, 0.1, 0.1}, hi[3] = {0.2, 0.2, 0.2};
+  sim::State s = make_scene(setup, random_cloud(6000, lo, hi, 0.3, 100.0, 13), 0.0);
+  const sim::NeighborList& nl = s.neighbors;
+  ASSERT_EQ(nl.block_reach.size(), 3u);
+  ASSERT_LT(nl.block_cover[1], 1u) << "block 0's pairs should reach into block 1";
+  const Balance b = run_and_check_balance(s, 400, true);
+  std::printf("6000-particle cluster: 400 steps, %zu contact-steps, %lld list builds\n",
+              b.contact_steps, static_cast<long long>(s.neighbors.builds));
+  EXPECT_GT(b.contact_steps, 20000u);
+}
+
 TEST(MomentumConservation, IsolatedFrictionalClusterConservesMomentum) {
   // 150 spheres in a 5 cm cube in the middle of a 0.2 m box, speeds <= 0.2 m/s per component and
   // spins <= 100 rad/s, e = 0.9, mu = 0.3, gravity off; 2000 steps (75 ms) move nobody more than
