@@ -105,8 +105,8 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
 
   // 2. Keep the old list (old indices) for carrying the springs over.
   const bool have_old = nl.row_start.size() == n + 1;
-  std::swap(w.old_row_start, nl.row_start);
   std::swap(w.old_partner, nl.partner);
+  std::swap(w.old_owner, nl.owner);
   std::swap(w.old_hx, nl.hx);
   std::swap(w.old_hy, nl.hy);
   std::swap(w.old_hz, nl.hz);
@@ -209,39 +209,51 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
     nl.block_cover[b] = static_cast<std::uint32_t>(c);
   }
 
-  // 6. Carry the springs over. Only touching pairs can hold one; look each up in the old list by
-  //    its old indices (the old row of the smaller one, sorted by partner).
+  // 6. Carry the springs over: each old pair holding one (a contact at the last force evaluation)
+  //    is looked up in the new row of the smaller of its new indices. A carried spring whose pair
+  //    no longer touches is cleared by the next force evaluation, before it is used, so carrying
+  //    it changes nothing; the old pairs are visited in order, so the new rows are read almost in
+  //    sequence. The search over a row (a few partners) is branch-free.
   nl.owner.resize(total);
   for (std::size_t i = 0; i < n; ++i)
     std::fill(nl.owner.begin() + nl.row_start[i], nl.owner.begin() + nl.row_start[i + 1],
               static_cast<std::uint32_t>(i));
-  for (auto* a : {&nl.hx, &nl.hy, &nl.hz}) a->resize(total);  // every slot is written below
-#pragma omp parallel for schedule(static) num_threads(nt)
-  for (std::size_t k = 0; k < total; ++k) {
-    const std::uint32_t i = nl.owner[k], j = nl.partner[k];
-    double hx = 0, hy = 0, hz = 0;
-    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], dz = p.z[j] - p.z[i];
-    const double rs = p.radius[i] + p.radius[j];
-    if (have_old && dx * dx + dy * dy + dz * dz < rs * rs) {
-      std::uint32_t a = w.order[i], b = w.order[j];
-      double sign = 1;
-      if (a > b) {  // the old spring is of the old first particle relative to the second
-        std::swap(a, b);
-        sign = -1;
+  for (auto* a : {&nl.hx, &nl.hy, &nl.hz}) a->assign(total, 0.0);
+  if (have_old) {
+    w.fill.resize(n);  // new index of each old particle
+    for (std::size_t k = 0; k < n; ++k) w.fill[w.order[k]] = static_cast<std::uint32_t>(k);
+    const std::size_t old_total = w.old_partner.size();
+#pragma omp parallel num_threads(nt)
+    {
+      const int t = omp_get_thread_num();
+      const int nth = omp_get_num_threads();
+      const std::size_t q_lo =
+          old_total * static_cast<std::size_t>(t) / static_cast<std::size_t>(nth);
+      const std::size_t q_hi =
+          old_total * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nth);
+      std::vector<std::uint32_t>& held = w.partner[static_cast<std::size_t>(t)];  // free by now
+      if (held.size() < q_hi - q_lo) held.resize(q_hi - q_lo);
+      std::size_t count = 0;
+      for (std::size_t q = q_lo; q < q_hi; ++q) {
+        held[count] = static_cast<std::uint32_t>(q);
+        count += (w.old_hx[q] != 0.0) | (w.old_hy[q] != 0.0) | (w.old_hz[q] != 0.0);
       }
-      const auto first = w.old_partner.begin() + w.old_row_start[a];
-      const auto last = w.old_partner.begin() + w.old_row_start[a + 1];
-      const auto it = std::lower_bound(first, last, b);
-      if (it != last && *it == b) {
-        const auto q = static_cast<std::size_t>(it - w.old_partner.begin());
-        hx = sign * w.old_hx[q];
-        hy = sign * w.old_hy[q];
-        hz = sign * w.old_hz[q];
+      const std::uint32_t* inv = w.fill.data();
+      for (std::size_t m = 0; m < count; ++m) {
+        const std::uint32_t q = held[m];
+        std::uint32_t i = inv[w.old_owner[q]], j = inv[w.old_partner[q]];
+        // The old spring is of the old first particle relative to the second.
+        const double sign = i < j ? 1.0 : -1.0;
+        if (i > j) std::swap(i, j);
+        const std::uint32_t r0 = nl.row_start[i], r1 = nl.row_start[i + 1];
+        std::uint32_t found = total;
+        for (std::uint32_t k = r0; k < r1; ++k) found = nl.partner[k] == j ? k : found;
+        if (found == total) continue;  // apart by more than the cutoff: the contact is over
+        nl.hx[found] = sign * w.old_hx[q];
+        nl.hy[found] = sign * w.old_hy[q];
+        nl.hz[found] = sign * w.old_hz[q];
       }
     }
-    nl.hx[k] = hx;
-    nl.hy[k] = hy;
-    nl.hz[k] = hz;
   }
 
   nl.x0 = p.x;

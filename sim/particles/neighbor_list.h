@@ -34,10 +34,10 @@ inline constexpr std::size_t kPairBlock = 2048;
 // Work arrays of a rebuild, kept between rebuilds so that no rebuild allocates (and page-faults).
 struct NeighborScratch {
   std::vector<int> cell, sorted_cell;
-  std::vector<std::uint32_t> cell_start, fill, order;     // order[new index] = old index
-  std::vector<std::uint32_t> old_row_start, old_partner;  // the previous list ...
-  std::vector<double> old_hx, old_hy, old_hz;             // ... and its springs
-  std::vector<std::vector<std::uint32_t>> partner;        // per-thread row chunks
+  std::vector<std::uint32_t> cell_start, fill, order;  // order[new index] = old index
+  std::vector<std::uint32_t> old_owner, old_partner;   // the previous list ...
+  std::vector<double> old_hx, old_hy, old_hz;          // ... and its springs
+  std::vector<std::vector<std::uint32_t>> partner;     // per-thread row chunks
 };
 
 // Per-pair data is stored as structure-of-arrays so the force kernel vectorises over pairs.
