@@ -217,6 +217,30 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
   const bool clamp = law.clamp_normal;
   const double half = 0.5 * dt;
   const bool ext = p.ext_fx.size() == n;
+  // Local restrict pointers: the stores below cannot alias the arrays' addresses.
+  const double* __restrict P_x = p.x.data();
+  const double* __restrict P_y = p.y.data();
+  const double* __restrict P_z = p.z.data();
+  const double* __restrict P_radius = p.radius.data();
+  const double* __restrict P_inv_mass = p.inv_mass.data();
+  const double* __restrict P_inv_inertia = p.inv_inertia.data();
+  const double* __restrict P_ext_fx = p.ext_fx.data();
+  const double* __restrict P_ext_fy = p.ext_fy.data();
+  const double* __restrict P_ext_fz = p.ext_fz.data();
+  double* __restrict P_vx = p.vx.data();
+  double* __restrict P_vy = p.vy.data();
+  double* __restrict P_vz = p.vz.data();
+  double* __restrict P_wx = p.wx.data();
+  double* __restrict P_wy = p.wy.data();
+  double* __restrict P_wz = p.wz.data();
+  double* __restrict P_fx = p.fx.data();
+  double* __restrict P_fy = p.fy.data();
+  double* __restrict P_fz = p.fz.data();
+  double* __restrict P_tx = p.tx.data();
+  double* __restrict P_ty = p.ty.data();
+  double* __restrict P_tz = p.tz.data();
+  double* __restrict P_wall_history = p.wall_history.data();
+  std::uint8_t* __restrict P_wall_touch = p.wall_touch.data();
   // Walls: outward normal (from the particle to the wall) and the wall coordinate along it.
   constexpr double kWallN[6][3] = {{-1, 0, 0}, {1, 0, 0},  {0, -1, 0},
                                    {0, 1, 0},  {0, 0, -1}, {0, 0, 1}};
@@ -226,13 +250,13 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
 #pragma omp parallel for schedule(static) num_threads(threads) \
     reduction(+ : wall_contacts) reduction(max : max_overlap)
   for (std::size_t i = 0; i < n; ++i) {
-    const double ri = p.radius[i];
-    const double inv_m = p.inv_mass[i];
-    double fx = gravity.x / inv_m, fy = gravity.y / inv_m, fz = gravity.z / inv_m;
+    const double ri = P_radius[i];
+    const double inv_m = P_inv_mass[i], m = 1.0 / inv_m;
+    double fx = gravity.x * m, fy = gravity.y * m, fz = gravity.z * m;
     if (ext) {
-      fx += p.ext_fx[i];
-      fy += p.ext_fy[i];
-      fz += p.ext_fz[i];
+      fx += P_ext_fx[i];
+      fy += P_ext_fy[i];
+      fz += P_ext_fz[i];
     }
     double gx = 0, gy = 0, gz = 0;  // sum of n x F_t over pair contacts (torque / r_i)
     const std::size_t b = i / kPairBlock;
@@ -248,13 +272,13 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
     }
     // Wall histories are sparse in memory (kWallHistory values a particle, read only at a wall):
     // fetch those of a particle a few iterations ahead that touched a wall last step.
-    if (i + 8 < n && p.wall_touch[i + 8]) {
-      __builtin_prefetch(&p.wall_history[kWallHistory * (i + 8)]);
-      __builtin_prefetch(&p.wall_history[kWallHistory * (i + 8) + 8]);
-      __builtin_prefetch(&p.wall_history[kWallHistory * (i + 8) + kWallHistory - 1]);
+    if (i + 8 < n && P_wall_touch[i + 8]) {
+      __builtin_prefetch(&P_wall_history[kWallHistory * (i + 8)]);
+      __builtin_prefetch(&P_wall_history[kWallHistory * (i + 8) + 8]);
+      __builtin_prefetch(&P_wall_history[kWallHistory * (i + 8) + kWallHistory - 1]);
     }
     // Wall contacts: overlaps against the six faces.
-    const double pos[3] = {p.x[i], p.y[i], p.z[i]};
+    const double pos[3] = {P_x[i], P_y[i], P_z[i]};
     const double len[3] = {box.lx, box.ly, box.lz};
     double delta[6];
     std::uint8_t touch = 0;
@@ -264,10 +288,10 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
       if (delta[2 * a] > 0) touch |= static_cast<std::uint8_t>(1u << (2 * a));
       if (delta[2 * a + 1] > 0) touch |= static_cast<std::uint8_t>(1u << (2 * a + 1));
     }
-    const std::uint8_t had = p.wall_touch[i];
+    const std::uint8_t had = P_wall_touch[i];
     if (touch | had) {
-      double* h = &p.wall_history[kWallHistory * i];
-      const double sqrt_m = std::sqrt(1.0 / inv_m);
+      double* h = &P_wall_history[kWallHistory * i];
+      const double sqrt_m = std::sqrt(m);
       double twx = 0, twy = 0, twz = 0;
       for (int w = 0; w < 6; ++w) {
         const std::uint8_t bit = static_cast<std::uint8_t>(1u << w);
@@ -278,8 +302,8 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
         ++wall_contacts;
         max_overlap = std::max(max_overlap, delta[w] / (2.0 * ri));
         const ContactOut c =
-            linear_contact(kWallN[w][0], kWallN[w][1], kWallN[w][2], delta[w], p.vx[i], p.vy[i],
-                           p.vz[i], ri * p.wx[i], ri * p.wy[i], ri * p.wz[i], k_n, c_n * sqrt_m,
+            linear_contact(kWallN[w][0], kWallN[w][1], kWallN[w][2], delta[w], P_vx[i], P_vy[i],
+                           P_vz[i], ri * P_wx[i], ri * P_wy[i], ri * P_wz[i], k_n, c_n * sqrt_m,
                            k_t, c_t * sqrt_m, mu, clamp, dt, h[3 * w], h[3 * w + 1], h[3 * w + 2]);
         fx += c.fx;
         fy += c.fy;
@@ -291,23 +315,23 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
       gx += twx;
       gy += twy;
       gz += twz;
-      p.wall_touch[i] = touch;
+      P_wall_touch[i] = touch;
     }
     const double tx = ri * gx, ty = ri * gy, tz = ri * gz;
-    p.fx[i] = fx;
-    p.fy[i] = fy;
-    p.fz[i] = fz;
-    p.tx[i] = tx;
-    p.ty[i] = ty;
-    p.tz[i] = tz;
+    P_fx[i] = fx;
+    P_fy[i] = fy;
+    P_fz[i] = fz;
+    P_tx[i] = tx;
+    P_ty[i] = ty;
+    P_tz[i] = tz;
     if (kick) {
-      const double hm = half * inv_m, hi = half * p.inv_inertia[i];
-      p.vx[i] += hm * fx;
-      p.vy[i] += hm * fy;
-      p.vz[i] += hm * fz;
-      p.wx[i] += hi * tx;
-      p.wy[i] += hi * ty;
-      p.wz[i] += hi * tz;
+      const double hm = half * inv_m, hi = half * P_inv_inertia[i];
+      P_vx[i] += hm * fx;
+      P_vy[i] += hm * fy;
+      P_vz[i] += hm * fz;
+      P_wx[i] += hi * tx;
+      P_wy[i] += hi * ty;
+      P_wz[i] += hi * tz;
     }
   }
   stats.pw_contacts += wall_contacts;
@@ -321,30 +345,51 @@ DriftResult kick_drift(Particles& p, const NeighborList& nl, const Box& box, dou
   double max_d2 = 0;
   int bad = 0;
   const bool have_ref = nl.x0.size() == n;
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(max       \
-                                                                         : max_d2) \
-    reduction(|                                                                    \
+  const double* __restrict P_fx = p.fx.data();
+  const double* __restrict P_fy = p.fy.data();
+  const double* __restrict P_fz = p.fz.data();
+  const double* __restrict P_tx = p.tx.data();
+  const double* __restrict P_ty = p.ty.data();
+  const double* __restrict P_tz = p.tz.data();
+  const double* __restrict P_radius = p.radius.data();
+  const double* __restrict P_inv_mass = p.inv_mass.data();
+  const double* __restrict P_inv_inertia = p.inv_inertia.data();
+  double* __restrict P_x = p.x.data();
+  double* __restrict P_y = p.y.data();
+  double* __restrict P_z = p.z.data();
+  double* __restrict P_vx = p.vx.data();
+  double* __restrict P_vy = p.vy.data();
+  double* __restrict P_vz = p.vz.data();
+  double* __restrict P_wx = p.wx.data();
+  double* __restrict P_wy = p.wy.data();
+  double* __restrict P_wz = p.wz.data();
+  const double* __restrict L_x0 = nl.x0.data();
+  const double* __restrict L_y0 = nl.y0.data();
+  const double* __restrict L_z0 = nl.z0.data();
+  const double sx = nl.shift_x, sy = nl.shift_y, sz = nl.shift_z;
+#pragma omp parallel for simd schedule(static) num_threads(threads) reduction(max       \
+                                                                              : max_d2) \
+    reduction(|                                                                         \
               : bad)
   for (std::size_t i = 0; i < n; ++i) {
-    const double hm = half * p.inv_mass[i], hi = half * p.inv_inertia[i];
-    const double vx = p.vx[i] + hm * p.fx[i];
-    const double vy = p.vy[i] + hm * p.fy[i];
-    const double vz = p.vz[i] + hm * p.fz[i];
-    p.vx[i] = vx;
-    p.vy[i] = vy;
-    p.vz[i] = vz;
-    p.wx[i] += hi * p.tx[i];
-    p.wy[i] += hi * p.ty[i];
-    p.wz[i] += hi * p.tz[i];
-    const double x = p.x[i] + dt * vx, y = p.y[i] + dt * vy, z = p.z[i] + dt * vz;
-    p.x[i] = x;
-    p.y[i] = y;
-    p.z[i] = z;
+    const double hm = half * P_inv_mass[i], hi = half * P_inv_inertia[i];
+    const double vx = P_vx[i] + hm * P_fx[i];
+    const double vy = P_vy[i] + hm * P_fy[i];
+    const double vz = P_vz[i] + hm * P_fz[i];
+    P_vx[i] = vx;
+    P_vy[i] = vy;
+    P_vz[i] = vz;
+    P_wx[i] += hi * P_tx[i];
+    P_wy[i] += hi * P_ty[i];
+    P_wz[i] += hi * P_tz[i];
+    const double x = P_x[i] + dt * vx, y = P_y[i] + dt * vy, z = P_z[i] + dt * vz;
+    P_x[i] = x;
+    P_y[i] = y;
+    P_z[i] = z;
     // Inside the box up to one radius (contacts push back); NaN fails every comparison.
-    bad |= inside(box, x, y, z, p.radius[i]) ? 0 : 1;
+    bad |= inside(box, x, y, z, P_radius[i]) ? 0 : 1;
     if (have_ref) {
-      const double dx = x - nl.x0[i] - nl.shift_x, dy = y - nl.y0[i] - nl.shift_y,
-                   dz = z - nl.z0[i] - nl.shift_z;
+      const double dx = x - L_x0[i] - sx, dy = y - L_y0[i] - sy, dz = z - L_z0[i] - sz;
       max_d2 = std::max(max_d2, dx * dx + dy * dy + dz * dz);
     } else {
       max_d2 = 1e300;
