@@ -6,6 +6,7 @@ add_library(sim STATIC
   mixing.cpp
   snapshot.cpp
   step.cpp
+  fluid/band_cholesky.cpp
   fluid/gas.cpp
   particles/contact_law.cpp
   particles/dem.cpp

@@ -7,6 +7,7 @@
 // --- Force on the particles, diagnostics ---
 #include "sim/fluid/gas.h"
 
+#include "sim/fluid/band_cholesky.h"
 #include "sim/particles/particles.h"
 
 #include <Eigen/Sparse>
@@ -23,6 +24,7 @@ namespace sim {
 
 class PressureSolver {
  public:
+  BandCholesky band;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
   Eigen::SparseMatrix<double> matrix;
   std::vector<Eigen::Triplet<double>> triplets;
@@ -53,6 +55,7 @@ GasState make_gas(const Case& setup) {
   g.grid.depth = setup.column.depth;
   g.drag = {setup.gas.drag, setup.particles.diameter, setup.gas.density, setup.gas.viscosity};
   g.density = setup.gas.density;
+  g.band_solver = g.grid.ny <= kBandSolverMaxWidth;
   g.eps_floor = setup.gas.eps_floor;
   const auto nc = static_cast<std::size_t>(g.grid.cells());
   g.solid.assign(nc, 0.0);
@@ -534,8 +537,19 @@ void gas_step(GasState& gas, Particles& p, double dt, double inlet_velocity, int
   // (sum a) P_C - sum a_nb P_nb = -(eps' - eps)/dt - div(eps' u_hat), a_f = eps'_f D_f / h^2.
   PressureSolver& ps = gas.solver.get();
   const int nc = g.cells();
+  // Cells are numbered row by row, so the matrix is banded with half bandwidth ny: a band
+  // Cholesky factorisation where that band is narrow (the paper's grid: 15), else Eigen's sparse
+  // LDL^T with its fill-reducing ordering.
+  const bool banded = gas.band_solver;
   ps.triplets.clear();
+  if (banded) ps.band.resize(nc, ny);
   ps.rhs.resize(nc);
+  auto coefficient = [&](int row, int col, double value) {
+    if (!banded)
+      ps.triplets.emplace_back(row, col, value);
+    else if (col <= row)
+      ps.band.at(row, col) = value;
+  };
   auto ev = [&](int j, int k) { return 0.5 * (E1(j - 1, k) + E1(j, k)); };  // y-face eps'
   auto ew = [&](int j, int k) { return k == nz ? E1(j, k - 1) : 0.5 * (E1(j, k - 1) + E1(j, k)); };
   for (int k = 0; k < nz; ++k)
@@ -546,14 +560,14 @@ void gas_step(GasState& gas, Particles& p, double dt, double inlet_velocity, int
         const std::size_t f = static_cast<std::size_t>(g.vface(j + 1, k));
         const double a = ev(j + 1, k) * dv[f] / (dy * dy);
         diag += a;
-        ps.triplets.emplace_back(c, g.cell(j + 1, k), -a);
+        coefficient(c, g.cell(j + 1, k), -a);
         div += ev(j + 1, k) * v_hat[f] / dy;
       }
       if (j > 0) {  // west face (j)
         const std::size_t f = static_cast<std::size_t>(g.vface(j, k));
         const double a = ev(j, k) * dv[f] / (dy * dy);
         diag += a;
-        ps.triplets.emplace_back(c, g.cell(j - 1, k), -a);
+        coefficient(c, g.cell(j - 1, k), -a);
         div -= ev(j, k) * v_hat[f] / dy;
       }
       {  // north face (k+1): interior, or the outlet with P = 0 half a cell above the centre
@@ -561,7 +575,7 @@ void gas_step(GasState& gas, Particles& p, double dt, double inlet_velocity, int
         if (k + 1 < nz) {
           const double a = ew(j, k + 1) * dw[f] / (dz * dz);
           diag += a;
-          ps.triplets.emplace_back(c, g.cell(j, k + 1), -a);
+          coefficient(c, g.cell(j, k + 1), -a);
         } else {
           diag += ew(j, k + 1) * dw[f] / (0.5 * dz * dz);
         }
@@ -571,26 +585,34 @@ void gas_step(GasState& gas, Particles& p, double dt, double inlet_velocity, int
         const std::size_t f = static_cast<std::size_t>(g.wface(j, k));
         const double a = ew(j, k) * dw[f] / (dz * dz);
         diag += a;
-        ps.triplets.emplace_back(c, g.cell(j, k - 1), -a);
+        coefficient(c, g.cell(j, k - 1), -a);
         div -= ew(j, k) * w_hat[f] / dz;
       } else {  // inlet: fixed superficial flux U
         div -= U / dz;
       }
-      ps.triplets.emplace_back(c, c, diag);
+      coefficient(c, c, diag);
       ps.rhs[c] = -(E1(j, k) - E0(j, k)) / dt - div;
     }
-  ps.matrix.resize(nc, nc);
-  ps.matrix.setFromTriplets(ps.triplets.begin(), ps.triplets.end());
-  if (!ps.analysed) {
-    ps.ldlt.analyzePattern(ps.matrix);
-    ps.analysed = true;
+  if (banded) {
+    if (!ps.band.factorize())
+      throw std::runtime_error(
+          "gas: the pressure matrix is not positive definite (NaN in the state?)");
+    ps.band.solve(ps.rhs.data());
+    for (int c = 0; c < nc; ++c) gas.p[static_cast<std::size_t>(c)] = ps.rhs[c];
+  } else {
+    ps.matrix.resize(nc, nc);
+    ps.matrix.setFromTriplets(ps.triplets.begin(), ps.triplets.end());
+    if (!ps.analysed) {
+      ps.ldlt.analyzePattern(ps.matrix);
+      ps.analysed = true;
+    }
+    ps.ldlt.factorize(ps.matrix);
+    if (ps.ldlt.info() != Eigen::Success)
+      throw std::runtime_error(
+          "gas: the pressure matrix could not be factorised (NaN in the state?)");
+    ps.solution = ps.ldlt.solve(ps.rhs);
+    for (int c = 0; c < nc; ++c) gas.p[static_cast<std::size_t>(c)] = ps.solution[c];
   }
-  ps.ldlt.factorize(ps.matrix);
-  if (ps.ldlt.info() != Eigen::Success)
-    throw std::runtime_error(
-        "gas: the pressure matrix could not be factorised (NaN in the state?)");
-  ps.solution = ps.ldlt.solve(ps.rhs);
-  for (int c = 0; c < nc; ++c) gas.p[static_cast<std::size_t>(c)] = ps.solution[c];
   auto P = [&](int j, int k) { return gas.p[static_cast<std::size_t>(g.cell(j, k))]; };
 
   for (int k = 0; k < nz; ++k)

@@ -6,8 +6,10 @@
 // with convection explicit (first-order upwind) and c_p = V_p beta_p/(1 - eps_p). The momentum is
 // then linear in the new face velocity, u' = u_hat - D grad P', and continuity at the new time,
 // (eps' - eps)/dt + div(eps' u') = 0, gives one symmetric positive definite equation for P' (an
-// eps-weighted Laplacian, Dirichlet P = 0 at the outlet). It is solved exactly by a sparse Cholesky
-// factorisation (Eigen SimplicialLDLT, pattern analysed once), so continuity holds to round-off.
+// eps-weighted Laplacian, Dirichlet P = 0 at the outlet). It is solved exactly by a direct
+// factorisation, so continuity holds to round-off: a band Cholesky (half bandwidth ny, cells
+// numbered row by row) up to kBandSolverMaxWidth cells across, else Eigen's SimplicialLDLT
+// (fill-reducing ordering, pattern analysed once).
 // SIMPLE with the same lagged convection converges to this solution in its first outer iteration.
 //
 // Coupling: each particle's volume is split between the cells its sphere overlaps (product of the
@@ -53,7 +55,11 @@ struct GasStats {
   double solve_seconds = 0;     // wall time in momentum + pressure, s
 };
 
-class PressureSolver;  // Eigen's factorisation, kept out of this header
+// Grids up to this many cells across solve the pressure by a band Cholesky factorisation (half
+// bandwidth = cells across), wider ones by Eigen's sparse LDL^T.
+inline constexpr int kBandSolverMaxWidth = 48;
+
+class PressureSolver;  // the factorisations, kept out of this header
 
 // A copyable handle: a copied state gets its own (empty) factorisation.
 class PressureSolverHandle {
@@ -96,6 +102,7 @@ struct GasState {
   std::vector<int> band_k0, band_k1;    // grid rows covered by each particle block
   std::vector<std::size_t> band_start;  // start of each block's band in block_scratch
   PressureSolverHandle solver;
+  bool band_solver = true;  // band Cholesky (grid at most kBandSolverMaxWidth across), else Eigen
   GasStats stats;
   bool started = false;  // eps_old valid
 };

@@ -2,10 +2,12 @@
 // against Ergun, conservation of gas mass and interphase momentum, terminal velocity.
 #include "sim/case.h"
 #include "sim/coupling/drag_model.h"
+#include "sim/fluid/band_cholesky.h"
 #include "sim/fluid/gas.h"
 #include "sim/particles/particles.h"
 #include "sim/step.h"
 
+#include <Eigen/Dense>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -224,6 +226,79 @@ TEST(GasConservation, MassAndInterphaseMomentumToRoundOff) {
               worst_mass, worst_momentum);
   EXPECT_LT(worst_mass, 1e-12);
   EXPECT_LT(worst_momentum, 1e-12);
+}
+
+TEST(PressureSolver, BandCholeskyMatchesEigenOnABandedSpdMatrix) {
+  // A 400 x 400 symmetric matrix with half bandwidth 9 and random entries, diagonally dominant
+  // (so positive definite, condition ~10): the band factorisation's solution against Eigen's
+  // dense LL^T, and its residual, both to round-off (1e-13 relative; measured ~1e-16).
+  const int n = 400, b = 9;
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+  sim::BandCholesky band;
+  band.resize(n, b);
+  for (int i = 0; i < n; ++i) {
+    double row_sum = 0;
+    for (int j = std::max(0, i - b); j < i; ++j) {
+      const double v = hash01(31 * i + j) - 0.5;
+      a(i, j) = a(j, i) = v;
+      band.at(i, j) = v;
+    }
+    for (int j = std::max(0, i - b); j <= std::min(n - 1, i + b); ++j)
+      if (j != i) row_sum += std::fabs(j < i ? a(i, j) : hash01(31 * j + i) - 0.5);
+    a(i, i) = band.at(i, i) = 1.1 * row_sum + 0.1;
+  }
+  Eigen::VectorXd rhs(n);
+  for (int i = 0; i < n; ++i) rhs[i] = hash01(977 + i) - 0.5;
+  const Eigen::VectorXd expect = a.llt().solve(rhs);
+  ASSERT_TRUE(band.factorize());
+  Eigen::VectorXd x = rhs;
+  band.solve(x.data());
+  EXPECT_LT((x - expect).norm() / expect.norm(), 1e-13);
+  EXPECT_LT((a * x - rhs).norm() / rhs.norm(), 1e-13);
+  // Not positive definite: refused, not a NaN solution.
+  sim::BandCholesky bad;
+  bad.resize(3, 1);
+  bad.at(0, 0) = 1.0;
+  bad.at(1, 0) = 2.0;
+  bad.at(1, 1) = 1.0;
+  bad.at(2, 1) = 0.0;
+  bad.at(2, 2) = 1.0;
+  EXPECT_FALSE(bad.factorize());
+}
+
+TEST(PressureSolver, BandAndSparseSolversGiveTheSameGasStep) {
+  // The same bed of 2000 moving particles, 20 gas steps with the band Cholesky and with Eigen's
+  // sparse LDL^T: pressure and velocities agree to round-off (1e-9 of their scale; two exact
+  // factorisations in different orderings, measured 4e-14).
+  const sim::Case setup = gas_case(0.15, 0.02, 0.4, 15, 40);
+  sim::GasState band = sim::make_gas(setup), sparse = sim::make_gas(setup);
+  ASSERT_TRUE(band.band_solver);
+  sparse.band_solver = false;
+  sim::Particles p;
+  for (int i = 0; i < 2000; ++i) {
+    add_particle(p, 0.002 + 0.016 * hash01(5 * i), 0.002 + 0.146 * hash01(5 * i + 1),
+                 0.002 + 0.2 * hash01(5 * i + 2), 0.002, 2700);
+    p.vz.back() = 2.0 * (hash01(5 * i + 3) - 0.5);
+  }
+  sim::Particles q = p;
+  double worst_p = 0, worst_w = 0, p_scale = 0, w_scale = 0;
+  for (int s = 0; s < 20; ++s) {
+    sim::gas_step(band, p, 2e-4, 3.0, 1);
+    sim::gas_step(sparse, q, 2e-4, 3.0, 1);
+    for (std::size_t c = 0; c < band.p.size(); ++c) {
+      worst_p = std::max(worst_p, std::fabs(band.p[c] - sparse.p[c]));
+      p_scale = std::max(p_scale, std::fabs(sparse.p[c]));
+    }
+    for (std::size_t f = 0; f < band.w.size(); ++f) {
+      worst_w = std::max(worst_w, std::fabs(band.w[f] - sparse.w[f]));
+      w_scale = std::max(w_scale, std::fabs(sparse.w[f]));
+    }
+  }
+  std::printf("band vs sparse pressure solver: |dP| %.2e of %.2e Pa, |dw| %.2e of %.2e m/s\n",
+              worst_p, p_scale, worst_w, w_scale);
+  EXPECT_GT(p_scale, 10.0);  // a real pressure field (~50 Pa)
+  EXPECT_LT(worst_p, 1e-9 * p_scale);
+  EXPECT_LT(worst_w, 1e-9 * w_scale);
 }
 
 // --- A single particle in still air ---
