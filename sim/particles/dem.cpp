@@ -88,6 +88,7 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
   double* __restrict hx = nl.hx.data();
   double* __restrict hy = nl.hy.data();
   double* __restrict hz = nl.hz.data();
+  std::uint8_t* __restrict was_touching = nl.contact.data();
   const double k_n = law.k_n, k_t = law.k_t, c_n = law.c_n_pp, c_t = law.c_t_pp, mu = law.mu_pp;
   const bool clamp = law.clamp_normal;
   const double sqrt_mstar_uniform = kUniform ? std::sqrt(0.5 / p.uniform_inv_mass) : 0.0;
@@ -107,34 +108,37 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
     reduction(+ : contacts) reduction(max : max_overlap)
   for (std::size_t b = 0; b < nb; ++b) {
     const std::size_t base = b * kPairBlock;
+    // Zeroed just before its pairs are added: the band is then in cache for them.
     double* __restrict acc = nl.band.data() + nl.band_start[b];
     std::fill(acc, nl.band.data() + nl.band_start[b + 1], 0.0);
     const std::size_t k_end = rs[std::min(n, base + kPairBlock)];
     for (std::size_t k0 = rs[base]; k0 < k_end; k0 += kChunk) {
       const std::size_t len = std::min(kChunk, k_end - k0);
-      // 1. Which pairs touch; a pair out of contact forgets its spring.
-      std::uint8_t touch[kChunk];
-#pragma omp simd
+      // 1. Which pairs touch, and which of those just came into contact (a fresh contact's
+      //    spring starts from 0; a few per step, so the branch is rarely taken).
+      std::uint8_t touch[kChunk], fresh[kChunk];
+#pragma omp simd simdlen(8)
       for (std::size_t q = 0; q < len; ++q) {
         const std::size_t k = k0 + q;
         const std::uint32_t i = own[k], j = pj[k];
         const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
         const double rsum = rad[i] + rad[j];
-        const bool t = dx * dx + dy * dy + dz * dz < rsum * rsum;
-        touch[q] = t ? 1 : 0;
-        hx[k] = t ? hx[k] : 0.0;
-        hy[k] = t ? hy[k] : 0.0;
-        hz[k] = t ? hz[k] : 0.0;
+        const std::uint8_t t = dx * dx + dy * dy + dz * dz < rsum * rsum ? 1 : 0;
+        touch[q] = t;
+        fresh[q] = t & (was_touching[k] ^ 1);
+        was_touching[k] = t;
       }
       std::uint32_t tk[kChunk];
       std::size_t nt = 0;
       for (std::size_t q = 0; q < len; ++q) {
-        tk[nt] = static_cast<std::uint32_t>(k0 + q);
+        const auto k = static_cast<std::uint32_t>(k0 + q);
+        tk[nt] = k;
         nt += touch[q];
+        if (fresh[q]) hx[k] = hy[k] = hz[k] = 0.0;
       }
       // 2. The contact law on the touching pairs.
       double ofx[kChunk], ofy[kChunk], ofz[kChunk], ogx[kChunk], ogy[kChunk], ogz[kChunk];
-#pragma omp simd reduction(max : max_overlap)
+#pragma omp simd simdlen(8) reduction(max : max_overlap)
       for (std::size_t t = 0; t < nt; ++t) {
         const std::uint32_t k = tk[t];
         const std::uint32_t i = own[k], j = pj[k];

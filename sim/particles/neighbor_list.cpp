@@ -110,6 +110,7 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
   std::swap(w.old_hx, nl.hx);
   std::swap(w.old_hy, nl.hy);
   std::swap(w.old_hz, nl.hz);
+  std::swap(w.old_contact, nl.contact);
 
   // 3. Reorder the particles.
   p.permute(w.order, threads);
@@ -209,7 +210,7 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
     nl.block_cover[b] = static_cast<std::uint32_t>(c);
   }
 
-  // 6. Carry the springs over: each old pair holding one (a contact at the last force evaluation)
+  // 6. Carry the springs over: each old pair holding one (in contact at the last force evaluation)
   //    is looked up in the new row of the smaller of its new indices. A carried spring whose pair
   //    no longer touches is cleared by the next force evaluation, before it is used, so carrying
   //    it changes nothing; the old pairs are visited in order, so the new rows are read almost in
@@ -218,7 +219,8 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
   for (std::size_t i = 0; i < n; ++i)
     std::fill(nl.owner.begin() + nl.row_start[i], nl.owner.begin() + nl.row_start[i + 1],
               static_cast<std::uint32_t>(i));
-  for (auto* a : {&nl.hx, &nl.hy, &nl.hz}) a->assign(total, 0.0);
+  for (auto* a : {&nl.hx, &nl.hy, &nl.hz}) a->resize(total);  // valid only where contact = 1
+  nl.contact.assign(total, 0);
   if (have_old) {
     w.fill.resize(n);  // new index of each old particle
     for (std::size_t k = 0; k < n; ++k) w.fill[w.order[k]] = static_cast<std::uint32_t>(k);
@@ -236,7 +238,7 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
       std::size_t count = 0;
       for (std::size_t q = q_lo; q < q_hi; ++q) {
         held[count] = static_cast<std::uint32_t>(q);
-        count += (w.old_hx[q] != 0.0) | (w.old_hy[q] != 0.0) | (w.old_hz[q] != 0.0);
+        count += w.old_contact[q];
       }
       const std::uint32_t* inv = w.fill.data();
       for (std::size_t m = 0; m < count; ++m) {
@@ -252,6 +254,7 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
         nl.hx[found] = sign * w.old_hx[q];
         nl.hy[found] = sign * w.old_hy[q];
         nl.hz[found] = sign * w.old_hz[q];
+        nl.contact[found] = 1;
       }
     }
   }

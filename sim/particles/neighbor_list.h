@@ -37,6 +37,7 @@ struct NeighborScratch {
   std::vector<std::uint32_t> cell_start, fill, order;  // order[new index] = old index
   std::vector<std::uint32_t> old_owner, old_partner;   // the previous list ...
   std::vector<double> old_hx, old_hy, old_hz;          // ... and its springs
+  std::vector<std::uint8_t> old_contact;               // ... and which of those springs are valid
   std::vector<std::vector<std::uint32_t>> partner;     // per-thread row chunks
 };
 
@@ -47,6 +48,9 @@ struct NeighborList {
   std::vector<std::uint32_t> owner;  // i of each pair
   std::vector<std::uint32_t> partner;  // j of each pair, ascending within a row, j > i
   std::vector<double> hx, hy, hz;      // tangential spring: displacement of i relative to j, m
+  // 1 where the pair touched at the last force evaluation: only then is its spring h valid (a
+  // pair that comes into contact starts from h = 0, whatever h holds).
+  std::vector<std::uint8_t> contact;
   // Force blocks: block b holds the pairs of owners [b kPairBlock, (b+1) kPairBlock).
   std::vector<std::uint32_t> block_reach;  // largest particle index its pairs touch
   std::vector<std::uint32_t> block_cover;  // first block whose band reaches into block b
