@@ -32,14 +32,6 @@ add_library(fluidbed_arch INTERFACE)
 target_compile_options(fluidbed_arch INTERFACE -fno-math-errno -fno-trapping-math -ffp-contract=fast)
 if(FLUIDBED_NATIVE)
   target_compile_options(fluidbed_arch INTERFACE -march=native)
-  # GCC 12 tunes this machine's AMD EPYC as Zen 3 and vectorises the particle loops with gather
-  # instructions, which are slow there; scalar loads into vectors measured 3-7% faster on the
-  # coupled bed (same results). Only where the compiler knows the switch.
-  include(CheckCXXCompilerFlag)
-  check_cxx_compiler_flag("-mtune-ctrl=^use_gather" FLUIDBED_HAS_NO_GATHER)
-  if(FLUIDBED_HAS_NO_GATHER)
-    target_compile_options(fluidbed_arch INTERFACE "-mtune-ctrl=^use_gather")
-  endif()
 endif()
 
 include(CTest)
