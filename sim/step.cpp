@@ -4,6 +4,10 @@
 
 #include <omp.h>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -92,7 +96,20 @@ Vec3 gravity_vector(double angle_deg, double g0) {
   return {0.0, g0 * std::sin(th), -g0 * std::cos(th)};
 }
 
+// glibc serves blocks above its mmap threshold (128 kB at first) from fresh mappings, so every
+// particle array of a large bed (20,000 doubles = 160 kB) starts on a page boundary. The kernels
+// walk 10-20 such arrays in step, all at the same offset within a page: they compete for the same
+// cache sets and loads alias stores 4 kB apart. Measured on the default bed: 12-20% slower than
+// the same state allocated from the heap. Serve them from the heap instead (idempotent; glibc
+// caps the threshold at 32 MB).
+void large_arrays_from_heap() {
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+#endif
+}
+
 State make_state(const Case& setup) {
+  large_arrays_from_heap();
   State s;
   s.law = make_contact_law(setup);
   s.box = {setup.column.depth, setup.column.width, setup.column.height};
