@@ -20,8 +20,11 @@ bool BandCholesky::factorize() {
     for (int j = j0; j <= i; ++j) {
       const double* lj = row(j);
       const int k0 = std::max(j0, j - b_);
-      double s = li[j];
-      for (int k = k0; k < j; ++k) s -= li[k] * lj[k];
+      // A vector reduction (the sum's order differs from a serial loop only at round-off).
+      double dot = 0;
+#pragma omp simd reduction(+ : dot)
+      for (int k = k0; k < j; ++k) dot += li[k] * lj[k];
+      const double s = li[j] - dot;
       if (j < i) {
         li[j] = s / lj[j];
       } else {
@@ -37,14 +40,16 @@ void BandCholesky::solve(double* x) const {
   // L y = x, then L^T x = y (the transpose applied row by row as updates).
   for (int i = 0; i < n_; ++i) {
     const double* li = row(i);
-    double s = x[i];
-    for (int k = std::max(0, i - b_); k < i; ++k) s -= li[k] * x[k];
-    x[i] = s / li[i];
+    double dot = 0;
+#pragma omp simd reduction(+ : dot)
+    for (int k = std::max(0, i - b_); k < i; ++k) dot += li[k] * x[k];
+    x[i] = (x[i] - dot) / li[i];
   }
   for (int i = n_ - 1; i >= 0; --i) {
     const double* li = row(i);
     const double xi = x[i] / li[i];
     x[i] = xi;
+#pragma omp simd
     for (int k = std::max(0, i - b_); k < i; ++k) x[k] -= li[k] * xi;
   }
 }
