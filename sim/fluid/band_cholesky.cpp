@@ -12,45 +12,47 @@ void BandCholesky::resize(int n, int b) {
 }
 
 bool BandCholesky::factorize() {
-  // Row by row: L(i, j) = (A(i, j) - sum_k L(i, k) L(j, k)) / L(j, j), k from max(i, j) - b to
-  // j - 1; both rows are contiguous in k.
-  for (int i = 0; i < n_; ++i) {
-    const int j0 = std::max(0, i - b_);
-    double* li = row(i);  // li[k] = L(i, k)
-    for (int j = j0; j <= i; ++j) {
-      const double* lj = row(j);
-      const int k0 = std::max(j0, j - b_);
-      // A vector reduction (the sum's order differs from a serial loop only at round-off).
-      double dot = 0;
-#pragma omp simd reduction(+ : dot)
-      for (int k = k0; k < j; ++k) dot += li[k] * lj[k];
-      const double s = li[j] - dot;
-      if (j < i) {
-        li[j] = s / lj[j];
-      } else {
-        if (!(s > 0.0)) return false;
-        li[i] = std::sqrt(s);
-      }
+  // Right-looking, column by column (column j holds L(j..j+b, j) contiguously): scale the column
+  // by its pivot, then subtract its outer product from the columns to its right. Every inner
+  // loop is an independent multiply-add over a contiguous run, so it vectorises.
+  const auto w = static_cast<std::size_t>(b_ + 1);
+  for (int j = 0; j < n_; ++j) {
+    double* cj = &band_[static_cast<std::size_t>(j) * w];  // cj[r] = L(j + r, j)
+    if (!(cj[0] > 0.0)) return false;
+    const double d = std::sqrt(cj[0]);
+    const double inv = 1.0 / d;
+    cj[0] = d;
+    const int rows = std::min(b_, n_ - 1 - j);  // below the diagonal, inside the matrix
+    for (int r = 1; r <= rows; ++r) cj[r] *= inv;
+    for (int c = 1; c <= rows; ++c) {  // column j + c: A(j + c + r, j + c) -= L(j+c+r, j) L(j+c, j)
+      double* ck = &band_[static_cast<std::size_t>(j + c) * w];
+      const double l = cj[c];
+      const int len = rows - c;
+#pragma omp simd
+      for (int r = 0; r <= len; ++r) ck[r] -= cj[c + r] * l;
     }
   }
   return true;
 }
 
 void BandCholesky::solve(double* x) const {
-  // L y = x, then L^T x = y (the transpose applied row by row as updates).
-  for (int i = 0; i < n_; ++i) {
-    const double* li = row(i);
-    double dot = 0;
-#pragma omp simd reduction(+ : dot)
-    for (int k = std::max(0, i - b_); k < i; ++k) dot += li[k] * x[k];
-    x[i] = (x[i] - dot) / li[i];
-  }
-  for (int i = n_ - 1; i >= 0; --i) {
-    const double* li = row(i);
-    const double xi = x[i] / li[i];
-    x[i] = xi;
+  const auto w = static_cast<std::size_t>(b_ + 1);
+  // L y = x: forward, a column at a time.
+  for (int j = 0; j < n_; ++j) {
+    const double* cj = &band_[static_cast<std::size_t>(j) * w];
+    const double xj = x[j] / cj[0];
+    x[j] = xj;
+    const int rows = std::min(b_, n_ - 1 - j);
 #pragma omp simd
-    for (int k = std::max(0, i - b_); k < i; ++k) x[k] -= li[k] * xi;
+    for (int r = 1; r <= rows; ++r) x[j + r] -= cj[r] * xj;
+  }
+  // L^T x = y: backward, a dot product per row of L^T (a column of L).
+  for (int j = n_ - 1; j >= 0; --j) {
+    const double* cj = &band_[static_cast<std::size_t>(j) * w];
+    const int rows = std::min(b_, n_ - 1 - j);
+    double s = 0;
+    for (int r = 1; r <= rows; ++r) s += cj[r] * x[j + r];
+    x[j] = (x[j] - s) / cj[0];
   }
 }
 

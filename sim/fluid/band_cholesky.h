@@ -12,8 +12,8 @@ namespace sim {
 
 class BandCholesky {
  public:
-  // The lower band of an n x n matrix, b + 1 values per row: row i holds A(i, i - b) ... A(i, i)
-  // (entries before column 0 are ignored). Fill it, then factorize().
+  // The lower band of an n x n matrix, b + 1 values per column: column j holds A(j, j) ...
+  // A(j + b, j) (entries past the last row are ignored). Fill it, then factorize().
   void resize(int n, int b);
   double& at(int i, int j) { return band_[index(i, j)]; }  // i - b <= j <= i
   int size() const { return n_; }
@@ -26,13 +26,10 @@ class BandCholesky {
   void solve(double* x) const;
 
  private:
-  std::size_t index(int i, int j) const {
-    return static_cast<std::size_t>(i) * static_cast<std::size_t>(b_ + 1) +
-           static_cast<std::size_t>(j - i + b_);
+  std::size_t index(int i, int j) const {  // column-major band (LAPACK's lower band layout)
+    return static_cast<std::size_t>(j) * static_cast<std::size_t>(b_ + 1) +
+           static_cast<std::size_t>(i - j);
   }
-  // Row i as an array over the column index: row(i)[j] = L(i, j) for i - b <= j <= i.
-  double* row(int i) { return band_.data() + static_cast<std::size_t>(i) * b_ + b_; }
-  const double* row(int i) const { return band_.data() + static_cast<std::size_t>(i) * b_ + b_; }
   int n_ = 0, b_ = 0;
   std::vector<double> band_;  // L after factorize()
 };
