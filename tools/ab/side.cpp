@@ -1,0 +1,32 @@
+// One side of tools/ab: compiled with -Dsim=simX -DSIDE=X, it drives that copy of sim/.
+#include "sim/case.h"
+#include "sim/state.h"
+#include "sim/step.h"
+
+#include <chrono>
+#include <memory>
+
+#define CAT2(a, b) a##b
+#define CAT(a, b) CAT2(a, b)
+
+namespace {
+std::unique_ptr<sim::State> g_state;  // this side's bed (a tool, not the simulator)
+}
+
+// Pour and settle on 2 threads, switch the gas on and let the sudden start pass (0.05 s at the
+// case dt), then step at dt on `threads` threads: the state bench cfd-dem measures.
+extern "C" void CAT(setup_, SIDE)(const char* path, double dt, int threads) {
+  sim::Case setup = sim::load_case(path);
+  g_state = std::make_unique<sim::State>(sim::make_state(setup));
+  g_state->threads = 2;
+  sim::prepare_bed(*g_state, setup);
+  sim::enable_gas(*g_state, setup);
+  for (int k = 0; k < static_cast<int>(0.05 / g_state->dt); ++k) sim::step(*g_state);
+  g_state->dt = dt;
+  g_state->threads = threads;
+}
+extern "C" double CAT(run_, SIDE)(int steps) {
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < steps; ++k) sim::step(*g_state);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
