@@ -101,8 +101,8 @@ struct FillConfig {
 };
 
 struct NumericsConfig {
-  double skin = 0.25;  // neighbour-list skin as a fraction of the largest diameter, -
-  int threads = 0;     // OpenMP threads; 0 = all available
+  double skin = 0.5;  // neighbour-list skin as a fraction of the largest diameter, -
+  int threads = 0;    // OpenMP threads; 0 = all available
 };
 
 // Rendering and export: plain values here; render/ and app/ map them onto VTK and GL.

@@ -175,7 +175,10 @@ sim::State corner_pair() {
       Ball{.x = 0.015, .y = 0.13, .z = 0.08},
       Ball{.x = 0.01, .y = 0.075, .z = 0.03},
   };
-  return make_scene(scene_case(0.9, 0.3), balls, 0.0);
+  sim::Case setup = scene_case(0.9, 0.3);
+  setup.numerics.skin = 0.25;  // 1 mm: the 5 mm cells the geometry above is laid out on
+  sim::derive(setup);
+  return make_scene(setup, balls, 0.0);
 }
 
 struct PairSpring {

@@ -4,10 +4,15 @@
 #include "sim/step.h"
 
 #include <chrono>
+#include <cstdlib>
 #include <memory>
+#include <string>
+#include <vector>
 
 #define CAT2(a, b) a##b
 #define CAT(a, b) CAT2(a, b)
+#define STR2(a) #a
+#define STR(a) STR2(a)
 
 namespace {
 std::unique_ptr<sim::State> g_state;  // this side's bed (a tool, not the simulator)
@@ -15,8 +20,20 @@ std::unique_ptr<sim::State> g_state;  // this side's bed (a tool, not the simula
 
 // Pour and settle on 2 threads, switch the gas on and let the sudden start pass (0.05 s at the
 // case dt), then step at dt on `threads` threads: the state bench cfd-dem measures.
+// Case overrides for this side from the environment: AB_SET_A / AB_SET_B = "key=value;key=value".
+static std::vector<std::string> overrides() {
+  std::vector<std::string> out;
+  const char* env = std::getenv(STR(CAT(AB_SET_, SIDE)));
+  std::string rest = env ? env : "";
+  for (std::size_t at; !rest.empty(); rest = at == std::string::npos ? "" : rest.substr(at + 1)) {
+    at = rest.find(';');
+    if (at != 0) out.push_back(rest.substr(0, at));
+  }
+  return out;
+}
+
 extern "C" void CAT(setup_, SIDE)(const char* path, double dt, int threads) {
-  sim::Case setup = sim::load_case(path);
+  sim::Case setup = sim::load_case(path, overrides());
   g_state = std::make_unique<sim::State>(sim::make_state(setup));
   g_state->threads = 2;
   sim::prepare_bed(*g_state, setup);
