@@ -65,6 +65,18 @@ void follow_common_motion(State& s) {
   nl.shift_z = sz / static_cast<double>(count);
 }
 
+// glibc serves blocks above its mmap threshold (128 kB at first) from fresh mappings, so every
+// particle array of a large bed (20,000 doubles = 160 kB) starts on a page boundary. The kernels
+// walk 10-20 such arrays in step, all at the same offset within a page: they compete for the same
+// cache sets and loads alias stores 4 kB apart. Measured on the default bed: 12-20% slower than
+// the same state allocated from the heap. Serve them from the heap instead (idempotent; glibc
+// caps the threshold at 32 MB).
+void large_arrays_from_heap() {
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+#endif
+}
+
 void advance_gas(State& s) {
   if (!s.inlet.schedule.empty())
     s.controls.inlet_velocity = inlet_velocity(s.inlet, s.time - s.gas_time0);
@@ -94,18 +106,6 @@ void enable_gas(State& s, const Case& setup) {
 Vec3 gravity_vector(double angle_deg, double g0) {
   const double th = angle_deg * M_PI / 180.0;
   return {0.0, g0 * std::sin(th), -g0 * std::cos(th)};
-}
-
-// glibc serves blocks above its mmap threshold (128 kB at first) from fresh mappings, so every
-// particle array of a large bed (20,000 doubles = 160 kB) starts on a page boundary. The kernels
-// walk 10-20 such arrays in step, all at the same offset within a page: they compete for the same
-// cache sets and loads alias stores 4 kB apart. Measured on the default bed: 12-20% slower than
-// the same state allocated from the heap. Serve them from the heap instead (idempotent; glibc
-// caps the threshold at 32 MB).
-void large_arrays_from_heap() {
-#if defined(__GLIBC__)
-  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
-#endif
 }
 
 State make_state(const Case& setup) {

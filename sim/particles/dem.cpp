@@ -60,9 +60,9 @@ inline ContactOut linear_contact(double nx, double ny, double nz, double delta, 
           ny * ftz - nz * fty, nz * ftx - nx * ftz, nx * fty - ny * ftx};
 }
 
-// Pairs are taken in chunks: a first pass finds the touching ones (and lets the others forget
-// their springs), the contact law runs on those only (in a fluidized bed most listed pairs are
-// apart), and their forces are added into the block's band in pair order.
+// Pairs are taken in chunks: a first pass finds the touching ones (and flags them, so that a new
+// contact's spring starts from 0), the contact law runs on those only (in a fluidized bed most
+// listed pairs are apart), and their forces are added into the block's band in pair order.
 constexpr std::size_t kChunk = 256;
 
 // kUniform: every particle has the mass 1/p.uniform_inv_mass, so the dashpots are constants.
@@ -93,11 +93,6 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
   const bool clamp = law.clamp_normal;
   const double sqrt_mstar_uniform = kUniform ? std::sqrt(0.5 / p.uniform_inv_mass) : 0.0;
 
-  nl.band_start.resize(nb + 1);
-  nl.band_start[0] = 0;
-  for (std::size_t b = 0; b < nb; ++b)
-    nl.band_start[b + 1] = nl.band_start[b] + 6 * (nl.block_reach[b] + 1 - b * kPairBlock);
-  nl.band.resize(nl.band_start[nb]);
   const bool record = nl.record_pair_forces;
   if (record)
     for (auto* a : {&nl.fx, &nl.fy, &nl.fz, &nl.gx, &nl.gy, &nl.gz}) a->assign(npairs, 0.0);

@@ -192,7 +192,8 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
       offset += chunk_size[static_cast<std::size_t>(t)];
     }
   }
-  // 5. Force blocks: how far each block's pairs reach, and the first block reaching into each.
+  // 5. Force blocks: how far each block's pairs reach, the first block reaching into each, and
+  //    where each block's band of force sums starts.
   const std::size_t nb = (n + kPairBlock - 1) / kPairBlock;
   nl.block_reach.resize(nb);
   nl.block_cover.resize(nb);
@@ -204,15 +205,21 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
         reach = std::max(reach, nl.partner[nl.row_start[i + 1] - 1]);  // rows ascend
     nl.block_reach[b] = reach;
   }
-  for (std::size_t b = 0; b < nb; ++b) {
-    std::size_t c = 0;
+  // The first block reaching into b can only move right as b does (b kPairBlock grows).
+  for (std::size_t b = 0, c = 0; b < nb; ++b) {
     while (nl.block_reach[c] < b * kPairBlock) ++c;  // ends at c = b at the latest
     nl.block_cover[b] = static_cast<std::uint32_t>(c);
   }
+  // The bands' layout: 6 values per particle from the block's first owner to its reach.
+  nl.band_start.resize(nb + 1);
+  nl.band_start[0] = 0;
+  for (std::size_t b = 0; b < nb; ++b)
+    nl.band_start[b + 1] = nl.band_start[b] + 6 * (nl.block_reach[b] + 1 - b * kPairBlock);
+  nl.band.resize(nl.band_start[nb]);
 
   // 6. Carry the springs over: each old pair holding one (in contact at the last force evaluation)
   //    is looked up in the new row of the smaller of its new indices. A carried spring whose pair
-  //    no longer touches is cleared by the next force evaluation, before it is used, so carrying
+  //    no longer touches is unflagged by the next force evaluation before it is used, so carrying
   //    it changes nothing; the old pairs are visited in order, so the new rows are read almost in
   //    sequence. The search over a row (a few partners) is branch-free.
   nl.owner.resize(total);

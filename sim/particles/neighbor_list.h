@@ -55,7 +55,8 @@ struct NeighborList {
   std::vector<std::uint32_t> block_reach;  // largest particle index its pairs touch
   std::vector<std::uint32_t> block_cover;  // first block whose band reaches into block b
   // Pair force sums per block band: 6 values (f on the particle, sum of n x F_t) per particle of
-  // [b kPairBlock, reach]; band b starts at band_start[b]. Written by compute_pair_forces.
+  // [b kPairBlock, reach]; band b starts at band_start[b] (laid out by the rebuild, written by
+  // compute_pair_forces).
   std::vector<double> band;
   std::vector<std::size_t> band_start;
   // Per-pair forces, only when record_pair_forces is set (diagnostics and tests; it costs six

@@ -277,19 +277,24 @@ TEST(MomentumConservation, FrictionalPairConservesMomentumAndAngularMomentumUpTo
   EXPECT_LE(b.dl, b.max_overlap * b.spin_change);
 }
 
+// n spheres (random_cloud, spins <= 100 rad/s) in a cube of side `cube` centred in a cubic box of
+// side `box`, e = 0.9, mu = 0.3, gravity off: a cluster no wall touches while it spreads.
+sim::State centred_cluster(double box, double cube, int n, double v, std::uint64_t seed) {
+  sim::Case setup = scene_case(0.9, 0.3);
+  setup.column.width = setup.column.depth = setup.column.height = box;
+  sim::derive(setup);
+  const double a = 0.5 * (box - cube), c = a + cube;
+  const double lo[3] = {a, a, a}, hi[3] = {c, c, c};
+  return make_scene(setup, random_cloud(n, lo, hi, v, 100.0, seed), 0.0);
+}
+
 TEST(MomentumConservation, ClusterSpanningSeveralForceBlocksConservesMomentum) {
   // 6000 spheres (solid fraction 0.20) in a 10 cm cube in the middle of a 0.3 m box: three force
   // blocks of sim::kPairBlock owners whose bands overlap (pairs reach into the next block), so a
   // particle near a block edge sums two bands. Same checks as the small cluster: momentum to
   // round-off, the velocity-Verlet angular balance, and the per-particle forces' torque against
   // the recorded per-pair forces (a contribution lost or doubled between bands fails all three).
-  sim::Case setup = scene_case(0.9, 0.3);
-  setup.column.width = 0.3;
-  setup.column.depth = 0.3;
-  setup.column.height = 0.3;
-  sim::derive(setup);
-  const double lo[3] = {0.1, 0.1, 0.1}, hi[3] = {0.2, 0.2, 0.2};
-  sim::State s = make_scene(setup, random_cloud(6000, lo, hi, 0.3, 100.0, 13), 0.0);
+  sim::State s = centred_cluster(0.3, 0.1, 6000, 0.3, 13);
   const sim::NeighborList& nl = s.neighbors;
   ASSERT_EQ(nl.block_reach.size(), 3u);
   ASSERT_LT(nl.block_cover[1], 1u) << "block 0's pairs should reach into block 1";
@@ -303,13 +308,7 @@ TEST(MomentumConservation, IsolatedFrictionalClusterConservesMomentum) {
   // 150 spheres in a 5 cm cube in the middle of a 0.2 m box, speeds <= 0.2 m/s per component and
   // spins <= 100 rad/s, e = 0.9, mu = 0.3, gravity off; 2000 steps (75 ms) move nobody more than
   // 2.6 cm, so no wall is touched (checked every step).
-  sim::Case setup = scene_case(0.9, 0.3);
-  setup.column.width = 0.2;
-  setup.column.depth = 0.2;
-  setup.column.height = 0.2;
-  sim::derive(setup);
-  const double lo[3] = {0.075, 0.075, 0.075}, hi[3] = {0.125, 0.125, 0.125};
-  sim::State s = make_scene(setup, random_cloud(150, lo, hi, 0.2, 100.0, 11), 0.0);
+  sim::State s = centred_cluster(0.2, 0.05, 150, 0.2, 11);
   const Balance b = run_and_check_balance(s, 2000, true);
   std::printf(
       "cluster: 150 particles, 2000 steps, %zu contact-steps, %lld list builds: |dL| = "
