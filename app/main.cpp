@@ -1,5 +1,6 @@
 // fluidbed: command-line entry. Parses the command line, then checks, runs or benchmarks a case.
 #include "sim/case.h"
+#include "sim/parameters.h"
 
 #include "app/bench.h"
 #include "app/experiments.h"
@@ -40,8 +41,11 @@ int main(int argc, char** argv) {
 
   CLI::App* check =
       cli.add_subcommand("check", "Validate a case and print it with derived numbers");
-  check->add_option("case", case_path, "Case file (TOML)")->required();
+  check->add_option("case", case_path, "Case file (TOML)")->capture_default_str();
   check->add_option("--set", overrides, "Override a key: --set column.angle_deg=30 (repeatable)");
+  bool list_keys = false;
+  check->add_flag("--keys", list_keys,
+                  "Print every case key (type, default, unit, allowed values) as a Markdown table");
 
   app::RunOptions run_options;
   CLI::App* run = cli.add_subcommand("run", "Pour, settle and run a case headless");
@@ -273,6 +277,10 @@ int main(int argc, char** argv) {
     case_path = !reproduce_case.empty()    ? reproduce_case
                 : experiment_options.quick ? "cases/umf_quick/case.toml"
                                            : "cases/default/case.toml";
+  if (check->parsed() && list_keys) {
+    std::cout << sim::parameter_table_markdown();
+    return 0;
+  }
   bool ok = false;
   const sim::Case setup = load_or_report(case_path, overrides, ok);
   if (!ok) return 2;

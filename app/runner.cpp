@@ -245,7 +245,7 @@ void Runner::apply(Command& command, bool superseded_reset) {
       if (!std::isfinite(v)) {
         L.note = "set_angle ignored: not a finite angle";
       } else {
-        L.state.controls.angle_deg = std::clamp(v, 0.0, 90.0);
+        L.state.controls.angle_deg = sim::kAngleRange.clamp(v);
         if (L.state.controls.angle_deg != v)
           L.note = "set_angle " + number(v) + " clamped to " + number(L.state.controls.angle_deg);
       }
@@ -256,7 +256,7 @@ void Runner::apply(Command& command, bool superseded_reset) {
       } else if (!std::isfinite(v)) {
         L.note = "set_inlet_velocity ignored: not a finite velocity";
       } else {
-        L.state.controls.inlet_velocity = std::clamp(v, 0.0, sim::kMaxInletVelocity);
+        L.state.controls.inlet_velocity = sim::kInletVelocityRange.clamp(v);
         L.state.inlet.schedule.clear();  // the user's U replaces the case's U(t)
         if (L.state.controls.inlet_velocity != v)
           L.note = "set_inlet_velocity " + number(v) + " clamped to " +

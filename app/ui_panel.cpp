@@ -1,5 +1,7 @@
 #include "app/ui_panel.h"
 
+#include "sim/parameters.h"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -133,7 +135,8 @@ PanelResult draw_panels(UiState& st, const RunnerStatus& status, const sim::Case
   // --- Physics ---
   if (ImGui::CollapsingHeader("Physics", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::PushItemWidth(panel_width * 0.55f);
-    if (ImGui::SliderFloat("angle, deg", &st.angle_deg, 0.0f, 60.0f, "%.1f")) {
+    if (ImGui::SliderFloat("angle, deg", &st.angle_deg, static_cast<float>(sim::kAngleRange.lo),
+                           static_cast<float>(sim::kAngleRange.hi), "%.1f")) {
       Command c = command(Command::Kind::set_angle);
       c.value = st.angle_deg;
       out.commands.push_back(c);

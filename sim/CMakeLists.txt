@@ -2,6 +2,11 @@
 add_library(sim STATIC
   analysis.cpp
   case.cpp
+  case/format.cpp
+  case/parameters.cpp
+  case/reader.cpp
+  case/to_toml.cpp
+  case/validate.cpp
   diagnostics.cpp
   mixing.cpp
   snapshot.cpp

@@ -2,6 +2,8 @@
 // Plain structs in SI units; every default sits on its field. load_case() checks everything once.
 #pragma once
 
+#include "sim/parameters.h"
+
 #include <cstdint>
 #include <filesystem>
 #include <stdexcept>
@@ -11,8 +13,8 @@
 
 namespace sim {
 
-inline constexpr double kGravity = 9.81;          // g0, m/s^2
-inline constexpr double kMaxInletVelocity = 100;  // m/s, the largest inlet velocity a case accepts
+inline constexpr double kGravity = 9.81;                             // g0, m/s^2
+inline constexpr double kMaxInletVelocity = kInletVelocityRange.hi;  // m/s, the largest inlet U
 
 // --- Sections of a case file ---
 
@@ -152,7 +154,7 @@ std::string_view name_of(ViewMode mode);
 std::string_view name_of(RenderBackend backend);
 std::string_view name_of(VtkCompression compression);
 
-// Derived numbers of the contact law and time step (model.md section 2), filled by derive().
+// Derived numbers of the contact law and time step (docs/model.md section 2), filled by derive().
 struct Derived {
   double particle_volume = 0;         // m^3
   double particle_mass = 0;           // kg

@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(test_sim
   sim/test_case_loading.cpp
+  sim/test_parameters.cpp
   sim/test_snapshot.cpp
   sim/test_gas.cpp
   sim/test_contact_model.cpp

@@ -1,6 +1,6 @@
 // Case files: defaults, the default case, the gas, inlet and output keys, inlet_velocity(), derived
-// numbers (model.md sections 2, 3 and 6), to_toml round trip, overrides, and a table of malformed
-// or out-of-range cases with the message each must produce.
+// numbers (docs/model.md sections 2, 3 and 6), to_toml round trip, overrides, and a table of
+// malformed or out-of-range cases with the message each must produce.
 #include "sim/case.h"
 
 #include <gtest/gtest.h>
@@ -253,13 +253,13 @@ TEST(CaseLoading, CellSizeChoosesTheGrid) {
   EXPECT_EQ(seven.gas.cells_z, 143);
   EXPECT_DOUBLE_EQ(seven.derived.gas_cell_y, 0.15 / 21);
   EXPECT_DOUBLE_EQ(seven.derived.gas_cell_z, 1.0 / 143);
-  // 10 mm gives the default grid; a size wider than W still leaves one cell across.
+  // 10 mm gives the default grid; a size near W leaves one cell across.
   const sim::Case ten = sim::load_case_string("[gas]\ncell_size = 0.01\nmodel = \"coupled\"\n");
   EXPECT_EQ(ten.gas.cells_y, 15);
   EXPECT_EQ(ten.gas.cells_z, 100);
-  const sim::Case wide = sim::load_case_string("[gas]\ncell_size = 0.5\n");
-  EXPECT_EQ(wide.gas.cells_y, 1);  // round(0.3) = 0 -> at least 1
-  EXPECT_EQ(wide.gas.cells_z, 2);
+  const sim::Case wide = sim::load_case_string("[gas]\ncell_size = 0.12\n");
+  EXPECT_EQ(wide.gas.cells_y, 1);  // round(1.25)
+  EXPECT_EQ(wide.gas.cells_z, 8);  // round(8.33)
   // derive() resolves the size of a hand-built case the same way.
   sim::Case hand;
   hand.gas.cell_size = 0.007;
@@ -550,7 +550,7 @@ TEST(CaseDerived, DescribeDerivedShowsTheNumbersWithUnits) {
   }
 }
 
-// --- Gas numbers (model.md sections 3 and 6) ---
+// --- Gas numbers (docs/model.md sections 3 and 6) ---
 
 // Ergun's pressure drop per bed weight at minimum fluidization, minus 1 (0 at u_mf).
 double ergun_residual(const sim::Case& c, double u, double g) {
@@ -628,7 +628,7 @@ TEST(CaseDerived, TerminalVelocityBalancesTheWeightInEveryRegime) {
 TEST(CaseDerived, DescribeDerivedShowsTheGasBlock) {
   const std::string report = sim::describe_derived(sim::load_case(kDefaultCase));
   for (const char* expected :
-       {"Gas (model.md section 3)", "coupled", "drag \"seed\"", "15 x 100", "mm", "2.5 d_p",
+       {"Gas (docs/model.md section 3)", "coupled", "drag \"seed\"", "15 x 100", "mm", "2.5 d_p",
         "2.053", "1.905", "g cos(30 deg)", "1.772", "16.51", "C_D 0.43", "m/s", "1.95 u_mf"}) {
     EXPECT_NE(report.find(expected), std::string::npos) << expected << " not in\n" << report;
   }
@@ -971,22 +971,23 @@ std::vector<BadCase> bad_cases() {
       {"ExperimentAngleOutOfRange",
        "[experiment]\nangles = [0, 30, 120]\n",
        {},
-       {"experiment.angles[2]: must be a number in [0.0, 90.0] degrees (got 120)"},
+       {"experiment.angles[2]: must be a number in [0, 90] degrees (got 120)"},
        1},
       {"ExperimentAnglesNotAList",
        "[experiment]\nangles = 30\n",
        {},
-       {"experiment.angles: must be an array of at least 1 number in [0.0, 90.0] degrees (got 30)"},
+       {"experiment.angles: must be an array of at least 1 number, each in [0, 90] degrees (got "
+        "30)"},
        1},
       {"ExperimentTooFewUmfLevels",
        "[experiment]\numf_levels = [3, 2, 1]\n",
        {},
-       {"experiment.umf_levels: must be an array of at least 4 numbers in [0.0, 100.0] m/s"},
+       {"experiment.umf_levels: must be an array of at least 4 numbers, each in [0, 100] m/s"},
        1},
       {"ExperimentNegativeUmfLevel",
        "[experiment]\numf_levels = [3, 2, 1, -1]\n",
        {},
-       {"experiment.umf_levels[3]: must be a number in [0.0, 100.0] m/s (got -1)"},
+       {"experiment.umf_levels[3]: must be a number in [0, 100] m/s (got -1)"},
        1},
       {"ExperimentHoldNotAboveSkip",
        "[experiment]\numf_hold = 0.2\numf_skip = 0.3\n",
@@ -1001,7 +1002,7 @@ std::vector<BadCase> bad_cases() {
       {"ExperimentZeroVelocity",
        "[experiment]\nvelocity = 0\n",
        {},
-       {"experiment.velocity: must be in (0, 100.0] m/s (got 0)"},
+       {"experiment.velocity: must be in (0, 100] m/s (got 0)"},
        1},
       {"ExperimentSeedsZero", "[experiment]\nseeds = 0\n", {}, {"experiment.seeds: must be"}, 1},
       {"NegativeDiameterNoCascade",
@@ -1009,10 +1010,31 @@ std::vector<BadCase> bad_cases() {
        {},
        {"particles.diameter: must be > 0 m (got -0.004)"},
        1},
+      {"CellSizeLargerThanTheColumn",
+       "[gas]\nmodel = \"coupled\"\ncell_size = 0.5\n",
+       {},
+       {"gas.cell_size: is larger than the column (column.width = 0.15 m", "(got 0.5)"},
+       1},
+      {"StiffnessTooLargeToIntegrate",
+       "[contact]\nstiffness = 1e308\n",
+       {},
+       {"contact.stiffness: gives a contact time of", "too short to integrate",
+        "use a softer contact.stiffness"},
+       1},
+      {"ThreadsAboveTheLimit",
+       "[numerics]\nthreads = 100000\n",
+       {},
+       {"numerics.threads: must be in 0..1024"},
+       1},
+      {"LongValueIsCutInTheMessage",
+       "[particles]\ntracer = \"" + std::string(5000, 'x') + "\"\n",
+       {},
+       {"particles.tracer: must be one of", "(cut at 120 characters)"},
+       1},
       {"Angle95",
        "[column]\nangle_deg = 95\n",
        {},
-       {"column.angle_deg: must be in [0, 90] degrees from vertical (got 95)"},
+       {"column.angle_deg: must be in [0, 90] degrees (got 95)"},
        1},
       {"UnknownKeyWithHint",
        "[contact]\nstifness = 800.0\n",
@@ -1114,7 +1136,7 @@ std::vector<BadCase> bad_cases() {
       {"InletVelocityAbove100",
        "[gas]\nmodel = \"coupled\"\n[inlet]\nvelocity = 150\n",
        {},
-       {"inlet.velocity: must be <= 100 m/s (got 150)"},
+       {"inlet.velocity: must be in [0, 100] m/s (got 150)"},
        1},
       {"VelocityAndScheduleBoth",
        "[gas]\nmodel = \"coupled\"\n[inlet]\nvelocity = 4.0\nschedule = [[0, 4.5]]\n",
@@ -1135,12 +1157,12 @@ std::vector<BadCase> bad_cases() {
       {"ScheduleNegativeVelocity",
        "[gas]\nmodel = \"coupled\"\n[inlet]\nschedule = [[0, 4.0], [1, -1.0]]\n",
        {},
-       {"inlet.schedule[1]: U must be >= 0 m/s (got U = -1.0)"},
+       {"inlet.schedule[1]: U must be in [0, 100] m/s (got U = -1.0)"},
        1},
       {"ScheduleVelocityAbove100",
        "[gas]\nmodel = \"coupled\"\n[inlet]\nschedule = [[0, 400]]\n",
        {},
-       {"inlet.schedule[0]: U must be <= 100 m/s (got U = 400)"},
+       {"inlet.schedule[0]: U must be in [0, 100] m/s (got U = 400)"},
        1},
       {"ScheduleNegativeTime",
        "[gas]\nmodel = \"coupled\"\n[inlet]\nschedule = [[-1.0, 4.0], [1, 4.0]]\n",
@@ -1168,7 +1190,7 @@ std::vector<BadCase> bad_cases() {
       {"BadScheduleDoesNotCascade",
        "[inlet]\nvelocity = 2.0\nschedule = [[1, -2]]\n",
        {},
-       {"inlet.schedule[0]: U must be >= 0", "inlet.velocity: needs gas.model"},
+       {"inlet.schedule[0]: U must be in [0, 100] m/s", "inlet.velocity: needs gas.model"},
        2},
       {"CellsWrongShape",
        "[gas]\ncells = [15]\n",
@@ -1191,15 +1213,11 @@ std::vector<BadCase> bad_cases() {
        {},
        {"gas.cells: must be an array of two integers"},
        1},
-      {"CellsZero",
-       "[gas]\ncells = [0, 100]\n",
-       {},
-       {"gas.cells: each count must be in 1..2000"},
-       1},
+      {"CellsZero", "[gas]\ncells = [0, 100]\n", {}, {"gas.cells: each must be in 1..2000"}, 1},
       {"CellsTooMany",
        "[gas]\ncells = [15, 3000]\n",
        {},
-       {"gas.cells: each count must be in 1..2000 (got [15, 3000])"},
+       {"gas.cells: each must be in 1..2000 (got [15, 3000])"},
        1},
       {"CellsOverrideWrongShape",
        "",
@@ -1299,7 +1317,7 @@ std::vector<BadCase> bad_cases() {
       {"GasEveryZero",
        "[time]\ngas_every = 0\n",
        {},
-       {"time.gas_every: must be >= 1; 1 = a gas step every DEM step (got 0)"},
+       {"time.gas_every: must be in 1..1000; 1 = a gas step every DEM step (got 0)"},
        1},
       {"GasEveryNotAnInteger",
        "[time]\ngas_every = 2.5\n",
@@ -1309,18 +1327,22 @@ std::vector<BadCase> bad_cases() {
       {"GasEveryTooLarge",
        "[time]\ngas_every = 5000\n",
        {},
-       {"time.gas_every: must be <= 1000"},
+       {"time.gas_every: must be in 1..1000; 1 = a gas step every DEM step"},
        1},
       {"InletVelocityNegative",
        "[inlet]\nvelocity = -1.0\n",
        {},
-       {"inlet.velocity: must be >= 0 m/s (got -1.0)"},
+       {"inlet.velocity: must be in [0, 100] m/s (got -1.0)"},
        1},
-      {"CountZero", "[particles]\ncount = 0\n", {}, {"particles.count: must be >= 1 (got 0)"}, 1},
+      {"CountZero",
+       "[particles]\ncount = 0\n",
+       {},
+       {"particles.count: must be in 1..5000000 (got 0)"},
+       1},
       {"CountTooLarge",
        "[particles]\ncount = 6000000\n",
        {},
-       {"particles.count: must be <= 5000000 (got 6000000)"},
+       {"particles.count: must be in 1..5000000 (got 6000000)"},
        1},
       {"ParticlesLighterThanGas",
        "[particles]\ndensity = 1.0\n",
@@ -1437,12 +1459,12 @@ std::vector<BadCase> bad_cases() {
       {"ResolutionTooSmall",
        "[output]\nresolution = [8, 720]\n",
        {},
-       {"output.resolution: each size must be in 16..7680 pixels (got [8, 720])"},
+       {"output.resolution: each must be in 16..7680 pixels (got [8, 720])"},
        1},
       {"ResolutionTooLarge",
        "[output]\nresolution = [1280, 8000]\n",
        {},
-       {"output.resolution: each size must be in 16..7680 pixels (got [1280, 8000])"},
+       {"output.resolution: each must be in 16..7680 pixels (got [1280, 8000])"},
        1},
       {"ColourByUnknownWithHint",
        "[output]\ncolour_by = \"sped\"\n",
@@ -1504,12 +1526,12 @@ std::vector<BadCase> bad_cases() {
       {"MovieFpsZero",
        "[output]\nmovie_fps = 0\n",
        {},
-       {"output.movie_fps: must be >= 1 frames per second (got 0)"},
+       {"output.movie_fps: must be in 1..120 (got 0)"},
        1},
       {"MovieFpsTooHigh",
        "[output]\nmovie_fps = 240\n",
        {},
-       {"output.movie_fps: must be <= 120 frames per second (got 240)"},
+       {"output.movie_fps: must be in 1..120 (got 240)"},
        1},
       {"MovieFpsNotAnInteger",
        "[output]\nmovie_fps = 29.97\n",
@@ -1553,19 +1575,19 @@ std::vector<BadCase> bad_cases() {
        "[output]\nframe_every = -1\nresolution = [0, 0]\ncolour_by = \"rainbow\"\nmovie_fps = "
        "0\n",
        {"output.backend=glx", "output.bubble_eps=2"},
-       {"output.frame_every: must be >= 0", "output.resolution: each size", "output.colour_by",
-        "output.movie_fps: must be >= 1", "output.backend: must be one of",
+       {"output.frame_every: must be >= 0", "output.resolution: each must be in 16..7680 pixels",
+        "output.colour_by", "output.movie_fps: must be in 1..120", "output.backend: must be one of",
         "output.bubble_eps: must be in (0, 1)"},
        6},
       {"SkinOutOfRange",
        "[numerics]\nskin = 2.0\n",
        {},
-       {"numerics.skin: must be in [0.05, 1.0]"},
+       {"numerics.skin: must be in [0.05, 1]"},
        1},
       {"NegativeThreads",
        "[numerics]\nthreads = -1\n",
        {},
-       {"numerics.threads: must be >= 0; 0 means all available cores (got -1)"},
+       {"numerics.threads: must be in 0..1024; 0 means all available cores (got -1)"},
        1},
       {"EndTimeZero", "[time]\nend = 0\n", {}, {"time.end: must be > 0 s (got 0)"}, -1},
       {"OverrideWithoutEquals",

@@ -1,0 +1,298 @@
+// Rules between case keys and on the derived numbers: what a single key's range (the parameter
+// table, sim/case/parameters.cpp) cannot say. A rule on a key already refused is skipped: its
+// value in the case is then the default, not the file's.
+#include "sim/case/validate.h"
+
+#include "sim/case/format.h"
+#include "sim/case/names.h"
+#include "sim/case/parameter_table.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace sim::casefile {
+
+double cell_count(double length, double size) { return std::max(1.0, std::round(length / size)); }
+
+namespace {
+
+// The gas grid (gas.cells / gas.cell_size), the inlet against gas.model, and the cells against
+// the particle size. Resolves gas.cell_size > 0 into gas.cells_y / cells_z.
+void validate_gas(CaseReader& in, Case& setup) {
+  const auto good = [&in](std::initializer_list<std::string_view> paths) {
+    return std::none_of(paths.begin(), paths.end(),
+                        [&in](std::string_view p) { return in.bad(p); });
+  };
+  GasConfig& gas = setup.gas;
+  const ColumnConfig& column = setup.column;
+  const InletConfig& inlet = setup.inlet;
+  const bool size_given = good({"gas.cell_size"}) && gas.cell_size > 0;
+
+  // The grid: either gas.cells or gas.cell_size > 0, not both.
+  bool grid_ok = good({"gas.cells", "gas.cell_size"});
+  if (grid_ok && size_given && in.given("gas.cells")) {
+    in.problem("gas.cell_size",
+               "conflicts with gas.cells = " + in.written("gas.cells") +
+                   "; give one of them (gas.cell_size = 0 uses gas.cells)",
+               in.got("gas.cell_size", gas.cell_size));
+    grid_ok = false;
+  }
+  if (grid_ok && size_given) {
+    if (!good({"column.width", "column.height"})) {
+      grid_ok = false;
+    } else {
+      const double ny = cell_count(column.width, gas.cell_size);
+      const double nz = cell_count(column.height, gas.cell_size);
+      if (gas.cell_size > std::min(column.width, column.height)) {
+        in.problem("gas.cell_size",
+                   "is larger than the column (column.width = " + format_double(column.width) +
+                       " m, column.height = " + format_double(column.height) +
+                       " m); use at most the smaller, or gas.cells",
+                   in.got("gas.cell_size", gas.cell_size));
+        grid_ok = false;
+      } else if (ny > kMaxGasCells || nz > kMaxGasCells) {
+        in.problem("gas.cell_size",
+                   "gives " + format_sig(ny, 6) + " x " + format_sig(nz, 6) +
+                       " cells (W/size x H/size); at most " + std::to_string(kMaxGasCells) +
+                       " each way, use a larger gas.cell_size",
+                   in.got("gas.cell_size", gas.cell_size));
+        grid_ok = false;
+      } else {
+        gas.cells_y = static_cast<int>(ny);
+        gas.cells_z = static_cast<int>(nz);
+      }
+    }
+  }
+
+  // The inlet: a velocity or a schedule, and either needs the coupled gas.
+  const bool has_schedule = good({"inlet.schedule"}) && !inlet.schedule.empty();
+  if (has_schedule && in.given("inlet.velocity") && good({"inlet.velocity"})) {
+    in.problem("inlet.velocity",
+               "conflicts with inlet.schedule, which sets U(t); remove one of them",
+               in.got("inlet.velocity", inlet.velocity));
+  }
+  if (good({"gas.model"}) && gas.model == GasModel::none) {
+    const std::string none = " with gas.model = \"none\"";
+    if (good({"inlet.velocity"}) && inlet.velocity > 0) {
+      in.problem("inlet.velocity", "needs gas.model = \"coupled\"",
+                 in.got("inlet.velocity", inlet.velocity) + none);
+    }
+    if (has_schedule) {
+      const std::size_t n = inlet.schedule.size();
+      in.problem("inlet.schedule", "needs gas.model = \"coupled\"",
+                 std::to_string(n) + (n == 1 ? " point" : " points") + none);
+    }
+  }
+
+  // Cells larger than a particle (model.md section 3), for the coupled gas.
+  if (gas.model != GasModel::coupled || !grid_ok ||
+      !good({"gas.model", "column.width", "column.height", "particles.diameter"})) {
+    return;
+  }
+  const double diameter = setup.particles.diameter;
+  const std::string key = size_given ? "gas.cell_size" : "gas.cells";
+  const std::string particle = " is smaller than a particle (" + format_mm(diameter) +
+                               "); cells must be larger than a particle (model.md section 3); ";
+  constexpr double kSlack = 1e-12;  // W/ny may miss d_p by a rounding error when they are equal
+  struct Direction {
+    double length;
+    int cells;
+    const char* name;
+  };
+  std::string smallest;
+  double size_needed = 0;  // the least gas.cell_size that makes every cell large enough
+  for (const Direction& dir : {Direction{column.width, gas.cells_y, "across W"},
+                               Direction{column.height, gas.cells_z, "along H"}}) {
+    const double cell = dir.length / dir.cells;
+    if (cell >= diameter * (1 - kSlack)) continue;
+    const double most = std::floor(dir.length / diameter * (1 + kSlack));
+    if (!size_given) {
+      in.problem(key,
+                 "a cell of " + format_mm(cell) + particle + "use at most " + format_sig(most, 6) +
+                     " cells " + dir.name,
+                 in.given(key) ? in.written(key)
+                               : "[" + std::to_string(gas.cells_y) + ", " +
+                                     std::to_string(gas.cells_z) + "], the default");
+    } else {
+      // round(L/size) <= most needs L/size < most + 1/2: a size above L / (most + 1/2).
+      size_needed = std::max(size_needed, ceil_two_digits(dir.length / (most + 0.5) * 1.001));
+      if (smallest.empty()) smallest = format_mm(cell);
+    }
+  }
+  if (size_given && !smallest.empty()) {
+    in.problem(key,
+               "a cell of " + smallest + particle + "use a gas.cell_size of at least " +
+                   format_mm(size_needed),
+               in.written(key));
+  }
+}
+
+// A problem for `path` unless the rule holds or the key was refused already.
+void require(CaseReader& in, std::string_view path, bool ok, std::string_view message, double got) {
+  if (!ok && !in.bad(path)) in.problem(path, message, in.got(path, got));
+}
+
+// Rules between two keys.
+void validate_pairs(CaseReader& in, Case& setup) {
+  const auto require = [&in](std::string_view path, bool ok, std::string_view message, double got) {
+    casefile::require(in, path, ok, message, got);
+  };
+  const auto good = [&in](std::initializer_list<std::string_view> paths) { return in.good(paths); };
+  const ColumnConfig& column = setup.column;
+  const ParticlesConfig& particles = setup.particles;
+
+  if (good({"column.depth", "particles.diameter"})) {
+    require("column.depth", column.depth >= particles.diameter,
+            "must be at least 1.0 particle diameter (particles.diameter = " +
+                format_double(particles.diameter) + " m)",
+            column.depth);
+  }
+  if (good({"column.width", "particles.diameter"})) {
+    require("column.width", column.width >= particles.diameter,
+            "must be at least 1.0 particle diameter (particles.diameter = " +
+                format_double(particles.diameter) + " m)",
+            column.width);
+  }
+  if (good({"particles.density", "gas.density"})) {
+    require("particles.density", particles.density > setup.gas.density,
+            "must be greater than gas.density = " + format_double(setup.gas.density) +
+                " kg/m^3, or the particles float",
+            particles.density);
+  }
+  validate_gas(in, setup);
+  if (good({"fill.rest_velocity", "fill.max_velocity"})) {
+    require("fill.max_velocity", setup.fill.max_velocity >= setup.fill.rest_velocity,
+            "must be >= fill.rest_velocity = " + format_double(setup.fill.rest_velocity) + " m/s",
+            setup.fill.max_velocity);
+  }
+  const ExperimentConfig& experiment = setup.experiment;
+  if (good({"experiment.sample_every", "experiment.duration"}))
+    require("experiment.sample_every", experiment.sample_every <= 0.5 * experiment.duration,
+            "must be <= half of experiment.duration = " + format_double(experiment.duration) +
+                " s (at least two averaged snapshots)",
+            experiment.sample_every);
+  if (good({"experiment.umf_hold", "experiment.umf_skip"}))
+    require("experiment.umf_hold", experiment.umf_hold > experiment.umf_skip,
+            "must be > experiment.umf_skip = " + format_double(experiment.umf_skip) +
+                " s (something left to average)",
+            experiment.umf_hold);
+  if (good({"output.every", "time.end"})) {
+    require("output.every", setup.output.every <= setup.time.end,
+            "must be <= time.end = " + format_double(setup.time.end) + " s", setup.output.every);
+  }
+  for (const auto& [path, every] :
+       {std::pair<std::string_view, double>{"output.frame_every", setup.output.frame_every},
+        {"output.vtk_every", setup.output.vtk_every}}) {
+    if (good({path, "time.end"})) {
+      require(path, every <= setup.time.end,
+              "must be <= time.end = " + format_double(setup.time.end) + " s; 0 = none", every);
+    }
+  }
+}
+
+// time.dt against time.fidelity: a dt > 0 alone selects "custom".
+void validate_time_step(CaseReader& in, Case& setup) {
+  if (!in.good({"time.dt", "time.fidelity"})) return;
+  {
+    const bool fidelity_given = in.given("time.fidelity");
+    if (setup.time.dt > 0 && !fidelity_given) setup.time.fidelity = Fidelity::custom;
+    if (setup.time.fidelity == Fidelity::custom) {
+      require(in, "time.dt", setup.time.dt > 0, "time.fidelity = \"custom\" needs time.dt > 0 s",
+              setup.time.dt);
+    } else if (setup.time.dt > 0) {
+      require(
+          in, "time.dt", false,
+          "conflicts with time.fidelity = " + quote(name_of(kFidelityNames, setup.time.fidelity)) +
+              ", which chooses dt itself; remove one of them, or set time.fidelity = "
+              "\"custom\"",
+          setup.time.dt);
+    }
+  }
+}
+
+// Rules on the derived numbers (stability, output cadence against dt, the bed in the column), only
+// when every value they use was accepted.
+void validate_derived(CaseReader& in, const Case& setup) {
+  if (!in.good({"particles.count", "particles.diameter", "particles.density", "contact.stiffness",
+                "contact.restitution", "contact.poisson", "contact.wall_restitution", "gas.density",
+                "column.width", "column.depth", "column.height", "column.angle_deg", "time.dt",
+                "time.fidelity"})) {
+    return;
+  }
+  Case trial = setup;
+  derive(trial);
+  const Derived& d = trial.derived;
+  const ColumnConfig& column = setup.column;
+  const ParticlesConfig& particles = setup.particles;
+  if (!(d.stability_limit > 1e-12) || !std::isfinite(d.stability_limit)) {
+    in.problem("contact.stiffness",
+               "gives a contact time of " + format_sig(d.contact_time_pp, 2) +
+                   " s, too short to integrate (stability limit " +
+                   format_sig(d.stability_limit, 2) + " s); use a softer contact.stiffness",
+               in.got("contact.stiffness", setup.contact.stiffness));
+  } else if (d.dt > d.stability_limit) {
+    const std::string limit = format_sig(d.stability_limit, 2);
+    const std::string suggestion = format_sig(floor_two_digits(d.stability_limit), 2);
+    if (setup.time.fidelity == Fidelity::custom) {
+      in.problem("time.dt", format_sig(d.dt, 3) + " s is above the stability limit " + limit +
+                                " s of this contact law in a packed bed; use <= " + suggestion +
+                                " s or time.fidelity = \"resolved\" (and no time.dt)");
+    } else {
+      in.problem("time.fidelity",
+                 quote(name_of(kFidelityNames, setup.time.fidelity)) + " uses dt = " +
+                     format_sig(d.dt, 3) + " s, above the stability limit " + limit +
+                     " s of this contact law in a packed bed; use time.fidelity = \"resolved\", "
+                     "a softer contact.stiffness, or time.dt <= " +
+                     suggestion + " s");
+    }
+  }
+  // Frames and ParaView files at most once per step.
+  const std::string step_in_use =
+      "the time step dt = " + format_sig(d.dt, 3) + " s (" +
+      (setup.time.fidelity == Fidelity::custom
+           ? std::string("time.dt")
+           : "time.fidelity = " + quote(name_of(kFidelityNames, setup.time.fidelity))) +
+      ")";
+  for (const auto& [path, every] :
+       {std::pair<std::string_view, double>{"output.frame_every", setup.output.frame_every},
+        {"output.vtk_every", setup.output.vtk_every}}) {
+    if (every > 0 && every < d.dt && !in.bad(path)) {
+      in.problem(path,
+                 "is shorter than " + step_in_use + "; raise " + std::string(path) +
+                     " to at least dt = " + format_sig(ceil_two_digits(d.dt), 2) +
+                     " s (or 0 for none)",
+                 in.got(path, every));
+    }
+  }
+  if (d.expected_bed_height >= column.height) {
+    in.problem(
+        "particles.count",
+        "the settled bed (solid fraction 0.60) would be " + format_sig(d.expected_bed_height, 3) +
+            " m high, which does not fit below column.height = " + format_double(column.height) +
+            " m; lower particles.count or raise column.height",
+        std::to_string(particles.count));
+  } else if (!in.bad("fill.packing_fraction")) {
+    const double cloud =
+        particles.count * d.particle_volume / (column.width * column.depth * column.height);
+    if (cloud > setup.fill.packing_fraction) {
+      in.problem("fill.packing_fraction",
+                 "the poured cloud of particles.count = " + std::to_string(particles.count) +
+                     " particles would fill " + format_sig(cloud, 3) +
+                     " of the column, more than fill.packing_fraction allows; lower "
+                     "particles.count, raise column.height or raise fill.packing_fraction (<= "
+                     "0.35)",
+                 in.got("fill.packing_fraction", setup.fill.packing_fraction));
+    }
+  }
+}
+
+}  // namespace
+
+void validate(CaseReader& in, Case& setup) {
+  validate_pairs(in, setup);  // with the gas grid and inlet rules
+  validate_time_step(in, setup);
+  validate_derived(in, setup);
+}
+
+}  // namespace sim::casefile
