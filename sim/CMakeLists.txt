@@ -7,6 +7,7 @@ add_library(sim STATIC
   case/reader.cpp
   case/to_toml.cpp
   case/validate.cpp
+  checkpoint.cpp
   diagnostics.cpp
   mixing.cpp
   snapshot.cpp

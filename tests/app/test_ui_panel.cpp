@@ -1,5 +1,7 @@
 // The ImGui panels without a renderer: synthetic mouse input drags the sliders and presses the
 // buttons, and the commands the panels emit are checked.
+#include "sim/parameters.h"
+
 #include "app/ui_panel.h"
 
 #include <gtest/gtest.h>
@@ -60,8 +62,9 @@ TEST_F(PanelTest, DraggingTheAngleSliderSetsTheAngle) {
   frame(r.x + 0.75f * r.width, y, false);  // release
   ASSERT_FALSE(emitted_.empty());
   for (const auto& c : emitted_) EXPECT_EQ(c.kind, app::Command::Kind::set_angle);
-  // 75% along a 0-60 slider is 45 deg, less half a grab's width either way.
-  EXPECT_NEAR(emitted_.back().value, 45.0, 3.0);
+  // 75% along the slider over the case's angle range (0-90 deg) is 67.5 deg, less half a grab's
+  // width either way.
+  EXPECT_NEAR(emitted_.back().value, 0.75 * sim::kAngleRange.hi, 0.05 * sim::kAngleRange.hi);
   EXPECT_NEAR(state_.angle_deg, emitted_.back().value, 1e-9);
   // The values increase as the mouse moves right.
   for (std::size_t k = 1; k < emitted_.size(); ++k)

@@ -1,0 +1,391 @@
+// Checkpoints (see checkpoint.h): one list of the State's fields (state_fields) serves writing and
+// reading, so a field cannot be written and forgotten on the way back.
+#include "sim/checkpoint.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+namespace sim {
+namespace {
+
+constexpr char kMagic[8] = {'F', 'B', 'C', 'K', 'P', 'T', '\r', '\n'};
+constexpr std::size_t kHeaderSize = 8 + 4 + 8 + 8;
+
+std::uint64_t fnv1a(std::string_view bytes) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+template <class T>
+constexpr char tag_of() {
+  if constexpr (std::is_same_v<T, double>) return 'd';
+  if constexpr (std::is_same_v<T, std::int64_t>) return 'l';
+  if constexpr (std::is_same_v<T, std::uint64_t>) return 'L';
+  if constexpr (std::is_same_v<T, std::int32_t>) return 'i';
+  if constexpr (std::is_same_v<T, std::uint32_t>) return 'u';
+  if constexpr (std::is_same_v<T, std::uint8_t>) return 'b';
+  if constexpr (std::is_same_v<T, char>) return 's';
+  static_assert(sizeof(T) > 0, "a checkpoint field of this type needs a tag");
+  return '?';
+}
+
+template <class T>
+void append(std::string& out, const T& value) {
+  out.append(reinterpret_cast<const char*>(&value), sizeof(T));
+}
+
+// Appends named records to a payload.
+class Writer {
+ public:
+  std::string payload;
+
+  template <class T>
+  void array(std::string_view name, const T* data, std::size_t count) {
+    append(payload, static_cast<std::uint32_t>(name.size()));
+    payload.append(name);
+    payload.push_back(tag_of<T>());
+    append(payload, static_cast<std::uint64_t>(count));
+    payload.append(reinterpret_cast<const char*>(data), count * sizeof(T));
+  }
+  template <class T>
+  void field(std::string_view name, const std::vector<T>& values) {
+    array(name, values.data(), values.size());
+  }
+  void field(std::string_view name, const std::string& text) {
+    array(name, text.data(), text.size());
+  }
+  void field(std::string_view name, const bool& flag) {
+    const std::uint8_t byte = flag ? 1 : 0;
+    array(name, &byte, 1);
+  }
+  void field(std::string_view name, const int& value) {
+    const auto wide = static_cast<std::int64_t>(value);
+    array(name, &wide, 1);
+  }
+  template <class T>
+  requires std::is_arithmetic_v<T>
+  void field(std::string_view name, const T& value) { array(name, &value, 1); }
+};
+
+// Finds named records in a payload and copies them out, checking type and size.
+class Reader {
+ public:
+  Reader(std::string payload, std::string file) : payload_(std::move(payload)), file_(file) {
+    std::size_t at = 0;
+    const auto need = [&](std::size_t bytes) {
+      if (payload_.size() - at < bytes) fail("a record runs past the end of the file");
+    };
+    while (at < payload_.size()) {
+      std::uint32_t name_size = 0;
+      need(sizeof name_size);
+      std::memcpy(&name_size, payload_.data() + at, sizeof name_size);
+      at += sizeof name_size;
+      need(name_size + 1 + sizeof(std::uint64_t));
+      std::string name = payload_.substr(at, name_size);
+      at += name_size;
+      Record r;
+      r.tag = payload_[at++];
+      std::memcpy(&r.count, payload_.data() + at, sizeof r.count);
+      at += sizeof r.count;
+      const std::size_t width = width_of(r.tag);
+      if (width == 0) fail("record '" + name + "' has an unknown type");
+      if (r.count > (payload_.size() - at) / width) fail("record '" + name + "' is cut short");
+      r.offset = at;
+      at += r.count * width;
+      records_[std::move(name)] = r;
+    }
+  }
+
+  template <class T>
+  void field(std::string_view name, std::vector<T>& values) {
+    const Record& r = find(name, tag_of<T>());
+    values.resize(r.count);
+    if (r.count > 0) std::memcpy(values.data(), payload_.data() + r.offset, r.count * sizeof(T));
+  }
+  void field(std::string_view name, std::string& text) {
+    const Record& r = find(name, 's');
+    text.assign(payload_.data() + r.offset, r.count);
+  }
+  void field(std::string_view name, bool& flag) {
+    std::uint8_t byte = 0;
+    scalar(name, byte);
+    flag = byte != 0;
+  }
+  void field(std::string_view name, int& value) {
+    std::int64_t wide = 0;
+    scalar(name, wide);
+    value = static_cast<int>(wide);
+  }
+  template <class T>
+  requires std::is_arithmetic_v<T>
+  void field(std::string_view name, T& value) { scalar(name, value); }
+  bool has(std::string_view name) const { return records_.contains(std::string(name)); }
+  // Names with the prefix, in order.
+  std::vector<std::string> names_with(std::string_view prefix) const {
+    std::vector<std::string> out;
+    for (const auto& [name, record] : records_)
+      if (name.rfind(prefix, 0) == 0) out.push_back(name);
+    return out;
+  }
+
+ private:
+  struct Record {
+    char tag = 0;
+    std::uint64_t count = 0;
+    std::size_t offset = 0;
+  };
+  static std::size_t width_of(char tag) {
+    switch (tag) {
+      case 'd':
+      case 'l':
+      case 'L':
+        return 8;
+      case 'i':
+      case 'u':
+        return 4;
+      case 'b':
+      case 's':
+        return 1;
+      default:
+        return 0;
+    }
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw CheckpointError(file_ + ": " + what + "; the checkpoint is damaged, use an earlier one");
+  }
+  const Record& find(std::string_view name, char tag) const {
+    const auto found = records_.find(std::string(name));
+    if (found == records_.end()) fail("record '" + std::string(name) + "' is missing");
+    if (found->second.tag != tag) fail("record '" + std::string(name) + "' has the wrong type");
+    return found->second;
+  }
+  template <class T>
+  void scalar(std::string_view name, T& value) {
+    const Record& r = find(name, tag_of<T>());
+    if (r.count != 1) fail("record '" + std::string(name) + "' is not a single value");
+    std::memcpy(&value, payload_.data() + r.offset, sizeof(T));
+  }
+
+  std::string payload_;
+  std::string file_;
+  std::map<std::string, Record> records_;
+};
+
+// Every field of the State that the next step reads (workspaces and timers are not state).
+template <class Archive, class S>
+void state_fields(Archive& a, S& s) {
+  auto& p = s.particles;
+  a.field("p.x", p.x), a.field("p.y", p.y), a.field("p.z", p.z);
+  a.field("p.vx", p.vx), a.field("p.vy", p.vy), a.field("p.vz", p.vz);
+  a.field("p.wx", p.wx), a.field("p.wy", p.wy), a.field("p.wz", p.wz);
+  a.field("p.fx", p.fx), a.field("p.fy", p.fy), a.field("p.fz", p.fz);
+  a.field("p.tx", p.tx), a.field("p.ty", p.ty), a.field("p.tz", p.tz);
+  a.field("p.radius", p.radius), a.field("p.inv_mass", p.inv_mass);
+  a.field("p.inv_inertia", p.inv_inertia);
+  a.field("p.ext_fx", p.ext_fx), a.field("p.ext_fy", p.ext_fy), a.field("p.ext_fz", p.ext_fz);
+  a.field("p.group", p.group), a.field("p.id", p.id);
+  a.field("p.wall_history", p.wall_history), a.field("p.wall_touch", p.wall_touch);
+  a.field("p.uniform_inv_mass", p.uniform_inv_mass);
+
+  auto& nl = s.neighbors;
+  a.field("nl.row_start", nl.row_start), a.field("nl.owner", nl.owner);
+  a.field("nl.partner", nl.partner);
+  a.field("nl.hx", nl.hx), a.field("nl.hy", nl.hy), a.field("nl.hz", nl.hz);
+  a.field("nl.contact", nl.contact);
+  a.field("nl.block_reach", nl.block_reach), a.field("nl.block_cover", nl.block_cover);
+  a.field("nl.band", nl.band);
+  std::vector<std::uint64_t> band_start(nl.band_start.begin(), nl.band_start.end());
+  a.field("nl.band_start", band_start);
+  if constexpr (!std::is_const_v<S>) nl.band_start.assign(band_start.begin(), band_start.end());
+  a.field("nl.x0", nl.x0), a.field("nl.y0", nl.y0), a.field("nl.z0", nl.z0);
+  a.field("nl.skin", nl.skin);
+  a.field("nl.shift_x", nl.shift_x), a.field("nl.shift_y", nl.shift_y);
+  a.field("nl.shift_z", nl.shift_z), a.field("nl.builds", nl.builds);
+
+  auto& law = s.law;
+  a.field("law.k_n", law.k_n), a.field("law.k_t", law.k_t);
+  a.field("law.c_n_pp", law.c_n_pp), a.field("law.c_t_pp", law.c_t_pp);
+  a.field("law.c_n_pw", law.c_n_pw), a.field("law.c_t_pw", law.c_t_pw);
+  a.field("law.mu_pp", law.mu_pp), a.field("law.mu_pw", law.mu_pw);
+  a.field("law.clamp_normal", law.clamp_normal);
+  a.field("box.lx", s.box.lx), a.field("box.ly", s.box.ly), a.field("box.lz", s.box.lz);
+  a.field("controls.angle_deg", s.controls.angle_deg);
+  a.field("controls.inlet_velocity", s.controls.inlet_velocity);
+  a.field("g0", s.g0), a.field("dt", s.dt), a.field("time", s.time), a.field("step", s.step);
+  a.field("skin", s.skin);
+  a.field("stats.pp_contacts", s.contact_stats.pp_contacts);
+  a.field("stats.pw_contacts", s.contact_stats.pw_contacts);
+  a.field("stats.max_overlap", s.contact_stats.max_overlap);
+
+  a.field("gas_on", s.gas_on), a.field("gas_every", s.gas_every);
+  a.field("gas_time0", s.gas_time0), a.field("gas_step0", s.gas_step0);
+  if (!s.gas_on) return;
+  auto& g = s.gas;
+  a.field("gas.ny", g.grid.ny), a.field("gas.nz", g.grid.nz);
+  a.field("gas.dy", g.grid.dy), a.field("gas.dz", g.grid.dz), a.field("gas.depth", g.grid.depth);
+  auto model = static_cast<std::int32_t>(g.drag.model);
+  a.field("gas.drag.model", model);
+  if constexpr (!std::is_const_v<S>) g.drag.model = static_cast<DragModel>(model);
+  a.field("gas.drag.diameter", g.drag.diameter), a.field("gas.drag.density", g.drag.density);
+  a.field("gas.drag.viscosity", g.drag.viscosity);
+  a.field("gas.density", g.density), a.field("gas.eps_floor", g.eps_floor);
+  a.field("gas.solid", g.solid), a.field("gas.eps", g.eps), a.field("gas.eps_old", g.eps_old);
+  a.field("gas.p", g.p), a.field("gas.v", g.v), a.field("gas.w", g.w);
+  a.field("gas.kv", g.kv), a.field("gas.mv", g.mv), a.field("gas.kw", g.kw);
+  a.field("gas.mw", g.mw);
+  a.field("gas.band_solver", g.band_solver), a.field("gas.started", g.started);
+  auto& st = g.stats;
+  a.field("gas.stats.inlet_velocity", st.inlet_velocity);
+  a.field("gas.stats.pressure_drop", st.pressure_drop);
+  a.field("gas.stats.eps_mean", st.eps_mean), a.field("gas.stats.eps_min", st.eps_min);
+  a.field("gas.stats.floor_cells", st.floor_cells);
+  a.field("gas.stats.floor_events", st.floor_events);
+  a.field("gas.stats.mass_residual", st.mass_residual);
+  a.field("gas.stats.momentum_y", st.momentum_y), a.field("gas.stats.momentum_z", st.momentum_z);
+  a.field("gas.stats.drag_y", st.drag_y), a.field("gas.stats.drag_z", st.drag_z);
+  a.field("gas.stats.drag_on_gas_y", st.drag_on_gas_y);
+  a.field("gas.stats.drag_on_gas_z", st.drag_on_gas_z);
+  a.field("gas.stats.steps", st.steps);
+  // The inlet schedule as [t0, u0, t1, u1, ...].
+  std::vector<double> schedule;
+  for (const InletPoint& point : s.inlet.schedule)
+    schedule.insert(schedule.end(), {point.t, point.u});
+  a.field("inlet.schedule", schedule);
+  a.field("inlet.velocity", s.inlet.velocity);
+  if constexpr (!std::is_const_v<S>) {
+    s.inlet.schedule.clear();
+    for (std::size_t i = 0; i + 1 < schedule.size(); i += 2)
+      s.inlet.schedule.push_back({schedule[i], schedule[i + 1]});
+  }
+}
+
+std::string read_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw CheckpointError(file.string() + ": cannot open the checkpoint");
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The payload of a checkpoint file, its header checked.
+std::string checked_payload(const std::filesystem::path& file) {
+  const std::string bytes = read_file(file);
+  const std::string name = file.string();
+  if (bytes.size() < kHeaderSize || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+    throw CheckpointError(name + ": not a FluidBed checkpoint (.fbck)");
+  std::uint32_t version = 0;
+  std::uint64_t length = 0, checksum = 0;
+  std::memcpy(&version, bytes.data() + 8, 4);
+  std::memcpy(&length, bytes.data() + 12, 8);
+  std::memcpy(&checksum, bytes.data() + 20, 8);
+  if (version != kCheckpointVersion)
+    throw CheckpointError(name + ": checkpoint format version " + std::to_string(version) +
+                          ", this FluidBed reads version " + std::to_string(kCheckpointVersion) +
+                          "; resume it with the FluidBed that wrote it");
+  if (bytes.size() - kHeaderSize != length)
+    throw CheckpointError(name + ": the checkpoint is cut short (" +
+                          std::to_string(bytes.size() - kHeaderSize) + " of " +
+                          std::to_string(length) + " bytes); use an earlier one");
+  std::string payload = bytes.substr(kHeaderSize);
+  if (fnv1a(payload) != checksum)
+    throw CheckpointError(name +
+                          ": the checkpoint's checksum does not match (the file was "
+                          "altered or damaged); use an earlier one");
+  return payload;
+}
+
+template <class Archive, class E>
+void extras_fields(Archive& a, E& extras) {
+  a.field("case_toml", extras.case_toml);
+}
+
+}  // namespace
+
+void write_checkpoint(const std::filesystem::path& file, const State& state,
+                      const CheckpointExtras& extras) {
+  Writer w;
+  extras_fields(w, extras);
+  for (const auto& [name, value] : extras.numbers) w.field("number." + name, value);
+  for (const auto& [name, text] : extras.texts) w.field("text." + name, text);
+  state_fields(w, state);
+  std::string header(kMagic, sizeof kMagic);
+  append(header, kCheckpointVersion);
+  append(header, static_cast<std::uint64_t>(w.payload.size()));
+  append(header, fnv1a(w.payload));
+
+  std::filesystem::path temporary = file;
+  temporary += ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (out) out.write(header.data(), static_cast<std::streamsize>(header.size()));
+    if (out) out.write(w.payload.data(), static_cast<std::streamsize>(w.payload.size()));
+    if (out) out.flush();
+    if (!out) {
+      const std::string cause = errno != 0 ? std::strerror(errno) : "write failed";
+      std::error_code ignored;
+      std::filesystem::remove(temporary, ignored);
+      throw CheckpointError(temporary.string() + ": cannot write the checkpoint (" + cause +
+                            "); free space or choose another output folder");
+    }
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, file, error);
+  if (error) {
+    std::filesystem::remove(temporary, error);
+    throw CheckpointError(file.string() + ": cannot rename the checkpoint into place (" +
+                          error.message() + ")");
+  }
+}
+
+CheckpointExtras read_checkpoint_extras(const std::filesystem::path& file) {
+  Reader r(checked_payload(file), file.string());
+  CheckpointExtras extras;
+  extras_fields(r, extras);
+  for (const std::string& name : r.names_with("number."))
+    r.field(name, extras.numbers[name.substr(7)]);
+  for (const std::string& name : r.names_with("text.")) r.field(name, extras.texts[name.substr(5)]);
+  return extras;
+}
+
+void read_checkpoint(const std::filesystem::path& file, State& state, CheckpointExtras& extras) {
+  Reader r(checked_payload(file), file.string());
+  extras_fields(r, extras);
+  for (const std::string& name : r.names_with("number."))
+    r.field(name, extras.numbers[name.substr(7)]);
+  for (const std::string& name : r.names_with("text.")) r.field(name, extras.texts[name.substr(5)]);
+  State loaded;
+  r.field("gas_on", loaded.gas_on);
+  state_fields(r, loaded);
+  if (loaded.gas_on) {
+    // The predictor's workspaces hold zeros on the boundary faces, which no step writes.
+    GasGrid& grid = loaded.gas.grid;
+    const auto nv = static_cast<std::size_t>((grid.ny + 1) * grid.nz);
+    const auto nw = static_cast<std::size_t>(grid.ny * (grid.nz + 1));
+    auto& work = loaded.gas.work;
+    for (auto* a : {&work.v_hat, &work.dv, &work.gpy}) a->assign(nv, 0.0);
+    for (auto* a : {&work.w_hat, &work.dw, &work.gpz}) a->assign(nw, 0.0);
+  }
+  const std::size_t n = loaded.particles.x.size();
+  for (const std::vector<double>* a :
+       {&loaded.particles.vx, &loaded.particles.radius, &loaded.particles.fx, &loaded.particles.wz})
+    if (a->size() != n)
+      throw CheckpointError(file.string() +
+                            ": particle arrays of unequal length; the "
+                            "checkpoint is damaged, use an earlier one");
+  if (loaded.neighbors.row_start.size() != n + 1)
+    throw CheckpointError(file.string() +
+                          ": the neighbour list does not match the particles; "
+                          "the checkpoint is damaged, use an earlier one");
+  loaded.threads = state.threads > 0 ? state.threads : 1;
+  loaded.timers = state.timers;
+  state = std::move(loaded);
+}
+
+}  // namespace sim
