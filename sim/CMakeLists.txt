@@ -8,6 +8,7 @@ add_library(sim STATIC
   case/to_toml.cpp
   case/validate.cpp
   checkpoint.cpp
+  initial_state.cpp
   diagnostics.cpp
   mixing.cpp
   snapshot.cpp

@@ -5,6 +5,7 @@ add_executable(test_sim
   sim/test_case_loading.cpp
   sim/test_parameters.cpp
   sim/test_checkpoint.cpp
+  sim/test_initial_state.cpp
   sim/test_snapshot.cpp
   sim/test_gas.cpp
   sim/test_contact_model.cpp
