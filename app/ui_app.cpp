@@ -342,27 +342,14 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
   if (platform.window != nullptr) ImGui_ImplGlfw_InitForOpenGL(platform.window, true);
   ImGui_ImplOpenGL3_Init("#version 330");
 
-  UiState st;
-  st.angle_deg = static_cast<float>(setup.column.angle_deg);
-  st.inlet_velocity = static_cast<float>(
-      setup.inlet.schedule.empty() ? setup.inlet.velocity : setup.inlet.schedule.front().u);
-  st.umf = setup.derived.umf_ergun;
-  st.gas = setup.gas.model == sim::GasModel::coupled;
-  st.fidelity = fidelity_line(setup);
+  UiState st = initial_ui_state(setup, std::thread::hardware_concurrency());
   st.view.caption = true;
   st.view.width = std::max(64, options.width - static_cast<int>(kPanelWidth));
   st.view.height = std::max(64, options.height - static_cast<int>(kStatusHeight));
 
   RunnerOptions runner_options;
   runner_options.settle = options.settle;
-  // The view renderer and the UI need a core: with numerics.threads = 0 (all cores) the
-  // simulation's OpenMP threads would spin against them (measured: a 500-particle bed ran at
-  // 0.1 simulated s per wall s with 2 OpenMP threads on 2 cores, 0.45 with 1).
-  sim::Case sim_case = setup;
-  if (sim_case.numerics.threads == 0)
-    sim_case.numerics.threads =
-        std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1);
-  Runner runner(sim_case, runner_options);
+  Runner runner(ui_run_case(setup, std::thread::hardware_concurrency()), runner_options);
   ViewRenderer view(runner, st.view);
 
   GLuint texture = 0;
@@ -465,7 +452,7 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
     ImGui::End();
     ImGui::PopStyleVar();
     st.view_fps = view.fps();
-    PanelResult panel = draw_panels(st, status, setup, kPanelWidth);
+    PanelResult panel = draw_panels(st, status, kPanelWidth);
     ImGui::Render();
 
     // The window size sets the view size (re-rendered at the new size).

@@ -8,6 +8,46 @@
 
 namespace app {
 
+sim::Case ui_run_case(const sim::Case& setup, unsigned hardware_threads) {
+  // The view renderer and the UI need a core: with numerics.threads = 0 (all cores) the
+  // simulation's OpenMP threads would spin against them (measured: a 500-particle bed ran at
+  // 0.1 simulated s per wall s with 2 OpenMP threads on 2 cores, 0.45 with 1).
+  sim::Case c = setup;
+  if (c.numerics.threads == 0)
+    c.numerics.threads = std::max(1, static_cast<int>(hardware_threads) - 1);
+  return c;
+}
+
+UiState initial_ui_state(const sim::Case& setup, unsigned hardware_threads) {
+  UiState st;
+  st.angle_deg = static_cast<float>(setup.column.angle_deg);
+  st.inlet_velocity = static_cast<float>(
+      setup.inlet.schedule.empty() ? setup.inlet.velocity : setup.inlet.schedule.front().u);
+  st.umf = setup.derived.umf_ergun;
+  st.gas = setup.gas.model == sim::GasModel::coupled;
+  st.fidelity = fidelity_line(setup);
+  (void)hardware_threads;
+  st.run_case = setup;
+  return st;
+}
+
+sim::Case preset_case(const sim::Case& running, const BedPreset& preset) {
+  sim::Case next = running;
+  next.particles.count = preset.count;
+  next.particles.diameter = preset.diameter;
+  return next;
+}
+
+void follow_runner(UiState& st, const RunnerStatus& status) {
+  // While the bed is being made the status still shows the old bed's controls; after this, the
+  // sliders are the user's again (a status lagging behind a drag must not pull them back).
+  if (status.resets == st.resets_followed) return;
+  if (status.phase != Phase::running && status.phase != Phase::paused) return;
+  st.angle_deg = static_cast<float>(status.angle_deg);
+  st.inlet_velocity = static_cast<float>(status.inlet_velocity);
+  st.resets_followed = status.resets;
+}
+
 const std::vector<BedPreset>& bed_presets() {
   static const std::vector<BedPreset> presets = {
       {"2,000 x 4 mm (demo, fast)", 2000, 4e-3},
@@ -87,8 +127,8 @@ void plot(const char* label, const std::deque<float>& values, const char* unit) 
 
 }  // namespace
 
-PanelResult draw_panels(UiState& st, const RunnerStatus& status, const sim::Case& setup,
-                        float panel_width) {
+PanelResult draw_panels(UiState& st, const RunnerStatus& status, float panel_width) {
+  follow_runner(st, status);
   PanelResult out;
   const render::ViewOptions before = st.view;
   const ImGuiIO& io = ImGui::GetIO();
@@ -108,6 +148,7 @@ PanelResult draw_panels(UiState& st, const RunnerStatus& status, const sim::Case
     if (ImGui::Button("Step")) out.commands.push_back(command(Command::Kind::step_once));
     ImGui::SameLine();
     if (ImGui::Button("Reset")) out.commands.push_back(command(Command::Kind::reset));
+    out.reset = last_item(false);
     ImGui::SameLine();
     if (ImGui::Button("Quit")) out.quit = true;
     if (!status.recording) {
@@ -160,15 +201,16 @@ PanelResult draw_panels(UiState& st, const RunnerStatus& status, const sim::Case
     }
     const auto& presets = bed_presets();
     const char* current = st.preset < 0 ? "the case's bed" : presets[st.preset].name.c_str();
-    if (ImGui::BeginCombo("bed", current)) {
+    const bool open = ImGui::BeginCombo("bed", current);
+    if (!open) out.bed = last_item(true);  // (open, the last item is the list's window)
+    if (open) {
       for (int i = 0; i < static_cast<int>(presets.size()); ++i) {
-        if (ImGui::Selectable(presets[i].name.c_str(), i == st.preset)) {
+        const bool picked = ImGui::Selectable(presets[i].name.c_str(), i == st.preset);
+        out.bed_items.push_back(last_item(false));
+        if (picked) {
           st.preset = i;
-          sim::Case next = setup;
-          next.particles.count = presets[i].count;
-          next.particles.diameter = presets[i].diameter;
           Command c = command(Command::Kind::reset);
-          c.reset_case = next;
+          c.reset_case = preset_case(st.run_case, presets[i]);
           out.commands.push_back(c);
           st.plots.clear();
         }

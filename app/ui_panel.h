@@ -45,7 +45,26 @@ struct UiState {
   // What the status line shows about speed and fidelity.
   double ui_fps = 0, view_fps = 0;
   std::string fidelity;  // e.g. "seed dt 2e-4 s = t_c/3.7, realised e 0.80-1.03"
+  // The case the runner was started with; a bed preset replaces its particles only.
+  sim::Case run_case;
+  int resets_followed = 0;  // the runner's reset count the sliders last took their values from
 };
+
+// The case the UI's runner runs: `setup`, with numerics.threads = 0 (all cores) made all cores but
+// one (of `hardware_threads`), which the view renderer and the UI need.
+sim::Case ui_run_case(const sim::Case& setup, unsigned hardware_threads);
+
+// The UI's state at start: the sliders at the case's angle and first U, run_case from
+// ui_run_case().
+UiState initial_ui_state(const sim::Case& setup, unsigned hardware_threads);
+
+// The case a bed-preset reset builds: `running` with the preset's particle count and diameter (and
+// its derived numbers made again for them).
+sim::Case preset_case(const sim::Case& running, const BedPreset& preset);
+
+// Once the runner has built the bed of a reset it had not shown before (status.resets changed and
+// the bed runs or is paused), the sliders take the runner's angle and U. Called by draw_panels().
+void follow_runner(UiState& state, const RunnerStatus& status);
 
 // Where a widget was drawn (screen pixels): for scripted input and tests. `width` is the frame
 // of a slider without its label.
@@ -57,13 +76,13 @@ struct PanelResult {
   std::vector<Command> commands;  // for the runner, in order
   bool view_changed = false;      // state.view differs from before: re-render
   bool quit = false;
-  WidgetRect pause, angle, inlet_velocity;  // hit targets of this frame
+  WidgetRect pause, reset, angle, inlet_velocity, bed;  // hit targets of this frame
+  std::vector<WidgetRect> bed_items;  // the presets in the open "bed" list (empty: closed)
 };
 
 // Builds the panels in the current ImGui frame (between NewFrame and Render) at the right of a
-// display of the given size. Reads the runner's status; edits `state`.
-PanelResult draw_panels(UiState& state, const RunnerStatus& status, const sim::Case& setup,
-                        float panel_width);
+// display of the given size. Reads the runner's status (follow_runner() first); edits `state`.
+PanelResult draw_panels(UiState& state, const RunnerStatus& status, float panel_width);
 
 // A fidelity line for the status bar: dt, steps per contact, the realised restitution band.
 std::string fidelity_line(const sim::Case& setup);

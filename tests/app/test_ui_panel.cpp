@@ -1,5 +1,6 @@
 // The ImGui panels without a renderer: synthetic mouse input drags the sliders and presses the
-// buttons, and the commands the panels emit are checked.
+// buttons, and the commands the panels emit are checked; after a reset the sliders follow the
+// runner.
 #include "app/ui_panel.h"
 
 #include <gtest/gtest.h>
@@ -19,9 +20,12 @@ class PanelTest : public ::testing::Test {
     int w = 0, h = 0;
     io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);  // the atlas is built; never uploaded
     setup_.gas.model = sim::GasModel::coupled;
+    setup_.numerics.threads = 0;  // all cores: the UI's runner keeps one free
     sim::derive(setup_);
-    state_.umf = setup_.derived.umf_ergun;
+    state_ = app::initial_ui_state(setup_, 4);
     status_.phase = app::Phase::running;
+    status_.angle_deg = state_.angle_deg;
+    status_.inlet_velocity = state_.inlet_velocity;
   }
   void TearDown() override { ImGui::DestroyContext(); }
 
@@ -31,12 +35,38 @@ class PanelTest : public ::testing::Test {
     io.MousePos = ImVec2(x, y);
     io.MouseDown[0] = down;
     ImGui::NewFrame();
-    app::PanelResult r = app::draw_panels(state_, status_, setup_, 420);
+    app::PanelResult r = app::draw_panels(state_, status_, 420);
     ImGui::Render();
     for (const auto& c : r.commands) emitted_.push_back(c);
     return r;
   }
   app::PanelResult idle() { return frame(-100, -100, false); }
+  // Hover, press, release in the middle of a widget (a click fires on release).
+  void click(const app::WidgetRect& r) {
+    const float x = r.x + r.width / 2, y = r.y + r.height / 2;
+    frame(x, y, false);
+    frame(x, y, true);
+    frame(x, y, false);
+  }
+  // Presses a slider at `fraction` of its width and lets go.
+  void set_slider(const app::WidgetRect& r, float fraction) {
+    const float x = r.x + fraction * r.width, y = r.y + r.height / 2;
+    frame(x, y, false);
+    frame(x, y, true);
+    frame(x, y, false);
+  }
+  // The runner has applied what the panel sent: its status shows the sliders' values.
+  void runner_takes_the_sliders() {
+    status_.angle_deg = state_.angle_deg;
+    status_.inlet_velocity = state_.inlet_velocity;
+  }
+  // The runner has built the bed of a reset: the case's controls, another reset counted.
+  void runner_has_reset(app::Phase phase, double angle, double u) {
+    ++status_.resets;
+    status_.phase = phase;
+    status_.angle_deg = angle;
+    status_.inlet_velocity = u;
+  }
 
   sim::Case setup_;
   app::UiState state_;
@@ -96,6 +126,54 @@ TEST_F(PanelTest, PressingPauseThenResume) {
   frame(r.x + r.width / 2, r.y + r.height / 2, false);
   ASSERT_EQ(emitted_.size(), 2u);
   EXPECT_EQ(emitted_[1].kind, app::Command::Kind::resume);
+}
+
+TEST_F(PanelTest, AfterAResetTheSlidersShowTheRunnersValues) {
+  state_.angle_deg = 20;
+  state_.inlet_velocity = 1;
+  runner_takes_the_sliders();
+  idle();
+  const app::PanelResult r = idle();
+  set_slider(r.angle, 0.75f);          // ~45 deg
+  set_slider(r.inlet_velocity, 0.5f);  // ~3 m/s
+  ASSERT_GT(state_.angle_deg, 40);
+  ASSERT_GT(state_.inlet_velocity, 2.5);
+  runner_takes_the_sliders();
+  idle();
+  emitted_.clear();
+  click(idle().reset);
+  ASSERT_EQ(emitted_.size(), 1u);
+  EXPECT_EQ(emitted_[0].kind, app::Command::Kind::reset);
+  EXPECT_FALSE(emitted_[0].reset_case.has_value());
+
+  // The bed is being made: the runner's status still shows the old bed's controls.
+  ++status_.resets;
+  status_.phase = app::Phase::settling;
+  idle();
+  EXPECT_GT(state_.angle_deg, 40);
+  // The new bed runs at the case's controls: the sliders show them.
+  --status_.resets;
+  runner_has_reset(app::Phase::running, 20, 1);
+  idle();
+  EXPECT_FLOAT_EQ(state_.angle_deg, 20);
+  EXPECT_FLOAT_EQ(state_.inlet_velocity, 1);
+  EXPECT_EQ(emitted_.size(), 1u);  // following the runner sends nothing
+
+  // The user's next move stands while the runner's status lags behind it.
+  set_slider(idle().angle, 0.5f);
+  EXPECT_NEAR(state_.angle_deg, 30, 3);
+  idle();
+  EXPECT_NEAR(state_.angle_deg, 30, 3);
+}
+
+TEST(UiRunCase, AllCoresButOneUnlessTheCaseSaysHowMany) {
+  sim::Case c;
+  c.numerics.threads = 0;
+  EXPECT_EQ(app::ui_run_case(c, 4).numerics.threads, 3);
+  EXPECT_EQ(app::ui_run_case(c, 1).numerics.threads, 1);
+  EXPECT_EQ(app::ui_run_case(c, 0).numerics.threads, 1);  // unknown core count
+  c.numerics.threads = 2;
+  EXPECT_EQ(app::ui_run_case(c, 8).numerics.threads, 2);
 }
 
 TEST(FidelityLine, NamesStepsPerContactAndRestitution) {
