@@ -349,7 +349,7 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
 
   RunnerOptions runner_options;
   runner_options.settle = options.settle;
-  Runner runner(ui_run_case(setup, std::thread::hardware_concurrency()), runner_options);
+  Runner runner(st.run_case, runner_options);  // the bed presets start from the same case
   ViewRenderer view(runner, st.view);
 
   GLuint texture = 0;

@@ -26,8 +26,7 @@ UiState initial_ui_state(const sim::Case& setup, unsigned hardware_threads) {
   st.umf = setup.derived.umf_ergun;
   st.gas = setup.gas.model == sim::GasModel::coupled;
   st.fidelity = fidelity_line(setup);
-  (void)hardware_threads;
-  st.run_case = setup;
+  st.run_case = ui_run_case(setup, hardware_threads);
   return st;
 }
 
@@ -35,6 +34,7 @@ sim::Case preset_case(const sim::Case& running, const BedPreset& preset) {
   sim::Case next = running;
   next.particles.count = preset.count;
   next.particles.diameter = preset.diameter;
+  sim::derive(next);  // mass, contact time, dt, u_mf, expected bed height of these particles
   return next;
 }
 
@@ -211,6 +211,8 @@ PanelResult draw_panels(UiState& st, const RunnerStatus& status, float panel_wid
           st.preset = i;
           Command c = command(Command::Kind::reset);
           c.reset_case = preset_case(st.run_case, presets[i]);
+          st.umf = c.reset_case->derived.umf_ergun;
+          st.fidelity = fidelity_line(*c.reset_case);
           out.commands.push_back(c);
           st.plots.clear();
         }

@@ -1,6 +1,6 @@
 // The ImGui panels without a renderer: synthetic mouse input drags the sliders and presses the
 // buttons, and the commands the panels emit are checked; after a reset the sliders follow the
-// runner.
+// runner; a bed preset starts from the case the runner runs.
 #include "app/ui_panel.h"
 
 #include <gtest/gtest.h>
@@ -164,6 +164,42 @@ TEST_F(PanelTest, AfterAResetTheSlidersShowTheRunnersValues) {
   EXPECT_NEAR(state_.angle_deg, 30, 3);
   idle();
   EXPECT_NEAR(state_.angle_deg, 30, 3);
+}
+
+TEST_F(PanelTest, ABedPresetStartsFromTheRunningCaseAndTheSlidersFollowIt) {
+  idle();
+  click(idle().bed);
+  idle();  // the list is sized in its first frame
+  const app::PanelResult open = idle();
+  const std::size_t k = 3;  // 8,000 x 3 mm
+  ASSERT_EQ(open.bed_items.size(), app::bed_presets().size());
+  ASSERT_EQ(app::bed_presets()[k].diameter, 3e-3);
+  ASSERT_NE(setup_.particles.diameter, 3e-3);
+  state_.angle_deg = 33;  // the user's, before the reset
+  runner_takes_the_sliders();
+  click(open.bed_items[k]);
+  ASSERT_EQ(emitted_.size(), 1u);
+  ASSERT_EQ(emitted_[0].kind, app::Command::Kind::reset);
+  ASSERT_TRUE(emitted_[0].reset_case.has_value());
+  const sim::Case& next = *emitted_[0].reset_case;
+  EXPECT_EQ(next.particles.count, 8000);
+  EXPECT_EQ(next.particles.diameter, 3e-3);
+  EXPECT_EQ(next.numerics.threads, 3);  // the runner's, not the set-up case's 0
+  EXPECT_EQ(next.gas.model, sim::GasModel::coupled);
+  // The derived numbers are those of the 3 mm particles.
+  sim::Case expected = setup_;
+  expected.particles.count = 8000;
+  expected.particles.diameter = 3e-3;
+  sim::derive(expected);
+  EXPECT_DOUBLE_EQ(next.derived.particle_mass, expected.derived.particle_mass);
+  EXPECT_DOUBLE_EQ(next.derived.dt, expected.derived.dt);
+  EXPECT_DOUBLE_EQ(state_.umf, expected.derived.umf_ergun);  // the U slider's mark
+  EXPECT_EQ(state_.preset, static_cast<int>(k));
+
+  runner_has_reset(app::Phase::paused, setup_.column.angle_deg, 0.7);
+  idle();
+  EXPECT_FLOAT_EQ(state_.angle_deg, static_cast<float>(setup_.column.angle_deg));
+  EXPECT_FLOAT_EQ(state_.inlet_velocity, 0.7f);
 }
 
 TEST(UiRunCase, AllCoresButOneUnlessTheCaseSaysHowMany) {
