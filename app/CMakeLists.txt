@@ -5,6 +5,7 @@ add_library(fluidbed_app STATIC
   headless.cpp
   output_files.cpp
   output_worker.cpp
+  process.cpp
   rerender.cpp
   runner.cpp
   summary.cpp

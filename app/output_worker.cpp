@@ -1,10 +1,13 @@
 #include "app/output_worker.h"
 
+#include "app/process.h"
+
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <optional>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace app {
 
@@ -172,24 +175,39 @@ void OutputWorker::run() {
 
 std::string make_movie(const std::filesystem::path& frames_dir, const std::filesystem::path& mp4,
                        int fps) {
-  if (std::system("command -v ffmpeg > /dev/null 2>&1") != 0)
+  if (find_program("ffmpeg").empty())
     return "ffmpeg is not installed, so there is no movie; the frames are in " +
            frames_dir.string() + " (install ffmpeg: scripts/setup-debian.sh, then `ffmpeg " +
            "-framerate " + std::to_string(fps) + " -i frame_%06d.png -c:v libx264 -pix_fmt " +
            "yuv420p movie.mp4` in that folder)";
-  const std::filesystem::path tmp = mp4.parent_path() / (mp4.stem().string() + ".tmp.mp4");
+  const std::filesystem::path dir = mp4.parent_path();
+  const std::filesystem::path tmp = dir / (mp4.stem().string() + ".tmp.mp4");
+  const std::filesystem::path log = dir / (mp4.stem().string() + ".ffmpeg.log");
+  // No shell: the paths reach ffmpeg as they are, whatever they hold. A relative path gets a "./"
+  // (one starting with '-' would read as an option), a '%' in the folder of the frames is doubled
+  // (the image2 pattern's literal percent).
+  const auto file_arg = [](const std::filesystem::path& p) {
+    return (p.is_relative() ? std::filesystem::path(".") / p : p).string();
+  };
+  std::string frames;
+  for (const char c : file_arg(frames_dir / ""))
+    frames += c == '%' ? std::string("%%") : std::string(1, c);
+  frames += "frame_%06d.png";
   // Even width and height (yuv420p needs them); no audio; quiet unless it fails.
-  const std::string command = "ffmpeg -y -loglevel error -framerate " + std::to_string(fps) +
-                              " -i '" + (frames_dir / "frame_%06d.png").string() +
-                              "' -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -c:v libx264 -pix_fmt "
-                              "yuv420p -an '" +
-                              tmp.string() + "'";
-  if (std::system(command.c_str()) != 0) {
-    std::error_code ignored;
+  // clang-format off
+  const std::vector<std::string> argv = {
+      "ffmpeg", "-y", "-nostdin", "-loglevel", "error", "-framerate", std::to_string(fps),
+      "-i", frames, "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-c:v", "libx264",
+      "-pix_fmt", "yuv420p", "-an", file_arg(tmp)};
+  // clang-format on
+  std::error_code ignored;
+  if (const int status = run_process(argv, log); status != 0) {
     std::filesystem::remove(tmp, ignored);
-    return "ffmpeg failed to make " + mp4.string() + " from " + frames_dir.string() +
-           " (command: " + command + ")";
+    return "ffmpeg failed (exit status " + std::to_string(status) + ") to make " + mp4.string() +
+           " from " + frames_dir.string() + "; its output is in " + log.string() +
+           " (command: " + command_line(argv) + ")";
   }
+  std::filesystem::remove(log, ignored);  // empty at -loglevel error
   std::filesystem::rename(tmp, mp4);
   return "";
 }

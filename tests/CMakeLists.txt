@@ -30,7 +30,7 @@ set_target_properties(test_render PROPERTIES ENABLE_EXPORTS ON)
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60
                      PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 
-add_executable(test_app app/test_output_worker.cpp app/test_runner.cpp
+add_executable(test_app app/test_output_worker.cpp app/test_process.cpp app/test_runner.cpp
   app/test_ui_panel.cpp
   app/test_experiments.cpp
 )

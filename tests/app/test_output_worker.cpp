@@ -1,8 +1,10 @@
 // The output worker: every snapshot pushed is written, in order; a full queue holds the producer
-// back; a failure on the worker reaches the producer with the path named.
+// back; a failure on the worker reaches the producer with the path named. The movie of its frames,
+// in a folder whose name a shell would misread, and a failing ffmpeg reported.
 #include "render/vtk_export.h"
 
 #include "app/output_worker.h"
+#include "app/process.h"
 
 #include <gtest/gtest.h>
 
@@ -107,6 +109,40 @@ TEST_F(OutputWorkerTest, NothingAskedNothingWritten) {
   worker.finish();
   EXPECT_EQ(worker.stats().frames, 0u);
   EXPECT_EQ(worker.stats().vtk_files, 0u);
+}
+
+// ffmpeg gets the paths as they are: an apostrophe, spaces, `$(...)`, ';' and '%' in the run's
+// folder name still make the movie (through a shell they broke it, or ran what they named).
+TEST_F(OutputWorkerTest, TheMovieIsMadeInAFolderNamedWithQuotesAndSpaces) {
+  if (app::find_program("ffmpeg").empty()) GTEST_SKIP() << "no ffmpeg";
+  for (const std::string name : {"it's a run", "x'; touch pwned; '$(touch pwned) 100%d"}) {
+    const fs::path out = dir_ / name;
+    app::OutputPlan p = plan(true, false, 2);
+    p.frames_dir = out / "frames";
+    app::OutputWorker worker(p);
+    for (int k = 0; k < 3; ++k) worker.push(snapshot_at(0.01 * k), true, false);
+    worker.finish();
+    ASSERT_EQ(worker.stats().frames, 3u);
+    const std::string problem = app::make_movie(p.frames_dir, out / "movie.mp4", 10);
+    EXPECT_EQ(problem, "") << name;
+    ASSERT_TRUE(fs::exists(out / "movie.mp4")) << name;
+    EXPECT_GT(fs::file_size(out / "movie.mp4"), 0u);
+    EXPECT_FALSE(fs::exists(out / "movie.tmp.mp4"));
+    EXPECT_FALSE(fs::exists(out / "movie.ffmpeg.log"));  // removed after a success
+  }
+  EXPECT_FALSE(fs::exists("pwned"));
+  EXPECT_FALSE(fs::exists(dir_ / "pwned"));
+}
+
+TEST_F(OutputWorkerTest, AFailingFfmpegIsReportedWithItsLog) {
+  if (app::find_program("ffmpeg").empty()) GTEST_SKIP() << "no ffmpeg";
+  fs::create_directories(dir_ / "no frames");
+  const std::string problem = app::make_movie(dir_ / "no frames", dir_ / "movie.mp4", 10);
+  EXPECT_NE(problem.find("ffmpeg failed (exit status "), std::string::npos) << problem;
+  EXPECT_NE(problem.find("movie.ffmpeg.log"), std::string::npos) << problem;
+  EXPECT_FALSE(fs::exists(dir_ / "movie.mp4"));
+  EXPECT_FALSE(fs::exists(dir_ / "movie.tmp.mp4"));
+  EXPECT_GT(fs::file_size(dir_ / "movie.ffmpeg.log"), 0u);  // what ffmpeg said
 }
 
 }  // namespace
