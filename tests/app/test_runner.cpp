@@ -37,8 +37,9 @@ using app::Command;
 using Kind = Command::Kind;
 using app::Phase;
 
-// tests/cases/ next to this file (CMake hands the compiler absolute source paths).
-const fs::path kCases = fs::path(__FILE__).parent_path().parent_path() / "cases";
+// tests/cases/ of the source tree (not found from __FILE__: ccache's base_dir makes it relative
+// to the build folder, and the tests run in another one).
+const fs::path kCases = fs::path(FLUIDBED_SOURCE_DIR) / "tests" / "cases";
 // The gas on a coarse grid (dz = 1 cm in tiny's 0.2 m column).
 const std::vector<std::string> kGas = {"gas.model=coupled", "gas.cells=[15,20]"};
 
@@ -377,6 +378,9 @@ TEST_F(RunnerTest, ResetWithAnotherParticleCount) {
   ASSERT_TRUE(eventually([&] { return runner.snapshot_version() > v; }));
   EXPECT_EQ(runner.latest()->size(), 200u);
   EXPECT_EQ(runner.latest()->angle_deg, 20);
+  // What the UI's sliders take after a reset (app::follow_runner): the new bed's controls.
+  EXPECT_EQ(runner.status().phase, Phase::running);
+  EXPECT_EQ(runner.status().angle_deg, 20);
 }
 
 // VTK files only (no frames: TSan is not run over Mesa): every 10 steps from the start of the
