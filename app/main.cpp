@@ -284,6 +284,8 @@ int main(int argc, char** argv) {
   bool ok = false;
   const sim::Case setup = load_or_report(case_path, overrides, ok);
   if (!ok) return 2;
+  for (const std::string& warning : setup.warnings)
+    std::fprintf(stderr, "%s: warning: %s\n", case_path.c_str(), warning.c_str());
   const bool angles_given = std::any_of(angle_options.begin(), angle_options.end(),
                                         [](const CLI::Option* o) { return o->count() > 0; });
   if (!angles_given) experiment_options.angles = setup.experiment.angles;

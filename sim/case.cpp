@@ -57,6 +57,7 @@ Case load_text(const std::string& text, const std::string& source,
   problems.insert(problems.end(), in.problems.begin(), in.problems.end());
   if (!problems.empty()) throw CaseError(std::move(problems));
   derive(setup);
+  setup.warnings = std::move(in.warnings);
   return setup;
 }
 
@@ -213,6 +214,13 @@ void derive(Case& setup) {
       std::min(d.stability_limit_pair,
                stability_limit(d.zeta_pp, std::sqrt(kPackedNeighbours * k_n / d.particle_mass)));
   d.steps_per_contact = d.dt > 0 ? d.contact_time_pp / d.dt : 0;
+  // The rotational mode (docs/model.md section 2): Z tangential springs k_t at the contact radius
+  // r turn a sphere of inertia I = 0.4 m r^2 back with omega^2 = Z k_t r^2 / I; damped like the
+  // tangential dashpot of the pair.
+  const double omega_rot = std::sqrt(kPackedNeighbours * d.k_t / (0.4 * d.particle_mass));
+  d.rotational_omega_dt = omega_rot * d.dt;
+  const double zeta_t = contact.tangential_damping == TangentialDamping::mindlin ? d.zeta_pp : 0;
+  d.rotational_limit = stability_limit(zeta_t, omega_rot);
 
   const double base_area = setup.column.width * setup.column.depth;
   const double solid_volume = setup.particles.count * d.particle_volume;
@@ -232,6 +240,13 @@ void derive(Case& setup) {
   }
   d.gas_cell_y = gas.cells_y > 0 ? setup.column.width / gas.cells_y : 0;
   d.gas_cell_z = gas.cells_z > 0 ? setup.column.height / gas.cells_z : 0;
+  d.gas_cfl_velocity = gas.model == GasModel::coupled ? setup.inlet.velocity : 0;
+  for (const InletPoint& point : setup.inlet.schedule)
+    d.gas_cfl_velocity = std::max(d.gas_cfl_velocity, point.u);
+  const double smallest_cell = std::min(d.gas_cell_y, d.gas_cell_z);
+  d.gas_cfl = smallest_cell > 0 && gas.eps_floor > 0
+                  ? d.gas_cfl_velocity / gas.eps_floor * d.dt * setup.time.gas_every / smallest_cell
+                  : 0;
   const double delta_rho = setup.particles.density - gas.density;
   const BedMaterial material{diameter, setup.particles.density, gas.density, gas.viscosity};
   d.umf_ergun = umf_or_zero([&] { return ergun_umf(material, kEpsMf, kGravity); });
@@ -282,6 +297,8 @@ std::string describe_derived(const Case& setup) {
       "packed bed (6 contacts); margin dt_max / dt = " +
           v(d.dt > 0 ? d.stability_limit / d.dt : 0));
   row("  one pair", "", v(d.stability_limit_pair), "s", "docs/model.md section 2");
+  row("rotational mode", "w_rot dt", v(d.rotational_omega_dt), "-",
+      "6 tangential springs; lost above 2 (dt > " + v(d.rotational_limit) + " s)");
   row("expected bed height", "h_bed", v(d.expected_bed_height), "m", "at solid fraction 0.60");
   row("bed weight per area", "dP", v(d.bed_weight_per_area / 1000), "kPa",
       "fluidized plateau at " + format_sig(resolved.column.angle_deg, 3) + " deg");
@@ -325,6 +342,8 @@ std::string describe_derived(const Case& setup) {
             (inlet.schedule.size() == 1 ? " point" : " points") +
             " to t = " + v(inlet.schedule.back().t) + " s");
   }
+  row("gas CFL", "CFL", v(d.gas_cfl), "-",
+      "U_max " + v(d.gas_cfl_velocity) + " m/s / eps_floor, at most 1");
   row("gas time step", "dt_gas", v(d.dt * resolved.time.gas_every), "s",
       "every " + std::to_string(resolved.time.gas_every) + " DEM step" +
           (resolved.time.gas_every == 1 ? "" : "s"));

@@ -170,8 +170,18 @@ struct Derived {
   double stability_limit = 0;         // largest stable dt: packed bed (6 contacts) and pair, s
   double stability_limit_pair = 0;    // ... of one isolated pair or particle-wall contact, s
   double steps_per_contact = 0;       // t_c / dt, -
-  double expected_bed_height = 0;     // m, at solid fraction 0.60
-  double bed_weight_per_area = 0;     // N/m^2: the fluidized plateau pressure drop at this angle
+  // The rotational mode of a particle held by kPackedNeighbours tangential springs:
+  // omega_rot^2 = Z k_t r^2 / I = 2.5 Z k_t / m. Velocity Verlet loses it above omega_rot dt = 2.
+  double rotational_omega_dt = 0;  // omega_rot dt, -
+  double rotational_limit = 0;     // largest dt that keeps it, s
+  // Gas convection: CFL = (U_max / gas.eps_floor) dt gas_every / min(dy, dz), U_max the largest
+  // inlet velocity of the case (inlet.velocity or the schedule's largest), U / eps_floor the
+  // fastest interstitial gas (measured on the default bed at 30 degrees: 14.5 m/s in the
+  // upper-wall channel at U = 4 m/s, against 4 / 0.3 = 13.3).
+  double gas_cfl = 0;              // -
+  double gas_cfl_velocity = 0;     // U_max, m/s
+  double expected_bed_height = 0;  // m, at solid fraction 0.60
+  double bed_weight_per_area = 0;  // N/m^2: the fluidized plateau pressure drop at this angle
   // Gas (filled whatever gas.model is, for `fluidbed check`):
   double gas_cell_y = 0, gas_cell_z = 0;  // dy = W/ny, dz = H/nz, m
   double umf_ergun = 0;                   // u_mf from Ergun with g, eps_mf = 0.45, m/s
@@ -193,6 +203,9 @@ struct Case {
   ExperimentConfig experiment;
   Derived derived;     // filled by derive(); never read from the file
   std::string source;  // path (or "<string>") the case came from
+  // Settings that run but cost accuracy, each with its measured consequence and the fix
+  // (filled by load_case; `fluidbed check` and `fluidbed run` print them).
+  std::vector<std::string> warnings;
 };
 
 // All problems found in one pass; what() lists one per line as "key.path: message (got value)".

@@ -36,6 +36,7 @@ class CaseReader {
   explicit CaseReader(const toml::table& root) : root_(root) {}
 
   std::vector<std::string> problems;
+  std::vector<std::string> warnings;  // settings that run but cost accuracy
 
   void problem(std::string_view path, std::string_view message, std::string_view got);
   void problem(std::string_view path, std::string_view message);

@@ -211,6 +211,45 @@ void validate_time_step(CaseReader& in, Case& setup) {
   }
 }
 
+// The rotational mode (a warning: the paper's own dt loses it, and its runs stay runnable) and
+// the gas convection's CFL limit (a refusal).
+void validate_rotation_and_cfl(CaseReader& in, const Case& setup, const Derived& d) {
+  if (d.dt > d.rotational_limit && d.rotational_limit > 0) {
+    in.warnings.push_back(
+        "time.dt: " + format_sig(d.dt, 3) +
+        " s leaves the rotational mode of a particle held by 6 "
+        "tangential springs unresolved (omega_rot dt = " +
+        format_sig(d.rotational_omega_dt, 3) +
+        " > 2): only Coulomb sliding holds it. Measured at the paper's dt on the default bed: the "
+        "settled bed spins with 15x its translational energy and packs 8% denser (0.346 against "
+        "0.373 m at t_c/20). For settled-bed numbers use time.dt <= " +
+        format_sig(floor_two_digits(d.rotational_limit), 2) + " s or time.fidelity = \"resolved\"");
+  }
+  if (!in.good({"time.dt", "time.fidelity", "gas.model", "gas.cells", "gas.cell_size",
+                "gas.eps_floor", "time.gas_every", "inlet.velocity", "inlet.schedule"}) ||
+      !(d.gas_cfl > 1)) {
+    return;
+  }
+  const double per_gas_step = d.gas_cfl / setup.time.gas_every;  // CFL at gas_every = 1
+  const std::string cfl = "gas convection CFL " + format_sig(d.gas_cfl, 3) + " > 1 (U_max " +
+                          format_sig(d.gas_cfl_velocity, 3) + " m/s / gas.eps_floor " +
+                          format_sig(setup.gas.eps_floor, 2) + " x dt_gas " +
+                          format_sig(d.dt * setup.time.gas_every, 3) + " s / cell " +
+                          format_mm(std::min(d.gas_cell_y, d.gas_cell_z)) + ")";
+  if (per_gas_step <= 1) {
+    const auto most = static_cast<long long>(std::floor(1 / per_gas_step));
+    in.problem("time.gas_every", cfl + "; use time.gas_every <= " + std::to_string(most),
+               std::to_string(setup.time.gas_every));
+  } else {
+    in.problem("time.dt",
+               cfl +
+                   " even with a gas step every DEM step; lower the velocity, use "
+                   "larger gas cells or time.dt <= " +
+                   format_sig(floor_two_digits(d.dt / per_gas_step), 2) + " s",
+               format_sig(d.dt, 3) + " s in use");
+  }
+}
+
 // Rules on the derived numbers (stability, output cadence against dt, the bed in the column), only
 // when every value they use was accepted.
 void validate_derived(CaseReader& in, const Case& setup) {
@@ -247,6 +286,7 @@ void validate_derived(CaseReader& in, const Case& setup) {
                      suggestion + " s");
     }
   }
+  validate_rotation_and_cfl(in, setup, d);
   // Frames and ParaView files at most once per step.
   const std::string step_in_use =
       "the time step dt = " + format_sig(d.dt, 3) + " s (" +

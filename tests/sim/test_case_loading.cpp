@@ -215,7 +215,7 @@ eps_floor = 0.35
 [inlet]
 velocity = 3.5
 [time]
-gas_every = 4
+gas_every = 2
 )");
   EXPECT_EQ(setup.gas.model, sim::GasModel::coupled);
   EXPECT_EQ(setup.gas.density, 1.1);
@@ -227,7 +227,7 @@ gas_every = 4
   EXPECT_EQ(setup.gas.eps_floor, 0.35);
   EXPECT_EQ(setup.inlet.velocity, 3.5);
   EXPECT_TRUE(setup.inlet.schedule.empty());
-  EXPECT_EQ(setup.time.gas_every, 4);
+  EXPECT_EQ(setup.time.gas_every, 2);  // CFL 3.5 / 0.35 x 4e-4 s / 7.5 mm = 0.53
   EXPECT_EQ(setup.derived.gas_cell_y, 0.15 / 20);
   EXPECT_EQ(setup.derived.gas_cell_z, 1.0 / 120);
 }
@@ -805,6 +805,38 @@ TEST(CaseToToml, FidelityStepIsNotWrittenBack) {
   }
 }
 
+// --- Warnings: settings that run but cost accuracy ---
+
+TEST(CaseWarnings, ThePapersStepLosesTheRotationalModeAndSaysSo) {
+  // omega_rot dt = sqrt(2.5 Z k_t / m) dt = 2.09 at dt 2e-4 s (Z = 6, k_t = 658.8 N/m,
+  // m = 9.048e-5 kg): beyond velocity Verlet's 2. The case still loads (the paper's settings stay
+  // runnable), with one warning naming the measured consequence and the fix.
+  const sim::Case seed = sim::load_case_string("");
+  EXPECT_NEAR(seed.derived.rotational_omega_dt, 2.09, 0.01);
+  ASSERT_EQ(seed.warnings.size(), 1u);
+  EXPECT_NE(seed.warnings[0].find("rotational mode"), std::string::npos) << seed.warnings[0];
+  EXPECT_NE(seed.warnings[0].find("packs 8% denser"), std::string::npos);
+  EXPECT_NE(seed.warnings[0].find("time.dt <= 1.8e-4 s"), std::string::npos) << seed.warnings[0];
+  // t_c/20 resolves it (omega_rot dt = 0.39): no warning.
+  const sim::Case resolved = sim::load_case_string("[time]\nfidelity = \"resolved\"\n");
+  EXPECT_LT(resolved.derived.rotational_omega_dt, 0.5);
+  EXPECT_TRUE(resolved.warnings.empty());
+  // Just below the limit: no warning; just above: the warning.
+  const double limit = seed.derived.rotational_limit;
+  const auto at = [](double dt) {
+    return sim::load_case_string("[time]\ndt = " + std::to_string(dt) + "\n").warnings.size();
+  };
+  EXPECT_EQ(at(0.99 * limit), 0u);
+  EXPECT_EQ(at(1.01 * limit), 1u);
+}
+
+TEST(CaseWarnings, GasCflNumberOfTheDefaultCase) {
+  // U_max = 4 m/s / eps_floor 0.3 x 2e-4 s / 10 mm = 0.267.
+  const sim::Case setup = sim::load_case(kDefaultCase);
+  EXPECT_DOUBLE_EQ(setup.derived.gas_cfl_velocity, 4.0);
+  EXPECT_NEAR(setup.derived.gas_cfl, 4.0 / 0.3 * 2e-4 / 0.01, 1e-12);
+}
+
 // --- Overrides ---
 
 TEST(CaseOverrides, NumberReplacesTheDefault) {
@@ -840,7 +872,7 @@ TEST(CaseOverrides, QuotedStringAndBooleanValues) {
 TEST(CaseOverrides, GasInletAndTimeKeys) {
   const sim::Case setup = sim::load_case_string(
       "", {"gas.model=coupled", "gas.cells=[30, 100]", "gas.drag=gidaspow-smooth",
-           "gas.eps_floor=0.4", "inlet.schedule=[[0, 4.5], [1, 2.5]]", "time.gas_every=5"});
+           "gas.eps_floor=0.4", "inlet.schedule=[[0, 4.5], [1, 2.5]]", "time.gas_every=2"});
   EXPECT_EQ(setup.gas.model, sim::GasModel::coupled);
   EXPECT_EQ(setup.gas.cells_y, 30);
   EXPECT_EQ(setup.gas.cells_z, 100);
@@ -848,7 +880,7 @@ TEST(CaseOverrides, GasInletAndTimeKeys) {
   EXPECT_EQ(setup.gas.eps_floor, 0.4);
   ASSERT_EQ(setup.inlet.schedule.size(), 2u);
   EXPECT_DOUBLE_EQ(sim::inlet_velocity(setup.inlet, 0.5), 3.5);
-  EXPECT_EQ(setup.time.gas_every, 5);
+  EXPECT_EQ(setup.time.gas_every, 2);  // CFL 4.5 / 0.4 x 4e-4 s / 5 mm = 0.9
 }
 
 TEST(CaseOverrides, ChangeTheDefaultCaseGas) {
@@ -1009,6 +1041,17 @@ std::vector<BadCase> bad_cases() {
        "[particles]\ndiameter = -0.004\n",
        {},
        {"particles.diameter: must be > 0 m (got -0.004)"},
+       1},
+      {"GasEveryBreaksTheCflLimit",
+       "[gas]\nmodel = \"coupled\"\n[inlet]\nvelocity = 4.0\n[time]\ngas_every = 10\n",
+       {},
+       {"time.gas_every: gas convection CFL 2.67 > 1", "use time.gas_every <= 3 (got 10)"},
+       1},
+      {"VelocityBreaksTheCflLimitAtEveryStep",
+       "[gas]\nmodel = \"coupled\"\n[inlet]\nvelocity = 99.0\n",
+       {},
+       {"time.dt: gas convection CFL 6.6 > 1 (U_max 99 m/s",
+        "lower the velocity, use larger gas cells or time.dt <= 3e-5 s"},
        1},
       {"CellSizeLargerThanTheColumn",
        "[gas]\nmodel = \"coupled\"\ncell_size = 0.5\n",
