@@ -1,6 +1,7 @@
 #include "app/bench.h"
 
 #include "sim/diagnostics.h"
+#include "sim/run_start.h"
 #include "sim/step.h"
 
 #include "app/summary.h"
@@ -131,9 +132,9 @@ int bench_cfd_dem(const sim::Case& setup, const BenchOptions& options) {
   }
   const std::vector<int> threads =
       options.threads.empty() ? std::vector<int>{1, 2} : options.threads;
-  sim::State bed = sim::make_state(setup);
-  const sim::SettleReport rep = sim::prepare_bed(bed, setup);
-  sim::enable_gas(bed, setup);
+  sim::RunStart start = sim::start_run(setup);  // gas.model is coupled: the gas goes on
+  sim::State& bed = start.state;
+  const sim::SettleReport& rep = start.settle;
   // Let the sudden start pass (0.05 s) so that the rows measure the running bed.
   for (int k = 0; k < static_cast<int>(0.05 / bed.dt); ++k) sim::step(bed);
   const double n = static_cast<double>(bed.particles.size());
@@ -215,8 +216,11 @@ int bench_dem(const sim::Case& setup, const BenchOptions& options) {
   for (int t : threads) pour_rows.push_back(measure(poured, "pouring", t, options.steps));
 
   // Packed: the settled bed.
-  sim::State bed = sim::make_state(setup);
-  const sim::SettleReport rep = sim::prepare_bed(bed, setup);
+  sim::RunStartOptions dem_only;
+  dem_only.gas = sim::GasStart::off;
+  sim::RunStart start = sim::start_run(setup, dem_only);
+  sim::State& bed = start.state;
+  const sim::SettleReport& rep = start.settle;
   const sim::Diagnostics settled = sim::compute_diagnostics(bed);
   std::vector<Row> rows;
   for (int t : threads) rows.push_back(measure(bed, "packed", t, options.steps));

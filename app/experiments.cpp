@@ -1,6 +1,7 @@
 #include "app/experiments.h"
 
 #include "sim/diagnostics.h"
+#include "sim/run_start.h"
 #include "sim/snapshot.h"
 #include "sim/step.h"
 
@@ -146,10 +147,12 @@ GasRun start_gas_run(const sim::Case& bed, double angle_deg, double velocity,
   c.inlet.schedule.clear();
   c.inlet.velocity = velocity;
   sim::derive(c);
-  run.state = sim::make_state(c);
-  run.settle = sim::prepare_bed(run.state, c);
-  run.settled_height = sim::compute_diagnostics(run.state).bed_height;
-  sim::enable_gas(run.state, c);
+  sim::RunStartOptions start;
+  start.gas = sim::GasStart::always;
+  start.on_settled = [&run](const sim::State& s) {
+    run.settled_height = sim::compute_diagnostics(s).bed_height;
+  };
+  run.settle = sim::start_run(run.state, c, start);
   run.t0 = run.state.time;
   return run;
 }

@@ -1,6 +1,7 @@
 #include "app/headless.h"
 
 #include "sim/diagnostics.h"
+#include "sim/run_start.h"
 #include "sim/snapshot.h"
 #include "sim/step.h"
 
@@ -33,7 +34,7 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
   nlohmann::json summary = case_echo(setup);
   summary["status"] = "running";
   const auto wall0 = Clock::now();
-  sim::State state = sim::make_state(setup);
+  sim::State state;  // made by start_run; kept when a blow-up ends the run (also while settling)
   const double n = static_cast<double>(setup.particles.count);
   int exit_code = 0;
   std::shared_ptr<const sim::Snapshot> last_good;  // taken at every output time
@@ -52,17 +53,24 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
     // --- Pour and settle ---
     ProgressLine fill_line("settling", setup.fill.max_time, options.progress);
     const auto fill0 = Clock::now();
-    const sim::SettleReport rep = sim::prepare_bed(state, setup, [&](const sim::State& s) {
+    // The settled bed is written before the gas goes on (pour and settle happen in still air).
+    std::shared_ptr<const sim::Snapshot> settled_snap;
+    sim::RunStartOptions start;
+    start.on_progress = [&](const sim::State& s) {
       const double wall = std::chrono::duration<double>(Clock::now() - fill0).count();
       fill_line.update(s.time, wall > 0 ? n * static_cast<double>(s.step) / wall : 0.0);
       csv << "fill," << sim::diagnostics_csv_row(sim::compute_diagnostics(s)) << '\n';
-    });
-    fill_line.finish();
-    const auto settled_snap = sim::take_snapshot(state);
+    };
+    start.on_settled = [&](const sim::State& s) {
+      fill_line.finish();
+      settled_snap = sim::take_snapshot(s);
+      csv << "settled," << sim::diagnostics_csv_row(settled_snap->diagnostics) << '\n'
+          << std::flush;
+      write_particles_csv(options.out_dir / "particles_settled.csv", *settled_snap);
+    };
+    const sim::SettleReport rep = sim::start_run(state, setup, start);
     const sim::Diagnostics& settled = settled_snap->diagnostics;
-    csv << "settled," << sim::diagnostics_csv_row(settled) << '\n' << std::flush;
     summary["settle"] = settle_json(rep, settled, n);
-    write_particles_csv(options.out_dir / "particles_settled.csv", *settled_snap);
     std::fprintf(stderr,
                  "settled: %s after %.3f s simulated (%lld steps) in %.1f s wall; bed height "
                  "%.4f m, solid fraction %.4f, max overlap %.4f d\n",
@@ -70,8 +78,7 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
                  static_cast<long long>(rep.steps), rep.wall_seconds, settled.bed_height,
                  settled.solid_fraction, settled.max_overlap);
 
-    // --- Run (the gas is switched on now: pour and settle happen in still air without it) ---
-    if (setup.gas.model == sim::GasModel::coupled) sim::enable_gas(state, setup);
+    // --- Run (start_run switched the gas on when gas.model = "coupled") ---
     const double t0 = state.time;
     const std::int64_t out_every =
         std::max<std::int64_t>(1, std::llround(setup.output.every / state.dt));

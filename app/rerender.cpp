@@ -1,5 +1,6 @@
 #include "app/rerender.h"
 
+#include "sim/run_start.h"
 #include "sim/snapshot.h"
 #include "sim/step.h"
 
@@ -78,11 +79,9 @@ int rerender(const RerenderOptions& options) {
 
 int bench_render(const sim::Case& setup, const RenderBenchOptions& options) {
   // A poured (not settled) bed of the case's particles with its gas field: a realistic frame.
-  sim::State state = sim::make_state(setup);
-  sim::pour(state, setup);
-  sim::start(state);
-  sim::assign_tracer_groups(state, setup);
-  if (setup.gas.model == sim::GasModel::coupled) sim::enable_gas(state, setup);
+  sim::RunStartOptions poured;
+  poured.settle = false;
+  sim::State state = sim::start_run(setup, poured).state;
   // 0.05 s of the falling cloud: moving particles and a gas field, as in a run (a bed at rest
   // would flatter the compression of the velocity and force arrays).
   for (int k = 0; k < 250; ++k) sim::step(state);

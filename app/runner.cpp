@@ -1,5 +1,6 @@
 #include "app/runner.h"
 
+#include "sim/run_start.h"
 #include "sim/step.h"
 
 #include "render/vtk_export.h"
@@ -294,24 +295,22 @@ void Runner::rebuild(sim::Case setup) {
   L.window_open = false;
   publish_status(L.state);
   try {
-    sim::State s = sim::make_state(setup);
-    sim::pour(s, setup);
-    if (options_.settle) {
+    sim::RunStartOptions start;
+    start.settle = options_.settle;
+    start.on_poured = [&](const sim::State& st) {
       L.preparing = Phase::settling;
-      publish_status(s);
-      sim::settle(s, setup, [&](const sim::State& st) {
-        if (interrupted()) throw Interrupted{};
-        if (since(L.last_publish) >= options_.publish_every_seconds) {
-          auto snapshot = sim::take_snapshot(st);
-          publish_status(st);
-          snapshots_.publish(std::move(snapshot));
-          L.last_publish = Clock::now();
-        }
-      });
-    }
-    sim::assign_tracer_groups(s, setup);
-    if (setup.gas.model == sim::GasModel::coupled) sim::enable_gas(s, setup);
-    L.state = std::move(s);
+      publish_status(st);
+    };
+    start.on_progress = [&](const sim::State& st) {
+      if (interrupted()) throw Interrupted{};
+      if (since(L.last_publish) >= options_.publish_every_seconds) {
+        auto snapshot = sim::take_snapshot(st);
+        publish_status(st);
+        snapshots_.publish(std::move(snapshot));
+        L.last_publish = Clock::now();
+      }
+    };
+    L.state = sim::start_run(setup, start).state;
     L.setup = std::move(setup);
     L.run_t0 = L.state.time;
     L.ready = true;

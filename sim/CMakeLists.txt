@@ -4,6 +4,7 @@ add_library(sim STATIC
   case.cpp
   diagnostics.cpp
   mixing.cpp
+  run_start.cpp
   snapshot.cpp
   step.cpp
   fluid/band_cholesky.cpp

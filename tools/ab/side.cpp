@@ -2,6 +2,12 @@
 #include "sim/case.h"
 #include "sim/state.h"
 #include "sim/step.h"
+// ab.sh compiles this file against sim/ at any revision: those before sim/run_start.h spell the
+// start themselves (below).
+#if __has_include("sim/run_start.h")
+#include "sim/run_start.h"
+#define AB_HAVE_RUN_START 1
+#endif
 
 #include <chrono>
 #include <cstdlib>
@@ -34,10 +40,17 @@ static std::vector<std::string> overrides() {
 
 extern "C" void CAT(setup_, SIDE)(const char* path, double dt, int threads) {
   sim::Case setup = sim::load_case(path, overrides());
+#ifdef AB_HAVE_RUN_START
+  setup.numerics.threads = 2;  // make_state takes the set-up's threads from here
+  sim::RunStartOptions start;
+  start.gas = sim::GasStart::always;
+  g_state = std::make_unique<sim::State>(sim::start_run(setup, start).state);
+#else
   g_state = std::make_unique<sim::State>(sim::make_state(setup));
   g_state->threads = 2;
   sim::prepare_bed(*g_state, setup);
   sim::enable_gas(*g_state, setup);
+#endif
   for (int k = 0; k < static_cast<int>(0.05 / g_state->dt); ++k) sim::step(*g_state);
   g_state->dt = dt;
   g_state->threads = threads;

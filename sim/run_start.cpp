@@ -1,0 +1,27 @@
+#include "sim/run_start.h"
+
+namespace sim {
+
+SettleReport start_run(State& state, const Case& setup, const RunStartOptions& options) {
+  state = make_state(setup);
+  pour(state, setup);
+  SettleReport report;
+  if (options.settle) {
+    if (options.on_poured) options.on_poured(state);
+    report = settle(state, setup, options.on_progress);
+  }
+  assign_tracer_groups(state, setup);
+  if (options.on_settled) options.on_settled(state);
+  const bool gas = options.gas == GasStart::always ||
+                   (options.gas == GasStart::if_coupled && setup.gas.model == GasModel::coupled);
+  if (gas) enable_gas(state, setup);
+  return report;
+}
+
+RunStart start_run(const Case& setup, const RunStartOptions& options) {
+  RunStart run;
+  run.settle = start_run(run.state, setup, options);
+  return run;
+}
+
+}  // namespace sim
