@@ -81,13 +81,10 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
     // --- Run (start_run switched the gas on when gas.model = "coupled") ---
     const double t0 = state.time;
     const std::int64_t out_every =
-        std::max<std::int64_t>(1, std::llround(setup.output.every / state.dt));
+        std::max<std::int64_t>(1, output_steps(setup.output.every, state.dt));
     const std::int64_t total = std::llround(setup.time.end / state.dt);
-    const auto steps_of = [&](double every) {
-      return every > 0 ? std::max<std::int64_t>(1, std::llround(every / state.dt)) : 0;
-    };
-    const std::int64_t frame_every = steps_of(setup.output.frame_every);
-    const std::int64_t vtk_every = steps_of(setup.output.vtk_every);
+    const std::int64_t frame_every = output_steps(setup.output.frame_every, state.dt);
+    const std::int64_t vtk_every = output_steps(setup.output.vtk_every, state.dt);
     if (output) output->push(sim::take_snapshot(state), frame_every > 0, vtk_every > 0);
     ProgressLine run_line("run", setup.time.end, options.progress);
     const auto run0 = Clock::now();

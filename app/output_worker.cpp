@@ -1,6 +1,8 @@
 #include "app/output_worker.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
@@ -51,6 +53,10 @@ render::ExportOptions export_options(const sim::OutputConfig& o) {
       break;
   }
   return e;
+}
+
+std::int64_t output_steps(double every, double dt) {
+  return every > 0 ? std::max<std::int64_t>(1, std::llround(every / dt)) : 0;
 }
 
 OutputPlan output_plan(const sim::Case& setup, const std::filesystem::path& out_dir) {

@@ -14,6 +14,7 @@
 
 #include <condition_variable>
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <exception>
 #include <filesystem>
@@ -79,6 +80,10 @@ render::ViewOptions view_options(const sim::OutputConfig& output);
 render::ExportOptions export_options(const sim::OutputConfig& output);
 // A run's plan: out/frames when output.frame_every > 0, out/vtk when output.vtk_every > 0.
 OutputPlan output_plan(const sim::Case& setup, const std::filesystem::path& out_dir);
+
+// The output cadence: DEM steps between output times `every` s apart at time step dt,
+// round(every / dt) and at least 1; 0 when every <= 0 (no such output).
+std::int64_t output_steps(double every, double dt);
 
 // The PNG frame name of index k: frame_000123.png.
 std::string frame_name(std::size_t k);

@@ -31,10 +31,6 @@ constexpr double kRateWindow = 1.0;          // wall s over which the speeds are
 // Thrown from the settling callback to cut the bed short: stop() or a newer reset.
 struct Interrupted {};
 
-std::int64_t steps_of(double every, double dt) {
-  return every > 0 ? std::max<std::int64_t>(1, std::llround(every / dt)) : 0;
-}
-
 std::string number(double v) {
   std::ostringstream os;
   os << v;
@@ -442,8 +438,8 @@ void Runner::start_recording(const fs::path& dir) {
     L.recorder = std::make_unique<OutputWorker>(plan);
     L.recording_dir = dir;
     L.record_step0 = L.state.step;
-    L.frame_every = steps_of(out.frame_every, L.state.dt);
-    L.vtk_every = steps_of(out.vtk_every, L.state.dt);
+    L.frame_every = output_steps(out.frame_every, L.state.dt);
+    L.vtk_every = output_steps(out.vtk_every, L.state.dt);
     L.frames = L.vtk_files = 0;
     L.recorder->push(sim::take_snapshot(L.state), L.frame_every > 0, L.vtk_every > 0);
   } catch (const std::exception& e) {
