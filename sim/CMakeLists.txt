@@ -2,6 +2,7 @@
 add_library(sim STATIC
   analysis.cpp
   case.cpp
+  correlations.cpp
   diagnostics.cpp
   mixing.cpp
   run_start.cpp

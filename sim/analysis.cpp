@@ -1,8 +1,8 @@
-// Analysis of runs (model.md section 5): u_mf correlations and detection, DM and Lacey, fractional
+// Analysis of runs (docs/model.md section 5): u_mf detection, DM and Lacey, fractional
 // fluidization, velocity profiles and field, wall-side voidage. See analysis.h for the definitions.
 //
 // --- Index ---
-// Checks · u_mf correlations · u_mf detection · Mixing · Fractional fluidization · Velocity bins,
+// Checks · u_mf detection · Mixing · Fractional fluidization · Velocity bins,
 // profile and field · Wall-side voidage
 #include "sim/analysis.h"
 
@@ -17,7 +17,6 @@ namespace sim {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kWenYuC1 = 33.7, kWenYuC2 = 0.0408;  // Wen and Yu (1966), model.md section 6
 constexpr double kFaceSnap = 1e-9;  // cell fractions this close to 0 or 1 are rounding, -
 
 // --- Checks ---
@@ -151,39 +150,6 @@ bool in_box(double y, double z, const SamplingBox& b, double width, double heigh
 }
 
 }  // namespace
-
-// --- u_mf correlations ---
-
-double ergun_umf(const BedMaterial& m, double eps_mf, double g_eff) {
-  require_positive(m.particle_diameter, "particle_diameter");
-  require_positive(m.gas_density, "gas_density");
-  require(m.gas_viscosity >= 0 && std::isfinite(m.gas_viscosity),
-          "gas_viscosity: must be >= 0 and finite (got " + number(m.gas_viscosity) + ")");
-  require(eps_mf > 0 && eps_mf < 1, "eps_mf: must be in (0, 1) (got " + number(eps_mf) + ")");
-  require(m.particle_density > m.gas_density && std::isfinite(m.particle_density),
-          "particle_density: must exceed gas_density (got " + number(m.particle_density) + ")");
-  require_positive(g_eff, "g_eff");
-  // Divided by (1 - eps): a U^2 + b U = c, the positive root without cancelling.
-  const double d = m.particle_diameter, eps3 = eps_mf * eps_mf * eps_mf;
-  const double a = 1.75 * m.gas_density / (eps3 * d);
-  const double b = 150 * m.gas_viscosity * (1 - eps_mf) / (eps3 * d * d);
-  const double c = (m.particle_density - m.gas_density) * g_eff;
-  return 2 * c / (b + std::sqrt(b * b + 4 * a * c));
-}
-
-double wen_yu_umf(const BedMaterial& m, double g_eff) {
-  require_positive(m.particle_diameter, "particle_diameter");
-  require_positive(m.gas_density, "gas_density");
-  require_positive(m.gas_viscosity, "gas_viscosity");
-  require(m.particle_density > m.gas_density && std::isfinite(m.particle_density),
-          "particle_density: must exceed gas_density (got " + number(m.particle_density) + ")");
-  require_positive(g_eff, "g_eff");
-  const double d = m.particle_diameter, mu = m.gas_viscosity;
-  const double archimedes =
-      m.gas_density * (m.particle_density - m.gas_density) * g_eff * d * d * d / (mu * mu);
-  const double re_mf = std::sqrt(kWenYuC1 * kWenYuC1 + kWenYuC2 * archimedes) - kWenYuC1;
-  return re_mf * mu / (m.gas_density * d);
-}
 
 // --- u_mf detection ---
 

@@ -1,19 +1,20 @@
-// Analysis: the quantities the seed paper reports (model.md section 5), as pure functions and
+// Analysis: the quantities the seed paper reports (docs/model.md section 5), as pure functions and
 // accumulators over Snapshots and GasFields, for `fluidbed reproduce` (issue 6). No I/O, no
 // threads.
 //
 // --- Index ---
-// Minimum fluidization: Ergun and Wen-Yu u_mf · u_mf from a defluidization curve · Mixing: DM
-// (seed Eq. 15) in sampling boxes, Lacey · Fractional fluidization · Particle velocity profiles
-// and field · Where bubbles rise
+// Minimum fluidization: Ergun and Wen-Yu u_mf (sim/correlations.h) · u_mf from a defluidization
+// curve · Mixing: DM (seed Eq. 15) in sampling boxes, Lacey · Fractional fluidization · Particle
+// velocity profiles and field · Where bubbles rise
 //
-// Conventions (model.md section 1): Y = 0 is the upper wall, Y = W the lower wall; "naturally
+// Conventions (docs/model.md section 1): Y = 0 is the upper wall, Y = W the lower wall; "naturally
 // vertical" a_vert = a_z cos(theta) - a_y sin(theta). Accumulators take the snapshots fed to them
 // as the independent samples of their standard errors: feed snapshots spaced further apart than
 // the flow's correlation time (bubble period, ~0.1-0.5 s here) or the errors come out too small.
 // Functions throw std::invalid_argument naming the problem when given inputs they cannot use.
 #pragma once
 
+#include "sim/correlations.h"
 #include "sim/snapshot.h"
 
 #include <cstddef>
@@ -23,29 +24,7 @@
 
 namespace sim {
 
-// --- Minimum fluidization: correlations ---
-
-struct BedMaterial {
-  double particle_diameter = 0;  // d_p, m
-  double particle_density = 0;   // rho_p, kg/m^3
-  double gas_density = 0;        // rho_g, kg/m^3
-  double gas_viscosity = 0;      // mu, Pa s
-};
-
-// Ergun's pressure drop equal to the buoyant bed weight at minimum fluidization (model.md
-// section 6, the u_mf values quoted there; the drag law of section 3):
-//   (rho_p - rho_g) g_eff (1-eps) = 150 mu (1-eps)^2 U / (eps^3 d^2) + 1.75 rho_g (1-eps) U^2 /
-//   (eps^3 d),
-// the positive root U. g_eff is g0 for the vertical bed, g0 cos(theta) for "Ergun with g
-// cos(theta)". Needs d, rho_g > 0, mu >= 0, 0 < eps_mf < 1, rho_p > rho_g, g_eff > 0.
-double ergun_umf(const BedMaterial& material, double eps_mf, double g_eff);
-
-// Wen and Yu (1966): Re_mf = sqrt(C1^2 + C2 Ar) - C1 with C1 = 33.7, C2 = 0.0408,
-// Ar = rho_g (rho_p - rho_g) g_eff d^3 / mu^2, u_mf = Re_mf mu / (rho_g d) (model.md section 6:
-// 1.77 m/s for the defaults). Needs d, rho_g, mu, g_eff > 0, rho_p > rho_g.
-double wen_yu_umf(const BedMaterial& material, double g_eff);
-
-// --- u_mf from a defluidization curve (model.md section 5, "Pressure drop vs U, u_mf") ---
+// --- u_mf from a defluidization curve (docs/model.md section 5, "Pressure drop vs U, u_mf") ---
 
 // One held level of the sweep.
 struct PressureLevel {
@@ -94,7 +73,7 @@ struct UmfFit {
 // plateau at U > 0.
 UmfFit detect_umf(std::vector<PressureLevel> levels, FixedBedFit model = FixedBedFit::ergun);
 
-// --- Mixing (model.md section 5, "Degree of mixedness") ---
+// --- Mixing (docs/model.md section 5, "Degree of mixedness") ---
 
 // A sampling box in the column's Y-Z plane, through the whole depth X. y as fractions of the width
 // W (0 = upper wall), z as fractions of a reference bed height (pass the settled bed height, so
@@ -106,9 +85,9 @@ struct SamplingBox {
   double z_lo = 0, z_hi = 0;  // fractions of the reference bed height
 };
 
-// The seed's Fig. 8 (where A-D sit) is missing from our copy and model.md leaves the layout open.
-// This one puts a box in each quadrant of the settled bed, 0.3 W x 0.3 h each, inset 0.1 from the
-// walls, the distributor and the surface, and 0.2 apart:
+// The seed's Fig. 8 (where A-D sit) is missing from our copy and docs/model.md leaves the layout
+// open. This one puts a box in each quadrant of the settled bed, 0.3 W x 0.3 h each, inset 0.1 from
+// the walls, the distributor and the surface, and 0.2 apart:
 //   A: y 0.1-0.4, z 0.1-0.4 (upper wall, bottom)   B: y 0.6-0.9, z 0.1-0.4 (lower wall, bottom)
 //   C: y 0.1-0.4, z 0.6-0.9 (upper wall, top)      D: y 0.6-0.9, z 0.6-0.9 (lower wall, top)
 // Either tracer layout of the case file (median split of the naturally vertical height, so
@@ -133,11 +112,11 @@ struct MixingResult {
   std::vector<BoxSample> boxes;
 };
 
-// Seed Eq. 15 as model.md section 5 writes it (no typo to correct in the formula):
+// Seed Eq. 15 as docs/model.md section 5 writes it (no typo to correct in the formula):
 //   DM = 1 - sqrt( (1/N) sum_i (x_i - x_c)^2 / (x_c (1 - x_c)) ),
 // x_i the group-1 number fraction in box i, x_c that of all particles (group 1 = tracer, every
 // other group value counts as "not group 1"). 0 = fully segregated, 1 = every box at x_c.
-// The seed says a random mixture scores 1; model.md corrects that: binomial sampling gives
+// The seed says a random mixture scores 1; docs/model.md corrects that: binomial sampling gives
 // E (x_i - x_c)^2 = x_c (1 - x_c) / n_i, so a random mixture sits near dm_random (one sample
 // scatters about it: with N = 4 boxes, 1 - DM ~ chi_4/2 / sqrt(n), mean 0.94/sqrt(n)).
 MixingResult degree_of_mixing(const Snapshot& s, const std::vector<SamplingBox>& boxes,
@@ -148,15 +127,15 @@ struct LaceyResult {
   double variance = 0;             // s^2, particle-weighted over occupied cells, -
   double segregated_variance = 0;  // s0^2 = x_c (1 - x_c)
   double random_variance = 0;      // sR^2 = s0^2 / n
-  double particles_per_cell = 0;   // n, mean particles per occupied cell (model.md: report it)
+  double particles_per_cell = 0;   // n, mean particles per occupied cell (docs/model.md: report it)
   int occupied_cells = 0;
 };
 
-// The Lacey index of model.md section 5 over ny x nz cells of the whole column; the same number
-// as lacey_index() (sim/mixing.h), with its parts.
+// The Lacey index of docs/model.md section 5 over ny x nz cells of the whole column; the same
+// number as lacey_index() (sim/mixing.h), with its parts.
 LaceyResult lacey_mixing(const Snapshot& s, int ny, int nz);
 
-// --- Fractional fluidization (model.md section 5) ---
+// --- Fractional fluidization (docs/model.md section 5) ---
 
 // Per gas cell, the naturally vertical superficial gas velocity eps (u_z cos(theta) - u_y
 // sin(theta)), m/s (GasField's u is interstitial, hence the eps).
@@ -185,7 +164,7 @@ class VerticalGasProfile {
   std::vector<double> mean_, m2_;
 };
 
-// Model.md section 5: the fluidized fraction is the share of the bed cross-section whose local
+// docs/model.md section 5: the fluidized fraction is the share of the bed cross-section whose local
 // superficial vertical gas velocity is >= u_mf of the vertical bed (pass u_mf(0 deg), measured or
 // Ergun). The cross-section is the width W; u(y) is taken piecewise linear between column
 // centres and constant in the half cells at the walls, so the fraction resolves crossings inside
@@ -194,7 +173,7 @@ double fluidized_fraction(const std::vector<double>& y, const std::vector<double
                           double umf);
 double fluidized_fraction(const VerticalGasProfile& profile, double umf);
 
-// --- Particle velocity profiles and field (model.md section 5, seed Figs. 4 and 5) ---
+// --- Particle velocity profiles and field (docs/model.md section 5, seed Figs. 4 and 5) ---
 
 // Mean and standard error of v_y, v_z in one bin over the snapshots fed. The mean pools every
 // particle sample (sum v / sum n: a particle-weighted time average); the error is that of a
@@ -276,7 +255,7 @@ class VelocityField {
   VelocityBins acc_;
 };
 
-// --- Where bubbles rise (model.md section 5, "Bubbles"; issue 6) ---
+// --- Where bubbles rise (docs/model.md section 5, "Bubbles"; issue 6) ---
 
 // Which gas cells are inside the bed, given its mean height h:
 //   flat:  below z = h (the surface square to the column axis);

@@ -9,7 +9,7 @@
 // describe_derived
 #include "sim/case.h"
 
-#include "sim/analysis.h"
+#include "sim/correlations.h"
 
 #include <toml++/toml.h>
 

@@ -1,0 +1,51 @@
+// The u_mf correlations; see correlations.h.
+#include "sim/correlations.h"
+
+#include "sim/checks.h"
+
+#include <cmath>
+#include <string>
+
+namespace sim {
+namespace {
+
+using checks::number;
+using checks::require;
+using checks::require_positive;
+
+constexpr double kWenYuC1 = 33.7, kWenYuC2 = 0.0408;  // Wen and Yu (1966), docs/model.md section 6
+
+}  // namespace
+
+double ergun_umf(const BedMaterial& m, double eps_mf, double g_eff) {
+  require_positive(m.particle_diameter, "particle_diameter");
+  require_positive(m.gas_density, "gas_density");
+  require(m.gas_viscosity >= 0 && std::isfinite(m.gas_viscosity),
+          "gas_viscosity: must be >= 0 and finite (got " + number(m.gas_viscosity) + ")");
+  require(eps_mf > 0 && eps_mf < 1, "eps_mf: must be in (0, 1) (got " + number(eps_mf) + ")");
+  require(m.particle_density > m.gas_density && std::isfinite(m.particle_density),
+          "particle_density: must exceed gas_density (got " + number(m.particle_density) + ")");
+  require_positive(g_eff, "g_eff");
+  // Divided by (1 - eps): a U^2 + b U = c, the positive root without cancelling.
+  const double d = m.particle_diameter, eps3 = eps_mf * eps_mf * eps_mf;
+  const double a = 1.75 * m.gas_density / (eps3 * d);
+  const double b = 150 * m.gas_viscosity * (1 - eps_mf) / (eps3 * d * d);
+  const double c = (m.particle_density - m.gas_density) * g_eff;
+  return 2 * c / (b + std::sqrt(b * b + 4 * a * c));
+}
+
+double wen_yu_umf(const BedMaterial& m, double g_eff) {
+  require_positive(m.particle_diameter, "particle_diameter");
+  require_positive(m.gas_density, "gas_density");
+  require_positive(m.gas_viscosity, "gas_viscosity");
+  require(m.particle_density > m.gas_density && std::isfinite(m.particle_density),
+          "particle_density: must exceed gas_density (got " + number(m.particle_density) + ")");
+  require_positive(g_eff, "g_eff");
+  const double d = m.particle_diameter, mu = m.gas_viscosity;
+  const double archimedes =
+      m.gas_density * (m.particle_density - m.gas_density) * g_eff * d * d * d / (mu * mu);
+  const double re_mf = std::sqrt(kWenYuC1 * kWenYuC1 + kWenYuC2 * archimedes) - kWenYuC1;
+  return re_mf * mu / (m.gas_density * d);
+}
+
+}  // namespace sim
