@@ -33,32 +33,17 @@ using Clock = std::chrono::steady_clock;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kLidSupported = 1.2;  // dP / (weight per area x cos theta) above: lid-supported
 
+using sim::batch_se;  // the batch-mean statistics: sim/analysis/statistics.h
+using sim::finite_mean;
+using sim::mean_of;
+using sim::mean_sd;
+
 // The paper's u_mf (model.md section 5): 2.1 m/s at 0 deg falling to 1.5 m/s at 30 deg; NaN at
 // the angles it does not give.
 double paper_umf_value(double angle) {
   if (std::abs(angle) < 1e-9) return 2.1;
   if (std::abs(angle - 30) < 1e-9) return 1.5;
   return std::nan("");
-}
-
-double mean_of(const std::vector<double>& v, std::size_t a, std::size_t b) {
-  if (b <= a) return std::nan("");
-  return std::accumulate(v.begin() + static_cast<std::ptrdiff_t>(a),
-                         v.begin() + static_cast<std::ptrdiff_t>(b), 0.0) /
-         static_cast<double>(b - a);
-}
-
-// Standard error of the mean of a correlated series by batch means.
-double batch_se(const std::vector<double>& v, int batches) {
-  const std::size_t n = v.size();
-  const auto b = static_cast<std::size_t>(std::max(2, batches));
-  if (n < 2 * b) return std::nan("");
-  std::vector<double> means;
-  for (std::size_t k = 0; k < b; ++k) means.push_back(mean_of(v, k * n / b, (k + 1) * n / b));
-  const double m = mean_of(means, 0, means.size());
-  double s2 = 0;
-  for (double x : means) s2 += (x - m) * (x - m);
-  return std::sqrt(s2 / static_cast<double>(b - 1) / static_cast<double>(b));
 }
 
 std::string fixed(double v, int digits) {
@@ -69,15 +54,6 @@ std::string fixed(double v, int digits) {
 }
 
 std::string paper_umf(double angle) { return fixed(paper_umf_value(angle), 1); }
-
-// Mean of the finite values of v[a, b) (NaN when there are none).
-double finite_mean(const std::vector<double>& v, std::size_t a, std::size_t b) {
-  double sum = 0;
-  int count = 0;
-  for (std::size_t i = a; i < b; ++i)
-    if (std::isfinite(v[i])) sum += v[i], ++count;
-  return count > 0 ? sum / count : std::nan("");
-}
 
 int cores() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
 
@@ -286,16 +262,6 @@ std::string angle_name(double angle) {
   return name;
 }
 
-double mean_sd(const std::vector<double>& v, double* sd) {
-  double m = 0;
-  for (double x : v) m += x;
-  m /= static_cast<double>(std::max<std::size_t>(1, v.size()));
-  double s2 = 0;
-  for (double x : v) s2 += (x - m) * (x - m);
-  if (sd) *sd = v.size() > 1 ? std::sqrt(s2 / static_cast<double>(v.size() - 1)) : std::nan("");
-  return v.empty() ? std::nan("") : m;
-}
-
 void umf_section(Report& r, const sim::Case& bed, const ExperimentOptions& options,
                  const UmfSweep& sweep, const std::vector<UmfAngle>& results) {
   nlohmann::json umf = nlohmann::json::array();
@@ -502,52 +468,6 @@ FluidizedRun FluidizedRun::quick(double velocity) {
   return r;
 }
 
-VoidKind classify_voids(const sim::GasField& g, double bed_height, double angle_deg, double width,
-                        double bubble_eps) {
-  if (g.empty()) return VoidKind::none;
-  const double tan_t = std::tan(angle_deg * kPi / 180.0);
-  // In the bed: below the naturally level surface z = h + (y - W/2) tan(theta).
-  const auto in_bed = [&](int j, int k) {
-    const double y = (j + 0.5) * g.dy, z = (k + 0.5) * g.dz;
-    return z < bed_height + (y - 0.5 * width) * tan_t;
-  };
-  const auto idx = [&](int j, int k) { return static_cast<std::size_t>(k) * g.ny + j; };
-  std::vector<int> label(g.cells(), -1);
-  VoidKind worst = VoidKind::none;
-  int regions = 0;
-  std::vector<std::pair<int, int>> stack;
-  for (int k = 0; k < g.nz; ++k)
-    for (int j = 0; j < g.ny; ++j) {
-      if (label[idx(j, k)] >= 0 || g.eps[idx(j, k)] < bubble_eps || !in_bed(j, k)) continue;
-      // Flood fill one region (4-neighbours).
-      std::vector<bool> columns(static_cast<std::size_t>(g.ny), false);
-      bool touches_bottom = false;
-      stack.assign(1, {j, k});
-      label[idx(j, k)] = regions;
-      while (!stack.empty()) {
-        const auto [a, b] = stack.back();
-        stack.pop_back();
-        columns[static_cast<std::size_t>(a)] = true;
-        touches_bottom = touches_bottom || b == 0;
-        const std::pair<int, int> next[4] = {{a + 1, b}, {a - 1, b}, {a, b + 1}, {a, b - 1}};
-        for (const auto& [c, d] : next) {
-          if (c < 0 || d < 0 || c >= g.ny || d >= g.nz) continue;
-          if (label[idx(c, d)] >= 0 || g.eps[idx(c, d)] < bubble_eps || !in_bed(c, d)) continue;
-          label[idx(c, d)] = regions;
-          stack.push_back({c, d});
-        }
-      }
-      ++regions;
-      const double span = static_cast<double>(std::count(columns.begin(), columns.end(), true)) /
-                          static_cast<double>(g.ny);
-      const VoidKind kind = span >= 0.9 && touches_bottom ? VoidKind::plug
-                            : span >= 0.6                 ? VoidKind::slug
-                                                          : VoidKind::bubbles;
-      worst = std::max(worst, kind);
-    }
-  return worst;
-}
-
 std::vector<double> profile_heights(const sim::Case& bed) {
   std::vector<double> heights;
   for (double h : {0.09, 0.49, 0.69})
@@ -613,18 +533,18 @@ FluidizedAngle run_fluidized(const sim::Case& bed, double angle_deg, const Fluid
       if (k >= averaged_from) {
         side.add(*snap);
         ++out.snapshots;
-        switch (
-            classify_voids(snap->gas, snap->diagnostics.bed_height, angle_deg, c.column.width)) {
-          case VoidKind::none:
+        switch (sim::classify_voids(snap->gas, snap->diagnostics.bed_height, angle_deg,
+                                    c.column.width)) {
+          case sim::VoidKind::none:
             ++out.none;
             break;
-          case VoidKind::bubbles:
+          case sim::VoidKind::bubbles:
             ++out.bubbles;
             break;
-          case VoidKind::slug:
+          case sim::VoidKind::slug:
             ++out.slugs;
             break;
-          case VoidKind::plug:
+          case sim::VoidKind::plug:
             ++out.plugs;
             break;
         }

@@ -73,13 +73,6 @@ struct FluidizedRun {
   double total() const { return warmup + duration; }
 };
 
-// What the voids of one snapshot look like: connected regions of cells with eps >= 0.8 below the
-// (naturally level) bed surface. A region as wide as the column (>= 0.9 W) that touches the
-// distributor has lifted the bed off it: a plug; >= 0.6 W: a slug; narrower: a bubble.
-enum class VoidKind { none, bubbles, slug, plug };
-VoidKind classify_voids(const sim::GasField& gas, double bed_height, double angle_deg, double width,
-                        double bubble_eps = 0.8);
-
 // DM (seed Eq. 15, boxes A-D of sim::default_sampling_boxes) and the Lacey index against time
 // since the gas went on, for one pouring.
 struct MixingSeries {

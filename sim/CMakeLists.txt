@@ -1,10 +1,15 @@
 # sim: the physics. Knows nothing of VTK, ImGui, GL or threads beyond OpenMP.
 add_library(sim STATIC
-  analysis.cpp
+  analysis/fraction.cpp
+  analysis/mixing.cpp
+  analysis/profiles.cpp
+  analysis/statistics.cpp
+  analysis/umf.cpp
+  analysis/void_kind.cpp
+  analysis/voids.cpp
   case.cpp
   correlations.cpp
   diagnostics.cpp
-  mixing.cpp
   run_start.cpp
   snapshot.cpp
   step.cpp
@@ -15,6 +20,10 @@ add_library(sim STATIC
   particles/neighbor_list.cpp
   particles/particles.cpp
 )
+# Moved from app/, which is built without fluidbed_arch: no fused multiply-add here either, so the
+# experiments' numbers (batch-mean errors, spreads, void kinds) stay bit for bit those of before.
+set_source_files_properties(analysis/statistics.cpp analysis/void_kind.cpp PROPERTIES
+                            COMPILE_OPTIONS -ffp-contract=off)
 target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim
   PUBLIC tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX

@@ -12,6 +12,7 @@ add_executable(test_sim
   sim/test_fluidization.cpp
   sim/test_mixing.cpp
   sim/test_analysis.cpp
+  sim/test_voids.cpp
 )
 target_link_libraries(test_sim PRIVATE sim Eigen3::Eigen GTest::gtest_main fluidbed_warnings)
 target_compile_definitions(test_sim PRIVATE FLUIDBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -32,7 +33,6 @@ gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60
 
 add_executable(test_app app/test_output_worker.cpp app/test_runner.cpp
   app/test_ui_panel.cpp
-  app/test_experiments.cpp
 )
 target_link_libraries(test_app PRIVATE fluidbed_app GTest::gtest_main fluidbed_warnings)
 set_target_properties(test_app PROPERTIES ENABLE_EXPORTS ON)

@@ -1,5 +1,6 @@
-// The void classifier of the bubbles experiment on constructed void-fraction fields.
-#include "app/experiments.h"
+// The void classifier (sim/analysis/voids.h) of the bubbles experiment on constructed void-fraction
+// fields.
+#include "sim/analysis/voids.h"
 
 #include <gtest/gtest.h>
 
@@ -24,25 +25,25 @@ void open_void(sim::GasField& g, int j0, int j1, int k0, int k1) {
 }
 
 TEST(ClassifyVoids, DenseBedHasNone) {
-  EXPECT_EQ(app::classify_voids(bed(), 0.4, 0, 0.15), app::VoidKind::none);
+  EXPECT_EQ(sim::classify_voids(bed(), 0.4, 0, 0.15), sim::VoidKind::none);
 }
 
 TEST(ClassifyVoids, ANarrowVoidIsABubble) {
   sim::GasField g = bed();
   open_void(g, 2, 6, 10, 14);  // 4 of 15 columns
-  EXPECT_EQ(app::classify_voids(g, 0.4, 0, 0.15), app::VoidKind::bubbles);
+  EXPECT_EQ(sim::classify_voids(g, 0.4, 0, 0.15), sim::VoidKind::bubbles);
 }
 
 TEST(ClassifyVoids, AWideVoidInTheBedIsASlug) {
   sim::GasField g = bed();
   open_void(g, 2, 13, 15, 20);  // 11 of 15 columns = 0.73 W, off the distributor
-  EXPECT_EQ(app::classify_voids(g, 0.4, 0, 0.15), app::VoidKind::slug);
+  EXPECT_EQ(sim::classify_voids(g, 0.4, 0, 0.15), sim::VoidKind::slug);
 }
 
 TEST(ClassifyVoids, AFullWidthGapAtTheDistributorIsAPlug) {
   sim::GasField g = bed();
   open_void(g, 0, 15, 0, 5);  // the bed lifted 50 mm off the distributor
-  EXPECT_EQ(app::classify_voids(g, 0.45, 0, 0.15), app::VoidKind::plug);
+  EXPECT_EQ(sim::classify_voids(g, 0.45, 0, 0.15), sim::VoidKind::plug);
 }
 
 TEST(ClassifyVoids, TheFreeboardIsNotAVoid) {
@@ -55,7 +56,7 @@ TEST(ClassifyVoids, TheFreeboardIsNotAVoid) {
       const double y = (j + 0.5) * g.dy, z = (k + 0.5) * g.dz;
       g.eps[static_cast<std::size_t>(k * g.ny + j)] = z < 0.4 + (y - 0.075) * tan30 ? 0.42 : 1.0;
     }
-  EXPECT_EQ(app::classify_voids(g, 0.4, 30, 0.15), app::VoidKind::none);
+  EXPECT_EQ(sim::classify_voids(g, 0.4, 30, 0.15), sim::VoidKind::none);
 }
 
 }  // namespace

@@ -1,0 +1,59 @@
+// u_mf from a defluidization curve (docs/model.md section 5): the fixed-bed branch and the
+// plateau fitted on either side of a break. See sim/analysis.h for the conventions.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace sim {
+
+// --- u_mf from a defluidization curve (docs/model.md section 5, "Pressure drop vs U, u_mf") ---
+
+// One held level of the sweep.
+struct PressureLevel {
+  double u = 0;      // superficial gas velocity, m/s (>= 0)
+  double dp = 0;     // time-averaged bed pressure drop, Pa
+  double dp_se = 0;  // standard error of dp, Pa; all > 0 (weighted fit) or all 0 (unweighted)
+};
+
+// The fixed-bed branch, fitted through the origin (no gas, no pressure drop):
+//   ergun:  dP = a U + b U^2, Ergun's form (default). For 4 mm particles Re_p ~ 500 at u_mf,
+//           where Ergun's inertial term is ~10x its viscous term: a straight line is the wrong
+//           shape and puts u_mf where the chord, not the curve, meets the plateau (on the
+//           test's Ergun-shaped curve: 3.06 m/s for a true 2.13 m/s).
+//   linear: dP = a U, Darcy's law (fine powders, Re_p << 10; or too few low-U points).
+enum class FixedBedFit { ergun, linear };
+
+struct UmfFit {
+  double umf = 0;                             // where the fixed-bed fit meets the plateau, m/s
+  double umf_uncertainty = 0;                 // 1-sigma, propagated from the fits (below), m/s
+  double plateau_dp = 0;                      // (weighted) mean dP of the plateau points, Pa
+  double plateau_dp_uncertainty = 0;          // its 1-sigma, Pa
+  std::size_t break_index = 0;                // levels[0, break_index) fixed bed, the rest plateau
+  double fixed_slope = 0;                     // a, Pa s/m
+  double fixed_quadratic = 0;                 // b, Pa s^2/m^2 (0 for FixedBedFit::linear)
+  double cov_aa = 0, cov_ab = 0, cov_bb = 0;  // covariance of (a, b) as used for umf_uncertainty
+  double cost = 0;              // chi^2 (weighted) or sum of squares (Pa^2) at the chosen split
+  double fixed_chi2_dof = 0;    // chi^2 / dof of the fixed-bed fit (weighted; NaN with no dof)
+  double plateau_chi2_dof = 0;  // ... of the plateau (weighted; NaN with one point)
+  bool weighted = false;        // dp_se were given
+  bool break_in_gap = false;    // levels[break-1].u <= umf <= levels[break].u (a clean knee)
+  std::vector<PressureLevel> levels;  // the input, sorted by U
+  std::vector<double> split_cost;     // cost of each break index (NaN where not tried/invalid)
+};
+
+// Fits the fixed-bed branch on the levels below a break and the plateau (a constant) on those at
+// and above it, for every break with >= 2 points on each side; keeps the break of least total
+// cost (chi^2 with weights 1/dp_se^2, else the plain sum of squares). u_mf solves
+// a U + b U^2 = plateau_dp (smallest positive root). Errors: the covariance of (a, b) and the
+// variance of the plateau mean are those of the weighted fits, each scaled by its chi^2/dof when
+// that exceeds 1 (Birge ratio: scatter beyond the stated errors widens the band, never narrows
+// it); unweighted, one noise level is estimated from both branches' residuals (n - p - 1 dof).
+// They go to u_mf to first order: du = (dP - da U - db U^2) / (a + 2 b U). The choice of the
+// break is not part of the error (with well-separated levels it is unambiguous).
+// Throws std::invalid_argument for fewer than 2 points on either branch (n < 4), a non-finite
+// or negative input, mixed zero/non-zero dp_se, or when no break gives a fit that meets the
+// plateau at U > 0.
+UmfFit detect_umf(std::vector<PressureLevel> levels, FixedBedFit model = FixedBedFit::ergun);
+
+}  // namespace sim
