@@ -1,7 +1,16 @@
 # app: wires sim and render; the command line, headless runs, benchmarks (and later the UI).
 add_library(fluidbed_app STATIC
   bench.cpp
-  experiments.cpp
+  experiments/bubbles.cpp
+  experiments/fluidized.cpp
+  experiments/fraction.cpp
+  experiments/jobs.cpp
+  experiments/mixing.cpp
+  experiments/profiles.cpp
+  experiments/reference.cpp
+  experiments/report.cpp
+  experiments/reproduce.cpp
+  experiments/umf.cpp
   headless.cpp
   output_files.cpp
   output_worker.cpp

@@ -1,4 +1,6 @@
-// The paper's experiments (issue 6), run headless on any bed a case file describes.
+// The paper's experiments (issue 6), run headless on any bed a case file describes; one file per
+// experiment under app/experiments/ (with the report writer, report.cpp, and the job scheduler,
+// jobs.cpp). The paper's numbers come from reference.toml beside the case file.
 // `fluidbed experiment umf CASE --angles 0,30 --out DIR`: the defluidization sweep of the seed's
 // Fig. 2 at each angle, u_mf detected from it, next to Ergun (with the measured eps_mf, with g and
 // with g cos theta) and Wen-Yu; DIR/results.json, DIR/report.md and DIR/dp_vs_u.png.

@@ -33,8 +33,10 @@ gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60
 
 add_executable(test_app app/test_output_worker.cpp app/test_runner.cpp
   app/test_ui_panel.cpp
+  app/test_experiments.cpp
 )
 target_link_libraries(test_app PRIVATE fluidbed_app GTest::gtest_main fluidbed_warnings)
+target_compile_definitions(test_app PRIVATE FLUIDBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(test_app PROPERTIES ENABLE_EXPORTS ON)
 gtest_discover_tests(test_app DISCOVERY_TIMEOUT 60
                      PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")

@@ -1,0 +1,45 @@
+// The experiments' job scheduler: the angles of an experiment run `jobs` at a time, each on the
+// case's threads divided among them.
+#pragma once
+
+#include "sim/case.h"
+
+#include "app/experiments.h"
+
+#include <algorithm>
+#include <cstddef>
+#include <future>
+#include <vector>
+
+namespace app::detail {
+
+// std::thread::hardware_concurrency(), at least 1.
+int cores();
+
+// Angles run at once: options.jobs (0: one per core), at most one per angle.
+int angle_jobs(const ExperimentOptions& options);
+
+// The case each of `jobs` angle runs gets: numerics.threads divided among them (>= 1 each).
+sim::Case per_job_case(const sim::Case& bed, int jobs);
+
+// Runs `one(bed, angle, progress)` for every angle, `jobs` angles at a time (each on the case's
+// threads divided among them); results in the order of the angles. Progress lines only when the
+// angles run one at a time.
+template <class Result, class Fn>
+std::vector<Result> for_each_angle(const sim::Case& bed, const ExperimentOptions& options, Fn one) {
+  std::vector<Result> results(options.angles.size());
+  if (options.angles.empty()) return results;
+  const int jobs = angle_jobs(options);
+  const sim::Case per_job = per_job_case(bed, jobs);
+  const bool progress = options.progress && jobs == 1;
+  for (std::size_t first = 0; first < options.angles.size(); first += jobs) {
+    std::vector<std::future<Result>> running;
+    for (std::size_t k = first; k < std::min(options.angles.size(), first + jobs); ++k)
+      running.push_back(std::async(std::launch::async,
+                                   [&, k] { return one(per_job, options.angles[k], progress); }));
+    for (std::size_t k = 0; k < running.size(); ++k) results[first + k] = running[k].get();
+  }
+  return results;
+}
+
+}  // namespace app::detail

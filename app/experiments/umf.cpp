@@ -1,0 +1,291 @@
+// The u_mf experiment (paper Fig. 2): the defluidization sweep at each angle, u_mf detected from
+// it next to Ergun and Wen-Yu; its section of the report.
+#include "sim/analysis.h"
+#include "sim/diagnostics.h"
+#include "sim/step.h"
+
+#include "render/chart.h"
+
+#include "app/experiments.h"
+#include "app/experiments/internal.h"
+#include "app/experiments/jobs.h"
+#include "app/experiments/report.h"
+#include "app/output_files.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace app {
+
+using namespace detail;
+
+namespace {
+
+constexpr double kLidSupported = 1.2;  // dP / (weight per area x cos theta) above: lid-supported
+
+}  // namespace
+
+UmfSweep UmfSweep::of(const sim::ExperimentConfig& e) {
+  UmfSweep s;
+  s.fluidize_velocity = e.fluidize_velocity;
+  s.fluidize_time = e.fluidize_time;
+  s.levels = e.umf_levels;
+  s.hold = e.umf_hold;
+  s.skip = e.umf_skip;
+  return s;
+}
+
+UmfSweep UmfSweep::quick() {
+  UmfSweep s;
+  s.fluidize_time = 0.4;
+  s.levels = {4.5, 3.5, 3.0, 2.5, 2.0, 1.5, 1.0, 0.5};
+  s.hold = 0.3;
+  s.skip = 0.1;
+  s.batches = 6;
+  return s;
+}
+
+UmfAngle run_umf_sweep(const sim::Case& bed, double angle_deg, const UmfSweep& sweep,
+                       bool progress) {
+  const auto wall0 = Clock::now();
+  GasRun run = start_gas_run(bed, angle_deg, sweep.fluidize_velocity);
+  const sim::Case& c = run.c;
+  sim::State& state = run.state;
+  const auto steps_for = [&](double seconds) { return run.steps_for(seconds); };
+  UmfAngle out;
+  out.angle_deg = angle_deg;
+  out.weight_per_area = c.derived.bed_weight_per_area / std::cos(angle_deg * kPi / 180.0);
+  out.settled = run.settle.settled;
+  char label[48];
+  std::snprintf(label, sizeof label, "u_mf sweep %g deg", angle_deg);
+  const double total_time =
+      sweep.fluidize_time + sweep.hold * static_cast<double>(sweep.levels.size());
+  ProgressLine line(label, total_time, progress);
+  for (std::int64_t k = 0, n = steps_for(sweep.fluidize_time); k < n; ++k) sim::step(state);
+
+  for (double u : sweep.levels) {
+    state.controls.inlet_velocity = u;
+    for (std::int64_t k = 0, n = steps_for(sweep.skip); k < n; ++k) sim::step(state);
+    std::vector<double> dp;
+    for (std::int64_t k = 0, n = steps_for(sweep.hold - sweep.skip); k < n; ++k) {
+      sim::step(state);
+      dp.push_back(state.gas.stats.pressure_drop);
+    }
+    UmfLevel level;
+    level.u = u;
+    level.dp = sim::mean_of(dp, 0, dp.size());
+    level.dp_se = sim::batch_se(dp, sweep.batches);
+    level.dp_first_half = sim::mean_of(dp, 0, dp.size() / 2);
+    level.dp_second_half = sim::mean_of(dp, dp.size() / 2, dp.size());
+    const sim::Diagnostics d = sim::compute_diagnostics(state);
+    level.voidage = 1.0 - d.solid_fraction;
+    level.bed_height = d.bed_height;
+    out.levels.push_back(level);
+    line.update(state.time - run.t0, 0);
+  }
+  line.finish();
+
+  // The curve with U = 0 (no gas, no drop) and every held level that the bed itself carried;
+  // detect_umf sorts by U.
+  const double weight_cos = out.weight_per_area * std::cos(angle_deg * kPi / 180.0);
+  for (auto& l : out.levels) l.lid_supported = l.dp > kLidSupported * weight_cos;
+  std::vector<sim::PressureLevel> curve = {{0.0, 0.0, 0.0}};
+  bool have_se = true;
+  for (const auto& l : out.levels)
+    if (!l.lid_supported) have_se = have_se && std::isfinite(l.dp_se) && l.dp_se > 0;
+  double smallest = 1e300;
+  for (const auto& l : out.levels) {
+    if (l.lid_supported) continue;
+    curve.push_back({l.u, l.dp, have_se ? l.dp_se : 0.0});
+    smallest = std::min(smallest, l.dp_se);
+  }
+  if (have_se) curve[0].dp_se = smallest;  // U = 0 is exact; the smallest error keeps it finite
+  out.fit = sim::detect_umf(curve);
+  // eps_mf: the voidage interpolated at u_mf between the levels around it.
+  std::vector<UmfLevel> by_u;
+  for (const auto& l : out.levels)
+    if (!l.lid_supported) by_u.push_back(l);
+  std::sort(by_u.begin(), by_u.end(), [](const auto& a, const auto& b) { return a.u < b.u; });
+  out.eps_mf = by_u.front().voidage;
+  for (std::size_t i = 1; i < by_u.size(); ++i) {
+    if (by_u[i].u >= out.fit.umf) {
+      const double w = (out.fit.umf - by_u[i - 1].u) / (by_u[i].u - by_u[i - 1].u);
+      out.eps_mf =
+          by_u[i - 1].voidage + std::clamp(w, 0.0, 1.0) * (by_u[i].voidage - by_u[i - 1].voidage);
+      break;
+    }
+    out.eps_mf = by_u[i].voidage;
+  }
+  const sim::BedMaterial material{c.particles.diameter, c.particles.density, c.gas.density,
+                                  c.gas.viscosity};
+  out.ergun_g = sim::ergun_umf(material, out.eps_mf, sim::kGravity);
+  out.ergun_g_cos =
+      sim::ergun_umf(material, out.eps_mf, sim::kGravity * std::cos(angle_deg * kPi / 180.0));
+  out.wen_yu = sim::wen_yu_umf(material, sim::kGravity);
+  out.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+  return out;
+}
+
+namespace detail {
+
+namespace {
+
+// results.json: "umf" (per angle, with its levels) and "sweep".
+void umf_json(Report& r, const UmfSweep& sweep, const std::vector<UmfAngle>& results) {
+  nlohmann::json umf = nlohmann::json::array();
+  for (const UmfAngle& a : results) {
+    nlohmann::json levels = nlohmann::json::array();
+    for (const auto& l : a.levels)
+      levels.push_back({{"u", l.u},
+                        {"dp", l.dp},
+                        {"dp_se", finite_or_null(l.dp_se)},
+                        {"dp_first_half", l.dp_first_half},
+                        {"dp_second_half", l.dp_second_half},
+                        {"voidage", l.voidage},
+                        {"bed_height", l.bed_height},
+                        {"lid_supported", l.lid_supported}});
+    const double cos_t = std::cos(a.angle_deg * kPi / 180.0);
+    umf.push_back({{"angle_deg", a.angle_deg},
+                   {"umf", a.fit.umf},
+                   {"umf_uncertainty", a.fit.umf_uncertainty},
+                   {"eps_mf", a.eps_mf},
+                   {"plateau_dp", a.fit.plateau_dp},
+                   {"plateau_dp_uncertainty", a.fit.plateau_dp_uncertainty},
+                   {"plateau_over_weight", a.fit.plateau_dp / a.weight_per_area},
+                   {"plateau_over_weight_cos", a.fit.plateau_dp / (a.weight_per_area * cos_t)},
+                   {"weight_per_area", a.weight_per_area},
+                   {"ergun_umf_g", a.ergun_g},
+                   {"umf_over_ergun", a.fit.umf / a.ergun_g},
+                   {"ergun_umf_g_cos", a.ergun_g_cos},
+                   {"wen_yu_umf", a.wen_yu},
+                   {"paper_umf", finite_or_null(r.reference.umf_at(a.angle_deg))},
+                   {"break_in_gap", a.fit.break_in_gap},
+                   {"settled", a.settled},
+                   {"wall_seconds", a.wall_seconds},
+                   {"levels", levels}});
+  }
+  r.json["umf"] = umf;
+  r.json["sweep"] = nlohmann::json({{"fluidize_velocity", sweep.fluidize_velocity},
+                                    {"fluidize_time", sweep.fluidize_time},
+                                    {"levels", sweep.levels},
+                                    {"hold", sweep.hold},
+                                    {"skip", sweep.skip},
+                                    {"batches", sweep.batches}});
+}
+
+// Figure: dP against U, one curve per angle (paper Fig. 2).
+void umf_chart(Report& r, const std::vector<UmfAngle>& results) {
+  render::Chart chart;
+  chart.title = "Bed pressure drop during defluidization";
+  chart.x_label = "U, m/s";
+  chart.y_label = "pressure drop, Pa";
+  chart.x_from_zero = chart.y_from_zero = true;
+  int colour = 0;
+  for (const UmfAngle& a : results) {
+    render::Series s;
+    s.label = angle_name(a.angle_deg);
+    s.colour = curve_colour(colour++);
+    for (const auto& l : a.fit.levels) {
+      s.x.push_back(l.u);
+      s.y.push_back(l.dp);
+      s.y_error.push_back(l.dp_se);
+    }
+    chart.series.push_back(s);
+  }
+  r.figure(chart, "dp_vs_u.png");
+}
+
+// The convergence table: each held level's first against second half.
+void umf_levels_table(std::ostringstream& md, const std::vector<UmfAngle>& results) {
+  md << "\nConvergence of the held levels (mean of the first half of the averaged window against "
+        "the second; a level that was still drifting shows a difference well above its "
+        "standard error):\n\n| angle | U | dP | +- | first half | second half | voidage |\n"
+        "|---|---|---|---|---|---|---|\n";
+  for (const UmfAngle& a : results)
+    for (const auto& l : a.levels)
+      md << "| " << a.angle_deg << " | " << l.u << " | " << fixed(l.dp, 0) << " | "
+         << fixed(l.dp_se, 0) << " | " << fixed(l.dp_first_half, 0) << " | "
+         << fixed(l.dp_second_half, 0) << " | " << fixed(l.voidage, 3)
+         << (l.lid_supported ? " (lid)" : "") << " |\n";
+  md << "\n";
+}
+
+}  // namespace
+
+void umf_section(Report& r, const ExperimentOptions& options, const UmfSweep& sweep,
+                 const std::vector<UmfAngle>& results) {
+  umf_json(r, sweep, results);
+  umf_chart(r, results);
+  std::ostringstream& md = r.md;
+  md << "## Minimum fluidization against inclination (paper Fig. 2)\n\n"
+     << "Procedure (model.md section 5): pour and settle in the tilted column, fluidize at "
+     << sweep.fluidize_velocity << " m/s for " << sweep.fluidize_time
+     << " s, then hold each of U = ";
+  for (std::size_t i = 0; i < sweep.levels.size(); ++i) md << (i ? ", " : "") << sweep.levels[i];
+  md << " m/s for " << sweep.hold << " s, discard the first " << sweep.skip
+     << " s and average the bed pressure drop over the rest (standard error from " << sweep.batches
+     << " batch means)" << (options.quick ? "; **quick sweep** (CI)" : "")
+     << ". u_mf: the Ergun-form fixed-bed fit (a U + b U^2 through the origin) meets "
+        "the plateau (least-squares break point; 1-sigma from the fits).\n\n"
+     << "![dP against U](dp_vs_u.png)\n\n"
+     << "| angle | u_mf FluidBed | paper | Ergun (eps_mf, g) | Ergun (eps_mf, g cos) | Wen-Yu | "
+        "eps_mf | plateau dP | plateau / weight | plateau / (weight cos) |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const UmfAngle& a : results) {
+    const double cos_t = std::cos(a.angle_deg * kPi / 180.0);
+    md << "| " << a.angle_deg << " | " << fixed(a.fit.umf, 2) << " +- "
+       << fixed(a.fit.umf_uncertainty, 2) << " | " << fixed(r.reference.umf_at(a.angle_deg), 1)
+       << " | " << fixed(a.ergun_g, 2) << " | " << fixed(a.ergun_g_cos, 2) << " | "
+       << fixed(a.wen_yu, 2) << " | " << fixed(a.eps_mf, 3) << " | " << fixed(a.fit.plateau_dp, 0)
+       << " +- " << fixed(a.fit.plateau_dp_uncertainty, 0) << " Pa | "
+       << fixed(a.fit.plateau_dp / a.weight_per_area, 3) << " | "
+       << fixed(a.fit.plateau_dp / (a.weight_per_area * cos_t), 3) << " |\n";
+  }
+  if (!r.reference.found) md << "\n" << no_reference_note(r.reference) << "\n";
+  bool any_lid = false;
+  for (const UmfAngle& a : results)
+    for (const auto& l : a.levels) any_lid = any_lid || l.lid_supported;
+  if (any_lid)
+    md << "\n**Lid-supported levels.** Where the mean pressure drop exceeds 1.2x the bed weight "
+          "per area (times cos theta) the gas has pushed the bed up against the lid as a plug, "
+          "which the lid then holds: the pressure drop is that of a packed bed, not of a fluidized "
+          "one. Those levels (marked `lid` below) are left out of the u_mf fit and of the "
+          "figure.\n";
+  umf_levels_table(md, results);
+}
+
+void print_umf(const std::vector<UmfAngle>& results) {
+  for (const UmfAngle& a : results)
+    std::fprintf(stderr,
+                 "  %4.0f deg: u_mf %.2f +- %.2f m/s (Ergun %.2f with eps_mf %.3f), plateau "
+                 "%.0f Pa = %.3f of the weight\n",
+                 a.angle_deg, a.fit.umf, a.fit.umf_uncertainty, a.ergun_g, a.eps_mf,
+                 a.fit.plateau_dp, a.fit.plateau_dp / a.weight_per_area);
+}
+
+UmfSweep umf_sweep(const sim::Case& bed, const ExperimentOptions& options) {
+  return options.quick ? UmfSweep::quick() : UmfSweep::of(bed.experiment);
+}
+
+}  // namespace detail
+
+int experiment_umf(const sim::Case& bed, const ExperimentOptions& options,
+                   const std::filesystem::path& out_dir) {
+  std::filesystem::create_directories(out_dir);
+  const UmfSweep sweep = umf_sweep(bed, options);
+  Report r = make_report(bed, out_dir);  // before the runs: a bad reference.toml fails at once
+  const auto wall0 = Clock::now();
+  const std::vector<UmfAngle> results =
+      for_each_angle<UmfAngle>(bed, options, [&](const sim::Case& b, double angle, bool progress) {
+        return run_umf_sweep(b, angle, sweep, progress);
+      });
+  r.md << "# Minimum fluidization against inclination\n\n";
+  describe_bed(r.md, bed, options.quick);
+  umf_section(r, options, sweep, results);
+  finish_report(r, bed, options, seconds_since(wall0), "u_mf");
+  print_umf(results);
+  return 0;
+}
+
+}  // namespace app
