@@ -37,8 +37,8 @@ using app::Command;
 using Kind = Command::Kind;
 using app::Phase;
 
-// tests/cases/ next to this file (CMake hands the compiler absolute source paths).
-const fs::path kCases = fs::path(__FILE__).parent_path().parent_path() / "cases";
+// tests/cases/ of the source tree (not from __FILE__: ccache's base_dir makes it relative).
+const fs::path kCases = fs::path(FLUIDBED_SOURCE_DIR) / "tests" / "cases";
 // The gas on a coarse grid (dz = 1 cm in tiny's 0.2 m column).
 const std::vector<std::string> kGas = {"gas.model=coupled", "gas.cells=[15,20]"};
 
