@@ -139,8 +139,9 @@ nlohmann::json add_series(const FluidizedAngle& a, int colour, render::Chart& dm
 // The paper's best-mixed angle, as the report quotes it.
 std::string paper_best(const PaperReference& reference) {
   if (!std::isfinite(reference.best_mixing_angle_deg))
-    return reference.found ? "reference.toml gives no best-mixed angle (mixing.best_angle_deg)."
-                           : no_reference_note(reference);
+    return reference.found
+               ? "reference.toml gives no best-mixed angle (mixing.best_angle_deg)."
+               : "The paper's best-mixed angle: " + no_reference_phrase(reference) + ".";
   std::ostringstream text;
   text << "The paper: highest at " << reference.best_mixing_angle_deg << " deg.";
   return text.str();

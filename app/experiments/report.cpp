@@ -53,6 +53,11 @@ void describe_bed(std::ostringstream& md, const sim::Case& bed, bool quick) {
      << (quick ? "; **quick** variant (CI)" : "") << ".\n\n";
 }
 
+std::string no_reference_phrase(const PaperReference& reference) {
+  return reference.file.empty() ? "no reference values were found (the case is not a file)"
+                                : "no reference values were found: no " + reference.file.string();
+}
+
 std::string no_reference_note(const PaperReference& reference) {
   return "No reference values were found (" +
          (reference.file.empty() ? std::string("the case is not a file")

@@ -50,8 +50,11 @@ int curve_colour(int k);
 // The report's opening lines: the bed and the fidelity.
 void describe_bed(std::ostringstream& md, const sim::Case& bed, bool quick);
 
-// The line a report prints where it would quote the paper but reference.toml was not found.
+// Where a report would quote the paper but reference.toml was not found: the sentence ("No
+// reference values were found (no DIR/reference.toml): ...") and the phrase for inside one ("no
+// reference values were found: no DIR/reference.toml").
 std::string no_reference_note(const PaperReference& reference);
+std::string no_reference_phrase(const PaperReference& reference);
 
 // Writes DIR/results.json (the envelope: wall_seconds, jobs, quick, case, particles; then
 // r.json) and DIR/report.md (r.md and the wall time), and says so on stderr.

@@ -79,11 +79,11 @@ void umf_claim(std::ostringstream& top, const Reproduced& x, int i0, int i30) {
       << fixed(umf[i30].fit.umf, 2) << " m/s from 0 to 30 deg (x" << fixed(ours, 2) << ")";
   const double paper0 = x.reference.umf_at(0), paper30 = x.reference.umf_at(30);
   if (!std::isfinite(paper0) || !std::isfinite(paper30)) {
-    top << ": " << (ours < 1 ? "the trend agrees" : "the trend does NOT agree") << " with the "
-        << "paper's falling u_mf; "
-        << (x.reference.found ? "reference.toml gives no u_mf at 0 and 30 deg."
-                              : no_reference_note(x.reference))
-        << "\n";
+    top << ": " << (ours < 1 ? "the trend agrees" : "the trend does NOT agree")
+        << " with the paper's falling u_mf ("
+        << (x.reference.found ? std::string("reference.toml gives no u_mf at 0 and 30 deg")
+                              : no_reference_phrase(x.reference))
+        << ").\n";
     return;
   }
   const double paper_ratio = paper30 / paper0;
@@ -169,10 +169,10 @@ void mixing_claim(std::ostringstream& top, const Reproduced& x) {
   if (std::isfinite(paper_best))
     top << "- **Mixing is best at " << paper_best << " deg.** ";
   else
-    top << "- **Which angle mixes best** ("
-        << (x.reference.found ? "reference.toml gives no mixing.best_angle_deg"
-                              : no_reference_note(x.reference))
-        << ") ";
+    top << "- **Which angle mixes best.** The paper's: "
+        << (x.reference.found ? std::string("reference.toml gives no mixing.best_angle_deg")
+                              : no_reference_phrase(x.reference))
+        << ". ";
   top << "FluidBed mixes best " << claim("DM", *mixing_report.by_dm) << ", and "
       << claim("the Lacey index", *mixing_report.by_lacey) << ". "
       << (rising > 0 ? "DM still rises at the end of the run at " + std::to_string(rising) +
