@@ -1,4 +1,6 @@
-// The paper's experiments (issue 6), run headless on any bed a case file describes.
+// The paper's experiments (issue 6), run headless on any bed a case file describes; one file per
+// experiment under app/experiments/ (with the report writer, report.cpp, and the job scheduler,
+// jobs.cpp). The paper's numbers come from reference.toml beside the case file.
 // `fluidbed experiment umf CASE --angles 0,30 --out DIR`: the defluidization sweep of the seed's
 // Fig. 2 at each angle, u_mf detected from it, next to Ergun (with the measured eps_mf, with g and
 // with g cos theta) and Wen-Yu; DIR/results.json, DIR/report.md and DIR/dp_vs_u.png.
@@ -72,13 +74,6 @@ struct FluidizedRun {
   static FluidizedRun of(const sim::ExperimentConfig& experiment);  // seeds = 1
   double total() const { return warmup + duration; }
 };
-
-// What the voids of one snapshot look like: connected regions of cells with eps >= 0.8 below the
-// (naturally level) bed surface. A region as wide as the column (>= 0.9 W) that touches the
-// distributor has lifted the bed off it: a plug; >= 0.6 W: a slug; narrower: a bubble.
-enum class VoidKind { none, bubbles, slug, plug };
-VoidKind classify_voids(const sim::GasField& gas, double bed_height, double angle_deg, double width,
-                        double bubble_eps = 0.8);
 
 // DM (seed Eq. 15, boxes A-D of sim::default_sampling_boxes) and the Lacey index against time
 // since the gas went on, for one pouring.

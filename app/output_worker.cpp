@@ -2,7 +2,9 @@
 
 #include "app/process.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <stdexcept>
@@ -54,6 +56,10 @@ render::ExportOptions export_options(const sim::OutputConfig& o) {
       break;
   }
   return e;
+}
+
+std::int64_t output_steps(double every, double dt) {
+  return every > 0 ? std::max<std::int64_t>(1, std::llround(every / dt)) : 0;
 }
 
 OutputPlan output_plan(const sim::Case& setup, const std::filesystem::path& out_dir) {

@@ -1,5 +1,6 @@
 #include "app/runner.h"
 
+#include "sim/run_start.h"
 #include "sim/step.h"
 
 #include "render/vtk_export.h"
@@ -29,10 +30,6 @@ constexpr double kRateWindow = 1.0;          // wall s over which the speeds are
 
 // Thrown from the settling callback to cut the bed short: stop() or a newer reset.
 struct Interrupted {};
-
-std::int64_t steps_of(double every, double dt) {
-  return every > 0 ? std::max<std::int64_t>(1, std::llround(every / dt)) : 0;
-}
 
 std::string number(double v) {
   std::ostringstream os;
@@ -294,24 +291,22 @@ void Runner::rebuild(sim::Case setup) {
   L.window_open = false;
   publish_status(L.state);
   try {
-    sim::State s = sim::make_state(setup);
-    sim::pour(s, setup);
-    if (options_.settle) {
+    sim::RunStartOptions start;
+    start.settle = options_.settle;
+    start.on_poured = [&](const sim::State& st) {
       L.preparing = Phase::settling;
-      publish_status(s);
-      sim::settle(s, setup, [&](const sim::State& st) {
-        if (interrupted()) throw Interrupted{};
-        if (since(L.last_publish) >= options_.publish_every_seconds) {
-          auto snapshot = sim::take_snapshot(st);
-          publish_status(st);
-          snapshots_.publish(std::move(snapshot));
-          L.last_publish = Clock::now();
-        }
-      });
-    }
-    sim::assign_tracer_groups(s, setup);
-    if (setup.gas.model == sim::GasModel::coupled) sim::enable_gas(s, setup);
-    L.state = std::move(s);
+      publish_status(st);
+    };
+    start.on_progress = [&](const sim::State& st) {
+      if (interrupted()) throw Interrupted{};
+      if (since(L.last_publish) >= options_.publish_every_seconds) {
+        auto snapshot = sim::take_snapshot(st);
+        publish_status(st);
+        snapshots_.publish(std::move(snapshot));
+        L.last_publish = Clock::now();
+      }
+    };
+    L.state = sim::start_run(setup, start).state;
     L.setup = std::move(setup);
     L.run_t0 = L.state.time;
     L.ready = true;
@@ -443,8 +438,8 @@ void Runner::start_recording(const fs::path& dir) {
     L.recorder = std::make_unique<OutputWorker>(plan);
     L.recording_dir = dir;
     L.record_step0 = L.state.step;
-    L.frame_every = steps_of(out.frame_every, L.state.dt);
-    L.vtk_every = steps_of(out.vtk_every, L.state.dt);
+    L.frame_every = output_steps(out.frame_every, L.state.dt);
+    L.vtk_every = output_steps(out.vtk_every, L.state.dt);
     L.frames = L.vtk_files = 0;
     L.recorder->push(sim::take_snapshot(L.state), L.frame_every > 0, L.vtk_every > 0);
   } catch (const std::exception& e) {

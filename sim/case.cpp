@@ -5,12 +5,12 @@
 // sim/case/validate.cpp.
 #include "sim/case.h"
 
-#include "sim/analysis.h"
 #include "sim/case/format.h"
 #include "sim/case/names.h"
 #include "sim/case/parameter_table.h"
 #include "sim/case/reader.h"
 #include "sim/case/validate.h"
+#include "sim/correlations.h"
 
 #include <toml++/toml.h>
 
@@ -82,7 +82,7 @@ double stability_limit(double zeta, double omega_n) {
   return 2 * (std::sqrt(1 + zeta * zeta) - zeta) / omega_n;
 }
 
-// The u_mf correlations live in sim/analysis.cpp (ergun_umf, wen_yu_umf); derive() also runs on
+// The u_mf correlations live in sim/correlations.cpp (ergun_umf, wen_yu_umf); derive() also runs on
 // cases that failed validation, where they refuse the inputs: the Derived value is then 0.
 template <class Correlation>
 double umf_or_zero(Correlation correlation) {
