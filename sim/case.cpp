@@ -53,6 +53,15 @@ Case load_text(const std::string& text, const std::string& source,
   CaseReader in(root);
   in.check_names(known_sections());
   read_values(in, setup);
+  // particles.from is relative to the case file's folder.
+  if (!setup.particles.from.empty() && source != "<string>") {
+    const std::filesystem::path from(setup.particles.from);
+    if (from.is_relative())
+      setup.particles.from =
+          std::filesystem::absolute(std::filesystem::path(source).parent_path() / from)
+              .lexically_normal()
+              .string();
+  }
   validate(in, setup);
   problems.insert(problems.end(), in.problems.begin(), in.problems.end());
   if (!problems.empty()) throw CaseError(std::move(problems));
@@ -154,11 +163,16 @@ CaseError::CaseError(std::vector<std::string> problems)
     : std::runtime_error(join(problems)), problems_(std::move(problems)) {}
 
 Case load_case(const std::filesystem::path& path, const std::vector<std::string>& overrides) {
+  constexpr std::uintmax_t kLargestCaseFile = 16 << 20;  // a case file is a few kB
   std::error_code ignored;
   std::ifstream file(path, std::ios::binary);
   if (!file || std::filesystem::is_directory(path, ignored)) {
     throw CaseError({path.string() + ": cannot open case file"});
   }
+  if (!std::filesystem::is_regular_file(path, ignored))
+    throw CaseError({path.string() + ": not a regular file; give the path of a .toml case file"});
+  if (std::filesystem::file_size(path, ignored) > kLargestCaseFile)
+    throw CaseError({path.string() + ": larger than 16 MB; a case file is a few kB of TOML"});
   std::ostringstream text;
   text << file.rdbuf();
   return load_text(text.str(), path.string(), overrides);

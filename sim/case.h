@@ -35,6 +35,9 @@ struct ParticlesConfig {
   // Tracer groups assigned after settling: lower/upper half of the bed (group 0/1),
   // upper-wall/lower-wall half (left_right), or all 0.
   TracerLayout tracer = TracerLayout::lower_upper;
+  // A bed from a file instead of the pour: a checkpoint (.fbck) or a particle CSV (the columns of
+  // particles_*.csv); relative to the case file's folder. "" = pour.
+  std::string from;
 };
 
 enum class TangentialDamping { mindlin, normal };
@@ -100,6 +103,7 @@ struct FillConfig {
   double max_time = 3.0;           // s, give up settling after this simulated time
   double rest_velocity = 0.01;     // m/s, settled when the rms particle speed falls below this
   double max_velocity = 0.25;      // m/s, ... and no particle moves faster than this (rattlers)
+  bool settle = true;              // settle the poured (or read) bed before the run
 };
 
 struct NumericsConfig {
@@ -125,6 +129,9 @@ struct OutputConfig {
   double bubble_eps = 0.8;  // void fraction of the bubble outlines, in (0, 1); 0 = no outlines
   bool movie = true;        // assemble the frames into movie.mp4 with ffmpeg when installed
   int movie_fps = 25;       // frames per second of the movie, 1..120
+  // s of simulated time between checkpoints (DIR/checkpoint/state_NNNNNN.fbck, the last two
+  // kept); 0 = only the last state, at the end or when the run is interrupted.
+  double checkpoint_every = 0;
   RenderBackend backend = RenderBackend::osmesa;          // "osmesa" | "egl"
   VtkCompression vtk_compression = VtkCompression::zlib;  // "zlib" | "lz4" | "none"
 };

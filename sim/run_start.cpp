@@ -1,16 +1,23 @@
 #include "sim/run_start.h"
 
+#include "sim/initial_state.h"
+
 namespace sim {
 
 SettleReport start_run(State& state, const Case& setup, const RunStartOptions& options) {
   state = make_state(setup);
-  pour(state, setup);
+  const bool from_file = !setup.particles.from.empty();
+  if (from_file) {
+    place_from_file(state, setup, setup.particles.from);
+  } else {
+    pour(state, setup);
+  }
   SettleReport report;
-  if (options.settle) {
+  if (options.settle && setup.fill.settle) {
     if (options.on_poured) options.on_poured(state);
     report = settle(state, setup, options.on_progress);
   }
-  assign_tracer_groups(state, setup);
+  if (!from_file) assign_tracer_groups(state, setup);  // a file's bed keeps its groups
   if (options.on_settled) options.on_settled(state);
   const bool gas = options.gas == GasStart::always ||
                    (options.gas == GasStart::if_coupled && setup.gas.model == GasModel::coupled);

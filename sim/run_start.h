@@ -35,8 +35,10 @@ struct RunStart {
   SettleReport settle;  // how the settling went (default when options.settle is false)
 };
 
-// state = make_state(setup); pour; settle (unless !options.settle); assign_tracer_groups;
-// enable_gas (per options.gas). Into `state`, so that a BlowUpError while settling leaves the
+// state = make_state(setup); pour, or the bed of particles.from (a checkpoint or a particle CSV,
+// with its own tracer groups); settle (unless !options.settle or fill.settle = false);
+// assign_tracer_groups (a poured bed); enable_gas (per options.gas). Throws InitialStateError for
+// a bad particles.from file. Into `state`, so that a BlowUpError while settling leaves the
 // state as it was after the failed step (headless runs report it).
 SettleReport start_run(State& state, const Case& setup, const RunStartOptions& options = {});
 

@@ -111,6 +111,22 @@ Parameter choice(std::string path, Field field, const Names<E, N>& names, std::s
   return p;
 }
 
+template <class Field>
+Parameter text(std::string path, Field field, std::string allowed, std::string doc) {
+  Parameter p{path, "string", "-", std::move(allowed), std::move(doc), {}, {}, {}};
+  p.read = [path, field](CaseReader& in, Case& setup) {
+    const toml::node* node = in.find(path);
+    if (node == nullptr) return;
+    if (const auto* value = node->as_string()) {
+      field(setup) = value->get();
+    } else {
+      in.problem(path, "must be a string in quotes", format_node(*node));
+    }
+  };
+  p.write = [field](const Case& setup) { return quote(field(setup)); };
+  return p;
+}
+
 // --- Keys with a shape of their own ---
 
 // [a, b]: two integers, each in lo..hi (gas.cells, output.resolution).
@@ -291,6 +307,9 @@ std::vector<Parameter> make_table() {
       choice("particles.tracer", FIELD(particles.tracer), kTracerNames,
              "tracer groups after settling: lower/upper half along gravity, upper-/lower-wall "
              "half, or all 0"),
+      text("particles.from", FIELD(particles.from), "a path, or \"\" to pour",
+           "start from this bed instead of a pour: a checkpoint (.fbck) or a particle CSV "
+           "(particles_*.csv columns); relative to the case's folder; keeps the file's groups"),
       // [contact]
       number("contact.stiffness", FIELD(contact.stiffness), "N/m", positive,
              "k_n, linear normal spring"),
@@ -355,6 +374,8 @@ std::vector<Parameter> make_table() {
              "settled when the rms particle speed is below this"),
       number("fill.max_velocity", FIELD(fill.max_velocity), "m/s", positive,
              "... and no particle is faster than this (rattlers)"),
+      boolean("fill.settle", FIELD(fill.settle),
+              "settle the poured or read bed before the run (false: start as poured or read)"),
       // [numerics]
       number("numerics.skin", FIELD(numerics.skin), "-", Range{0.05, 1.0},
              "neighbour-list skin, in particle diameters"),
@@ -363,6 +384,10 @@ std::vector<Parameter> make_table() {
       // [output]
       number("output.every", FIELD(output.every), "s", positive,
              "simulated time between diagnostics rows"),
+      number("output.checkpoint_every", FIELD(output.checkpoint_every), "s", non_negative,
+             "between checkpoints (checkpoint/state_NNNNNN.fbck, the last two kept) for "
+             "`fluidbed run --resume`",
+             "; 0 = only the last state, at the end or when interrupted"),
       number("output.frame_every", FIELD(output.frame_every), "s", non_negative,
              "between rendered frames (PNG), at least dt", "; 0 = no frames"),
       number("output.vtk_every", FIELD(output.vtk_every), "s", non_negative,

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 namespace sim::casefile {
@@ -161,6 +162,20 @@ void validate_pairs(CaseReader& in, Case& setup) {
             particles.density);
   }
   validate_gas(in, setup);
+  if (!setup.particles.from.empty() && good({"particles.from"})) {
+    const std::filesystem::path from(setup.particles.from);
+    const std::string extension = from.extension().string();
+    std::error_code error;
+    if (extension != ".fbck" && extension != ".csv") {
+      in.problem("particles.from",
+                 "must be a checkpoint (.fbck) or a particle CSV (.csv); for a ParaView file use "
+                 "`fluidbed run CASE --from FILE`",
+                 quote(setup.particles.from));
+    } else if (!std::filesystem::is_regular_file(from, error)) {
+      in.problem("particles.from", "no such file (relative paths start at the case file's folder)",
+                 quote(setup.particles.from));
+    }
+  }
   if (good({"fill.rest_velocity", "fill.max_velocity"})) {
     require("fill.max_velocity", setup.fill.max_velocity >= setup.fill.rest_velocity,
             "must be >= fill.rest_velocity = " + format_double(setup.fill.rest_velocity) + " m/s",

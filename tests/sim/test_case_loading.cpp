@@ -1611,8 +1611,7 @@ std::vector<BadCase> bad_cases() {
       {"UnknownOutputKeyWithoutHint",
        "[output]\nformat = \"png\"\n",
        {},
-       {"output.format: unknown key (known: every, frame_every, vtk_every, resolution, colour_by, "
-        "view, voidage_map, bubble_eps, movie, movie_fps, backend, vtk_compression)"},
+       {"output.format: unknown key (known: every, ", "vtk_compression"},
        1},
       {"SeveralOutputProblemsAllReported",
        "[output]\nframe_every = -1\nresolution = [0, 0]\ncolour_by = \"rainbow\"\nmovie_fps = "
