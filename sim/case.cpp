@@ -132,6 +132,7 @@ std::string_view name_of(RenderBackend backend) { return name_of(kBackendNames, 
 std::string_view name_of(VtkCompression compression) {
   return name_of(kCompressionNames, compression);
 }
+std::string_view name_of(ParticleFormat format) { return name_of(kParticleFormatNames, format); }
 
 // --- inlet_velocity ---
 

@@ -112,6 +112,7 @@ enum class ColourMode { group, speed, vertical_velocity };  // what colours the 
 enum class ViewMode { lab, column };       // lab: drawn tilted, gravity down; column: upright
 enum class RenderBackend { osmesa, egl };  // headless GL
 enum class VtkCompression { none, zlib, lz4 };
+enum class ParticleFormat { vtu, vtp };  // particle files: unstructured grid or poly data
 
 struct OutputConfig {
   double every = 0.01;     // s of simulated time between diagnostics rows and snapshots
@@ -127,6 +128,7 @@ struct OutputConfig {
   int movie_fps = 25;       // frames per second of the movie, 1..120
   RenderBackend backend = RenderBackend::osmesa;          // "osmesa" | "egl"
   VtkCompression vtk_compression = VtkCompression::zlib;  // "zlib" | "lz4" | "none"
+  ParticleFormat particle_format = ParticleFormat::vtu;   // "vtu" | "vtp"
 };
 
 // The paper's experiments on this bed (`fluidbed experiment ...`, `fluidbed reproduce`; issue 6).
@@ -153,6 +155,7 @@ std::string_view name_of(ColourMode mode);
 std::string_view name_of(ViewMode mode);
 std::string_view name_of(RenderBackend backend);
 std::string_view name_of(VtkCompression compression);
+std::string_view name_of(ParticleFormat format);
 
 // Derived numbers of the contact law and time step (docs/model.md section 2), filled by derive().
 struct Derived {

@@ -36,6 +36,8 @@ constexpr Names<RenderBackend, 2> kBackendNames = {
     {{"osmesa", RenderBackend::osmesa}, {"egl", RenderBackend::egl}}};
 constexpr Names<VtkCompression, 3> kCompressionNames = {
     {{"zlib", VtkCompression::zlib}, {"lz4", VtkCompression::lz4}, {"none", VtkCompression::none}}};
+constexpr Names<ParticleFormat, 2> kParticleFormatNames = {
+    {{"vtu", ParticleFormat::vtu}, {"vtp", ParticleFormat::vtp}}};
 
 template <class E, std::size_t N>
 std::string_view name_of(const Names<E, N>& names, E value) {

@@ -385,6 +385,8 @@ std::vector<Parameter> make_table() {
       choice("output.backend", FIELD(output.backend), kBackendNames, "headless GL"),
       choice("output.vtk_compression", FIELD(output.vtk_compression), kCompressionNames,
              "compression of the ParaView files: zlib (smallest), lz4 (about as fast as none)"),
+      choice("output.particle_format", FIELD(output.particle_format), kParticleFormatNames,
+             "particle files: vtu (unstructured grid, as LIGGGHTS and Lethe write) or vtp"),
       // [experiment]
       number_list("experiment.angles", FIELD(experiment.angles), "degrees", 1, angle,
                   "the angles the experiments sweep (--angles overrides)"),

@@ -88,6 +88,7 @@ void expect_same_inputs(const sim::Case& a, const sim::Case& b) {
   EXPECT_EQ(a.output.movie_fps, b.output.movie_fps);
   EXPECT_EQ(a.output.backend, b.output.backend);
   EXPECT_EQ(a.output.vtk_compression, b.output.vtk_compression);
+  EXPECT_EQ(a.output.particle_format, b.output.particle_format);
   EXPECT_EQ(a.experiment.angles, b.experiment.angles);
   EXPECT_EQ(a.experiment.velocity, b.experiment.velocity);
   EXPECT_EQ(a.experiment.warmup, b.experiment.warmup);
@@ -152,6 +153,7 @@ TEST(CaseLoading, EmptyTextGivesStructDefaults) {
   EXPECT_EQ(setup.output.movie_fps, 25);
   EXPECT_EQ(setup.output.backend, sim::RenderBackend::osmesa);
   EXPECT_EQ(setup.output.vtk_compression, sim::VtkCompression::zlib);
+  EXPECT_EQ(setup.output.particle_format, sim::ParticleFormat::vtu);
 }
 
 TEST(CaseLoading, DefaultCaseFileLoads) {
@@ -399,6 +401,10 @@ TEST(CaseLoading, EveryOutputChoiceParsesAndIsWrittenBack) {
             sim::VtkCompression::zlib);
   EXPECT_EQ(check("vtk_compression", "lz4", sim::VtkCompression::lz4).vtk_compression,
             sim::VtkCompression::lz4);
+  EXPECT_EQ(check("particle_format", "vtu", sim::ParticleFormat::vtu).particle_format,
+            sim::ParticleFormat::vtu);
+  EXPECT_EQ(check("particle_format", "vtp", sim::ParticleFormat::vtp).particle_format,
+            sim::ParticleFormat::vtp);
 }
 
 // --- inlet_velocity ---
@@ -1569,7 +1575,8 @@ std::vector<BadCase> bad_cases() {
        "[output]\nformat = \"png\"\n",
        {},
        {"output.format: unknown key (known: every, frame_every, vtk_every, resolution, colour_by, "
-        "view, voidage_map, bubble_eps, movie, movie_fps, backend, vtk_compression)"},
+        "view, voidage_map, bubble_eps, movie, movie_fps, backend, vtk_compression, "
+        "particle_format)"},
        1},
       {"SeveralOutputProblemsAllReported",
        "[output]\nframe_every = -1\nresolution = [0, 0]\ncolour_by = \"rainbow\"\nmovie_fps = "
