@@ -45,9 +45,12 @@ std::shared_ptr<const Snapshot> take_snapshot(const State& s) {
   const std::size_t n = p.size();
   snap->time = s.time;
   snap->step = s.step;
+  snap->dt = s.dt;
   snap->angle_deg = s.controls.angle_deg;
   snap->inlet_velocity = s.controls.inlet_velocity;
   snap->box = s.box;
+  snap->gravity = gravity_vector(s.controls.angle_deg, s.g0);
+  if (s.gas_on) snap->time_since_gas_on = static_cast<double>(s.step - s.gas_step0) * s.dt;
   for (auto* a : {&snap->x, &snap->y, &snap->z, &snap->vx, &snap->vy, &snap->vz, &snap->wx,
                   &snap->wy, &snap->wz, &snap->fx, &snap->fy, &snap->fz, &snap->radius})
     a->resize(n);

@@ -11,8 +11,8 @@
 
 namespace sim {
 
-// The gas on its 2-D grid (model.md section 3), cell-centred, row-major with j across W (Y) and
-// k up H (Z): index k * ny + j. Empty (ny = nz = 0) when the gas is off.
+// The gas on its 2-D grid (docs/model.md section 3), cell-centred, row-major with j across W (Y)
+// and k up H (Z): index k * ny + j. Empty (ny = nz = 0) when the gas is off.
 struct GasField {
   int ny = 0, nz = 0;                  // cells across W and along H
   double dy = 0, dz = 0;               // cell size, m
@@ -25,11 +25,14 @@ struct GasField {
 };
 
 struct Snapshot {
-  double time = 0;            // s
+  double time = 0;            // s (the State's sum of dt; files record step * dt, without drift)
   std::int64_t step = 0;      // -
+  double dt = 0;              // s, the DEM step (0: unknown, e.g. a snapshot made by hand)
   double angle_deg = 0;       // inclination when taken
   double inlet_velocity = 0;  // m/s
   Box box;
+  Vec3 gravity;                     // m/s^2, column frame (docs/model.md section 1)
+  double time_since_gas_on = -1;    // s, (step - gas-on step) * dt; -1 while the gas is off
   std::vector<double> x, y, z;      // m
   std::vector<double> vx, vy, vz;   // m/s
   std::vector<double> wx, wy, wz;   // rad/s
