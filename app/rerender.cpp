@@ -55,7 +55,7 @@ int rerender(const RerenderOptions& options) {
   ProgressLine line("render", entries.back().time - entries.front().time, options.progress);
   const auto t0 = Clock::now();
   for (std::size_t k = 0; k < entries.size(); ++k) {
-    auto snapshot = render::read_particles_vtp(vtk / entries[k].file);
+    auto snapshot = render::read_particles_snapshot(vtk / entries[k].file);  // .vtu or .vtp
     if (const auto g = gas_files.find(entries[k].time); g != gas_files.end())
       snapshot->gas = render::read_gas_vti(vtk / g->second);
     render::write_png(scene.render(*snapshot), frames / frame_name(k));

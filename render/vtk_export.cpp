@@ -1,9 +1,10 @@
-// ParaView export: Snapshot -> .vtp / .vti through VTK's XML writers, the readers back, and the
-// hand-written .pvd collections.
+// ParaView export: Snapshot -> .vtu / .vtp / .vti through VTK's XML writers, the column geometry
+// and the ParaView script, the readers back, and the hand-written .pvd collections.
 //
 // --- Helpers: errors, atomic rename, writer settings ---
-// --- Particles (.vtp) ---
+// --- Particles (.vtu, .vtp) ---
 // --- Gas (.vti) ---
+// --- Column (.vtp) and the ParaView script ---
 // --- Reading back ---
 // --- .pvd series ---
 // --- VtkExporter ---
@@ -12,6 +13,7 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkCellType.h>
 #include <vtkCommand.h>
 #include <vtkDoubleArray.h>
 #include <vtkErrorCode.h>
@@ -20,17 +22,21 @@
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPointSet.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkTypeInt32Array.h>
 #include <vtkTypeInt64Array.h>
+#include <vtkUnstructuredGrid.h>
 #include <vtkXMLDataElement.h>
 #include <vtkXMLDataParser.h>
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLImageDataWriter.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
+#include <vtkXMLUnstructuredGridReader.h>
+#include <vtkXMLUnstructuredGridWriter.h>
 
 #include <algorithm>
 #include <bit>
@@ -98,6 +104,22 @@ void commit(const fs::path& tmp, const fs::path& path, const Hook& hook) {
   }
 }
 
+// text as the whole of path, through a temporary and commit().
+void write_text(const fs::path& path, const std::string& text, const Hook& hook) {
+  const fs::path tmp = temporary_for(path);
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    out.close();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw std::runtime_error("cannot write " + path.string() + " (disk full or not writable?)");
+    }
+  }
+  commit(tmp, path, hook);
+}
+
 void configure(vtkXMLWriter* w, const ExportOptions& o) {
   w->SetDataModeToAppended();
   w->EncodeAppendedDataOff();  // raw binary after <AppendedData>, no base64
@@ -138,28 +160,37 @@ void run_writer(vtkXMLWriter* w, const fs::path& path, const Hook& hook) {
   throw std::invalid_argument("cannot write " + path.string() + ": " + what);
 }
 
-vtkSmartPointer<vtkDoubleArray> scalar_array(const char* name, const std::vector<double>& v) {
+constexpr std::size_t kAll = static_cast<std::size_t>(-1);
+
+// Entries [first, last) of v (all of it by default).
+vtkSmartPointer<vtkDoubleArray> scalar_array(const char* name, const std::vector<double>& v,
+                                             std::size_t first = 0, std::size_t last = kAll) {
+  last = std::min(last, v.size());
   auto a = vtkSmartPointer<vtkDoubleArray>::New();
   a->SetName(name);
   a->SetNumberOfComponents(1);
-  a->SetNumberOfTuples(static_cast<vtkIdType>(v.size()));
-  std::copy(v.begin(), v.end(), a->GetPointer(0));
+  a->SetNumberOfTuples(static_cast<vtkIdType>(last - first));
+  std::copy(v.begin() + static_cast<std::ptrdiff_t>(first),
+            v.begin() + static_cast<std::ptrdiff_t>(last), a->GetPointer(0));
   return a;
 }
 
-// Three per-particle (or per-cell) vectors interleaved as one 3-component array.
+// Three per-particle (or per-cell) vectors interleaved as one 3-component array, entries
+// [first, last) (all by default).
 vtkSmartPointer<vtkDoubleArray> vector_array(const char* name, const std::vector<double>& a,
                                              const std::vector<double>& b,
-                                             const std::vector<double>& c) {
+                                             const std::vector<double>& c, std::size_t first = 0,
+                                             std::size_t last = kAll) {
+  last = std::min(last, a.size());
   auto v = vtkSmartPointer<vtkDoubleArray>::New();
   v->SetName(name);
   v->SetNumberOfComponents(3);
-  v->SetNumberOfTuples(static_cast<vtkIdType>(a.size()));
+  v->SetNumberOfTuples(static_cast<vtkIdType>(last - first));
   double* p = v->GetPointer(0);
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    p[3 * i] = a[i];
-    p[3 * i + 1] = b[i];
-    p[3 * i + 2] = c[i];
+  for (std::size_t i = first; i < last; ++i, p += 3) {
+    p[0] = a[i];
+    p[1] = b[i];
+    p[2] = c[i];
   }
   return v;
 }
@@ -170,7 +201,7 @@ vtkSmartPointer<vtkDoubleArray> single_value(const char* name, double x) {
 
 void add_field_data(vtkDataObject* d, const sim::Snapshot& s) {
   vtkFieldData* f = d->GetFieldData();
-  f->AddArray(single_value("time", s.time));
+  f->AddArray(single_value("time", written_time(s)));
   vtkNew<vtkTypeInt64Array> step;
   step->SetName("step");
   step->SetNumberOfValues(1);
@@ -183,9 +214,15 @@ void add_field_data(vtkDataObject* d, const sim::Snapshot& s) {
   box->SetNumberOfComponents(3);
   box->InsertNextTuple3(s.box.lx, s.box.ly, s.box.lz);
   f->AddArray(box);
+  vtkNew<vtkDoubleArray> gravity;
+  gravity->SetName("gravity");
+  gravity->SetNumberOfComponents(3);
+  gravity->InsertNextTuple3(s.gravity.x, s.gravity.y, s.gravity.z);
+  f->AddArray(gravity);
+  f->AddArray(single_value("time_since_gas_on", s.time_since_gas_on));
 }
 
-// --- Particles (.vtp) ---
+// --- Particles (.vtu, .vtp) ---
 
 void check_particles(const sim::Snapshot& s, const fs::path& path) {
   const std::size_t n = s.size();
@@ -196,47 +233,77 @@ void check_particles(const sim::Snapshot& s, const fs::path& path) {
   if (s.group.size() != n) bad_snapshot(path, "particle arrays of different lengths");
 }
 
-void write_vtp(const sim::Snapshot& s, const fs::path& path, const ExportOptions& o,
-               const Hook& hook) {
-  check_particles(s, path);
-  const auto n = static_cast<vtkIdType>(s.size());
-  vtkNew<vtkPolyData> poly;
-
+// Particles [first, last) of s onto d: points, point arrays and field data. Returns their vertex
+// cells (offsets 0..n, connectivity 0..n-1) for the caller's kind of data set.
+vtkSmartPointer<vtkCellArray> fill_particles(vtkPointSet* d, const sim::Snapshot& s,
+                                             std::size_t first, std::size_t last) {
+  const auto n = static_cast<vtkIdType>(last - first);
   vtkNew<vtkPoints> points;
-  points->SetData(vector_array("Points", s.x, s.y, s.z));
-  poly->SetPoints(points);
+  points->SetData(vector_array("Points", s.x, s.y, s.z, first, last));
+  d->SetPoints(points);
 
-  // One vertex per particle: offsets 0..n, connectivity 0..n-1.
   vtkNew<vtkTypeInt64Array> offsets, connectivity;
   offsets->SetNumberOfValues(n + 1);
   connectivity->SetNumberOfValues(n);
   std::iota(offsets->GetPointer(0), offsets->GetPointer(0) + n + 1, vtkTypeInt64{0});
   std::iota(connectivity->GetPointer(0), connectivity->GetPointer(0) + n, vtkTypeInt64{0});
-  vtkNew<vtkCellArray> verts;
+  auto verts = vtkSmartPointer<vtkCellArray>::New();
   verts->SetData(offsets, connectivity);
-  poly->SetVerts(verts);
 
-  vtkPointData* pd = poly->GetPointData();
+  vtkPointData* pd = d->GetPointData();
   vtkNew<vtkTypeInt64Array> id;
   id->SetName("id");
   id->SetNumberOfValues(n);
-  std::iota(id->GetPointer(0), id->GetPointer(0) + n, vtkTypeInt64{0});
+  std::iota(id->GetPointer(0), id->GetPointer(0) + n, static_cast<vtkTypeInt64>(first));
   pd->AddArray(id);
   vtkNew<vtkTypeInt32Array> group;
   group->SetName("group");
   group->SetNumberOfValues(n);
-  std::copy(s.group.begin(), s.group.end(), group->GetPointer(0));
+  std::copy(s.group.begin() + static_cast<std::ptrdiff_t>(first),
+            s.group.begin() + static_cast<std::ptrdiff_t>(last), group->GetPointer(0));
   pd->AddArray(group);
-  pd->AddArray(scalar_array("radius", s.radius));
-  pd->AddArray(vector_array("velocity", s.vx, s.vy, s.vz));
-  pd->AddArray(vector_array("angular_velocity", s.wx, s.wy, s.wz));
-  pd->AddArray(vector_array("force", s.fx, s.fy, s.fz));
-  add_field_data(poly, s);
+  pd->AddArray(scalar_array("radius", s.radius, first, last));
+  pd->AddArray(vector_array("velocity", s.vx, s.vy, s.vz, first, last));
+  pd->AddArray(vector_array("angular_velocity", s.wx, s.wy, s.wz, first, last));
+  pd->AddArray(vector_array("force", s.fx, s.fy, s.fz, first, last));
+  add_field_data(d, s);
+  return verts;
+}
+
+void write_vtu(const sim::Snapshot& s, std::size_t first, std::size_t last, const fs::path& path,
+               const ExportOptions& o, const Hook& hook) {
+  check_particles(s, path);
+  if (first > last || last > s.size())
+    bad_snapshot(path, "piece [" + std::to_string(first) + ", " + std::to_string(last) +
+                           ") is not within the " + std::to_string(s.size()) + " particles");
+  vtkNew<vtkUnstructuredGrid> grid;
+  const vtkSmartPointer<vtkCellArray> verts = fill_particles(grid, s, first, last);
+  grid->SetCells(VTK_VERTEX, verts);
+
+  vtkNew<vtkXMLUnstructuredGridWriter> w;
+  configure(w, o);
+  w->SetInputData(grid);
+  run_writer(w, path, hook);
+}
+
+void write_vtp(const sim::Snapshot& s, const fs::path& path, const ExportOptions& o,
+               const Hook& hook) {
+  check_particles(s, path);
+  vtkNew<vtkPolyData> poly;
+  poly->SetVerts(fill_particles(poly, s, 0, s.size()));
 
   vtkNew<vtkXMLPolyDataWriter> w;
   configure(w, o);
   w->SetInputData(poly);
   run_writer(w, path, hook);
+}
+
+void write_particle_file(const sim::Snapshot& s, const fs::path& path, const ExportOptions& o,
+                         const Hook& hook) {
+  if (o.particles == sim::ParticleFormat::vtu)
+    write_vtu(s, 0, s.size(), path, o, hook);
+  else
+    write_vtp(s, path, o, hook);
 }
 
 // --- Gas (.vti) ---
@@ -269,6 +336,125 @@ void write_vti(const sim::Snapshot& s, const fs::path& path, const ExportOptions
   w->SetInputData(image);
   run_writer(w, path, hook);
 }
+
+// --- Column (.vtp) and the ParaView script ---
+
+void write_column(const sim::Box& box, const fs::path& path, const ExportOptions& o,
+                  const Hook& hook) {
+  for (const double l : {box.lx, box.ly, box.lz})
+    if (!(std::isfinite(l) && l > 0)) bad_snapshot(path, "the box has no volume");
+  // Corner c is (bit 0: x, bit 1: y, bit 2: z) of the box.
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (int c = 0; c < 8; ++c)
+    points->InsertNextPoint((c & 1) * box.lx, ((c >> 1) & 1) * box.ly, ((c >> 2) & 1) * box.lz);
+  vtkNew<vtkCellArray> lines;
+  for (vtkIdType c = 0; c < 8; ++c)
+    for (const vtkIdType bit : {1, 2, 4})
+      if ((c & bit) == 0) lines->InsertNextCell({c, c | bit});
+  vtkNew<vtkCellArray> polys;
+  polys->InsertNextCell({0, 1, 3, 2});  // Z = 0, counter-clockwise seen from above: normal +Z
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(points);
+  poly->SetLines(lines);
+  poly->SetPolys(polys);
+
+  // VTK numbers the cells verts, lines, polys: the 12 edges, then the distributor.
+  vtkNew<vtkTypeInt32Array> part;
+  part->SetName("part");
+  part->SetNumberOfValues(13);
+  std::fill(part->GetPointer(0), part->GetPointer(0) + 12, 0);
+  part->SetValue(12, 1);
+  poly->GetCellData()->AddArray(part);
+  vtkNew<vtkDoubleArray> extent;
+  extent->SetName("box");
+  extent->SetNumberOfComponents(3);
+  extent->InsertNextTuple3(box.lx, box.ly, box.lz);
+  poly->GetFieldData()->AddArray(extent);
+
+  vtkNew<vtkXMLPolyDataWriter> w;
+  configure(w, o);
+  w->SetInputData(poly);
+  run_writer(w, path, hook);
+}
+
+// pvpython and ParaView's Python shell; paraview.simple only. Display properties that ParaView
+// versions spell differently are set through set_if_known (ParaView 5.11: ShaderPreset,
+// ScaleByArray, SetScaleArray, UseScaleFunction, GaussianRadius of the Point Gaussian display).
+constexpr const char* kParaViewScript =
+    R"PY(# FluidBed: opens the ParaView files of this folder with a useful look (written by FluidBed).
+#
+#   pvpython open_in_paraview.py          a window of its own, open until you close it
+#   paraview --script=open_in_paraview.py
+#   ParaView: View > Python Shell > Run Script, and pick this file
+#
+# particles.pvd  one sphere per particle, of its `radius` (Point Gaussian), coloured by `group`
+# gas.pvd        (once the gas is on) the void fraction `eps` on the gas cells, half transparent
+# column.vtp     the box as lines and the distributor (Z = 0) filled, coloured by `part`
+#
+# Column frame, metres: X depth, Y width, Z up the column. The field data `gravity` (m/s^2) says
+# where gravity points at the column's inclination; `time_since_gas_on` is -1 before the gas.
+import os
+import sys
+
+from paraview.simple import *  # noqa: F401,F403  ParaView's documented scripting module
+
+try:
+    HERE = os.path.dirname(os.path.abspath(__file__))
+except NameError:  # pasted into a shell: run it from this folder
+    HERE = os.getcwd()
+
+
+def set_if_known(proxy, name, value):
+    """Sets a property that another ParaView version may lack or spell otherwise."""
+    try:
+        setattr(proxy, name, value)
+    except (AttributeError, ValueError):
+        pass
+
+
+view = GetActiveViewOrCreate("RenderView")
+
+particles = OpenDataFile(os.path.join(HERE, "particles.pvd"))
+RenameSource("particles", particles)
+particles_display = Show(particles, view)
+particles_display.SetRepresentationType("Point Gaussian")
+set_if_known(particles_display, "ShaderPreset", "Sphere")
+set_if_known(particles_display, "ScaleByArray", 1)
+set_if_known(particles_display, "SetScaleArray", ["POINTS", "radius"])
+set_if_known(particles_display, "UseScaleFunction", 0)  # the radius as it is, in metres
+set_if_known(particles_display, "GaussianRadius", 1.0)
+ColorBy(particles_display, ("POINTS", "group"))
+
+gas_pvd = os.path.join(HERE, "gas.pvd")
+if os.path.exists(gas_pvd):
+    gas = OpenDataFile(gas_pvd)
+    RenameSource("gas", gas)
+    gas_display = Show(gas, view)
+    gas_display.SetRepresentationType("Surface")
+    ColorBy(gas_display, ("CELLS", "eps"))
+    gas_display.Opacity = 0.4
+
+column = OpenDataFile(os.path.join(HERE, "column.vtp"))
+RenameSource("column", column)
+column_display = Show(column, view)
+column_display.SetRepresentationType("Surface")
+ColorBy(column_display, ("CELLS", "part"))
+set_if_known(column_display, "LineWidth", 2.0)
+
+GetAnimationScene().UpdateAnimationUsingDataTimeSteps()
+SetActiveSource(particles)
+view.ResetCamera()
+Render(view)
+
+# pvpython ends with the script: keep its window until it is closed. ParaView's own shell has
+# a window already (and no command-line arguments).
+if __name__ == "__main__" and sys.argv and sys.argv[0].endswith("open_in_paraview.py"):
+    try:
+        Interact(view)
+    except Exception:  # no interactive window (e.g. pvpython --force-offscreen-rendering)
+        pass
+)PY";
 
 // --- Reading back ---
 
@@ -316,6 +502,29 @@ void run_reader(vtkXMLReader* r, const fs::path& path, const char* what) {
     bad_file(path, vtkErrorCode::GetStringFromErrorCode(r->GetErrorCode()));
 }
 
+// A particle file: an UnstructuredGrid (.vtu) or a PolyData (.vtp), told by its content.
+vtkSmartPointer<vtkPointSet> read_point_set(const fs::path& path) {
+  require_file(path);
+  vtkSmartPointer<vtkXMLReader> r;
+  const char* kind = nullptr;
+  if (vtkNew<vtkXMLUnstructuredGridReader> u; u->CanReadFile(path.c_str())) {
+    r = u.Get();
+    kind = "UnstructuredGrid";
+  } else if (vtkNew<vtkXMLPolyDataReader> p; p->CanReadFile(path.c_str())) {
+    r = p.Get();
+    kind = "PolyData";
+  } else {
+    bad_file(path,
+             "not a VTK XML UnstructuredGrid (.vtu) or PolyData (.vtp) file (or its header is "
+             "damaged)");
+  }
+  run_reader(r, path, kind);
+  vtkSmartPointer<vtkPointSet> d = vtkPointSet::SafeDownCast(r->GetOutputAsDataSet());
+  if (!d) bad_file(path, std::string("no ") + kind + " in the file");
+  if (d->GetNumberOfPoints() > 0 && !d->GetPoints()) bad_file(path, "no points");
+  return d;
+}
+
 vtkDataArray* require_array(vtkFieldData* fd, const char* name, int components, vtkIdType tuples,
                             const fs::path& path) {
   vtkDataArray* a = fd ? fd->GetArray(name) : nullptr;
@@ -343,6 +552,43 @@ void gather(vtkDataArray* a, int c, const std::vector<vtkIdType>& order, std::ve
   }
 }
 
+std::vector<std::int64_t> int64_values(vtkDataArray* a) {
+  const vtkIdType n = a->GetNumberOfTuples();
+  std::vector<std::int64_t> out(static_cast<std::size_t>(n));
+  if (auto* i64 = vtkTypeInt64Array::SafeDownCast(a))
+    std::copy(i64->GetPointer(0), i64->GetPointer(0) + n, out.begin());
+  else
+    for (vtkIdType i = 0; i < n; ++i)
+      out[static_cast<std::size_t>(i)] =
+          static_cast<std::int64_t>(std::llround(a->GetComponent(i, 0)));
+  return out;
+}
+
+// The point arrays every FluidBed particle file has (force too, but an initial state needs none).
+// A file with none of FluidBed's own (id, group) is someone else's: say so, with what it holds.
+void require_particle_arrays(vtkPointData* pd, const fs::path& path) {
+  static constexpr const char* kNeeded[] = {"id", "group", "radius", "velocity",
+                                            "angular_velocity"};
+  const auto has = [pd](const char* name) { return pd && pd->GetAbstractArray(name) != nullptr; };
+  if (!has("id") && !has("group")) {
+    std::string found;
+    for (int i = 0; pd && i < pd->GetNumberOfArrays(); ++i) {
+      const char* name = pd->GetAbstractArray(i)->GetName();
+      found += (found.empty() ? "" : ", ") + std::string(name ? name : "(unnamed)");
+    }
+    bad_file(path,
+             "not a FluidBed particle file: no point arrays 'id' and 'group' (its point "
+             "arrays: " +
+                 (found.empty() ? std::string("none") : found) +
+                 "; FluidBed writes id, group, radius, velocity, angular_velocity, force)");
+  }
+  for (const char* name : kNeeded)
+    if (!has(name))
+      bad_file(path, std::string("no point array '") + name +
+                         "' (a FluidBed particle file has id, group, radius, velocity, "
+                         "angular_velocity, force)");
+}
+
 double field_value(vtkFieldData* fd, const char* name, int c, const fs::path& path,
                    int components = 1) {
   return require_array(fd, name, components, 1, path)->GetComponent(0, c);
@@ -360,6 +606,14 @@ void read_field_data(vtkFieldData* fd, sim::Snapshot& s, const fs::path& path) {
   s.box.lx = field_value(fd, "box", 0, path, 3);
   s.box.ly = field_value(fd, "box", 1, path, 3);
   s.box.lz = field_value(fd, "box", 2, path, 3);
+  // Since the .vtu (older .vtp files lack them).
+  if (fd && fd->GetArray("gravity")) {
+    s.gravity.x = field_value(fd, "gravity", 0, path, 3);
+    s.gravity.y = field_value(fd, "gravity", 1, path, 3);
+    s.gravity.z = field_value(fd, "gravity", 2, path, 3);
+  }
+  if (fd && fd->GetArray("time_since_gas_on"))
+    s.time_since_gas_on = field_value(fd, "time_since_gas_on", 0, path);
 }
 
 std::string xml_type_name(vtkAbstractArray* a) {
@@ -435,19 +689,7 @@ void write_pvd(const fs::path& pvd, const std::vector<PvdEntry>& entries, const 
     text += "    <DataSet timestep=\"" + format_time(e.time) + "\" group=\"\" part=\"0\" file=\"" +
             xml_escape(e.file) + "\"/>\n";
   text += "  </Collection>\n</VTKFile>\n";
-
-  const fs::path tmp = temporary_for(pvd);
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.close();
-    if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw std::runtime_error("cannot write " + pvd.string() + " (disk full or not writable?)");
-    }
-  }
-  commit(tmp, pvd, hook);
+  write_text(pvd, text, hook);
 }
 
 void check_entry(double time, const std::string& file, const fs::path& pvd) {
@@ -467,9 +709,43 @@ std::string index_name(const char* stem, std::size_t index, const char* ext) {
 
 // --- Public API ---
 
+const char* particle_extension(sim::ParticleFormat format) {
+  return format == sim::ParticleFormat::vtu ? ".vtu" : ".vtp";
+}
+
+double written_time(const sim::Snapshot& s) {
+  return s.dt > 0 ? static_cast<double>(s.step) * s.dt : s.time;
+}
+
+void write_particles_vtu(const sim::Snapshot& s, const std::filesystem::path& path,
+                         const ExportOptions& o) {
+  write_vtu(s, 0, s.size(), path, o, nullptr);
+}
+
+void write_particles_vtu_piece(const sim::Snapshot& s, std::size_t first, std::size_t last,
+                               const std::filesystem::path& path, const ExportOptions& o) {
+  write_vtu(s, first, last, path, o, nullptr);
+}
+
 void write_particles_vtp(const sim::Snapshot& s, const std::filesystem::path& path,
                          const ExportOptions& o) {
   write_vtp(s, path, o, nullptr);
+}
+
+void write_particles(const sim::Snapshot& s, const std::filesystem::path& path,
+                     const ExportOptions& o) {
+  write_particle_file(s, path, o, nullptr);
+}
+
+void write_column_vtp(const sim::Box& box, const std::filesystem::path& path,
+                      const ExportOptions& o) {
+  write_column(box, path, o, nullptr);
+}
+
+std::string paraview_script() { return kParaViewScript; }
+
+void write_paraview_script(const std::filesystem::path& path) {
+  write_text(path, kParaViewScript, nullptr);
 }
 
 void write_gas_vti(const sim::Snapshot& s, const std::filesystem::path& path,
@@ -477,22 +753,14 @@ void write_gas_vti(const sim::Snapshot& s, const std::filesystem::path& path,
   write_vti(s, path, o, nullptr);
 }
 
-std::shared_ptr<sim::Snapshot> read_particles_vtp(const std::filesystem::path& path) {
-  vtkNew<vtkXMLPolyDataReader> r;
-  run_reader(r, path, "PolyData");
-  vtkPolyData* poly = r->GetOutput();
-  if (!poly) bad_file(path, "no PolyData in the file");
-  const vtkIdType n = poly->GetNumberOfPoints();
-  vtkPointData* pd = poly->GetPointData();
+std::shared_ptr<sim::Snapshot> read_particles_snapshot(const std::filesystem::path& path) {
+  const vtkSmartPointer<vtkPointSet> d = read_point_set(path);
+  const vtkIdType n = d->GetNumberOfPoints();
+  vtkPointData* pd = d->GetPointData();
+  require_particle_arrays(pd, path);
 
   // Sort by id (the files written here are in id order already).
-  vtkDataArray* id = require_array(pd, "id", 1, n, path);
-  std::vector<std::int64_t> ids(static_cast<std::size_t>(n));
-  if (auto* i64 = vtkTypeInt64Array::SafeDownCast(id))
-    std::copy(i64->GetPointer(0), i64->GetPointer(0) + n, ids.begin());
-  else
-    for (vtkIdType i = 0; i < n; ++i)
-      ids[static_cast<std::size_t>(i)] = static_cast<std::int64_t>(id->GetComponent(i, 0));
+  const std::vector<std::int64_t> ids = int64_values(require_array(pd, "id", 1, n, path));
   std::vector<vtkIdType> order(static_cast<std::size_t>(n));
   std::iota(order.begin(), order.end(), vtkIdType{0});
   std::stable_sort(order.begin(), order.end(), [&](vtkIdType a, vtkIdType b) {
@@ -501,8 +769,7 @@ std::shared_ptr<sim::Snapshot> read_particles_vtp(const std::filesystem::path& p
 
   auto s = std::make_shared<sim::Snapshot>();
   if (n > 0) {
-    if (!poly->GetPoints()) bad_file(path, "no points");
-    vtkDataArray* xyz = poly->GetPoints()->GetData();
+    vtkDataArray* xyz = d->GetPoints()->GetData();
     gather(xyz, 0, order, s->x);
     gather(xyz, 1, order, s->y);
     gather(xyz, 2, order, s->z);
@@ -522,8 +789,43 @@ std::shared_ptr<sim::Snapshot> read_particles_vtp(const std::filesystem::path& p
   s->group.resize(static_cast<std::size_t>(n));
   for (std::size_t i = 0; i < order.size(); ++i)
     s->group[i] = static_cast<std::int32_t>(group->GetComponent(order[i], 0));
-  read_field_data(poly->GetFieldData(), *s, path);
+  read_field_data(d->GetFieldData(), *s, path);
   return s;
+}
+
+sim::ParticleTable read_particles_vtk(const std::filesystem::path& path) {
+  const vtkSmartPointer<vtkPointSet> d = read_point_set(path);
+  const vtkIdType n = d->GetNumberOfPoints();
+  vtkPointData* pd = d->GetPointData();
+  require_particle_arrays(pd, path);
+
+  sim::ParticleTable t;
+  t.source = path.string();
+  std::vector<vtkIdType> order(static_cast<std::size_t>(n));  // the file's order
+  std::iota(order.begin(), order.end(), vtkIdType{0});
+  t.id = int64_values(require_array(pd, "id", 1, n, path));
+  vtkDataArray* group = require_array(pd, "group", 1, n, path);
+  t.group.resize(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    t.group[i] = static_cast<std::int32_t>(group->GetComponent(order[i], 0));
+  if (n > 0) {
+    vtkDataArray* xyz = d->GetPoints()->GetData();
+    gather(xyz, 0, order, t.x);
+    gather(xyz, 1, order, t.y);
+    gather(xyz, 2, order, t.z);
+  }
+  vtkDataArray* v = require_array(pd, "velocity", 3, n, path);
+  gather(v, 0, order, t.vx);
+  gather(v, 1, order, t.vy);
+  gather(v, 2, order, t.vz);
+  vtkDataArray* w = require_array(pd, "angular_velocity", 3, n, path);
+  gather(w, 0, order, t.wx);
+  gather(w, 1, order, t.wy);
+  gather(w, 2, order, t.wz);
+  gather(require_array(pd, "radius", 1, n, path), 0, order, t.radius);
+  t.row.resize(order.size());
+  std::iota(t.row.begin(), t.row.end(), std::size_t{0});
+  return t;
 }
 
 sim::GasField read_gas_vti(const std::filesystem::path& path) {
@@ -562,14 +864,17 @@ VtkFileInfo inspect_vtk_file(const std::filesystem::path& path) {
   require_file(path);
   VtkFileInfo info;
   vtkSmartPointer<vtkXMLReader> r;
-  if (vtkNew<vtkXMLPolyDataReader> p; p->CanReadFile(path.c_str())) {
+  if (vtkNew<vtkXMLUnstructuredGridReader> u; u->CanReadFile(path.c_str())) {
+    r = u.Get();
+    info.data_type = "UnstructuredGrid";
+  } else if (vtkNew<vtkXMLPolyDataReader> p; p->CanReadFile(path.c_str())) {
     r = p.Get();
     info.data_type = "PolyData";
   } else if (vtkNew<vtkXMLImageDataReader> i; i->CanReadFile(path.c_str())) {
     r = i.Get();
     info.data_type = "ImageData";
   } else {
-    bad_file(path, "not a VTK XML PolyData or ImageData file");
+    bad_file(path, "not a VTK XML UnstructuredGrid, PolyData or ImageData file");
   }
   run_reader(r, path, info.data_type.c_str());
   vtkDataSet* d = r->GetOutputAsDataSet();
@@ -577,6 +882,9 @@ VtkFileInfo inspect_vtk_file(const std::filesystem::path& path) {
   info.points = d->GetNumberOfPoints();
   info.cells = d->GetNumberOfCells();
   if (auto* poly = vtkPolyData::SafeDownCast(d)) info.vertex_cells = poly->GetNumberOfVerts();
+  if (auto* grid = vtkUnstructuredGrid::SafeDownCast(d))
+    for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+      info.vertex_cells += grid->GetCellType(c) == VTK_VERTEX ? 1 : 0;
   if (auto* image = vtkImageData::SafeDownCast(d)) {
     image->GetDimensions(info.dimensions);
     image->GetSpacing(info.spacing);
@@ -646,21 +954,28 @@ VtkExporter::VtkExporter(std::filesystem::path dir, ExportOptions o)
 }
 
 void VtkExporter::write(const sim::Snapshot& s) {
-  const std::string particles_file = index_name("particles", count_, ".vtp");
+  const std::string particles_file =
+      index_name("particles", count_, particle_extension(options_.particles));
   const std::string gas_file = index_name("gas", count_, ".vti");
   const bool has_gas = !s.gas.empty();
-  check_entry(s.time, particles_file, dir_ / "particles.pvd");
+  const double time = written_time(s);
+  check_entry(time, particles_file, dir_ / "particles.pvd");
 
-  write_vtp(s, dir_ / particles_file, options_, before_rename);
+  if (!column_written_) {  // the box is the run's: once
+    write_column(s.box, dir_ / "column.vtp", options_, before_rename);
+    write_text(dir_ / "open_in_paraview.py", kParaViewScript, before_rename);
+    column_written_ = true;
+  }
+  write_particle_file(s, dir_ / particles_file, options_, before_rename);
   if (has_gas) write_vti(s, dir_ / gas_file, options_, before_rename);
 
   // The series in memory change only once both .pvd files are on disk; after a failure the next
   // write() rewrites them whole, so a .pvd that got ahead is put right.
   std::vector<PvdEntry> particles = particle_entries_, gas = gas_entries_;
-  particles.push_back({s.time, particles_file});
+  particles.push_back({time, particles_file});
   write_pvd(dir_ / "particles.pvd", particles, before_rename);
   if (has_gas) {
-    gas.push_back({s.time, gas_file});
+    gas.push_back({time, gas_file});
     write_pvd(dir_ / "gas.pvd", gas, before_rename);
   }
   particle_entries_ = std::move(particles);

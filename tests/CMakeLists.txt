@@ -25,7 +25,10 @@ add_executable(test_render render/test_palette.cpp
   render/test_scene.cpp
   render/test_export.cpp
 )
-target_link_libraries(test_render PRIVATE render GTest::gtest_main fluidbed_warnings)
+# test_export also reads the files back with VTK's own XML readers, as ParaView does.
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+target_link_libraries(test_render PRIVATE render VTK::CommonCore VTK::CommonDataModel VTK::IOXML
+                      GTest::gtest_main fluidbed_warnings)
 target_compile_definitions(test_render PRIVATE FLUIDBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The GLEW interposers in render/headless_context.cpp must be exported from the executable.
 set_target_properties(test_render PROPERTIES ENABLE_EXPORTS ON)
@@ -83,6 +86,14 @@ if(TARGET fluidbed)
   add_test(NAME cli.render_from_vtk_outputs
            COMMAND ${CMAKE_COMMAND} -DOUT=${render_out} -DFRAMES=5 -DRERENDER=ON
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_render_outputs.cmake)
+  # The ParaView script the run wrote beside its series is valid Python.
+  find_program(PYTHON3 python3)
+  if(PYTHON3)
+    add_test(NAME cli.paraview_script_parses
+             COMMAND ${PYTHON3} -c "import ast,sys; ast.parse(open(sys.argv[1]).read())"
+                     ${render_out}/vtk/open_in_paraview.py)
+    set_tests_properties(cli.paraview_script_parses PROPERTIES FIXTURES_REQUIRED tiny_frames)
+  endif()
   add_test(NAME cli.render_without_vtk_names_the_key
            COMMAND fluidbed render ${CMAKE_CURRENT_SOURCE_DIR}/cases --no-progress)
   set_tests_properties(cli.render_without_vtk_names_the_key PROPERTIES

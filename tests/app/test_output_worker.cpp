@@ -1,10 +1,12 @@
 // The output worker: every snapshot pushed is written, in order; a full queue holds the producer
 // back; a failure on the worker reaches the producer with the path named. The movie of its frames,
-// in a folder whose name a shell would misread, and a failing ffmpeg reported.
+// in a folder whose name a shell would misread, and a failing ffmpeg reported. `fluidbed render`
+// from a .vtu series and from an old .vtp one.
 #include "render/vtk_export.h"
 
 #include "app/output_worker.h"
 #include "app/process.h"
+#include "app/rerender.h"
 
 #include <gtest/gtest.h>
 
@@ -68,12 +70,32 @@ TEST_F(OutputWorkerTest, EverySnapshotIsWrittenInOrder) {
   ASSERT_EQ(entries.size(), static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) {
     EXPECT_EQ(entries[static_cast<std::size_t>(k)].time, 0.01 * k);
-    const auto back = render::read_particles_vtp(dir_ / "vtk" / entries[k].file);
+    const auto back = render::read_particles_snapshot(dir_ / "vtk" / entries[k].file);
     EXPECT_EQ(back->time, 0.01 * k);
   }
   for (int f = 0; f < 4; ++f)
     EXPECT_TRUE(fs::exists(dir_ / "frames" / app::frame_name(static_cast<std::size_t>(f))));
   EXPECT_FALSE(fs::exists(dir_ / "frames" / app::frame_name(4)));
+}
+
+TEST_F(OutputWorkerTest, RerenderReadsVtuSeriesAndOldVtpSeries) {
+  for (const sim::ParticleFormat format : {sim::ParticleFormat::vtu, sim::ParticleFormat::vtp}) {
+    const fs::path run = dir_ / std::string(sim::name_of(format));
+    SCOPED_TRACE(run.string());
+    render::VtkExporter exporter(run / "vtk", {render::Compression::none, format});
+    for (int k = 0; k < 3; ++k) exporter.write(*snapshot_at(0.01 * k));
+    ASSERT_EQ(render::PvdSeries::read(run / "vtk" / "particles.pvd")[2].file,
+              std::string("particles_000002") + render::particle_extension(format));
+    app::RerenderOptions options;
+    options.run_dir = run;
+    options.view.width = 96;
+    options.view.height = 64;
+    options.movie = false;
+    options.progress = false;
+    ASSERT_EQ(app::rerender(options), 0);
+    for (std::size_t f = 0; f < 3; ++f)
+      EXPECT_TRUE(fs::exists(run / "rerender" / "frames" / app::frame_name(f))) << f;
+  }
 }
 
 TEST_F(OutputWorkerTest, AFullQueueHoldsTheProducerBack) {

@@ -1,14 +1,35 @@
-// ParaView export: .vtp / .vti round trips through VTK's XML readers, the .pvd series, a run
-// killed between write and rename, and damaged or missing files.
+// ParaView export: .vtu / .vtp / .vti round trips through VTK's XML readers, the .pvd series and
+// its step * dt times, the column and the ParaView script, FluidBed's particle files read back as
+// initial states, a run killed between write and rename, and damaged or missing files.
 #include "sim/snapshot.h"
 
 #include "render/vtk_export.h"
 
 #include <gtest/gtest.h>
 
+// VTK's own readers check the files in ExportVtkReaders (ParaView reads with them).
+#include <vtkCell.h>
+#include <vtkCellData.h>
+#include <vtkCellType.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLImageDataReader.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLUnstructuredGridReader.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
 #include <bit>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -33,6 +54,8 @@ sim::Snapshot make_snapshot(std::size_t n, double time, std::int64_t step, bool 
   s.angle_deg = 12.5 + 1e-13;
   s.inlet_velocity = 0.3 / 7.0;
   s.box = {0.0123, 0.1503, 0.9001};
+  s.gravity = {0.0, 9.81 * std::sin(0.2), -9.81 * std::cos(0.2)};
+  s.time_since_gas_on = gas ? time / 3.0 : -1.0;
   auto fill = [n](std::vector<double>& v, double scale, double phase) {
     v.resize(n);
     for (std::size_t i = 0; i < n; ++i)
@@ -98,6 +121,10 @@ void expect_same_particles(const sim::Snapshot& got, const sim::Snapshot& want) 
   EXPECT_EQ(bits(got.box.lx), bits(want.box.lx));
   EXPECT_EQ(bits(got.box.ly), bits(want.box.ly));
   EXPECT_EQ(bits(got.box.lz), bits(want.box.lz));
+  EXPECT_EQ(bits(got.gravity.x), bits(want.gravity.x));
+  EXPECT_EQ(bits(got.gravity.y), bits(want.gravity.y));
+  EXPECT_EQ(bits(got.gravity.z), bits(want.gravity.z));
+  EXPECT_EQ(bits(got.time_since_gas_on), bits(want.time_since_gas_on));
   ASSERT_EQ(got.size(), want.size());
   expect_bits(got.x, want.x, "x");
   expect_bits(got.y, want.y, "y");
@@ -157,11 +184,15 @@ void expect_field_data(const render::VtkFileInfo& info, const sim::Snapshot& s) 
   expect_array(info, "field", "angle_deg", "Float64", 1, 1);
   expect_array(info, "field", "inlet_velocity", "Float64", 1, 1);
   expect_array(info, "field", "box", "Float64", 3, 1);
-  expect_bits(value("time"), {s.time}, "time");
+  expect_array(info, "field", "gravity", "Float64", 3, 1);
+  expect_array(info, "field", "time_since_gas_on", "Float64", 1, 1);
+  expect_bits(value("time"), {render::written_time(s)}, "time");
   expect_bits(value("step"), {static_cast<double>(s.step)}, "step");
   expect_bits(value("angle_deg"), {s.angle_deg}, "angle_deg");
   expect_bits(value("inlet_velocity"), {s.inlet_velocity}, "inlet_velocity");
   expect_bits(value("box"), {s.box.lx, s.box.ly, s.box.lz}, "box");
+  expect_bits(value("gravity"), {s.gravity.x, s.gravity.y, s.gravity.z}, "gravity");
+  expect_bits(value("time_since_gas_on"), {s.time_since_gas_on}, "time_since_gas_on");
 }
 
 std::string read_text(const fs::path& p) {
@@ -230,28 +261,32 @@ std::string compression_name(const ::testing::TestParamInfo<render::Compression>
 class ExportRoundTrip : public ExportTest,
                         public ::testing::WithParamInterface<render::Compression> {};
 
+constexpr sim::ParticleFormat kFormats[] = {sim::ParticleFormat::vtu, sim::ParticleFormat::vtp};
+
 TEST_P(ExportRoundTrip, ParticlesReadBackBitExact) {
   const sim::Snapshot s = make_snapshot(300, 1.25 + 1e-15, 6250);
-  const fs::path p = dir_ / "p.vtp";
-  render::write_particles_vtp(s, p, {GetParam()});
-  const auto back = render::read_particles_vtp(p);
-  ASSERT_NE(back, nullptr);
-  expect_same_particles(*back, s);
-  EXPECT_EQ(back->diagnostics.step, 0);  // diagnostics left default
-  EXPECT_EQ(back->diagnostics.kinetic_energy, 0.0);
-  EXPECT_FALSE(fs::exists(dir_ / "p.vtp.tmp"));
+  for (const sim::ParticleFormat format : kFormats) {
+    const fs::path p = dir_ / (std::string("p") + render::particle_extension(format));
+    SCOPED_TRACE(p.filename().string());
+    render::write_particles(s, p, {GetParam(), format});
+    const auto back = render::read_particles_snapshot(p);
+    ASSERT_NE(back, nullptr);
+    expect_same_particles(*back, s);
+    EXPECT_EQ(back->diagnostics.step, 0);  // diagnostics left default
+    EXPECT_EQ(back->diagnostics.kinetic_energy, 0.0);
+    EXPECT_FALSE(fs::exists(p.string() + ".tmp"));
+  }
 }
 
-TEST_P(ExportRoundTrip, ParticleFileHasTheArraysParaViewShows) {
-  const sim::Snapshot s = make_snapshot(300, 0.5, 2500);
-  const fs::path p = dir_ / "p.vtp";
-  render::write_particles_vtp(s, p, {GetParam()});
+// A particle file of make_snapshot(300, ...) as inspect_vtk_file sees it, in either format.
+void expect_particle_file(const fs::path& p, const sim::Snapshot& s, const char* data_type,
+                          render::Compression compression) {
   const render::VtkFileInfo info = render::inspect_vtk_file(p);
-  EXPECT_EQ(info.data_type, "PolyData");
+  EXPECT_EQ(info.data_type, data_type);
   EXPECT_EQ(info.points, 300);
   EXPECT_EQ(info.cells, 300);  // one vertex cell per particle, nothing else
   EXPECT_EQ(info.vertex_cells, 300);
-  ASSERT_EQ(info.arrays.size(), 6u + 5u);
+  ASSERT_EQ(info.arrays.size(), 6u + 7u);
   expect_array(info, "point", "id", "Int64", 1, 300);
   expect_array(info, "point", "group", "Int32", 1, 300);
   expect_array(info, "point", "radius", "Float64", 1, 300);
@@ -277,14 +312,25 @@ TEST_P(ExportRoundTrip, ParticleFileHasTheArraysParaViewShows) {
                         "NumberOfComponents=\"3\" format=\"appended\""),
             std::string::npos)
       << header;
-  const char* compressor = GetParam() == render::Compression::zlib  ? "vtkZLibDataCompressor"
-                           : GetParam() == render::Compression::lz4 ? "vtkLZ4DataCompressor"
-                                                                    : nullptr;
+  const char* compressor = compression == render::Compression::zlib  ? "vtkZLibDataCompressor"
+                           : compression == render::Compression::lz4 ? "vtkLZ4DataCompressor"
+                                                                     : nullptr;
   if (compressor)
     EXPECT_NE(header.find(std::string("compressor=\"") + compressor + "\""), std::string::npos)
         << header;
   else
     EXPECT_EQ(header.find("compressor="), std::string::npos) << header;
+}
+
+TEST_P(ExportRoundTrip, ParticleFileHasTheArraysParaViewShows) {
+  const sim::Snapshot s = make_snapshot(300, 0.5, 2500);
+  for (const sim::ParticleFormat format : kFormats) {
+    const fs::path p = dir_ / (std::string("p") + render::particle_extension(format));
+    SCOPED_TRACE(p.filename().string());
+    render::write_particles(s, p, {GetParam(), format});
+    expect_particle_file(p, s, format == sim::ParticleFormat::vtu ? "UnstructuredGrid" : "PolyData",
+                         GetParam());
+  }
 }
 
 TEST_P(ExportRoundTrip, GasReadsBackBitExactOnTheRightGrid) {
@@ -303,7 +349,7 @@ TEST_P(ExportRoundTrip, GasReadsBackBitExactOnTheRightGrid) {
   EXPECT_EQ(bits(info.spacing[1]), bits(s.gas.dy));
   EXPECT_EQ(bits(info.spacing[2]), bits(s.gas.dz));
   for (double o : info.origin) EXPECT_EQ(o, 0.0);
-  ASSERT_EQ(info.arrays.size(), 4u + 5u);
+  ASSERT_EQ(info.arrays.size(), 4u + 7u);
   expect_array(info, "cell", "eps", "Float64", 1, 1500);
   expect_array(info, "cell", "pressure", "Float64", 1, 1500);
   expect_array(info, "cell", "gas_velocity", "Float64", 3, 1500);
@@ -349,7 +395,7 @@ TEST_F(ExportFiles, NoParticlesRoundTrips) {
   const sim::Snapshot s = make_snapshot(0, 0.125, 10, false);
   const fs::path p = dir_ / "empty.vtp";
   render::write_particles_vtp(s, p, {});
-  const auto back = render::read_particles_vtp(p);
+  const auto back = render::read_particles_snapshot(p);
   EXPECT_EQ(back->size(), 0u);
   EXPECT_EQ(back->time, 0.125);
   EXPECT_EQ(back->step, 10);
@@ -375,13 +421,13 @@ TEST_F(ExportPvd, ListsEveryFileInOrderWithItsTime) {
       EXPECT_EQ(bits(entries[i].time), bits(times[i])) << series << " " << i;  // round-trips
       char name[64];
       std::snprintf(name, sizeof name, "%s_%06zu.%s", series.c_str(), i,
-                    series == "gas" ? "vti" : "vtp");
+                    series == "gas" ? "vti" : "vtu");
       EXPECT_EQ(entries[i].file, name);  // relative to the .pvd's folder
       ASSERT_TRUE(fs::is_regular_file(pvd.parent_path() / entries[i].file)) << entries[i].file;
     }
   }
   for (std::size_t i = 0; i < times.size(); ++i) {
-    const auto back = render::read_particles_vtp(
+    const auto back = render::read_particles_snapshot(
         dir_ / "vtk" / render::PvdSeries::read(dir_ / "vtk" / "particles.pvd")[i].file);
     EXPECT_EQ(bits(back->time), bits(times[i]));
     EXPECT_EQ(back->step, static_cast<std::int64_t>(i));
@@ -396,7 +442,7 @@ TEST_F(ExportPvd, ListsEveryFileInOrderWithItsTime) {
             0u)
       << text;
   EXPECT_NE(text.find("    <DataSet timestep=\"0.30000000000000004\" group=\"\" part=\"0\" "
-                      "file=\"particles_000001.vtp\"/>\n"),
+                      "file=\"particles_000001.vtu\"/>\n"),
             std::string::npos)
       << text;
   const std::string tail = "  </Collection>\n</VTKFile>\n";
@@ -405,7 +451,7 @@ TEST_F(ExportPvd, ListsEveryFileInOrderWithItsTime) {
   for (const auto& f : fs::directory_iterator(dir_ / "vtk"))
     EXPECT_NE(f.path().extension(), ".tmp") << f.path();
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_ / "vtk"), fs::directory_iterator{}),
-            2 * static_cast<long>(times.size()) + 2);
+            2 * static_cast<long>(times.size()) + 2 + 2);  // + column.vtp, open_in_paraview.py
 }
 
 TEST_F(ExportPvd, SeriesRoundTripsTimesAndEscapesNames) {
@@ -481,7 +527,7 @@ class ExportCrash : public ExportTest {
   // Every file a .pvd lists is complete: it reads back as the snapshot of that time.
   void expect_listed_files_complete(const fs::path& dir) {
     for (const auto& e : render::PvdSeries::read(dir / "particles.pvd"))
-      EXPECT_EQ(render::read_particles_vtp(dir / e.file)->time, e.time) << e.file;
+      EXPECT_EQ(render::read_particles_snapshot(dir / e.file)->time, e.time) << e.file;
     for (const auto& e : render::PvdSeries::read(dir / "gas.pvd"))
       EXPECT_EQ(render::read_gas_vti(dir / e.file).pressure[0], 1000.0 + e.time) << e.file;
   }
@@ -495,20 +541,24 @@ TEST_F(ExportCrash, KilledThirdWriteLeavesTheFirstTwoIntact) {
   exporter.before_rename = [&](const fs::path& tmp) { renamed.push_back(tmp); };
   exporter.write(a);
   exporter.write(b);
-  // The hook sees each temporary, in the folder, in write order: both data files, then the .pvds.
-  ASSERT_EQ(renamed.size(), 8u);
-  EXPECT_EQ(renamed[4], out / "particles_000001.vtp.tmp");
-  EXPECT_EQ(renamed[5], out / "gas_000001.vti.tmp");
-  EXPECT_EQ(renamed[6], out / "particles.pvd.tmp");
-  EXPECT_EQ(renamed[7], out / "gas.pvd.tmp");
+  // The hook sees each temporary, in the folder, in write order: the column and the script on the
+  // first write only, both data files, then the .pvds.
+  ASSERT_EQ(renamed.size(), 10u);
+  EXPECT_EQ(renamed[0], out / "column.vtp.tmp");
+  EXPECT_EQ(renamed[1], out / "open_in_paraview.py.tmp");
+  EXPECT_EQ(renamed[2], out / "particles_000000.vtu.tmp");
+  EXPECT_EQ(renamed[6], out / "particles_000001.vtu.tmp");
+  EXPECT_EQ(renamed[7], out / "gas_000001.vti.tmp");
+  EXPECT_EQ(renamed[8], out / "particles.pvd.tmp");
+  EXPECT_EQ(renamed[9], out / "gas.pvd.tmp");
 
   exporter.before_rename = [](const fs::path& tmp) {
     throw std::runtime_error("killed before renaming " + tmp.string());
   };
   EXPECT_THROW(exporter.write(make_snapshot(200, 0.03, 3)), std::runtime_error);
   EXPECT_EQ(exporter.count(), 2u);
-  expect_same_particles(*render::read_particles_vtp(out / "particles_000000.vtp"), a);
-  expect_same_particles(*render::read_particles_vtp(out / "particles_000001.vtp"), b);
+  expect_same_particles(*render::read_particles_snapshot(out / "particles_000000.vtu"), a);
+  expect_same_particles(*render::read_particles_snapshot(out / "particles_000001.vtu"), b);
   expect_same_gas(render::read_gas_vti(out / "gas_000001.vti"), b.gas);
   for (const char* series : {"particles.pvd", "gas.pvd"}) {
     const auto entries = render::PvdSeries::read(out / series);
@@ -516,7 +566,7 @@ TEST_F(ExportCrash, KilledThirdWriteLeavesTheFirstTwoIntact) {
     EXPECT_EQ(entries[0].time, 0.01);
     EXPECT_EQ(entries[1].time, 0.02);
   }
-  EXPECT_FALSE(fs::exists(out / "particles_000002.vtp"));
+  EXPECT_FALSE(fs::exists(out / "particles_000002.vtu"));
   EXPECT_FALSE(fs::exists(out / "gas_000002.vti"));
 
   // The next write takes index 2 and the series goes on.
@@ -527,8 +577,8 @@ TEST_F(ExportCrash, KilledThirdWriteLeavesTheFirstTwoIntact) {
   const auto entries = render::PvdSeries::read(out / "particles.pvd");
   ASSERT_EQ(entries.size(), 3u);
   EXPECT_EQ(entries[2].time, 0.04);
-  EXPECT_EQ(entries[2].file, "particles_000002.vtp");
-  expect_same_particles(*render::read_particles_vtp(out / "particles_000002.vtp"), c);
+  EXPECT_EQ(entries[2].file, "particles_000002.vtu");
+  expect_same_particles(*render::read_particles_snapshot(out / "particles_000002.vtu"), c);
   expect_same_gas(render::read_gas_vti(out / "gas_000002.vti"), c.gas);
   EXPECT_EQ(render::PvdSeries::read(out / "gas.pvd").size(), 3u);
   expect_listed_files_complete(out);
@@ -561,7 +611,7 @@ TEST_P(ExportCrashPoint, ListedFilesStayCompleteAndTheRetryContinues) {
     ASSERT_EQ(entries.size(), 3u) << series;
     EXPECT_EQ(entries[2].time, 0.04) << series;
   }
-  EXPECT_EQ(render::read_particles_vtp(out / "particles_000002.vtp")->step, 4);
+  EXPECT_EQ(render::read_particles_snapshot(out / "particles_000002.vtu")->step, 4);
   expect_listed_files_complete(out);
 }
 
@@ -573,11 +623,11 @@ class ExportBadInput : public ExportTest {};
 
 TEST_F(ExportBadInput, MissingFilesThrowWithThePath) {
   const fs::path p = dir_ / "nowhere" / "particles_000000.vtp";
-  expect_error_naming([&] { render::read_particles_vtp(p); }, p);
+  expect_error_naming([&] { render::read_particles_snapshot(p); }, p);
   expect_error_naming([&] { render::read_gas_vti(p); }, p);
   expect_error_naming([&] { render::inspect_vtk_file(p); }, p);
   expect_error_naming([&] { render::PvdSeries::read(p); }, p);
-  expect_error_naming([&] { render::read_particles_vtp(dir_); }, dir_);  // a folder
+  expect_error_naming([&] { render::read_particles_snapshot(dir_); }, dir_);  // a folder
 }
 
 TEST_F(ExportBadInput, TruncatedFilesThrowWithThePath) {
@@ -602,7 +652,7 @@ TEST_F(ExportBadInput, TruncatedFilesThrowWithThePath) {
         const fs::path cut_file = dir_ / ("cut" + whole.extension().string());
         truncate_copy(whole, cut_file, cut);
         if (whole == vtp)
-          expect_error_naming([&] { render::read_particles_vtp(cut_file); }, cut_file);
+          expect_error_naming([&] { render::read_particles_snapshot(cut_file); }, cut_file);
         else
           expect_error_naming([&] { render::read_gas_vti(cut_file); }, cut_file);
       }
@@ -614,7 +664,7 @@ TEST_F(ExportBadInput, WrongKindOfFileThrowsWithThePath) {
   const sim::Snapshot s = make_snapshot(30, 0.5, 5);
   render::write_particles_vtp(s, dir_ / "p.vtp", {});
   render::write_gas_vti(s, dir_ / "g.vti", {});
-  expect_error_naming([&] { render::read_particles_vtp(dir_ / "g.vti"); }, dir_ / "g.vti");
+  expect_error_naming([&] { render::read_particles_snapshot(dir_ / "g.vti"); }, dir_ / "g.vti");
   expect_error_naming([&] { render::read_gas_vti(dir_ / "p.vtp"); }, dir_ / "p.vtp");
   expect_error_naming([&] { render::PvdSeries::read(dir_ / "p.vtp"); }, dir_ / "p.vtp");
 }
@@ -642,6 +692,316 @@ TEST_F(ExportBadInput, InconsistentSnapshotsAreRefused) {
                std::invalid_argument);
   EXPECT_FALSE(fs::exists(dir_ / "p.vtp"));
   EXPECT_FALSE(fs::exists(dir_ / "g.vti"));
+}
+
+// --- .vtu pieces (a .pvtu's parts, later) ---
+
+class ExportPieces : public ExportTest {};
+
+TEST_F(ExportPieces, APieceHoldsItsRangeAndTheWholeSnapshotsFieldData) {
+  const sim::Snapshot s = make_snapshot(300, 0.5, 2500);
+  const fs::path p = dir_ / "piece.vtu";
+  render::write_particles_vtu_piece(s, 100, 250, p, {});
+  const auto back = render::read_particles_snapshot(p);
+  ASSERT_EQ(back->size(), 150u);
+  for (std::size_t i = 0; i < 150; ++i) {
+    EXPECT_EQ(bits(back->x[i]), bits(s.x[100 + i])) << i;
+    EXPECT_EQ(bits(back->wz[i]), bits(s.wz[100 + i])) << i;
+    EXPECT_EQ(back->group[i], s.group[100 + i]) << i;
+  }
+  EXPECT_EQ(back->step, s.step);
+  EXPECT_EQ(bits(back->box.ly), bits(s.box.ly));
+  const render::VtkFileInfo info = render::inspect_vtk_file(p);
+  const render::VtkArrayInfo* id = find_array(info, "point", "id");
+  ASSERT_NE(id, nullptr);
+  EXPECT_EQ(id->values.front(), 100.0);  // the ids of the whole snapshot
+  EXPECT_EQ(id->values.back(), 249.0);
+
+  render::write_particles_vtu_piece(s, 300, 300, dir_ / "none.vtu", {});  // an empty piece
+  EXPECT_EQ(render::read_particles_snapshot(dir_ / "none.vtu")->size(), 0u);
+  EXPECT_THROW(render::write_particles_vtu_piece(s, 200, 301, dir_ / "bad.vtu", {}),
+               std::invalid_argument);
+  EXPECT_THROW(render::write_particles_vtu_piece(s, 201, 200, dir_ / "bad.vtu", {}),
+               std::invalid_argument);
+  EXPECT_FALSE(fs::exists(dir_ / "bad.vtu"));
+}
+
+// --- Times: step * dt, not the running sum ---
+
+TEST_F(ExportPvd, TimesAreStepTimesDtWithoutTheSummationDrift) {
+  const double dt = 2e-4;  // the paper's step
+  render::VtkExporter exporter(dir_ / "vtk", {render::Compression::none});
+  double time = 0;  // as sim::step accumulates it
+  int drifted = 0;
+  std::vector<std::int64_t> steps;
+  for (std::int64_t k = 0; k <= 8000; ++k) {
+    if (k % 400 == 0) {
+      sim::Snapshot s = make_snapshot(5, time, k, k >= 4000);
+      s.dt = dt;
+      exporter.write(s);
+      steps.push_back(k);
+      drifted += time != static_cast<double>(k) * dt ? 1 : 0;
+    }
+    time += dt;
+  }
+  EXPECT_GT(drifted, 0) << "the running sum happens to be exact: the test shows nothing";
+
+  const auto format = [](double t) {
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, t);
+    return std::string(buf, r.ptr);
+  };
+  const std::string text = read_text(dir_ / "vtk" / "particles.pvd");
+  const auto entries = render::PvdSeries::read(dir_ / "vtk" / "particles.pvd");
+  ASSERT_EQ(entries.size(), steps.size());
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const double want = static_cast<double>(steps[i]) * dt;
+    EXPECT_NE(text.find("timestep=\"" + format(want) + "\""), std::string::npos)
+        << "step " << steps[i] << ": no timestep=\"" << format(want) << "\" in\n"
+        << text;
+    EXPECT_EQ(bits(entries[i].time), bits(want)) << steps[i];
+    // The field data agrees with the .pvd.
+    const auto back = render::read_particles_snapshot(dir_ / "vtk" / entries[i].file);
+    EXPECT_EQ(bits(back->time), bits(want)) << steps[i];
+  }
+  EXPECT_EQ(text.find("1.5199999999998"), std::string::npos) << text;
+  EXPECT_NE(text.find("timestep=\"1.52\""), std::string::npos) << text;  // step 7600
+  for (const auto& e : render::PvdSeries::read(dir_ / "vtk" / "gas.pvd"))
+    EXPECT_EQ(bits(e.time), bits(std::round(e.time / dt) * dt)) << e.file;
+}
+
+// --- The column and the ParaView script ---
+
+class ExportParaView : public ExportTest {};
+
+TEST_F(ExportParaView, TheColumnIsTheBoxWithTheDistributorMarked) {
+  const sim::Box box{0.0123, 0.1503, 0.9001};
+  render::write_column_vtp(box, dir_ / "column.vtp", {});
+  const render::VtkFileInfo info = render::inspect_vtk_file(dir_ / "column.vtp");
+  EXPECT_EQ(info.data_type, "PolyData");
+  EXPECT_EQ(info.points, 8);
+  EXPECT_EQ(info.cells, 13);  // 12 edges and the distributor
+  const render::VtkArrayInfo* part = find_array(info, "cell", "part");
+  ASSERT_NE(part, nullptr);
+  std::vector<double> want(12, 0.0);
+  want.push_back(1.0);
+  EXPECT_EQ(part->values, want);
+  expect_bits(find_array(info, "field", "box")->values, {box.lx, box.ly, box.lz}, "box");
+  EXPECT_THROW(render::write_column_vtp({0.0, 1.0, 1.0}, dir_ / "flat.vtp", {}),
+               std::invalid_argument);
+}
+
+TEST_F(ExportParaView, TheExporterWritesTheColumnAndTheScriptOnce) {
+  render::VtkExporter exporter(dir_ / "vtk", {});
+  exporter.write(make_snapshot(10, 0.0, 0, false));
+  const auto written = fs::last_write_time(dir_ / "vtk" / "column.vtp");
+  fs::remove(dir_ / "vtk" / "open_in_paraview.py");
+  exporter.write(make_snapshot(10, 0.1, 1, false));
+  EXPECT_EQ(fs::last_write_time(dir_ / "vtk" / "column.vtp"), written);
+  EXPECT_FALSE(fs::exists(dir_ / "vtk" / "open_in_paraview.py"));  // not written again
+}
+
+TEST_F(ExportParaView, TheScriptParsesAsPythonAndOpensTheSeries) {
+  const fs::path script = dir_ / "open_in_paraview.py";
+  render::write_paraview_script(script);
+  const std::string text = read_text(script);
+  EXPECT_EQ(text, render::paraview_script());
+  for (const char* needed :
+       {"from paraview.simple import", "OpenDataFile", "\"particles.pvd\"", "\"gas.pvd\"",
+        "\"column.vtp\"", "\"Point Gaussian\"", "\"ShaderPreset\", \"Sphere\"",
+        "\"SetScaleArray\", [\"POINTS\", \"radius\"]", "\"ScaleByArray\", 1",
+        "\"GaussianRadius\", 1.0", "Render("})
+    EXPECT_NE(text.find(needed), std::string::npos) << needed;
+  if (std::system("command -v python3 > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "python3 not installed: the script's syntax is not checked";
+  const std::string command =
+      "python3 -c \"import ast,sys; ast.parse(open(sys.argv[1]).read())\" '" + script.string() +
+      "'";
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+}
+
+// --- VTK's own XML readers (ParaView's) on a series as a run writes it ---
+
+class ExportVtkReaders : public ExportTest {};
+
+template <class Reader>
+vtkSmartPointer<Reader> read_with(const fs::path& p) {
+  auto r = vtkSmartPointer<Reader>::New();
+  EXPECT_TRUE(r->CanReadFile(p.c_str())) << p;
+  r->SetFileName(p.c_str());
+  r->Update();
+  EXPECT_EQ(r->GetErrorCode(), 0) << p;
+  return r;
+}
+
+std::vector<std::string> array_names(vtkFieldData* fd) {
+  std::vector<std::string> names;
+  for (int i = 0; i < fd->GetNumberOfArrays(); ++i) names.emplace_back(fd->GetArrayName(i));
+  return names;
+}
+
+TEST_F(ExportVtkReaders, ReadEveryFileOfASeries) {
+  const fs::path out = dir_ / "vtk";
+  render::VtkExporter exporter(out, {});
+  sim::Snapshot a = make_snapshot(120, 0.0, 0, false), b = make_snapshot(120, 0.0, 250);
+  a.dt = b.dt = 2e-4;
+  b.time_since_gas_on = 0.01;
+  exporter.write(a);
+  exporter.write(b);
+
+  const auto grid = read_with<vtkXMLUnstructuredGridReader>(out / "particles_000001.vtu");
+  vtkUnstructuredGrid* u = grid->GetOutput();
+  ASSERT_NE(u, nullptr);
+  EXPECT_EQ(u->GetNumberOfPoints(), 120);
+  EXPECT_EQ(u->GetNumberOfCells(), 120);
+  for (vtkIdType c = 0; c < u->GetNumberOfCells(); ++c) {
+    ASSERT_EQ(u->GetCellType(c), VTK_VERTEX) << c;
+    ASSERT_EQ(u->GetCell(c)->GetPointId(0), c) << c;
+  }
+  EXPECT_EQ(
+      array_names(u->GetPointData()),
+      (std::vector<std::string>{"id", "group", "radius", "velocity", "angular_velocity", "force"}));
+  EXPECT_EQ(array_names(u->GetFieldData()),
+            (std::vector<std::string>{"time", "step", "angle_deg", "inlet_velocity", "box",
+                                      "gravity", "time_since_gas_on"}));
+  double xyz[3];
+  u->GetPoint(17, xyz);
+  EXPECT_EQ(bits(xyz[0]), bits(b.x[17]));
+  EXPECT_EQ(bits(xyz[2]), bits(b.z[17]));
+  EXPECT_EQ(bits(u->GetPointData()->GetArray("radius")->GetComponent(17, 0)), bits(b.radius[17]));
+  EXPECT_EQ(u->GetPointData()->GetArray("group")->GetComponent(3, 0), b.group[3]);
+  EXPECT_EQ(bits(u->GetPointData()->GetArray("angular_velocity")->GetComponent(5, 1)),
+            bits(b.wy[5]));
+  EXPECT_EQ(u->GetFieldData()->GetArray("time")->GetComponent(0, 0), 250 * 2e-4);
+  EXPECT_EQ(bits(u->GetFieldData()->GetArray("gravity")->GetComponent(0, 2)), bits(b.gravity.z));
+  EXPECT_EQ(u->GetFieldData()->GetArray("time_since_gas_on")->GetComponent(0, 0), 0.01);
+  const auto first = read_with<vtkXMLUnstructuredGridReader>(out / "particles_000000.vtu");
+  EXPECT_EQ(first->GetOutput()->GetFieldData()->GetArray("time_since_gas_on")->GetComponent(0, 0),
+            -1.0);  // before the gas
+
+  const auto image = read_with<vtkXMLImageDataReader>(out / "gas_000001.vti");
+  vtkImageData* g = image->GetOutput();
+  ASSERT_NE(g, nullptr);
+  int dims[3];
+  g->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 2);
+  EXPECT_EQ(dims[1], 16);
+  EXPECT_EQ(dims[2], 101);
+  EXPECT_EQ(g->GetNumberOfCells(), 1500);
+  EXPECT_EQ(g->GetNumberOfPoints(), 2 * 16 * 101);
+  EXPECT_EQ(array_names(g->GetCellData()),
+            (std::vector<std::string>{"eps", "pressure", "gas_velocity", "drag"}));
+  EXPECT_EQ(bits(g->GetCellData()->GetArray("eps")->GetComponent(7 + 15 * 42, 0)),
+            bits(b.gas.eps[7 + 15 * 42]));
+  EXPECT_EQ(bits(g->GetFieldData()->GetArray("gravity")->GetComponent(0, 1)), bits(b.gravity.y));
+  EXPECT_EQ(g->GetFieldData()->GetArray("time_since_gas_on")->GetComponent(0, 0), 0.01);
+
+  const auto column = read_with<vtkXMLPolyDataReader>(out / "column.vtp");
+  vtkPolyData* c = column->GetOutput();
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->GetNumberOfPoints(), 8);
+  EXPECT_EQ(c->GetNumberOfLines(), 12);
+  EXPECT_EQ(c->GetNumberOfPolys(), 1);
+  double bounds[6];
+  c->GetBounds(bounds);
+  EXPECT_EQ(bounds[0], 0.0);
+  EXPECT_EQ(bounds[1], b.box.lx);
+  EXPECT_EQ(bounds[3], b.box.ly);
+  EXPECT_EQ(bounds[5], b.box.lz);
+  vtkCell* distributor = c->GetCell(12);  // after the 12 lines
+  ASSERT_EQ(distributor->GetNumberOfPoints(), 4);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(c->GetPoint(distributor->GetPointId(i))[2], 0.0) << i;
+  EXPECT_EQ(c->GetCellData()->GetArray("part")->GetComponent(12, 0), 1.0);
+
+  // And the old format still reads with its reader.
+  render::write_particles_vtp(b, dir_ / "old.vtp", {});
+  const auto poly = read_with<vtkXMLPolyDataReader>(dir_ / "old.vtp");
+  EXPECT_EQ(poly->GetOutput()->GetNumberOfVerts(), 120);
+  EXPECT_EQ(array_names(poly->GetOutput()->GetPointData()).size(), 6u);
+}
+
+// --- FluidBed's particle files as initial states ---
+
+class ExportInitialState : public ExportTest {};
+
+TEST_F(ExportInitialState, ParticleFilesReadBackAsATableInEitherFormat) {
+  const sim::Snapshot s = make_snapshot(300, 0.5, 2500);
+  for (const sim::ParticleFormat format : kFormats) {
+    const fs::path p = dir_ / (std::string("bed") + render::particle_extension(format));
+    SCOPED_TRACE(p.filename().string());
+    render::write_particles(s, p, {render::Compression::zlib, format});
+    const sim::ParticleTable t = render::read_particles_vtk(p);
+    ASSERT_EQ(t.size(), 300u);
+    EXPECT_EQ(t.source, p.string());
+    for (std::size_t i = 0; i < 300; ++i) {
+      ASSERT_EQ(t.id[i], static_cast<std::int64_t>(i));
+      ASSERT_EQ(t.row[i], i);
+      ASSERT_EQ(t.group[i], s.group[i]);
+    }
+    // Written as Float64: every position and velocity exactly.
+    expect_bits(t.x, s.x, "x");
+    expect_bits(t.y, s.y, "y");
+    expect_bits(t.z, s.z, "z");
+    expect_bits(t.vx, s.vx, "vx");
+    expect_bits(t.vy, s.vy, "vy");
+    expect_bits(t.vz, s.vz, "vz");
+    expect_bits(t.wx, s.wx, "wx");
+    expect_bits(t.wy, s.wy, "wy");
+    expect_bits(t.wz, s.wz, "wz");
+    expect_bits(t.radius, s.radius, "radius");
+  }
+}
+
+// A .vtu written by VTK itself with only the given point arrays (one component each).
+void write_foreign_vtu(const fs::path& p, const std::vector<std::string>& arrays) {
+  vtkNew<vtkUnstructuredGrid> grid;
+  vtkNew<vtkPoints> points;
+  for (int i = 0; i < 4; ++i) points->InsertNextPoint(0.001 * i, 0.01, 0.02);
+  grid->SetPoints(points);
+  for (vtkIdType i = 0; i < 4; ++i) grid->InsertNextCell(VTK_VERTEX, 1, &i);
+  for (const std::string& name : arrays) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name.c_str());
+    a->SetNumberOfComponents(name == "velocity" || name == "v" ? 3 : 1);
+    a->SetNumberOfTuples(4);
+    a->Fill(1.0);
+    grid->GetPointData()->AddArray(a);
+  }
+  vtkNew<vtkXMLUnstructuredGridWriter> w;
+  w->SetInputData(grid);
+  w->SetFileName(p.c_str());
+  ASSERT_EQ(w->Write(), 1);
+}
+
+// f() must throw a std::runtime_error naming path and holding what.
+template <class F>
+void expect_error_saying(F&& f, const fs::path& path, const std::string& what) {
+  try {
+    f();
+    ADD_FAILURE() << "no exception for " << path;
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(path.string()), std::string::npos) << m;
+    EXPECT_NE(m.find(what), std::string::npos) << "no \"" << what << "\" in: " << m;
+  }
+}
+
+TEST_F(ExportInitialState, MissingArraysAndOtherFilesAreNamed) {
+  const fs::path liggghts = dir_ / "liggghts.vtu";
+  write_foreign_vtu(liggghts, {"v", "radius", "type"});
+  expect_error_saying([&] { render::read_particles_vtk(liggghts); }, liggghts,
+                      "not a FluidBed particle file: no point arrays 'id' and 'group' (its "
+                      "point arrays: v, radius, type;");
+  const fs::path partial = dir_ / "partial.vtu";
+  write_foreign_vtu(partial, {"id", "group", "radius", "velocity"});
+  expect_error_saying([&] { render::read_particles_vtk(partial); }, partial,
+                      "no point array 'angular_velocity'");
+  const sim::Snapshot s = make_snapshot(30, 0.5, 5);
+  render::write_gas_vti(s, dir_ / "g.vti", {});
+  expect_error_saying([&] { render::read_particles_vtk(dir_ / "g.vti"); }, dir_ / "g.vti",
+                      "not a VTK XML UnstructuredGrid (.vtu) or PolyData (.vtp) file");
+  expect_error_saying([&] { render::read_particles_vtk(dir_ / "none.vtu"); }, dir_ / "none.vtu",
+                      "no such file");
 }
 
 }  // namespace
