@@ -53,6 +53,7 @@ render::ExportOptions export_options(const sim::OutputConfig& o) {
       e.compression = render::Compression::lz4;
       break;
   }
+  e.particles = o.particle_format;
   return e;
 }
 

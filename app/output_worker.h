@@ -26,7 +26,7 @@ namespace app {
 
 struct OutputPlan {
   std::filesystem::path frames_dir;  // PNG frames (frame_000000.png, ...); empty: no frames
-  std::filesystem::path vtk_dir;     // .vtp/.vti + .pvd; empty: no VTK files
+  std::filesystem::path vtk_dir;     // .vtu (or .vtp)/.vti + .pvd; empty: no VTK files
   render::ViewOptions view;
   render::ExportOptions vtk;
   std::size_t queue_capacity = 4;  // snapshots waiting at most (each ~1.8 MB at 20,000 particles)
@@ -37,7 +37,7 @@ struct OutputStats {
   std::size_t frames = 0, vtk_files = 0;  // written
   double render_seconds = 0;              // worker: drawing + readback
   double png_seconds = 0;                 // worker: PNG encoding and writing
-  double vtk_seconds = 0;                 // worker: .vtp/.vti/.pvd writing
+  double vtk_seconds = 0;                 // worker: .vtu/.vtp/.vti/.pvd writing
   double wait_seconds = 0;                // producer: blocked on a full queue
   double first_frame_seconds = 0;         // context + shader set-up in the first frame
 };

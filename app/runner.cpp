@@ -476,8 +476,8 @@ void Runner::stop_recording() {
   }
 }
 
-// PATH.vtp and, with the gas on, PATH.vti: the current state, or after a failure the last good
-// snapshot (the one on screen).
+// PATH.vtu (or .vtp, output.particle_format) and, with the gas on, PATH.vti: the current state,
+// or after a failure the last good snapshot (the one on screen).
 void Runner::save_snapshot(const fs::path& path) {
   Loop& L = *loop_;
   std::shared_ptr<const sim::Snapshot> s;
@@ -492,8 +492,9 @@ void Runner::save_snapshot(const fs::path& path) {
   try {
     if (path.has_parent_path()) fs::create_directories(path.parent_path());
     const render::ExportOptions o = export_options(L.setup.output);
-    fs::path vtp = path, vti = path;
-    render::write_particles_vtp(*s, vtp.replace_extension(".vtp"), o);
+    fs::path particles = path, vti = path;
+    render::write_particles(
+        *s, particles.replace_extension(render::particle_extension(o.particles)), o);
     if (!s->gas.empty()) render::write_gas_vti(*s, vti.replace_extension(".vti"), o);
   } catch (const std::exception& e) {
     L.note = "save_snapshot to " + path.string() + " failed: " + e.what();

@@ -80,7 +80,7 @@ struct Command {
                          // case's inlet schedule; ignored (with a note) when gas.model = none
     start_recording,     // path: folder for frames/ and vtk/ at the case's output cadence
     stop_recording,      // finish the files (and movie.mp4 if frames were written)
-    save_snapshot,       // path: PATH.vtp (+ PATH.vti with the gas) of the current state
+    save_snapshot,       // path: PATH.vtu or .vtp (+ PATH.vti with the gas) of the current state
   };
   Kind kind = Kind::pause;
   double value = 0;
@@ -116,7 +116,7 @@ struct RunnerStatus {
   bool recording = false;
   std::filesystem::path recording_dir;  // of the current (or last) recording
   std::size_t frames_recorded = 0;      // PNG frames written by the current (or last) recording
-  std::size_t vtk_files_recorded = 0;   // .vtp (+ .vti) files written by it
+  std::size_t vtk_files_recorded = 0;   // .vtu/.vtp (+ .vti) files written by it
   int resets = 0;                       // resets applied
   std::string error;  // what made the runner fail (phase failed), e.g. a sim::BlowUpError
   std::string note;   // the last non-fatal remark: an ignored command, a recording problem

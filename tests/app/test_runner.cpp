@@ -384,7 +384,7 @@ TEST_F(RunnerTest, ResetWithAnotherParticleCount) {
 }
 
 // VTK files only (no frames: TSan is not run over Mesa): every 10 steps from the start of the
-// recording, in order; save_snapshot writes one .vtp/.vti pair.
+// recording, in order, at step * dt exactly; save_snapshot writes one .vtu/.vti pair.
 TEST_F(RunnerTest, RecordingAndSavingWriteVtkFiles) {
   app::Runner runner(tiny(with_gas({"output.vtk_every=0.002", "output.vtk_compression=none",
                                     "inlet.velocity=0.5"})),
@@ -406,12 +406,18 @@ TEST_F(RunnerTest, RecordingAndSavingWriteVtkFiles) {
   ASSERT_EQ(entries.size(), 4u);
   for (std::size_t k = 0; k < entries.size(); ++k) {
     EXPECT_NEAR(entries[k].time, t0 + 0.002 * static_cast<double>(k), 1e-9);
-    EXPECT_EQ(render::read_particles_vtp(dir_ / "rec" / "vtk" / entries[k].file)->size(), 500u);
+    const auto back = render::read_particles_snapshot(dir_ / "rec" / "vtk" / entries[k].file);
+    EXPECT_EQ(back->size(), 500u);
+    EXPECT_EQ(entries[k].time, static_cast<double>(back->step) * runner.latest()->dt);
+    EXPECT_EQ(back->time, entries[k].time);
   }
   EXPECT_EQ(render::PvdSeries::read(dir_ / "rec" / "vtk" / "gas.pvd").size(), 4u);
   EXPECT_FALSE(fs::exists(dir_ / "rec" / "frames"));
 
-  const auto saved = render::read_particles_vtp(dir_ / "saved" / "snap.vtp");
+  EXPECT_EQ(entries[0].file, "particles_000000.vtu");
+  EXPECT_TRUE(fs::exists(dir_ / "rec" / "vtk" / "column.vtp"));
+  EXPECT_TRUE(fs::exists(dir_ / "rec" / "vtk" / "open_in_paraview.py"));
+  const auto saved = render::read_particles_snapshot(dir_ / "saved" / "snap.vtu");
   EXPECT_EQ(saved->size(), 500u);
   EXPECT_EQ(saved->step, runner.latest()->step);
   EXPECT_EQ(saved->inlet_velocity, 0.5);

@@ -11,7 +11,9 @@ else()
   if(NOT frames EQUAL FRAMES OR NOT snapshots EQUAL FRAMES)
     message(FATAL_ERROR "summary.json output: ${frames} frames, ${snapshots} VTK snapshots; expected ${FRAMES} each")
   endif()
-  # The ParaView series: one DataSet per snapshot, every listed file present, times increasing.
+  # The ParaView series: one DataSet per snapshot, every listed file present, times increasing;
+  # particles as .vtu (the default output.particle_format), the column and the ParaView script.
+  require_files("${OUT}/vtk" column.vtp open_in_paraview.py particles_000000.vtu)
   foreach(series particles gas)
     file(READ "${OUT}/vtk/${series}.pvd" pvd)
     string(REGEX MATCHALL "timestep=\"[^\"]*\"[^>]*file=\"[^\"]*\"" sets "${pvd}")
