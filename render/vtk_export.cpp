@@ -389,7 +389,9 @@ constexpr const char* kParaViewScript =
 #   ParaView: View > Python Shell > Run Script, and pick this file
 #
 # particles.pvd  one sphere per particle, of its `radius` (Point Gaussian), coloured by `group`
-# gas.pvd        (once the gas is on) the void fraction `eps` on the gas cells, half transparent
+# gas.pvd        (once the gas is on) the void fraction `eps` on the gas cells, drawn beside the
+#                column as in FluidBed's frames ("gas beside": a Transform of "gas", which keeps
+#                the column's coordinates and is hidden; show it to see the gas over the bed)
 # column.vtp     the box as lines and the distributor (Z = 0) filled, coloured by `part`
 #
 # Column frame, metres: X depth, Y width, Z up the column. The field data `gravity` (m/s^2) says
@@ -414,6 +416,10 @@ def set_if_known(proxy, name, value):
 
 
 view = GetActiveViewOrCreate("RenderView")
+column = OpenDataFile(os.path.join(HERE, "column.vtp"))
+RenameSource("column", column)
+column.UpdatePipeline()  # else the bounds are not known yet
+x0, x1, y0, y1, z0, z1 = column.GetDataInformation().GetBounds()
 
 particles = OpenDataFile(os.path.join(HERE, "particles.pvd"))
 RenameSource("particles", particles)
@@ -430,13 +436,14 @@ gas_pvd = os.path.join(HERE, "gas.pvd")
 if os.path.exists(gas_pvd):
     gas = OpenDataFile(gas_pvd)
     RenameSource("gas", gas)
-    gas_display = Show(gas, view)
+    beside = Transform(Input=gas)
+    RenameSource("gas beside", beside)
+    beside.Transform.Translate = [0.0, 1.2 * (y1 - y0), 0.0]
+    gas_display = Show(beside, view)
     gas_display.SetRepresentationType("Surface")
     ColorBy(gas_display, ("CELLS", "eps"))
-    gas_display.Opacity = 0.4
+    gas_display.SetScalarBarVisibility(view, True)
 
-column = OpenDataFile(os.path.join(HERE, "column.vtp"))
-RenameSource("column", column)
 column_display = Show(column, view)
 column_display.SetRepresentationType("Surface")
 ColorBy(column_display, ("CELLS", "part"))
@@ -444,6 +451,10 @@ set_if_known(column_display, "LineWidth", 2.0)
 
 GetAnimationScene().UpdateAnimationUsingDataTimeSteps()
 SetActiveSource(particles)
+# Through the depth (from +X), Y to the right, Z up: the column as FluidBed draws it upright.
+view.CameraFocalPoint = [0.5 * (x0 + x1), 0.5 * (y0 + y1), 0.5 * (z0 + z1)]
+view.CameraPosition = [x1 + 4.0 * (z1 - z0), 0.5 * (y0 + y1), 0.5 * (z0 + z1)]
+view.CameraViewUp = [0.0, 0.0, 1.0]
 view.ResetCamera()
 Render(view)
 
