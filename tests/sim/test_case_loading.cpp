@@ -463,7 +463,7 @@ TEST(CaseInletVelocity, AStepTakesTheLaterValueAtItsTime) {
   EXPECT_DOUBLE_EQ(sim::inlet_velocity(step_ramp, 1.0), 3.0);
 }
 
-// --- Derived numbers (model.md section 2) ---
+// --- Derived numbers (docs/model.md section 2) ---
 
 TEST(CaseDerived, DefaultsMatchTheQuotedNumbers) {
   const sim::Case setup = sim::load_case_string("");
@@ -570,8 +570,8 @@ double ergun_residual(const sim::Case& c, double u, double g) {
 }
 
 TEST(CaseDerived, GasNumbersMatchModelMd) {
-  // model.md section 6 quotes three significant digits: the tolerance is half a unit in the last
-  // quoted digit (0.005 m/s for u_mf, 0.05 m/s for the terminal velocity).
+  // docs/model.md section 6 quotes three significant digits: the tolerance is half a unit in the
+  // last quoted digit (0.005 m/s for u_mf, 0.05 m/s for the terminal velocity).
   const sim::Case upright = sim::load_case_string("");
   const sim::Case tilted = sim::load_case(kDefaultCase);  // 30 degrees
   EXPECT_NEAR(upright.derived.umf_ergun, 2.05, 0.005) << "Ergun u_mf at eps_mf 0.45";
