@@ -1,7 +1,10 @@
 // ParaView export: .vtu / .vtp / .vti round trips through VTK's XML readers, the .pvd series and
 // its step * dt times, the column and the ParaView script, FluidBed's particle files read back as
 // initial states, a run killed between write and rename, and damaged or missing files.
+#include "sim/case.h"
+#include "sim/initial_state.h"
 #include "sim/snapshot.h"
+#include "sim/step.h"
 
 #include "render/vtk_export.h"
 
@@ -1002,6 +1005,27 @@ TEST_F(ExportInitialState, MissingArraysAndOtherFilesAreNamed) {
                       "not a VTK XML UnstructuredGrid (.vtu) or PolyData (.vtp) file");
   expect_error_saying([&] { render::read_particles_vtk(dir_ / "none.vtu"); }, dir_ / "none.vtu",
                       "no such file");
+}
+
+TEST_F(ExportInitialState, APouredBedStartsAgainFromItsVtu) {
+  const sim::Case setup = sim::load_case_string(
+      "[column]\nwidth = 0.04\nheight = 0.2\n[particles]\ncount = 300\n", {"numerics.threads=1"});
+  sim::State poured = sim::make_state(setup);
+  sim::pour(poured, setup);
+  const auto snapshot = sim::take_snapshot(poured);
+  const fs::path p = dir_ / "poured.vtu";
+  render::write_particles_vtu(*snapshot, p, {});
+
+  sim::State s = sim::make_state(setup);
+  sim::place_particles(s, setup, render::read_particles_vtk(p));
+  const auto again = sim::take_snapshot(s);
+  ASSERT_EQ(again->size(), snapshot->size());
+  expect_bits(again->x, snapshot->x, "x");
+  expect_bits(again->y, snapshot->y, "y");
+  expect_bits(again->z, snapshot->z, "z");
+  EXPECT_EQ(again->group, snapshot->group);
+  sim::step(s);  // and it runs
+  EXPECT_EQ(s.step, 1);
 }
 
 }  // namespace
