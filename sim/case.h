@@ -117,7 +117,7 @@ enum class ParticleFormat { vtu, vtp };  // particle files: unstructured grid or
 struct OutputConfig {
   double every = 0.01;     // s of simulated time between diagnostics rows and snapshots
   double frame_every = 0;  // s between rendered frames (PNG); 0 = no frames
-  double vtk_every = 0;    // s between ParaView files (.vtp/.vti + .pvd); 0 = none
+  double vtk_every = 0;    // s between ParaView files (.vtu/.vtp, .vti, .pvd); 0 = none
   int width = 1280;        // pixels, 16..7680 (case key output.resolution = [width, height])
   int height = 720;        // pixels, 16..7680
   ColourMode colour_by = ColourMode::group;  // "group" | "speed" | "vertical_velocity"
