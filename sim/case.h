@@ -116,11 +116,12 @@ enum class ColourMode { group, speed, vertical_velocity };  // what colours the 
 enum class ViewMode { lab, column };       // lab: drawn tilted, gravity down; column: upright
 enum class RenderBackend { osmesa, egl };  // headless GL
 enum class VtkCompression { none, zlib, lz4 };
+enum class ParticleFormat { vtu, vtp };  // particle files: unstructured grid or poly data
 
 struct OutputConfig {
   double every = 0.01;     // s of simulated time between diagnostics rows and snapshots
   double frame_every = 0;  // s between rendered frames (PNG); 0 = no frames
-  double vtk_every = 0;    // s between ParaView files (.vtp/.vti + .pvd); 0 = none
+  double vtk_every = 0;    // s between ParaView files (.vtu/.vtp, .vti, .pvd); 0 = none
   int width = 1280;        // pixels, 16..7680 (case key output.resolution = [width, height])
   int height = 720;        // pixels, 16..7680
   ColourMode colour_by = ColourMode::group;  // "group" | "speed" | "vertical_velocity"
@@ -134,6 +135,7 @@ struct OutputConfig {
   double checkpoint_every = 0;
   RenderBackend backend = RenderBackend::osmesa;          // "osmesa" | "egl"
   VtkCompression vtk_compression = VtkCompression::zlib;  // "zlib" | "lz4" | "none"
+  ParticleFormat particle_format = ParticleFormat::vtu;   // "vtu" | "vtp"
 };
 
 // The paper's experiments on this bed (`fluidbed experiment ...`, `fluidbed reproduce`; issue 6).
@@ -160,6 +162,7 @@ std::string_view name_of(ColourMode mode);
 std::string_view name_of(ViewMode mode);
 std::string_view name_of(RenderBackend backend);
 std::string_view name_of(VtkCompression compression);
+std::string_view name_of(ParticleFormat format);
 
 // Derived numbers of the contact law and time step (docs/model.md section 2), filled by derive().
 struct Derived {

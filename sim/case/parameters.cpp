@@ -391,7 +391,8 @@ std::vector<Parameter> make_table() {
       number("output.frame_every", FIELD(output.frame_every), "s", non_negative,
              "between rendered frames (PNG), at least dt", "; 0 = no frames"),
       number("output.vtk_every", FIELD(output.vtk_every), "s", non_negative,
-             "between ParaView files (.vtp/.vti + .pvd), at least dt", "; 0 = no ParaView files"),
+             "between ParaView files (.vtu or .vtp, .vti, .pvd), at least dt",
+             "; 0 = no ParaView files"),
       integer_pair("output.resolution", FIELD(output.width), FIELD(output.height),
                    "[width, height]", "pixels", kMinPixels, kMaxPixels, "size of the frames",
                    ", e.g. [1280, 720]", "in pixels"),
@@ -410,6 +411,8 @@ std::vector<Parameter> make_table() {
       choice("output.backend", FIELD(output.backend), kBackendNames, "headless GL"),
       choice("output.vtk_compression", FIELD(output.vtk_compression), kCompressionNames,
              "compression of the ParaView files: zlib (smallest), lz4 (about as fast as none)"),
+      choice("output.particle_format", FIELD(output.particle_format), kParticleFormatNames,
+             "particle files: vtu (unstructured grid, as LIGGGHTS and Lethe write) or vtp"),
       // [experiment]
       number_list("experiment.angles", FIELD(experiment.angles), "degrees", 1, angle,
                   "the angles the experiments sweep (--angles overrides)"),

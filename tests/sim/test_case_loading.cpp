@@ -88,6 +88,7 @@ void expect_same_inputs(const sim::Case& a, const sim::Case& b) {
   EXPECT_EQ(a.output.movie_fps, b.output.movie_fps);
   EXPECT_EQ(a.output.backend, b.output.backend);
   EXPECT_EQ(a.output.vtk_compression, b.output.vtk_compression);
+  EXPECT_EQ(a.output.particle_format, b.output.particle_format);
   EXPECT_EQ(a.experiment.angles, b.experiment.angles);
   EXPECT_EQ(a.experiment.velocity, b.experiment.velocity);
   EXPECT_EQ(a.experiment.warmup, b.experiment.warmup);
@@ -152,6 +153,7 @@ TEST(CaseLoading, EmptyTextGivesStructDefaults) {
   EXPECT_EQ(setup.output.movie_fps, 25);
   EXPECT_EQ(setup.output.backend, sim::RenderBackend::osmesa);
   EXPECT_EQ(setup.output.vtk_compression, sim::VtkCompression::zlib);
+  EXPECT_EQ(setup.output.particle_format, sim::ParticleFormat::vtu);
 }
 
 TEST(CaseLoading, DefaultCaseFileLoads) {
@@ -399,6 +401,10 @@ TEST(CaseLoading, EveryOutputChoiceParsesAndIsWrittenBack) {
             sim::VtkCompression::zlib);
   EXPECT_EQ(check("vtk_compression", "lz4", sim::VtkCompression::lz4).vtk_compression,
             sim::VtkCompression::lz4);
+  EXPECT_EQ(check("particle_format", "vtu", sim::ParticleFormat::vtu).particle_format,
+            sim::ParticleFormat::vtu);
+  EXPECT_EQ(check("particle_format", "vtp", sim::ParticleFormat::vtp).particle_format,
+            sim::ParticleFormat::vtp);
 }
 
 // --- inlet_velocity ---
@@ -457,7 +463,7 @@ TEST(CaseInletVelocity, AStepTakesTheLaterValueAtItsTime) {
   EXPECT_DOUBLE_EQ(sim::inlet_velocity(step_ramp, 1.0), 3.0);
 }
 
-// --- Derived numbers (model.md section 2) ---
+// --- Derived numbers (docs/model.md section 2) ---
 
 TEST(CaseDerived, DefaultsMatchTheQuotedNumbers) {
   const sim::Case setup = sim::load_case_string("");
@@ -564,8 +570,8 @@ double ergun_residual(const sim::Case& c, double u, double g) {
 }
 
 TEST(CaseDerived, GasNumbersMatchModelMd) {
-  // model.md section 6 quotes three significant digits: the tolerance is half a unit in the last
-  // quoted digit (0.005 m/s for u_mf, 0.05 m/s for the terminal velocity).
+  // docs/model.md section 6 quotes three significant digits: the tolerance is half a unit in the
+  // last quoted digit (0.005 m/s for u_mf, 0.05 m/s for the terminal velocity).
   const sim::Case upright = sim::load_case_string("");
   const sim::Case tilted = sim::load_case(kDefaultCase);  // 30 degrees
   EXPECT_NEAR(upright.derived.umf_ergun, 2.05, 0.005) << "Ergun u_mf at eps_mf 0.45";
