@@ -12,10 +12,12 @@ add_library(fluidbed_app STATIC
   experiments/reproduce.cpp
   experiments/umf.cpp
   headless.cpp
+  interrupt.cpp
   output_files.cpp
   output_worker.cpp
   process.cpp
   rerender.cpp
+  run_directory.cpp
   runner.cpp
   summary.cpp
   ui_app.cpp

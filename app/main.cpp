@@ -1,10 +1,14 @@
 // fluidbed: command-line entry. Parses the command line, then checks, runs or benchmarks a case.
 #include "sim/case.h"
+#include "sim/initial_state.h"
 #include "sim/parameters.h"
+
+#include "render/vtk_export.h"
 
 #include "app/bench.h"
 #include "app/experiments.h"
 #include "app/headless.h"
+#include "app/interrupt.h"
 #include "app/rerender.h"
 #include "app/ui_app.h"
 
@@ -49,10 +53,19 @@ int main(int argc, char** argv) {
 
   app::RunOptions run_options;
   CLI::App* run = cli.add_subcommand("run", "Pour, settle and run a case headless");
-  run->add_option("case", case_path, "Case file (TOML)")->required();
+  run->add_option("case", case_path, "Case file (TOML)");
   run->add_option("--out", run_options.out_dir, "Output folder")->capture_default_str();
   run->add_option("--set", overrides, "Override a key (repeatable)");
   run->add_flag("!--no-progress", run_options.progress, "No progress line");
+  std::string resume_dir, from_file;
+  run->add_option("--resume", resume_dir,
+                  "Continue the run in this folder from its last checkpoint (no CASE)");
+  run->add_flag("--force", run_options.force,
+                "Run into a folder that holds a previous run: move that run into "
+                "DIR/previous_run_N/ first");
+  run->add_option("--from", from_file,
+                  "Start from this bed instead of a pour: a checkpoint (.fbck), a particle CSV, "
+                  "or a FluidBed .vtu/.vtp");
 
   CLI::App* bench = cli.add_subcommand("bench", "Benchmarks");
   bench->require_subcommand(1);
@@ -228,7 +241,13 @@ int main(int argc, char** argv) {
   add_seeds(reproduce, "Pourings per angle (default experiment.seeds; --quick 2)");
   add_umf(reproduce);
 
-  CLI11_PARSE(cli, argc, argv);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help prints and ends with 0; every other parse problem is a usage error: exit 1.
+    const int printed = cli.exit(e);
+    return printed == 0 ? 0 : 1;
+  }
 
   if (bench_ui->parsed()) {
     std::vector<sim::Case> cases;
@@ -281,6 +300,39 @@ int main(int argc, char** argv) {
     std::cout << sim::parameter_table_markdown();
     return 0;
   }
+  if (run->parsed() && !resume_dir.empty()) {
+    if (run->get_option("case")->count() > 0 || !overrides.empty() || !from_file.empty()) {
+      std::fprintf(stderr,
+                   "error: --resume DIR continues DIR's own case; give no CASE, --set or "
+                   "--from with it\n");
+      return 1;
+    }
+    run_options.resume = true;
+    run_options.out_dir = resume_dir;
+    app::install_interrupt_handlers();
+    return app::run_headless(sim::Case{}, run_options);
+  }
+  if (run->parsed() && run->get_option("case")->count() == 0) {
+    std::fprintf(stderr,
+                 "error: run needs a CASE (e.g. cases/default/case.toml), or --resume DIR\n");
+    return 1;
+  }
+  if (run->parsed() && !from_file.empty()) {
+    const std::filesystem::path from = std::filesystem::absolute(from_file);
+    const std::string ext = from.extension().string();
+    if (ext == ".vtu" || ext == ".vtp") {
+      try {
+        run_options.initial =
+            std::make_shared<const sim::ParticleTable>(render::read_particles_vtk(from));
+        run_options.initial_file = from;
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: --from: %s\n", e.what());
+        return 2;
+      }
+    } else {
+      overrides.push_back("particles.from=\"" + from.string() + "\"");
+    }
+  }
   bool ok = false;
   const sim::Case setup = load_or_report(case_path, overrides, ok);
   if (!ok) return 2;
@@ -296,7 +348,10 @@ int main(int argc, char** argv) {
                 << sim::describe_derived(setup);
       return 0;
     }
-    if (run->parsed()) return app::run_headless(setup, run_options);
+    if (run->parsed()) {
+      app::install_interrupt_handlers();
+      return app::run_headless(setup, run_options);
+    }
     if (bench_dem->parsed()) return app::bench_dem(setup, bench_options);
     if (bench_cfd->parsed()) return app::bench_cfd_dem(setup, bench_options);
     if (bench_render->parsed()) return app::bench_render(setup, render_bench);

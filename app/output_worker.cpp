@@ -79,7 +79,14 @@ std::string frame_name(std::size_t k) {
 }
 
 OutputWorker::OutputWorker(OutputPlan plan) : plan_(std::move(plan)) {
-  if (!plan_.frames_dir.empty()) std::filesystem::create_directories(plan_.frames_dir);
+  if (!plan_.frames_dir.empty()) {
+    std::filesystem::create_directories(plan_.frames_dir);
+    // A resumed run: frames after its checkpoint go (they are rendered again).
+    std::error_code error;
+    for (std::size_t k = plan_.first_frame;; ++k) {
+      if (!std::filesystem::remove(plan_.frames_dir / frame_name(k), error)) break;
+    }
+  }
   if (plan_.queue_capacity < 1) plan_.queue_capacity = 1;
   thread_ = std::thread([this] { run(); });
 }
@@ -104,6 +111,12 @@ void OutputWorker::push(std::shared_ptr<const sim::Snapshot> snapshot, bool fram
   if (error_) std::rethrow_exception(error_);
   queue_.push_back({std::move(snapshot), frame, vtk});
   changed_.notify_all();
+}
+
+void OutputWorker::drain() {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return (queue_.empty() && !busy_) || error_; });
+  if (error_) std::rethrow_exception(error_);
 }
 
 void OutputWorker::finish() {
@@ -138,6 +151,7 @@ void OutputWorker::run() {
         if (queue_.empty()) break;  // closing and drained
         job = std::move(queue_.front());
         queue_.pop_front();
+        busy_ = true;
         changed_.notify_all();  // room for the producer
       }
       const sim::Snapshot& s = *job.snapshot;
@@ -153,14 +167,17 @@ void OutputWorker::run() {
         std::size_t index;
         {
           std::unique_lock lock(mutex_);
-          index = stats_.frames;
+          index = plan_.first_frame + stats_.frames;
         }
         render::write_png(image, plan_.frames_dir / frame_name(index), plan_.png_compression);
         png_s = since(t0);
       }
       if (job.vtk) {
         const auto t0 = Clock::now();
-        if (!exporter) exporter.emplace(plan_.vtk_dir, plan_.vtk);
+        if (!exporter) {
+          exporter.emplace(plan_.vtk_dir, plan_.vtk);
+          if (plan_.first_vtk > 0) exporter->resume(plan_.first_vtk);
+        }
         exporter->write(s);
         vtk_s = since(t0);
       }
@@ -171,6 +188,8 @@ void OutputWorker::run() {
       stats_.png_seconds += png_s;
       stats_.vtk_seconds += vtk_s;
       if (first_s > 0) stats_.first_frame_seconds = first_s;
+      busy_ = false;
+      changed_.notify_all();  // drain() waits for this
     }
   } catch (...) {
     std::unique_lock lock(mutex_);

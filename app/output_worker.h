@@ -32,6 +32,10 @@ struct OutputPlan {
   render::ExportOptions vtk;
   std::size_t queue_capacity = 4;  // snapshots waiting at most (each ~1.8 MB at 20,000 particles)
   int png_compression = 1;         // 0-9 (1: 25 ms a 1280x720 frame here, 4: 35 ms)
+  // A resumed run continues its series: the first frame index and the VTK snapshots already
+  // written (frames and .pvd entries from later indices are removed).
+  std::size_t first_frame = 0;
+  std::size_t first_vtk = 0;
 };
 
 struct OutputStats {
@@ -53,6 +57,8 @@ class OutputWorker {
   // Queues a snapshot for a frame and/or VTK files. Waits while the queue is full. Rethrows an
   // error of the worker (it stops at its first error; what it wrote before stays).
   void push(std::shared_ptr<const sim::Snapshot> snapshot, bool frame, bool vtk);
+  // Waits until everything queued is written (the thread goes on); rethrows a worker error.
+  void drain();
   // Writes everything queued, stops the thread, rethrows a worker error. Idempotent.
   void finish();
   OutputStats stats() const;

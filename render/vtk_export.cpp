@@ -996,4 +996,35 @@ void VtkExporter::write(const sim::Snapshot& s) {
 
 std::size_t VtkExporter::count() const { return count_; }
 
+void VtkExporter::resume(std::size_t count) {
+  namespace fs = std::filesystem;
+  const auto keep = [&](const fs::path& pvd) {
+    std::vector<PvdEntry> entries;
+    std::error_code error;
+    if (fs::exists(pvd, error)) entries = PvdSeries::read(pvd);
+    std::vector<PvdEntry> kept;
+    for (const PvdEntry& entry : entries) {
+      if (kept.size() >= count) {
+        fs::remove(pvd.parent_path() / entry.file, error);  // written after the checkpoint
+      } else {
+        kept.push_back(entry);
+      }
+    }
+    return kept;
+  };
+  particle_entries_ = keep(dir_ / "particles.pvd");
+  gas_entries_ = keep(dir_ / "gas.pvd");
+  if (particle_entries_.size() != count)
+    throw std::runtime_error(
+        (dir_ / "particles.pvd").string() + ": holds " + std::to_string(particle_entries_.size()) +
+        " entries, the checkpoint " + std::to_string(count) + "; the series cannot be continued");
+  count_ = count;
+  if (count > 0) {
+    write_pvd(dir_ / "particles.pvd", particle_entries_, before_rename);
+    if (!gas_entries_.empty()) write_pvd(dir_ / "gas.pvd", gas_entries_, before_rename);
+  }
+  std::error_code error;
+  column_written_ = fs::exists(dir_ / "column.vtp", error);
+}
+
 }  // namespace render

@@ -147,6 +147,10 @@ class VtkExporter {
   void write(const sim::Snapshot& s);
   std::size_t count() const;
   const std::filesystem::path& dir() const { return dir_; }
+  // Continues a series of `count` snapshots already in dir (a resumed run): keeps the first
+  // `count` entries of particles.pvd and gas.pvd, removes the files of later ones (written after
+  // the checkpoint), and writes the next index. Throws when fewer than `count` are there.
+  void resume(std::size_t count);
 
   // Test seam: called with the temporary path just before each rename; a throw here simulates a
   // crash between write and rename.

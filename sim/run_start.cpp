@@ -6,8 +6,10 @@ namespace sim {
 
 SettleReport start_run(State& state, const Case& setup, const RunStartOptions& options) {
   state = make_state(setup);
-  const bool from_file = !setup.particles.from.empty();
-  if (from_file) {
+  const bool from_file = options.initial || !setup.particles.from.empty();
+  if (options.initial) {
+    place_particles(state, setup, *options.initial);
+  } else if (from_file) {
     place_from_file(state, setup, setup.particles.from);
   } else {
     pour(state, setup);

@@ -8,6 +8,7 @@
 #include "sim/step.h"
 
 #include <functional>
+#include <memory>
 
 namespace sim {
 
@@ -18,7 +19,12 @@ enum class GasStart {
   always,      // whatever gas.model says
 };
 
+struct ParticleTable;
+
 struct RunStartOptions {
+  // A bed read by the caller (e.g. from a ParaView file by render/) in place of the pour and of
+  // particles.from; keeps its tracer groups.
+  std::shared_ptr<const ParticleTable> initial;
   bool settle = true;  // false: start from the poured cloud (no settle, SettleReport left default)
   GasStart gas = GasStart::if_coupled;
   // Called once after pouring, before settling (only when settling): the bed as poured.

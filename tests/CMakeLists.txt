@@ -63,7 +63,7 @@ if(TARGET fluidbed)
 
   set(tiny_out ${CMAKE_CURRENT_BINARY_DIR}/tiny_run)
   add_test(NAME cli.run_tiny
-           COMMAND fluidbed run ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny.toml --out ${tiny_out} --no-progress)
+           COMMAND fluidbed run ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny.toml --out ${tiny_out} --no-progress --force)
   add_test(NAME cli.run_tiny_outputs
            COMMAND ${CMAKE_COMMAND} -DOUT=${tiny_out} -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_run_outputs.cmake)
   set_tests_properties(cli.run_tiny_outputs PROPERTIES DEPENDS cli.run_tiny)
@@ -75,7 +75,7 @@ if(TARGET fluidbed)
   set(render_out ${CMAKE_CURRENT_BINARY_DIR}/tiny_render)
   add_test(NAME cli.run_tiny_frames
            COMMAND fluidbed run ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny.toml --out ${render_out}
-                   --no-progress --set gas.model=coupled --set gas.cells=[15,20] --set inlet.velocity=1.0
+                   --no-progress --force --set gas.model=coupled --set gas.cells=[15,20] --set inlet.velocity=1.0
                    --set output.frame_every=0.005 --set output.vtk_every=0.005
                    --set output.resolution=[320,180] --set output.backend=egl)
   add_test(NAME cli.run_tiny_frames_outputs
@@ -178,7 +178,7 @@ if(TARGET fluidbed)
       set(hard_floor ON)
     endif()
     add_test(NAME cli.hard.${hard}
-             COMMAND fluidbed run ${hard_dir}/${hard}.toml --out ${hard_out} --no-progress)
+             COMMAND fluidbed run ${hard_dir}/${hard}.toml --out ${hard_out} --no-progress --force)
     add_test(NAME cli.hard.${hard}_outputs
              COMMAND ${CMAKE_COMMAND} -DOUT=${hard_out} -DREQUIRE_FLOOR=${hard_floor}
                      -P ${hard_dir}/check_hard_run.cmake)
@@ -194,6 +194,23 @@ if(TARGET fluidbed)
            COMMAND fluidbed check ${hard_dir}/stiff_spring.toml --set contact.stiffness=1411)
   set_tests_properties(cli.hard.check_refuses_stiffer_spring PROPERTIES
                        PASS_REGULAR_EXPRESSION "above the stability limit")
+
+  # Reliability from the outside: SIGKILL + --resume (after gas-on at 1 and 2 threads, and while
+  # settling), SIGINT / SIGTERM, the folder lock, a previous run in the folder, a full disk
+  # (ulimit -f), a folder named with quotes and $(...). Each resumed run must end byte-identical
+  # to the uninterrupted one (the reference fixture).
+  set(reliability_dir ${CMAKE_CURRENT_BINARY_DIR}/reliability)
+  set(reliability_sh ${CMAKE_CURRENT_SOURCE_DIR}/cases/reliability/run_tests.sh)
+  add_test(NAME cli.reliability.reference
+           COMMAND bash -c "rm -rf '${reliability_dir}' && bash '${reliability_sh}' \"$0\" '${reliability_dir}' reference"
+                   $<TARGET_FILE:fluidbed>)
+  set_tests_properties(cli.reliability.reference PROPERTIES FIXTURES_SETUP reliability_reference)
+  foreach(t resume_1 resume_2 resume_settling sigint sigterm lock previous_run disk_full quoting)
+    add_test(NAME cli.reliability.${t}
+             COMMAND bash ${reliability_sh} $<TARGET_FILE:fluidbed> ${reliability_dir} ${t})
+    set_tests_properties(cli.reliability.${t} PROPERTIES FIXTURES_REQUIRED reliability_reference
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  endforeach()
 
   add_test(NAME cli.hard.blow_up_is_reported
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:fluidbed> -DCASE=${hard_dir}/blow_up.toml

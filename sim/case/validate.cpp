@@ -302,6 +302,16 @@ void validate_derived(CaseReader& in, const Case& setup) {
     }
   }
   validate_rotation_and_cfl(in, setup, d);
+  constexpr double kMostSteps = 1e12;  // ~30 years of one core at the default bed's speed
+  if (d.dt > 0 && setup.time.end / d.dt > kMostSteps && !in.bad("time.end")) {
+    in.problem("time.end",
+               "is " + format_sig(setup.time.end / d.dt, 3) +
+                   " time steps of dt = " + format_sig(d.dt, 3) +
+                   " s, more than 1e12 (the step count would overflow); "
+                   "use time.end <= " +
+                   format_sig(floor_two_digits(kMostSteps * d.dt), 2) + " s",
+               in.got("time.end", setup.time.end));
+  }
   // Frames and ParaView files at most once per step.
   const std::string step_in_use =
       "the time step dt = " + format_sig(d.dt, 3) + " s (" +
