@@ -6,8 +6,13 @@ add_library(sim STATIC
   mixing.cpp
   snapshot.cpp
   step.cpp
+  coupling/interphase_force.cpp
+  coupling/void_fraction.cpp
   fluid/band_cholesky.cpp
+  fluid/boundaries.cpp
   fluid/gas.cpp
+  fluid/momentum.cpp
+  fluid/pressure_projection.cpp
   particles/contact_law.cpp
   particles/dem.cpp
   particles/neighbor_list.cpp

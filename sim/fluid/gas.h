@@ -1,5 +1,5 @@
-// The locally averaged gas (model.md section 3): a 2-D staggered grid in the column's Y-Z plane,
-// averaged over the depth X, coupled both ways to the DEM particles.
+// The locally averaged gas (docs/model.md section 3): a 2-D staggered grid in the column's Y-Z
+// plane, averaged over the depth X, coupled both ways to the DEM particles.
 //
 // Scheme: a non-incremental pressure projection with the interphase drag implicit. Per gas step,
 //   (eps' u' - eps u)/dt + div(eps u u) = -(eps'/rho) grad P' + (1/rho) sum_p w_p c_p (u_p - u')/V
@@ -109,12 +109,15 @@ struct GasState {
 
 GasState make_gas(const Case& setup);
 
-// One gas step of length dt at inlet velocity U: void fraction and drag coefficients from the
-// particles, momentum + pressure, then the gas force on each particle (drag + pressure gradient)
-// into p.ext_fx/fy/fz, applied by the DEM until the next gas step.
+// One gas step of length dt at inlet velocity U, in stages (gas.cpp):
+//   void fraction and particle stencils        coupling/void_fraction.h
+//   drag coefficients, spread to the faces     coupling/interphase_force.h
+//   momentum predictor                         fluid/momentum.h
+//   pressure equation, solve, correction       fluid/pressure_projection.h
+//   wall and inlet faces                       fluid/boundaries.h
+//   force on each particle (drag + pressure gradient) into p.ext_fx/fy/fz, applied by the DEM
+//   until the next gas step                    coupling/interphase_force.h
+//   diagnostics (gas.stats)
 void gas_step(GasState& gas, Particles& p, double dt, double inlet_velocity, int threads);
-
-// Only the void fraction (solid volume per cell and eps), e.g. for tests and output.
-void deposit_solid_volume(GasState& gas, const Particles& p);
 
 }  // namespace sim

@@ -2,6 +2,7 @@
 // against Ergun, conservation of gas mass and interphase momentum, terminal velocity.
 #include "sim/case.h"
 #include "sim/coupling/drag_model.h"
+#include "sim/coupling/void_fraction.h"
 #include "sim/fluid/band_cholesky.h"
 #include "sim/fluid/gas.h"
 #include "sim/particles/particles.h"

@@ -1,0 +1,29 @@
+// The interphase momentum exchange (docs/model.md section 3, drag and coupling), both directions:
+//  - on the gas: the drag coefficients c_p = V_p beta_p / (1 - eps_p) of the particles, spread to
+//    the faces with the particles' interpolation weights as kv = sum w c_p / V and
+//    mv = sum w c_p u_p / V (the momentum predictor treats the drag implicitly with them);
+//  - on the particles: the drag c_p (u - u_p) at the new gas velocity plus the pressure-gradient
+//    force -V_p grad P, both interpolated with the same weights, into p.ext_fx/fy/fz.
+// With the same weights both ways, the drag on the gas is exactly minus the drag on the particles.
+#pragma once
+
+#include "sim/fluid/gas.h"
+
+namespace sim {
+
+// c_p = V_p beta(eps_p, slip_p) / (1 - eps_p) per particle, into p.scratch (eps_p and slip_p from
+// particle_stencils).
+void drag_coefficients(GasState& gas, Particles& p, int threads);
+
+// c_p and c_p u_p to the faces (gas.kv, mv, kw, mw), summed per block band in block order.
+void drag_to_faces(GasState& gas, const Particles& p, int threads);
+
+// Pressure gradient at the interior faces (gas.work.gpy, gpz); the wall faces stay 0, the inlet
+// and outlet faces are set by boundary_pressure_gradient.
+void interior_pressure_gradient(GasState& gas);
+
+// Drag + pressure-gradient force on each particle into p.ext_fx/fy/fz (the gas has no X velocity:
+// the X drag is -c_p v_x); the totals of the drag into gas.stats.drag_y, drag_z.
+void force_on_particles(GasState& gas, Particles& p, int threads);
+
+}  // namespace sim
