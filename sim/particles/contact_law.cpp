@@ -1,3 +1,5 @@
+// The contact law's constants from a case (docs/model.md section 2): stiffnesses, the dashpots that
+// give the restitution coefficients, friction. The force arithmetic is inline in contact_law.h.
 #include "sim/particles/contact_law.h"
 
 #include "sim/case.h"
