@@ -90,6 +90,76 @@ void advance_gas(State& s) {
   }
 }
 
+// Wall time between successive marks, each added to the timer of the stage that just ended.
+class Lap {
+ public:
+  void to(double& timer) {
+    const Clock::time_point t = Clock::now();
+    timer += std::chrono::duration<double>(t - last_).count();
+    last_ = t;
+  }
+
+ private:
+  Clock::time_point last_ = Clock::now();
+};
+
+// The stages of step(), in order.
+
+// Half kick and drift (v += dt/2 f/m, x += dt v); a particle out of the box (or NaN) is a blow-up.
+DriftResult kick_and_drift(State& s, Lap& lap) {
+  const DriftResult d = kick_drift(s.particles, s.neighbors, s.box, s.dt, s.threads);
+  lap.to(s.timers.integration);
+  if (d.out_of_box) check_particles(s);
+  return d;
+}
+
+// Rebuild the neighbour list once a particle has moved half the skin (relative to the common
+// motion the list follows); else follow the common motion.
+void update_neighbors(State& s, const DriftResult& d, Lap& lap) {
+  if (d.max_displacement2 > 0.25 * s.neighbors.skin * s.neighbors.skin)
+    rebuild(s);
+  else
+    follow_common_motion(s);
+  lap.to(s.timers.neighbors);
+}
+
+// Particle-particle contact forces into the list's block bands.
+void pair_forces(State& s, Lap& lap) {
+  s.contact_stats = compute_pair_forces(s.particles, s.neighbors, s.law, s.dt, s.threads);
+  lap.to(s.timers.contacts);
+}
+
+// Per particle: the pair forces gathered, wall contacts, gravity and the gas force (p.ext_f*), then
+// (if kick) the second half kick.
+void gather(State& s, bool kick) {
+  const Vec3 g = gravity_vector(s.controls.angle_deg, s.g0);
+  gather_forces_and_kick(s.particles, s.neighbors, s.law, s.box, g, s.dt, kick, s.threads,
+                         s.contact_stats);
+}
+
+void gather_and_kick(State& s, Lap& lap) {
+  gather(s, true);
+  lap.to(s.timers.integration);
+}
+
+void advance_time(State& s) {
+  s.time += s.dt;
+  ++s.step;
+}
+
+// The gas steps every gas_every DEM steps, counted from enable_gas.
+bool gas_due(const State& s) { return s.gas_on && (s.step - s.gas_step0) % s.gas_every == 0; }
+
+// An overlap above half a diameter is a blow-up (the time step is too large for the forcing).
+void check_overlaps(const State& s) {
+  if (!(s.contact_stats.max_overlap <= 0.5)) {
+    std::ostringstream os;
+    os << "a contact overlaps by " << s.contact_stats.max_overlap
+       << " of a particle diameter (limit 0.5)";
+    report_blow_up(s, os.str());
+  }
+}
+
 }  // namespace
 
 void enable_gas(State& s, const Case& setup) {
@@ -185,42 +255,19 @@ void pour(State& s, const Case& setup) {
 void start(State& s) {
   s.neighbors = NeighborList{};
   rebuild(s);
-  const Vec3 g = gravity_vector(s.controls.angle_deg, s.g0);
   s.contact_stats = compute_pair_forces(s.particles, s.neighbors, s.law, s.dt, s.threads);
-  gather_forces_and_kick(s.particles, s.neighbors, s.law, s.box, g, s.dt, false, s.threads,
-                         s.contact_stats);
+  gather(s, false);
 }
 
 void step(State& s) {
-  auto t0 = Clock::now();
-  const DriftResult d = kick_drift(s.particles, s.neighbors, s.box, s.dt, s.threads);
-  auto t1 = Clock::now();
-  s.timers.integration += std::chrono::duration<double>(t1 - t0).count();
-  if (d.out_of_box) check_particles(s);
-  if (d.max_displacement2 > 0.25 * s.neighbors.skin * s.neighbors.skin) {
-    rebuild(s);
-    auto t2 = Clock::now();
-    s.timers.neighbors += std::chrono::duration<double>(t2 - t1).count();
-    t1 = t2;
-  } else {
-    follow_common_motion(s);
-  }
-  s.contact_stats = compute_pair_forces(s.particles, s.neighbors, s.law, s.dt, s.threads);
-  auto t3 = Clock::now();
-  s.timers.contacts += std::chrono::duration<double>(t3 - t1).count();
-  const Vec3 g = gravity_vector(s.controls.angle_deg, s.g0);
-  gather_forces_and_kick(s.particles, s.neighbors, s.law, s.box, g, s.dt, true, s.threads,
-                         s.contact_stats);
-  s.timers.integration += seconds_since(t3);
-  s.time += s.dt;
-  ++s.step;
-  if (s.gas_on && (s.step - s.gas_step0) % s.gas_every == 0) advance_gas(s);
-  if (!(s.contact_stats.max_overlap <= 0.5)) {
-    std::ostringstream os;
-    os << "a contact overlaps by " << s.contact_stats.max_overlap
-       << " of a particle diameter (limit 0.5)";
-    report_blow_up(s, os.str());
-  }
+  Lap lap;
+  const DriftResult d = kick_and_drift(s, lap);  // timers.integration
+  update_neighbors(s, d, lap);                   // timers.neighbors
+  pair_forces(s, lap);                           // timers.contacts
+  gather_and_kick(s, lap);                       // timers.integration
+  advance_time(s);
+  if (gas_due(s)) advance_gas(s);
+  check_overlaps(s);
 }
 
 SettleReport settle(State& s, const Case& setup,

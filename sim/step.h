@@ -20,9 +20,20 @@ void pour(State& state, const Case& setup);
 // can start.
 void start(State& state);
 
-// One DEM step of state.dt: kick + drift, list rebuild if needed, forces, kick.
-// Throws BlowUpError (state left as it was after the failed step) on NaN, a particle out of the box
-// or an overlap above half a diameter.
+// One step of state.dt (velocity Verlet, docs/model.md section 2), in stages:
+//   half kick + drift                    (timers.integration)
+//   neighbour list rebuilt if a particle moved half the skin, else it follows the common motion
+//                                        (timers.neighbors)
+//   pair contact forces                  (timers.contacts)
+//   gather: pair + wall contacts, gravity, gas force; second half kick (timers.integration)
+//   time advance
+//   the gas step, every gas.every steps once enable_gas ran (docs/model.md section 3): void
+//   fraction and drag coefficients from the particles, gas momentum + pressure, then the gas force
+//   on each particle (drag + pressure gradient), applied by the DEM until the next gas step
+//   (its times in gas.stats.coupling_seconds, solve_seconds)
+//   checks.
+// Throws BlowUpError (state left as it was after the failed step) on NaN, a particle out of the
+// box, an overlap above half a diameter, or a gas solution that is not finite or loses mass.
 void step(State& state);
 
 struct SettleReport {
