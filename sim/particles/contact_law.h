@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 
 namespace sim {
 
@@ -24,20 +23,6 @@ struct ContactLaw {
 };
 
 ContactLaw make_contact_law(const Case& setup);
-
-// The constants of one kind of contact, as the kernels use them (copied out of the law before a
-// loop, so that they stay in registers).
-struct ContactConstants {
-  double k_n, c_n, k_t, c_t, mu;  // stiffnesses, dashpots per sqrt(m*), friction
-  bool clamp;                     // no attractive normal force
-};
-
-inline ContactConstants pair_constants(const ContactLaw& law) {
-  return {law.k_n, law.c_n_pp, law.k_t, law.c_t_pp, law.mu_pp, law.clamp_normal};
-}
-inline ContactConstants wall_constants(const ContactLaw& law) {
-  return {law.k_n, law.c_n_pw, law.k_t, law.c_t_pw, law.mu_pw, law.clamp_normal};
-}
 
 // Force on i, and n x F_t (the torque on i is r_i times it; the same for the other body).
 struct ContactOut {
@@ -90,59 +75,6 @@ struct ContactOut {
   hz = slide ? -ftz * inv_kt : hz;
   return {fn * nx + ftx,       fn * ny + fty,       fn * nz + ftz,
           ny * ftz - nz * fty, nz * ftx - nx * ftz, nx * fty - ny * ftx};
-}
-
-// Two spheres at separation d = x_j - x_i with radii summing to rsum touch.
-[[gnu::always_inline]] inline bool spheres_touch(double dx, double dy, double dz, double rsum) {
-  return dx * dx + dy * dy + dz * dz < rsum * rsum;
-}
-
-// Particle-particle contact of touching spheres i, j: d = x_j - x_i, radii ri, rj, (vrx, vry, vrz)
-// = v_i - v_j, (sx, sy, sz) = r_i w_i + r_j w_j, sqrt_mstar = sqrt(m_i m_j / (m_i + m_j)). Returns
-// the force on i (j gets minus it) and n x F_t (both get it); the overlap into delta.
-[[gnu::always_inline]] inline ContactOut pair_contact(const ContactConstants& c, double sqrt_mstar,
-                                                      double dx, double dy, double dz, double ri,
-                                                      double rj, double vrx, double vry, double vrz,
-                                                      double sx, double sy, double sz, double dt,
-                                                      double& hx, double& hy, double& hz,
-                                                      double& delta) {
-  const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
-  const double inv = 1.0 / dist;
-  delta = ri + rj - dist;
-  return linear_contact(dx * inv, dy * inv, dz * inv, delta, vrx, vry, vrz, sx, sy, sz, c.k_n,
-                        c.c_n * sqrt_mstar, c.k_t, c.c_t * sqrt_mstar, c.mu, c.clamp, dt, hx, hy,
-                        hz);
-}
-
-// The six walls of the box [0, lx] x [0, ly] x [0, lz], in the order x = 0, x = lx, y = 0, y = ly,
-// z = 0, z = lz: the outward normal (from the particle to the wall).
-inline constexpr double kWallNormal[6][3] = {{-1, 0, 0}, {1, 0, 0},  {0, -1, 0},
-                                             {0, 1, 0},  {0, 0, -1}, {0, 0, 1}};
-
-// Overlaps of a sphere at pos with radius r with the six walls (box lengths len), and the bit mask
-// (1 << wall) of the walls it touches.
-[[gnu::always_inline]] inline std::uint8_t wall_overlaps(const double pos[3], const double len[3],
-                                                         double r, double delta[6]) {
-  std::uint8_t touch = 0;
-  for (int a = 0; a < 3; ++a) {
-    delta[2 * a] = r - pos[a];
-    delta[2 * a + 1] = pos[a] + r - len[a];
-    if (delta[2 * a] > 0) touch |= static_cast<std::uint8_t>(1u << (2 * a));
-    if (delta[2 * a + 1] > 0) touch |= static_cast<std::uint8_t>(1u << (2 * a + 1));
-  }
-  return touch;
-}
-
-// Particle-wall contact with wall w at overlap delta: v the particle's velocity, (sx, sy, sz) =
-// r w_p, sqrt_m = sqrt(m) (the wall is immovable: m* = m). h is the contact's tangential spring.
-[[gnu::always_inline]] inline ContactOut wall_contact(const ContactConstants& c, double sqrt_m,
-                                                      int w, double delta, double vx, double vy,
-                                                      double vz, double sx, double sy, double sz,
-                                                      double dt, double& hx, double& hy,
-                                                      double& hz) {
-  return linear_contact(kWallNormal[w][0], kWallNormal[w][1], kWallNormal[w][2], delta, vx, vy, vz,
-                        sx, sy, sz, c.k_n, c.c_n * sqrt_m, c.k_t, c.c_t * sqrt_m, c.mu, c.clamp, dt,
-                        hx, hy, hz);
 }
 
 }  // namespace sim

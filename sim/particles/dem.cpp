@@ -1,6 +1,6 @@
 // The DEM loops (docs/model.md section 2): pair forces into the block bands, the gather with the
-// wall contacts and gravity, and the velocity Verlet kick-drift; the contact law they call is in
-// contact_law.h.
+// wall contacts and gravity, and the velocity Verlet kick-drift; the contact law they call,
+// linear_contact, is inline in contact_law.h (it must inline into the vectorised pair loop).
 #include "sim/particles/dem.h"
 
 #include <algorithm>
@@ -39,7 +39,8 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
   double* __restrict hy = nl.hy.data();
   double* __restrict hz = nl.hz.data();
   std::uint8_t* __restrict was_touching = nl.contact.data();
-  const ContactConstants cc = pair_constants(law);
+  const double k_n = law.k_n, k_t = law.k_t, c_n = law.c_n_pp, c_t = law.c_t_pp, mu = law.mu_pp;
+  const bool clamp = law.clamp_normal;
   const double sqrt_mstar_uniform = kUniform ? std::sqrt(0.5 / p.uniform_inv_mass) : 0.0;
 
   const bool record = nl.record_pair_forces;
@@ -65,8 +66,9 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
       for (std::size_t q = 0; q < len; ++q) {
         const std::size_t k = k0 + q;
         const std::uint32_t i = own[k], j = pj[k];
-        const std::uint8_t t =
-            spheres_touch(x[j] - x[i], y[j] - y[i], z[j] - z[i], rad[i] + rad[j]) ? 1 : 0;
+        const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
+        const double rsum = rad[i] + rad[j];
+        const std::uint8_t t = dx * dx + dy * dy + dz * dz < rsum * rsum ? 1 : 0;
         touch[q] = t;
         fresh[q] = t & (was_touching[k] ^ 1);
         was_touching[k] = t;
@@ -85,13 +87,17 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
       for (std::size_t t = 0; t < nt; ++t) {
         const std::uint32_t k = tk[t];
         const std::uint32_t i = own[k], j = pj[k];
+        const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
         const double ri = rad[i], rj = rad[j];
+        const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
+        const double inv = 1.0 / dist;
+        const double delta = ri + rj - dist;
         const double sqrt_mstar = kUniform ? sqrt_mstar_uniform : std::sqrt(1.0 / (im[i] + im[j]));
-        double h0 = hx[k], h1 = hy[k], h2 = hz[k], delta;
-        const ContactOut c =
-            pair_contact(cc, sqrt_mstar, x[j] - x[i], y[j] - y[i], z[j] - z[i], ri, rj,
-                         vx[i] - vx[j], vy[i] - vy[j], vz[i] - vz[j], ri * wx[i] + rj * wx[j],
-                         ri * wy[i] + rj * wy[j], ri * wz[i] + rj * wz[j], dt, h0, h1, h2, delta);
+        double h0 = hx[k], h1 = hy[k], h2 = hz[k];
+        const ContactOut c = linear_contact(
+            dx * inv, dy * inv, dz * inv, delta, vx[i] - vx[j], vy[i] - vy[j], vz[i] - vz[j],
+            ri * wx[i] + rj * wx[j], ri * wy[i] + rj * wy[j], ri * wz[i] + rj * wz[j], k_n,
+            c_n * sqrt_mstar, k_t, c_t * sqrt_mstar, mu, clamp, dt, h0, h1, h2);
         hx[k] = h0;
         hy[k] = h1;
         hz[k] = h2;
@@ -156,7 +162,8 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
   const std::size_t* __restrict band_start = nl.band_start.data();
   const std::uint32_t* __restrict reach = nl.block_reach.data();
   const std::uint32_t* __restrict cover = nl.block_cover.data();
-  const ContactConstants cc = wall_constants(law);
+  const double k_n = law.k_n, k_t = law.k_t, c_n = law.c_n_pw, c_t = law.c_t_pw, mu = law.mu_pw;
+  const bool clamp = law.clamp_normal;
   const double half = 0.5 * dt;
   const bool ext = p.ext_fx.size() == n;
   // Local restrict pointers: the stores below cannot alias the arrays' addresses.
@@ -183,6 +190,9 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
   double* __restrict P_tz = p.tz.data();
   double* __restrict P_wall_history = p.wall_history.data();
   std::uint8_t* __restrict P_wall_touch = p.wall_touch.data();
+  // Walls: outward normal (from the particle to the wall) and the wall coordinate along it.
+  constexpr double kWallN[6][3] = {{-1, 0, 0}, {1, 0, 0},  {0, -1, 0},
+                                   {0, 1, 0},  {0, 0, -1}, {0, 0, 1}};
 
   std::size_t wall_contacts = 0;
   double max_overlap = stats.max_overlap;
@@ -220,7 +230,13 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
     const double pos[3] = {P_x[i], P_y[i], P_z[i]};
     const double len[3] = {box.lx, box.ly, box.lz};
     double delta[6];
-    const std::uint8_t touch = wall_overlaps(pos, len, ri, delta);
+    std::uint8_t touch = 0;
+    for (int a = 0; a < 3; ++a) {
+      delta[2 * a] = ri - pos[a];
+      delta[2 * a + 1] = pos[a] + ri - len[a];
+      if (delta[2 * a] > 0) touch |= static_cast<std::uint8_t>(1u << (2 * a));
+      if (delta[2 * a + 1] > 0) touch |= static_cast<std::uint8_t>(1u << (2 * a + 1));
+    }
     const std::uint8_t had = P_wall_touch[i];
     if (touch | had) {
       double* h = &P_wall_history[kWallHistory * i];
@@ -235,8 +251,9 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
         ++wall_contacts;
         max_overlap = std::max(max_overlap, delta[w] / (2.0 * ri));
         const ContactOut c =
-            wall_contact(cc, sqrt_m, w, delta[w], P_vx[i], P_vy[i], P_vz[i], ri * P_wx[i],
-                         ri * P_wy[i], ri * P_wz[i], dt, h[3 * w], h[3 * w + 1], h[3 * w + 2]);
+            linear_contact(kWallN[w][0], kWallN[w][1], kWallN[w][2], delta[w], P_vx[i], P_vy[i],
+                           P_vz[i], ri * P_wx[i], ri * P_wy[i], ri * P_wz[i], k_n, c_n * sqrt_m,
+                           k_t, c_t * sqrt_m, mu, clamp, dt, h[3 * w], h[3 * w + 1], h[3 * w + 2]);
         fx += c.fx;
         fy += c.fy;
         fz += c.fz;
