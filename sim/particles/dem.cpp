@@ -1,3 +1,6 @@
+// The DEM loops (docs/model.md section 2): pair forces into the block bands, the gather with the
+// wall contacts and gravity, and the velocity Verlet kick-drift; the contact law they call,
+// linear_contact, is inline in contact_law.h (it must inline into the vectorised pair loop).
 #include "sim/particles/dem.h"
 
 #include <algorithm>
@@ -6,59 +9,6 @@
 namespace sim {
 
 namespace {
-
-// One linear spring-dashpot contact (model.md section 2). n is the unit normal from i to the other
-// body, delta > 0 the overlap, (vrx, vry, vrz) = v_i - v_j, (sx, sy, sz) = r_i w_i + r_j w_j, so
-// the relative velocity at the contact point is v_rel + s x n. h is the tangential spring, updated
-// in place. Returns the force on i in (fx, fy, fz) and n x F_t in (gx, gy, gz). Branch-free
-// (selects only) so that the pair loop vectorises.
-struct ContactOut {
-  double fx, fy, fz, gx, gy, gz;
-};
-
-inline ContactOut linear_contact(double nx, double ny, double nz, double delta, double vrx,
-                                 double vry, double vrz, double sx, double sy, double sz,
-                                 double k_n, double eta_n, double k_t, double eta_t, double mu,
-                                 bool clamp, double dt, double& hx, double& hy, double& hz) {
-  // Normal: F_n = (-k_n delta - eta_n v_rel.n) n on i.
-  const double vn = vrx * nx + vry * ny + vrz * nz;
-  double fn = -k_n * delta - eta_n * vn;
-  fn = clamp ? std::min(fn, 0.0) : fn;
-  // Slip velocity: relative velocity at the contact point minus its normal part.
-  double vcx = vrx + (sy * nz - sz * ny);
-  double vcy = vry + (sz * nx - sx * nz);
-  double vcz = vrz + (sx * ny - sy * nx);
-  const double vcn = vcx * nx + vcy * ny + vcz * nz;
-  vcx -= vcn * nx;
-  vcy -= vcn * ny;
-  vcz -= vcn * nz;
-  // Rotate the spring into the current tangent plane: project it, and restore its length. The
-  // normal turns by a small angle per step, so hn << |h| and 1/sqrt(1 - hn^2/h^2) is
-  // 1 + hn^2/(2 h^2) to fourth order in the angle. Then stretch it by the slip of this step.
-  const double h2 = hx * hx + hy * hy + hz * hz;
-  const double hn = hx * nx + hy * ny + hz * nz;
-  const double s = 1.0 + 0.5 * hn * hn / (h2 + 1e-300);
-  hx = (hx - hn * nx) * s + vcx * dt;
-  hy = (hy - hn * ny) * s + vcy * dt;
-  hz = (hz - hn * nz) * s + vcz * dt;
-  double ftx = -k_t * hx - eta_t * vcx;
-  double fty = -k_t * hy - eta_t * vcy;
-  double ftz = -k_t * hz - eta_t * vcz;
-  // Coulomb: |F_t| <= mu |F_n|; when sliding, cap the force and shorten the spring to match.
-  const double ft2 = ftx * ftx + fty * fty + ftz * ftz;
-  const double cap = mu * std::fabs(fn);
-  const bool slide = ft2 > cap * cap;
-  const double scale = slide ? cap / std::sqrt(ft2) : 1.0;
-  ftx *= scale;
-  fty *= scale;
-  ftz *= scale;
-  const double inv_kt = 1.0 / k_t;
-  hx = slide ? -ftx * inv_kt : hx;
-  hy = slide ? -fty * inv_kt : hy;
-  hz = slide ? -ftz * inv_kt : hz;
-  return {fn * nx + ftx,       fn * ny + fty,       fn * nz + ftz,
-          ny * ftz - nz * fty, nz * ftx - nx * ftz, nx * fty - ny * ftx};
-}
 
 // Pairs are taken in chunks: a first pass finds the touching ones (and flags them, so that a new
 // contact's spring starts from 0), the contact law runs on those only (in a fluidized bed most
