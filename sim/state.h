@@ -2,7 +2,7 @@
 #pragma once
 
 #include "sim/case.h"
-#include "sim/fluid/gas.h"
+#include "sim/fluid/gas_state.h"
 #include "sim/particles/contact_law.h"
 #include "sim/particles/dem.h"
 #include "sim/particles/neighbor_list.h"

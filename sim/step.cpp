@@ -1,5 +1,6 @@
 #include "sim/step.h"
 
+#include "sim/fluid/gas.h"
 #include "sim/random.h"
 
 #include <omp.h>

@@ -7,7 +7,7 @@
 // With the same weights both ways, the drag on the gas is exactly minus the drag on the particles.
 #pragma once
 
-#include "sim/fluid/gas.h"
+#include "sim/fluid/gas_state.h"
 
 namespace sim {
 

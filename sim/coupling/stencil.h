@@ -4,7 +4,7 @@
 // the per-particle loops must vectorise.
 #pragma once
 
-#include "sim/fluid/gas.h"
+#include "sim/fluid/gas_state.h"
 #include "sim/particles/particles.h"
 
 #include <algorithm>

@@ -3,7 +3,7 @@
 // grid: its bilinear stencils, and the void fraction and slip speed it sees there.
 #pragma once
 
-#include "sim/fluid/gas.h"
+#include "sim/fluid/gas_state.h"
 
 namespace sim {
 

@@ -7,7 +7,7 @@
 // (momentum.cpp, pressure_projection.cpp); here are the values set on the boundary faces.
 #pragma once
 
-#include "sim/fluid/gas.h"
+#include "sim/fluid/gas_state.h"
 
 namespace sim {
 

@@ -5,7 +5,7 @@
 // in the pressure gradient: u' = u_hat - D grad P'.
 #pragma once
 
-#include "sim/fluid/gas.h"
+#include "sim/fluid/gas_state.h"
 
 namespace sim {
 

@@ -7,7 +7,7 @@
 // (fill-reducing ordering, pattern analysed once). Then the face velocities are corrected.
 #pragma once
 
-#include "sim/fluid/gas.h"
+#include "sim/fluid/gas_state.h"
 
 namespace sim {
 

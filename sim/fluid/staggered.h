@@ -3,7 +3,7 @@
 // column j; eps at a face is the mean of its two cells, at the outlet face that of the cell below.
 #pragma once
 
-#include "sim/fluid/gas.h"
+#include "sim/fluid/gas_state.h"
 
 #include <cstddef>
 
