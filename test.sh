@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# One command: install what is missing, build under AddressSanitizer + UBSan, run every test.
+# One command: install what is missing, build under AddressSanitizer + UBSan, run every test; then
+# the threaded parts (the UI's simulation thread, the output worker's queue, child processes) under
+# ThreadSanitizer.
 set -euo pipefail
 cd "$(dirname "$0")"
 scripts/setup-debian.sh
@@ -8,3 +10,7 @@ clang-format --dry-run --Werror $(git ls-files '*.cpp' '*.h' 2>/dev/null || find
 cmake --preset asan >/dev/null
 cmake --build --preset asan
 ctest --preset asan -j2
+# ThreadSanitizer: only the app tests (the runner and UI threads), built in their own tree.
+cmake --preset tsan >/dev/null
+cmake --build --preset tsan --target test_app
+ctest --preset tsan -j2 -R "^(RunnerTest|PanelTest|UiRunCase|ProcessTest|FindProgram|CommandLine)\."

@@ -41,7 +41,7 @@ struct State {
   double skin = 0;             // neighbour-list skin, m (numerics.skin * d)
   ContactStats contact_stats;  // of the last force evaluation
   StageTimers timers;
-  // The gas (model.md section 3), switched on by enable_gas() after the bed has settled.
+  // The gas (docs/model.md section 3), switched on by enable_gas() after the bed has settled.
   bool gas_on = false;
   GasState gas;
   int gas_every = 1;           // DEM steps per gas step
@@ -56,7 +56,7 @@ class BlowUpError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Gravity in the column frame, model.md section 1: g0 (0, sin theta, -cos theta).
+// Gravity in the column frame, docs/model.md section 1: g0 (0, sin theta, -cos theta).
 Vec3 gravity_vector(double angle_deg, double g0 = kGravity);
 
 }  // namespace sim

@@ -25,7 +25,7 @@ std::pair<double, std::string> fraction_threshold(const sim::Case& bed,
   sim::Case vertical = bed;
   vertical.column.angle_deg = 0;
   sim::derive(vertical);
-  return {vertical.derived.umf_ergun, "Ergun with eps_mf = 0.45, model.md section 6"};
+  return {vertical.derived.umf_ergun, "Ergun with eps_mf = 0.45, docs/model.md section 6"};
 }
 
 std::vector<FractionResult> fraction_section(Report& r, const std::vector<FluidizedAngle>& results,

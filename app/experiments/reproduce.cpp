@@ -210,7 +210,7 @@ std::string summary(const Reproduced& x) {
       << " diameters deep with one gas cell through it, so the walls carry part of the bed and "
          "voids fill the depth; the paper's Table 1 (its exact parameters) and Fig. 8 (its box "
          "layout) are missing from our copy, so the stiffness, friction, wall treatment and box "
-         "positions here are model.md's defaults.\n\n";
+         "positions here are docs/model.md's defaults.\n\n";
   return top.str();
 }
 

@@ -219,7 +219,7 @@ void umf_section(Report& r, const ExperimentOptions& options, const UmfSweep& sw
   umf_chart(r, results);
   std::ostringstream& md = r.md;
   md << "## Minimum fluidization against inclination (paper Fig. 2)\n\n"
-     << "Procedure (model.md section 5): pour and settle in the tilted column, fluidize at "
+     << "Procedure (docs/model.md section 5): pour and settle in the tilted column, fluidize at "
      << sweep.fluidize_velocity << " m/s for " << sweep.fluidize_time
      << " s, then hold each of U = ";
   for (std::size_t i = 0; i < sweep.levels.size(); ++i) md << (i ? ", " : "") << sweep.levels[i];

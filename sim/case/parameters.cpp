@@ -285,11 +285,13 @@ bool zero(double v) { return v == 0; }
 #define FIELD(member) \
   [](auto& c) -> auto& { return c.member; }
 
-std::vector<Parameter> make_table() {
-  const Range angle = kAngleRange, inlet = kInletVelocityRange;
-  const Range positive_velocity{0, kInletVelocityRange.hi, true};
-  const Range fraction_open{0, 1, true, true};
-  std::vector<Parameter> t = {
+constexpr Range angle = kAngleRange, inlet = kInletVelocityRange;
+constexpr Range positive_velocity{0, kInletVelocityRange.hi, true};
+constexpr Range fraction_open{0, 1, true, true};
+
+// The column, the particles and their contact law.
+std::vector<Parameter> bed_keys() {
+  return {
       // [column]
       number("column.width", FIELD(column.width), "m", positive,
              "W, along Y (Y = 0 is the upper wall when tilted)"),
@@ -327,6 +329,12 @@ std::vector<Parameter> make_table() {
              "eta_t from k_t (mindlin), or eta_t = eta_n (normal)"),
       boolean("contact.clamp_normal", FIELD(contact.clamp_normal),
               "forbid attractive normal force at the end of a contact"),
+  };
+}
+
+// The gas, its inlet and the time step.
+std::vector<Parameter> gas_keys() {
+  return {
       // [gas]
       choice("gas.model", FIELD(gas.model), kGasModelNames,
              "none: DEM only; coupled: the locally averaged gas"),
@@ -366,6 +374,12 @@ std::vector<Parameter> make_table() {
       number("time.end", FIELD(time.end), "s", positive, "simulated time after settling"),
       integer("time.gas_every", FIELD(time.gas_every), "-", 1, 1000, "DEM steps per gas step",
               "; 1 = a gas step every DEM step"),
+  };
+}
+
+// Filling, numerics and output.
+std::vector<Parameter> run_keys() {
+  return {
       // [fill]
       number("fill.packing_fraction", FIELD(fill.packing_fraction), "-", Range{0.05, 0.35},
              "solid fraction of the randomly poured cloud"),
@@ -413,6 +427,12 @@ std::vector<Parameter> make_table() {
              "compression of the ParaView files: zlib (smallest), lz4 (about as fast as none)"),
       choice("output.particle_format", FIELD(output.particle_format), kParticleFormatNames,
              "particle files: vtu (unstructured grid, as LIGGGHTS and Lethe write) or vtp"),
+  };
+}
+
+// The paper's experiments on this bed.
+std::vector<Parameter> experiment_keys() {
+  return {
       // [experiment]
       number_list("experiment.angles", FIELD(experiment.angles), "degrees", 1, angle,
                   "the angles the experiments sweep (--angles overrides)"),
@@ -437,6 +457,15 @@ std::vector<Parameter> make_table() {
       number("experiment.umf_skip", FIELD(experiment.umf_skip), "s", non_negative,
              "... its first part discarded (the transient after the step)"),
   };
+}
+
+std::vector<Parameter> make_table() {
+  std::vector<Parameter> t;
+  for (auto keys : {bed_keys, gas_keys, run_keys, experiment_keys}) {
+    std::vector<Parameter> section = keys();
+    t.insert(t.end(), std::make_move_iterator(section.begin()),
+             std::make_move_iterator(section.end()));
+  }
   // Written back as resolved: a gas.cell_size was turned into gas.cells, a fidelity's dt is its
   // own, and a schedule replaces the constant velocity.
   for (Parameter& p : t) {

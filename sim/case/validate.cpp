@@ -86,7 +86,7 @@ void validate_gas(CaseReader& in, Case& setup) {
     }
   }
 
-  // Cells larger than a particle (model.md section 3), for the coupled gas.
+  // Cells larger than a particle (docs/model.md section 3), for the coupled gas.
   if (gas.model != GasModel::coupled || !grid_ok ||
       !good({"gas.model", "column.width", "column.height", "particles.diameter"})) {
     return;
@@ -94,7 +94,7 @@ void validate_gas(CaseReader& in, Case& setup) {
   const double diameter = setup.particles.diameter;
   const std::string key = size_given ? "gas.cell_size" : "gas.cells";
   const std::string particle = " is smaller than a particle (" + format_mm(diameter) +
-                               "); cells must be larger than a particle (model.md section 3); ";
+                               "); cells must be larger than a particle (docs/model.md section 3); ";
   constexpr double kSlack = 1e-12;  // W/ny may miss d_p by a rounding error when they are equal
   struct Direction {
     double length;

@@ -80,18 +80,12 @@ inline std::size_t append_within(const double* __restrict x, const double* __res
 
 }  // namespace
 
-void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, double skin,
-                           int threads) {
+namespace {
+
+// 1. Stable counting sort of the particles by cell: w.order[new index] = old index.
+void sort_by_cell(const Particles& p, const Grid& grid, NeighborScratch& w) {
   const std::size_t n = p.size();
-  double rmax = 0;
-  for (double r : p.radius) rmax = std::max(rmax, r);
-  const double cutoff = 2 * rmax + skin;
-  const Grid grid = make_grid(box, cutoff);
   const int ncell = grid.nx * grid.ny * grid.nz;
-
-  NeighborScratch& w = nl.scratch;
-
-  // 1. Stable counting sort of the particles by cell.
   w.cell.resize(n);
   w.cell_start.assign(static_cast<std::size_t>(ncell) + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
@@ -102,23 +96,15 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
   w.order.resize(n);
   w.fill.assign(w.cell_start.begin(), w.cell_start.end() - 1);
   for (std::size_t i = 0; i < n; ++i) w.order[w.fill[w.cell[i]]++] = static_cast<std::uint32_t>(i);
+}
 
-  // 2. Keep the old list (old indices) for carrying the springs over.
-  const bool have_old = nl.row_start.size() == n + 1;
-  std::swap(w.old_partner, nl.partner);
-  std::swap(w.old_owner, nl.owner);
-  std::swap(w.old_hx, nl.hx);
-  std::swap(w.old_hy, nl.hy);
-  std::swap(w.old_hz, nl.hz);
-  std::swap(w.old_contact, nl.contact);
-
-  // 3. Reorder the particles.
-  p.permute(w.order, threads);
-  w.sorted_cell.resize(n);
-  for (std::size_t k = 0; k < n; ++k) w.sorted_cell[k] = w.cell[w.order[k]];
+// 4. The half list of the sorted particles; returns the number of pairs.
+std::size_t build_half_list(const Particles& p, NeighborList& nl, const Grid& grid, double skin,
+                            int threads) {
+  NeighborScratch& w = nl.scratch;
+  const std::size_t n = p.size();
   const std::vector<std::uint32_t>& cell_start = w.cell_start;
   const std::vector<int>& sorted_cell = w.sorted_cell;
-
   // 4. Half list: for particle i in cell c, candidates j > i lie in c (after i), in the cell after
   //    it and in the 12 neighbour cells of the rows above (all have a larger linear index). Rows
   //    are built in thread-contiguous chunks and concatenated in order, so the list does not depend
@@ -192,8 +178,12 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
       offset += chunk_size[static_cast<std::size_t>(t)];
     }
   }
-  // 5. Force blocks: how far each block's pairs reach, the first block reaching into each, and
-  //    where each block's band of force sums starts.
+  return total;
+}
+
+// 5. Force blocks: how far each block's pairs reach, the first block reaching into each, and
+//    where each block's band of force sums starts.
+void lay_out_force_blocks(NeighborList& nl, std::size_t n) {
   const std::size_t nb = (n + kPairBlock - 1) / kPairBlock;
   nl.block_reach.resize(nb);
   nl.block_cover.resize(nb);
@@ -216,7 +206,10 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
   for (std::size_t b = 0; b < nb; ++b)
     nl.band_start[b + 1] = nl.band_start[b] + 6 * (nl.block_reach[b] + 1 - b * kPairBlock);
   nl.band.resize(nl.band_start[nb]);
+}
 
+void carry_springs(NeighborList& nl, std::size_t n, std::size_t total, bool have_old, int nt) {
+  NeighborScratch& w = nl.scratch;
   // 6. Carry the springs over: each old pair holding one (in contact at the last force evaluation)
   //    is looked up in the new row of the smaller of its new indices. A carried spring whose pair
   //    no longer touches is unflagged by the next force evaluation before it is used, so carrying
@@ -265,6 +258,36 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
       }
     }
   }
+}
+
+}  // namespace
+
+void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, double skin,
+                           int threads) {
+  const std::size_t n = p.size();
+  double rmax = 0;
+  for (double r : p.radius) rmax = std::max(rmax, r);
+  const Grid grid = make_grid(box, 2 * rmax + skin);
+  NeighborScratch& w = nl.scratch;
+
+  sort_by_cell(p, grid, w);
+  // 2. Keep the old list (old indices) for carrying the springs over.
+  const bool have_old = nl.row_start.size() == n + 1;
+  std::swap(w.old_partner, nl.partner);
+  std::swap(w.old_owner, nl.owner);
+  std::swap(w.old_hx, nl.hx);
+  std::swap(w.old_hy, nl.hy);
+  std::swap(w.old_hz, nl.hz);
+  std::swap(w.old_contact, nl.contact);
+
+  // 3. Reorder the particles.
+  p.permute(w.order, threads);
+  w.sorted_cell.resize(n);
+  for (std::size_t k = 0; k < n; ++k) w.sorted_cell[k] = w.cell[w.order[k]];
+
+  const std::size_t total = build_half_list(p, nl, grid, skin, threads);
+  lay_out_force_blocks(nl, n);
+  carry_springs(nl, n, total, have_old, std::max(1, threads));
 
   nl.x0 = p.x;
   nl.y0 = p.y;

@@ -1,4 +1,4 @@
-// Particles: structure-of-arrays storage of the DEM spheres (model.md section 2).
+// Particles: structure-of-arrays storage of the DEM spheres (docs/model.md section 2).
 // Arrays are reordered in space by the neighbour list; `id` keeps each particle's identity.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Analysis layer (sim/analysis.h, model.md section 5) on inputs with known answers: u_mf detection
+// Analysis layer (sim/analysis.h, docs/model.md section 5) on inputs with known answers: u_mf detection
 // on synthetic defluidization curves (exact without noise, error bars that cover the truth with
 // noise), Ergun and Wen-Yu against hand-computed values, DM and Lacey on constructed particle sets,
 // fluidized fraction, velocity profiles and field, and the wall-side voidage ratio.
@@ -43,7 +43,7 @@ std::string refusal(F f) {
 
 // --- u_mf detection ---
 
-// A defluidization curve shaped like the default bed's (model.md sections 5 and 6): levels 0, 0.25,
+// A defluidization curve shaped like the default bed's (docs/model.md sections 5 and 6): levels 0, 0.25,
 // ..., 4.5 m/s, plateau 5.9 kPa, fixed bed dP = a U + b U^2 through (u_mf, plateau). u_mf = 2.13
 // m/s sits between levels, so the break is unambiguous; the viscous share a u_mf / plateau ~ 9%,
 // about Ergun's for 4 mm particles.
@@ -194,7 +194,7 @@ TEST(AnalysisUmf, RefusesWhatItCannotFit) {
 
 // --- Ergun and Wen-Yu ---
 
-// Defaults (model.md section 4): d = 4 mm, rho_p = 2700, rho_g = 1.205 kg/m^3, mu = 1.8e-5 Pa s.
+// Defaults (docs/model.md section 4): d = 4 mm, rho_p = 2700, rho_g = 1.205 kg/m^3, mu = 1.8e-5 Pa s.
 const sim::BedMaterial kDefaults{4.0e-3, 2700.0, 1.205, 1.8e-5};
 
 TEST(AnalysisUmfCorrelations, ErgunByHand) {
@@ -202,9 +202,9 @@ TEST(AnalysisUmfCorrelations, ErgunByHand) {
   // = 1018.5185, c = (rho_p - rho_g) g = 26475.179; U = (-b + sqrt(b^2 + 4ac)) / 2a = 2.0530053.
   // The literals carry 8 digits: tolerance 1e-7 relative.
   EXPECT_NEAR(sim::ergun_umf(kDefaults, 0.45, 9.81), 2.0530053, 2e-7);
-  // eps 0.456: a = 5559.9460, b = 968.16227, U = 2.0968182 (model.md: "2.1 m/s at 0.456").
+  // eps 0.456: a = 5559.9460, b = 968.16227, U = 2.0968182 (docs/model.md: "2.1 m/s at 0.456").
   EXPECT_NEAR(sim::ergun_umf(kDefaults, 0.456, 9.81), 2.0968182, 2e-7);
-  // g cos(30 deg) = 8.4957092: c = 22928.178, U = 1.9046886 (model.md: 1.90 m/s).
+  // g cos(30 deg) = 8.4957092: c = 22928.178, U = 1.9046886 (docs/model.md: 1.90 m/s).
   EXPECT_NEAR(sim::ergun_umf(kDefaults, 0.45, 9.81 * std::cos(kPi / 6)), 1.9046886, 2e-7);
   // Model.md's rounded values, to their last digit.
   EXPECT_NEAR(sim::ergun_umf(kDefaults, 0.45, 9.81), 2.05, 0.005);
@@ -213,7 +213,7 @@ TEST(AnalysisUmfCorrelations, ErgunByHand) {
 
 TEST(AnalysisUmfCorrelations, WenYuByHand) {
   // Ar = rho_g (rho_p - rho_g) g d^3 / mu^2 = 6.3017463e6; Re_mf = sqrt(33.7^2 + 0.0408 Ar) - 33.7
-  // = 474.48003; u_mf = Re_mf mu / (rho_g d) = 1.7719171 (model.md: 1.77 m/s).
+  // = 474.48003; u_mf = Re_mf mu / (rho_g d) = 1.7719171 (docs/model.md: 1.77 m/s).
   EXPECT_NEAR(sim::wen_yu_umf(kDefaults, 9.81), 1.7719171, 2e-7);
 }
 
@@ -350,7 +350,7 @@ TEST(AnalysisLacey, AgreesWithLaceyIndexAndReportsN) {
 
 // --- Fractional fluidization ---
 
-// A 15 x 100 grid of 10 mm cells (model.md section 4) with void fraction eps and a naturally
+// A 15 x 100 grid of 10 mm cells (docs/model.md section 4) with void fraction eps and a naturally
 // vertical superficial velocity `vertical(y)` in every cell, the gas flowing along the column
 // axis only (uy = 0): uz = vertical / (eps cos(theta)).
 template <class F>

@@ -481,7 +481,7 @@ TEST(CaseDerived, DefaultsMatchTheQuotedNumbers) {
   EXPECT_EQ(d.zeta_pp, d.zeta_pw);  // wall restitution defaults to the p-p one
   EXPECT_EQ(d.dt, 2.0e-4);          // seed fidelity
 
-  // The numbers quoted in model.md and the brief, to the digits they are quoted with
+  // The numbers quoted in docs/model.md and the brief, to the digits they are quoted with
   // (a tolerance of half a unit in the last quoted digit, relative).
   expect_near_rel(d.particle_mass, 9.048e-5, 1e-4, "particle mass 9.048e-5 kg");
   expect_near_rel(d.contact_time_pp, 7.47e-4, 1e-3, "t_c p-p 7.47e-4 s");
@@ -1283,7 +1283,7 @@ std::vector<BadCase> bad_cases() {
        {},
        {"gas.cells: a cell of 3.0 mm is smaller than a particle (4.0 mm); cells must be larger "
         "than "
-        "a particle (model.md section 3); use at most 37 cells across W (got [50, 100])"},
+        "a particle (docs/model.md section 3); use at most 37 cells across W (got [50, 100])"},
        1},
       {"CellsSmallerThanAParticleAlongH",
        "[gas]\nmodel = \"coupled\"\ncells = [15, 300]\n",
@@ -1301,7 +1301,7 @@ std::vector<BadCase> bad_cases() {
        "[gas]\nmodel = \"coupled\"\ncell_size = 0.003\n",
        {},
        {"gas.cell_size: a cell of 3.0 mm is smaller than a particle (4.0 mm); cells must be larger "
-        "than a particle (model.md section 3); use a gas.cell_size of at least 4.1 mm (got 0.003)"},
+        "than a particle (docs/model.md section 3); use a gas.cell_size of at least 4.1 mm (got 0.003)"},
        1},
       {"CellSizeOfOneDiameterRoundsBelowIt",
        "[gas]\nmodel = \"coupled\"\ncell_size = 0.004\n",

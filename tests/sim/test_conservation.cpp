@@ -1,4 +1,4 @@
-// Conservation laws of the DEM step: energy of an elastic frictionless gas (model.md section 6),
+// Conservation laws of the DEM step: energy of an elastic frictionless gas (docs/model.md section 6),
 // linear momentum of isolated pairs and clusters, and angular momentum (orbital x m v + spin I w).
 #include "sim/case.h"
 #include "sim/diagnostics.h"
@@ -153,7 +153,7 @@ void total_torque(const sim::Particles& q, double tau[3]) {
 }
 
 // The torque the pair contacts exert on the system, from the stored pair forces: with the arms
-// r_i n and r_j n of model.md (T_i = r_i n x F_t), a pair gives (x_i - x_j) x F + (r_i + r_j) n x
+// r_i n and r_j n of docs/model.md (T_i = r_i n x F_t), a pair gives (x_i - x_j) x F + (r_i + r_j) n x
 // F_t = delta n x F_t, which vanishes only for a frictionless contact.
 void overlap_torque(const sim::State& s, double tau[3]) {
   const sim::Particles& q = s.particles;
@@ -263,7 +263,7 @@ TEST(MomentumConservation, FrictionlessPairConservesLinearAndAngularMomentum) {
 
 TEST(MomentumConservation, FrictionalPairConservesMomentumAndAngularMomentumUpToOverlapArm) {
   // With friction p is still conserved to round-off; L changes only by the overlap torque
-  // delta n x F_t (model.md's arms r_i, r_j, not the distances r_i - delta/2 to the contact
+  // delta n x F_t (docs/model.md's arms r_i, r_j, not the distances r_i - delta/2 to the contact
   // point), checked exactly by the balance. Friction changes the spins by I dw = r n x J_t each,
   // the overlap arm L by delta n x J_t: |dL| <= (delta_max/d) sum I |dw| for one contact.
   sim::State s = oblique_pair(0.3);

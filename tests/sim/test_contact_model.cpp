@@ -1,4 +1,4 @@
-// The contact law of model.md section 2 against its reference values (section 6): head-on
+// The contact law of docs/model.md section 2 against its reference values (section 6): head-on
 // restitution (particle-particle and wall), the effective-mass dashpot, the clamped-force option,
 // the restitution scatter at the seed time step, oblique impacts (sliding and rolling regimes), a
 // sphere sliding into rolling, the resting overlap and bounce heights.
@@ -160,7 +160,7 @@ TEST(HeadOnRestitution, ParticleWallReturnsInputRestitutionAndConverges) {
   check_restitution_table(true);
 }
 
-// --- The damping-mass trap (model.md: m instead of m* gives e = 0.861 instead of 0.9) ---
+// --- The damping-mass trap (docs/model.md: m instead of m* gives e = 0.861 instead of 0.9) ---
 
 TEST(DampingMass, ParticleParticleDashpotUsesReducedMass) {
   const sim::Case setup = scene_case(0.9, 0.3);
@@ -247,7 +247,7 @@ TEST(ClampedNormalForce, RaisesRestitutionToTheClampedLawValue) {
 // --- Seed time step: restitution scatter ---
 
 // dt = 2e-4 s resolves a p-p contact in t_c/dt = 3.7 steps, so e_out depends on where in a step
-// the contact begins (model.md: 0.80 .. 1.03, mean 0.91 over 20 phases). 64 phases.
+// the contact begins (docs/model.md: 0.80 .. 1.03, mean 0.91 over 20 phases). 64 phases.
 void check_seed_scatter(bool wall) {
   const sim::Case setup = scene_case(0.9, 0.3, sim::Fidelity::seed);
   ASSERT_DOUBLE_EQ(setup.derived.dt, 2.0e-4);
@@ -296,7 +296,7 @@ Oblique oblique_impact(const sim::Case& setup, double dt, double vn, double vt) 
   return {};
 }
 
-// Independent integration of model.md's law for one sphere on a wall (symplectic Euler, dashpots
+// Independent integration of docs/model.md's law for one sphere on a wall (symplectic Euler, dashpots
 // on the current velocity, tiny step): the reference for what the law itself predicts.
 Oblique reference_oblique(const sim::Case& c, double vn, double vt, double dt) {
   const double m = mass(), inertia = 0.4 * m * kR * kR, k = c.contact.stiffness;
@@ -391,7 +391,7 @@ TEST(ObliqueWallImpact, RollingRegimeLeavesNearFiveSeventhsWithinTangentialRebou
   // lasts one half period of omega_n, with light damping). With angular momentum about the contact
   // conserved, v_t' = 5/7 v_t + u_out/3.5 and R w' = 5/7 v_t - 5/7 u_out. The independent
   // integration of the law gives |u_out| <= 0.39 v_t for every psi below the threshold (-0.26 at
-  // 0.3x), so the tolerances are 0.4/3.5 = 0.114 v_t and 0.4*5/7 = 0.286 v_t. NOTE: model.md
+  // 0.3x), so the tolerances are 0.4/3.5 = 0.114 v_t and 0.4*5/7 = 0.286 v_t. NOTE: docs/model.md
   // section 6 says it "leaves rolling with v_t' = R w' = 5/7 v_t"; the specified law does not (at
   // 0.3x: v_t'/v_t = 0.64, R w'/v_t = 0.90, matching the independent integration above). That is
   // the tangential rebound of a linear spring (Maw, Barber and Fawcett 1976), not a defect.

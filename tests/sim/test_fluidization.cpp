@@ -1,4 +1,4 @@
-// Whole-bed validation of the coupled gas and particles (model.md sections 5 and 6): the
+// Whole-bed validation of the coupled gas and particles (docs/model.md sections 5 and 6): the
 // fluidized plateau of the pressure drop equals the bed weight per area (vertical), its scaling
 // with the inclination (30 degrees), and a fixed bed below minimum fluidization against Ergun.
 //
@@ -6,7 +6,7 @@
 // for particles and walls) in the default cross-section W = 0.15 m, D = 0.02 m, cut to H = 0.4 m
 // with 15 x 40 gas cells of 10 mm, seed dt 2e-4 s, one thread. Settled it is 0.076 m high
 // (solid fraction 0.59, void fraction 0.41), so u_mf from Ergun at its voidage is 1.77 m/s
-// (2.05 m/s at model.md's eps_mf = 0.45). Poured and settled without gas, then the gas is switched
+// (2.05 m/s at docs/model.md's eps_mf = 0.45). Poured and settled without gas, then the gas is switched
 // on (sim::enable_gas), as in every run.
 //
 // Why U = 2.6 m/s (1.47 u_mf) and not 3-3.5 m/s: measured (this bed in a 0.5 m column, 1 s of
@@ -50,7 +50,7 @@ sim::Case bed_case(double angle_deg, double inlet_velocity) {
   return setup;
 }
 
-// N V_p (rho_p - rho_g) g / (W D): the weight per area of the vertical bed (model.md section 6),
+// N V_p (rho_p - rho_g) g / (W D): the weight per area of the vertical bed (docs/model.md section 6),
 // computed here from the case, independently of Derived::bed_weight_per_area.
 double weight_per_area(const sim::Case& setup) {
   const double d = setup.particles.diameter;

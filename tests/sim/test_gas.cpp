@@ -1,4 +1,4 @@
-// The gas phase (model.md sections 3 and 6): void fraction, drag laws, packed-bed pressure drop
+// The gas phase (docs/model.md sections 3 and 6): void fraction, drag laws, packed-bed pressure drop
 // against Ergun, conservation of gas mass and interphase momentum, terminal velocity.
 #include "sim/case.h"
 #include "sim/coupling/drag_model.h"
@@ -183,7 +183,7 @@ INSTANTIATE_TEST_SUITE_P(ErgunPoints, PackedBedTest,
                                            PackedBed{0.40, 1.0}, PackedBed{0.40, 2.0}));
 
 TEST(PackedBed, ErgunReferenceValuesOfModelMd) {
-  // model.md section 6: dP/L = 13.85 kPa/m at eps 0.45, U = 2 m/s; 21.67 kPa/m at eps 0.40 (d 4
+  // docs/model.md section 6: dP/L = 13.85 kPa/m at eps 0.45, U = 2 m/s; 21.67 kPa/m at eps 0.40 (d 4
   // mm).
   auto ergun = [](double eps, double u) {
     const double d = 0.004;
@@ -308,7 +308,7 @@ TEST(TerminalVelocity, DragBalancesWeightAtTheReferenceSpeed) {
   // Static balance through the coupled code path: one 4 mm sphere held at rest in a uniform
   // upflow U; the gas force on it (drag + pressure) equals its weight at U = v_t. In a cell of
   // 0.1 x 0.1 x 0.1 m the Wen-Yu voidage factor eps^-1.65 is 1 + 5.5e-5, negligible against the
-  // 1% tolerance; model.md: 16.3 m/s with C_D = 0.44 (gidaspow), 16.5 m/s with 0.43 (seed).
+  // 1% tolerance; docs/model.md: 16.3 m/s with C_D = 0.44 (gidaspow), 16.5 m/s with 0.43 (seed).
   for (auto [model, vt_ref] :
        {std::pair{sim::DragModel::gidaspow, 16.3}, std::pair{sim::DragModel::seed, 16.5}}) {
     sim::Case setup = gas_case(0.4, 0.1, 0.4, 4, 4);
@@ -326,7 +326,7 @@ TEST(TerminalVelocity, DragBalancesWeightAtTheReferenceSpeed) {
       const double mid = 0.5 * (lo + hi);
       (force(mid) > m * sim::kGravity ? hi : lo) = mid;
     }
-    std::printf("terminal velocity (%s): %.3f m/s (model.md %.1f)\n",
+    std::printf("terminal velocity (%s): %.3f m/s (docs/model.md %.1f)\n",
                 model == sim::DragModel::seed ? "seed" : "gidaspow", lo, vt_ref);
     EXPECT_NEAR(lo / vt_ref, 1.0, 0.01);
   }

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Soak test of checkpoint + resume: one run of CASE killed with SIGKILL at KILLS random moments and
+# resumed each time, against the same run uninterrupted; both must end byte-identical.
+#   tools/soak/soak.sh [CASE] [END_S] [CHECKPOINT_EVERY_S] [KILLS] [WORK]
+# Defaults: the default bed, time.end 110 s of simulated time (about 30 min of wall time on one core
+# here at the paper's dt), checkpoints every 10 s, 5 kills, work folder /tmp/fluidbed-soak.
+# Frames and ParaView files are off (the run's own tests cover their continuation).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+exe=$root/build/release/app/fluidbed
+case_file=${1:-$root/cases/default/case.toml}
+end=${2:-110}
+every=${3:-10}
+kills=${4:-5}
+work=${5:-/tmp/fluidbed-soak}
+sets=(--set time.end="$end" --set output.checkpoint_every="$every" --set output.frame_every=0
+      --set output.vtk_every=0 --set numerics.threads=1)
+rm -rf "$work" && mkdir -p "$work"
+
+start=$(date +%s)
+"$exe" run "$case_file" --out "$work/whole" --no-progress "${sets[@]}" > "$work/whole.log" 2>&1
+whole=$(( $(date +%s) - start ))
+echo "uninterrupted: ${whole} s wall"
+
+# Kill moments: uniformly random within the run's wall time, one per segment.
+"$exe" run "$case_file" --out "$work/killed" --no-progress "${sets[@]}" > "$work/killed.log" 2>&1 &
+pid=$!
+for k in $(seq "$kills"); do
+  wait_s=$(( (RANDOM % (whole / (kills + 1) + 1)) + whole / (kills + 2) ))
+  sleep "$wait_s"
+  if ! kill -0 $pid 2> /dev/null; then echo "the run ended before kill $k"; break; fi
+  kill -KILL $pid; wait $pid 2> /dev/null || true
+  newest=$(ls "$work/killed/checkpoint" 2> /dev/null | tail -1)
+  echo "kill $k after ${wait_s} s (newest checkpoint: ${newest:-none})"
+  "$exe" run --resume "$work/killed" --no-progress > "$work/resume_$k.log" 2>&1 &
+  pid=$!
+done
+wait $pid
+for f in particles_final.csv gas_final.csv diagnostics.csv; do
+  if cmp -s "$work/whole/$f" "$work/killed/$f"; then echo "$f: identical"; else echo "$f: DIFFERS"; exit 1; fi
+done
+echo "soak passed: $kills kills, total $(( $(date +%s) - start )) s wall"
