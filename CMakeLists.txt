@@ -9,6 +9,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(FLUIDBED_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
 option(FLUIDBED_BUILD_APP "Build the fluidbed executable" ON)
+# libFuzzer executables of tests/fuzz (clang only; the `fuzz` preset). Builds sim and the fuzz
+# targets alone: no render/, app/ or tests/ (the other builds replay the corpus as ctests).
+option(FLUIDBED_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; the fuzz preset)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -36,6 +39,10 @@ endif()
 
 include(CTest)
 add_subdirectory(sim)
+if(FLUIDBED_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(render)
 if(FLUIDBED_BUILD_APP)
   add_subdirectory(app)

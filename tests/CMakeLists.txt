@@ -20,6 +20,9 @@ target_link_libraries(test_sim PRIVATE sim Eigen3::Eigen GTest::gtest_main fluid
 target_compile_definitions(test_sim PRIVATE FLUIDBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_sim DISCOVERY_TIMEOUT 60)
 
+# The fuzz targets replay their committed corpus (fuzz.replay.<target>; tests/fuzz/README.md).
+add_subdirectory(fuzz)
+
 add_executable(test_render render/test_palette.cpp
   render/test_chart.cpp
   render/test_scene.cpp
