@@ -89,7 +89,7 @@ class Reader {
       need(sizeof name_size);
       std::memcpy(&name_size, payload_.data() + at, sizeof name_size);
       at += sizeof name_size;
-      need(name_size + 1 + sizeof(std::uint64_t));
+      need(std::size_t{name_size} + 1 + sizeof(std::uint64_t));  // no 32-bit wrap at 2^32 - 1
       std::string name = payload_.substr(at, name_size);
       at += name_size;
       Record r;
@@ -364,10 +364,23 @@ void read_checkpoint(const std::filesystem::path& file, State& state, Checkpoint
   r.field("gas_on", loaded.gas_on);
   state_fields(r, loaded);
   if (loaded.gas_on) {
-    // The predictor's workspaces hold zeros on the boundary faces, which no step writes.
     GasGrid& grid = loaded.gas.grid;
-    const auto nv = static_cast<std::size_t>((grid.ny + 1) * grid.nz);
-    const auto nw = static_cast<std::size_t>(grid.ny * (grid.nz + 1));
+    if (grid.ny <= 0 || grid.nz <= 0)
+      throw CheckpointError(file.string() + ": the gas grid has " + std::to_string(grid.ny) +
+                            " x " + std::to_string(grid.nz) +
+                            " cells; the checkpoint is damaged, use an earlier one");
+    const auto ny = static_cast<std::size_t>(grid.ny), nz = static_cast<std::size_t>(grid.nz);
+    const std::size_t nc = ny * nz, nv = (ny + 1) * nz, nw = ny * (nz + 1);
+    const GasState& g = loaded.gas;
+    const auto sizes_are = [](std::size_t size, auto... fields) {
+      return ((fields->size() == size) && ...);
+    };
+    if (!sizes_are(nc, &g.solid, &g.eps, &g.eps_old, &g.p) || !sizes_are(nv, &g.v, &g.kv, &g.mv) ||
+        !sizes_are(nw, &g.w, &g.kw, &g.mw))
+      throw CheckpointError(file.string() +
+                            ": the gas fields do not match the gas grid; the checkpoint is "
+                            "damaged, use an earlier one");
+    // The predictor's workspaces hold zeros on the boundary faces, which no step writes.
     auto& work = loaded.gas.work;
     for (auto* a : {&work.v_hat, &work.dv, &work.gpy}) a->assign(nv, 0.0);
     for (auto* a : {&work.w_hat, &work.dw, &work.gpz}) a->assign(nw, 0.0);

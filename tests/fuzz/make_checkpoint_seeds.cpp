@@ -52,6 +52,14 @@ int main(int argc, char** argv) {
     const std::string name = gas ? "gas" : "dem";
     const fs::path file = dir / ("real_" + name + ".fbck");
     sim::write_checkpoint(file, state, extras);
+    // The seed must be a checkpoint the reader takes (else the fuzzer starts from refusals only).
+    sim::State back;
+    sim::CheckpointExtras extras_back;
+    sim::read_checkpoint(file, back, extras_back);
+    if (back.particles.size() != state.particles.size() || back.gas_on != gas) {
+      std::fprintf(stderr, "%s does not read back as written\n", file.c_str());
+      return 1;
+    }
     const std::string bytes = slurp(file);
     put(dir / ("cut_header_" + name + ".fbck"), bytes.substr(0, 20));
     put(dir / ("cut_half_" + name + ".fbck"), bytes.substr(0, bytes.size() / 2));
