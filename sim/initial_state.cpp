@@ -193,6 +193,13 @@ ParticleTable read_particles_csv(const std::filesystem::path& file) {
       problems.add_row(row, "id and group must be whole numbers");
       continue;
     }
+    // Beyond these the casts below are undefined (an id must be below the particle count anyway).
+    if (!(std::fabs(values[0]) <= 9.0e15) || !(std::fabs(values[1]) <= 2147483647.0)) {
+      problems.add_row(row, "id " + number(values[0]) + " or group " + number(values[1]) +
+                                " is out of range (ids number the particles 0, 1, ...; groups "
+                                "are small integers)");
+      continue;
+    }
     t.id.push_back(static_cast<std::int64_t>(values[0]));
     t.group.push_back(static_cast<std::int32_t>(values[1]));
     for (std::size_t c = 0; c < 10; ++c) targets[c]->push_back(values[c + 2]);

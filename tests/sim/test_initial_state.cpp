@@ -141,6 +141,12 @@ TEST(InitialState, EveryBadRowIsNamedWithTheFix) {
   expect("2,1,0.01,0.01,0.03,0,0,0,0,0,0,0.002\n", "row 5: id 2 is also on row 4");
   expect("3,1,0.01,0.012,0.011,0,0,0,0,0,0,0.002\n", "overlaps the particle of row");
   expect("3,1,0.01\n", "row 5: 3 values, the header names 12");
+  // Whole numbers beyond int64/int32 were cast (undefined; UBSan under fuzz_particles_csv).
+  expect("1e300,1,0.01,0.01,0.03,0,0,0,0,0,0,0.002\n",
+         "row 5: id 1e+300 or group 1 is out of range");
+  expect("3,-1e10,0.01,0.01,0.03,0,0,0,0,0,0,0.002\n",
+         "row 5: id 3 or group -1e+10 is out of range");
+  expect("inf,1,0.01,0.01,0.03,0,0,0,0,0,0,0.002\n", "row 5: id inf or group 1 is out of range");
   const std::string short_file = refusal(kHeader + good_rows, setup);
   EXPECT_NE(short_file.find("holds 3 particles, the case 4; set particles.count = 3"),
             std::string::npos)
