@@ -1,7 +1,7 @@
 // Fuzz target: the case reader, the `--set` override parser and the validator
 // (sim::load_case_string). The input is the TOML text, then after each '\0' one override
-// ("key=value"). Only a Case or a sim::CaseError may come out; a loaded case must survive the round
-// trip through sim::to_toml.
+// ("key=value"). Only a Case or a sim::CaseError may come out; a loaded case must load again from
+// sim::to_toml, and that case must be written the same.
 #include "sim/case.h"
 
 #include <cstddef>
@@ -42,7 +42,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string written;
   try {
     written = sim::to_toml(loaded);
-    sim::load_case_string(written);
+    // The resolved case is written in full: reading it back gives the same case, written the same.
+    const std::string again = sim::to_toml(sim::load_case_string(written));
+    if (again != written) {
+      std::fprintf(stderr, "fuzz: to_toml of the reloaded case differs:\n%s\n--- then ---\n%s\n",
+                   written.c_str(), again.c_str());
+      std::abort();
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fuzz: the loaded case does not load again from to_toml:\n%s\n",
                  written.c_str());
