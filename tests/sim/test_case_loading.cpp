@@ -196,6 +196,18 @@ TEST(CaseLoading, MissingFileNamesThePath) {
   }
 }
 
+TEST(CaseLoading, AFileThatNeverEndsIsRefusedNotRead) {
+  // /dev/zero used to be read until memory ran out (std::bad_alloc).
+  try {
+    sim::load_case("/dev/zero");
+    FAIL() << "expected a CaseError";
+  } catch (const sim::CaseError& error) {
+    ASSERT_EQ(error.problems().size(), 1u);
+    EXPECT_NE(error.problems()[0].find("/dev/zero: not a regular file"), std::string::npos)
+        << error.problems()[0];
+  }
+}
+
 TEST(CaseLoading, CaseErrorJoinsProblemsOneALine) {
   const sim::CaseError error({"a.b: first", "c.d: second"});
   EXPECT_STREQ(error.what(), "a.b: first\nc.d: second");
