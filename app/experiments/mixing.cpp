@@ -158,7 +158,8 @@ void mixing_markdown(Report& r, const std::vector<FluidizedAngle>& results, cons
         "`particles.tracer = \"lower_upper\"`; the paper's Fig. 8 is missing from our copy). "
         "Sampling boxes A-D, one in each quadrant of the settled bed: Y 0.1-0.4 and 0.6-0.9 of "
         "W, Z 0.1-0.4 and 0.6-0.9 of the settled height (so DM = 0 when the gas goes on). DM is "
-        "seed Eq. 15 over the four boxes; a random mixture scores 1 - 1/sqrt(n), not 1 (docs/model.md), "
+        "seed Eq. 15 over the four boxes; a random mixture scores 1 - 1/sqrt(n), not 1 "
+        "(docs/model.md), "
         "so the table gives that level too. The Lacey index is taken over "
      << kLaceyCellsY << " x " << kLaceyCellsZ
      << " cells of the column (n per occupied cell in the table). Curves: the mean over " << seeds

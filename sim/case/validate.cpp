@@ -93,8 +93,9 @@ void validate_gas(CaseReader& in, Case& setup) {
   }
   const double diameter = setup.particles.diameter;
   const std::string key = size_given ? "gas.cell_size" : "gas.cells";
-  const std::string particle = " is smaller than a particle (" + format_mm(diameter) +
-                               "); cells must be larger than a particle (docs/model.md section 3); ";
+  const std::string particle =
+      " is smaller than a particle (" + format_mm(diameter) +
+      "); cells must be larger than a particle (docs/model.md section 3); ";
   constexpr double kSlack = 1e-12;  // W/ny may miss d_p by a rounding error when they are equal
   struct Direction {
     double length;

@@ -27,9 +27,9 @@ class Rng {
   sim::Random r_;
 };
 
-// Defaults of docs/model.md section 4 (d = 4 mm, rho = 2700, k_n = 800, nu = 0.3), gravity and walls
-// as in the column; a short column (0.02 x 0.15 x 0.1 m) so that a scene in its middle is >= 8 mm
-// from every wall.
+// Defaults of docs/model.md section 4 (d = 4 mm, rho = 2700, k_n = 800, nu = 0.3), gravity and
+// walls as in the column; a short column (0.02 x 0.15 x 0.1 m) so that a scene in its middle is >=
+// 8 mm from every wall.
 inline sim::Case scene_case(double restitution = 0.9, double friction = 0.3,
                             sim::Fidelity fidelity = sim::Fidelity::resolved) {
   sim::Case setup;

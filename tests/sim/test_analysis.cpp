@@ -1,7 +1,7 @@
-// Analysis layer (sim/analysis.h, docs/model.md section 5) on inputs with known answers: u_mf detection
-// on synthetic defluidization curves (exact without noise, error bars that cover the truth with
-// noise), Ergun and Wen-Yu against hand-computed values, DM and Lacey on constructed particle sets,
-// fluidized fraction, velocity profiles and field, and the wall-side voidage ratio.
+// Analysis layer (sim/analysis.h, docs/model.md section 5) on inputs with known answers: u_mf
+// detection on synthetic defluidization curves (exact without noise, error bars that cover the
+// truth with noise), Ergun and Wen-Yu against hand-computed values, DM and Lacey on constructed
+// particle sets, fluidized fraction, velocity profiles and field, and the wall-side voidage ratio.
 //
 // Tolerances: "exact" answers are checked to 1e-12 (relative where the value is O(1000)); they
 // are a few dozen floating-point operations from the input, so rounding stays below 1e-13.
@@ -43,7 +43,8 @@ std::string refusal(F f) {
 
 // --- u_mf detection ---
 
-// A defluidization curve shaped like the default bed's (docs/model.md sections 5 and 6): levels 0, 0.25,
+// A defluidization curve shaped like the default bed's (docs/model.md sections 5 and 6): levels 0,
+// 0.25,
 // ..., 4.5 m/s, plateau 5.9 kPa, fixed bed dP = a U + b U^2 through (u_mf, plateau). u_mf = 2.13
 // m/s sits between levels, so the break is unambiguous; the viscous share a u_mf / plateau ~ 9%,
 // about Ergun's for 4 mm particles.
@@ -194,7 +195,8 @@ TEST(AnalysisUmf, RefusesWhatItCannotFit) {
 
 // --- Ergun and Wen-Yu ---
 
-// Defaults (docs/model.md section 4): d = 4 mm, rho_p = 2700, rho_g = 1.205 kg/m^3, mu = 1.8e-5 Pa s.
+// Defaults (docs/model.md section 4): d = 4 mm, rho_p = 2700, rho_g = 1.205 kg/m^3, mu = 1.8e-5 Pa
+// s.
 const sim::BedMaterial kDefaults{4.0e-3, 2700.0, 1.205, 1.8e-5};
 
 TEST(AnalysisUmfCorrelations, ErgunByHand) {

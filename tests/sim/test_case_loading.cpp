@@ -1313,7 +1313,8 @@ std::vector<BadCase> bad_cases() {
        "[gas]\nmodel = \"coupled\"\ncell_size = 0.003\n",
        {},
        {"gas.cell_size: a cell of 3.0 mm is smaller than a particle (4.0 mm); cells must be larger "
-        "than a particle (docs/model.md section 3); use a gas.cell_size of at least 4.1 mm (got 0.003)"},
+        "than a particle (docs/model.md section 3); use a gas.cell_size of at least 4.1 mm (got "
+        "0.003)"},
        1},
       {"CellSizeOfOneDiameterRoundsBelowIt",
        "[gas]\nmodel = \"coupled\"\ncell_size = 0.004\n",

@@ -1,5 +1,6 @@
-// Conservation laws of the DEM step: energy of an elastic frictionless gas (docs/model.md section 6),
-// linear momentum of isolated pairs and clusters, and angular momentum (orbital x m v + spin I w).
+// Conservation laws of the DEM step: energy of an elastic frictionless gas (docs/model.md section
+// 6), linear momentum of isolated pairs and clusters, and angular momentum (orbital x m v + spin I
+// w).
 #include "sim/case.h"
 #include "sim/diagnostics.h"
 #include "sim/state.h"
@@ -153,8 +154,8 @@ void total_torque(const sim::Particles& q, double tau[3]) {
 }
 
 // The torque the pair contacts exert on the system, from the stored pair forces: with the arms
-// r_i n and r_j n of docs/model.md (T_i = r_i n x F_t), a pair gives (x_i - x_j) x F + (r_i + r_j) n x
-// F_t = delta n x F_t, which vanishes only for a frictionless contact.
+// r_i n and r_j n of docs/model.md (T_i = r_i n x F_t), a pair gives (x_i - x_j) x F + (r_i + r_j)
+// n x F_t = delta n x F_t, which vanishes only for a frictionless contact.
 void overlap_torque(const sim::State& s, double tau[3]) {
   const sim::Particles& q = s.particles;
   const sim::NeighborList& nl = s.neighbors;

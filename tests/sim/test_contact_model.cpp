@@ -296,8 +296,8 @@ Oblique oblique_impact(const sim::Case& setup, double dt, double vn, double vt) 
   return {};
 }
 
-// Independent integration of docs/model.md's law for one sphere on a wall (symplectic Euler, dashpots
-// on the current velocity, tiny step): the reference for what the law itself predicts.
+// Independent integration of docs/model.md's law for one sphere on a wall (symplectic Euler,
+// dashpots on the current velocity, tiny step): the reference for what the law itself predicts.
 Oblique reference_oblique(const sim::Case& c, double vn, double vt, double dt) {
   const double m = mass(), inertia = 0.4 * m * kR * kR, k = c.contact.stiffness;
   const double kt = 2.0 * (1.0 - c.contact.poisson) / (2.0 - c.contact.poisson) * k;

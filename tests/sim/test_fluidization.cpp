@@ -6,8 +6,8 @@
 // for particles and walls) in the default cross-section W = 0.15 m, D = 0.02 m, cut to H = 0.4 m
 // with 15 x 40 gas cells of 10 mm, seed dt 2e-4 s, one thread. Settled it is 0.076 m high
 // (solid fraction 0.59, void fraction 0.41), so u_mf from Ergun at its voidage is 1.77 m/s
-// (2.05 m/s at docs/model.md's eps_mf = 0.45). Poured and settled without gas, then the gas is switched
-// on (sim::enable_gas), as in every run.
+// (2.05 m/s at docs/model.md's eps_mf = 0.45). Poured and settled without gas, then the gas is
+// switched on (sim::enable_gas), as in every run.
 //
 // Why U = 2.6 m/s (1.47 u_mf) and not 3-3.5 m/s: measured (this bed in a 0.5 m column, 1 s of
 // gas), the bed slugs from ~3 m/s on: at 3.0 m/s its surface swings between 0.08 and 0.25 m and dP
@@ -50,8 +50,8 @@ sim::Case bed_case(double angle_deg, double inlet_velocity) {
   return setup;
 }
 
-// N V_p (rho_p - rho_g) g / (W D): the weight per area of the vertical bed (docs/model.md section 6),
-// computed here from the case, independently of Derived::bed_weight_per_area.
+// N V_p (rho_p - rho_g) g / (W D): the weight per area of the vertical bed (docs/model.md section
+// 6), computed here from the case, independently of Derived::bed_weight_per_area.
 double weight_per_area(const sim::Case& setup) {
   const double d = setup.particles.diameter;
   const double vp = std::numbers::pi * d * d * d / 6.0;

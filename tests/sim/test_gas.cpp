@@ -1,5 +1,5 @@
-// The gas phase (docs/model.md sections 3 and 6): void fraction, drag laws, packed-bed pressure drop
-// against Ergun, conservation of gas mass and interphase momentum, terminal velocity.
+// The gas phase (docs/model.md sections 3 and 6): void fraction, drag laws, packed-bed pressure
+// drop against Ergun, conservation of gas mass and interphase momentum, terminal velocity.
 #include "sim/case.h"
 #include "sim/coupling/drag_model.h"
 #include "sim/coupling/void_fraction.h"
@@ -183,8 +183,8 @@ INSTANTIATE_TEST_SUITE_P(ErgunPoints, PackedBedTest,
                                            PackedBed{0.40, 1.0}, PackedBed{0.40, 2.0}));
 
 TEST(PackedBed, ErgunReferenceValuesOfModelMd) {
-  // docs/model.md section 6: dP/L = 13.85 kPa/m at eps 0.45, U = 2 m/s; 21.67 kPa/m at eps 0.40 (d 4
-  // mm).
+  // docs/model.md section 6: dP/L = 13.85 kPa/m at eps 0.45, U = 2 m/s; 21.67 kPa/m at eps 0.40 (d
+  // 4 mm).
   auto ergun = [](double eps, double u) {
     const double d = 0.004;
     return 150.0 * kMu * (1 - eps) * (1 - eps) * u / (eps * eps * eps * d * d) +
