@@ -15,11 +15,18 @@ kills=${4:-5}
 work=${5:-/tmp/fluidbed-soak}
 sets=(--set time.end="$end" --set output.checkpoint_every="$every" --set output.frame_every=0
       --set output.vtk_every=0 --set numerics.threads=1)
-rm -rf "$work" && mkdir -p "$work"
-
+# SOAK_REUSE=1 keeps the uninterrupted run of an earlier call with the same arguments.
+if [ "${SOAK_REUSE:-0}" = 1 ] && [ -f "$work/whole/particles_final.csv" ] && [ -f "$work/whole.seconds" ]; then
+  rm -rf "$work/killed" "$work"/resume_*.log
+  whole=$(cat "$work/whole.seconds")
+else
+  rm -rf "$work" && mkdir -p "$work"
+  t0=$(date +%s)
+  "$exe" run "$case_file" --out "$work/whole" --no-progress "${sets[@]}" > "$work/whole.log" 2>&1
+  whole=$(( $(date +%s) - t0 ))
+  echo "$whole" > "$work/whole.seconds"
+fi
 start=$(date +%s)
-"$exe" run "$case_file" --out "$work/whole" --no-progress "${sets[@]}" > "$work/whole.log" 2>&1
-whole=$(( $(date +%s) - start ))
 echo "uninterrupted: ${whole} s wall"
 
 # Kill moments: uniformly random within the run's wall time, one per segment.
@@ -30,7 +37,7 @@ for k in $(seq "$kills"); do
   sleep "$wait_s"
   if ! kill -0 $pid 2> /dev/null; then echo "the run ended before kill $k"; break; fi
   kill -KILL $pid; wait $pid 2> /dev/null || true
-  newest=$(ls "$work/killed/checkpoint" 2> /dev/null | tail -1)
+  newest=$( (ls "$work/killed/checkpoint" 2> /dev/null || true) | tail -1)
   echo "kill $k after ${wait_s} s (newest checkpoint: ${newest:-none})"
   "$exe" run --resume "$work/killed" --no-progress > "$work/resume_$k.log" 2>&1 &
   pid=$!
@@ -39,4 +46,4 @@ wait $pid
 for f in particles_final.csv gas_final.csv diagnostics.csv; do
   if cmp -s "$work/whole/$f" "$work/killed/$f"; then echo "$f: identical"; else echo "$f: DIFFERS"; exit 1; fi
 done
-echo "soak passed: $kills kills, total $(( $(date +%s) - start )) s wall"
+echo "soak passed: $kills kills, the killed and resumed run took $(( $(date +%s) - start )) s wall"
