@@ -257,7 +257,7 @@ void place_from_file(State& s, const Case& setup, const std::filesystem::path& f
   t.group = q.group;
   t.x = q.x, t.y = q.y, t.z = q.z, t.vx = q.vx, t.vy = q.vy, t.vz = q.vz;
   t.wx = q.wx, t.wy = q.wy, t.wz = q.wz, t.radius = q.radius;
-  for (std::size_t i = 0; i < q.size(); ++i) t.row.push_back(i);
+  for (std::size_t i = 0; i < q.size(); ++i) t.row.push_back(i + 1);  // rows count from 1
   place_particles(s, setup, t);
   s.particles.wall_history = q.wall_history;
   s.particles.wall_touch = q.wall_touch;

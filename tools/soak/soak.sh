@@ -29,20 +29,25 @@ fi
 start=$(date +%s)
 echo "uninterrupted: ${whole} s wall"
 
-# Kill moments: uniformly random within the run's wall time, one per segment.
+# Kill moments: after each new checkpoint, at a random moment within the next stretch of the run,
+# so that every kill loses work and every resume goes on from a checkpoint.
+newest() { (ls "$work/killed/checkpoint" 2> /dev/null || true) | tail -1; }
 "$exe" run "$case_file" --out "$work/killed" --no-progress "${sets[@]}" > "$work/killed.log" 2>&1 &
 pid=$!
+seen=""
 for k in $(seq "$kills"); do
-  wait_s=$(( (RANDOM % (whole / (kills + 1) + 1)) + whole / (kills + 2) ))
+  while kill -0 $pid 2> /dev/null && [ "$(newest)" = "$seen" ]; do sleep 0.2; done
+  kill -0 $pid 2> /dev/null || { echo "the run ended before kill $k"; break; }
+  seen=$(newest)
+  wait_s=$(( RANDOM % (whole / (kills + 2) + 1) ))
   sleep "$wait_s"
-  if ! kill -0 $pid 2> /dev/null; then echo "the run ended before kill $k"; break; fi
+  kill -0 $pid 2> /dev/null || { echo "the run ended before kill $k"; break; }
   kill -KILL $pid; wait $pid 2> /dev/null || true
-  newest=$( (ls "$work/killed/checkpoint" 2> /dev/null || true) | tail -1)
-  echo "kill $k after ${wait_s} s (newest checkpoint: ${newest:-none})"
+  echo "kill $k ${wait_s} s after checkpoint $seen (newest now: $(newest))"
   "$exe" run --resume "$work/killed" --no-progress > "$work/resume_$k.log" 2>&1 &
   pid=$!
 done
-wait $pid
+wait $pid || { echo "the last run failed"; exit 1; }
 for f in particles_final.csv gas_final.csv diagnostics.csv; do
   if cmp -s "$work/whole/$f" "$work/killed/$f"; then echo "$f: identical"; else echo "$f: DIFFERS"; exit 1; fi
 done
