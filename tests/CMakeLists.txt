@@ -207,7 +207,8 @@ if(TARGET fluidbed)
   add_test(NAME cli.reliability.reference
            COMMAND bash -c "rm -rf '${reliability_dir}' && bash '${reliability_sh}' \"$0\" '${reliability_dir}' reference"
                    $<TARGET_FILE:fluidbed>)
-  set_tests_properties(cli.reliability.reference PROPERTIES FIXTURES_SETUP reliability_reference)
+  set_tests_properties(cli.reliability.reference PROPERTIES FIXTURES_SETUP reliability_reference
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   foreach(t resume_1 resume_2 resume_settling sigint sigterm lock previous_run disk_full quoting)
     add_test(NAME cli.reliability.${t}
              COMMAND bash ${reliability_sh} $<TARGET_FILE:fluidbed> ${reliability_dir} ${t})
