@@ -35,6 +35,7 @@ newest() { (ls "$work/killed/checkpoint" 2> /dev/null || true) | tail -1; }
 "$exe" run "$case_file" --out "$work/killed" --no-progress "${sets[@]}" > "$work/killed.log" 2>&1 &
 pid=$!
 seen=""
+killed=0
 for k in $(seq "$kills"); do
   while kill -0 $pid 2> /dev/null && [ "$(newest)" = "$seen" ]; do sleep 0.2; done
   kill -0 $pid 2> /dev/null || { echo "the run ended before kill $k"; break; }
@@ -43,6 +44,7 @@ for k in $(seq "$kills"); do
   sleep "$wait_s"
   kill -0 $pid 2> /dev/null || { echo "the run ended before kill $k"; break; }
   kill -KILL $pid; wait $pid 2> /dev/null || true
+  killed=$k
   echo "kill $k ${wait_s} s after checkpoint $seen (newest now: $(newest))"
   "$exe" run --resume "$work/killed" --no-progress > "$work/resume_$k.log" 2>&1 &
   pid=$!
@@ -51,4 +53,4 @@ wait $pid || { echo "the last run failed"; exit 1; }
 for f in particles_final.csv gas_final.csv diagnostics.csv; do
   if cmp -s "$work/whole/$f" "$work/killed/$f"; then echo "$f: identical"; else echo "$f: DIFFERS"; exit 1; fi
 done
-echo "soak passed: $kills kills, the killed and resumed run took $(( $(date +%s) - start )) s wall"
+echo "soak passed: $killed kills, the killed and resumed run took $(( $(date +%s) - start )) s wall"
