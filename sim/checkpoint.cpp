@@ -16,15 +16,6 @@ namespace {
 constexpr char kMagic[8] = {'F', 'B', 'C', 'K', 'P', 'T', '\r', '\n'};
 constexpr std::size_t kHeaderSize = 8 + 4 + 8 + 8;
 
-std::uint64_t fnv1a(std::string_view bytes) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const char c : bytes) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
 template <class T>
 constexpr char tag_of() {
   if constexpr (std::is_same_v<T, double>) return 'd';
@@ -294,7 +285,7 @@ std::string checked_payload(const std::filesystem::path& file) {
                           std::to_string(bytes.size() - kHeaderSize) + " of " +
                           std::to_string(length) + " bytes); use an earlier one");
   std::string payload = bytes.substr(kHeaderSize);
-  if (fnv1a(payload) != checksum)
+  if (checkpoint_checksum(payload) != checksum)
     throw CheckpointError(name +
                           ": the checkpoint's checksum does not match (the file was "
                           "altered or damaged); use an earlier one");
@@ -308,6 +299,15 @@ void extras_fields(Archive& a, E& extras) {
 
 }  // namespace
 
+std::uint64_t checkpoint_checksum(std::string_view bytes) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a, 64 bits
+  for (const char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
 void write_checkpoint(const std::filesystem::path& file, const State& state,
                       const CheckpointExtras& extras) {
   Writer w;
@@ -318,7 +318,7 @@ void write_checkpoint(const std::filesystem::path& file, const State& state,
   std::string header(kMagic, sizeof kMagic);
   append(header, kCheckpointVersion);
   append(header, static_cast<std::uint64_t>(w.payload.size()));
-  append(header, fnv1a(w.payload));
+  append(header, checkpoint_checksum(w.payload));
 
   std::filesystem::path temporary = file;
   temporary += ".tmp";

@@ -18,6 +18,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace sim {
 
@@ -35,6 +36,9 @@ struct CheckpointExtras {
   std::map<std::string, double> numbers;
   std::map<std::string, std::string> texts;
 };
+
+// The checksum of a payload (FNV-1a, 64 bits), as the header holds it.
+std::uint64_t checkpoint_checksum(std::string_view bytes);
 
 // Writes `state` and `extras` to `file` atomically (FILE.tmp, flushed, renamed). Throws
 // CheckpointError naming the path and the cause (disk full, not writable).

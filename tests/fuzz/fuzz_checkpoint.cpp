@@ -18,15 +18,6 @@ namespace {
 
 constexpr std::size_t kHeaderSize = 8 + 4 + 8 + 8;  // magic, version, length, checksum
 
-std::uint64_t fnv1a(std::string_view bytes) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const char c : bytes) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 1099511628211ull;
-  }
-  return h;
-}
-
 void read(const std::string& bytes) {
   const auto file = fuzz::input_file(
       "checkpoint", reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), ".fbck");
@@ -59,7 +50,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   read(bytes);
   if (size >= kHeaderSize && std::memcmp(data, "FBCKPT\r\n", 8) == 0) {
     const std::uint64_t length = size - kHeaderSize;
-    const std::uint64_t checksum = fnv1a(std::string_view(bytes).substr(kHeaderSize));
+    const std::uint64_t checksum =
+        sim::checkpoint_checksum(std::string_view(bytes).substr(kHeaderSize));
     std::string fixed = bytes;
     std::memcpy(fixed.data() + 12, &length, 8);
     std::memcpy(fixed.data() + 20, &checksum, 8);
