@@ -2,6 +2,7 @@
 #pragma once
 
 #include "sim/checks.h"
+#include "sim/parameters.h"
 #include "sim/snapshot.h"
 
 #include <algorithm>
@@ -19,8 +20,9 @@ using checks::require_positive;
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 inline void require_angle(double angle_deg) {
-  require(angle_deg >= 0 && angle_deg < 90,
-          "angle_deg: must be in [0, 90) (got " + number(angle_deg) + ")");
+  // The case's own range (sim/parameters.h): whatever `fluidbed check` accepts, the analysis takes.
+  require(kAngleRange.contains(angle_deg),
+          "angle_deg: must be " + kAngleRange.text() + " degrees (got " + number(angle_deg) + ")");
 }
 
 inline void require_gas(const GasField& gas) {

@@ -383,6 +383,25 @@ TEST(AnalysisFluidizedFraction, VerticalSuperficialVelocity) {
   EXPECT_NEAR(sim::vertical_superficial_velocity(g, 30)[7], 0.5 * (std::sqrt(3.0) - 0.5), 1e-14);
 }
 
+TEST(AnalysisFluidizedFraction, AHorizontalColumnIsAnalysedNotRefused) {
+  // 90 degrees passes `fluidbed check` (sim::kAngleRange), so the analysis takes it too: the
+  // naturally vertical gas velocity is then -eps u_y (gravity along +Y), and the wall-side voidage
+  // of a level surface has no upper-wall half to compare (NaN, not an exception).
+  sim::GasField gas;
+  gas.ny = 4;
+  gas.nz = 5;
+  gas.dy = gas.dz = 0.01;
+  gas.eps.assign(20, 0.5);
+  gas.uy.assign(20, 2.0);
+  gas.uz.assign(20, 3.0);
+  const std::vector<double> v = sim::vertical_superficial_velocity(gas, 90.0);
+  EXPECT_NEAR(v[0], -0.5 * 2.0, 1e-12);
+  sim::WallSideVoidageAccumulator level(sim::BedSurface::level);
+  EXPECT_NO_THROW(level.add(gas, 0.03, 90.0));
+  EXPECT_TRUE(std::isnan(level.result().ratio));
+  EXPECT_THROW(sim::vertical_superficial_velocity(gas, 90.5), std::invalid_argument);
+}
+
 TEST(AnalysisFluidizedFraction, LinearProfileCrossesWhereExpected) {
   // u(y) = 4 - 20 y: 4 m/s at the upper wall, 1 m/s at the lower one, = 2.1 m/s at y = 0.095 m.
   // Linear between centres is exact for a linear profile, so the fraction is 0.095 / 0.15.
