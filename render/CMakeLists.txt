@@ -21,7 +21,7 @@ add_library(render STATIC
 target_include_directories(render PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(render PRIVATE ${OSMESA_INCLUDE_DIR})
 # OSMesa first: its gl* entry points must win symbol lookup over glvnd's libGL (else the image is
-# silently black, ../shared/docs/toolchain.md section 3).
+# silently black, as measured with Debian 12's Mesa).
 target_link_libraries(render
   PUBLIC sim ${OSMESA_LIBRARY} ${EGL_LIBRARY}
   PRIVATE ${VTK_LIBRARIES} fluidbed_warnings)

@@ -6,7 +6,8 @@
 // Debian's VTK 9.1 is built for GLX only: its GLEW asks glXGetProcAddressARB for every entry point
 // and glxewInit for the GLX extensions. headless_context.cpp therefore defines both symbols (the
 // executable must export them: ENABLE_EXPORTS) and answers from the backend of the context that is
-// current, see ../shared/docs/toolchain.md section 3. One process may use either backend, one
+// current (measured with Debian 12's VTK 9.1 and Mesa: without them VTK finds no GL entry points
+// on an OSMesa or EGL context). One process may use either backend, one
 // context per thread; a context is used by the thread that made it.
 #pragma once
 
