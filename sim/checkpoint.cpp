@@ -292,9 +292,18 @@ std::string checked_payload(const std::filesystem::path& file) {
   return payload;
 }
 
-template <class Archive, class E>
-void extras_fields(Archive& a, E& extras) {
-  a.field("case_toml", extras.case_toml);
+// The caller's extras: the case, then its named numbers and texts ("number.NAME", "text.NAME").
+void extras_fields(Writer& w, const CheckpointExtras& extras) {
+  w.field("case_toml", extras.case_toml);
+  for (const auto& [name, value] : extras.numbers) w.field("number." + name, value);
+  for (const auto& [name, text] : extras.texts) w.field("text." + name, text);
+}
+
+void extras_fields(Reader& r, CheckpointExtras& extras) {
+  r.field("case_toml", extras.case_toml);
+  for (const std::string& name : r.names_with("number."))
+    r.field(name, extras.numbers[name.substr(7)]);
+  for (const std::string& name : r.names_with("text.")) r.field(name, extras.texts[name.substr(5)]);
 }
 
 }  // namespace
@@ -312,8 +321,6 @@ void write_checkpoint(const std::filesystem::path& file, const State& state,
                       const CheckpointExtras& extras) {
   Writer w;
   extras_fields(w, extras);
-  for (const auto& [name, value] : extras.numbers) w.field("number." + name, value);
-  for (const auto& [name, text] : extras.texts) w.field("text." + name, text);
   state_fields(w, state);
   std::string header(kMagic, sizeof kMagic);
   append(header, kCheckpointVersion);
@@ -348,18 +355,12 @@ CheckpointExtras read_checkpoint_extras(const std::filesystem::path& file) {
   Reader r(checked_payload(file), file.string());
   CheckpointExtras extras;
   extras_fields(r, extras);
-  for (const std::string& name : r.names_with("number."))
-    r.field(name, extras.numbers[name.substr(7)]);
-  for (const std::string& name : r.names_with("text.")) r.field(name, extras.texts[name.substr(5)]);
   return extras;
 }
 
 void read_checkpoint(const std::filesystem::path& file, State& state, CheckpointExtras& extras) {
   Reader r(checked_payload(file), file.string());
   extras_fields(r, extras);
-  for (const std::string& name : r.names_with("number."))
-    r.field(name, extras.numbers[name.substr(7)]);
-  for (const std::string& name : r.names_with("text.")) r.field(name, extras.texts[name.substr(5)]);
   State loaded;
   r.field("gas_on", loaded.gas_on);
   state_fields(r, loaded);

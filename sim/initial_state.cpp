@@ -210,7 +210,9 @@ ParticleTable read_particles_csv(const std::filesystem::path& file) {
   return t;
 }
 
-void place_particles(State& s, const Case& setup, const ParticleTable& t) {
+namespace {
+// The table's particles into the state, every check done; the forces are not evaluated yet.
+void place_checked(State& s, const Case& setup, const ParticleTable& t) {
   Problems problems(t.source);
   check_rows(t, setup, problems);
   problems.throw_if_any();
@@ -234,6 +236,11 @@ void place_particles(State& s, const Case& setup, const ParticleTable& t) {
   rebuild_neighbor_list(p, s.neighbors, s.box, s.skin, s.threads);
   check_overlaps(s, row_of_id, setup.particles.diameter, problems);
   problems.throw_if_any();
+}
+}  // namespace
+
+void place_particles(State& s, const Case& setup, const ParticleTable& t) {
+  place_checked(s, setup, t);
   evaluate_forces(s);
 }
 
@@ -258,7 +265,7 @@ void place_from_file(State& s, const Case& setup, const std::filesystem::path& f
   t.x = q.x, t.y = q.y, t.z = q.z, t.vx = q.vx, t.vy = q.vy, t.vz = q.vz;
   t.wx = q.wx, t.wy = q.wy, t.wz = q.wz, t.radius = q.radius;
   for (std::size_t i = 0; i < q.size(); ++i) t.row.push_back(i + 1);  // rows count from 1
-  place_particles(s, setup, t);
+  place_checked(s, setup, t);
   s.particles.wall_history = q.wall_history;
   s.particles.wall_touch = q.wall_touch;
   // The saved list (in the saved order) carries its springs into a list for this case's box.
