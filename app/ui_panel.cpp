@@ -1,5 +1,6 @@
 #include "app/ui_panel.h"
 
+#include "sim/fidelity.h"
 #include "sim/parameters.h"
 
 #include <imgui.h>
@@ -87,11 +88,13 @@ std::string fidelity_line(const sim::Case& setup) {
   const sim::Derived& d = setup.derived;
   char text[200];
   const char* realised = "";
-  if (setup.time.fidelity == sim::Fidelity::seed)
+  if (setup.time.fidelity == sim::Fidelity::paper)
     realised = "; realised e 0.80-1.03 for 0.9 (measured)";
   else if (d.steps_per_contact >= 19.5)
     realised = "; realised e within 0.01";
-  std::snprintf(text, sizeof text, "dt %.2g s = t_c/%.1f%s", d.dt, d.steps_per_contact, realised);
+  const std::string name(sim::fidelity_preset(setup.time.fidelity).name);
+  std::snprintf(text, sizeof text, "%s: dt %.2g s = t_c/%.1f, gas every %d%s", name.c_str(), d.dt,
+                d.steps_per_contact, d.gas_every, realised);
   return text;
 }
 

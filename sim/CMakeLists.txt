@@ -8,6 +8,7 @@ add_library(sim STATIC
   analysis/void_kind.cpp
   analysis/voids.cpp
   case.cpp
+  fidelity.cpp
   case/format.cpp
   case/parameters.cpp
   case/reader.cpp

@@ -11,6 +11,7 @@
 #include "sim/case/reader.h"
 #include "sim/case/validate.h"
 #include "sim/correlations.h"
+#include "sim/fidelity.h"
 
 #include <toml++/toml.h>
 
@@ -26,9 +27,7 @@ namespace {
 
 using namespace casefile;
 
-constexpr double kSettledSolidFraction = 0.60;   // solid fraction of the settled bed, -
-constexpr double kSeedDt = 2.0e-4;               // s, the seed paper's time step
-constexpr double kResolvedStepsPerContact = 20;  // "resolved": dt = t_c / 20
+constexpr double kSettledSolidFraction = 0.60;  // solid fraction of the settled bed, -
 constexpr double kEpsMf = 0.45;  // void fraction at minimum fluidization (docs/model.md section 6)
 
 // --- load_case ---
@@ -146,6 +145,11 @@ std::string_view name_of(ParticleFormat format) { return name_of(kParticleFormat
 
 // --- inlet_velocity ---
 
+double tangential_stiffness(const ContactConfig& contact) {
+  if (contact.tangential_ratio > 0) return contact.tangential_ratio * contact.stiffness;
+  return 2.0 * (1.0 - contact.poisson) / (2.0 - contact.poisson) * contact.stiffness;
+}
+
 double inlet_velocity(const InletConfig& inlet, double t) {
   const std::vector<InletPoint>& points = inlet.schedule;
   if (points.empty()) return inlet.velocity;
@@ -204,21 +208,14 @@ void derive(Case& setup) {
   d.zeta_pw = damping_ratio(contact.wall_restitution);
   d.eta_n_pp = 2 * d.zeta_pp * std::sqrt(d.reduced_mass_pp * k_n);
   d.eta_n_pw = 2 * d.zeta_pw * std::sqrt(d.particle_mass * k_n);
-  d.k_t = 2 * (1 - contact.poisson) / (2 - contact.poisson) * k_n;
+  d.k_t = tangential_stiffness(contact);
   d.contact_time_pp = contact_time(k_n, d.reduced_mass_pp, d.eta_n_pp);
   d.contact_time_pw = contact_time(k_n, d.particle_mass, d.eta_n_pw);
   d.tsuji_dt = 2 * std::numbers::pi * std::sqrt(d.particle_mass / k_n) / 10;
-  switch (setup.time.fidelity) {
-    case Fidelity::seed:
-      d.dt = kSeedDt;
-      break;
-    case Fidelity::resolved:
-      d.dt = d.contact_time_pp / kResolvedStepsPerContact;
-      break;
-    case Fidelity::custom:
-      d.dt = setup.time.dt;
-      break;
-  }
+  const FidelityPreset& preset = fidelity_preset(setup.time.fidelity);
+  d.dt = setup.time.fidelity == Fidelity::custom ? setup.time.dt
+                                                 : preset_dt(preset, d.contact_time_pp);
+  d.gas_every = setup.time.gas_every > 0 ? setup.time.gas_every : preset.gas_every;
   // One pair (docs/model.md section 2) and, stricter, a particle pressed by kPackedNeighbours
   // neighbours in a packed bed (omega^2 = Z k_n / m): at the pair limit a settled bed blows up
   // (measured at dt 2e-4 s: k_n 2500 N/m and up blow up, 1200 N/m settles; Z = 6 puts the limit at
@@ -260,7 +257,7 @@ void derive(Case& setup) {
     d.gas_cfl_velocity = std::max(d.gas_cfl_velocity, point.u);
   const double smallest_cell = std::min(d.gas_cell_y, d.gas_cell_z);
   d.gas_cfl = smallest_cell > 0 && gas.eps_floor > 0
-                  ? d.gas_cfl_velocity / gas.eps_floor * d.dt * setup.time.gas_every / smallest_cell
+                  ? d.gas_cfl_velocity / gas.eps_floor * d.dt * d.gas_every / smallest_cell
                   : 0;
   const double delta_rho = setup.particles.density - gas.density;
   const BedMaterial material{diameter, setup.particles.density, gas.density, gas.viscosity};
@@ -359,9 +356,9 @@ std::string describe_derived(const Case& setup) {
   }
   row("gas CFL", "CFL", v(d.gas_cfl), "-",
       "U_max " + v(d.gas_cfl_velocity) + " m/s / eps_floor, at most 1");
-  row("gas time step", "dt_gas", v(d.dt * resolved.time.gas_every), "s",
-      "every " + std::to_string(resolved.time.gas_every) + " DEM step" +
-          (resolved.time.gas_every == 1 ? "" : "s"));
+  row("gas time step", "dt_gas", v(d.dt * d.gas_every), "s",
+      "every " + std::to_string(d.gas_every) + " DEM step" + (d.gas_every == 1 ? "" : "s") +
+          (resolved.time.gas_every > 0 ? "" : " (time.fidelity)"));
   return out.str();
 }
 

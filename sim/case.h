@@ -43,16 +43,22 @@ struct ParticlesConfig {
 enum class TangentialDamping { mindlin, normal };
 
 struct ContactConfig {
-  double stiffness = 800.0;      // k_n, N/m (linear spring)
-  double restitution = 0.9;      // e, particle-particle, -
-  double friction = 0.3;         // mu_f, particle-particle, -
-  double poisson = 0.3;          // nu, sets k_t = 2(1-nu)/(2-nu) k_n, -
+  double stiffness = 800.0;  // k_n, N/m (linear spring)
+  double restitution = 0.9;  // e, particle-particle, -
+  double friction = 0.3;     // mu_f, particle-particle, -
+  double poisson = 0.3;      // nu, sets k_t = 2(1-nu)/(2-nu) k_n (Mindlin), -
+  // k_t / k_n when > 0, in place of Mindlin's ratio from poisson (2/7 matches the tangential
+  // period of a sphere's contact to the normal one); 0 = Mindlin.
+  double tangential_ratio = 0;
   double wall_restitution = -1;  // e for particle-wall; < 0 means "same as restitution"
   double wall_friction = -1;     // mu_f for particle-wall; < 0 means "same as friction"
   // eta_t = 2 zeta sqrt(m* k_t) (mindlin) or eta_t = eta_n (normal, as some Tsuji codes did).
   TangentialDamping tangential_damping = TangentialDamping::mindlin;
   bool clamp_normal = false;  // forbid attractive normal force at the end of a contact
 };
+
+// k_t: contact.tangential_ratio x k_n when given, else Mindlin's 2(1-nu)/(2-nu) k_n.
+double tangential_stiffness(const ContactConfig& contact);
 
 enum class GasModel { none, coupled };
 // seed: Ergun (eps <= 0.8) / Wen-Yu (eps^-2.7, C_D 0.43 above Re 1000), the paper's constants;
@@ -86,15 +92,15 @@ struct InletConfig {
 // U(t) of the inlet (schedule if any, else the constant velocity).
 double inlet_velocity(const InletConfig& inlet, double t);
 
-enum class Fidelity { seed, resolved, custom };
+// The presets of sim/fidelity.h (paper: the seed's dt = 2e-4 s; demo, movie, resolved: fractions
+// of the contact time) and custom (time.dt as given). "seed" is read as paper.
+enum class Fidelity { paper, demo, movie, resolved, custom };
 
 struct TimeConfig {
-  // seed: dt = 2e-4 s (the paper; ~3.7 steps per contact); resolved: dt = t_c/20; custom: dt as
-  // given.
-  Fidelity fidelity = Fidelity::seed;
+  Fidelity fidelity = Fidelity::paper;
   double dt = 0.0;    // s; 0 = chosen by fidelity; a value > 0 selects fidelity "custom"
   double end = 0.5;   // s of simulated time after the bed has settled
-  int gas_every = 1;  // DEM steps per gas step (1 = every DEM step, the paper's choice)
+  int gas_every = 0;  // DEM steps per gas step; 0 = chosen by fidelity (1 for paper and custom)
 };
 
 struct FillConfig {
@@ -177,6 +183,7 @@ struct Derived {
   double contact_time_pw = 0;         // t_c particle-wall, s
   double tsuji_dt = 0;                // T/10 = 2 pi sqrt(m/k_n)/10, s
   double dt = 0;                      // the time step in use, s
+  int gas_every = 1;                  // DEM steps per gas step in use (time.gas_every or preset)
   double stability_limit = 0;         // largest stable dt: packed bed (6 contacts) and pair, s
   double stability_limit_pair = 0;    // ... of one isolated pair or particle-wall contact, s
   double steps_per_contact = 0;       // t_c / dt, -

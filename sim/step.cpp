@@ -166,7 +166,7 @@ void check_overlaps(const State& s) {
 void enable_gas(State& s, const Case& setup) {
   s.gas = make_gas(setup);
   s.gas_on = true;
-  s.gas_every = setup.time.gas_every;
+  s.gas_every = setup.derived.gas_every;
   s.inlet = setup.inlet;
   s.gas_time0 = s.time;
   s.gas_step0 = s.step;

@@ -19,8 +19,13 @@ constexpr Names<TracerLayout, 3> kTracerNames = {{{"lower_upper", TracerLayout::
                                                   {"none", TracerLayout::none}}};
 constexpr Names<TangentialDamping, 2> kDampingNames = {
     {{"mindlin", TangentialDamping::mindlin}, {"normal", TangentialDamping::normal}}};
-constexpr Names<Fidelity, 3> kFidelityNames = {
-    {{"seed", Fidelity::seed}, {"resolved", Fidelity::resolved}, {"custom", Fidelity::custom}}};
+// "seed" is the paper preset's former name, still read (name_of gives the first spelling).
+constexpr Names<Fidelity, 6> kFidelityNames = {{{"paper", Fidelity::paper},
+                                                {"demo", Fidelity::demo},
+                                                {"movie", Fidelity::movie},
+                                                {"resolved", Fidelity::resolved},
+                                                {"custom", Fidelity::custom},
+                                                {"seed", Fidelity::paper}}};
 constexpr Names<GasModel, 2> kGasModelNames = {
     {{"none", GasModel::none}, {"coupled", GasModel::coupled}}};
 constexpr Names<DragModel, 3> kDragNames = {{{"seed", DragModel::seed},

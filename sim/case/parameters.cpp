@@ -320,7 +320,10 @@ std::vector<Parameter> bed_keys() {
       number("contact.friction", FIELD(contact.friction), "-", non_negative,
              "mu_f, particle-particle (Coulomb)"),
       number("contact.poisson", FIELD(contact.poisson), "-", Range{0, 0.5, false, true},
-             "nu: k_t = 2(1-nu)/(2-nu) k_n"),
+             "nu: k_t = 2(1-nu)/(2-nu) k_n (Mindlin)"),
+      number("contact.tangential_ratio", FIELD(contact.tangential_ratio), "-", Range{0, 2},
+             "k_t / k_n in place of Mindlin's (2/7: periods matched)",
+             "; 0 = Mindlin from contact.poisson"),
       number("contact.wall_restitution", FIELD(contact.wall_restitution), "-", Range{0, 1, true},
              "e, particle-wall", ", or < 0 for the same as contact.restitution", negative),
       number("contact.wall_friction", FIELD(contact.wall_friction), "-", non_negative,
@@ -366,14 +369,15 @@ std::vector<Parameter> gas_keys() {
                 write_schedule},
       // [time]
       choice("time.fidelity", FIELD(time.fidelity), kFidelityNames,
-             "seed: dt = 2e-4 s (the paper); resolved: dt = t_c/20; custom: time.dt"),
+             "paper (alias seed): dt = 2e-4 s; demo: t_c/4, gas every 2nd step; movie: t_c/10, "
+             "every 3rd; resolved: t_c/20; custom: time.dt"),
       number("time.dt", FIELD(time.dt), "s", non_negative,
              "the DEM step; > 0 selects fidelity custom; refused above the packed-bed stability "
              "limit",
              "; 0 lets time.fidelity choose"),
       number("time.end", FIELD(time.end), "s", positive, "simulated time after settling"),
-      integer("time.gas_every", FIELD(time.gas_every), "-", 1, 1000, "DEM steps per gas step",
-              "; 1 = a gas step every DEM step"),
+      integer("time.gas_every", FIELD(time.gas_every), "-", 0, 1000, "DEM steps per gas step",
+              "; 1 = a gas step every DEM step, 0 = chosen by time.fidelity"),
   };
 }
 

@@ -246,16 +246,19 @@ void validate_rotation_and_cfl(CaseReader& in, const Case& setup, const Derived&
       !(d.gas_cfl > 1)) {
     return;
   }
-  const double per_gas_step = d.gas_cfl / setup.time.gas_every;  // CFL at gas_every = 1
+  const double per_gas_step = d.gas_cfl / d.gas_every;  // CFL at gas_every = 1
   const std::string cfl = "gas convection CFL " + format_sig(d.gas_cfl, 3) + " > 1 (U_max " +
                           format_sig(d.gas_cfl_velocity, 3) + " m/s / gas.eps_floor " +
                           format_sig(setup.gas.eps_floor, 2) + " x dt_gas " +
-                          format_sig(d.dt * setup.time.gas_every, 3) + " s / cell " +
+                          format_sig(d.dt * d.gas_every, 3) + " s / cell " +
                           format_mm(std::min(d.gas_cell_y, d.gas_cell_z)) + ")";
   if (per_gas_step <= 1) {
     const auto most = static_cast<long long>(std::floor(1 / per_gas_step));
-    in.problem("time.gas_every", cfl + "; use time.gas_every <= " + std::to_string(most),
-               std::to_string(setup.time.gas_every));
+    std::string got = std::to_string(setup.time.gas_every);
+    if (setup.time.gas_every == 0)
+      got += ": " + std::to_string(d.gas_every) +
+             " chosen by time.fidelity = " + quote(name_of(kFidelityNames, setup.time.fidelity));
+    in.problem("time.gas_every", cfl + "; use time.gas_every <= " + std::to_string(most), got);
   } else {
     in.problem("time.dt",
                cfl +

@@ -21,7 +21,7 @@ ContactLaw make_contact_law(const Case& setup) {
   const ContactConfig& c = setup.contact;
   ContactLaw law;
   law.k_n = c.stiffness;
-  law.k_t = 2.0 * (1.0 - c.poisson) / (2.0 - c.poisson) * c.stiffness;
+  law.k_t = tangential_stiffness(c);
   const double zeta_pp = damping_ratio(c.restitution);
   const double zeta_pw = damping_ratio(c.wall_restitution > 0 ? c.wall_restitution : c.restitution);
   law.c_n_pp = 2.0 * zeta_pp * std::sqrt(law.k_n);

@@ -225,6 +225,11 @@ TEST(FidelityLine, NamesStepsPerContactAndRestitution) {
   c.time.fidelity = sim::Fidelity::resolved;
   sim::derive(c);
   EXPECT_NE(app::fidelity_line(c).find("t_c/20"), std::string::npos) << app::fidelity_line(c);
+  c.time.fidelity = sim::Fidelity::demo;
+  sim::derive(c);
+  EXPECT_NE(app::fidelity_line(c).find("demo: dt 0.00019 s = t_c/4.0, gas every 2"),
+            std::string::npos)
+      << app::fidelity_line(c);
 }
 
 }  // namespace

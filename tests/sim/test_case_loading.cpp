@@ -69,6 +69,7 @@ void expect_same_inputs(const sim::Case& a, const sim::Case& b) {
   EXPECT_EQ(a.time.dt, b.time.dt);
   EXPECT_EQ(a.time.end, b.time.end);
   EXPECT_EQ(a.time.gas_every, b.time.gas_every);
+  EXPECT_EQ(a.derived.gas_every, b.derived.gas_every);
   EXPECT_EQ(a.fill.packing_fraction, b.fill.packing_fraction);
   EXPECT_EQ(a.fill.max_time, b.fill.max_time);
   EXPECT_EQ(a.fill.rest_velocity, b.fill.rest_velocity);
@@ -130,13 +131,14 @@ TEST(CaseLoading, EmptyTextGivesStructDefaults) {
   expect_same_inputs(setup, expected);
   EXPECT_EQ(setup.source, "<string>");
   EXPECT_EQ(setup.particles.count, 20000);
-  EXPECT_EQ(setup.time.fidelity, sim::Fidelity::seed);
+  EXPECT_EQ(setup.time.fidelity, sim::Fidelity::paper);
   EXPECT_EQ(setup.gas.model, sim::GasModel::none);
   EXPECT_EQ(setup.gas.cells_y, 15);
   EXPECT_EQ(setup.gas.cells_z, 100);
   EXPECT_EQ(setup.gas.drag, sim::DragModel::seed);
   EXPECT_TRUE(setup.inlet.schedule.empty());
-  EXPECT_EQ(setup.time.gas_every, 1);
+  EXPECT_EQ(setup.time.gas_every, 0);     // chosen by the fidelity:
+  EXPECT_EQ(setup.derived.gas_every, 1);  // the paper's, a gas step every DEM step
   // The "same as particle-particle" markers are resolved once, at load.
   EXPECT_EQ(setup.contact.wall_restitution, 0.9);
   EXPECT_EQ(setup.contact.wall_friction, 0.3);
@@ -164,7 +166,7 @@ TEST(CaseLoading, DefaultCaseFileLoads) {
   EXPECT_EQ(setup.output.every, 0.01);
   EXPECT_EQ(setup.output.frame_every, 0.005);  // frames and ParaView files are on
   EXPECT_EQ(setup.output.vtk_every, 0.01);
-  EXPECT_EQ(setup.time.fidelity, sim::Fidelity::seed);
+  EXPECT_EQ(setup.time.fidelity, sim::Fidelity::paper);
   EXPECT_EQ(setup.gas.model, sim::GasModel::coupled);
   EXPECT_EQ(setup.inlet.velocity, 4.0);  // the paper's bubbling velocity
   EXPECT_TRUE(setup.inlet.schedule.empty());
@@ -366,7 +368,7 @@ resolution = [16, 16]
 bubble_eps = 0
 movie_fps = 1
 )");
-  EXPECT_EQ(low.output.frame_every, 2e-4);  // = dt of fidelity "seed"
+  EXPECT_EQ(low.output.frame_every, 2e-4);  // = dt of fidelity "paper"
   EXPECT_EQ(low.output.width, 16);
   EXPECT_EQ(low.output.bubble_eps, 0.0);
   EXPECT_EQ(low.output.movie_fps, 1);
@@ -563,7 +565,7 @@ TEST(CaseDerived, DescribeDerivedShowsTheNumbersWithUnits) {
   const std::string report = sim::describe_derived(sim::load_case_string(""));
   for (const char* expected :
        {"9.048e-5", "kg", "7.475e-4", "2.113e-4", "4.599e-4", "0.3723", "5.915", "kPa",
-        "fidelity \"seed\"", "steps per p-p contact", "margin", "N s/m", "kg m^2"}) {
+        "fidelity \"paper\"", "steps per p-p contact", "margin", "N s/m", "kg m^2"}) {
     EXPECT_NE(report.find(expected), std::string::npos) << expected << " not in\n" << report;
   }
 }
@@ -787,7 +789,7 @@ TEST(CaseToToml, DefaultCaseRoundTrips) {
   const std::string written = sim::to_toml(first);
   for (const char* expected :
        {"model = \"coupled\"", "cells = [15, 100]", "cell_size = 0.0", "drag = \"seed\"",
-        "eps_floor = 0.3", "velocity = 4.0", "schedule = []", "gas_every = 1"}) {
+        "eps_floor = 0.3", "velocity = 4.0", "schedule = []", "gas_every = 0"}) {
     EXPECT_NE(written.find(expected), std::string::npos) << expected << " not in\n" << written;
   }
   const sim::Case second = sim::load_case_string(written);
@@ -813,7 +815,7 @@ TEST(CaseToToml, CellSizeIsWrittenAsTheCellsItChose) {
 
 TEST(CaseToToml, FidelityStepIsNotWrittenBack) {
   // A seed or resolved case writes dt = 0, so reading it back does not see a seed/dt conflict.
-  for (const char* fidelity : {"seed", "resolved"}) {
+  for (const char* fidelity : {"seed", "paper", "demo", "movie", "resolved"}) {
     const sim::Case first =
         sim::load_case_string(std::string("[time]\nfidelity = \"") + fidelity + "\"\n");
     const std::string written = sim::to_toml(first);
@@ -821,6 +823,56 @@ TEST(CaseToToml, FidelityStepIsNotWrittenBack) {
     const sim::Case second = sim::load_case_string(written);
     expect_same_inputs(first, second);
   }
+}
+
+// --- Fidelity presets (sim/fidelity.h) ---
+
+TEST(FidelityPresets, EachPresetSetsItsStepAndGasCadence) {
+  // t_c = 7.475e-4 s for the default particles (CaseDerived above).
+  struct Expect {
+    const char* name;
+    sim::Fidelity fidelity;
+    double dt;
+    int gas_every;
+  };
+  const double tc = 7.475e-4;
+  for (const Expect& e : {Expect{"paper", sim::Fidelity::paper, 2.0e-4, 1},
+                          Expect{"seed", sim::Fidelity::paper, 2.0e-4, 1},
+                          Expect{"demo", sim::Fidelity::demo, tc / 4, 2},
+                          Expect{"movie", sim::Fidelity::movie, tc / 10, 3},
+                          Expect{"resolved", sim::Fidelity::resolved, tc / 20, 1}}) {
+    const sim::Case c =
+        sim::load_case_string(std::string("[time]\nfidelity = \"") + e.name + "\"\n");
+    EXPECT_EQ(c.time.fidelity, e.fidelity) << e.name;
+    EXPECT_NEAR(c.derived.dt, e.dt, 1e-3 * e.dt) << e.name;
+    EXPECT_EQ(c.derived.gas_every, e.gas_every) << e.name;
+    EXPECT_EQ(c.time.gas_every, 0) << e.name;  // not given: the preset's
+  }
+  // A given time.gas_every wins over the preset's; custom without one steps the gas every step.
+  EXPECT_EQ(
+      sim::load_case_string("[time]\nfidelity = \"movie\"\ngas_every = 1\n").derived.gas_every, 1);
+  EXPECT_EQ(sim::load_case_string("[time]\ndt = 1e-4\n").derived.gas_every, 1);
+}
+
+TEST(FidelityPresets, APresetsGasCadenceIsHeldToTheCflLimit) {
+  // demo steps the gas every 2nd DEM step: at U = 10 m/s, dt_gas = 3.7e-4 s on 10 mm cells the
+  // convection CFL is 10 / 0.3 x 3.7e-4 / 0.01 = 1.25; the refusal names the preset.
+  const std::vector<std::string> problems = problems_of(
+      "[gas]\nmodel = \"coupled\"\n[inlet]\nvelocity = 10.0\n[time]\nfidelity = \"demo\"\n");
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].find("time.gas_every: gas convection CFL 1.25 > 1"), std::string::npos)
+      << problems[0];
+  EXPECT_NE(problems[0].find("2 chosen by time.fidelity = \"demo\""), std::string::npos)
+      << problems[0];
+}
+
+TEST(FidelityPresets, TangentialRatioReplacesMindlinsStiffness) {
+  const sim::Case mindlin = sim::load_case_string("");
+  const sim::Case matched = sim::load_case_string("[contact]\ntangential_ratio = 0.2857142857\n");
+  EXPECT_NEAR(mindlin.derived.k_t, 800.0 * 2 * 0.7 / 1.7, 1e-9);
+  EXPECT_NEAR(matched.derived.k_t, 800.0 * 2 / 7, 1e-6);
+  // The rotational mode scales with sqrt(k_t): 2.09 x sqrt((2/7) / (1.4/1.7)) = 1.23.
+  EXPECT_NEAR(matched.derived.rotational_omega_dt, 1.23, 0.01);
 }
 
 // --- Warnings: settings that run but cost accuracy ---
@@ -1149,7 +1201,7 @@ std::vector<BadCase> bad_cases() {
       {"SeedDtTooCoarseForStiffSpring",
        "[contact]\nstiffness = 1e6\n",
        {},
-       {"time.fidelity: \"seed\" uses dt = 2e-4 s, above the stability limit"},
+       {"time.fidelity: \"paper\" uses dt = 2e-4 s, above the stability limit"},
        1},
       {"CustomWithoutDt",
        "[time]\nfidelity = \"custom\"\n",
@@ -1159,7 +1211,7 @@ std::vector<BadCase> bad_cases() {
       {"FidelityAndDtConflict",
        "[time]\nfidelity = \"seed\"\ndt = 1e-4\n",
        {},
-       {"time.dt: conflicts with time.fidelity = \"seed\"", "(got 1e-4)"},
+       {"time.dt: conflicts with time.fidelity = \"paper\"", "(got 1e-4)"},
        1},
       {"NegativeDt", "[time]\ndt = -1e-4\n", {}, {"time.dt: must be >= 0 s"}, 1},
       {"BedDoesNotFit",
@@ -1381,10 +1433,11 @@ std::vector<BadCase> bad_cases() {
        {},
        {"gas.eps_floor: must be in [0.05, 0.9) (got 0.9)"},
        1},
-      {"GasEveryZero",
-       "[time]\ngas_every = 0\n",
+      {"GasEveryNegative",
+       "[time]\ngas_every = -1\n",
        {},
-       {"time.gas_every: must be in 1..1000; 1 = a gas step every DEM step (got 0)"},
+       {"time.gas_every: must be in 0..1000; 1 = a gas step every DEM step, 0 = chosen by "
+        "time.fidelity (got -1)"},
        1},
       {"GasEveryNotAnInteger",
        "[time]\ngas_every = 2.5\n",
@@ -1394,7 +1447,7 @@ std::vector<BadCase> bad_cases() {
       {"GasEveryTooLarge",
        "[time]\ngas_every = 5000\n",
        {},
-       {"time.gas_every: must be in 1..1000; 1 = a gas step every DEM step"},
+       {"time.gas_every: must be in 0..1000; 1 = a gas step every DEM step"},
        1},
       {"InletVelocityNegative",
        "[inlet]\nvelocity = -1.0\n",
@@ -1450,7 +1503,8 @@ std::vector<BadCase> bad_cases() {
       {"FrameEveryBelowSeedDt",
        "[output]\nframe_every = 1e-4\n",
        {},
-       {"output.frame_every: is shorter than the time step dt = 2e-4 s (time.fidelity = \"seed\"); "
+       {"output.frame_every: is shorter than the time step dt = 2e-4 s (time.fidelity = "
+        "\"paper\"); "
         "raise output.frame_every to at least dt = 2e-4 s (or 0 for none) (got 1e-4)"},
        1},
       {"FrameEveryBelowResolvedDt",

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <unistd.h>
 
 namespace {
 
@@ -46,8 +47,10 @@ sim::State started_bed(const sim::Case& setup) {
   return s;
 }
 
+// One folder per test process: ctest runs the tests of this file side by side.
 fs::path temp_file(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "fluidbed_checkpoint_test";
+  const fs::path dir =
+      fs::temp_directory_path() / ("fluidbed_checkpoint_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir / name;
 }

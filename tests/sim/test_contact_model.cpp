@@ -249,7 +249,7 @@ TEST(ClampedNormalForce, RaisesRestitutionToTheClampedLawValue) {
 // dt = 2e-4 s resolves a p-p contact in t_c/dt = 3.7 steps, so e_out depends on where in a step
 // the contact begins (docs/model.md: 0.80 .. 1.03, mean 0.91 over 20 phases). 64 phases.
 void check_seed_scatter(bool wall) {
-  const sim::Case setup = scene_case(0.9, 0.3, sim::Fidelity::seed);
+  const sim::Case setup = scene_case(0.9, 0.3, sim::Fidelity::paper);
   ASSERT_DOUBLE_EQ(setup.derived.dt, 2.0e-4);
   const Spread sp = over_phases(64, [&](double phase) {
     return wall ? head_on_pw(setup, setup.derived.dt, 1.0, phase)

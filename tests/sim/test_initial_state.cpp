@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <unistd.h>
 
 namespace {
 
@@ -23,8 +24,10 @@ sim::Case small_case(int count = 400) {
                                {"numerics.threads=1"});
 }
 
+// One folder per test process: ctest runs the tests of this file side by side.
 fs::path temp_file(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "fluidbed_initial_state_test";
+  const fs::path dir =
+      fs::temp_directory_path() / ("fluidbed_initial_state_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir / name;
 }
