@@ -90,6 +90,10 @@ void write_chart(const Chart& chart, const std::filesystem::path& png, Backend b
                                   "': x, y (and y_error) must have the same length");
     if (s.x.empty()) continue;
     for (std::size_t i = 0; i < s.x.size(); ++i) {
+      const bool bad_x = chart.x_log && !(s.x[i] > 0), bad_y = chart.y_log && !(s.y[i] > 0);
+      if (bad_x || bad_y)
+        throw std::invalid_argument("chart '" + chart.title + "', series '" + s.label +
+                                    "': a value <= 0 on a logarithmic axis");
       const double e = s.y_error.empty() ? 0.0 : s.y_error[i];
       x_lo = std::min(x_lo, s.x[i]);
       x_hi = std::max(x_hi, s.x[i]);
@@ -140,7 +144,22 @@ void write_chart(const Chart& chart, const std::filesystem::path& png, Backend b
       colour_plot(bars, s.colour, 1.5f);
     }
   }
-  if (x_lo <= x_hi) {
+  if (x_lo <= x_hi && (chart.x_log || chart.y_log)) {
+    // Log axes: a factor of margin each way, the range in data units (VTK takes the log itself).
+    const auto log_range = [](vtkAxis* axis, double lo, double hi) {
+      axis->SetLogScale(true);
+      axis->SetBehavior(vtkAxis::FIXED);
+      axis->SetRange(lo / 1.3, hi * 1.3);
+    };
+    const auto linear_range = [](vtkAxis* axis, double lo, double hi) {
+      const double m = 0.05 * std::max(hi - lo, 1e-12);
+      axis->SetBehavior(vtkAxis::FIXED);
+      axis->SetRange(lo - m, hi + m);
+    };
+    (chart.x_log ? log_range : linear_range)(xy->GetAxis(vtkAxis::BOTTOM), x_lo, x_hi);
+    if (chart.y_log) y_lo = std::max(y_lo, 1e-300);
+    (chart.y_log ? log_range : linear_range)(xy->GetAxis(vtkAxis::LEFT), y_lo, y_hi);
+  } else if (x_lo <= x_hi) {
     if (chart.x_from_zero) x_lo = std::min(0.0, x_lo);
     if (chart.y_from_zero) y_lo = std::min(0.0, y_lo);
     const double xm = 0.03 * std::max(x_hi - x_lo, 1e-12), ym = 0.05 * std::max(y_hi - y_lo, 1e-12);

@@ -25,6 +25,8 @@ struct Chart {
   std::vector<Series> series;
   int width = 900, height = 600;  // pixels
   bool x_from_zero = false, y_from_zero = false;
+  // Logarithmic axes (values must be > 0 there; a non-positive value is refused by write_chart).
+  bool x_log = false, y_log = false;
 };
 
 // Draws the chart and writes it as a PNG (temporary name + rename). Throws std::runtime_error

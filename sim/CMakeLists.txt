@@ -3,6 +3,8 @@ add_library(sim STATIC
   analysis/fraction.cpp
   analysis/mixing.cpp
   analysis/profiles.cpp
+  analysis/restitution.cpp
+  analysis/spectrum.cpp
   analysis/statistics.cpp
   analysis/umf.cpp
   analysis/void_kind.cpp

@@ -6,7 +6,9 @@
 // sim/correlations.h: Ergun and Wen-Yu u_mf · analysis/umf.h: u_mf from a defluidization curve ·
 // analysis/mixing.h: DM (seed Eq. 15) in sampling boxes, Lacey · analysis/fraction.h: fractional
 // fluidization · analysis/profiles.h: particle velocity profiles and field · analysis/voids.h:
-// where the voids rise, what they look like · analysis/statistics.h: means, batch-mean errors
+// where the voids rise, what they look like · analysis/statistics.h: means, batch-mean errors ·
+// analysis/restitution.h: the realised restitution of a time step · analysis/spectrum.h: the
+// dominant frequency of a series
 //
 // Conventions (docs/model.md section 1): Y = 0 is the upper wall, Y = W the lower wall; "naturally
 // vertical" a_vert = a_z cos(theta) - a_y sin(theta). Accumulators take the snapshots fed to them
@@ -18,6 +20,8 @@
 #include "sim/analysis/fraction.h"
 #include "sim/analysis/mixing.h"
 #include "sim/analysis/profiles.h"
+#include "sim/analysis/restitution.h"
+#include "sim/analysis/spectrum.h"
 #include "sim/analysis/statistics.h"
 #include "sim/analysis/umf.h"
 #include "sim/analysis/voids.h"

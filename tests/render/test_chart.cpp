@@ -105,6 +105,24 @@ TEST(Chart, OnePointIsAMarker) {
   if (std::getenv("FLUIDBED_KEEP_CHART") == nullptr) fs::remove(png);
 }
 
+// A log-log chart over four decades draws both series; a point at 0 on a log axis is refused.
+TEST(Chart, LogAxesDrawDecadesAndRefuseZero) {
+  const fs::path png = fs::temp_directory_path() / "fluidbed_chart_log.png";
+  render::Chart chart;
+  chart.width = 400;
+  chart.height = 300;
+  chart.x_log = chart.y_log = true;
+  chart.series = {render::Series{"a", {1, 10, 100}, {1e-4, 1e-3, 1e-2}, {}, true, true, 2},
+                  render::Series{"b", {2, 20}, {1e-1, 1e-2}, {}, true, true, 3}};
+  render::write_chart(chart, png);
+  const render::Image im = render::read_png(png);
+  EXPECT_GT(pixels_of(im, 2), 20u);
+  EXPECT_GT(pixels_of(im, 3), 20u);
+  fs::remove(png);
+  chart.series[0].y[0] = 0;
+  EXPECT_THROW(render::write_chart(chart, png), std::invalid_argument);
+}
+
 TEST(Chart, RefusesSeriesOfDifferentLengths) {
   render::Chart chart;
   chart.series = {render::Series{"bad", {0, 1}, {0}, {}, true, true, 0}};
