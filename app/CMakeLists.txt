@@ -12,6 +12,10 @@ add_library(fluidbed_app STATIC
   experiments/reproduce.cpp
   experiments/umf.cpp
   headless.cpp
+  precision/ladders.cpp
+  precision/measure.cpp
+  precision/report.cpp
+  precision/study.cpp
   interrupt.cpp
   output_files.cpp
   output_worker.cpp

@@ -9,6 +9,7 @@
 #include "app/experiments.h"
 #include "app/headless.h"
 #include "app/interrupt.h"
+#include "app/precision/study.h"
 #include "app/rerender.h"
 #include "app/ui_app.h"
 
@@ -241,6 +242,30 @@ int main(int argc, char** argv) {
   add_seeds(reproduce, "Pourings per angle (default experiment.seeds; --quick 2)");
   add_umf(reproduce);
 
+  // fluidbed precision: the speed-against-error study.
+  app::PrecisionOptions precision_options;
+  std::filesystem::path precision_out = "out/precision";
+  CLI::App* precision = cli.add_subcommand(
+      "precision",
+      "Speed against error: every fidelity knob's ladder, DIR/report.md + results.json + "
+      "presets.toml");
+  precision->add_option("case", case_path, "Case file (TOML): the bed")->required();
+  precision->add_option("--out", precision_out, "Output folder")->capture_default_str();
+  precision->add_option("--set", overrides, "Override a key (repeatable)");
+  precision->add_flag("--quick", precision_options.quick,
+                      "Short ladders and phases, 2 pourings (CI)");
+  precision
+      ->add_option("--knobs", precision_options.knobs,
+                   "Knobs to step (default all): dt, stiffness, tangential, cells, gas_every, "
+                   "protocol, drag, skin, presets")
+      ->delimiter(',');
+  precision
+      ->add_option("--jobs", precision_options.jobs, "Units run at once (default: one per core)")
+      ->check(CLI::Range(1, 64));
+  precision->add_option("--seeds", precision_options.seeds, "Pourings (default 3; --quick 2)")
+      ->check(CLI::Range(1, 100));
+  precision->add_flag("!--no-progress", precision_options.progress, "No line per finished unit");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -367,6 +392,11 @@ int main(int argc, char** argv) {
     if (experiment_mixing->parsed())
       return app::experiment_mixing(setup, experiment_options, experiment_out);
     if (reproduce->parsed()) return app::reproduce(setup, experiment_options, reproduce_out);
+    if (precision->parsed()) {
+      precision_options.command = "fluidbed";
+      for (int i = 1; i < argc; ++i) precision_options.command.append(" ").append(argv[i]);
+      return app::precision_study(setup, precision_options, precision_out);
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

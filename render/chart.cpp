@@ -149,7 +149,7 @@ void write_chart(const Chart& chart, const std::filesystem::path& png, Backend b
     const auto log_range = [](vtkAxis* axis, double lo, double hi) {
       axis->SetLogScale(true);
       axis->SetBehavior(vtkAxis::FIXED);
-      axis->SetRange(lo / 1.3, hi * 1.3);
+      axis->SetUnscaledRange(lo / 1.3, hi * 1.3);
     };
     const auto linear_range = [](vtkAxis* axis, double lo, double hi) {
       const double m = 0.05 * std::max(hi - lo, 1e-12);

@@ -35,6 +35,10 @@ struct GasRun {
 GasRun start_gas_run(const sim::Case& bed, double angle_deg, double velocity,
                      std::uint64_t seed_offset = 0);
 
+// The defluidization sweep on a running bed (run.c's angle): fluidize, then hold each level; the
+// u_mf fit and the correlations as run_umf_sweep gives them.
+UmfAngle sweep_bed(GasRun& run, const UmfSweep& sweep, bool progress);
+
 // The sweep and the runs at the bubbling velocity the options ask for: the case's [experiment]
 // section, or the quick ones; `seeds` pourings unless the command line gave a number.
 UmfSweep umf_sweep(const sim::Case& bed, const ExperimentOptions& options);

@@ -50,8 +50,19 @@ UmfAngle run_umf_sweep(const sim::Case& bed, double angle_deg, const UmfSweep& s
                        bool progress) {
   const auto wall0 = Clock::now();
   GasRun run = start_gas_run(bed, angle_deg, sweep.fluidize_velocity);
+  UmfAngle out = detail::sweep_bed(run, sweep, progress);
+  out.wall_seconds = seconds_since(wall0);
+  return out;
+}
+
+namespace detail {
+
+UmfAngle sweep_bed(GasRun& run, const UmfSweep& sweep, bool progress) {
+  const auto wall0 = Clock::now();
   const sim::Case& c = run.c;
+  const double angle_deg = c.column.angle_deg;
   sim::State& state = run.state;
+  state.controls.inlet_velocity = sweep.fluidize_velocity;
   const auto steps_for = [&](double seconds) { return run.steps_for(seconds); };
   UmfAngle out;
   out.angle_deg = angle_deg;
@@ -62,6 +73,7 @@ UmfAngle run_umf_sweep(const sim::Case& bed, double angle_deg, const UmfSweep& s
   const double total_time =
       sweep.fluidize_time + sweep.hold * static_cast<double>(sweep.levels.size());
   ProgressLine line(label, total_time, progress);
+  const double t_start = state.time;
   for (std::int64_t k = 0, n = steps_for(sweep.fluidize_time); k < n; ++k) sim::step(state);
 
   for (double u : sweep.levels) {
@@ -82,7 +94,7 @@ UmfAngle run_umf_sweep(const sim::Case& bed, double angle_deg, const UmfSweep& s
     level.voidage = 1.0 - d.solid_fraction;
     level.bed_height = d.bed_height;
     out.levels.push_back(level);
-    line.update(state.time - run.t0, 0);
+    line.update(state.time - t_start, 0);
   }
   line.finish();
 
@@ -126,8 +138,6 @@ UmfAngle run_umf_sweep(const sim::Case& bed, double angle_deg, const UmfSweep& s
   out.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
   return out;
 }
-
-namespace detail {
 
 namespace {
 

@@ -7,7 +7,7 @@
 namespace sim {
 
 struct SpectralPeak {
-  double frequency = 0;  // Hz, the grid frequency of the largest power (NaN: see below)
+  double frequency = 0;    // Hz, the grid frequency of the largest power (NaN: see below)
   double power_share = 0;  // that bin's power / the sum over the grid, - (how sharp the peak is)
 };
 

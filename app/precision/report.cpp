@@ -1,0 +1,350 @@
+// The study's files: results.json (every rung, pouring and quantity), report.md (the presets, the
+// ladders, one work-precision figure per quantity, the front, the protocol, the drag law, the gap
+// to the paper) and presets.toml (what `fluidbed check` prints about each preset).
+#include "app/experiments/report.h"
+
+#include "sim/fidelity.h"
+
+#include "render/chart.h"
+
+#include "app/experiments/reference.h"
+#include "app/output_files.h"
+#include "app/precision/results.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace app::precision {
+namespace {
+
+namespace fs = std::filesystem;
+using detail::finite_or_null;
+using detail::fixed;
+
+constexpr double kErrorFloor = 1e-5;  // errors below this are drawn at it (log axis)
+
+std::string today() {
+  const std::time_t now = std::time(nullptr);
+  char text[16];
+  std::strftime(text, sizeof text, "%Y-%m-%d", std::gmtime(&now));
+  return text;
+}
+
+std::string percent(double error) {
+  if (!std::isfinite(error)) return "-";
+  char text[32];
+  std::snprintf(text, sizeof text, std::fabs(error) < 0.001 ? "%.3f%%" : "%.1f%%", 100 * error);
+  return text;
+}
+
+// An error cell: the error (absolute for restitution, else relative), bold when the difference
+// exceeds the pouring-to-pouring spread.
+std::string error_cell(const QuantityError& e, const QuantityDef& q) {
+  if (e.n == 0) return "-";
+  const std::string v = q.absolute ? fixed(e.error, 3) : percent(e.error);
+  return e.beyond_spread ? "**" + v + "**" : v;
+}
+
+bool fidelity_knob(const std::string& knob) { return knob != "protocol" && knob != "drag"; }
+
+std::vector<std::string> knobs_in(const Study& s) {
+  std::vector<std::string> out;
+  for (const RungResult& r : s.rungs)
+    if (std::find(out.begin(), out.end(), r.rung.knob) == out.end()) out.push_back(r.rung.knob);
+  return out;
+}
+
+nlohmann::json quantities_json(const Quantities& q) {
+  nlohmann::json j;
+  for (const QuantityDef& d : quantities()) j[d.key] = finite_or_null(q.*d.field);
+  j["umf_se"] = finite_or_null(q.umf_se);
+  j["plateau_se"] = finite_or_null(q.plateau_se);
+  return j;
+}
+
+nlohmann::json results_json(const Study& s) {
+  nlohmann::json rungs = nlohmann::json::array();
+  for (const RungResult& r : s.rungs) {
+    nlohmann::json pourings = nlohmann::json::array();
+    for (const UnitResult& u : r.pourings)
+      pourings.push_back({{"quantities", quantities_json(u.q)},
+                          {"settled", u.settled},
+                          {"error", u.error},
+                          {"settle_wall", u.cost.settle_wall},
+                          {"settle_sim", u.cost.settle_sim},
+                          {"gas_wall", u.cost.gas_wall},
+                          {"gas_sim", u.cost.gas_sim},
+                          {"particle_steps", u.cost.particle_steps}});
+    nlohmann::json errors;
+    for (std::size_t k = 0; k < quantities().size(); ++k) {
+      const QuantityError& e = r.errors[k];
+      errors[quantities()[k].key] = {{"n", e.n},
+                                     {"mean", finite_or_null(e.rung_mean)},
+                                     {"truth_mean", finite_or_null(e.truth_mean)},
+                                     {"delta", finite_or_null(e.delta)},
+                                     {"delta_se", finite_or_null(e.delta_se)},
+                                     {"spread", finite_or_null(e.spread)},
+                                     {"error", finite_or_null(e.error)},
+                                     {"beyond_spread", e.beyond_spread}};
+    }
+    rungs.push_back({{"knob", r.rung.knob},
+                     {"label", r.rung.label},
+                     {"value", r.rung.value},
+                     {"truth", r.rung.truth},
+                     {"paper", r.rung.paper},
+                     {"unit", r.unit},
+                     {"wall_per_sim", finite_or_null(r.cost)},
+                     {"particle_steps_per_s", finite_or_null(r.particle_steps_per_s)},
+                     {"gas_wall", finite_or_null(r.gas_wall)},
+                     {"score", r.score},
+                     {"pareto", r.pareto},
+                     {"errors", errors},
+                     {"pourings", pourings}});
+  }
+  return {{"study", "precision"},
+          {"date", today()},
+          {"command", s.options.command},
+          {"quick", s.options.quick},
+          {"case", s.bed.source},
+          {"particles", s.bed.particles.count},
+          {"angle_deg", s.bed.column.angle_deg},
+          {"pourings", s.pourings},
+          {"jobs", s.jobs},
+          {"units", s.units},
+          {"wall_seconds", s.wall_seconds},
+          {"self_check", s.self_check},
+          {"self_check_note", s.self_check_note},
+          {"phases",
+           {{"fixed_velocity", s.plan.fixed_velocity},
+            {"fixed_time", s.plan.fixed_time},
+            {"bubbling_velocity", s.plan.bubbling_velocity},
+            {"warmup", s.plan.warmup},
+            {"duration", s.plan.duration},
+            {"sample_every", s.plan.sample_every}}},
+          {"rungs", rungs}};
+}
+
+const RungResult* find(const Study& s, const std::string& knob, const std::string& label) {
+  for (const RungResult& r : s.rungs)
+    if (r.rung.knob == knob && r.rung.label == label) return &r;
+  return nullptr;
+}
+
+// One figure per quantity: error against cost, one line per fidelity knob (its truth rung, error
+// 0 by definition, left out), the paper's settings marked.
+void figures(const Study& s, detail::Report& r) {
+  for (std::size_t k = 0; k < quantities().size(); ++k) {
+    const QuantityDef& q = quantities()[k];
+    render::Chart chart;
+    chart.title = std::string("Work-precision: ") + q.name;
+    chart.x_label = "cost, wall s per simulated s";
+    chart.y_label = q.absolute ? "absolute error" : "relative error";
+    chart.x_log = chart.y_log = true;
+    render::Series paper;
+    paper.label = "paper's setting";
+    paper.line = false;
+    paper.colour = detail::curve_colour(5);
+    int colour = 0;
+    for (const std::string& knob : knobs_in(s)) {
+      if (!fidelity_knob(knob)) continue;
+      render::Series line;
+      line.label = knob;
+      line.colour = detail::curve_colour(colour++);
+      std::vector<std::pair<double, double>> points;
+      for (const RungResult& rr : s.rungs) {
+        if (rr.rung.knob != knob || rr.rung.truth) continue;
+        const double e = rr.errors[k].error;
+        if (!std::isfinite(e) || !(rr.cost > 0)) continue;
+        points.emplace_back(rr.cost, std::max(e, kErrorFloor));
+        if (rr.rung.paper) paper.x.push_back(rr.cost), paper.y.push_back(std::max(e, kErrorFloor));
+      }
+      std::sort(points.begin(), points.end());
+      for (const auto& [x, y] : points) line.x.push_back(x), line.y.push_back(y);
+      if (!line.x.empty()) chart.series.push_back(line);
+    }
+    if (!paper.x.empty()) chart.series.push_back(paper);
+    if (chart.series.empty()) continue;
+    r.figure(chart, std::string("wp_") + q.key + ".png");
+  }
+}
+
+// A table with one row per quantity and one column per rung of `knob`: the truth rung's mean +-
+// the pouring spread, the others' error (bold beyond the spread).
+void rung_table(const Study& s, const std::string& knob, std::ostringstream& md) {
+  std::vector<const RungResult*> rungs;
+  for (const RungResult& r : s.rungs)
+    if (r.rung.knob == knob) rungs.push_back(&r);
+  const RungResult* paper = find(s, "presets", "paper");
+  md << "| |";
+  for (const RungResult* r : rungs) {
+    const bool named = r->rung.label.find("paper") != std::string::npos;
+    md << " " << r->rung.label << (r->rung.paper && !named ? " (paper)" : "") << " |";
+  }
+  md << "\n|---|";
+  for (std::size_t i = 0; i < rungs.size(); ++i) md << "---|";
+  md << "\n| dt, gas every |";
+  for (const RungResult* r : rungs) {
+    const sim::Case c = rung_case(s.bed, r->rung);
+    md << " " << fixed(c.derived.dt * 1e6, 1) << " us (t_c/"
+       << fixed(c.derived.steps_per_contact, 1) << "), " << c.derived.gas_every << " |";
+  }
+  md << "\n| wall s per sim s |";
+  for (const RungResult* r : rungs) md << " " << fixed(r->cost, 2) << " |";
+  if (knob == "presets" && paper) {
+    md << "\n| speed-up over paper |";
+    for (const RungResult* r : rungs) md << " " << fixed(paper->cost / r->cost, 2) << " |";
+  }
+  md << "\n| M particle-steps/s |";
+  for (const RungResult* r : rungs) md << " " << fixed(r->particle_steps_per_s / 1e6, 2) << " |";
+  md << "\n| gas phases, wall s |";
+  for (const RungResult* r : rungs) md << " " << fixed(r->gas_wall, 1) << " |";
+  for (std::size_t k = 0; k < quantities().size(); ++k) {
+    const QuantityDef& q = quantities()[k];
+    md << "\n| " << q.name << ", " << q.unit << " |";
+    for (const RungResult* r : rungs) {
+      const QuantityError& e = r->errors[k];
+      const double size = std::fabs(e.truth_mean);
+      const int digits = size >= 100 ? 0 : size >= 10 ? 1 : 3;
+      if (r->rung.truth)
+        md << " " << fixed(e.truth_mean, digits) << " +- " << fixed(e.spread, digits) << " |";
+      else
+        md << " " << error_cell(e, q) << " |";
+    }
+  }
+  md << "\n";
+}
+
+// The gap to the paper's u_mf at this angle: the numerical part (the paper preset against the
+// resolved one) and what remains.
+void paper_gap(const Study& s, const detail::Report& r, std::ostringstream& md) {
+  const double paper_umf = r.reference.umf_at(s.bed.column.angle_deg);
+  const RungResult* paper = find(s, "presets", "paper");
+  const RungResult* resolved = find(s, "presets", "resolved");
+  md << "\n## The gap to the paper\n\n";
+  if (!std::isfinite(paper_umf) || !paper || !resolved) {
+    md << "Needs the presets knob and the paper's u_mf at " << s.bed.column.angle_deg
+       << " deg (reference.toml beside the case).\n";
+    return;
+  }
+  const std::size_t k_umf = 6, k_height = 2;
+  const QuantityError& e = paper->errors[k_umf];
+  const double fb_resolved = e.truth_mean, fb_paper = e.rung_mean;
+  md << "The paper gives u_mf = " << fixed(paper_umf, 2) << " m/s at " << s.bed.column.angle_deg
+     << " deg. FluidBed at its settings (preset `paper`): " << fixed(fb_paper, 2)
+     << " m/s; resolved: " << fixed(fb_resolved, 2) << " m/s (pouring spread " << fixed(e.spread, 2)
+     << " m/s).\n\n"
+     << "- numerical part (paper settings against resolved): " << fixed(fb_paper - fb_resolved, 2)
+     << " m/s" << (e.beyond_spread ? "" : " (within the pouring spread)") << ";\n"
+     << "- what remains (resolved FluidBed against the paper): "
+     << fixed(fb_resolved - paper_umf, 2) << " m/s: the model (the bed packs to "
+     << fixed(paper->errors[k_height].truth_mean, 3)
+     << " m at the resolved step where the paper quotes about 0.40 m for its 20,000-particle bed; "
+        "walls; drag law: see the drag table above), and the sweep protocol (the protocol "
+        "ladder).\n";
+}
+
+std::string preset_line(const Study& s, const RungResult& r) {
+  std::ostringstream line;
+  bool first = true;
+  for (std::size_t k = 0; k < quantities().size(); ++k) {
+    const QuantityError& e = r.errors[k];
+    const QuantityDef& q = quantities()[k];
+    if (e.n == 0 || !std::isfinite(e.error) || std::string(q.key) == "restitution_sd") continue;
+    line << (first ? "" : ", ") << q.name << " "
+         << (q.absolute ? fixed(e.delta, 3) : percent(e.delta / std::fabs(e.truth_mean)));
+    if (std::isfinite(e.spread) && e.spread > 0 && !q.absolute)
+      line << " (spread " << percent(e.spread / std::fabs(e.truth_mean)) << ")";
+    first = false;
+  }
+  (void)s;
+  return line.str();
+}
+
+void write_presets_toml(const Study& s, const fs::path& file) {
+  // (written whole through a temporary name, as every file of a report)
+  const RungResult* paper = find(s, "presets", "paper");
+  std::ostringstream t;
+  t << "# The fidelity presets' measured cost and error (sim/fidelity.cpp), written by\n"
+    << "# `" << s.options.command << "`; regenerate with that command and copy here.\n"
+    << "date = \"" << today() << "\"\n"
+    << "command = \"" << s.options.command << "\"\n"
+    << "bed = \"" << s.bed.particles.count << " particles, " << s.bed.column.angle_deg << " deg, "
+    << s.pourings << " pourings" << (s.options.quick ? ", quick" : "") << "\"\n";
+  for (const RungResult& r : s.rungs) {
+    if (r.rung.knob != "presets") continue;
+    t << "\n[[preset]]\nname = \"" << r.rung.label << "\"\n"
+      << "wall_per_sim = " << fixed(r.cost, 3) << "\n"
+      << "speedup_over_paper = " << (paper ? fixed(paper->cost / r.cost, 3) : "0") << "\n"
+      << "errors = \"" << (r.rung.truth ? "the reference" : preset_line(s, r)) << "\"\n";
+  }
+  write_file_atomic(file, t.str());
+}
+
+}  // namespace
+
+void write_study(const Study& s, const fs::path& dir) {
+  detail::Report r = detail::make_report(s.bed, dir);
+  figures(s, r);
+  std::ostringstream& md = r.md;
+  md << "# Speed against error\n\n"
+     << "`" << s.options.command << "` on " << today() << ": " << s.bed.particles.count
+     << " particles at " << s.bed.column.angle_deg << " deg, " << s.pourings << " pourings, "
+     << s.units << " distinct settings, " << s.jobs << " at a time; " << fixed(s.wall_seconds, 0)
+     << " s wall" << (s.options.quick ? " (**quick**: short ladders and phases)" : "") << ".\n\n"
+     << "**Method.** Every rung is the reference (fidelity `resolved`: dt = t_c/20, a gas step "
+        "every DEM step, the case's cells, stiffness, drag and skin) with one knob changed. Each "
+        "pouring's bed is settled once at the reference and every rung's gas phases start from "
+        "it: the fixed bed at "
+     << s.plan.fixed_velocity << " m/s for " << s.plan.fixed_time << " s, the bubbling bed at "
+     << s.plan.bubbling_velocity << " m/s (" << s.plan.warmup << " s warm-up, " << s.plan.duration
+     << " s measured), then the u_mf sweep. A rung that changes the DEM also settles its own "
+        "pour (same seed) for the settled-bed numbers and the head-on restitution of its step. "
+        "Errors are against the ladder's most resolved rung (dt: the smallest; stiffness: the "
+        "case's; cells, drag, skin: the case's; protocol: the longest hold; presets: `resolved`), "
+        "paired by pouring: relative |mean difference| / |reference|, absolute for the "
+        "restitution. **Bold**: the difference exceeds the reference's pouring-to-pouring "
+        "standard deviation. Cost: wall s per simulated s of the gas phases, the median over the "
+        "pourings, all rungs interleaved in one run.\n\n"
+     << "**Self-check** (the neighbour skin changes only the order of sums, so nothing beyond "
+        "the pouring spread): "
+     << (s.self_check ? "passed." : "**FAILED**: " + s.self_check_note) << "\n\n";
+  if (find(s, "presets", "paper")) {
+    md << "## The presets\n\n";
+    rung_table(s, "presets", md);
+  }
+  md << "\n## Work-precision figures\n\n";
+  for (const std::string& f : r.figures) md << "![" << f << "](" << f << ")\n";
+  md << "\n## The front (cost against the largest error over the quantities)\n\n"
+     << "| knob | rung | wall s per sim s | largest error |\n|---|---|---|---|\n";
+  for (const RungResult& rr : s.rungs)
+    if (rr.pareto)
+      md << "| " << rr.rung.knob << " | " << rr.rung.label << " | " << fixed(rr.cost, 2) << " | "
+         << percent(rr.score) << " |\n";
+  md << "\n## The ladders\n\nThe truth rung shows its mean +- the pouring spread; the others "
+        "their error.\n";
+  for (const std::string& knob : knobs_in(s)) {
+    if (knob == "presets") continue;
+    md << "\n### " << knob << "\n\n";
+    if (knob == "protocol")
+      md << "The u_mf sweep alone, from the settled bed: a longer hold costs more wall time at "
+            "the same rate, so compare the gas phases' wall s.\n\n";
+    if (knob == "drag")
+      md << "A model choice, not a numerical setting: the model's sensitivity, not an error.\n\n";
+    rung_table(s, knob, md);
+  }
+  paper_gap(s, r, md);
+  write_file_atomic(dir / "results.json", results_json(s).dump(2) + "\n");
+  write_file_atomic(dir / "report.md", md.str());
+  write_presets_toml(s, dir / "presets.toml");
+  std::fprintf(stderr, "wrote %s: results.json, report.md, presets.toml and %zu figures\n",
+               dir.c_str(), r.figures.size());
+}
+
+}  // namespace app::precision

@@ -1,0 +1,69 @@
+// What the speed-against-error study measured, as the report writer reads it: the quantities of
+// interest, each rung's values over the pourings, its errors against its ladder's most resolved
+// rung, and its cost.
+#pragma once
+
+#include "sim/case.h"
+
+#include "app/precision/ladders.h"
+#include "app/precision/measure.h"
+#include "app/precision/study.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace app::precision {
+
+struct QuantityDef {
+  const char* key;   // results.json key
+  const char* name;  // for the report
+  const char* unit;
+  double Quantities::*field;
+  bool absolute;  // error as |difference| (restitution: already a fraction), else relative
+};
+
+// The quantities of interest in the report's order.
+const std::vector<QuantityDef>& quantities();
+
+// One quantity of one rung against its ladder's truth rung, paired by pouring.
+struct QuantityError {
+  int n = 0;              // pourings with both values finite
+  double rung_mean = 0;   // mean over those pourings
+  double truth_mean = 0;  // the truth rung's mean over the same pourings
+  double delta = 0;       // mean of the paired differences (rung - truth)
+  double delta_se = 0;    // its standard error over the pourings (NaN with one)
+  double spread = 0;      // the truth rung's pouring-to-pouring standard deviation (NaN with one)
+  double error = 0;       // |delta| (absolute) or |delta| / |truth_mean|
+  bool beyond_spread = false;  // |delta| > spread (deterministic quantities: spread 0)
+};
+
+struct RungResult {
+  Rung rung;
+  int unit = 0;                       // index of the settings it ran (shared by equal rungs)
+  std::vector<UnitResult> pourings;   // one per pouring
+  double cost = 0;                    // wall s per simulated s of the gas phases, median
+  double particle_steps_per_s = 0;    // median
+  double gas_wall = 0;                // wall s of the gas phases, median
+  std::vector<QuantityError> errors;  // per quantities()
+  double score = 0;     // the largest error over the quantities (restitution spread left out)
+  bool pareto = false;  // on the front of cost against score (fidelity knobs only)
+};
+
+struct Study {
+  sim::Case bed;
+  PrecisionOptions options;
+  PhasePlan plan;
+  int pourings = 0;
+  int jobs = 1;
+  std::vector<RungResult> rungs;
+  int units = 0;  // distinct settings run
+  double wall_seconds = 0;
+  bool self_check = true;       // the skin ladder within the pouring spread
+  std::string self_check_note;  // what failed, if it did
+};
+
+// Writes results.json, report.md (with its figures) and presets.toml into dir.
+void write_study(const Study& study, const std::filesystem::path& dir);
+
+}  // namespace app::precision

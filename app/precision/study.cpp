@@ -1,0 +1,260 @@
+// The study's plan and run: the rungs of the chosen knobs, the distinct settings among them (one
+// unit per setting and pouring), the pourings' reference beds settled once, the units run `jobs`
+// at a time in an interleaved order (the machine's speed drifts: every rung sees the same drift),
+// then each rung's errors against its ladder's most resolved rung.
+#include "app/precision/study.h"
+
+#include "sim/analysis/statistics.h"
+#include "sim/fidelity.h"
+
+#include "app/experiments/jobs.h"
+#include "app/precision/results.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <future>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+
+namespace app {
+namespace precision {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The settings a rung runs, as text: the resolved case with dt and gas_every spelled out (two
+// rungs that step alike are one unit however they were asked for), and what the gas phases do.
+std::string signature(const sim::Case& c, const Rung& r) {
+  sim::Case s = c;
+  s.time.fidelity = sim::Fidelity::custom;
+  s.time.dt = c.derived.dt;
+  s.time.gas_every = c.derived.gas_every;
+  std::ostringstream out;
+  out << sim::to_toml(s) << "\nsweep_only " << r.sweep_only << " fluidize "
+      << r.sweep.fluidize_velocity << " " << r.sweep.fluidize_time << " hold " << r.sweep.hold
+      << " skip " << r.sweep.skip << " levels";
+  for (double u : r.sweep.levels) out << " " << u;
+  return out.str();
+}
+
+struct Unit {
+  sim::Case c;           // the rung's case (seed of pouring 0)
+  Rung rung;             // the first rung with these settings
+  bool own_bed = false;  // settles its own pour (a DEM rung unlike the reference)
+};
+
+double median(std::vector<double> v) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+  if (v.empty()) return kNaN;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Runs fn(i) for i in [0, n), `jobs` at a time, in order of i.
+template <class Fn>
+void parallel_for(int n, int jobs, Fn fn) {
+  std::atomic<int> next{0};
+  std::vector<std::future<void>> workers;
+  for (int w = 0; w < std::max(1, jobs); ++w)
+    workers.push_back(std::async(std::launch::async, [&] {
+      for (int i = next++; i < n; i = next++) fn(i);
+    }));
+  for (auto& w : workers) w.get();
+}
+
+sim::Case with_seed(const sim::Case& c, int pouring, const sim::Case& bed) {
+  sim::Case out = c;
+  out.particles.seed = bed.particles.seed + static_cast<std::uint64_t>(pouring);
+  sim::derive(out);
+  return out;
+}
+
+QuantityError compare(const std::vector<UnitResult>& rung, const std::vector<UnitResult>& truth,
+                      const QuantityDef& q) {
+  QuantityError e;
+  std::vector<double> x, y, d;
+  for (std::size_t p = 0; p < rung.size() && p < truth.size(); ++p) {
+    const double a = rung[p].q.*q.field, b = truth[p].q.*q.field;
+    if (!std::isfinite(a) || !std::isfinite(b)) continue;
+    x.push_back(a), y.push_back(b), d.push_back(a - b);
+  }
+  e.n = static_cast<int>(d.size());
+  if (d.empty()) {
+    e.rung_mean = e.truth_mean = e.delta = e.delta_se = e.spread = e.error = kNaN;
+    return e;
+  }
+  double sd_d = kNaN, sd_y = kNaN;
+  e.rung_mean = sim::mean_sd(x, nullptr);
+  e.truth_mean = sim::mean_sd(y, &sd_y);
+  e.delta = sim::mean_sd(d, &sd_d);
+  e.delta_se = sd_d / std::sqrt(static_cast<double>(d.size()));
+  e.spread = sd_y;
+  e.error = q.absolute ? std::fabs(e.delta) : std::fabs(e.delta) / std::fabs(e.truth_mean);
+  // A quantity the pouring does not change (the restitution of a pair) has no spread: any
+  // difference is beyond it.
+  const double spread = std::isfinite(e.spread) ? e.spread : 0.0;
+  e.beyond_spread = std::fabs(e.delta) > spread;
+  return e;
+}
+
+}  // namespace
+}  // namespace precision
+
+int precision_study(const sim::Case& bed, const PrecisionOptions& options,
+                    const std::filesystem::path& out_dir) {
+  using namespace precision;
+  const auto wall0 = Clock::now();
+  std::filesystem::create_directories(out_dir);
+  Study study;
+  study.bed = bed;
+  study.options = options;
+  study.plan = PhasePlan::of(bed, options.quick);
+  study.pourings = options.seeds > 0 ? options.seeds : (options.quick ? 2 : 3);
+  study.jobs = options.jobs > 0 ? options.jobs : detail::cores();
+  const std::vector<std::string> knobs = options.knobs.empty() ? knob_names() : options.knobs;
+
+  // The rungs, and the distinct settings among them.
+  std::vector<Unit> units;
+  std::map<std::string, int> unit_of;
+  const sim::Case reference = reference_case(bed);
+  for (const std::string& knob : knobs) {
+    for (const Rung& r : ladder(knob, bed, options.quick)) {
+      const sim::Case c = rung_case(bed, r);
+      const std::string sig = signature(c, r);
+      auto [it, added] = unit_of.emplace(sig, static_cast<int>(units.size()));
+      if (added) {
+        Unit u{c, r, false};
+        // A DEM rung settles its own pour unless its DEM is the reference's.
+        sim::Case dem_only = c;
+        dem_only.gas = reference.gas;
+        dem_only.time.gas_every = reference.time.gas_every;
+        sim::derive(dem_only);
+        u.own_bed = r.dem && signature(dem_only, Rung{}) != signature(reference, Rung{});
+        units.push_back(u);
+      }
+      RungResult rr;
+      rr.rung = r;
+      rr.unit = it->second;
+      study.rungs.push_back(rr);
+    }
+  }
+  study.units = static_cast<int>(units.size());
+  const int per_unit_threads = std::max(1, detail::per_job_case(bed, study.jobs).numerics.threads);
+  std::fprintf(stderr,
+               "precision: %zu rungs of %zu knobs, %zu distinct settings x %d pourings, %d at a "
+               "time\n",
+               study.rungs.size(), knobs.size(), units.size(), study.pourings, study.jobs);
+
+  // One reference bed per pouring, settled once; its settled quantities stand for every rung
+  // that does not change the DEM.
+  std::vector<UnitResult> reference_settled(study.pourings);
+  std::vector<std::shared_ptr<sim::ParticleTable>> beds(study.pourings);
+  parallel_for(study.pourings, study.jobs, [&](int p) {
+    sim::Case c = with_seed(reference, p, bed);
+    c.numerics.threads = per_unit_threads;
+    measure_settled(c, reference_settled[p], &beds[p]);
+  });
+
+  // Every unit x pouring, interleaved: pouring-major, so that each rung's pourings are spread
+  // over the run.
+  const int n_units = static_cast<int>(units.size());
+  std::vector<std::vector<UnitResult>> results(n_units, std::vector<UnitResult>(study.pourings));
+  std::mutex print;
+  std::atomic<int> done{0};
+  const int total = n_units * study.pourings;
+  parallel_for(total, study.jobs, [&](int i) {
+    const int p = i / n_units, u = i % n_units;
+    UnitResult& out = results[u][p];
+    sim::Case c = with_seed(units[u].c, p, bed);
+    c.numerics.threads = per_unit_threads;
+    try {
+      if (units[u].own_bed) {
+        measure_settled(c, out);
+      } else {
+        out.q = reference_settled[p].q;
+        out.settled = reference_settled[p].settled;
+      }
+      measure_gas(c, units[u].rung, study.plan, beds[p], out);
+    } catch (const std::exception& e) {
+      out.error = e.what();
+    }
+    const int k = ++done;
+    if (options.progress) {
+      std::lock_guard<std::mutex> lock(print);
+      std::fprintf(stderr, "  [%d/%d] %s %s, pouring %d: %.1f s wall, %.2f wall s per sim s%s%s\n",
+                   k, total, units[u].rung.knob.c_str(), units[u].rung.label.c_str(), p + 1,
+                   out.cost.gas_wall + out.cost.settle_wall, out.cost.wall_per_sim(),
+                   out.error.empty() ? "" : ": ", out.error.c_str());
+    }
+  });
+
+  // Each rung: its pourings, cost, and errors against its ladder's truth rung.
+  for (RungResult& r : study.rungs) {
+    r.pourings = results[r.unit];
+    std::vector<double> cost, rate, wall;
+    for (const UnitResult& u : r.pourings) {
+      cost.push_back(u.cost.wall_per_sim());
+      rate.push_back(u.cost.gas_wall > 0 ? u.cost.particle_steps / u.cost.gas_wall : kNaN);
+      wall.push_back(u.cost.gas_wall);
+    }
+    r.cost = median(cost);
+    r.particle_steps_per_s = median(rate);
+    r.gas_wall = median(wall);
+  }
+  for (RungResult& r : study.rungs) {
+    const RungResult* truth = nullptr;
+    for (const RungResult& t : study.rungs)
+      if (t.rung.knob == r.rung.knob && t.rung.truth) truth = &t;
+    r.score = 0;
+    for (const QuantityDef& q : quantities()) {
+      r.errors.push_back(truth ? compare(r.pourings, truth->pourings, q) : QuantityError{});
+      const QuantityError& e = r.errors.back();
+      if (std::string(q.key) != "restitution_sd" && std::isfinite(e.error))
+        r.score = std::max(r.score, e.error);
+    }
+  }
+  // The front of cost against the largest error, over the fidelity knobs (not the protocol,
+  // not the drag law: a model choice).
+  for (RungResult& r : study.rungs) {
+    if (r.rung.knob == "protocol" || r.rung.knob == "drag" || !std::isfinite(r.cost)) continue;
+    r.pareto = true;
+    for (const RungResult& o : study.rungs) {
+      if (o.rung.knob == "protocol" || o.rung.knob == "drag" || !std::isfinite(o.cost)) continue;
+      const bool better = o.cost <= r.cost && o.score <= r.score;
+      const bool strictly = o.cost < r.cost || o.score < r.score;
+      if (better && strictly) r.pareto = false;
+    }
+  }
+  // The study's own check: the skin changes only the order of sums.
+  for (const RungResult& r : study.rungs) {
+    if (r.rung.knob != "skin" || r.rung.truth) continue;
+    for (std::size_t k = 0; k < quantities().size(); ++k) {
+      const QuantityError& e = r.errors[k];
+      const std::string key = quantities()[k].key;
+      if (key == "restitution_mean" || key == "restitution_sd") continue;  // one pair, no list
+      if (e.n >= 2 && e.beyond_spread && std::fabs(e.delta) > 2 * e.delta_se) {
+        study.self_check = false;
+        study.self_check_note += "skin " + r.rung.label + " moved " + key + " by " +
+                                 std::to_string(e.delta) + " (spread " + std::to_string(e.spread) +
+                                 "); ";
+      }
+    }
+  }
+  study.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+  write_study(study, out_dir);
+  if (!study.self_check)
+    std::fprintf(stderr, "precision: SELF-CHECK FAILED: %s\n", study.self_check_note.c_str());
+  std::fprintf(stderr, "precision: %.0f s wall; %s\n", study.wall_seconds,
+               (out_dir / "report.md").string().c_str());
+  return 0;
+}
+
+}  // namespace app

@@ -1,0 +1,32 @@
+// `fluidbed precision CASE --out DIR`: the speed-against-error study. Every knob's ladder run from
+// one settled bed per pouring, each quantity of interest compared with the ladder's most resolved
+// rung over the pourings, the cost of each rung measured in the same run. Writes DIR/results.json,
+// DIR/report.md with one work-precision figure per quantity, and DIR/presets.toml (the measured
+// cost and error of each fidelity preset, which `fluidbed check` prints from its committed copy,
+// docs/precision/presets.toml).
+#pragma once
+
+#include "sim/case.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace app {
+
+struct PrecisionOptions {
+  bool quick = false;              // short ladders, short phases, 2 pourings (CI)
+  std::vector<std::string> knobs;  // empty: every knob (app/precision/ladders.h)
+  int jobs = 0;                    // units run at once; 0 = one per core
+  int seeds = 0;                   // pourings; 0 = 3 (quick: 2)
+  bool progress = true;            // a line per finished unit on stderr
+  std::string command;             // the command line, for the report
+};
+
+// Runs the study and writes its files; returns 0. The study's own check (the neighbour skin must
+// change nothing beyond the pouring spread) is reported in report.md and results.json
+// ("self_check"), and on stderr when it fails.
+int precision_study(const sim::Case& bed, const PrecisionOptions& options,
+                    const std::filesystem::path& out_dir);
+
+}  // namespace app
