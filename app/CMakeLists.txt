@@ -13,6 +13,7 @@ add_library(fluidbed_app STATIC
   experiments/umf.cpp
   headless.cpp
   precision/ladders.cpp
+  precision/measured_presets.cpp
   precision/measure.cpp
   precision/report.cpp
   precision/study.cpp
@@ -28,6 +29,14 @@ add_library(fluidbed_app STATIC
   ui_panel.cpp
 )
 target_include_directories(fluidbed_app PUBLIC ${PROJECT_SOURCE_DIR})
+# The presets' measured cost and error (docs/precision/presets.toml), built in for `fluidbed check`;
+# editing the file reconfigures.
+set(FLUIDBED_PRESETS_FILE ${PROJECT_SOURCE_DIR}/docs/precision/presets.toml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${FLUIDBED_PRESETS_FILE})
+file(READ ${FLUIDBED_PRESETS_FILE} FLUIDBED_PRESETS_TEXT)
+configure_file(precision/measured_presets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/measured_presets_text.cpp
+               @ONLY)
+target_sources(fluidbed_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/measured_presets_text.cpp)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Debian's 1.86: one libimgui.a with backends
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)

@@ -9,6 +9,7 @@
 #include "app/experiments.h"
 #include "app/headless.h"
 #include "app/interrupt.h"
+#include "app/precision/measured_presets.h"
 #include "app/precision/study.h"
 #include "app/rerender.h"
 #include "app/ui_app.h"
@@ -370,7 +371,8 @@ int main(int argc, char** argv) {
     if (check->parsed()) {
       std::cout << "# " << case_path << ": OK\n"
                 << sim::to_toml(setup) << "\n"
-                << sim::describe_derived(setup);
+                << sim::describe_derived(setup) << "\n"
+                << app::measured_preset_summary(setup) << "\n";
       return 0;
     }
     if (run->parsed()) {

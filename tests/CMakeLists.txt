@@ -130,6 +130,25 @@ if(TARGET fluidbed)
                          FIXTURES_REQUIRED ${exp}_quick)
   endforeach()
 
+  # `fluidbed precision --quick` end to end on a 300-particle bed (tests/cases/precision): the
+  # study's self-check, the dt ladder against the contact physics, the presets table.
+  add_test(NAME cli.precision_quick
+           COMMAND fluidbed precision ${CMAKE_CURRENT_SOURCE_DIR}/cases/precision/case.toml --quick
+                   --knobs dt,skin,presets --out ${CMAKE_CURRENT_BINARY_DIR}/precision_quick
+                   --no-progress)
+  add_test(NAME cli.precision_quick_results
+           COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/precision_quick
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_precision_quick.cmake)
+  set_tests_properties(cli.precision_quick PROPERTIES FIXTURES_SETUP precision_quick
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  set_tests_properties(cli.precision_quick_results PROPERTIES FIXTURES_REQUIRED precision_quick)
+  # `fluidbed check` prints the measured cost and error of the case's preset.
+  add_test(NAME cli.check_prints_measured_preset
+           COMMAND fluidbed check ${PROJECT_SOURCE_DIR}/cases/default/case.toml
+                   --set time.fidelity=demo)
+  set_tests_properties(cli.check_prints_measured_preset PROPERTIES PASS_REGULAR_EXPRESSION
+                       "Measured for time.fidelity = \"demo\" \\(docs/precision/presets.toml")
+
   # `fluidbed reproduce --quick` end to end: every file, finite numbers, u_mf(0 deg) within 20% of
   # Ergun, voids on the upper-wall side and a smaller fluidized fraction at 30 deg, DM rising.
   add_test(NAME cli.reproduce_quick

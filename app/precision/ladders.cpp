@@ -19,6 +19,18 @@ std::string format(const char* fmt, double v) {
   return text;
 }
 
+// The --quick study's u_mf sweep: 6 levels of 0.2 s after 0.2 s at the fluidizing velocity (CI:
+// the numbers are rough, the machinery is the full study's).
+UmfSweep quick_sweep() {
+  UmfSweep s = UmfSweep::quick();
+  s.fluidize_time = 0.2;
+  s.levels = {4.0, 3.0, 2.0, 1.5, 1.0, 0.5};
+  s.hold = 0.2;
+  s.skip = 0.05;
+  s.batches = 4;
+  return s;
+}
+
 Rung rung(const std::string& knob, std::string label, double value,
           std::function<void(sim::Case&)> apply) {
   Rung r;
@@ -121,7 +133,7 @@ std::vector<Rung> gas_every_ladder(const sim::Case&, bool quick) {
 // The u_mf sweep: the quick schedule (8 levels of 0.3 s), the case's levels held 0.3 s, as the
 // case says, and twice as long (the most converged).
 std::vector<Rung> protocol_ladder(const sim::Case& bed, bool quick) {
-  const UmfSweep base = quick ? UmfSweep::quick() : UmfSweep::of(bed.experiment);
+  const UmfSweep base = quick ? quick_sweep() : UmfSweep::of(bed.experiment);
   std::vector<Rung> out;
   const auto add = [&](const std::string& label, UmfSweep s) {
     Rung r = rung("protocol", label, s.hold, [](sim::Case&) {});
@@ -231,7 +243,7 @@ const std::vector<std::string>& knob_names() {
 }
 
 std::vector<Rung> ladder(const std::string& knob, const sim::Case& bed, bool quick) {
-  const UmfSweep sweep = quick ? UmfSweep::quick() : UmfSweep::of(bed.experiment);
+  const UmfSweep sweep = quick ? quick_sweep() : UmfSweep::of(bed.experiment);
   for (const auto& [name, fn] : ladders()) {
     if (name != knob) continue;
     std::vector<Rung> rungs = fn(bed, quick);

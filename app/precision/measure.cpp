@@ -103,7 +103,7 @@ PhasePlan PhasePlan::of(const sim::Case& bed, bool quick) {
       quick ? FluidizedRun::quick(bed.experiment.velocity) : FluidizedRun::of(bed.experiment);
   p.bubbling_velocity = run.velocity;
   p.warmup = run.warmup;
-  p.duration = quick ? 0.8 : run.duration;
+  p.duration = quick ? 0.6 : run.duration;
   p.sample_every = run.sample_every;
   p.fixed_time = quick ? 0.15 : 0.3;
   return p;
