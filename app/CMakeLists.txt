@@ -16,6 +16,7 @@ add_library(fluidbed_app STATIC
   precision/measured_presets.cpp
   precision/measure.cpp
   precision/report.cpp
+  precision/stability.cpp
   precision/study.cpp
   interrupt.cpp
   output_files.cpp

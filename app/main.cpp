@@ -10,6 +10,7 @@
 #include "app/headless.h"
 #include "app/interrupt.h"
 #include "app/precision/measured_presets.h"
+#include "app/precision/stability.h"
 #include "app/precision/study.h"
 #include "app/rerender.h"
 #include "app/ui_app.h"
@@ -267,6 +268,18 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100));
   precision->add_flag("!--no-progress", precision_options.progress, "No line per finished unit");
 
+  // fluidbed stability: the stability map.
+  app::StabilityOptions stability_options;
+  std::filesystem::path stability_out = "out/stability";
+  CLI::App* stability = cli.add_subcommand(
+      "stability",
+      "The stability map (dt x stiffness x restitution, gas_every x U) against what check says");
+  stability->add_option("case", case_path, "Case file (TOML): the bed")->required();
+  stability->add_option("--out", stability_out, "Output folder")->capture_default_str();
+  stability->add_option("--set", overrides, "Override a key (repeatable)");
+  stability->add_flag("--quick", stability_options.quick, "A coarse grid, short runs (CI)");
+  stability->add_flag("!--no-progress", stability_options.progress, "No line per point");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -394,6 +407,7 @@ int main(int argc, char** argv) {
     if (experiment_mixing->parsed())
       return app::experiment_mixing(setup, experiment_options, experiment_out);
     if (reproduce->parsed()) return app::reproduce(setup, experiment_options, reproduce_out);
+    if (stability->parsed()) return app::stability_map(setup, stability_options, stability_out);
     if (precision->parsed()) {
       precision_options.command = "fluidbed";
       for (int i = 1; i < argc; ++i) precision_options.command.append(" ").append(argv[i]);

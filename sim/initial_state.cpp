@@ -239,6 +239,18 @@ void place_checked(State& s, const Case& setup, const ParticleTable& t) {
 }
 }  // namespace
 
+ParticleTable particle_table(const State& s, const std::string& source) {
+  ParticleTable t;
+  const Particles& p = s.particles;
+  t.id = p.id;
+  t.group = p.group;
+  t.x = p.x, t.y = p.y, t.z = p.z, t.vx = p.vx, t.vy = p.vy, t.vz = p.vz;
+  t.wx = p.wx, t.wy = p.wy, t.wz = p.wz, t.radius = p.radius;
+  for (std::size_t i = 0; i < p.size(); ++i) t.row.push_back(i + 1);
+  t.source = source;
+  return t;
+}
+
 void place_particles(State& s, const Case& setup, const ParticleTable& t) {
   place_checked(s, setup, t);
   evaluate_forces(s);

@@ -44,6 +44,10 @@ struct ParticleTable {
 // them; others are ignored), SI units, column frame.
 ParticleTable read_particles_csv(const std::filesystem::path& file);
 
+// The particles of a state as a table (rows numbered from 1, `source` naming it): a bed to start
+// other runs from (RunStartOptions::initial).
+ParticleTable particle_table(const State& state, const std::string& source);
+
 // Puts the table's particles into `state` (made by make_state for `setup`) and evaluates the
 // forces, so that step() can start. Throws InitialStateError with every problem.
 void place_particles(State& state, const Case& setup, const ParticleTable& table);

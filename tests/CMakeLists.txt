@@ -142,6 +142,15 @@ if(TARGET fluidbed)
   set_tests_properties(cli.precision_quick PROPERTIES FIXTURES_SETUP precision_quick
                        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   set_tests_properties(cli.precision_quick_results PROPERTIES FIXTURES_REQUIRED precision_quick)
+  # The stability map on the same bed (coarse grid): every point that blows up or gains energy must
+  # be one `check` refuses (exit 3 otherwise), and the grid must hold such points: dt at 2x the
+  # packed-bed limit blows up, and gas_every 8 at 16 m/s (CFL 8.5).
+  add_test(NAME cli.stability_quick
+           COMMAND fluidbed stability ${CMAKE_CURRENT_SOURCE_DIR}/cases/precision/case.toml --quick
+                   --set fill.max_time=0.6 --out ${CMAKE_CURRENT_BINARY_DIR}/stability_quick
+                   --no-progress)
+  set_tests_properties(cli.stability_quick PROPERTIES PASS_REGULAR_EXPRESSION
+                       "stability: 8 points, [2-8] fail \\(blow up or gain energy\\), 0 of them accepted by check")
   # `fluidbed check` prints the measured cost and error of the case's preset.
   add_test(NAME cli.check_prints_measured_preset
            COMMAND fluidbed check ${PROJECT_SOURCE_DIR}/cases/default/case.toml

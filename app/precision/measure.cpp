@@ -29,20 +29,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-std::shared_ptr<sim::ParticleTable> table_of(const sim::State& s) {
-  auto t = std::make_shared<sim::ParticleTable>();
-  const sim::Particles& p = s.particles;
-  t->id = p.id;
-  t->group = p.group;
-  t->x = p.x, t->y = p.y, t->z = p.z;
-  t->vx = p.vx, t->vy = p.vy, t->vz = p.vz;
-  t->wx = p.wx, t->wy = p.wy, t->wz = p.wz;
-  t->radius = p.radius;
-  for (std::size_t i = 0; i < p.size(); ++i) t->row.push_back(i + 1);
-  t->source = "the pouring's reference bed";
-  return t;
-}
-
 // Steps for `seconds` (at least one), pushing every step's state through `each`.
 template <class Each>
 void run_for(detail::GasRun& run, double seconds, Each each) {
@@ -145,7 +131,9 @@ void measure_settled(const sim::Case& c, UnitResult& out,
   const sim::RestitutionStats e = sim::realised_restitution(c, kRestitutionPhases);
   out.q.restitution_mean = e.mean;
   out.q.restitution_sd = e.sd;
-  if (bed) *bed = table_of(state);
+  if (bed)
+    *bed = std::make_shared<sim::ParticleTable>(
+        sim::particle_table(state, "the pouring's reference bed"));
 }
 
 void measure_gas(const sim::Case& c, const Rung& rung, const PhasePlan& plan,
