@@ -21,12 +21,18 @@ sim::Case ui_run_case(const sim::Case& setup, unsigned hardware_threads) {
   return c;
 }
 
+float max_inlet_velocity(const sim::Case& setup) {
+  const double limit = setup.derived.gas_velocity_limit;
+  return static_cast<float>(limit > 0 ? std::min(6.0, limit) : 6.0);
+}
+
 UiState initial_ui_state(const sim::Case& setup, unsigned hardware_threads) {
   UiState st;
   st.angle_deg = static_cast<float>(setup.column.angle_deg);
   st.inlet_velocity = static_cast<float>(
       setup.inlet.schedule.empty() ? setup.inlet.velocity : setup.inlet.schedule.front().u);
   st.umf = setup.derived.umf_ergun;
+  st.max_inlet_velocity = max_inlet_velocity(setup);
   st.gas = setup.gas.model == sim::GasModel::coupled;
   st.fidelity = fidelity_line(setup);
   st.run_case = ui_run_case(setup, hardware_threads);
@@ -187,7 +193,7 @@ PanelResult draw_panels(UiState& st, const RunnerStatus& status, float panel_wid
     }
     out.angle = last_item(true);
     if (st.gas) {
-      if (ImGui::SliderFloat("U, m/s", &st.inlet_velocity, 0.0f, 6.0f, "%.2f")) {
+      if (ImGui::SliderFloat("U, m/s", &st.inlet_velocity, 0.0f, st.max_inlet_velocity, "%.2f")) {
         Command c = command(Command::Kind::set_inlet_velocity);
         c.value = st.inlet_velocity;
         out.commands.push_back(c);
@@ -218,6 +224,7 @@ PanelResult draw_panels(UiState& st, const RunnerStatus& status, float panel_wid
           Command c = command(Command::Kind::reset);
           c.reset_case = preset_case(st.run_case, presets[i]);
           st.umf = c.reset_case->derived.umf_ergun;
+          st.max_inlet_velocity = max_inlet_velocity(*c.reset_case);
           st.fidelity = fidelity_line(*c.reset_case);
           out.commands.push_back(c);
           st.plots.clear();

@@ -34,7 +34,10 @@ struct LivePlots {
 // What the UI shows and edits; the UI thread owns it.
 struct UiState {
   float angle_deg = 0;       // slider, 0-60
-  float inlet_velocity = 0;  // slider, 0-6 m/s
+  float inlet_velocity = 0;  // slider, 0 to max_inlet_velocity
+  // The slider's top: 6 m/s, or lower where the gas convection's CFL limit of the case's dt,
+  // gas_every and cells is lower (above it the explicit convection diverges), m/s.
+  float max_inlet_velocity = 6;
   double umf = 0;            // marked on the U slider (Ergun with the case's eps_mf), m/s
   bool gas = true;           // the case has a gas
   int preset = -1;           // index into bed_presets(); -1: the case's bed
@@ -83,6 +86,9 @@ struct PanelResult {
 // Builds the panels in the current ImGui frame (between NewFrame and Render) at the right of a
 // display of the given size. Reads the runner's status (follow_runner() first); edits `state`.
 PanelResult draw_panels(UiState& state, const RunnerStatus& status, float panel_width);
+
+// The U slider's top for a case: 6 m/s, or the gas CFL limit where that is lower.
+float max_inlet_velocity(const sim::Case& setup);
 
 // A fidelity line for the status bar: dt, steps per contact, the realised restitution band.
 std::string fidelity_line(const sim::Case& setup);

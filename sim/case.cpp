@@ -259,6 +259,8 @@ void derive(Case& setup) {
   d.gas_cfl = smallest_cell > 0 && gas.eps_floor > 0
                   ? d.gas_cfl_velocity / gas.eps_floor * d.dt * d.gas_every / smallest_cell
                   : 0;
+  d.gas_velocity_limit =
+      d.dt > 0 && d.gas_every > 0 ? gas.eps_floor * smallest_cell / (d.dt * d.gas_every) : 0;
   const double delta_rho = setup.particles.density - gas.density;
   const BedMaterial material{diameter, setup.particles.density, gas.density, gas.viscosity};
   d.umf_ergun = umf_or_zero([&] { return ergun_umf(material, kEpsMf, kGravity); });

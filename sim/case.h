@@ -197,6 +197,7 @@ struct Derived {
   // upper-wall channel at U = 4 m/s, against 4 / 0.3 = 13.3).
   double gas_cfl = 0;              // -
   double gas_cfl_velocity = 0;     // U_max, m/s
+  double gas_velocity_limit = 0;   // the largest U at CFL 1 (the UI's and runner's cap), m/s
   double expected_bed_height = 0;  // m, at solid fraction 0.60
   double bed_weight_per_area = 0;  // N/m^2: the fluidized plateau pressure drop at this angle
   // Gas (filled whatever gas.model is, for `fluidbed check`):

@@ -227,6 +227,15 @@ TEST(FidelityLine, NamesStepsPerContactAndRestitution) {
   EXPECT_NE(app::fidelity_line(c).find("t_c/20"), std::string::npos) << app::fidelity_line(c);
   c.time.fidelity = sim::Fidelity::demo;
   sim::derive(c);
+  // The U slider stops at the gas CFL limit where that is below 6 m/s: eps_floor x cell /
+  // (dt gas_every) = 0.3 x 10 mm / (1.87e-4 s x 2) = 8.0 m/s for demo on the default cells, so
+  // 6; on 5 mm cells 4.0 m/s.
+  EXPECT_FLOAT_EQ(app::max_inlet_velocity(c), 6.0f);
+  sim::Case fine = c;
+  fine.gas.cells_y = 30;
+  fine.gas.cells_z = 200;
+  sim::derive(fine);
+  EXPECT_NEAR(app::max_inlet_velocity(fine), 4.0f, 0.02f);
   EXPECT_NE(app::fidelity_line(c).find("demo: dt 0.00019 s = t_c/4.0, gas every 2"),
             std::string::npos)
       << app::fidelity_line(c);
