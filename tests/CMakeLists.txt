@@ -15,6 +15,7 @@ add_executable(test_sim
   sim/test_fluidization.cpp
   sim/test_mixing.cpp
   sim/test_analysis.cpp
+  sim/test_statistics.cpp
   sim/test_voids.cpp
 )
 target_link_libraries(test_sim PRIVATE sim Eigen3::Eigen GTest::gtest_main fluidbed_warnings)
