@@ -127,6 +127,7 @@ UmfFit detect_umf(std::vector<PressureLevel> levels, FixedBedFit model) {
   out.split_cost.assign(n + 1, kNaN);
   BranchFit best_fixed, best_plateau;
   double best_umf = kNaN;
+  std::vector<double> split_umf(n + 1, kNaN), split_plateau(n + 1, kNaN);
   for (std::size_t m = 2; m + 2 <= n; ++m) {
     const BranchFit fixed = fit_fixed_bed(levels, m, model, weighted);
     if (!fixed.ok) continue;
@@ -135,6 +136,8 @@ UmfFit detect_umf(std::vector<PressureLevel> levels, FixedBedFit model) {
     if (!std::isfinite(umf)) continue;
     const double cost = fixed.cost + plateau.cost;
     out.split_cost[m] = cost;
+    split_umf[m] = umf;
+    split_plateau[m] = plateau.a;
     if (std::isfinite(best_umf) && !(cost < out.cost)) continue;
     out.cost = cost;
     out.break_index = m;
@@ -176,6 +179,23 @@ UmfFit detect_umf(std::vector<PressureLevel> levels, FixedBedFit model) {
   out.umf_uncertainty = std::sqrt(std::max(0.0, var_fit) + var_p) / slope;
   const std::size_t m = out.break_index;
   out.break_in_gap = levels[m - 1].u <= u && u <= levels[m].u;
+  // The break's ambiguity (umf.h): breaks weighted by exp(-(cost - best) / (2 s)), s the scale
+  // of the cost (the pooled chi^2/dof, at least 1, weighted; the pooled noise variance
+  // unweighted), and the weighted rms distance of their u_mf and plateau from the best break's.
+  const int dof = best_fixed.dof + best_plateau.dof;
+  const double scale =
+      weighted ? std::max(1.0, dof > 0 ? out.cost / dof : 1.0) : out.cost / std::max(1, dof);
+  double w_sum = 0, du2 = 0, dp2 = 0;
+  for (std::size_t k = 0; k <= n; ++k) {
+    if (!std::isfinite(out.split_cost[k])) continue;
+    const double excess = out.split_cost[k] - out.cost;
+    const double w = scale > 0 ? std::exp(-excess / (2 * scale)) : (k == m ? 1.0 : 0.0);
+    w_sum += w;
+    du2 += w * (split_umf[k] - u) * (split_umf[k] - u);
+    dp2 += w * (split_plateau[k] - out.plateau_dp) * (split_plateau[k] - out.plateau_dp);
+  }
+  out.umf_break_uncertainty = std::sqrt(du2 / w_sum);
+  out.plateau_dp_break_uncertainty = std::sqrt(dp2 / w_sum);
   return out;
 }
 

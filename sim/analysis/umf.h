@@ -29,6 +29,8 @@ struct UmfFit {
   double umf_uncertainty = 0;                 // 1-sigma, propagated from the fits (below), m/s
   double plateau_dp = 0;                      // (weighted) mean dP of the plateau points, Pa
   double plateau_dp_uncertainty = 0;          // its 1-sigma, Pa
+  double umf_break_uncertainty = 0;           // the break's ambiguity (below), m/s
+  double plateau_dp_break_uncertainty = 0;    // ... and its share of the plateau's, Pa
   std::size_t break_index = 0;                // levels[0, break_index) fixed bed, the rest plateau
   double fixed_slope = 0;                     // a, Pa s/m
   double fixed_quadratic = 0;                 // b, Pa s^2/m^2 (0 for FixedBedFit::linear)
@@ -50,7 +52,14 @@ struct UmfFit {
 // that exceeds 1 (Birge ratio: scatter beyond the stated errors widens the band, never narrows
 // it); unweighted, one noise level is estimated from both branches' residuals (n - p - 1 dof).
 // They go to u_mf to first order: du = (dP - da U - db U^2) / (a + 2 b U). The choice of the
-// break is not part of the error (with well-separated levels it is unambiguous).
+// break is not part of these errors (with well-separated levels it is unambiguous); it is
+// reported beside them: umf_break_uncertainty is the rms distance of the other breaks' u_mf from
+// the chosen one, each break weighted by its likelihood exp(-(cost - least cost) / (2 s)), s the
+// pooled chi^2/dof of the chosen split (at least 1) weighted, its pooled noise variance
+// unweighted (Bayesian model averaging over the break; the between-breaks part of the variance).
+// A break a level away whose cost is higher by many s weighs nothing; two breaks of nearly equal
+// cost (a noisy level beside the knee, called fixed bed or plateau by chance) give about half
+// their difference in u_mf. Likewise plateau_dp_break_uncertainty.
 // Throws std::invalid_argument for fewer than 2 points on either branch (n < 4), a non-finite
 // or negative input, mixed zero/non-zero dp_se, or when no break gives a fit that meets the
 // plateau at U > 0.

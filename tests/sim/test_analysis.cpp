@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -75,6 +76,8 @@ TEST(AnalysisUmf, ExactWithoutNoise) {
   EXPECT_FALSE(fit.weighted);
   EXPECT_LT(fit.umf_uncertainty, 1e-9);  // no residual, no error
   EXPECT_LT(fit.plateau_dp_uncertainty, 1e-9);
+  EXPECT_EQ(fit.umf_break_uncertainty, 0.0);  // every other break costs more than nothing
+  EXPECT_EQ(fit.plateau_dp_break_uncertainty, 0.0);
 }
 
 TEST(AnalysisUmf, SortsTheSweepAndTakesTheLinearModel) {
@@ -108,6 +111,7 @@ TEST(AnalysisUmf, TheLinearModelMisplacesAnErgunKnee) {
 // 0.88] is > 3 sd either side of 0.68-0.78; 2-sigma coverage (nominal 95%) must exceed 0.88.
 struct Coverage {
   int one_sigma = 0, two_sigma = 0, break_right = 0;
+  double largest_break_share = 0;  // of umf_break_uncertainty in umf_uncertainty
 };
 
 // noise: the true noise over the stated dp_se (weighted case).
@@ -129,6 +133,8 @@ Coverage coverage(bool weighted, double noise = 1.0) {
     cov.one_sigma += miss <= fit.umf_uncertainty ? 1 : 0;
     cov.two_sigma += miss <= 2 * fit.umf_uncertainty ? 1 : 0;
     cov.break_right += fit.break_index == 9 ? 1 : 0;
+    cov.largest_break_share =
+        std::max(cov.largest_break_share, fit.umf_break_uncertainty / fit.umf_uncertainty);
   }
   return cov;
 }
@@ -138,8 +144,51 @@ TEST(AnalysisUmf, ErrorBarCoversTheTruthWeighted) {
   EXPECT_GE(cov.one_sigma, 116);  // 0.58 of 200
   EXPECT_LE(cov.one_sigma, 176);  // 0.88
   EXPECT_GE(cov.two_sigma, 176);
-  // Noise 40-80 Pa against a ~650 Pa step between the knee's neighbours: always the right break.
+  // Noise 40-80 Pa against a ~650 Pa step between the knee's neighbours: always the right break,
+  // and the other breaks cost far more: the break term stays a small share of the error.
   EXPECT_EQ(cov.break_right, 200);
+  EXPECT_LT(cov.largest_break_share, 0.2);  // measured 0.07: adds < 2% in quadrature
+}
+
+TEST(AnalysisUmf, TheBreaksAmbiguityIsTheirLikelihoodWeightedSpread) {
+  // Six levels, the one at 3 m/s halfway between the fixed bed's line (300 Pa) and the plateau
+  // (250 Pa): called fixed bed or plateau at nearly equal cost. Linear unweighted fit, so each
+  // break's u_mf and cost follow by hand (below, independently of detect_umf): umf_break_
+  // uncertainty is the rms of u_mf(m) - u_mf(best) with weights exp(-(cost_m - best) / (2 s)),
+  // s = best cost / (n - 2) (the pooled noise variance: n - 2 dof for the linear fit).
+  const std::vector<sim::PressureLevel> levels = {{0, 0, 0},   {1, 103, 0}, {2, 196, 0},
+                                                  {3, 270, 0}, {4, 252, 0}, {5, 248, 0}};
+  const sim::UmfFit fit = sim::detect_umf(levels, sim::FixedBedFit::linear);
+  const std::size_t n = levels.size();
+  std::vector<double> umf(n + 1, std::nan("")), cost(n + 1, std::nan(""));
+  double best = 1e300;
+  std::size_t best_m = 0;
+  for (std::size_t m = 2; m + 2 <= n; ++m) {
+    double su2 = 0, sud = 0, sp = 0;
+    for (std::size_t i = 0; i < m; ++i) su2 += levels[i].u * levels[i].u;
+    for (std::size_t i = 0; i < m; ++i) sud += levels[i].u * levels[i].dp;
+    for (std::size_t i = m; i < n; ++i) sp += levels[i].dp;
+    const double a = sud / su2, p = sp / static_cast<double>(n - m);
+    cost[m] = 0;
+    for (std::size_t i = 0; i < m; ++i) cost[m] += std::pow(levels[i].dp - a * levels[i].u, 2);
+    for (std::size_t i = m; i < n; ++i) cost[m] += std::pow(levels[i].dp - p, 2);
+    umf[m] = p / a;
+    if (cost[m] < best) best = cost[m], best_m = m;
+  }
+  const double s = best / static_cast<double>(n - 2);
+  double w_sum = 0, d2 = 0;
+  for (std::size_t m = 2; m + 2 <= n; ++m) {
+    const double w = std::exp(-(cost[m] - best) / (2 * s));
+    w_sum += w;
+    d2 += w * std::pow(umf[m] - umf[best_m], 2);
+  }
+  ASSERT_EQ(fit.break_index, best_m);
+  EXPECT_NEAR(fit.umf, umf[best_m], 1e-12);
+  EXPECT_NEAR(fit.umf_break_uncertainty, std::sqrt(d2 / w_sum), 1e-9);
+  // The breaks before and after 3 m/s cost 294.7 and 288.4 Pa^2 (s = 72): weights 0.96 and 1,
+  // u_mf 2.593 and 2.682 m/s, so the term is ~0.7 of their 0.089 m/s gap; the clean curves
+  // above have none.
+  EXPECT_GT(fit.umf_break_uncertainty, 0.05);
 }
 
 TEST(AnalysisUmf, ErrorBarSurvivesUnderstatedErrors) {
