@@ -24,7 +24,7 @@ struct UmfSweep {
                                 1.75, 1.5, 1.25, 1.0, 0.75, 0.5, 0.25};
   double hold = 0.6;  // s each level is held
   double skip = 0.2;  // s of it discarded (the transient after the step in U)
-  int batches = 8;    // batch means of the averaged part: the standard error of dP
+  int batches = 8;    // batch means of the averaged part: UmfLevel::dp_se_batch (for comparison)
   // The reduced sweep for CI (`--quick`): fewer levels, shorter holds.
   static UmfSweep quick();
   // The sweep a case's [experiment] section describes.
@@ -32,12 +32,18 @@ struct UmfSweep {
 };
 
 struct UmfLevel {
-  double u = 0;               // m/s
-  double dp = 0, dp_se = 0;   // mean bed pressure drop over the averaged part, its error, Pa
-  double dp_first_half = 0;   // mean over the first and the second half of the averaged part:
-  double dp_second_half = 0;  // their difference shows whether the level had converged, Pa
-  double voidage = 0;         // bed voidage 1 - solid fraction at the end of the level, -
-  double bed_height = 0;      // m
+  double u = 0;  // m/s
+  // Mean bed pressure drop over the averaged part and its standard error, Pa: sim::correlated_mean
+  // of the drop recorded every step (the bed breathes with a 0.2-0.5 s period, so the samples
+  // are correlated over many steps).
+  double dp = 0, dp_se = 0;
+  double dp_tau_int = 0;        // integrated autocorrelation time of that series, s
+  bool dp_se_reliable = false;  // the window resolved tau_int (else dp_se is the conservative one)
+  double dp_se_batch = 0;       // the former error: sim::batch_se over UmfSweep::batches, Pa
+  double dp_first_half = 0;     // mean over the first and the second half of the averaged part:
+  double dp_second_half = 0;    // their difference shows whether the level had converged, Pa
+  double voidage = 0;           // bed voidage 1 - solid fraction at the end of the level, -
+  double bed_height = 0;        // m
   // dP above 1.2x the bed weight per area (times cos theta): the gas pushes the bed against the
   // lid, which then carries the excess (a fluidized bed cannot hold more than its weight). Such a
   // level is kept in the results but left out of the u_mf fit.
@@ -48,12 +54,33 @@ struct UmfAngle {
   double angle_deg = 0;
   std::vector<UmfLevel> levels;  // in the order held (high to low U)
   sim::UmfFit fit;               // detect_umf on the levels (Ergun-form fixed branch)
-  double eps_mf = 0;             // bed voidage at u_mf (interpolated between the levels), -
-  double weight_per_area = 0;    // buoyant bed weight / cross-section, Pa (vertical)
+  // The same fit on the means of the first and of the second halves of the held windows.
+  sim::UmfFit fit_first_half, fit_second_half;
+  // Errors of u_mf (m/s) and of the plateau dP (Pa), 1-sigma. statistical: the fit's, from the
+  // levels' dp_se (fit.umf_uncertainty, fit.plateau_dp_uncertainty) and the break's ambiguity
+  // (fit.umf_break_uncertainty, fit.plateau_dp_break_uncertainty) in quadrature. protocol: half the
+  // difference between the two half-window fits, |x_2 - x_1| / 2: a level still relaxing after
+  // its step in U moves the second half's mean against the first's, and for a linear drift
+  // |x_2 - x_1| / 2 is how far the full window's value sits from the second half's, the nearer
+  // to steady state (a lower bound on the bias). On steady levels it is itself a noise term of
+  // about the statistical size, so the total overstates by up to sqrt(2) there. total: the two in
+  // quadrature (NaN when a half-window fit fails).
+  double umf_uncertainty_statistical = 0, umf_uncertainty_protocol = 0, umf_uncertainty = 0;
+  double plateau_dp_uncertainty_statistical = 0, plateau_dp_uncertainty_protocol = 0,
+         plateau_dp_uncertainty = 0;
+  double eps_mf = 0;           // bed voidage at u_mf (interpolated between the levels), -
+  double weight_per_area = 0;  // buoyant bed weight / cross-section, Pa (vertical)
   double ergun_g = 0, ergun_g_cos = 0, wen_yu = 0;  // u_mf correlations with eps_mf, m/s
   double wall_seconds = 0;
   bool settled = false;
 };
+
+// detect_umf on the levels the bed itself carried (lid-supported ones left out) and U = 0 (no gas,
+// no drop): dP from the member `dp`, errors from `dp_se` (U = 0 gets the smallest, keeping it
+// finite; all zero, an unweighted fit, when any level's is not finite and > 0).
+sim::UmfFit fit_umf_levels(const std::vector<UmfLevel>& levels,
+                           double UmfLevel::*dp = &UmfLevel::dp,
+                           double UmfLevel::*dp_se = &UmfLevel::dp_se);
 
 UmfAngle run_umf_sweep(const sim::Case& bed, double angle_deg, const UmfSweep& sweep,
                        bool progress);

@@ -63,7 +63,7 @@ void summary_table(std::ostringstream& top, const Reproduced& x) {
          "fluidized fraction | upper / lower voidage |\n|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < options.angles.size(); ++i)
     top << "| " << options.angles[i] << " | " << fixed(umf[i].fit.umf, 2) << " +- "
-        << fixed(umf[i].fit.umf_uncertainty, 2) << " | "
+        << fixed(umf[i].umf_uncertainty, 2) << " | "
         << fixed(reference.umf_at(options.angles[i]), 1) << " | " << fixed(umf[i].ergun_g, 2)
         << " | " << fixed(mixing[i].dm_plateau, 3) << " +- " << fixed(mixing[i].dm_spread, 3)
         << " | " << fixed(mixing[i].lacey_plateau, 3) << " | " << fixed(fractions[i].fraction, 3)

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 namespace app {
 
@@ -46,6 +47,22 @@ UmfSweep UmfSweep::quick() {
   return s;
 }
 
+sim::UmfFit fit_umf_levels(const std::vector<UmfLevel>& levels, double UmfLevel::*dp,
+                           double UmfLevel::*dp_se) {
+  std::vector<sim::PressureLevel> curve = {{0.0, 0.0, 0.0}};
+  bool have_se = true;
+  for (const auto& l : levels)
+    if (!l.lid_supported) have_se = have_se && std::isfinite(l.*dp_se) && l.*dp_se > 0;
+  double smallest = 1e300;
+  for (const auto& l : levels) {
+    if (l.lid_supported) continue;
+    curve.push_back({l.u, l.*dp, have_se ? l.*dp_se : 0.0});
+    smallest = std::min(smallest, l.*dp_se);
+  }
+  if (have_se) curve[0].dp_se = smallest;  // U = 0 is exact; the smallest error keeps it finite
+  return sim::detect_umf(curve);           // sorts by U
+}
+
 UmfAngle run_umf_sweep(const sim::Case& bed, double angle_deg, const UmfSweep& sweep,
                        bool progress) {
   const auto wall0 = Clock::now();
@@ -74,8 +91,12 @@ UmfAngle run_umf_sweep(const sim::Case& bed, double angle_deg, const UmfSweep& s
     }
     UmfLevel level;
     level.u = u;
-    level.dp = sim::mean_of(dp, 0, dp.size());
-    level.dp_se = sim::batch_se(dp, sweep.batches);
+    const sim::CorrelatedMean m = sim::correlated_mean(dp);
+    level.dp = m.mean;
+    level.dp_se = m.se;
+    level.dp_tau_int = m.tau_int * state.dt;
+    level.dp_se_reliable = m.reliable;
+    level.dp_se_batch = sim::batch_se(dp, sweep.batches);
     level.dp_first_half = sim::mean_of(dp, 0, dp.size() / 2);
     level.dp_second_half = sim::mean_of(dp, dp.size() / 2, dp.size());
     const sim::Diagnostics d = sim::compute_diagnostics(state);
@@ -86,22 +107,27 @@ UmfAngle run_umf_sweep(const sim::Case& bed, double angle_deg, const UmfSweep& s
   }
   line.finish();
 
-  // The curve with U = 0 (no gas, no drop) and every held level that the bed itself carried;
-  // detect_umf sorts by U.
   const double weight_cos = out.weight_per_area * std::cos(angle_deg * kPi / 180.0);
   for (auto& l : out.levels) l.lid_supported = l.dp > kLidSupported * weight_cos;
-  std::vector<sim::PressureLevel> curve = {{0.0, 0.0, 0.0}};
-  bool have_se = true;
-  for (const auto& l : out.levels)
-    if (!l.lid_supported) have_se = have_se && std::isfinite(l.dp_se) && l.dp_se > 0;
-  double smallest = 1e300;
-  for (const auto& l : out.levels) {
-    if (l.lid_supported) continue;
-    curve.push_back({l.u, l.dp, have_se ? l.dp_se : 0.0});
-    smallest = std::min(smallest, l.dp_se);
+  out.fit = fit_umf_levels(out.levels);
+  out.umf_uncertainty_statistical =
+      std::hypot(out.fit.umf_uncertainty, out.fit.umf_break_uncertainty);
+  out.plateau_dp_uncertainty_statistical =
+      std::hypot(out.fit.plateau_dp_uncertainty, out.fit.plateau_dp_break_uncertainty);
+  // The protocol term (experiments.h): the same fit on each half of the held windows, the same
+  // levels and weights. A half that no break fits leaves the term (and the total) NaN.
+  double umf_protocol = std::nan(""), plateau_protocol = std::nan("");
+  try {
+    out.fit_first_half = fit_umf_levels(out.levels, &UmfLevel::dp_first_half);
+    out.fit_second_half = fit_umf_levels(out.levels, &UmfLevel::dp_second_half);
+    umf_protocol = std::abs(out.fit_second_half.umf - out.fit_first_half.umf) / 2;
+    plateau_protocol = std::abs(out.fit_second_half.plateau_dp - out.fit_first_half.plateau_dp) / 2;
+  } catch (const std::invalid_argument&) {
   }
-  if (have_se) curve[0].dp_se = smallest;  // U = 0 is exact; the smallest error keeps it finite
-  out.fit = sim::detect_umf(curve);
+  out.umf_uncertainty_protocol = umf_protocol;
+  out.plateau_dp_uncertainty_protocol = plateau_protocol;
+  out.umf_uncertainty = std::hypot(out.umf_uncertainty_statistical, umf_protocol);
+  out.plateau_dp_uncertainty = std::hypot(out.plateau_dp_uncertainty_statistical, plateau_protocol);
   // eps_mf: the voidage interpolated at u_mf between the levels around it.
   std::vector<UmfLevel> by_u;
   for (const auto& l : out.levels)
@@ -140,30 +166,44 @@ void umf_json(Report& r, const UmfSweep& sweep, const std::vector<UmfAngle>& res
       levels.push_back({{"u", l.u},
                         {"dp", l.dp},
                         {"dp_se", finite_or_null(l.dp_se)},
+                        {"dp_tau_int", finite_or_null(l.dp_tau_int)},
+                        {"dp_se_reliable", l.dp_se_reliable},
+                        {"dp_se_batch", finite_or_null(l.dp_se_batch)},
                         {"dp_first_half", l.dp_first_half},
                         {"dp_second_half", l.dp_second_half},
                         {"voidage", l.voidage},
                         {"bed_height", l.bed_height},
                         {"lid_supported", l.lid_supported}});
     const double cos_t = std::cos(a.angle_deg * kPi / 180.0);
-    umf.push_back({{"angle_deg", a.angle_deg},
-                   {"umf", a.fit.umf},
-                   {"umf_uncertainty", a.fit.umf_uncertainty},
-                   {"eps_mf", a.eps_mf},
-                   {"plateau_dp", a.fit.plateau_dp},
-                   {"plateau_dp_uncertainty", a.fit.plateau_dp_uncertainty},
-                   {"plateau_over_weight", a.fit.plateau_dp / a.weight_per_area},
-                   {"plateau_over_weight_cos", a.fit.plateau_dp / (a.weight_per_area * cos_t)},
-                   {"weight_per_area", a.weight_per_area},
-                   {"ergun_umf_g", a.ergun_g},
-                   {"umf_over_ergun", a.fit.umf / a.ergun_g},
-                   {"ergun_umf_g_cos", a.ergun_g_cos},
-                   {"wen_yu_umf", a.wen_yu},
-                   {"paper_umf", finite_or_null(r.reference.umf_at(a.angle_deg))},
-                   {"break_in_gap", a.fit.break_in_gap},
-                   {"settled", a.settled},
-                   {"wall_seconds", a.wall_seconds},
-                   {"levels", levels}});
+    umf.push_back(
+        {{"angle_deg", a.angle_deg},
+         {"umf", a.fit.umf},
+         {"umf_uncertainty", finite_or_null(a.umf_uncertainty)},
+         {"umf_uncertainty_statistical", a.umf_uncertainty_statistical},
+         {"umf_uncertainty_protocol", finite_or_null(a.umf_uncertainty_protocol)},
+         {"umf_uncertainty_fit", a.fit.umf_uncertainty},
+         {"umf_uncertainty_break", a.fit.umf_break_uncertainty},
+         {"umf_first_half", a.fit_first_half.umf},
+         {"umf_second_half", a.fit_second_half.umf},
+         {"eps_mf", a.eps_mf},
+         {"plateau_dp", a.fit.plateau_dp},
+         {"plateau_dp_uncertainty", finite_or_null(a.plateau_dp_uncertainty)},
+         {"plateau_dp_uncertainty_statistical", a.plateau_dp_uncertainty_statistical},
+         {"plateau_dp_uncertainty_protocol", finite_or_null(a.plateau_dp_uncertainty_protocol)},
+         {"plateau_dp_uncertainty_fit", a.fit.plateau_dp_uncertainty},
+         {"plateau_dp_uncertainty_break", a.fit.plateau_dp_break_uncertainty},
+         {"plateau_over_weight", a.fit.plateau_dp / a.weight_per_area},
+         {"plateau_over_weight_cos", a.fit.plateau_dp / (a.weight_per_area * cos_t)},
+         {"weight_per_area", a.weight_per_area},
+         {"ergun_umf_g", a.ergun_g},
+         {"umf_over_ergun", a.fit.umf / a.ergun_g},
+         {"ergun_umf_g_cos", a.ergun_g_cos},
+         {"wen_yu_umf", a.wen_yu},
+         {"paper_umf", finite_or_null(r.reference.umf_at(a.angle_deg))},
+         {"break_in_gap", a.fit.break_in_gap},
+         {"settled", a.settled},
+         {"wall_seconds", a.wall_seconds},
+         {"levels", levels}});
   }
   r.json["umf"] = umf;
   r.json["sweep"] = nlohmann::json({{"fluidize_velocity", sweep.fluidize_velocity},
@@ -200,14 +240,16 @@ void umf_chart(Report& r, const std::vector<UmfAngle>& results) {
 void umf_levels_table(std::ostringstream& md, const std::vector<UmfAngle>& results) {
   md << "\nConvergence of the held levels (mean of the first half of the averaged window against "
         "the second; a level that was still drifting shows a difference well above its "
-        "standard error):\n\n| angle | U | dP | +- | first half | second half | voidage |\n"
-        "|---|---|---|---|---|---|---|\n";
+        "standard error; tau_int the integrated autocorrelation time of the recorded drop, "
+        "`*` where the window was too short to resolve it and the error is the conservative "
+        "one):\n\n| angle | U | dP | +- | tau_int, s | first half | second half | voidage |\n"
+        "|---|---|---|---|---|---|---|---|\n";
   for (const UmfAngle& a : results)
     for (const auto& l : a.levels)
       md << "| " << a.angle_deg << " | " << l.u << " | " << fixed(l.dp, 0) << " | "
-         << fixed(l.dp_se, 0) << " | " << fixed(l.dp_first_half, 0) << " | "
-         << fixed(l.dp_second_half, 0) << " | " << fixed(l.voidage, 3)
-         << (l.lid_supported ? " (lid)" : "") << " |\n";
+         << fixed(l.dp_se, 0) << " | " << fixed(l.dp_tau_int, 3) << (l.dp_se_reliable ? "" : "*")
+         << " | " << fixed(l.dp_first_half, 0) << " | " << fixed(l.dp_second_half, 0) << " | "
+         << fixed(l.voidage, 3) << (l.lid_supported ? " (lid)" : "") << " |\n";
   md << "\n";
 }
 
@@ -224,21 +266,30 @@ void umf_section(Report& r, const ExperimentOptions& options, const UmfSweep& sw
      << " s, then hold each of U = ";
   for (std::size_t i = 0; i < sweep.levels.size(); ++i) md << (i ? ", " : "") << sweep.levels[i];
   md << " m/s for " << sweep.hold << " s, discard the first " << sweep.skip
-     << " s and average the bed pressure drop over the rest (standard error from " << sweep.batches
-     << " batch means)" << (options.quick ? "; **quick sweep** (CI)" : "")
+     << " s and average the bed pressure drop over the rest (standard error corrected for its "
+        "autocorrelation)"
+     << (options.quick ? "; **quick sweep** (CI)" : "")
      << ". u_mf: the Ergun-form fixed-bed fit (a U + b U^2 through the origin) meets "
-        "the plateau (least-squares break point; 1-sigma from the fits).\n\n"
+        "the plateau (least-squares break point). Errors are 1-sigma, total (statistical, "
+        "protocol): statistical from the fits (with the ambiguity of the break point), protocol "
+        "half the difference between the fits to "
+        "the first and to the second halves of the held windows (levels not yet steady), added in "
+        "quadrature.\n\n"
      << "![dP against U](dp_vs_u.png)\n\n"
-     << "| angle | u_mf FluidBed | paper | Ergun (eps_mf, g) | Ergun (eps_mf, g cos) | Wen-Yu | "
+     << "| angle | u_mf FluidBed (stat, protocol) | paper | Ergun (eps_mf, g) | Ergun (eps_mf, g "
+        "cos) | Wen-Yu | "
         "eps_mf | plateau dP | plateau / weight | plateau / (weight cos) |\n"
      << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const UmfAngle& a : results) {
     const double cos_t = std::cos(a.angle_deg * kPi / 180.0);
     md << "| " << a.angle_deg << " | " << fixed(a.fit.umf, 2) << " +- "
-       << fixed(a.fit.umf_uncertainty, 2) << " | " << fixed(r.reference.umf_at(a.angle_deg), 1)
-       << " | " << fixed(a.ergun_g, 2) << " | " << fixed(a.ergun_g_cos, 2) << " | "
-       << fixed(a.wen_yu, 2) << " | " << fixed(a.eps_mf, 3) << " | " << fixed(a.fit.plateau_dp, 0)
-       << " +- " << fixed(a.fit.plateau_dp_uncertainty, 0) << " Pa | "
+       << fixed(a.umf_uncertainty, 2) << " (" << fixed(a.umf_uncertainty_statistical, 2) << ", "
+       << fixed(a.umf_uncertainty_protocol, 2) << ") | "
+       << fixed(r.reference.umf_at(a.angle_deg), 1) << " | " << fixed(a.ergun_g, 2) << " | "
+       << fixed(a.ergun_g_cos, 2) << " | " << fixed(a.wen_yu, 2) << " | " << fixed(a.eps_mf, 3)
+       << " | " << fixed(a.fit.plateau_dp, 0) << " +- " << fixed(a.plateau_dp_uncertainty, 0)
+       << " (" << fixed(a.plateau_dp_uncertainty_statistical, 0) << ", "
+       << fixed(a.plateau_dp_uncertainty_protocol, 0) << ") Pa | "
        << fixed(a.fit.plateau_dp / a.weight_per_area, 3) << " | "
        << fixed(a.fit.plateau_dp / (a.weight_per_area * cos_t), 3) << " |\n";
   }
@@ -258,10 +309,11 @@ void umf_section(Report& r, const ExperimentOptions& options, const UmfSweep& sw
 void print_umf(const std::vector<UmfAngle>& results) {
   for (const UmfAngle& a : results)
     std::fprintf(stderr,
-                 "  %4.0f deg: u_mf %.2f +- %.2f m/s (Ergun %.2f with eps_mf %.3f), plateau "
-                 "%.0f Pa = %.3f of the weight\n",
-                 a.angle_deg, a.fit.umf, a.fit.umf_uncertainty, a.ergun_g, a.eps_mf,
-                 a.fit.plateau_dp, a.fit.plateau_dp / a.weight_per_area);
+                 "  %4.0f deg: u_mf %.2f +- %.2f (stat %.2f, protocol %.2f) m/s (Ergun %.2f with "
+                 "eps_mf %.3f), plateau %.0f Pa = %.3f of the weight\n",
+                 a.angle_deg, a.fit.umf, a.umf_uncertainty, a.umf_uncertainty_statistical,
+                 a.umf_uncertainty_protocol, a.ergun_g, a.eps_mf, a.fit.plateau_dp,
+                 a.fit.plateau_dp / a.weight_per_area);
 }
 
 UmfSweep umf_sweep(const sim::Case& bed, const ExperimentOptions& options) {
