@@ -1,15 +1,21 @@
 // The reader of the paper's reference values (app/experiments/reference.h): reference.toml beside
-// a case, as cases/default/reference.toml documents it.
+// a case, as cases/default/reference.toml documents it; the u_mf error bars against the scatter
+// of real pourings (app/experiments.h, run_umf_sweep).
+#include "sim/case.h"
+
+#include "app/experiments.h"
 #include "app/experiments/reference.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 namespace {
 
@@ -106,6 +112,81 @@ TEST_F(ReferenceFile, AMalformedValueNamesTheKey) {
             std::string::npos);
   EXPECT_NE(refusal("umf = 2.1\n").find("umf: must be an array of tables"), std::string::npos);
   EXPECT_NE(refusal("[[umf]\n").find("not valid TOML"), std::string::npos);
+}
+
+// --- u_mf error bars against the scatter of real pourings ---
+
+// A small bed: cases/umf_quick's particles and gas in a 30 x 20 mm column (500 particles, ~45 mm
+// of bed, 3 x 100 gas cells), on one thread (deterministic; and OpenMP threads that spin on a
+// shared machine cost 50x). Its u_mf (~1.9 m/s) is the 2,000-particle bed's.
+sim::Case small_umf_bed(std::uint64_t seed) {
+  return sim::load_case(FLUIDBED_SOURCE_DIR "/cases/umf_quick/case.toml",
+                        {"column.width=0.03", "particles.count=500", "gas.cells=[3, 100]",
+                         "numerics.threads=1", "particles.seed=" + std::to_string(seed)});
+}
+
+// Pourings 1..5 of the small bed, each swept once (the quick levels held 0.2 s, 0.05 s skipped,
+// after 0.3 s at 4.5 m/s: ~1.1 s of wall time a pouring): the pairwise differences of their u_mf
+// against the quoted errors, s_i = the total (statistical and protocol) 1-sigma. For honest
+// Gaussian errors |u_i - u_j| <= sqrt(s_i^2 + s_j^2) holds with probability 68%. 10 pairs:
+// Binomial(10, 0.68) gives <= 3 covered with probability 1.6%, so >= 4 is required (pairs that
+// share a pouring are correlated, which widens the spread: the bound is lenient). No upper bound:
+// the errors are conservative by design (a 0.15 s window is shorter than the bed's breathing, so
+// each level's error is correlated_mean's conservative fallback; the protocol term counts the
+// noise once more on steady levels), and measurably so here (below). The new errors must also
+// cover at least as many pairs as the former batch-means ones computed from the same levels.
+// Measured (release, seeds 1..12, 66 pairs):
+//   this sweep: 61 covered (92%), former 49 (74%); seeds 1..5: 8 and 6 of 10. The u_mf scatter
+//     is sd 0.024 m/s against an rms quoted error of 0.061 (new) and 0.025 (former): the new
+//     errors are 2.5x conservative where the pourings agree.
+//   UmfSweep::quick() (0.3 s holds, 0.4 s at 4.5 m/s): 25 (38%), former 23 (35%); sd 0.072 m/s
+//     against 0.040 (new) and 0.021 (former). 4 of its 12 pourings sit 0.1-0.25 m/s off the
+//     others' 1.93-1.97: the 2.0 m/s level beside the knee went to the fixed-bed branch (a break
+//     ambiguity, which detect_umf's break term represents as a Gaussian spread, not as a second
+//     mode) or the bed collapsed into a denser packing (fixed-bed dP 5% higher, the level's own
+//     error 0.4%: a single sweep sees one packing). 5-pouring subsets of that run cover >= 4 of
+//     10 pairs in 52% of cases; of this one, in all. The new errors covered no fewer pairs than
+//     the former in every 5-pouring subset of both runs (and of two more sweeps, 0.3 s holds
+//     after 0.3 s, and 0.25 s holds: 61 and 52 of 66 against 39 and 38).
+TEST(UmfErrorBars, CoverTheScatterOfPourings) {
+  constexpr int kPourings = 5;
+  app::UmfSweep sweep = app::UmfSweep::quick();
+  sweep.fluidize_time = 0.3;
+  sweep.hold = 0.2;
+  sweep.skip = 0.05;
+  struct Pouring {
+    double umf, total, statistical, old;
+  };
+  std::vector<Pouring> p;
+  for (int seed = 1; seed <= kPourings; ++seed) {
+    const app::UmfAngle a =
+        app::run_umf_sweep(small_umf_bed(static_cast<std::uint64_t>(seed)), 0.0, sweep, false);
+    // The former error bar from the same levels: batch means, no break or protocol term.
+    const sim::UmfFit old =
+        app::fit_umf_levels(a.levels, &app::UmfLevel::dp, &app::UmfLevel::dp_se_batch);
+    ASSERT_TRUE(std::isfinite(a.umf_uncertainty)) << "pouring " << seed;
+    EXPECT_NEAR(a.umf_uncertainty,
+                std::hypot(a.umf_uncertainty_statistical, a.umf_uncertainty_protocol), 1e-12);
+    EXPECT_GE(a.umf_uncertainty_statistical, a.fit.umf_uncertainty);
+    p.push_back({a.fit.umf, a.umf_uncertainty, a.umf_uncertainty_statistical, old.umf_uncertainty});
+    std::printf("pouring %d: u_mf %.3f +- %.3f (stat %.3f, protocol %.3f); former +- %.3f\n", seed,
+                a.fit.umf, a.umf_uncertainty, a.umf_uncertainty_statistical,
+                a.umf_uncertainty_protocol, old.umf_uncertainty);
+  }
+  int covered = 0, covered_stat = 0, covered_old = 0;
+  for (int i = 0; i < kPourings; ++i)
+    for (int j = i + 1; j < kPourings; ++j) {
+      const double d = std::abs(p[i].umf - p[j].umf);
+      covered += d <= std::hypot(p[i].total, p[j].total) ? 1 : 0;
+      covered_stat += d <= std::hypot(p[i].statistical, p[j].statistical) ? 1 : 0;
+      covered_old += d <= std::hypot(p[i].old, p[j].old) ? 1 : 0;
+    }
+  std::printf("10 pairs covered: %d (statistical alone %d, former %d)\n", covered, covered_stat,
+              covered_old);
+  RecordProperty("covered", covered);
+  RecordProperty("covered_former", covered_old);
+  EXPECT_GE(covered, 4);
+  EXPECT_GE(covered, covered_old);
 }
 
 }  // namespace
