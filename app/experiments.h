@@ -37,7 +37,7 @@ struct UmfLevel {
   // of the drop recorded every step (the bed breathes with a 0.2-0.5 s period, so the samples
   // are correlated over many steps).
   double dp = 0, dp_se = 0;
-  double dp_tau_int = 0;        // integrated autocorrelation time of that series, s
+  double dp_tau_int = 0;        // its integrated autocorrelation time, s (a lower bound if not:)
   bool dp_se_reliable = false;  // the window resolved tau_int (else dp_se is the conservative one)
   double dp_se_batch = 0;       // the former error: sim::batch_se over UmfSweep::batches, Pa
   double dp_first_half = 0;     // mean over the first and the second half of the averaged part:
@@ -54,7 +54,8 @@ struct UmfAngle {
   double angle_deg = 0;
   std::vector<UmfLevel> levels;  // in the order held (high to low U)
   sim::UmfFit fit;               // detect_umf on the levels (Ergun-form fixed branch)
-  // The same fit on the means of the first and of the second halves of the held windows.
+  // The same fit on the means of the first and of the second halves of the held windows (umf
+  // and plateau_dp NaN where either fails).
   sim::UmfFit fit_first_half, fit_second_half;
   // Errors of u_mf (m/s) and of the plateau dP (Pa), 1-sigma. statistical: the fit's, from the
   // levels' dp_se (fit.umf_uncertainty, fit.plateau_dp_uncertainty) and the break's ambiguity

@@ -123,6 +123,8 @@ UmfAngle run_umf_sweep(const sim::Case& bed, double angle_deg, const UmfSweep& s
     umf_protocol = std::abs(out.fit_second_half.umf - out.fit_first_half.umf) / 2;
     plateau_protocol = std::abs(out.fit_second_half.plateau_dp - out.fit_first_half.plateau_dp) / 2;
   } catch (const std::invalid_argument&) {
+    out.fit_first_half.umf = out.fit_second_half.umf = std::nan("");
+    out.fit_first_half.plateau_dp = out.fit_second_half.plateau_dp = std::nan("");
   }
   out.umf_uncertainty_protocol = umf_protocol;
   out.plateau_dp_uncertainty_protocol = plateau_protocol;
@@ -183,8 +185,8 @@ void umf_json(Report& r, const UmfSweep& sweep, const std::vector<UmfAngle>& res
          {"umf_uncertainty_protocol", finite_or_null(a.umf_uncertainty_protocol)},
          {"umf_uncertainty_fit", a.fit.umf_uncertainty},
          {"umf_uncertainty_break", a.fit.umf_break_uncertainty},
-         {"umf_first_half", a.fit_first_half.umf},
-         {"umf_second_half", a.fit_second_half.umf},
+         {"umf_first_half", finite_or_null(a.fit_first_half.umf)},
+         {"umf_second_half", finite_or_null(a.fit_second_half.umf)},
          {"eps_mf", a.eps_mf},
          {"plateau_dp", a.fit.plateau_dp},
          {"plateau_dp_uncertainty", finite_or_null(a.plateau_dp_uncertainty)},

@@ -118,11 +118,13 @@ TEST_F(ReferenceFile, AMalformedValueNamesTheKey) {
 
 // A small bed: cases/umf_quick's particles and gas in a 30 x 20 mm column (500 particles, ~45 mm
 // of bed, 3 x 100 gas cells), on one thread (deterministic; and OpenMP threads that spin on a
-// shared machine cost 50x). Its u_mf (~1.9 m/s) is the 2,000-particle bed's.
+// busy shared machine cost ~40x). Its u_mf, ~1.9 m/s, is near the 2,000-particle bed's (1.7-1.9).
 sim::Case small_umf_bed(std::uint64_t seed) {
+  std::string seed_key = "particles.seed=";  // (not "literal" + string&&: GCC 12's -Wrestrict)
+  seed_key += std::to_string(seed);
   return sim::load_case(FLUIDBED_SOURCE_DIR "/cases/umf_quick/case.toml",
                         {"column.width=0.03", "particles.count=500", "gas.cells=[3, 100]",
-                         "numerics.threads=1", "particles.seed=" + std::to_string(seed)});
+                         "numerics.threads=1", seed_key});
 }
 
 // Pourings 1..5 of the small bed, each swept once (the quick levels held 0.2 s, 0.05 s skipped,
