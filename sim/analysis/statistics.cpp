@@ -55,6 +55,10 @@ CorrelatedMean correlated_mean(const std::vector<double>& v, double c) {
   const double nd = static_cast<double>(n);
   double c0 = 0;
   for (double x : v) c0 += (x - out.mean) * (x - out.mean);
+  if (!std::isfinite(c0)) {  // a non-finite sample: no error to quote
+    out.se = out.tau_int = out.n_eff = nan;
+    return out;
+  }
   if (!(c0 > 0)) {  // constant: the mean is exact
     out.se = 0;
     out.tau_int = 0.5;

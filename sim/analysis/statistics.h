@@ -37,8 +37,8 @@ double batch_se(const std::vector<double>& v, int batches);
 // |mean(first half) - mean(second half)| / 2 (which also catches a drift): at least
 // sd / sqrt(2 c), never a small number, though a window shorter than the slowest oscillation
 // cannot show it and the true error may be larger still. Fewer than 2 samples: sd, se, tau_int and
-// n_eff NaN (mean NaN when empty), unreliable. A constant series has se = 0, tau_int = 1/2,
-// reliable.
+// n_eff NaN (mean NaN when empty), unreliable; so too with a non-finite sample. A constant series
+// has se = 0, tau_int = 1/2, reliable.
 struct CorrelatedMean {
   double mean = 0;         // of all samples
   double sd = 0;           // sample standard deviation (n - 1)

@@ -132,6 +132,10 @@ TEST(CorrelatedMean, EdgeCases) {
   EXPECT_EQ(flat.mean, 2.5);
   EXPECT_EQ(flat.se, 0.0);
   EXPECT_TRUE(flat.reliable);
+  std::vector<double> bad(100, 1.0);
+  bad[50] = std::nan("");
+  EXPECT_TRUE(std::isnan(sim::correlated_mean(bad).se));
+  EXPECT_FALSE(sim::correlated_mean(bad).reliable);
 }
 
 }  // namespace
