@@ -1,15 +1,21 @@
 // The reader of the paper's reference values (app/experiments/reference.h): reference.toml beside
-// a case, as cases/default/reference.toml documents it.
+// a case, as cases/default/reference.toml documents it; the u_mf error bars against the scatter
+// of real pourings (app/experiments.h, run_umf_sweep).
+#include "sim/case.h"
+
+#include "app/experiments.h"
 #include "app/experiments/reference.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 namespace {
 
@@ -106,6 +112,85 @@ TEST_F(ReferenceFile, AMalformedValueNamesTheKey) {
             std::string::npos);
   EXPECT_NE(refusal("umf = 2.1\n").find("umf: must be an array of tables"), std::string::npos);
   EXPECT_NE(refusal("[[umf]\n").find("not valid TOML"), std::string::npos);
+}
+
+// --- u_mf error bars against the scatter of real pourings ---
+
+// A small bed: cases/umf_quick's particles and gas in a 30 x 20 mm column (500 particles, ~45 mm
+// of bed, 3 x 100 gas cells), on one thread (deterministic; and OpenMP threads that spin on a
+// busy shared machine cost ~40x). Its u_mf, ~1.9 m/s, is near the 2,000-particle bed's (1.7-1.9).
+sim::Case small_umf_bed(std::uint64_t seed) {
+  std::string seed_key = "particles.seed=";  // (not "literal" + string&&: GCC 12's -Wrestrict)
+  seed_key += std::to_string(seed);
+  return sim::load_case(FLUIDBED_SOURCE_DIR "/cases/umf_quick/case.toml",
+                        {"column.width=0.03", "particles.count=500", "gas.cells=[3, 100]",
+                         "numerics.threads=1", seed_key});
+}
+
+// Pourings 1..5 of the small bed, each swept once (the quick levels held 0.2 s, 0.05 s skipped,
+// after 0.3 s at 4.5 m/s: ~1.1 s of wall time a pouring in release): the pairwise differences of
+// their u_mf against the quoted errors, s_i = the total (statistical and protocol) 1-sigma. For
+// honest Gaussian errors |u_i - u_j| <= sqrt(s_i^2 + s_j^2) would hold with probability 68%, and
+// Binomial(10, 0.68) would put <= 3 of 10 pairs covered at 1.6%. That band is NOT asserted,
+// because u_mf over pourings is bimodal and 5 pourings cannot test a 68% coverage of it:
+//   The held dP peaks at the 2.0 m/s level (beside the knee) and the levels above sit lower
+//   (e.g. 633-657 Pa at 2.0 m/s against a 526-542 Pa mean over 2.5-4.5 m/s). Where the least-cost
+//   break puts that level on the plateau, u_mf is ~1.93 m/s; where it goes to the fixed bed, the
+//   plateau drops by ~100 Pa and u_mf is ~1.72-1.87. The break term of detect_umf widens the
+//   error there (0.08-0.12 m/s) but as a Gaussian spread about one mode, not a second mode.
+//   The same code and seeds give other trajectories with other floating-point rounding: release
+//   covers 8 of 10 pairs (all pourings but one in the upper mode; former errors 6), ASan 4 (3 of
+//   5 in the lower mode, whose 6 cross pairs no error bar covers; former 3).
+//   Over 12 pourings (release, seeds 1..12, 66 pairs) of four sweeps: this one 61 covered (92%;
+//   former 49), UmfSweep::quick() 25 (38%; former 23), 0.3 s holds after 0.3 s 61 (former 39),
+//   0.25 s holds 52 (former 38): 199 of 264 pooled (75%), former 149 (56%). Where the pourings
+//   agree the new errors are conservative (this sweep: u_mf sd 0.024 m/s against an rms quoted
+//   error of 0.061; former 0.025), as designed (a 0.15 s window is shorter than the bed's
+//   breathing: correlated_mean's conservative fallback on every level).
+// Asserted: the new errors cover no fewer pairs than the former batch-means ones from the same
+// levels (true in every 5-pouring subset of all four runs, and in both builds), and the total is
+// the quadrature sum of terms no smaller than the fit's own.
+TEST(UmfErrorBars, CoverTheScatterOfPourings) {
+  constexpr int kPourings = 5;
+  app::UmfSweep sweep = app::UmfSweep::quick();
+  sweep.fluidize_time = 0.3;
+  sweep.hold = 0.2;
+  sweep.skip = 0.05;
+  struct Pouring {
+    double umf, total, statistical, old;
+  };
+  std::vector<Pouring> p;
+  for (int seed = 1; seed <= kPourings; ++seed) {
+    const app::UmfAngle a =
+        app::run_umf_sweep(small_umf_bed(static_cast<std::uint64_t>(seed)), 0.0, sweep, false);
+    // The former error bar from the same levels: batch means, no break or protocol term.
+    const sim::UmfFit old =
+        app::fit_umf_levels(a.levels, &app::UmfLevel::dp, &app::UmfLevel::dp_se_batch);
+    ASSERT_TRUE(std::isfinite(a.umf_uncertainty)) << "pouring " << seed;
+    EXPECT_NEAR(a.umf_uncertainty,
+                std::hypot(a.umf_uncertainty_statistical, a.umf_uncertainty_protocol), 1e-12);
+    EXPECT_GE(a.umf_uncertainty_statistical, a.fit.umf_uncertainty);
+    p.push_back({a.fit.umf, a.umf_uncertainty, a.umf_uncertainty_statistical, old.umf_uncertainty});
+    std::printf(
+        "pouring %d: u_mf %.3f +- %.3f (stat %.3f, protocol %.3f); former %.3f +- %.3f; plateau "
+        "from %.2f m/s, %.0f Pa; dP at %.1f m/s %.0f Pa\n",
+        seed, a.fit.umf, a.umf_uncertainty, a.umf_uncertainty_statistical,
+        a.umf_uncertainty_protocol, old.umf, old.umf_uncertainty, a.fit.levels[a.fit.break_index].u,
+        a.fit.plateau_dp, a.levels[4].u, a.levels[4].dp);
+  }
+  int covered = 0, covered_stat = 0, covered_old = 0;
+  for (int i = 0; i < kPourings; ++i)
+    for (int j = i + 1; j < kPourings; ++j) {
+      const double d = std::abs(p[i].umf - p[j].umf);
+      covered += d <= std::hypot(p[i].total, p[j].total) ? 1 : 0;
+      covered_stat += d <= std::hypot(p[i].statistical, p[j].statistical) ? 1 : 0;
+      covered_old += d <= std::hypot(p[i].old, p[j].old) ? 1 : 0;
+    }
+  std::printf("10 pairs covered: %d (statistical alone %d, former %d)\n", covered, covered_stat,
+              covered_old);
+  RecordProperty("covered", covered);
+  RecordProperty("covered_former", covered_old);
+  EXPECT_GE(covered, covered_old);
 }
 
 }  // namespace
