@@ -157,9 +157,9 @@ void measure_gas(const sim::Case& c, const Rung& rung, const PhasePlan& plan,
   try {
     const UmfAngle sweep = detail::sweep_bed(run, rung.sweep, false);
     out.q.umf = sweep.fit.umf;
-    out.q.umf_se = sweep.fit.umf_uncertainty;
+    out.q.umf_se = sweep.umf_uncertainty;  // statistical and protocol terms
     out.q.plateau = sweep.fit.plateau_dp;
-    out.q.plateau_se = sweep.fit.plateau_dp_uncertainty;
+    out.q.plateau_se = sweep.plateau_dp_uncertainty;
   } catch (const std::invalid_argument& e) {  // no u_mf in this sweep; the rest stands
     out.error = std::string("u_mf: ") + e.what();
   }
