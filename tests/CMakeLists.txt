@@ -132,11 +132,12 @@ if(TARGET fluidbed)
   endforeach()
 
   # `fluidbed precision --quick` end to end on a 300-particle bed (tests/cases/precision): the
-  # study's self-check, the dt ladder against the contact physics, the presets table.
+  # study's self-check (skin) and the dt ladder against the contact physics. (The presets knob is
+  # the same machinery; its committed table is read by cli.check_prints_measured_preset.)
   add_test(NAME cli.precision_quick
            COMMAND fluidbed precision ${CMAKE_CURRENT_SOURCE_DIR}/cases/precision/case.toml --quick
-                   --knobs dt,skin,presets --out ${CMAKE_CURRENT_BINARY_DIR}/precision_quick
-                   --no-progress)
+                   --knobs dt,skin --set fill.max_time=0.6
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/precision_quick --no-progress)
   add_test(NAME cli.precision_quick_results
            COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/precision_quick
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_precision_quick.cmake)

@@ -88,10 +88,10 @@ PhasePlan PhasePlan::of(const sim::Case& bed, bool quick) {
   const FluidizedRun run =
       quick ? FluidizedRun::quick(bed.experiment.velocity) : FluidizedRun::of(bed.experiment);
   p.bubbling_velocity = run.velocity;
-  p.warmup = run.warmup;
-  p.duration = quick ? 0.6 : run.duration;
+  p.warmup = quick ? 0.15 : run.warmup;
+  p.duration = quick ? 0.45 : run.duration;
   p.sample_every = run.sample_every;
-  p.fixed_time = quick ? 0.15 : 0.3;
+  p.fixed_time = quick ? 0.1 : 0.3;
   return p;
 }
 

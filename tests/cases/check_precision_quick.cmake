@@ -1,10 +1,9 @@
-# Checks `fluidbed precision tests/cases/precision/case.toml --quick --knobs dt,skin,presets` in OUT:
+# Checks `fluidbed precision tests/cases/precision/case.toml --quick --knobs dt,skin` in OUT:
 # the files are there; the study's self-check passed (the neighbour skin moved nothing beyond the
 # pouring spread); the dt ladder sees the time step: the paper's dt (t_c/3.7) scatters the
 # head-on restitution over the contact phases by more than 0.02 (measured 0.056) and t_c/10 by
 # less than it (measured 0.004); the step counts follow dt exactly (t_c/20 takes 5.35x the paper's
-# particle-steps per simulated second, to 1%: a count, not a timing); presets.toml holds the four
-# presets.
+# particle-steps per simulated second, to 1%: a count, not a timing).
 include(${CMAKE_CURRENT_LIST_DIR}/run_checks.cmake)
 require_files("${OUT}" results.json report.md presets.toml wp_restitution_sd.png)
 file(READ "${OUT}/results.json" json)
@@ -56,10 +55,4 @@ execute_process(COMMAND python3 -c "${ratio_script}" OUTPUT_VARIABLE ratio
 if(NOT rc EQUAL 0 OR NOT ratio GREATER 5.29 OR NOT ratio LESS 5.41)
   message(FATAL_ERROR "t_c/20 against the paper's dt: ${ratio}x the particle-steps per simulated s, expected 5.35")
 endif()
-file(READ "${OUT}/presets.toml" presets)
-foreach(name paper demo movie resolved)
-  if(NOT presets MATCHES "name = \"${name}\"")
-    message(FATAL_ERROR "presets.toml lacks the preset ${name}")
-  endif()
-endforeach()
 message(STATUS "precision quick: self-check passed; restitution scatter ${paper_e} (paper dt), ${tc10_e} (t_c/10); steps ratio ${ratio}")
