@@ -120,80 +120,13 @@ std::string fmt(const char* f, double v) {
   return text;
 }
 
-}  // namespace
+const char* verdict_name(const Verdict& v) {
+  return v.refused ? "refuses" : v.warned ? "warns" : "accepts";
+}
 
-int stability_map(const sim::Case& bed, const StabilityOptions& options,
-                  const std::filesystem::path& out_dir) {
-  std::filesystem::create_directories(out_dir);
-  const auto table = settled_bed(bed);
-  const double seconds = options.quick ? 0.05 : 0.15;
-  std::vector<Point> points;
-  // DEM: dt as multiples of the packed-bed limit `check` applies, per stiffness and restitution.
-  const std::vector<double> factors =
-      options.quick ? std::vector<double>{0.5, 0.95, 1.3, 2.0}
-                    : std::vector<double>{0.25, 0.5, 0.8, 0.95, 1.05, 1.2, 1.5, 2.0, 3.0};
-  const std::vector<double> stiffness =
-      options.quick ? std::vector<double>{bed.contact.stiffness}
-                    : std::vector<double>{bed.contact.stiffness / 4, bed.contact.stiffness,
-                                          bed.contact.stiffness * 4};
-  const std::vector<double> restitution =
-      options.quick ? std::vector<double>{0.9} : std::vector<double>{0.5, 0.9, 1.0};
-  for (double k : stiffness)
-    for (double e : restitution)
-      for (double f : factors) {
-        sim::Case c = precision::reference_case(bed);
-        c.gas.model = sim::GasModel::none;
-        c.inlet.velocity = 0;
-        c.contact.stiffness = k;
-        c.contact.restitution = e;
-        sim::derive(c);
-        const double limit = c.derived.stability_limit;
-        c.time.fidelity = sim::Fidelity::custom;
-        c.time.dt = f * limit;
-        sim::derive(c);
-        Point pt;
-        pt.map = "dem";
-        pt.dt = c.derived.dt;
-        pt.dt_over_limit = f;
-        pt.stiffness = k;
-        pt.restitution = e;
-        pt.omega_rot_dt = c.derived.rotational_omega_dt;
-        pt.verdict = check_of(c);
-        run_point(c, table, seconds, pt);
-        points.push_back(pt);
-        if (options.progress)
-          std::fprintf(stderr, "  dem k %g e %g dt %.3g (%.2fx limit): %s, check %s\n", k, e, pt.dt,
-                       f, name_of(pt.outcome),
-                       pt.verdict.refused  ? "refuses"
-                       : pt.verdict.warned ? "warns"
-                                           : "accepts");
-      }
-  // Gas: gas_every x U at the paper's dt (the CFL grows with both).
-  const std::vector<int> every =
-      options.quick ? std::vector<int>{1, 8} : std::vector<int>{1, 2, 4, 8, 16};
-  const std::vector<double> velocity =
-      options.quick ? std::vector<double>{4, 16} : std::vector<double>{2, 4, 8, 16, 32};
-  for (int n : every)
-    for (double u : velocity) {
-      sim::Case c = precision::reference_case(bed);
-      c.time.fidelity = sim::Fidelity::paper;
-      c.time.gas_every = n;
-      c.inlet.velocity = u;
-      sim::derive(c);
-      Point pt;
-      pt.map = "gas";
-      pt.dt = c.derived.dt;
-      pt.gas_every = n;
-      pt.velocity = u;
-      pt.cfl = c.derived.gas_cfl;
-      pt.verdict = check_of(c);
-      run_point(c, table, seconds, pt);
-      points.push_back(pt);
-      if (options.progress)
-        std::fprintf(stderr, "  gas every %d U %g (CFL %.2f): %s, check %s\n", n, u, pt.cfl,
-                     name_of(pt.outcome), pt.verdict.refused ? "refuses" : "accepts");
-    }
-
+// stability.json and stability.md, and the summary line on stderr.
+void write_map(const sim::Case& bed, const std::vector<Point>& points, double seconds,
+               const std::filesystem::path& out_dir) {
   // Agreement: every point that fails (blows up or gains energy) must be refused by check.
   int missed = 0, over_refused = 0, failing = 0;
   for (const Point& p : points) {
@@ -215,7 +148,7 @@ int stability_map(const sim::Case& bed, const StabilityOptions& options,
         "restitution\n\n| k_n, N/m | e | dt, s | dt / limit | omega_rot dt | outcome | E/N, J | "
         "rot/trans | check |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const Point& p : points) {
-    const char* verdict = p.verdict.refused ? "refuses" : p.verdict.warned ? "warns" : "accepts";
+    const char* verdict = verdict_name(p.verdict);
     j.push_back({{"map", p.map},
                  {"dt", p.dt},
                  {"dt_over_limit", p.dt_over_limit},
@@ -251,6 +184,97 @@ int stability_map(const sim::Case& bed, const StabilityOptions& options,
                "stability: %zu points, %d fail (blow up or gain energy), %d of them accepted by "
                "check; %d refused that ran; %s\n",
                points.size(), failing, missed, over_refused, (out_dir / "stability.md").c_str());
+}
+
+// The point's verdict and outcome at case c (derived), printed when asked.
+Point measured(const sim::Case& c, Point pt, const std::shared_ptr<const sim::ParticleTable>& bed,
+               double seconds, bool progress) {
+  pt.dt = c.derived.dt;
+  pt.omega_rot_dt = c.derived.rotational_omega_dt;
+  pt.cfl = c.derived.gas_cfl;
+  pt.verdict = check_of(c);
+  run_point(c, bed, seconds, pt);
+  if (progress)
+    std::fprintf(
+        stderr, "  %s k %g e %g dt %.3g (%.2fx limit) gas every %d U %g (CFL %.2f): %s, check %s\n",
+        pt.map.c_str(), pt.stiffness, pt.restitution, pt.dt, pt.dt_over_limit, pt.gas_every,
+        pt.velocity, pt.cfl, name_of(pt.outcome), verdict_name(pt.verdict));
+  return pt;
+}
+
+// DEM: dt as multiples of the packed-bed limit `check` applies, per stiffness and restitution.
+void dem_points(const sim::Case& bed, const StabilityOptions& options,
+                const std::shared_ptr<const sim::ParticleTable>& table, double seconds,
+                std::vector<Point>& points) {
+  const double k0 = bed.contact.stiffness;
+  const std::vector<double> factors =
+      options.quick ? std::vector<double>{0.5, 0.95, 1.3, 2.0}
+                    : std::vector<double>{0.25, 0.5, 0.8, 0.95, 1.05, 1.2, 1.5, 2.0, 3.0};
+  const std::vector<double> stiffness =
+      options.quick ? std::vector<double>{k0} : std::vector<double>{k0 / 4, k0, k0 * 4};
+  const std::vector<double> restitution =
+      options.quick ? std::vector<double>{0.9} : std::vector<double>{0.5, 0.9, 1.0};
+  for (double k : stiffness)
+    for (double e : restitution)
+      for (double f : factors) {
+        sim::Case c = precision::reference_case(bed);
+        c.gas.model = sim::GasModel::none;
+        c.inlet.velocity = 0;
+        c.contact.stiffness = k;
+        c.contact.restitution = e;
+        sim::derive(c);
+        c.time.fidelity = sim::Fidelity::custom;
+        c.time.dt = f * c.derived.stability_limit;
+        sim::derive(c);
+        Point pt;
+        pt.map = "dem";
+        pt.dt_over_limit = f;
+        pt.stiffness = k;
+        pt.restitution = e;
+        points.push_back(measured(c, pt, table, seconds, options.progress));
+      }
+}
+
+// Gas: gas_every x U at the paper's dt (the CFL grows with both).
+void gas_points(const sim::Case& bed, const StabilityOptions& options,
+                const std::shared_ptr<const sim::ParticleTable>& table, double seconds,
+                std::vector<Point>& points) {
+  const std::vector<int> every =
+      options.quick ? std::vector<int>{1, 8} : std::vector<int>{1, 2, 4, 8, 16};
+  const std::vector<double> velocity =
+      options.quick ? std::vector<double>{4, 16} : std::vector<double>{2, 4, 8, 16, 32};
+  for (int n : every)
+    for (double u : velocity) {
+      sim::Case c = precision::reference_case(bed);
+      c.time.fidelity = sim::Fidelity::paper;
+      c.time.gas_every = n;
+      c.inlet.velocity = u;
+      sim::derive(c);
+      Point pt;
+      pt.map = "gas";
+      pt.gas_every = n;
+      pt.velocity = u;
+      pt.stiffness = c.contact.stiffness;
+      pt.restitution = c.contact.restitution;
+      points.push_back(measured(c, pt, table, seconds, options.progress));
+    }
+}
+
+}  // namespace
+
+int stability_map(const sim::Case& bed, const StabilityOptions& options,
+                  const std::filesystem::path& out_dir) {
+  std::filesystem::create_directories(out_dir);
+  const std::shared_ptr<const sim::ParticleTable> table = settled_bed(bed);
+  const double seconds = options.quick ? 0.05 : 0.15;
+  std::vector<Point> points;
+  dem_points(bed, options, table, seconds, points);
+  gas_points(bed, options, table, seconds, points);
+  write_map(bed, points, seconds, out_dir);
+  int missed = 0;
+  for (const Point& p : points)
+    if ((p.outcome == Outcome::blow_up || p.outcome == Outcome::energy_gain) && !p.verdict.refused)
+      ++missed;
   return missed == 0 ? 0 : 3;
 }
 

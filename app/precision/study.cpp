@@ -105,23 +105,10 @@ QuantityError compare(const std::vector<UnitResult>& rung, const std::vector<Uni
   return e;
 }
 
-}  // namespace
-}  // namespace precision
-
-int precision_study(const sim::Case& bed, const PrecisionOptions& options,
-                    const std::filesystem::path& out_dir) {
-  using namespace precision;
-  const auto wall0 = Clock::now();
-  std::filesystem::create_directories(out_dir);
-  Study study;
-  study.bed = bed;
-  study.options = options;
-  study.plan = PhasePlan::of(bed, options.quick);
-  study.pourings = options.seeds > 0 ? options.seeds : (options.quick ? 2 : 3);
-  study.jobs = options.jobs > 0 ? options.jobs : detail::cores();
-  const std::vector<std::string> knobs = options.knobs.empty() ? knob_names() : options.knobs;
-
-  // The rungs, and the distinct settings among them.
+// The rungs of the knobs into study.rungs, and the distinct settings among them.
+std::vector<Unit> plan_units(Study& study, const std::vector<std::string>& knobs) {
+  const sim::Case& bed = study.bed;
+  const PrecisionOptions& options = study.options;
   std::vector<Unit> units;
   std::map<std::string, int> unit_of;
   const sim::Case reference = reference_case(bed);
@@ -147,12 +134,16 @@ int precision_study(const sim::Case& bed, const PrecisionOptions& options,
     }
   }
   study.units = static_cast<int>(units.size());
-  const int per_unit_threads = std::max(1, detail::per_job_case(bed, study.jobs).numerics.threads);
-  std::fprintf(stderr,
-               "precision: %zu rungs of %zu knobs, %zu distinct settings x %d pourings, %d at a "
-               "time\n",
-               study.rungs.size(), knobs.size(), units.size(), study.pourings, study.jobs);
+  return units;
+}
 
+// Every unit x pouring, interleaved (pouring-major, so that each rung's pourings are spread over
+// the run), each pouring's gas phases from its reference bed; results[unit][pouring].
+std::vector<std::vector<UnitResult>> run_units(const Study& study, const std::vector<Unit>& units,
+                                               int per_unit_threads) {
+  const sim::Case& bed = study.bed;
+  const PrecisionOptions& options = study.options;
+  const sim::Case reference = reference_case(bed);
   // One reference bed per pouring, settled once; its settled quantities stand for every rung
   // that does not change the DEM.
   std::vector<UnitResult> reference_settled(study.pourings);
@@ -163,8 +154,6 @@ int precision_study(const sim::Case& bed, const PrecisionOptions& options,
     measure_settled(c, reference_settled[p], &beds[p]);
   });
 
-  // Every unit x pouring, interleaved: pouring-major, so that each rung's pourings are spread
-  // over the run.
   const int n_units = static_cast<int>(units.size());
   std::vector<std::vector<UnitResult>> results(n_units, std::vector<UnitResult>(study.pourings));
   std::mutex print;
@@ -196,7 +185,12 @@ int precision_study(const sim::Case& bed, const PrecisionOptions& options,
     }
   });
 
-  // Each rung: its pourings, cost, and errors against its ladder's truth rung.
+  return results;
+}
+
+// Each rung's pourings, cost and errors against its ladder's truth rung; the front; the
+// self-check.
+void aggregate(Study& study, const std::vector<std::vector<UnitResult>>& results) {
   for (RungResult& r : study.rungs) {
     r.pourings = results[r.unit];
     std::vector<double> cost, rate, wall;
@@ -248,6 +242,30 @@ int precision_study(const sim::Case& bed, const PrecisionOptions& options,
       }
     }
   }
+}
+
+}  // namespace
+}  // namespace precision
+
+int precision_study(const sim::Case& bed, const PrecisionOptions& options,
+                    const std::filesystem::path& out_dir) {
+  using namespace precision;
+  const auto wall0 = Clock::now();
+  std::filesystem::create_directories(out_dir);
+  Study study;
+  study.bed = bed;
+  study.options = options;
+  study.plan = PhasePlan::of(bed, options.quick);
+  study.pourings = options.seeds > 0 ? options.seeds : (options.quick ? 2 : 3);
+  study.jobs = options.jobs > 0 ? options.jobs : detail::cores();
+  const std::vector<std::string> knobs = options.knobs.empty() ? knob_names() : options.knobs;
+  const std::vector<Unit> units = plan_units(study, knobs);
+  const int per_unit_threads = std::max(1, detail::per_job_case(bed, study.jobs).numerics.threads);
+  std::fprintf(stderr,
+               "precision: %zu rungs of %zu knobs, %zu distinct settings x %d pourings, %d at a "
+               "time\n",
+               study.rungs.size(), knobs.size(), units.size(), study.pourings, study.jobs);
+  aggregate(study, run_units(study, units, per_unit_threads));
   study.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
   write_study(study, out_dir);
   if (!study.self_check)
