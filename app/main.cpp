@@ -267,6 +267,8 @@ int main(int argc, char** argv) {
   precision->add_option("--seeds", precision_options.seeds, "Pourings (default 3; --quick 2)")
       ->check(CLI::Range(1, 100));
   precision->add_flag("!--no-progress", precision_options.progress, "No line per finished unit");
+  precision->add_flag("--report-only", precision_options.report_only,
+                      "Rewrite DIR's report from its results.json (same case, knobs, --quick)");
 
   // fluidbed stability: the stability map.
   app::StabilityOptions stability_options;

@@ -80,7 +80,8 @@ void write_chart(const Chart& chart, const std::filesystem::path& png, Backend b
   }
   xy->SetShowLegend(true);
   xy->GetLegend()->GetLabelProperties()->SetFontSize(14);
-  xy->GetLegend()->SetVerticalAlignment(vtkChartLegend::BOTTOM);  // data mostly rise to the right
+  // Data mostly rise to the right; on log-log work-precision charts they fall to the right.
+  xy->GetLegend()->SetVerticalAlignment(chart.y_log ? vtkChartLegend::TOP : vtkChartLegend::BOTTOM);
 
   double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300;
   std::vector<vtkSmartPointer<vtkTable>> tables;  // alive while the chart draws

@@ -221,8 +221,15 @@ void rung_table(const Study& s, const std::string& knob, std::ostringstream& md)
   md << "\n";
 }
 
-// The gap to the paper's u_mf at this angle: the numerical part (the paper preset against the
-// resolved one) and what remains.
+// The index of a quantity in quantities().
+std::size_t quantity_index(const char* key) {
+  for (std::size_t k = 0; k < quantities().size(); ++k)
+    if (std::string(quantities()[k].key) == key) return k;
+  return 0;
+}
+
+// The gap to the paper's u_mf at this angle, split: the numerical part (the paper preset against
+// the resolved one), the protocol part (the case's holds against the longest), what remains.
 void paper_gap(const Study& s, const detail::Report& r, std::ostringstream& md) {
   const double paper_umf = r.reference.umf_at(s.bed.column.angle_deg);
   const RungResult* paper = find(s, "presets", "paper");
@@ -233,21 +240,40 @@ void paper_gap(const Study& s, const detail::Report& r, std::ostringstream& md) 
        << " deg (reference.toml beside the case).\n";
     return;
   }
-  const std::size_t k_umf = 6, k_height = 2;
+  const std::size_t k_umf = quantity_index("umf"), k_solid = quantity_index("solid_fraction");
   const QuantityError& e = paper->errors[k_umf];
   const double fb_resolved = e.truth_mean, fb_paper = e.rung_mean;
   md << "The paper gives u_mf = " << fixed(paper_umf, 2) << " m/s at " << s.bed.column.angle_deg
-     << " deg. FluidBed at its settings (preset `paper`): " << fixed(fb_paper, 2)
-     << " m/s; resolved: " << fixed(fb_resolved, 2) << " m/s (pouring spread " << fixed(e.spread, 2)
-     << " m/s).\n\n"
-     << "- numerical part (paper settings against resolved): " << fixed(fb_paper - fb_resolved, 2)
-     << " m/s" << (e.beyond_spread ? "" : " (within the pouring spread)") << ";\n"
-     << "- what remains (resolved FluidBed against the paper): "
-     << fixed(fb_resolved - paper_umf, 2) << " m/s: the model (the bed packs to "
-     << fixed(paper->errors[k_height].truth_mean, 3)
-     << " m at the resolved step where the paper quotes about 0.40 m for its 20,000-particle bed; "
-        "walls; drag law: see the drag table above), and the sweep protocol (the protocol "
-        "ladder).\n";
+     << " deg (its 20,000-particle bed). FluidBed on this bed at the paper's settings (preset "
+        "`paper`): "
+     << fixed(fb_paper, 2) << " m/s; resolved: " << fixed(fb_resolved, 2) << " m/s (pouring spread "
+     << fixed(e.spread, 2) << " m/s).\n\n"
+     << "- **numerical part** (the paper's dt against t_c/20): " << fixed(fb_paper - fb_resolved, 2)
+     << " m/s" << (e.beyond_spread ? ", beyond the pouring spread" : ", within the pouring spread")
+     << ";\n";
+  double protocol_shift = 0;
+  const RungResult* hold = nullptr;
+  for (const RungResult& rr : s.rungs)
+    if (rr.rung.knob == "protocol" && rr.rung.paper) hold = &rr;
+  if (hold && !hold->rung.truth) {
+    const QuantityError& p = hold->errors[k_umf];
+    protocol_shift = p.delta;
+    md << "- **protocol part** (the case's sweep, " << hold->rung.label
+       << ", against the longest hold): " << fixed(p.delta, 2) << " m/s ("
+       << percent(p.delta / std::fabs(p.truth_mean)) << ", pouring spread " << fixed(p.spread, 2)
+       << " m/s): held levels still settling read high;\n";
+  }
+  md << "- **what remains** (resolved, with the longest hold, against the paper): "
+     << fixed(fb_resolved - protocol_shift - paper_umf, 2)
+     << " m/s: the model and the bed. This bed settles to a solid fraction of "
+     << fixed(paper->errors[k_solid].truth_mean, 3)
+     << " at t_c/20 (the paper quotes about 0.56 for its 0.4 m bed); it is narrower (the walls "
+        "carry more of it) and shallower than the paper's.";
+  const RungResult* gidaspow = find(s, "drag", "gidaspow");
+  if (gidaspow)
+    md << " The drag law moves u_mf by " << fixed(gidaspow->errors[k_umf].delta, 2)
+       << " m/s (Gidaspow's constants against the paper's).";
+  md << "\n";
 }
 
 std::string preset_line(const Study& s, const RungResult& r) {
@@ -321,8 +347,8 @@ void write_study(const Study& s, const fs::path& dir) {
   }
   md << "\n## Work-precision figures\n\n";
   for (const std::string& f : r.figures) md << "![" << f << "](" << f << ")\n";
-  md << "\n## The front (cost against the largest error over the quantities)\n\n"
-     << "| knob | rung | wall s per sim s | largest error |\n|---|---|---|---|\n";
+  md << "\n## The front (cost against the largest error beyond the pouring spread)\n\n"
+     << "| knob | rung | wall s per sim s | largest error beyond the spread |\n|---|---|---|---|\n";
   for (const RungResult& rr : s.rungs)
     if (rr.pareto)
       md << "| " << rr.rung.knob << " | " << rr.rung.label << " | " << fixed(rr.cost, 2) << " | "

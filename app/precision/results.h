@@ -46,7 +46,7 @@ struct RungResult {
   double particle_steps_per_s = 0;    // median
   double gas_wall = 0;                // wall s of the gas phases, median
   std::vector<QuantityError> errors;  // per quantities()
-  double score = 0;     // the largest error over the quantities (restitution spread left out)
+  double score = 0;     // the largest error beyond the pouring spread (restitution spread left out)
   bool pareto = false;  // on the front of cost against score (fidelity knobs only)
 };
 

@@ -10,11 +10,14 @@
 #include "app/experiments/jobs.h"
 #include "app/precision/results.h"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <future>
 #include <limits>
 #include <map>
@@ -211,7 +214,7 @@ void aggregate(Study& study, const std::vector<std::vector<UnitResult>>& results
     for (const QuantityDef& q : quantities()) {
       r.errors.push_back(truth ? compare(r.pourings, truth->pourings, q) : QuantityError{});
       const QuantityError& e = r.errors.back();
-      if (std::string(q.key) != "restitution_sd" && std::isfinite(e.error))
+      if (std::string(q.key) != "restitution_sd" && std::isfinite(e.error) && e.beyond_spread)
         r.score = std::max(r.score, e.error);
     }
   }
@@ -244,6 +247,48 @@ void aggregate(Study& study, const std::vector<std::vector<UnitResult>>& results
   }
 }
 
+// The pourings of every unit as DIR/results.json holds them (`--report-only`): the same case
+// and options give the same rungs in the same order.
+std::vector<std::vector<UnitResult>> read_units(const Study& study, const std::vector<Unit>& units,
+                                                const std::filesystem::path& file) {
+  std::ifstream in(file);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const auto& rungs = j.at("rungs");
+  if (rungs.size() != study.rungs.size())
+    throw std::runtime_error(file.string() + ": " + std::to_string(rungs.size()) +
+                             " rungs, this case and these knobs give " +
+                             std::to_string(study.rungs.size()) + "; give the study's own");
+  std::vector<std::vector<UnitResult>> results(units.size());
+  for (std::size_t i = 0; i < rungs.size(); ++i) {
+    const RungResult& r = study.rungs[i];
+    if (rungs[i].at("label").get<std::string>() != r.rung.label)
+      throw std::runtime_error(file.string() + ": rung " + std::to_string(i) + " is '" +
+                               rungs[i].at("label").get<std::string>() + "', expected '" +
+                               r.rung.label + "'");
+    std::vector<UnitResult>& out = results[r.unit];
+    if (!out.empty()) continue;
+    for (const auto& p : rungs[i].at("pourings")) {
+      UnitResult u;
+      for (const QuantityDef& q : quantities()) {
+        const auto& v = p.at("quantities").at(q.key);
+        u.q.*q.field = v.is_null() ? kNaN : v.get<double>();
+      }
+      const auto& q = p.at("quantities");
+      u.q.umf_se = q.at("umf_se").is_null() ? kNaN : q.at("umf_se").get<double>();
+      u.q.plateau_se = q.at("plateau_se").is_null() ? kNaN : q.at("plateau_se").get<double>();
+      u.settled = p.at("settled").get<bool>();
+      u.error = p.at("error").get<std::string>();
+      u.cost.settle_wall = p.at("settle_wall").get<double>();
+      u.cost.settle_sim = p.at("settle_sim").get<double>();
+      u.cost.gas_wall = p.at("gas_wall").get<double>();
+      u.cost.gas_sim = p.at("gas_sim").get<double>();
+      u.cost.particle_steps = p.at("particle_steps").get<double>();
+      out.push_back(u);
+    }
+  }
+  return results;
+}
+
 }  // namespace
 }  // namespace precision
 
@@ -265,8 +310,20 @@ int precision_study(const sim::Case& bed, const PrecisionOptions& options,
                "precision: %zu rungs of %zu knobs, %zu distinct settings x %d pourings, %d at a "
                "time\n",
                study.rungs.size(), knobs.size(), units.size(), study.pourings, study.jobs);
-  aggregate(study, run_units(study, units, per_unit_threads));
-  study.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+  if (options.report_only) {  // the earlier run's numbers, command and wall time
+    const std::filesystem::path file = out_dir / "results.json";
+    std::ifstream in(file);
+    if (!in) throw std::runtime_error(file.string() + ": cannot read (run the study first)");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    study.pourings = j.at("pourings").get<int>();
+    study.jobs = j.at("jobs").get<int>();
+    study.options.command = j.at("command").get<std::string>();
+    aggregate(study, read_units(study, units, file));
+    study.wall_seconds = j.at("wall_seconds").get<double>();
+  } else {
+    aggregate(study, run_units(study, units, per_unit_threads));
+    study.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+  }
   write_study(study, out_dir);
   if (!study.self_check)
     std::fprintf(stderr, "precision: SELF-CHECK FAILED: %s\n", study.self_check_note.c_str());

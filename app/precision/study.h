@@ -21,6 +21,9 @@ struct PrecisionOptions {
   int seeds = 0;                   // pourings; 0 = 3 (quick: 2)
   bool progress = true;            // a line per finished unit on stderr
   std::string command;             // the command line, for the report
+  // Rewrite the report, figures and presets.toml from DIR/results.json of an earlier run of the
+  // same case, knobs and --quick, running nothing (its command and wall time are kept).
+  bool report_only = false;
 };
 
 // Runs the study and writes its files; returns 0. The study's own check (the neighbour skin must
