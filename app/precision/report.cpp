@@ -338,8 +338,10 @@ void write_study(const Study& s, const fs::path& dir) {
         "restitution. **Bold**: the difference exceeds the reference's pouring-to-pouring "
         "standard deviation. Cost: wall s per simulated s of the gas phases, the median over the "
         "pourings, all rungs interleaved in one run.\n\n"
-     << "**Self-check** (the neighbour skin changes only the order of sums, so nothing beyond "
-        "the pouring spread): "
+     << "**Self-check** (the neighbour skin changes only the order of sums, so no quantity may "
+        "move by more than 4 sqrt(2/n) x its pouring spread pooled over every setting of the "
+        "study; u_mf and the plateau, whose break-point fit can flip between two modes, are left "
+        "out): "
      << (s.self_check ? "passed." : "**FAILED**: " + s.self_check_note) << "\n\n";
   if (find(s, "presets", "paper")) {
     md << "## The presets\n\n";

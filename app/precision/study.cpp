@@ -191,6 +191,27 @@ std::vector<std::vector<UnitResult>> run_units(const Study& study, const std::ve
   return results;
 }
 
+// The pouring-to-pouring standard deviation of a quantity pooled over the study's distinct
+// settings (each counted once, with its pourings' n - 1 degrees of freedom); NaN with none.
+double pooled_spread(const Study& study, const QuantityDef& q) {
+  std::vector<int> seen;
+  double sum2 = 0;
+  int dof = 0;
+  for (const RungResult& r : study.rungs) {
+    if (std::find(seen.begin(), seen.end(), r.unit) != seen.end()) continue;
+    seen.push_back(r.unit);
+    std::vector<double> v;
+    for (const UnitResult& u : r.pourings)
+      if (std::isfinite(u.q.*q.field)) v.push_back(u.q.*q.field);
+    if (v.size() < 2) continue;
+    double sd = 0;
+    sim::mean_sd(v, &sd);
+    sum2 += sd * sd * static_cast<double>(v.size() - 1);
+    dof += static_cast<int>(v.size()) - 1;
+  }
+  return dof > 0 ? std::sqrt(sum2 / dof) : kNaN;
+}
+
 // Each rung's pourings, cost and errors against its ladder's truth rung; the front; the
 // self-check.
 void aggregate(Study& study, const std::vector<std::vector<UnitResult>>& results) {
@@ -230,18 +251,30 @@ void aggregate(Study& study, const std::vector<std::vector<UnitResult>>& results
       if (better && strictly) r.pareto = false;
     }
   }
-  // The study's own check: the skin changes only the order of sums.
+  // The study's own check: the skin changes only the order of sums, after which the trajectories
+  // diverge as two realisations of the same bed do. A paired difference of n pourings then has a
+  // standard deviation of at most sqrt(2/n) sigma, sigma the pouring-to-pouring spread; sigma is
+  // pooled over every distinct setting of the study (a spread of 2-3 pourings alone is far too
+  // uncertain: it can come out 10x small). A skin rung fails where |delta| > 4 sqrt(2/n) sigma
+  // (4 sigma: ~11 quantities x the skin rungs are tested at once). u_mf and the plateau are left
+  // out: their break-point fit is bimodal on small beds (the level beside the knee goes to either
+  // branch: 1.95 or 2.45 m/s on the 300-particle CI bed, both pourings of one setting often in
+  // the same mode), so a pooled spread does not describe them.
   for (const RungResult& r : study.rungs) {
     if (r.rung.knob != "skin" || r.rung.truth) continue;
     for (std::size_t k = 0; k < quantities().size(); ++k) {
       const QuantityError& e = r.errors[k];
       const std::string key = quantities()[k].key;
       if (key == "restitution_mean" || key == "restitution_sd") continue;  // one pair, no list
-      if (e.n >= 2 && e.beyond_spread && std::fabs(e.delta) > 2 * e.delta_se) {
+      if (key == "umf" || key == "plateau") continue;                      // bimodal (above)
+      const double sigma = pooled_spread(study, quantities()[k]);
+      if (e.n < 2 || !std::isfinite(sigma)) continue;
+      const double bound = 4 * std::sqrt(2.0 / e.n) * sigma;
+      if (std::fabs(e.delta) > bound) {
         study.self_check = false;
         study.self_check_note += "skin " + r.rung.label + " moved " + key + " by " +
-                                 std::to_string(e.delta) + " (spread " + std::to_string(e.spread) +
-                                 "); ";
+                                 std::to_string(e.delta) + " (bound " + std::to_string(bound) +
+                                 " from the pooled spread " + std::to_string(sigma) + "); ";
       }
     }
   }
