@@ -7,6 +7,7 @@
 #include "sim/step.h"
 
 #include "app/experiments/internal.h"
+#include "app/experiments/report.h"
 #include "app/precision/results.h"
 
 #include <chrono>
@@ -19,15 +20,12 @@
 namespace app::precision {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using detail::Clock;
+using detail::seconds_since;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kRestitutionPhases = 16;
 constexpr double kPressureSampleDt = 1e-3;  // s: dP sampled at 1 kHz for its spectrum
 constexpr int kMixingSnapshots = 5;         // the mixing indices: mean of the last 5 snapshots
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 // Steps for `seconds` (at least one), pushing every step's state through `each`.
 template <class Each>

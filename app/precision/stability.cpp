@@ -11,6 +11,7 @@
 
 #include "app/output_files.h"
 #include "app/precision/ladders.h"
+#include "app/precision/measure.h"
 
 #include <nlohmann/json.hpp>
 
@@ -72,13 +73,12 @@ struct Point {
   Verdict verdict;
 };
 
+// The bed settled at the reference, as the study settles each pouring's.
 std::shared_ptr<sim::ParticleTable> settled_bed(const sim::Case& bed) {
-  sim::Case c = precision::reference_case(bed);
-  sim::RunStartOptions start;
-  start.gas = sim::GasStart::off;
-  sim::State s;
-  sim::start_run(s, c, start);
-  return std::make_shared<sim::ParticleTable>(sim::particle_table(s, "the settled bed"));
+  precision::UnitResult settled;
+  std::shared_ptr<sim::ParticleTable> table;
+  precision::measure_settled(precision::reference_case(bed), settled, &table);
+  return table;
 }
 
 // Runs the bed `seconds` at the point's settings; the outcome from the end state. Energy gain:

@@ -283,9 +283,8 @@ void aggregate(Study& study, const std::vector<std::vector<UnitResult>>& results
 // The pourings of every unit as DIR/results.json holds them (`--report-only`): the same case
 // and options give the same rungs in the same order.
 std::vector<std::vector<UnitResult>> read_units(const Study& study, const std::vector<Unit>& units,
+                                                const nlohmann::json& j,
                                                 const std::filesystem::path& file) {
-  std::ifstream in(file);
-  const nlohmann::json j = nlohmann::json::parse(in);
   const auto& rungs = j.at("rungs");
   if (rungs.size() != study.rungs.size())
     throw std::runtime_error(file.string() + ": " + std::to_string(rungs.size()) +
@@ -351,7 +350,7 @@ int precision_study(const sim::Case& bed, const PrecisionOptions& options,
     study.pourings = j.at("pourings").get<int>();
     study.jobs = j.at("jobs").get<int>();
     study.options.command = j.at("command").get<std::string>();
-    aggregate(study, read_units(study, units, file));
+    aggregate(study, read_units(study, units, j, file));
     study.wall_seconds = j.at("wall_seconds").get<double>();
   } else {
     aggregate(study, run_units(study, units, per_unit_threads));
