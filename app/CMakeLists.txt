@@ -18,6 +18,7 @@ add_library(fluidbed_app STATIC
   precision/report.cpp
   precision/stability.cpp
   precision/study.cpp
+  precision/unit_store.cpp
   interrupt.cpp
   output_files.cpp
   output_worker.cpp

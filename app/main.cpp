@@ -269,6 +269,9 @@ int main(int argc, char** argv) {
   precision->add_flag("!--no-progress", precision_options.progress, "No line per finished unit");
   precision->add_flag("--report-only", precision_options.report_only,
                       "Rewrite DIR's report from its results.json (same case, knobs, --quick)");
+  precision->add_flag("--resume", precision_options.resume,
+                      "Reuse the units an interrupted run of the same options finished "
+                      "(DIR/units), run the rest");
 
   // fluidbed stability: the stability map.
   app::StabilityOptions stability_options;

@@ -144,6 +144,14 @@ if(TARGET fluidbed)
   set_tests_properties(cli.precision_quick PROPERTIES FIXTURES_SETUP precision_quick
                        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   set_tests_properties(cli.precision_quick_results PROPERTIES FIXTURES_REQUIRED precision_quick)
+  # An interrupted study resumes (--resume) from its finished units to the same numbers.
+  add_test(NAME cli.precision_resume
+           COMMAND ${CMAKE_COMMAND} -DFLUIDBED=$<TARGET_FILE:fluidbed>
+                   -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/precision/case.toml
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/precision_quick
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_precision_resume.cmake)
+  set_tests_properties(cli.precision_resume PROPERTIES FIXTURES_REQUIRED precision_quick
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   # The stability map on the same bed (coarse grid): every point that blows up or gains energy must
   # be one `check` refuses (exit 3 otherwise), and the grid must hold such points: dt at 2x the
   # packed-bed limit blows up, and gas_every 8 at 16 m/s (CFL 8.5).

@@ -10,6 +10,7 @@
 #include "app/experiments/reference.h"
 #include "app/output_files.h"
 #include "app/precision/results.h"
+#include "app/precision/unit_store.h"
 
 #include <nlohmann/json.hpp>
 
@@ -61,27 +62,11 @@ std::vector<std::string> knobs_in(const Study& s) {
   return out;
 }
 
-nlohmann::json quantities_json(const Quantities& q) {
-  nlohmann::json j;
-  for (const QuantityDef& d : quantities()) j[d.key] = finite_or_null(q.*d.field);
-  j["umf_se"] = finite_or_null(q.umf_se);
-  j["plateau_se"] = finite_or_null(q.plateau_se);
-  return j;
-}
-
 nlohmann::json results_json(const Study& s) {
   nlohmann::json rungs = nlohmann::json::array();
   for (const RungResult& r : s.rungs) {
     nlohmann::json pourings = nlohmann::json::array();
-    for (const UnitResult& u : r.pourings)
-      pourings.push_back({{"quantities", quantities_json(u.q)},
-                          {"settled", u.settled},
-                          {"error", u.error},
-                          {"settle_wall", u.cost.settle_wall},
-                          {"settle_sim", u.cost.settle_sim},
-                          {"gas_wall", u.cost.gas_wall},
-                          {"gas_sim", u.cost.gas_sim},
-                          {"particle_steps", u.cost.particle_steps}});
+    for (const UnitResult& u : r.pourings) pourings.push_back(unit_json(u));
     nlohmann::json errors;
     for (std::size_t k = 0; k < quantities().size(); ++k) {
       const QuantityError& e = r.errors[k];
@@ -119,6 +104,7 @@ nlohmann::json results_json(const Study& s) {
           {"jobs", s.jobs},
           {"units", s.units},
           {"wall_seconds", s.wall_seconds},
+          {"resumed_units", s.resumed},
           {"self_check", s.self_check},
           {"self_check_note", s.self_check_note},
           {"phases",
@@ -323,7 +309,11 @@ void write_study(const Study& s, const fs::path& dir) {
      << "`" << s.options.command << "` on " << today() << ": " << s.bed.particles.count
      << " particles at " << s.bed.column.angle_deg << " deg, " << s.pourings << " pourings, "
      << s.units << " distinct settings, " << s.jobs << " at a time; " << fixed(s.wall_seconds, 0)
-     << " s wall" << (s.options.quick ? " (**quick**: short ladders and phases)" : "") << ".\n\n"
+     << " s wall";
+  if (s.resumed > 0)
+    md << " (resumed: " << s.resumed << " of " << s.units * s.pourings
+       << " unit x pourings came from an earlier run)";
+  md << (s.options.quick ? " (**quick**: short ladders and phases)" : "") << ".\n\n"
      << "**Method.** Every rung is the reference (fidelity `resolved`: dt = t_c/20, a gas step "
         "every DEM step, the case's cells, stiffness, drag and skin) with one knob changed. Each "
         "pouring's bed is settled once at the reference and every rung's gas phases start from "

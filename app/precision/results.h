@@ -57,8 +57,9 @@ struct Study {
   int pourings = 0;
   int jobs = 1;
   std::vector<RungResult> rungs;
-  int units = 0;  // distinct settings run
-  double wall_seconds = 0;
+  int units = 0;                // distinct settings run
+  double wall_seconds = 0;      // of this run
+  int resumed = 0;              // unit x pourings read from DIR/units (--resume), not run
   bool self_check = true;       // the skin ladder within the pouring spread
   std::string self_check_note;  // what failed, if it did
 };

@@ -9,6 +9,7 @@
 
 #include "app/experiments/jobs.h"
 #include "app/precision/results.h"
+#include "app/precision/unit_store.h"
 
 #include <nlohmann/json.hpp>
 
@@ -51,6 +52,7 @@ struct Unit {
   sim::Case c;           // the rung's case (seed of pouring 0)
   Rung rung;             // the first rung with these settings
   bool own_bed = false;  // settles its own pour (a DEM rung unlike the reference)
+  std::string signature;
 };
 
 double median(std::vector<double> v) {
@@ -121,7 +123,7 @@ std::vector<Unit> plan_units(Study& study, const std::vector<std::string>& knobs
       const std::string sig = signature(c, r);
       auto [it, added] = unit_of.emplace(sig, static_cast<int>(units.size()));
       if (added) {
-        Unit u{c, r, false};
+        Unit u{c, r, false, sig};
         // A DEM rung settles its own pour unless its DEM is the reference's.
         sim::Case dem_only = c;
         dem_only.gas = reference.gas;
@@ -142,27 +144,65 @@ std::vector<Unit> plan_units(Study& study, const std::vector<std::string>& knobs
 
 // Every unit x pouring, interleaved (pouring-major, so that each rung's pourings are spread over
 // the run), each pouring's gas phases from its reference bed; results[unit][pouring].
-std::vector<std::vector<UnitResult>> run_units(const Study& study, const std::vector<Unit>& units,
-                                               int per_unit_threads) {
+// The hash a unit's file carries: its settings and its pouring's seed.
+std::string unit_hash(const Unit& unit, int pouring, const sim::Case& bed) {
+  return settings_hash(unit.signature + "\nseed " + std::to_string(bed.particles.seed + pouring));
+}
+
+std::vector<std::vector<UnitResult>> run_units(Study& study, const std::vector<Unit>& units,
+                                               int per_unit_threads,
+                                               const std::filesystem::path& out_dir) {
   const sim::Case& bed = study.bed;
   const PrecisionOptions& options = study.options;
   const sim::Case reference = reference_case(bed);
-  // One reference bed per pouring, settled once; its settled quantities stand for every rung
-  // that does not change the DEM.
+  const int n_units = static_cast<int>(units.size());
+  std::vector<std::vector<UnitResult>> results(n_units, std::vector<UnitResult>(study.pourings));
+  // What an earlier run of these settings finished (--resume), and what is left to run.
+  std::vector<int> todo;
+  std::vector<bool> pouring_needed(study.pourings, false);
+  int on_disk = 0;
+  for (int i = 0; i < n_units * study.pourings; ++i) {
+    const int p = i / n_units, u = i % n_units;
+    const std::string hash = unit_hash(units[u], p, bed);
+    std::optional<UnitResult> earlier = load_unit(out_dir, u, p, hash);
+    on_disk += earlier ? 1 : 0;
+    if (earlier && options.resume) {
+      results[u][p] = *earlier;
+      ++study.resumed;
+    } else {
+      todo.push_back(i);
+      pouring_needed[p] = true;
+    }
+  }
+  if (options.resume)
+    std::fprintf(stderr, "precision: %d of %d units from %s, %zu to run\n", study.resumed,
+                 n_units * study.pourings, (out_dir / "units").string().c_str(), todo.size());
+  else if (on_disk > 0)
+    std::fprintf(stderr,
+                 "precision: %s holds %d finished units of these settings; running them again "
+                 "(--resume reuses them)\n",
+                 (out_dir / "units").string().c_str(), on_disk);
+
+  // One reference bed per pouring that still has units to run, settled once; its settled
+  // quantities stand for every rung that does not change the DEM.
   std::vector<UnitResult> reference_settled(study.pourings);
   std::vector<std::shared_ptr<sim::ParticleTable>> beds(study.pourings);
-  parallel_for(study.pourings, study.jobs, [&](int p) {
+  std::vector<int> pourings_to_settle;
+  for (int p = 0; p < study.pourings; ++p)
+    if (pouring_needed[p]) pourings_to_settle.push_back(p);
+  parallel_for(static_cast<int>(pourings_to_settle.size()), study.jobs, [&](int k) {
+    const int p = pourings_to_settle[k];
     sim::Case c = with_seed(reference, p, bed);
     c.numerics.threads = per_unit_threads;
     measure_settled(c, reference_settled[p], &beds[p]);
   });
 
-  const int n_units = static_cast<int>(units.size());
-  std::vector<std::vector<UnitResult>> results(n_units, std::vector<UnitResult>(study.pourings));
   std::mutex print;
   std::atomic<int> done{0};
-  const int total = n_units * study.pourings;
-  parallel_for(total, study.jobs, [&](int i) {
+  const int total = static_cast<int>(todo.size());
+  std::string save_error;  // the first unit file that could not be written
+  parallel_for(total, study.jobs, [&](int k) {
+    const int i = todo[k];
     const int p = i / n_units, u = i % n_units;
     UnitResult& out = results[u][p];
     sim::Case c = with_seed(units[u].c, p, bed);
@@ -178,16 +218,23 @@ std::vector<std::vector<UnitResult>> run_units(const Study& study, const std::ve
     } catch (const std::exception& e) {
       out.error = e.what();
     }
-    const int k = ++done;
-    if (options.progress) {
-      std::lock_guard<std::mutex> lock(print);
+    std::string saved;
+    try {
+      save_unit(out_dir, u, p, unit_hash(units[u], p, bed), out);
+    } catch (const std::exception& e) {
+      saved = e.what();
+    }
+    const int n = ++done;
+    std::lock_guard<std::mutex> lock(print);
+    if (!saved.empty() && save_error.empty()) save_error = saved;
+    if (options.progress)
       std::fprintf(stderr, "  [%d/%d] %s %s, pouring %d: %.1f s wall, %.2f wall s per sim s%s%s\n",
-                   k, total, units[u].rung.knob.c_str(), units[u].rung.label.c_str(), p + 1,
+                   n, total, units[u].rung.knob.c_str(), units[u].rung.label.c_str(), p + 1,
                    out.cost.gas_wall + out.cost.settle_wall, out.cost.wall_per_sim(),
                    out.error.empty() ? "" : ": ", out.error.c_str());
-    }
   });
-
+  // The report still gets written; the user learns which file failed and what to do.
+  if (!save_error.empty()) std::fprintf(stderr, "precision: %s\n", save_error.c_str());
   return results;
 }
 
@@ -299,24 +346,7 @@ std::vector<std::vector<UnitResult>> read_units(const Study& study, const std::v
                                r.rung.label + "'");
     std::vector<UnitResult>& out = results[r.unit];
     if (!out.empty()) continue;
-    for (const auto& p : rungs[i].at("pourings")) {
-      UnitResult u;
-      for (const QuantityDef& q : quantities()) {
-        const auto& v = p.at("quantities").at(q.key);
-        u.q.*q.field = v.is_null() ? kNaN : v.get<double>();
-      }
-      const auto& q = p.at("quantities");
-      u.q.umf_se = q.at("umf_se").is_null() ? kNaN : q.at("umf_se").get<double>();
-      u.q.plateau_se = q.at("plateau_se").is_null() ? kNaN : q.at("plateau_se").get<double>();
-      u.settled = p.at("settled").get<bool>();
-      u.error = p.at("error").get<std::string>();
-      u.cost.settle_wall = p.at("settle_wall").get<double>();
-      u.cost.settle_sim = p.at("settle_sim").get<double>();
-      u.cost.gas_wall = p.at("gas_wall").get<double>();
-      u.cost.gas_sim = p.at("gas_sim").get<double>();
-      u.cost.particle_steps = p.at("particle_steps").get<double>();
-      out.push_back(u);
-    }
+    for (const auto& p : rungs[i].at("pourings")) out.push_back(unit_from_json(p));
   }
   return results;
 }
@@ -352,8 +382,9 @@ int precision_study(const sim::Case& bed, const PrecisionOptions& options,
     study.options.command = j.at("command").get<std::string>();
     aggregate(study, read_units(study, units, j, file));
     study.wall_seconds = j.at("wall_seconds").get<double>();
+    study.resumed = j.value("resumed_units", 0);
   } else {
-    aggregate(study, run_units(study, units, per_unit_threads));
+    aggregate(study, run_units(study, units, per_unit_threads, out_dir));
     study.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
   }
   write_study(study, out_dir);

@@ -24,6 +24,9 @@ struct PrecisionOptions {
   // Rewrite the report, figures and presets.toml from DIR/results.json of an earlier run of the
   // same case, knobs and --quick, running nothing (its command and wall time are kept).
   bool report_only = false;
+  // Reuse the units an earlier run of the same case and options finished (DIR/units/*.json,
+  // written as each unit finishes); run only the rest.
+  bool resume = false;
 };
 
 // Runs the study and writes its files; returns 0. The study's own check (the neighbour skin must
