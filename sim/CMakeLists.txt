@@ -12,6 +12,7 @@ add_library(sim STATIC
   case.cpp
   fidelity.cpp
   case/format.cpp
+  case/jets.cpp
   case/parameters.cpp
   case/reader.cpp
   case/to_toml.cpp

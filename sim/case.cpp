@@ -162,6 +162,17 @@ double inlet_velocity(const InletConfig& inlet, double t) {
   return before.u + (next->u - before.u) * (t - before.t) / (next->t - before.t);
 }
 
+double peak_jet_velocity(const std::vector<InletJet>& jets) {
+  double peak = 0;
+  for (const InletJet& a : jets) {
+    double here = 0;  // the jets open over a's middle (its own included)
+    for (const InletJet& b : jets)
+      if (std::fabs(a.center - b.center) < 0.5 * (a.width + b.width)) here += b.velocity;
+    peak = std::max(peak, here);
+  }
+  return peak;
+}
+
 // --- CaseError ---
 
 CaseError::CaseError(std::vector<std::string> problems)
@@ -255,12 +266,17 @@ void derive(Case& setup) {
   d.gas_cfl_velocity = gas.model == GasModel::coupled ? setup.inlet.velocity : 0;
   for (const InletPoint& point : setup.inlet.schedule)
     d.gas_cfl_velocity = std::max(d.gas_cfl_velocity, point.u);
+  // Over an orifice the gas enters faster by the jets open there (overlapping jets add up).
+  const double jets = gas.model == GasModel::coupled ? peak_jet_velocity(setup.inlet.jets) : 0;
+  d.gas_cfl_velocity += jets;
   const double smallest_cell = std::min(d.gas_cell_y, d.gas_cell_z);
   d.gas_cfl = smallest_cell > 0 && gas.eps_floor > 0
                   ? d.gas_cfl_velocity / gas.eps_floor * d.dt * d.gas_every / smallest_cell
                   : 0;
   d.gas_velocity_limit =
-      d.dt > 0 && d.gas_every > 0 ? gas.eps_floor * smallest_cell / (d.dt * d.gas_every) : 0;
+      d.dt > 0 && d.gas_every > 0
+          ? std::max(0.0, gas.eps_floor * smallest_cell / (d.dt * d.gas_every) - jets)
+          : 0;
   const double delta_rho = setup.particles.density - gas.density;
   const BedMaterial material{diameter, setup.particles.density, gas.density, gas.viscosity};
   d.umf_ergun = umf_or_zero([&] { return ergun_umf(material, kEpsMf, kGravity); });

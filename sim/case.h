@@ -82,15 +82,31 @@ struct InletPoint {
   double u = 0;  // superficial velocity, m/s
 };
 
+// An orifice in the distributor (inlet.jets): over y in [center - width/2, center + width/2] the
+// gas enters at U + velocity (superficial), from `start` s after the gas went on, for `duration`
+// s (0: stays open).
+struct InletJet {
+  double center = 0;    // m, Y of its middle
+  double width = 0;     // m, along Y (at least one gas cell)
+  double velocity = 0;  // m/s, superficial, added to U over the width
+  double start = 0;     // s after gas-on
+  double duration = 0;  // s open; 0 = from start on
+};
+
 struct InletConfig {
   double velocity = 0.0;  // U, superficial gas velocity, m/s (when no schedule is given)
   // Piecewise-linear U(t): [[t, U], ...], t non-decreasing; two points at one t make a step. Before
   // the first point U is the first U, after the last the last U. Empty: constant `velocity`.
   std::vector<InletPoint> schedule;
+  std::vector<InletJet> jets;  // orifices on top of U (none: a uniform distributor)
 };
 
 // U(t) of the inlet (schedule if any, else the constant velocity).
 double inlet_velocity(const InletConfig& inlet, double t);
+
+// The most velocity the jets add to U anywhere over the distributor (jets that overlap add up,
+// whenever each is open), m/s; 0 without jets.
+double peak_jet_velocity(const std::vector<InletJet>& jets);
 
 // The presets of sim/fidelity.h (paper: the seed's dt = 2e-4 s; demo, movie, resolved: fractions
 // of the contact time) and custom (time.dt as given). "seed" is read as paper.

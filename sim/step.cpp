@@ -1,5 +1,6 @@
 #include "sim/step.h"
 
+#include "sim/fluid/boundaries.h"
 #include "sim/fluid/gas.h"
 #include "sim/random.h"
 
@@ -81,7 +82,8 @@ void large_arrays_from_heap() {
 void advance_gas(State& s) {
   if (!s.inlet.schedule.empty())
     s.controls.inlet_velocity = inlet_velocity(s.inlet, s.time - s.gas_time0);
-  gas_step(s.gas, s.particles, s.dt * s.gas_every, s.controls.inlet_velocity, s.threads);
+  set_inlet_flux(s.gas, s.controls.inlet_velocity, s.inlet.jets, s.time - s.gas_time0);
+  gas_step(s.gas, s.particles, s.dt * s.gas_every, s.threads);
   const double dp = s.gas.stats.pressure_drop;
   if (!std::isfinite(dp) || !(s.gas.stats.mass_residual < 1e-3)) {
     std::ostringstream os;

@@ -18,6 +18,7 @@ add_executable(test_sim
   sim/test_statistics.cpp
   sim/test_voids.cpp
   sim/test_precision_measures.cpp
+  sim/test_inlet_jets.cpp
 )
 target_link_libraries(test_sim PRIVATE sim Eigen3::Eigen GTest::gtest_main fluidbed_warnings)
 target_compile_definitions(test_sim PRIVATE FLUIDBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

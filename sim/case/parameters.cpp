@@ -7,6 +7,7 @@
 #include "sim/parameters.h"
 
 #include "sim/case/format.h"
+#include "sim/case/jets.h"
 #include "sim/case/names.h"
 #include "sim/case/parameter_table.h"
 
@@ -367,6 +368,16 @@ std::vector<Parameter> gas_keys() {
                 {},
                 read_schedule,
                 write_schedule},
+      Parameter{"inlet.jets",
+                "[{center, width, velocity, start, duration}, ...]",
+                "m, m, m/s, s, s",
+                "inside the distributor, width >= one gas cell, velocity " + inlet.text() +
+                    " m/s, start and duration >= 0",
+                "orifices: U + velocity over [center - width/2, center + width/2], open from "
+                "start (s after gas-on) for duration (0: stays open); [] = a uniform inlet",
+                {},
+                read_jets,
+                write_jets},
       // [time]
       choice("time.fidelity", FIELD(time.fidelity), kFidelityNames,
              "paper (alias seed): dt = 2e-4 s; demo: t_c/4, gas every 2nd step; movie: t_c/10, "

@@ -130,6 +130,38 @@ void validate_gas(CaseReader& in, Case& setup) {
   }
 }
 
+// The orifices: the coupled gas, inside the distributor, at least one gas cell wide (a narrower
+// jet would be spread over the cell it sits in: its velocity there would be lower than given).
+void validate_jets(CaseReader& in, const Case& setup) {
+  const std::vector<InletJet>& jets = setup.inlet.jets;
+  if (jets.empty() || !in.good({"inlet.jets", "gas.model"})) return;
+  if (setup.gas.model != GasModel::coupled) {
+    in.problem("inlet.jets", "needs gas.model = \"coupled\"",
+               std::to_string(jets.size()) + " jets with gas.model = \"none\"");
+    return;
+  }
+  if (!in.good({"column.width", "gas.cells", "gas.cell_size"}) || setup.gas.cells_y <= 0) return;
+  const double width = setup.column.width, dy = width / setup.gas.cells_y;
+  constexpr double kSlack = 1e-9;  // m: a jet flush with a wall, written with rounding
+  for (std::size_t i = 0; i < jets.size(); ++i) {
+    const InletJet& jet = jets[i];
+    const std::string path = "inlet.jets[" + std::to_string(i) + "]";
+    const double y0 = jet.center - 0.5 * jet.width, y1 = jet.center + 0.5 * jet.width;
+    if (y0 < -kSlack || y1 > width + kSlack) {
+      in.problems.push_back(path + ": the orifice [" + format_sig(y0, 4) + ", " +
+                            format_sig(y1, 4) + "] m leaves the distributor [0, " +
+                            format_sig(width, 4) +
+                            "] m (column.width); move center or narrow width");
+    }
+    if (jet.width < dy * (1 - kSlack)) {
+      in.problems.push_back(path + ".width: " + format_mm(jet.width) +
+                            " is narrower than a gas cell (" + format_mm(dy) +
+                            " across W); the gas would spread it over the cell; use a width >= " +
+                            format_mm(dy) + " or more gas.cells across");
+    }
+  }
+}
+
 // A problem for `path` unless the rule holds or the key was refused already.
 void require(CaseReader& in, std::string_view path, bool ok, std::string_view message, double got) {
   if (!ok && !in.bad(path)) in.problem(path, message, in.got(path, got));
@@ -163,6 +195,7 @@ void validate_pairs(CaseReader& in, Case& setup) {
             particles.density);
   }
   validate_gas(in, setup);
+  validate_jets(in, setup);
   if (!setup.particles.from.empty() && good({"particles.from"})) {
     const std::filesystem::path from(setup.particles.from);
     const std::string extension = from.extension().string();
@@ -242,7 +275,8 @@ void validate_rotation_and_cfl(CaseReader& in, const Case& setup, const Derived&
         format_sig(floor_two_digits(d.rotational_limit), 2) + " s or time.fidelity = \"resolved\"");
   }
   if (!in.good({"time.dt", "time.fidelity", "gas.model", "gas.cells", "gas.cell_size",
-                "gas.eps_floor", "time.gas_every", "inlet.velocity", "inlet.schedule"}) ||
+                "gas.eps_floor", "time.gas_every", "inlet.velocity", "inlet.schedule",
+                "inlet.jets"}) ||
       !(d.gas_cfl > 1)) {
     return;
   }

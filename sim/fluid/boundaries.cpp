@@ -6,14 +6,32 @@
 
 namespace sim {
 
-void start_from_inlet_flow(GasState& gas, double inlet_velocity) {
+bool jet_open(const InletJet& jet, double t) {
+  return t >= jet.start && (jet.duration <= 0 || t < jet.start + jet.duration);
+}
+
+void set_inlet_flux(GasState& gas, double background, const std::vector<InletJet>& jets, double t) {
+  const GasGrid& g = gas.grid;
+  gas.inlet.assign(static_cast<std::size_t>(g.ny), background);
+  gas.stats.inlet_velocity = background;
+  for (const InletJet& jet : jets) {
+    if (!jet_open(jet, t)) continue;
+    const double y0 = jet.center - 0.5 * jet.width, y1 = jet.center + 0.5 * jet.width;
+    for (int j = 0; j < g.ny; ++j) {
+      const double overlap = std::min(y1, (j + 1) * g.dy) - std::max(y0, j * g.dy);
+      if (overlap > 0) gas.inlet[static_cast<std::size_t>(j)] += jet.velocity * overlap / g.dy;
+    }
+  }
+}
+
+void start_from_inlet_flow(GasState& gas) {
   const GasGrid& g = gas.grid;
   gas.eps_old = gas.eps;
   for (int k = 0; k <= g.nz; ++k)
     for (int j = 0; j < g.ny; ++j) {
       const int kc = std::min(k, g.nz - 1);
       gas.w[static_cast<std::size_t>(g.wface(j, k))] =
-          inlet_velocity / gas.eps[static_cast<std::size_t>(g.cell(j, kc))];
+          gas.inlet[static_cast<std::size_t>(j)] / gas.eps[static_cast<std::size_t>(g.cell(j, kc))];
     }
   gas.started = true;
 }
@@ -26,11 +44,12 @@ void apply_wall_velocity(GasState& gas) {
   }
 }
 
-void apply_inlet_velocity(GasState& gas, double inlet_velocity) {
+void apply_inlet_velocity(GasState& gas) {
   const GasGrid& g = gas.grid;
   const fluid::Fields F{gas};
   for (int j = 0; j < g.ny; ++j)
-    gas.w[static_cast<std::size_t>(g.wface(j, 0))] = inlet_velocity / F.E1(j, 0);
+    gas.w[static_cast<std::size_t>(g.wface(j, 0))] =
+        gas.inlet[static_cast<std::size_t>(j)] / F.E1(j, 0);
 }
 
 void boundary_pressure_gradient(GasState& gas) {

@@ -1,6 +1,7 @@
 // Boundary values of the gas (docs/model.md section 3, boundary conditions):
-//  - inlet (z = 0): a fixed superficial velocity U, so the interstitial w = U/eps' on the inlet
-//    faces; the pressure there is extrapolated linearly from the two lowest rows;
+//  - inlet (z = 0): a fixed superficial velocity per face, U_j = U plus the jets open over it, so
+//    the interstitial w = U_j/eps' on the inlet faces; the pressure there is extrapolated
+//    linearly from the two lowest rows;
 //  - outlet (z = H): P = 0 half a cell above the top row's centres, zero-gradient convection;
 //  - walls (y = 0, W): no flow through them, v = 0 (free slip for w).
 // The terms these put in the momentum predictor and the pressure equation stay in those sums
@@ -11,15 +12,25 @@
 
 namespace sim {
 
-// First gas step: eps_old = eps and the inlet flow everywhere, w = U/eps at every z-face (the
-// outlet face takes the top cell's eps).
-void start_from_inlet_flow(GasState& gas, double inlet_velocity);
+// The inlet stage: gas.inlet[j] = U + the sum over the jets open at time t (s since the gas went
+// on: start <= t < start + duration, or from start on with duration 0) of the jet's velocity
+// times the fraction of face j it covers. A jet's flux is split exactly between the faces it
+// overlaps, so the flux through the distributor is (U W + sum v_jet width_jet) D. U into
+// gas.stats.inlet_velocity.
+void set_inlet_flux(GasState& gas, double background, const std::vector<InletJet>& jets, double t);
+
+// Whether a jet is open at time t (s since the gas went on).
+bool jet_open(const InletJet& jet, double t);
+
+// First gas step: eps_old = eps and the inlet flow everywhere, w = U_j/eps at every z-face of
+// column j (the outlet face takes the top cell's eps).
+void start_from_inlet_flow(GasState& gas);
 
 // v = 0 on the wall faces.
 void apply_wall_velocity(GasState& gas);
 
-// w = U/eps' on the inlet faces.
-void apply_inlet_velocity(GasState& gas, double inlet_velocity);
+// w = U_j/eps' on the inlet faces.
+void apply_inlet_velocity(GasState& gas);
 
 // The pressure gradient at the inlet faces (against the pressure extrapolated to z = 0) and at the
 // outlet faces (against P = 0 half a cell up), into gas.work.gpz; the mean extrapolated inlet

@@ -43,21 +43,20 @@ GasState make_gas(const Case& setup) {
   for (auto* a : {&g.work.w_hat, &g.work.dw, &g.work.gpz}) a->assign(nw, 0.0);
   g.kw.assign(nw, 0.0);
   g.mw.assign(nw, 0.0);
+  g.inlet.assign(static_cast<std::size_t>(g.grid.ny), 0.0);
   return g;
 }
 
 namespace {
 
 // Gas momentum, drag on the gas (incl. the boundary faces) and the continuity residual of the
-// corrected field, into gas.stats; counts the step.
-void gas_diagnostics(GasState& gas, double dt, double inlet_velocity) {
+// corrected field, into gas.stats (its inlet_velocity set by set_inlet_flux); counts the step.
+void gas_diagnostics(GasState& gas, double dt) {
   const GasGrid& g = gas.grid;
   const int ny = g.ny, nz = g.nz;
   const double rho = gas.density, vc = g.cell_volume(), dy = g.dy, dz = g.dz;
-  const double U = inlet_velocity;
   const fluid::Fields F{gas};
   GasStats& s = gas.stats;
-  s.inlet_velocity = U;
   double dgy = 0, dgz = 0, my = 0, mz = 0;
   for (int k = 0; k < nz; ++k)
     for (int j = 0; j <= ny; ++j) {
@@ -82,7 +81,7 @@ void gas_diagnostics(GasState& gas, double dt, double inlet_velocity) {
       const double fe = j + 1 < ny ? F.ev(j + 1, k) * F.V(j + 1, k) : 0.0;
       const double fw = j > 0 ? F.ev(j, k) * F.V(j, k) : 0.0;
       const double fn = F.ew(j, k + 1) * F.W(j, k + 1);
-      const double fs = k > 0 ? F.ew(j, k) * F.W(j, k) : U;
+      const double fs = k > 0 ? F.ew(j, k) * F.W(j, k) : gas.inlet[static_cast<std::size_t>(j)];
       const double r = (F.E1(j, k) - F.E0(j, k)) / dt + (fe - fw) / dy + (fn - fs) / dz;
       res = std::max(res, std::fabs(r) * dt);
     }
@@ -93,30 +92,34 @@ void gas_diagnostics(GasState& gas, double dt, double inlet_velocity) {
 }  // namespace
 
 void gas_step(GasState& gas, Particles& p, double dt, double inlet_velocity, int threads) {
-  const double U = inlet_velocity;
+  set_inlet_flux(gas, inlet_velocity, {}, 0.0);
+  gas_step(gas, p, dt, threads);
+}
+
+void gas_step(GasState& gas, Particles& p, double dt, int threads) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   // Coupling, particles to gas: void fraction, drag coefficients with the slip to the old gas
   // velocity, and those spread to the faces.
   update_void_fraction(gas, p, threads);
-  if (!gas.started) start_from_inlet_flow(gas, U);
+  if (!gas.started) start_from_inlet_flow(gas);
   particle_stencils(gas, p, threads);
   drag_coefficients(gas, p, threads);
   drag_to_faces(gas, p, threads);
   const auto t1 = Clock::now();
   // The gas: momentum predictor, pressure projection, boundary faces.
-  momentum_predictor(gas, dt, U);
-  assemble_pressure_equation(gas, dt, U);
+  momentum_predictor(gas, dt);
+  assemble_pressure_equation(gas, dt);
   solve_pressure(gas);
   correct_velocity(gas);
   apply_wall_velocity(gas);
-  apply_inlet_velocity(gas, U);
+  apply_inlet_velocity(gas);
   const auto t2 = Clock::now();
   // Coupling, gas to particles: drag + pressure-gradient force at the new gas field.
   interior_pressure_gradient(gas);
   boundary_pressure_gradient(gas);
   force_on_particles(gas, p, threads);
-  gas_diagnostics(gas, dt, U);
+  gas_diagnostics(gas, dt);
   const auto t3 = Clock::now();
   GasStats& s = gas.stats;
   s.coupling_seconds += std::chrono::duration<double>((t1 - t0) + (t3 - t2)).count();

@@ -9,7 +9,8 @@ namespace sim {
 
 GasState make_gas(const Case& setup);
 
-// One gas step of length dt at inlet velocity U, in stages (gas.cpp):
+// One gas step of length dt with the inlet faces' superficial velocities in gas.inlet (set by
+// set_inlet_flux, fluid/boundaries.h), in stages (gas.cpp):
 //   void fraction and particle stencils        coupling/void_fraction.h
 //   drag coefficients, spread to the faces     coupling/interphase_force.h
 //   momentum predictor                         fluid/momentum.h
@@ -18,6 +19,9 @@ GasState make_gas(const Case& setup);
 //   force on each particle (drag + pressure gradient) into p.ext_fx/fy/fz, applied by the DEM
 //   until the next gas step                    coupling/interphase_force.h
 //   diagnostics (gas.stats)
+void gas_step(GasState& gas, Particles& p, double dt, int threads);
+
+// The same with a uniform inlet at superficial velocity U (no jets).
 void gas_step(GasState& gas, Particles& p, double dt, double inlet_velocity, int threads);
 
 }  // namespace sim

@@ -93,6 +93,9 @@ struct GasState {
   std::vector<double> p;               // pressure (without hydrostatics), Pa
   std::vector<double> v, w;            // interstitial gas velocity at y-faces / z-faces, m/s
   std::vector<double> kv, mv, kw, mw;  // sum w c_p / V and sum w c_p u_p / V at the faces
+  // Superficial velocity through each inlet face j (eps' w there), m/s: the background U plus
+  // the jets open at this step (set_inlet_flux, fluid/boundaries.h). Set before every gas step.
+  std::vector<double> inlet;
   ParticleStencil stencil;
   struct Work {  // per-step workspace (not state), kept so that a gas step does not allocate
     std::vector<double> v_hat, dv, w_hat, dw;  // momentum predictor u_hat and D per face

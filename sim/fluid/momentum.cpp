@@ -12,7 +12,7 @@ inline double upwind(double flux, double a, double b) { return flux > 0 ? flux *
 
 // Interior y-faces (the walls keep v = 0): u_hat = a (eps u / dt - conv + mv / rho), D = a
 // eps'/rho.
-void predict_v(GasState& gas, double dt, double U) {
+void predict_v(GasState& gas, double dt) {
   const GasGrid& g = gas.grid;
   const int ny = g.ny, nz = g.nz;
   const double rho = gas.density, dy = g.dy, dz = g.dz;
@@ -46,8 +46,9 @@ void predict_v(GasState& gas, double dt, double U) {
         fs = ec * 0.5 * (W(j - 1, k) + W(j, k));
         vs_up = V(j, k - 1);
         vs_dn = V(j, k);
-      } else {  // inlet: gas enters with no y-velocity
-        fs = U;
+      } else {  // inlet: gas enters with no y-velocity (the mean of the two faces' fluxes)
+        fs = 0.5 *
+             (gas.inlet[static_cast<std::size_t>(j - 1)] + gas.inlet[static_cast<std::size_t>(j)]);
         vs_up = 0.0;
         vs_dn = V(j, k);
       }
@@ -105,8 +106,8 @@ void predict_w(GasState& gas, double dt) {
 
 }  // namespace
 
-void momentum_predictor(GasState& gas, double dt, double inlet_velocity) {
-  predict_v(gas, dt, inlet_velocity);
+void momentum_predictor(GasState& gas, double dt) {
+  predict_v(gas, dt);
   predict_w(gas, dt);
 }
 

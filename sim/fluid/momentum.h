@@ -10,7 +10,8 @@
 namespace sim {
 
 // u_hat and D at the interior y-faces (gas.work.v_hat, dv) and at the interior z-faces and the
-// outlet face (gas.work.w_hat, dw); the inlet (superficial velocity U) enters the convection.
-void momentum_predictor(GasState& gas, double dt, double inlet_velocity);
+// outlet face (gas.work.w_hat, dw); the inlet (superficial velocities gas.inlet) enters the
+// convection.
+void momentum_predictor(GasState& gas, double dt);
 
 }  // namespace sim

@@ -32,10 +32,10 @@ PressureSolverHandle::PressureSolverHandle(PressureSolverHandle&&) noexcept = de
 PressureSolverHandle& PressureSolverHandle::operator=(PressureSolverHandle&&) noexcept = default;
 PressureSolver& PressureSolverHandle::get() { return *impl_; }
 
-void assemble_pressure_equation(GasState& gas, double dt, double inlet_velocity) {
+void assemble_pressure_equation(GasState& gas, double dt) {
   const GasGrid& g = gas.grid;
   const int ny = g.ny, nz = g.nz, nc = g.cells();
-  const double dy = g.dy, dz = g.dz, U = inlet_velocity;
+  const double dy = g.dy, dz = g.dz;
   const fluid::Fields F{gas};
   const std::vector<double>& v_hat = gas.work.v_hat;
   const std::vector<double>& dv = gas.work.dv;
@@ -90,8 +90,8 @@ void assemble_pressure_equation(GasState& gas, double dt, double inlet_velocity)
         diag += a;
         coefficient(c, g.cell(j, k - 1), -a);
         div -= F.ew(j, k) * w_hat[f] / dz;
-      } else {  // inlet: fixed superficial flux U
-        div -= U / dz;
+      } else {  // inlet: fixed superficial flux U_j
+        div -= gas.inlet[static_cast<std::size_t>(j)] / dz;
       }
       coefficient(c, c, diag);
       ps.rhs[c] = -(F.E1(j, k) - F.E0(j, k)) / dt - div;

@@ -13,7 +13,7 @@ namespace sim {
 
 // The matrix and right-hand side of the pressure equation, from eps, eps_old, u_hat and D:
 //   (sum a) P_C - sum a_nb P_nb = -(eps' - eps)/dt - div(eps' u_hat),  a_f = eps'_f D_f / h^2.
-void assemble_pressure_equation(GasState& gas, double dt, double inlet_velocity);
+void assemble_pressure_equation(GasState& gas, double dt);
 
 // Factorise and solve into gas.p. Throws std::runtime_error if the matrix cannot be factorised.
 void solve_pressure(GasState& gas);
