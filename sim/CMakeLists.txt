@@ -3,6 +3,7 @@ add_library(sim STATIC
   analysis/fraction.cpp
   analysis/mixing.cpp
   analysis/profiles.cpp
+  analysis/regions.cpp
   analysis/restitution.cpp
   analysis/spectrum.cpp
   analysis/statistics.cpp

@@ -2,6 +2,7 @@
 // half of the bed, and what the voids of one snapshot look like. See sim/analysis.h.
 #pragma once
 
+#include "sim/analysis/regions.h"
 #include "sim/snapshot.h"
 
 #include <vector>
@@ -56,5 +57,9 @@ class WallSideVoidageAccumulator {
 enum class VoidKind { none, bubbles, slug, plug };
 VoidKind classify_voids(const GasField& gas, double bed_height, double angle_deg, double width,
                         double bubble_eps = 0.8);
+
+// The kind of one region as classify_voids rates it, on a grid ny cells across W (the bubble
+// tracker, bubbles.h, uses the same rule for the voids it finds).
+VoidKind void_kind(const CellRegion& region, int ny);
 
 }  // namespace sim
