@@ -6,7 +6,9 @@
 // sim/correlations.h: Ergun and Wen-Yu u_mf · analysis/umf.h: u_mf from a defluidization curve ·
 // analysis/mixing.h: DM (seed Eq. 15) in sampling boxes, Lacey · analysis/fraction.h: fractional
 // fluidization · analysis/profiles.h: particle velocity profiles and field · analysis/voids.h:
-// where the voids rise, what they look like · analysis/statistics.h: means, batch-mean errors ·
+// where the voids rise, what they look like · analysis/bubbles.h: bubbles one by one, tracked
+// between snapshots (rise velocity, coalescence, eruption) · analysis/regions.h: connected
+// regions of gas cells · analysis/statistics.h: means, batch-mean errors ·
 // analysis/restitution.h: the realised restitution of a time step · analysis/spectrum.h: the
 // dominant frequency of a series
 //
@@ -17,9 +19,11 @@
 // Functions throw std::invalid_argument naming the problem when given inputs they cannot use.
 #pragma once
 
+#include "sim/analysis/bubbles.h"
 #include "sim/analysis/fraction.h"
 #include "sim/analysis/mixing.h"
 #include "sim/analysis/profiles.h"
+#include "sim/analysis/regions.h"
 #include "sim/analysis/restitution.h"
 #include "sim/analysis/spectrum.h"
 #include "sim/analysis/statistics.h"

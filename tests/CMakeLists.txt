@@ -17,6 +17,7 @@ add_executable(test_sim
   sim/test_analysis.cpp
   sim/test_statistics.cpp
   sim/test_voids.cpp
+  sim/test_bubbles.cpp
   sim/test_precision_measures.cpp
 )
 target_link_libraries(test_sim PRIVATE sim Eigen3::Eigen GTest::gtest_main fluidbed_warnings)
