@@ -3,6 +3,7 @@
 // the run: done, a blow-up, a signal or a failed write.
 #include "app/headless.h"
 
+#include "sim/analysis/bubbles.h"
 #include "sim/checkpoint.h"
 #include "sim/diagnostics.h"
 #include "sim/initial_state.h"
@@ -23,6 +24,9 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <memory>
+#include <stdexcept>
+#include <string>
 
 namespace app {
 namespace {
@@ -63,6 +67,10 @@ struct Run {
   double run_wall = 0;         // this process, s
   Clock::time_point wall0 = Clock::now();
   bool settled_written = false;
+  // The bubbles of the output snapshots (coupled gas, output.bubble_eps > 0); a resumed run tracks
+  // from its restart only (the tracker is not in the checkpoint).
+  std::unique_ptr<sim::BubbleTracker> bubbles;
+  std::string bubbles_error;  // why tracking stopped, if it did
 };
 
 // Appends rows to diagnostics.csv; a failed write truncates it back to its last complete row.
@@ -118,6 +126,45 @@ void write_run_checkpoint(Run& run) {
   }
   const std::vector<fs::path> all = checkpoints(run.dir);
   for (std::size_t i = 2; i < all.size(); ++i) fs::remove(all[i]);
+}
+
+// --- Bubbles ---
+
+void start_bubbles(Run& run) {
+  if (run.setup.gas.model != sim::GasModel::coupled || !(run.setup.output.bubble_eps > 0)) return;
+  sim::BubbleTrackerSettings settings;
+  settings.bubble_eps = run.setup.output.bubble_eps;
+  run.bubbles = std::make_unique<sim::BubbleTracker>(settings);
+}
+
+// Feeds an output snapshot to the tracker. The analysis refusing a snapshot (a field it cannot
+// read) ends the tracking, not the run: the reason goes to summary.json.
+void track_bubbles(Run& run, const sim::Snapshot& s) {
+  if (!run.bubbles || s.gas.empty()) return;
+  try {
+    run.bubbles->add(s);
+  } catch (const std::invalid_argument& e) {
+    run.bubbles_error = e.what();
+    std::fprintf(stderr, "\nwarning: bubble tracking stopped at t = %.4f s: %s\n", s.time,
+                 e.what());
+    run.summary["bubbles"] = bubbles_json(run.bubbles->summary());
+    run.bubbles.reset();
+  }
+}
+
+// bubbles.csv and the "bubbles" object of summary.json.
+void finish_bubbles(Run& run) {
+  if (!run.bubbles) {
+    if (!run.bubbles_error.empty()) run.summary["bubbles"]["error"] = run.bubbles_error;
+    return;
+  }
+  const std::vector<sim::BubbleRecord>& records = run.bubbles->records();
+  write_bubbles_csv(run.dir / "bubbles.csv", records);
+  nlohmann::json j = bubbles_json(run.bubbles->summary());
+  j["bubble_eps"] = run.setup.output.bubble_eps;
+  if (run.summary.contains("resumed_from")) j["tracked_since_restart"] = true;
+  j["file"] = "bubbles.csv";
+  run.summary["bubbles"] = j;
 }
 
 // --- Start ---
@@ -264,6 +311,7 @@ void advance(Run& run) {
     if (k % out_every == 0 || k == total) {
       if (run.last_good->step != run.state.step) run.last_good = sim::take_snapshot(run.state);
       csv_row(run, "run", run.last_good->diagnostics);
+      track_bubbles(run, *run.last_good);
       if (run.state.gas_on) write_gas_csv(run.dir / "gas_final.csv", run.state.gas);
       run.run_wall = since(run0);
       line.update(static_cast<double>(k) * dt,
@@ -351,14 +399,16 @@ void finish_summary(Run& run) {
                           {"floor_events", state.gas.stats.floor_events},
                           {"cells", {state.gas.grid.ny, state.gas.grid.nz}}};
   if (p.size() > 0) write_particles_csv(run.dir / "particles_final.csv", *final_snap);
+  finish_bubbles(run);
   write_summary(run);
 }
 
 // The files the run left, for the closing line.
 std::string written_files(const fs::path& dir) {
   std::string list;
-  for (const char* name : {"summary.json", "diagnostics.csv", "particles_settled.csv",
-                           "particles_final.csv", "particles_last_good.csv", "checkpoint"}) {
+  for (const char* name :
+       {"summary.json", "diagnostics.csv", "particles_settled.csv", "particles_final.csv",
+        "particles_last_good.csv", "bubbles.csv", "checkpoint"}) {
     std::error_code error;
     if (fs::exists(dir / name, error)) list += (list.empty() ? "" : ", ") + std::string(name);
   }
@@ -408,6 +458,8 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
       run.summary["status"] = "running";
       start_fresh(run);
     }
+    start_bubbles(run);
+    if (run.last_good) track_bubbles(run, *run.last_good);  // the gas on (or the restart)
     advance(run);
     run.summary["status"] = "ok";
   } catch (const sim::BlowUpError& e) {

@@ -54,6 +54,21 @@ void write_gas_csv(const std::filesystem::path& path, const sim::GasState& gas) 
   write_file_atomic(path, text);
 }
 
+void write_bubbles_csv(const std::filesystem::path& path,
+                       const std::vector<sim::BubbleRecord>& records) {
+  std::string text = "time,track,area,diameter,y,z,aspect,cells,wall,distributor\n";
+  text.reserve(text.size() + records.size() * 96);
+  char line[256];
+  for (const sim::BubbleRecord& r : records) {
+    const sim::Bubble& b = r.bubble;
+    const int len = std::snprintf(line, sizeof line, "%.9g,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%d,%d\n",
+                                  r.time, b.track, b.area, b.diameter, b.y, b.z, b.aspect, b.cells,
+                                  b.wall ? 1 : 0, b.distributor ? 1 : 0);
+    text.append(line, static_cast<std::size_t>(len));
+  }
+  write_file_atomic(path, text);
+}
+
 ProgressLine::ProgressLine(std::string label, double t_end, bool enabled)
     : label_(std::move(label)), t_end_(t_end), enabled_(enabled) {
   start_ = last_ = std::chrono::steady_clock::now();

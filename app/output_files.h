@@ -1,9 +1,12 @@
 // Small helpers for files a run writes: atomic replace and the progress line.
 #pragma once
 
+#include "sim/analysis/bubbles.h"
+
 #include <chrono>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace sim {
 struct Snapshot;
@@ -17,6 +20,12 @@ void write_particles_csv(const std::filesystem::path& path, const sim::Snapshot&
 
 // The gas cells as CSV: j,k,y,z,eps,p,vy,vz (cell centres; velocities averaged from the faces).
 void write_gas_csv(const std::filesystem::path& path, const sim::GasState& gas);
+
+// The tracked bubbles of a run as CSV, one row per bubble per snapshot (time order): time,track,
+// area,diameter,y,z,aspect,cells,wall,distributor (SI units, see sim::Bubble; wall and distributor
+// 0 or 1). Atomic.
+void write_bubbles_csv(const std::filesystem::path& path,
+                       const std::vector<sim::BubbleRecord>& records);
 
 // Write text to path via a temporary file and rename, so a killed run never leaves half a file.
 void write_file_atomic(const std::filesystem::path& path, const std::string& text);

@@ -19,6 +19,7 @@ const std::vector<std::string>& run_outputs() {
                                                  "particles_final.csv",
                                                  "particles_last_good.csv",
                                                  "gas_final.csv",
+                                                 "bubbles.csv",
                                                  "frames",
                                                  "vtk",
                                                  "movie.mp4",

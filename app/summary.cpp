@@ -63,4 +63,23 @@ nlohmann::json settle_json(const sim::SettleReport& rep, const sim::Diagnostics&
       {"bottom_overlap", settled.bottom_overlap}};
 }
 
+nlohmann::json bubbles_json(const sim::BubbleSummary& s) {
+  return {{"snapshots", s.snapshots},
+          {"bubbles", s.bubbles},
+          {"bubbles_per_snapshot", s.bubbles_per_snapshot},
+          {"mean_diameter", s.mean_diameter},
+          {"tracks", s.tracks},
+          {"births", s.births},
+          {"merges", s.merges},
+          {"splits", s.splits},
+          {"eruptions", s.eruptions},
+          {"disappearances", s.disappearances},
+          {"pockets", s.pockets},
+          {"rise_tracks", s.rise_tracks},
+          {"rise_velocity_mean", s.rise_velocity_mean},
+          {"rise_velocity_sd", s.rise_velocity_sd},
+          {"bubbling_fraction", s.bubbling_fraction},
+          {"slug_fraction", s.slug_fraction}};
+}
+
 }  // namespace app

@@ -76,6 +76,19 @@ if(TARGET fluidbed)
   set_tests_properties(cli.run_tiny PROPERTIES FIXTURES_SETUP tiny_run)
   set_tests_properties(cli.run_tiny_outputs PROPERTIES FIXTURES_REQUIRED tiny_run)
 
+  # The bubble tracker of a run with coupled gas: bubbles.csv and summary.json "bubbles" for the
+  # 3 output snapshots (the gas on, t = 10 and 20 ms of the run).
+  set(bubbles_out ${CMAKE_CURRENT_BINARY_DIR}/tiny_bubbles)
+  add_test(NAME cli.run_tiny_bubbles
+           COMMAND fluidbed run ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny.toml --out ${bubbles_out}
+                   --no-progress --force --set gas.model=coupled --set gas.cells=[15,20]
+                   --set inlet.velocity=1.0)
+  add_test(NAME cli.run_tiny_bubbles_outputs
+           COMMAND ${CMAKE_COMMAND} -DOUT=${bubbles_out} -DSNAPSHOTS=3
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_bubble_outputs.cmake)
+  set_tests_properties(cli.run_tiny_bubbles PROPERTIES FIXTURES_SETUP tiny_bubbles)
+  set_tests_properties(cli.run_tiny_bubbles_outputs PROPERTIES FIXTURES_REQUIRED tiny_bubbles)
+
   # Frames, movie and ParaView files from a run with gas (EGL), then re-rendered from the VTK
   # files with other view options (OSMesa): 5 output times (t = 0, 5, 10, 15, 20 ms of the run).
   set(render_out ${CMAKE_CURRENT_BINARY_DIR}/tiny_render)

@@ -18,4 +18,8 @@ list(GET rows 0 header)
 if(NOT header MATCHES "^phase,time,step,kinetic_energy")
   message(FATAL_ERROR "diagnostics.csv header: ${header}")
 endif()
+# Without gas there are no bubbles to track: no bubbles.csv.
+if(EXISTS "${OUT}/bubbles.csv")
+  message(FATAL_ERROR "a run without gas wrote ${OUT}/bubbles.csv")
+endif()
 message(STATUS "run outputs ok: settled=${settled}, bed height ${height} m, ${rate} particle-steps/s")
