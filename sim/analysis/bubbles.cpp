@@ -133,7 +133,7 @@ BubbleTracker::BubbleTracker(BubbleTrackerSettings settings) : settings_(setting
 
 double BubbleTracker::radius(double d_prev, double d_now) const {
   return std::max(settings_.radius_cells * cell_,
-                  settings_.radius_diameters * std::max(d_prev, d_now));
+                  settings_.radius_diameters * 0.5 * (d_prev + d_now));
 }
 
 const std::vector<BubbleRecord>& BubbleTracker::add(double time, const GasField& gas,
@@ -218,7 +218,7 @@ std::vector<BubbleTrack> BubbleTracker::tracks() const {
     std::vector<std::pair<double, double>> tz;
     for (const BubbleRecord* r : rs) {
       t.mean_diameter += r->bubble.diameter / static_cast<double>(rs.size());
-      tz.emplace_back(r->time, r->bubble.z);
+      if (!r->bubble.distributor) tz.emplace_back(r->time, r->bubble.z);
     }
     t.rise_velocity = slope(tz);
     out.push_back(t);

@@ -22,25 +22,32 @@
 // --- Tracking ---
 // Snapshots come in time order. Each bubble is linked to the nearest bubble of the previous
 // snapshot within the search radius R = max(radius_cells * max(dy, dz), radius_diameters *
-// max(D_prev, D_now)) of its centroid. Defaults 2 cells and 1.5 D_b: a bubble of D_b = 30 mm rises
-// at ~0.5 (g D_b)^0.5 ~ 0.27 m/s (2-D, Davidson and Harrison), so at output.every = 0.01 s it moves
-// ~0.1 D_b between snapshots; 1.5 D_b holds it even when snapshots are 10x further apart, while two
-// bubbles' centroids closer than ~1 D_b belong to bubbles that are already coalescing. The floor of
-// two cells covers a bubble of a few cells whose centroid jumps by a cell as cells cross
-// bubble_eps. Then, with succ(p) the nearest current bubble within R of previous bubble p and
-// pred(c) the nearest previous bubble within R of current bubble c:
+// (D_prev + D_now) / 2) of its centroid. Defaults 2 cells and 1.5 D_b: a bubble of D_b = 30 mm
+// rises at ~0.5 (g D_b)^0.5 ~ 0.27 m/s (2-D, Davidson and Harrison), so at output.every = 0.01 s it
+// moves ~0.1 D_b between snapshots; 1.5 D_b holds it even when snapshots are 10x further apart,
+// while two bubbles' centroids closer than ~1 D_b belong to bubbles that are already coalescing.
+// The pair's mean D_b, not the larger: a small bubble swallowed by a large one ends up within
+// ~(D_small + D_large) / 2 of the merged centroid, so it still links, but a large bubble that
+// leaves (erupts, turns into a slug) does not hand its track to a one-cell void across the column
+// (seen on the demo_5k bed with max: an 80 mm bubble's track jumped 0.11 m to a distributor void).
+// The floor of two cells covers a bubble of a few cells whose centroid jumps by a cell as cells
+// cross bubble_eps. Then, with succ(p) the nearest current bubble within R of previous bubble p
+// and pred(c) the nearest previous bubble within R of current bubble c:
 //  * a current bubble that is succ of one previous bubble continues its track;
 //  * one that is succ of several is a coalescence (merges += n - 1): it keeps the track of the
 //    largest by area, the others' tracks end;
 //  * one that is succ of none but has a pred split off that bubble (splits): a new track;
 //  * one with no previous bubble within R is born (births): a new track;
 //  * a previous bubble with no current bubble within R is lost: an eruption when a freeboard cell
-//    of the new snapshot lies within its R (it opened to the surface, or was about to: a bubble
-//    that collapses within ~1 D_b of the surface counts here too), else a disappearance
-//    (collapsed below bubble_eps, grew into a slug, or moved further than R between snapshots).
+//    of the new snapshot lies within its own R (the pair being itself: max(2 cells, 1.5 D_b); it
+//    opened to the surface, or was about to: a bubble that collapses within ~1 D_b of the surface
+//    counts here too), else a disappearance (collapsed below bubble_eps, grew into a slug, or
+//    moved further than R).
 // Equal areas in a coalescence: the older track (lower id) goes on.
 // Rise velocity: the least-squares slope of the centroid's z (along the column axis) against time
-// over a track's snapshots, for tracks seen in >= 3 snapshots.
+// over a track's snapshots off the distributor, for tracks with >= 3 of them. A void on the
+// distributor is still forming: its centroid climbs as it grows, which is not a rise.
+
 #pragma once
 
 #include "sim/analysis/voids.h"
@@ -84,7 +91,7 @@ BubbleFrame detect_bubbles(const GasField& gas, double bed_height, double angle_
 struct BubbleTrackerSettings {
   double bubble_eps = 0.8;        // void fraction of a bubble cell, in (0, 1]
   double radius_cells = 2;        // search radius at least this many cells, > 0
-  double radius_diameters = 1.5;  // ... and at least this many D_b of the two bubbles, > 0
+  double radius_diameters = 1.5;  // ... and at least this many of the pair's mean D_b, > 0
 };
 
 struct BubbleRecord {  // one bubble of one snapshot, with its track id
@@ -97,7 +104,7 @@ struct BubbleTrack {
   int points = 0;                  // snapshots it was seen in
   double t_first = 0, t_last = 0;  // s
   double mean_diameter = 0;        // m
-  double rise_velocity = 0;        // dz/dt of the centroid, m/s; NaN with < 3 points
+  double rise_velocity = 0;  // dz/dt of the centroid off the distributor, m/s; NaN: < 3 points
 };
 
 struct BubbleSummary {
@@ -108,7 +115,7 @@ struct BubbleSummary {
   int tracks = 0;                   // -
   int births = 0, merges = 0, splits = 0, eruptions = 0, disappearances = 0;  // events, -
   int pockets = 0;                // gas pockets above the surface, summed over snapshots
-  int rise_tracks = 0;            // tracks with a rise velocity (>= 3 points)
+  int rise_tracks = 0;            // tracks with a rise velocity (>= 3 points off the distributor)
   double rise_velocity_mean = 0;  // mean over those tracks, m/s; NaN with none
   double rise_velocity_sd = 0;    // their sample standard deviation, m/s; NaN with < 2
   double bubbling_fraction = 0;   // share of snapshots with bubbles and no slug or plug, -

@@ -275,6 +275,35 @@ TEST(BubbleTracker, ABubbleFarAwayIsANewOne) {
   EXPECT_EQ(tracker.summary().disappearances, 1);
 }
 
+TEST(BubbleTracker, ABubbleRisesOnlyOnceOffTheDistributor) {
+  // A void grows on the distributor (its centroid climbs as it grows), then detaches and rises at
+  // 0.5 m/s: one track, whose rise velocity is that of the detached bubble alone.
+  sim::BubbleTracker tracker;
+  for (int n = 0; n < 3; ++n)
+    tracker.add(0.01 * n, bed_with_disc(0.075, 0, 0.012 + 0.004 * n), kBed, 0, kW);
+  for (int n = 3; n < 8; ++n)
+    tracker.add(0.01 * n, bed_with_disc(0.075, 0.03 + 0.005 * (n - 3), 0.02), kBed, 0, kW);
+  const std::vector<sim::BubbleTrack> tracks = tracker.tracks();
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_EQ(tracks[0].points, 8);
+  EXPECT_NEAR(tracks[0].rise_velocity, 0.5, 0.005);
+  EXPECT_TRUE(tracker.records().front().bubble.distributor);
+}
+
+TEST(BubbleTracker, ALargeBubbleDoesNotHandItsTrackToASmallVoidFarAway) {
+  // An 80 mm bubble leaves (here: erupts) and a one-cell void opens 0.1 m away: a new track.
+  sim::BubbleTracker tracker;
+  tracker.add(0, bed_with_disc(0.075, 0.3, 0.04), kBed, 0, kW);
+  sim::GasField g = bed();
+  disc(g, 0.075, 0.38, 0.04);  // open to the freeboard
+  disc(g, 0.0775, 0.2025, 0.002);
+  const auto& now = tracker.add(0.01, g, kBed, 0, kW);
+  ASSERT_EQ(now.size(), 1u);
+  EXPECT_EQ(now[0].bubble.track, 1);
+  EXPECT_EQ(tracker.summary().eruptions, 1);
+  EXPECT_EQ(tracker.summary().births, 2);
+}
+
 TEST(BubbleTracker, SnapshotsMustComeInTimeOrder) {
   sim::BubbleTracker tracker;
   tracker.add(0.02, bed(), kBed, 0, kW);
