@@ -67,10 +67,11 @@ struct Run {
   double run_wall = 0;         // this process, s
   Clock::time_point wall0 = Clock::now();
   bool settled_written = false;
-  // The bubbles of the output snapshots (coupled gas, output.bubble_eps > 0); a resumed run tracks
-  // from its restart only (the tracker is not in the checkpoint).
+  // The bubbles of the output snapshots (coupled gas, output.bubble_eps > 0).
   std::unique_ptr<sim::BubbleTracker> bubbles;
   std::string bubbles_error;  // why tracking stopped, if it did
+  std::string bubbles_text;   // the tracker a resumed run's checkpoint carried
+  double bubbles_since = -1;  // s: tracked only since this restart (-1: from the gas on)
 };
 
 // Appends rows to diagnostics.csv; a failed write truncates it back to its last complete row.
@@ -116,6 +117,8 @@ void write_run_checkpoint(Run& run) {
     extras.numbers["vtk"] = static_cast<double>(run.plan.first_vtk + st.vtk_files);
   }
   extras.texts["settle"] = run.summary.value("settle", nlohmann::json::object()).dump();
+  if (run.bubbles) extras.texts["bubbles"] = run.bubbles->to_text();
+  if (!run.bubbles_error.empty()) extras.texts["bubbles_error"] = run.bubbles_error;
   fs::create_directories(checkpoint_dir(run.dir));
   char name[40];
   std::snprintf(name, sizeof name, "state_%09lld.fbck", static_cast<long long>(run.state.step));
@@ -130,40 +133,55 @@ void write_run_checkpoint(Run& run) {
 
 // --- Bubbles ---
 
-void start_bubbles(Run& run) {
-  if (run.setup.gas.model != sim::GasModel::coupled || !(run.setup.output.bubble_eps > 0)) return;
-  sim::BubbleTrackerSettings settings;
-  settings.bubble_eps = run.setup.output.bubble_eps;
-  run.bubbles = std::make_unique<sim::BubbleTracker>(settings);
-}
-
 // Feeds an output snapshot to the tracker. The analysis refusing a snapshot (a field it cannot
 // read) ends the tracking, not the run: the reason goes to summary.json.
 void track_bubbles(Run& run, const sim::Snapshot& s) {
-  if (!run.bubbles || s.gas.empty()) return;
+  if (!run.bubbles || !run.bubbles_error.empty() || s.gas.empty()) return;
   try {
     run.bubbles->add(s);
   } catch (const std::invalid_argument& e) {
     run.bubbles_error = e.what();
     std::fprintf(stderr, "\nwarning: bubble tracking stopped at t = %.4f s: %s\n", s.time,
                  e.what());
-    run.summary["bubbles"] = bubbles_json(run.bubbles->summary());
-    run.bubbles.reset();
   }
 }
 
-// bubbles.csv and the "bubbles" object of summary.json.
-void finish_bubbles(Run& run) {
-  if (!run.bubbles) {
-    if (!run.bubbles_error.empty()) run.summary["bubbles"]["error"] = run.bubbles_error;
-    return;
+// A tracker for the run (coupled gas, output.bubble_eps > 0). Resumed, it is the one the
+// checkpoint carried, so the run tracks on as if never stopped; from a checkpoint without one
+// it tracks from the restart (said in summary.json), the restart snapshot its first.
+void start_bubbles(Run& run) {
+  if (run.setup.gas.model != sim::GasModel::coupled || !(run.setup.output.bubble_eps > 0)) return;
+  if (!run.bubbles_text.empty()) {
+    try {
+      run.bubbles =
+          std::make_unique<sim::BubbleTracker>(sim::BubbleTracker::from_text(run.bubbles_text));
+      return;
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "warning: %s; bubbles tracked from the restart\n", e.what());
+    }
   }
-  const std::vector<sim::BubbleRecord>& records = run.bubbles->records();
-  write_bubbles_csv(run.dir / "bubbles.csv", records);
+  sim::BubbleTrackerSettings settings;
+  settings.bubble_eps = run.setup.output.bubble_eps;
+  run.bubbles = std::make_unique<sim::BubbleTracker>(settings);
+  if (run.summary.contains("resumed_from")) run.bubbles_since = run.state.time;
+  if (run.last_good) track_bubbles(run, *run.last_good);  // the gas on (or the restart)
+}
+
+// bubbles.csv and the "bubbles" object of summary.json. A failed write is reported there and
+// does not stop the run's other final files.
+void finish_bubbles(Run& run) {
+  if (!run.bubbles) return;
   nlohmann::json j = bubbles_json(run.bubbles->summary());
   j["bubble_eps"] = run.setup.output.bubble_eps;
-  if (run.summary.contains("resumed_from")) j["tracked_since_restart"] = true;
-  j["file"] = "bubbles.csv";
+  if (!run.bubbles_error.empty()) j["error"] = run.bubbles_error;
+  if (run.bubbles_since >= 0) j["tracked_since"] = run.bubbles_since;  // s, the restart
+  try {
+    write_bubbles_csv(run.dir / "bubbles.csv", run.bubbles->records());
+    j["file"] = "bubbles.csv";
+  } catch (const std::exception& e) {
+    j["write_error"] = e.what();
+    std::fprintf(stderr, "error: %s\n", e.what());
+  }
   run.summary["bubbles"] = j;
 }
 
@@ -256,6 +274,8 @@ void start_resumed(Run& run) {
       run.summary["status"] = "running";
       run.summary["settle"] = nlohmann::json::parse(extras.texts.at("settle"));
       run.summary["resumed_from"] = file.filename().string();
+      run.bubbles_text = extras.texts["bubbles"];
+      run.bubbles_error = extras.texts["bubbles_error"];
       run.plan = output_plan(run.setup, run.dir);
       run.plan.first_frame = static_cast<std::size_t>(extras.numbers["frames"]);
       run.plan.first_vtk = static_cast<std::size_t>(extras.numbers["vtk"]);
@@ -459,7 +479,6 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
       start_fresh(run);
     }
     start_bubbles(run);
-    if (run.last_good) track_bubbles(run, *run.last_good);  // the gas on (or the restart)
     advance(run);
     run.summary["status"] = "ok";
   } catch (const sim::BlowUpError& e) {

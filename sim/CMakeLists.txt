@@ -1,5 +1,6 @@
 # sim: the physics. Knows nothing of VTK, ImGui, GL or threads beyond OpenMP.
 add_library(sim STATIC
+  analysis/bubble_state.cpp
   analysis/bubbles.cpp
   analysis/fraction.cpp
   analysis/mixing.cpp

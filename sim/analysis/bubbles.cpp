@@ -129,6 +129,8 @@ BubbleTracker::BubbleTracker(BubbleTrackerSettings settings) : settings_(setting
       "bubble tracker: bubble_eps must be in (0, 1] (got " + number(settings_.bubble_eps) + ")");
   require_positive(settings_.radius_cells, "bubble tracker: radius_cells");
   require_positive(settings_.radius_diameters, "bubble tracker: radius_diameters");
+  require(settings_.first_track >= 0, "bubble tracker: first_track must be >= 0");
+  next_id_ = settings_.first_track;
 }
 
 double BubbleTracker::radius(double d_prev, double d_now) const {

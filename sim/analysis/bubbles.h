@@ -54,6 +54,7 @@
 #include "sim/snapshot.h"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace sim {
@@ -92,6 +93,7 @@ struct BubbleTrackerSettings {
   double bubble_eps = 0.8;        // void fraction of a bubble cell, in (0, 1]
   double radius_cells = 2;        // search radius at least this many cells, > 0
   double radius_diameters = 1.5;  // ... and at least this many of the pair's mean D_b, > 0
+  int first_track = 0;            // id of the first track, >= 0 (a resumed run numbers on)
 };
 
 struct BubbleRecord {  // one bubble of one snapshot, with its track id
@@ -135,6 +137,12 @@ class BubbleTracker {
   const std::vector<BubbleRecord>& records() const { return records_; }  // all, in time order
   std::vector<BubbleTrack> tracks() const;                               // by id
   BubbleSummary summary() const;
+
+  // The whole tracker as text (its settings, counts and records, doubles exact), for a checkpoint:
+  // a tracker read back by from_text goes on exactly as this one would. Throws
+  // std::invalid_argument on text it did not write. (bubble_state.cpp)
+  std::string to_text() const;
+  static BubbleTracker from_text(const std::string& text);
 
  private:
   double radius(double d_prev, double d_now) const;

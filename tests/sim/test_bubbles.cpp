@@ -304,6 +304,36 @@ TEST(BubbleTracker, ALargeBubbleDoesNotHandItsTrackToASmallVoidFarAway) {
   EXPECT_EQ(tracker.summary().births, 2);
 }
 
+TEST(BubbleTracker, TrackIdsStartAtFirstTrack) {
+  sim::BubbleTrackerSettings settings;
+  settings.first_track = 7;  // a resumed run numbers on after the tracks it wrote
+  sim::BubbleTracker tracker(settings);
+  const auto& now = tracker.add(0, bed_with_disc(0.075, 0.2, 0.02), kBed, 0, kW);
+  ASSERT_EQ(now.size(), 1u);
+  EXPECT_EQ(now[0].bubble.track, 7);
+}
+
+TEST(BubbleTracker, ATrackerReadBackFromTextGoesOnExactly) {
+  // The merge of TwoDiscsThatMerge..., saved after the first snapshot (a checkpoint) and read
+  // back: the same tracks, events and text as a tracker that was never saved.
+  const auto field = [](int n) {
+    sim::GasField g = bed();
+    disc(g, 0.045 + 0.005 * n, 0.2 + 0.0013 * n, 0.025);
+    disc(g, 0.105 - 0.005 * n, 0.2, 0.015);
+    return g;
+  };
+  sim::BubbleTracker whole, first;
+  for (int n = 0; n < 4; ++n) whole.add(0.01 * n + 0.1, field(n), kBed, 0, kW);
+  first.add(0.1, field(0), kBed, 0, kW);
+  sim::BubbleTracker resumed = sim::BubbleTracker::from_text(first.to_text());
+  for (int n = 1; n < 4; ++n) resumed.add(0.01 * n + 0.1, field(n), kBed, 0, kW);
+  EXPECT_EQ(resumed.to_text(), whole.to_text());
+  EXPECT_EQ(resumed.summary().merges, 1);
+  EXPECT_DOUBLE_EQ(resumed.summary().rise_velocity_mean, whole.summary().rise_velocity_mean);
+  EXPECT_THROW(sim::BubbleTracker::from_text("fluidbed-bubbles 1\nsettings"),
+               std::invalid_argument);
+}
+
 TEST(BubbleTracker, SnapshotsMustComeInTimeOrder) {
   sim::BubbleTracker tracker;
   tracker.add(0.02, bed(), kBed, 0, kW);

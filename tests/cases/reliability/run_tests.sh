@@ -4,7 +4,8 @@
 # TEST: reference (the uninterrupted runs the others compare with), resume_1 / resume_2 (SIGKILL after gas-on and after a checkpoint, then --resume, at 1 / 2
 # threads), resume_settling (SIGKILL while settling), sigint, sigterm, lock, previous_run,
 # disk_full, quoting. Each resumed or interrupted run must end byte-identical (particles_final.csv,
-# gas_final.csv, diagnostics.csv, particles.pvd) to the uninterrupted run of the same case.
+# gas_final.csv, diagnostics.csv, bubbles.csv, particles.pvd) to the uninterrupted run of the same
+# case.
 set -uo pipefail
 exe=$1 work=$2 test=$3
 case_file=$(cd "$(dirname "$0")" && pwd)/bed.toml
@@ -23,7 +24,7 @@ reference() {
 }
 
 same_as() {  # REFERENCE DIR
-  for f in particles_final.csv gas_final.csv diagnostics.csv vtk/particles.pvd; do
+  for f in particles_final.csv gas_final.csv diagnostics.csv bubbles.csv vtk/particles.pvd; do
     cmp -s "$1/$f" "$2/$f" || fail "$f differs from the uninterrupted run"
   done
   grep -q '"status": "ok"' "$2/summary.json" || fail "summary.json does not say ok"
