@@ -133,9 +133,11 @@ struct OutputConfig {
   ColourMode colour_by = ColourMode::group;  // "group" | "speed" | "vertical_velocity"
   ViewMode view = ViewMode::lab;             // "lab" (column tilted) | "column" (upright)
   bool voidage_map = true;                   // draw the gas void-fraction map beside the particles
-  double bubble_eps = 0.8;  // void fraction of the bubble outlines, in (0, 1); 0 = no outlines
-  bool movie = true;        // assemble the frames into movie.mp4 with ffmpeg when installed
-  int movie_fps = 25;       // frames per second of the movie, 1..120
+  // Void fraction of the bubble outlines and of the bubbles a coupled run tracks (bubbles.csv,
+  // sim/analysis/bubbles.h), in (0, 1); 0 = neither.
+  double bubble_eps = 0.8;
+  bool movie = true;   // assemble the frames into movie.mp4 with ffmpeg when installed
+  int movie_fps = 25;  // frames per second of the movie, 1..120
   // s of simulated time between checkpoints (DIR/checkpoint/state_NNNNNN.fbck, the last two
   // kept); 0 = only the last state, at the end or when the run is interrupted.
   double checkpoint_every = 0;
