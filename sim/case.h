@@ -134,7 +134,7 @@ struct OutputConfig {
   ViewMode view = ViewMode::lab;             // "lab" (column tilted) | "column" (upright)
   bool voidage_map = true;                   // draw the gas void-fraction map beside the particles
   // Void fraction of the bubble outlines and of the bubbles a coupled run tracks (bubbles.csv,
-  // sim/analysis/bubbles.h), in (0, 1); 0 = neither.
+  // sim/analysis/bubbles.h), in (0, 1); 0 = no outlines, no tracking.
   double bubble_eps = 0.8;
   bool movie = true;   // assemble the frames into movie.mp4 with ffmpeg when installed
   int movie_fps = 25;  // frames per second of the movie, 1..120

@@ -422,7 +422,7 @@ std::vector<Parameter> run_keys() {
               "draw the gas void-fraction map beside the particles"),
       number("output.bubble_eps", FIELD(output.bubble_eps), "-", fraction_open,
              "void fraction of the bubble outlines and the tracked bubbles (bubbles.csv)",
-             ", or 0 for neither", zero),
+             ", or 0 for no bubble outlines or tracking", zero),
       boolean("output.movie", FIELD(output.movie),
               "assemble the frames into movie.mp4 with ffmpeg when it is installed"),
       integer("output.movie_fps", FIELD(output.movie_fps), "-", 1, 120,
