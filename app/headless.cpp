@@ -3,6 +3,7 @@
 // the run: done, a blow-up, a signal or a failed write.
 #include "app/headless.h"
 
+#include "sim/analysis/bubbles.h"
 #include "sim/checkpoint.h"
 #include "sim/diagnostics.h"
 #include "sim/initial_state.h"
@@ -23,6 +24,9 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <memory>
+#include <stdexcept>
+#include <string>
 
 namespace app {
 namespace {
@@ -63,6 +67,11 @@ struct Run {
   double run_wall = 0;         // this process, s
   Clock::time_point wall0 = Clock::now();
   bool settled_written = false;
+  // The bubbles of the output snapshots (coupled gas, output.bubble_eps > 0).
+  std::unique_ptr<sim::BubbleTracker> bubbles;
+  std::string bubbles_error;  // why tracking stopped, if it did
+  std::string bubbles_text;   // the tracker a resumed run's checkpoint carried
+  double bubbles_since = -1;  // s: tracked only since this restart (-1: from the gas on)
 };
 
 // Appends rows to diagnostics.csv; a failed write truncates it back to its last complete row.
@@ -108,6 +117,8 @@ void write_run_checkpoint(Run& run) {
     extras.numbers["vtk"] = static_cast<double>(run.plan.first_vtk + st.vtk_files);
   }
   extras.texts["settle"] = run.summary.value("settle", nlohmann::json::object()).dump();
+  if (run.bubbles) extras.texts["bubbles"] = run.bubbles->to_text();
+  if (!run.bubbles_error.empty()) extras.texts["bubbles_error"] = run.bubbles_error;
   fs::create_directories(checkpoint_dir(run.dir));
   char name[40];
   std::snprintf(name, sizeof name, "state_%09lld.fbck", static_cast<long long>(run.state.step));
@@ -118,6 +129,60 @@ void write_run_checkpoint(Run& run) {
   }
   const std::vector<fs::path> all = checkpoints(run.dir);
   for (std::size_t i = 2; i < all.size(); ++i) fs::remove(all[i]);
+}
+
+// --- Bubbles ---
+
+// Feeds an output snapshot to the tracker. The analysis refusing a snapshot (a field it cannot
+// read) ends the tracking, not the run: the reason goes to summary.json.
+void track_bubbles(Run& run, const sim::Snapshot& s) {
+  if (!run.bubbles || !run.bubbles_error.empty() || s.gas.empty()) return;
+  try {
+    run.bubbles->add(s);
+  } catch (const std::invalid_argument& e) {
+    run.bubbles_error = e.what();
+    std::fprintf(stderr, "\nwarning: bubble tracking stopped at t = %.4f s: %s\n", s.time,
+                 e.what());
+  }
+}
+
+// A tracker for the run (coupled gas, output.bubble_eps > 0). Resumed, it is the one the
+// checkpoint carried, so the run tracks on as if never stopped; from a checkpoint without one
+// it tracks from the restart (said in summary.json), the restart snapshot its first.
+void start_bubbles(Run& run) {
+  if (run.setup.gas.model != sim::GasModel::coupled || !(run.setup.output.bubble_eps > 0)) return;
+  if (!run.bubbles_text.empty()) {
+    try {
+      run.bubbles =
+          std::make_unique<sim::BubbleTracker>(sim::BubbleTracker::from_text(run.bubbles_text));
+      return;
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "warning: %s; bubbles tracked from the restart\n", e.what());
+    }
+  }
+  sim::BubbleTrackerSettings settings;
+  settings.bubble_eps = run.setup.output.bubble_eps;
+  run.bubbles = std::make_unique<sim::BubbleTracker>(settings);
+  if (run.summary.contains("resumed_from")) run.bubbles_since = run.state.time;
+  if (run.last_good) track_bubbles(run, *run.last_good);  // the gas on (or the restart)
+}
+
+// bubbles.csv and the "bubbles" object of summary.json. A failed write is reported there and
+// does not stop the run's other final files.
+void finish_bubbles(Run& run) {
+  if (!run.bubbles) return;
+  nlohmann::json j = bubbles_json(run.bubbles->summary());
+  j["bubble_eps"] = run.setup.output.bubble_eps;
+  if (!run.bubbles_error.empty()) j["error"] = run.bubbles_error;
+  if (run.bubbles_since >= 0) j["tracked_since"] = run.bubbles_since;  // s, the restart
+  try {
+    write_bubbles_csv(run.dir / "bubbles.csv", run.bubbles->records());
+    j["file"] = "bubbles.csv";
+  } catch (const std::exception& e) {
+    j["write_error"] = e.what();
+    std::fprintf(stderr, "error: %s\n", e.what());
+  }
+  run.summary["bubbles"] = j;
 }
 
 // --- Start ---
@@ -209,6 +274,8 @@ void start_resumed(Run& run) {
       run.summary["status"] = "running";
       run.summary["settle"] = nlohmann::json::parse(extras.texts.at("settle"));
       run.summary["resumed_from"] = file.filename().string();
+      run.bubbles_text = extras.texts["bubbles"];
+      run.bubbles_error = extras.texts["bubbles_error"];
       run.plan = output_plan(run.setup, run.dir);
       run.plan.first_frame = static_cast<std::size_t>(extras.numbers["frames"]);
       run.plan.first_vtk = static_cast<std::size_t>(extras.numbers["vtk"]);
@@ -264,6 +331,7 @@ void advance(Run& run) {
     if (k % out_every == 0 || k == total) {
       if (run.last_good->step != run.state.step) run.last_good = sim::take_snapshot(run.state);
       csv_row(run, "run", run.last_good->diagnostics);
+      track_bubbles(run, *run.last_good);
       if (run.state.gas_on) write_gas_csv(run.dir / "gas_final.csv", run.state.gas);
       run.run_wall = since(run0);
       line.update(static_cast<double>(k) * dt,
@@ -351,14 +419,16 @@ void finish_summary(Run& run) {
                           {"floor_events", state.gas.stats.floor_events},
                           {"cells", {state.gas.grid.ny, state.gas.grid.nz}}};
   if (p.size() > 0) write_particles_csv(run.dir / "particles_final.csv", *final_snap);
+  finish_bubbles(run);
   write_summary(run);
 }
 
 // The files the run left, for the closing line.
 std::string written_files(const fs::path& dir) {
   std::string list;
-  for (const char* name : {"summary.json", "diagnostics.csv", "particles_settled.csv",
-                           "particles_final.csv", "particles_last_good.csv", "checkpoint"}) {
+  for (const char* name :
+       {"summary.json", "diagnostics.csv", "particles_settled.csv", "particles_final.csv",
+        "particles_last_good.csv", "bubbles.csv", "checkpoint"}) {
     std::error_code error;
     if (fs::exists(dir / name, error)) list += (list.empty() ? "" : ", ") + std::string(name);
   }
@@ -408,6 +478,7 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
       run.summary["status"] = "running";
       start_fresh(run);
     }
+    start_bubbles(run);
     advance(run);
     run.summary["status"] = "ok";
   } catch (const sim::BlowUpError& e) {

@@ -1,8 +1,11 @@
 # sim: the physics. Knows nothing of VTK, ImGui, GL or threads beyond OpenMP.
 add_library(sim STATIC
+  analysis/bubble_state.cpp
+  analysis/bubbles.cpp
   analysis/fraction.cpp
   analysis/mixing.cpp
   analysis/profiles.cpp
+  analysis/regions.cpp
   analysis/restitution.cpp
   analysis/spectrum.cpp
   analysis/statistics.cpp
