@@ -176,6 +176,11 @@ if(TARGET fluidbed)
                    --no-progress)
   set_tests_properties(cli.stability_quick PROPERTIES PASS_REGULAR_EXPRESSION
                        "stability: 8 points, [2-8] fail \\(blow up or gain energy\\), 0 of them accepted by check")
+  # The bubble scenes load as committed (their jets against the grid, the CFL of the jet).
+  foreach(scene bubble_injection bubbling_bed)
+    add_test(NAME cli.check_scene.${scene}
+             COMMAND fluidbed check ${PROJECT_SOURCE_DIR}/cases/${scene}/case.toml)
+  endforeach()
   # `fluidbed check` prints the measured cost and error of the case's preset.
   add_test(NAME cli.check_prints_measured_preset
            COMMAND fluidbed check ${PROJECT_SOURCE_DIR}/cases/default/case.toml
