@@ -177,7 +177,7 @@ if(TARGET fluidbed)
   set_tests_properties(cli.stability_quick PROPERTIES PASS_REGULAR_EXPRESSION
                        "stability: 8 points, [2-8] fail \\(blow up or gain energy\\), 0 of them accepted by check")
   # The bubble scenes load as committed (their jets against the grid, the CFL of the jet).
-  foreach(scene bubble_injection bubbling_bed)
+  foreach(scene bubble_injection bubble_jet bubbling_bed bubbling_bed_30)
     add_test(NAME cli.check_scene.${scene}
              COMMAND fluidbed check ${PROJECT_SOURCE_DIR}/cases/${scene}/case.toml)
   endforeach()
