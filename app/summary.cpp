@@ -77,6 +77,8 @@ nlohmann::json bubbles_json(const sim::BubbleSummary& s) {
           {"pockets", s.pockets},
           {"rise_tracks", s.rise_tracks},
           {"rise_velocity_mean", s.rise_velocity_mean},
+          {"rise_coefficient_mean", s.rise_coefficient_mean},
+          {"rise_coefficient_sd", s.rise_coefficient_sd},
           {"rise_velocity_sd", s.rise_velocity_sd},
           {"bubbling_fraction", s.bubbling_fraction},
           {"slug_fraction", s.slug_fraction}};

@@ -3,6 +3,8 @@
 
 #include "sim/analysis/checks.h"
 #include "sim/analysis/regions.h"
+#include "sim/analysis/statistics.h"
+#include "sim/case.h"
 
 #include <algorithm>
 #include <cmath>
@@ -204,7 +206,8 @@ const std::vector<BubbleRecord>& BubbleTracker::add(double time, const GasField&
 }
 
 const std::vector<BubbleRecord>& BubbleTracker::add(const Snapshot& s) {
-  return add(s.time, s.gas, s.diagnostics.bed_height, s.angle_deg, s.box.ly);
+  const double t = s.time_since_gas_on >= 0 ? s.time_since_gas_on : s.time;
+  return add(t, s.gas, s.diagnostics.bed_height, s.angle_deg, s.box.ly);
 }
 
 std::vector<BubbleTrack> BubbleTracker::tracks() const {
@@ -247,21 +250,15 @@ BubbleSummary BubbleTracker::summary() const {
   s.eruptions = eruptions_;
   s.disappearances = disappearances_;
   s.pockets = pockets_;
-  std::vector<double> u;
-  for (const BubbleTrack& t : all)
-    if (std::isfinite(t.rise_velocity)) u.push_back(t.rise_velocity);
-  s.rise_tracks = static_cast<int>(u.size());
-  s.rise_velocity_mean = s.rise_velocity_sd = kNaN;
-  if (!u.empty()) {
-    double m = 0;
-    for (const double v : u) m += v / static_cast<double>(u.size());
-    s.rise_velocity_mean = m;
-    if (u.size() >= 2) {
-      double ss = 0;
-      for (const double v : u) ss += (v - m) * (v - m);
-      s.rise_velocity_sd = std::sqrt(ss / static_cast<double>(u.size() - 1));
-    }
+  std::vector<double> u, c;
+  for (const BubbleTrack& t : all) {
+    if (!std::isfinite(t.rise_velocity)) continue;
+    u.push_back(t.rise_velocity);
+    if (t.mean_diameter > 0) c.push_back(t.rise_velocity / std::sqrt(kGravity * t.mean_diameter));
   }
+  s.rise_tracks = static_cast<int>(u.size());
+  s.rise_velocity_mean = mean_sd(u, &s.rise_velocity_sd);
+  s.rise_coefficient_mean = mean_sd(c, &s.rise_coefficient_sd);
   s.bubbling_fraction = snapshots_ > 0 ? static_cast<double>(bubbling_) / snapshots_ : kNaN;
   s.slug_fraction = snapshots_ > 0 ? static_cast<double>(slugs_) / snapshots_ : kNaN;
   return s;

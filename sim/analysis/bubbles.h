@@ -120,8 +120,12 @@ struct BubbleSummary {
   int rise_tracks = 0;            // tracks with a rise velocity (>= 3 points off the distributor)
   double rise_velocity_mean = 0;  // mean over those tracks, m/s; NaN with none
   double rise_velocity_sd = 0;    // their sample standard deviation, m/s; NaN with < 2
-  double bubbling_fraction = 0;   // share of snapshots with bubbles and no slug or plug, -
-  double slug_fraction = 0;       // share with a slug or a plug, -
+  // The same tracks' u_rise / sqrt(g D_b), D_b the track's mean (g = 9.81 m/s^2, not its
+  // component along a tilted column's axis): ~0.5 for 2-D bubbles (Kunii and Levenspiel,
+  // Fluidization Engineering, ch. 6). Mean and sample standard deviation; NaN as above.
+  double rise_coefficient_mean = 0, rise_coefficient_sd = 0;
+  double bubbling_fraction = 0;  // share of snapshots with bubbles and no slug or plug, -
+  double slug_fraction = 0;      // share with a slug or a plug, -
 };
 
 class BubbleTracker {
@@ -131,7 +135,8 @@ class BubbleTracker {
   // their track ids. Times must increase.
   const std::vector<BubbleRecord>& add(double time, const GasField& gas, double bed_height,
                                        double angle_deg, double width);
-  // s.time, s.gas, s.diagnostics.bed_height, s.angle_deg, W = s.box.ly.
+  // Time since the gas went on (s.time_since_gas_on: step x dt, no summation drift; s.time
+  // before), s.gas, s.diagnostics.bed_height, s.angle_deg, W = s.box.ly.
   const std::vector<BubbleRecord>& add(const Snapshot& s);
 
   const std::vector<BubbleRecord>& records() const { return records_; }  // all, in time order

@@ -181,6 +181,11 @@ TEST(BubbleTracker, ARisingDiscIsOneTrackAtItsVelocity) {
   EXPECT_DOUBLE_EQ(s.bubbles_per_snapshot, 1.0);
   EXPECT_NEAR(s.rise_velocity_mean, u, 0.01 * u);
   EXPECT_TRUE(std::isnan(s.rise_velocity_sd));  // one track: no spread
+  // The rise coefficient u / sqrt(g D_b) of the track's own mean diameter.
+  EXPECT_NEAR(s.rise_coefficient_mean,
+              tracks[0].rise_velocity / std::sqrt(9.81 * tracks[0].mean_diameter), 1e-12);
+  EXPECT_NEAR(s.rise_coefficient_mean, u / std::sqrt(9.81 * 0.04),
+              0.05 * u / std::sqrt(9.81 * 0.04));
   EXPECT_DOUBLE_EQ(s.bubbling_fraction, 1.0);
   EXPECT_NEAR(s.mean_diameter, 0.04, kCell);
 }
