@@ -23,6 +23,7 @@ add_library(fluidbed_app STATIC
   output_files.cpp
   output_worker.cpp
   process.cpp
+  recording_finisher.cpp
   rerender.cpp
   run_directory.cpp
   runner.cpp

@@ -6,6 +6,7 @@
 #include "render/vtk_export.h"
 
 #include "app/output_worker.h"
+#include "app/recording_finisher.h"
 
 #include <algorithm>
 #include <chrono>
@@ -84,6 +85,8 @@ std::string_view name_of(Phase phase) {
 // --- The simulation thread's own data ---
 
 struct Runner::Loop {
+  explicit Loop(std::function<void()> wake) : finisher(std::move(wake)) {}
+
   sim::Case setup;      // the bed now (the last reset_case, else the constructor's)
   sim::State state;     // valid for stepping when ready && !failed
   bool ready = false;   // state holds a prepared bed
@@ -109,12 +112,15 @@ struct Runner::Loop {
   fs::path recording_dir;
   std::int64_t record_step0 = 0, frame_every = 0, vtk_every = 0;  // DEM steps
   std::size_t frames = 0, vtk_files = 0;
+  // Stopped recordings whose last frames and movie are being written (last: its threads wake the
+  // runner, so they end before the rest of the loop goes).
+  RecordingFinisher finisher;
 };
 
 // --- Runner: the UI side ---
 
 Runner::Runner(sim::Case setup, RunnerOptions options)
-    : options_(options), loop_(std::make_unique<Loop>()) {
+    : options_(options), loop_(std::make_unique<Loop>([this] { wake(); })) {
   loop_->setup = std::move(setup);
   loop_->paused = options_.start_paused;
   status_.publish(std::make_shared<const RunnerStatus>());
@@ -130,6 +136,14 @@ void Runner::send(Command command) {
     queue_.push_back(std::move(command));
   }
   queue_changed_.notify_one();
+}
+
+void Runner::wake() {
+  {
+    std::lock_guard lock(queue_mutex_);
+    wake_requested_ = true;
+  }
+  queue_changed_.notify_all();
 }
 
 RunnerStatus Runner::status() const {
@@ -163,6 +177,7 @@ void Runner::run() {
       const bool idle = L.paused || L.failed || !L.ready;
       std::deque<Command> batch = take_commands(idle);
       if (stop_flag_) break;
+      if (collect_recordings(L.finisher.collect()) && batch.empty()) publish_status(L.state);
       if (!batch.empty()) {
         // Of several resets in one batch only the last one is built.
         std::size_t last_reset = batch.size();
@@ -192,6 +207,7 @@ void Runner::run() {
       L.note = std::string("recording: ") + e.what();
     }
   }
+  collect_recordings(L.finisher.wait_all());
   L.stopped = true;
   publish_status(L.state);
 }
@@ -199,7 +215,10 @@ void Runner::run() {
 std::deque<Command> Runner::take_commands(bool wait) {
   std::deque<Command> batch;
   std::unique_lock lock(queue_mutex_);
-  if (wait) queue_changed_.wait(lock, [&] { return !queue_.empty() || stop_requested_; });
+  if (wait)
+    queue_changed_.wait(lock,
+                        [&] { return !queue_.empty() || stop_requested_ || wake_requested_; });
+  wake_requested_ = false;
   batch.swap(queue_);
   for (const Command& c : batch)
     if (c.kind == Command::Kind::reset) --queued_resets_;
@@ -405,6 +424,7 @@ void Runner::publish_status(const sim::State& state) {
     L.vtk_files = st.vtk_files;
   }
   s->recording = L.recorder != nullptr;
+  s->recordings_finishing = L.finisher.pending();
   s->recording_dir = L.recording_dir;
   s->frames_recorded = L.frames;
   s->vtk_files_recorded = L.vtk_files;
@@ -431,6 +451,8 @@ void Runner::start_recording(const fs::path& dir) {
   if (out.frame_every <= 0 && out.vtk_every <= 0) out.frame_every = kDefaultFrameEvery;
   try {
     const OutputPlan plan = output_plan(plan_case, dir);
+    // An earlier recording to the same folder must be finished before its files are cleared.
+    collect_recordings(L.finisher.wait(dir));
     // A previous recording's frames would end up in this one's movie.
     if (!plan.frames_dir.empty()) fs::remove_all(plan.frames_dir);
     if (!plan.vtk_dir.empty()) fs::remove_all(plan.vtk_dir);
@@ -454,21 +476,23 @@ void Runner::stop_recording() {
     L.note = "stop_recording ignored: not recording";
     return;
   }
-  try {
-    L.recorder->finish();  // writes what is queued
-  } catch (const std::exception& e) {
-    L.note = std::string("recording: ") + e.what();
-  }
-  const OutputStats st = L.recorder->stats();
+  const OutputStats st = L.recorder->stats();  // so far; the finisher reports the final counts
   L.frames = st.frames;
   L.vtk_files = st.vtk_files;
-  const fs::path frames_dir = L.recorder->plan().frames_dir;
-  L.recorder.reset();
-  if (st.frames > 0 && L.setup.output.movie) {
-    const std::string problem =
-        make_movie(frames_dir, L.recording_dir / "movie.mp4", L.setup.output.movie_fps);
-    if (!problem.empty()) L.note = "movie: " + problem;
+  L.finisher.finish(std::move(L.recorder), L.recording_dir,
+                    L.setup.output.movie ? L.setup.output.movie_fps : 0);
+}
+
+bool Runner::collect_recordings(const std::vector<RecordingFinisher::Outcome>& done) {
+  Loop& L = *loop_;
+  for (const RecordingFinisher::Outcome& o : done) {
+    if (!L.recorder && o.dir == L.recording_dir) {  // the last recording: its final counts
+      L.frames = o.stats.frames;
+      L.vtk_files = o.stats.vtk_files;
+    }
+    if (!o.note.empty()) L.note = o.note;
   }
+  return !done.empty();
 }
 
 // PATH.vtu (or .vtp, output.particle_format) and, with the gas on, PATH.vti: the current state,

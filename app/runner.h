@@ -9,6 +9,8 @@
 #include "sim/case.h"
 #include "sim/snapshot.h"
 
+#include "app/recording_finisher.h"
+
 #include <atomic>
 #include <condition_variable>
 #include <cstddef>
@@ -79,7 +81,8 @@ struct Command {
     set_inlet_velocity,  // value: superficial gas velocity, m/s, clamped to [0, 100]; drops the
                          // case's inlet schedule; ignored (with a note) when gas.model = none
     start_recording,     // path: folder for frames/ and vtk/ at the case's output cadence
-    stop_recording,      // finish the files (and movie.mp4 if frames were written)
+    stop_recording,      // finish the files (and movie.mp4 if frames were written), off the
+                         // simulation thread: see RunnerStatus::recordings_finishing
     save_snapshot,       // path: PATH.vtu or .vtp (+ PATH.vti with the gas) of the current state
   };
   Kind kind = Kind::pause;
@@ -114,6 +117,9 @@ struct RunnerStatus {
   double sim_speed = 0;       // simulated s per wall s over the last ~1 s of stepping (0: paused)
   double particle_steps_per_second = 0;  // over the same window
   bool recording = false;
+  // Stopped recordings whose queued frames and movie.mp4 are still being written (on threads of
+  // their own: the bed steps on meanwhile); their counts and notes arrive when they end.
+  std::size_t recordings_finishing = 0;
   std::filesystem::path recording_dir;  // of the current (or last) recording
   std::size_t frames_recorded = 0;      // PNG frames written by the current (or last) recording
   std::size_t vtk_files_recorded = 0;   // .vtu/.vtp (+ .vti) files written by it
@@ -176,6 +182,9 @@ class Runner {
   void publish_status(const sim::State& state);
   void start_recording(const std::filesystem::path& dir);
   void stop_recording();
+  // Takes in finished recordings' counts and notes; true if there were any.
+  bool collect_recordings(const std::vector<RecordingFinisher::Outcome>& done);
+  void wake();  // a recording has been finished: the thread takes it in (even while paused)
   void save_snapshot(const std::filesystem::path& path);
   bool interrupted() const;
 
@@ -187,6 +196,7 @@ class Runner {
   std::condition_variable queue_changed_;
   std::deque<Command> queue_;
   bool stop_requested_ = false;         // under queue_mutex_ (for the wait)
+  bool wake_requested_ = false;         // under queue_mutex_: see wake()
   std::atomic<bool> stop_flag_{false};  // the same, read between steps without the lock
   std::atomic<int> queued_resets_{0};   // resets in queue_: they cut short a bed being settled
 

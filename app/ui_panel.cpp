@@ -180,6 +180,9 @@ PanelResult draw_panels(UiState& st, const RunnerStatus& status, float panel_wid
     if (status.recording)
       ImGui::Text("recording to %s: %zu frames", status.recording_dir.c_str(),
                   status.frames_recorded);
+    if (status.recordings_finishing > 0)
+      ImGui::Text("writing the movie of %zu stopped recording%s", status.recordings_finishing,
+                  status.recordings_finishing == 1 ? "" : "s");
   }
 
   // --- Physics ---

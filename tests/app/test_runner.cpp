@@ -395,7 +395,9 @@ TEST_F(RunnerTest, RecordingAndSavingWriteVtkFiles) {
   for (int k = 0; k < 35; ++k) runner.send(command(Kind::step_once));
   runner.send(command(Kind::stop_recording));
   runner.send(command(Kind::save_snapshot, 0, dir_ / "saved" / "snap"));
-  ASSERT_TRUE(eventually([&] { return runner.applied().size() == 38; }));
+  // The recording is finished off the simulation thread; its counts arrive when it is done.
+  ASSERT_TRUE(eventually(
+      [&] { return runner.applied().size() == 38 && runner.status().recordings_finishing == 0; }));
   const app::RunnerStatus st = runner.status();
   EXPECT_FALSE(st.recording);
   EXPECT_EQ(st.frames_recorded, 0u);
@@ -434,13 +436,71 @@ TEST_F(RunnerTest, RecordingWithoutACadenceWritesFrames) {
   runner.send(command(Kind::start_recording, 0, dir_));
   for (int k = 0; k < 250; ++k) runner.send(command(Kind::step_once));  // 0.05 s
   runner.send(command(Kind::stop_recording));
-  ASSERT_TRUE(eventually([&] { return runner.applied().size() == 252; }));
+  ASSERT_TRUE(eventually(
+      [&] { return runner.applied().size() == 252 && runner.status().recordings_finishing == 0; }));
   const app::RunnerStatus st = runner.status();
   EXPECT_EQ(st.frames_recorded, 3u) << st.note;  // t = 0, 0.02, 0.04 s
   EXPECT_EQ(st.vtk_files_recorded, 0u);
   EXPECT_TRUE(fs::exists(dir_ / "frames" / "frame_000002.png"));
   EXPECT_FALSE(fs::exists(dir_ / "frames" / "frame_000003.png"));
   EXPECT_TRUE(fs::exists(dir_ / "movie.mp4")) << st.note;  // needs ffmpeg
+}
+
+// Stopping a recording hands its last frames and the movie to a thread of their own: the bed
+// steps on (here: 100 step_once commands are all applied while the movie may still be made), the
+// status counts the recording as finishing until it is done, and a runner destroyed meanwhile
+// still leaves the whole movie. VTK files here (TSan); the movie test below needs Mesa.
+TEST_F(RunnerTest, StoppedRecordingIsFinishedOffTheSimulationThread) {
+  {
+    app::Runner runner(tiny(with_gas({"output.vtk_every=0.002", "output.vtk_compression=none"})),
+                       pour_only(true));
+    ASSERT_TRUE(eventually([&] { return runner.latest() != nullptr; }));
+    runner.send(command(Kind::start_recording, 0, dir_ / "a"));
+    for (int k = 0; k < 25; ++k) runner.send(command(Kind::step_once));
+    runner.send(command(Kind::stop_recording));
+    // A second recording to the same folder waits for the first before it clears the folder.
+    runner.send(command(Kind::start_recording, 0, dir_ / "a"));
+    for (int k = 0; k < 15; ++k) runner.send(command(Kind::step_once));
+    runner.send(command(Kind::stop_recording));
+    ASSERT_TRUE(eventually([&] {
+      return runner.applied().size() == 44 && runner.status().recordings_finishing == 0;
+    }));
+    const app::RunnerStatus st = runner.status();
+    EXPECT_FALSE(st.recording);
+    EXPECT_EQ(st.vtk_files_recorded, 2u) << st.note;  // steps 0 and 10 of the second recording
+    EXPECT_EQ(render::PvdSeries::read(dir_ / "a" / "vtk" / "particles.pvd").size(), 2u);
+    // The first recording's files went when the second began.
+    EXPECT_FALSE(fs::exists(dir_ / "a" / "vtk" / "particles_000002.vtu"));
+  }
+  {
+    app::Runner runner(tiny(with_gas({"output.vtk_every=0.002", "output.vtk_compression=none"})),
+                       pour_only(true));
+    ASSERT_TRUE(eventually([&] { return runner.latest() != nullptr; }));
+    runner.send(command(Kind::start_recording, 0, dir_ / "b"));
+    for (int k = 0; k < 35; ++k) runner.send(command(Kind::step_once));
+    runner.send(command(Kind::stop_recording));
+    ASSERT_TRUE(eventually([&] { return runner.applied().size() == 37; }));
+  }  // destroyed at once: the recording is still finished
+  EXPECT_EQ(render::PvdSeries::read(dir_ / "b" / "vtk" / "particles.pvd").size(), 4u);
+}
+
+// The movie of a stopped recording is written while the runner goes on, and a runner stopped
+// while ffmpeg runs waits for it: the movie is whole.
+TEST_F(RunnerTest, MovieOfAStoppedRecordingIsWrittenWhenTheRunnerStops) {
+#if defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "frames need Mesa, which TSan is not run over";
+#endif
+  {
+    app::Runner runner(tiny({"output.resolution=[96,64]"}), pour_only(true));
+    ASSERT_TRUE(eventually([&] { return runner.latest() != nullptr; }));
+    runner.send(command(Kind::start_recording, 0, dir_));
+    for (int k = 0; k < 250; ++k) runner.send(command(Kind::step_once));
+    runner.send(command(Kind::stop_recording));
+    ASSERT_TRUE(eventually([&] { return runner.applied().size() == 252; }));
+  }
+  ASSERT_TRUE(fs::exists(dir_ / "movie.mp4"));  // needs ffmpeg
+  EXPECT_GT(fs::file_size(dir_ / "movie.mp4"), 0u);
+  EXPECT_FALSE(fs::exists(dir_ / "movie.tmp.mp4"));
 }
 
 }  // namespace
