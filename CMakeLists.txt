@@ -7,7 +7,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(FLUIDBED_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
+# Off by default, so that a build (and its package) runs on any x86-64; the presets that say
+# "native" (release, debug and the sanitizer builds) switch it on.
+option(FLUIDBED_NATIVE "Optimise for the build machine's CPU (-march=native)" OFF)
 option(FLUIDBED_BUILD_APP "Build the fluidbed executable" ON)
 # libFuzzer executables of tests/fuzz (clang only; the `fuzz` preset). Builds sim and the fuzz
 # targets alone: no render/, app/ or tests/ (the other builds replay the corpus as ctests).
@@ -50,3 +52,23 @@ endif()
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# --- Installing: the binary (app/), the cases, the docs; `cpack -G DEB` makes a .deb ---
+include(GNUInstallDirs)
+install(DIRECTORY cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fluidbed/cases)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+set(CPACK_PACKAGE_NAME fluidbed)
+set(CPACK_PACKAGE_VENDOR "FluidBed")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "CFD-DEM simulation of inclined gas-fluidized beds")
+set(CPACK_PACKAGE_CONTACT "FluidBed <fluidbed@localhost>")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_GENERATOR DEB)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+# The shared libraries the binary links (VTK 9.1, OSMesa, GLFW, ...) become the package's
+# dependencies; ffmpeg (movies) is recommended, not required.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS ffmpeg)
+include(CPack)

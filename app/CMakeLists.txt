@@ -1,6 +1,7 @@
 # app: wires sim and render; the command line, headless runs, benchmarks (and later the UI).
 add_library(fluidbed_app STATIC
   bench.cpp
+  data_paths.cpp
   experiments/bubbles.cpp
   experiments/fluidized.cpp
   experiments/fraction.cpp
@@ -30,8 +31,22 @@ add_library(fluidbed_app STATIC
   summary.cpp
   ui_app.cpp
   ui_panel.cpp
+  version.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/version_info.cpp
 )
+# The version, git commit and build type (app/version.h): the source is regenerated at every build
+# and rewritten only when one of them changed.
+add_custom_target(fluidbed_version_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/version_info.cpp -DVERSION=${PROJECT_VERSION}
+          -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -P ${PROJECT_SOURCE_DIR}/cmake/version_info.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/version_info.cpp
+  VERBATIM)
+add_dependencies(fluidbed_app fluidbed_version_info)
 target_include_directories(fluidbed_app PUBLIC ${PROJECT_SOURCE_DIR})
+# Data (cases/, assets/) is looked for beside the installed binary, then in this source tree.
+set_source_files_properties(data_paths.cpp PROPERTIES
+  COMPILE_DEFINITIONS FLUIDBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The presets' measured cost and error (docs/precision/presets.toml), built in for `fluidbed check`;
 # editing the file reconfigures.
 set(FLUIDBED_PRESETS_FILE ${PROJECT_SOURCE_DIR}/docs/precision/presets.toml)
@@ -51,3 +66,6 @@ add_executable(fluidbed main.cpp)
 target_link_libraries(fluidbed PRIVATE fluidbed_app CLI11::CLI11 fluidbed_warnings)
 # The GLEW interposers in render/headless_context.cpp must be exported from the executable.
 set_target_properties(fluidbed PROPERTIES ENABLE_EXPORTS ON)
+
+include(GNUInstallDirs)
+install(TARGETS fluidbed RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

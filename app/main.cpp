@@ -6,6 +6,7 @@
 #include "render/vtk_export.h"
 
 #include "app/bench.h"
+#include "app/data_paths.h"
 #include "app/experiments.h"
 #include "app/headless.h"
 #include "app/interrupt.h"
@@ -14,6 +15,7 @@
 #include "app/precision/study.h"
 #include "app/rerender.h"
 #include "app/ui_app.h"
+#include "app/version.h"
 
 #include <CLI/CLI.hpp>
 
@@ -28,7 +30,7 @@ sim::Case load_or_report(const std::string& path, const std::vector<std::string>
                          bool& ok) {
   try {
     ok = true;
-    return sim::load_case(path, overrides);
+    return sim::load_case(app::resolve_case_path(path), overrides);
   } catch (const sim::CaseError& e) {
     std::fprintf(stderr, "%s: %zu problem%s:\n", path.c_str(), e.problems().size(),
                  e.problems().size() == 1 ? "" : "s");
@@ -38,17 +40,55 @@ sim::Case load_or_report(const std::string& path, const std::vector<std::string>
   }
 }
 
+// The names of an app's subcommands: "check, run, bench, ...".
+std::string command_names(const CLI::App& app) {
+  std::string names;
+  for (const CLI::App* c : app.get_subcommands([](const CLI::App*) { return true; }))
+    names += (names.empty() ? "" : ", ") + c->get_name();
+  return names;
+}
+
+// CLI11 says "A subcommand is required" both for a missing and for a misspelt command. Walks the
+// words that must name commands (after fluidbed, bench, experiment) and says which is wrong and
+// what the choices are; "" when they are fine (options, from the first "-" on, are CLI11's).
+std::string command_problem(CLI::App& cli, int argc, char** argv) {
+  CLI::App* at = &cli;
+  std::string path = "fluidbed";
+  for (int i = 1; i < argc && at->get_require_subcommand_min() > 0; ++i) {
+    const std::string word = argv[i];
+    if (word.starts_with("-")) return "";
+    CLI::App* next = nullptr;
+    for (CLI::App* c : at->get_subcommands([](const CLI::App*) { return true; }))
+      if (c->check_name(word)) next = c;
+    if (!next)
+      return path + ": unknown command '" + word + "'; commands are: " + command_names(*at) + " (" +
+             path + " --help)";
+    at = next;
+    path += " " + word;
+  }
+  if (at->get_require_subcommand_min() > 0)
+    return path + " needs a command: " + command_names(*at) + " (" + path + " --help)";
+  return "";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App cli{"FluidBed: CFD-DEM simulation of inclined gas-fluidized beds"};
   cli.require_subcommand(1);
+  cli.set_version_flag("--version", app::version_line(),
+                       "Print the version, git commit and build type");
+  cli.footer(
+      "Exit codes: 0 done; 1 usage (an unknown command or option, a folder holding a previous "
+      "run); 2 a bad case file, --set or initial-state file; 3 the run blew up; 4 a write failed "
+      "or the output folder is in use; 130, 143 stopped by SIGINT, SIGTERM (checkpointed).");
   std::vector<std::string> overrides;
   std::string case_path = "cases/default/case.toml";
 
   CLI::App* check =
       cli.add_subcommand("check", "Validate a case and print it with derived numbers");
-  check->add_option("case", case_path, "Case file (TOML)")->capture_default_str();
+  check->add_option("case", case_path, "Case: a TOML file, or a folder holding case.toml")
+      ->capture_default_str();
   check->add_option("--set", overrides, "Override a key: --set column.angle_deg=30 (repeatable)");
   bool list_keys = false;
   check->add_flag("--keys", list_keys,
@@ -56,7 +96,7 @@ int main(int argc, char** argv) {
 
   app::RunOptions run_options;
   CLI::App* run = cli.add_subcommand("run", "Pour, settle and run a case headless");
-  run->add_option("case", case_path, "Case file (TOML)");
+  run->add_option("case", case_path, "Case: a TOML file, or a folder holding case.toml");
   run->add_option("--out", run_options.out_dir, "Output folder")->capture_default_str();
   run->add_option("--set", overrides, "Override a key (repeatable)");
   run->add_flag("!--no-progress", run_options.progress, "No progress line");
@@ -74,14 +114,16 @@ int main(int argc, char** argv) {
   bench->require_subcommand(1);
   app::BenchOptions bench_options;
   CLI::App* bench_dem = bench->add_subcommand("dem", "DEM kernel speed on the settled bed");
-  bench_dem->add_option("case", case_path, "Case file (TOML)")->capture_default_str();
+  bench_dem->add_option("case", case_path, "Case: a TOML file, or a folder holding case.toml")
+      ->capture_default_str();
   bench_dem->add_option("--set", overrides, "Override a key (repeatable)");
   bench_dem->add_option("--steps", bench_options.steps, "Steps per row")->capture_default_str();
   bench_dem->add_option("--threads", bench_options.threads, "Thread counts (default 1 2)");
   bench_dem->add_flag("--json", bench_options.json, "Print one JSON object");
   CLI::App* bench_cfd =
       bench->add_subcommand("cfd-dem", "Coupled gas + DEM speed on the default bed");
-  bench_cfd->add_option("case", case_path, "Case file (TOML)")->capture_default_str();
+  bench_cfd->add_option("case", case_path, "Case: a TOML file, or a folder holding case.toml")
+      ->capture_default_str();
   bench_cfd->add_option("--set", overrides, "Override a key (repeatable)");
   bench_cfd->add_option("--steps", bench_options.steps, "Steps per row")->capture_default_str();
   bench_cfd->add_option("--threads", bench_options.threads, "Thread counts (default 1 2)");
@@ -99,7 +141,8 @@ int main(int argc, char** argv) {
   CLI::App* bench_render =
       bench->add_subcommand("render", "Frame (render + PNG) and export cost, both GL backends");
   app::RenderBenchOptions render_bench;
-  bench_render->add_option("case", case_path, "Case file (TOML)")->capture_default_str();
+  bench_render->add_option("case", case_path, "Case: a TOML file, or a folder holding case.toml")
+      ->capture_default_str();
   bench_render->add_option("--set", overrides, "Override a key (repeatable)");
   bench_render->add_option("--frames", render_bench.frames, "Timed frames per row")
       ->capture_default_str()
@@ -146,7 +189,8 @@ int main(int argc, char** argv) {
   app::UiOptions ui_options;
   CLI::App* ui = cli.add_subcommand(
       "ui", "Interactive window: tilt the column and turn the gas while it runs (needs a display)");
-  ui->add_option("case", case_path, "Case file (TOML)")->capture_default_str();
+  ui->add_option("case", case_path, "Case: a TOML file, or a folder holding case.toml")
+      ->capture_default_str();
   ui->add_option("--set", overrides, "Override a key (repeatable)");
   ui->add_option("--script", ui_options.script,
                  "Scripted actions 'T:action[=value];...' (angle, u, pause, resume, step, reset, "
@@ -196,7 +240,8 @@ int main(int argc, char** argv) {
   };
   const auto add_experiment = [&](const char* name, const char* what, const char* quick_help) {
     CLI::App* e = experiment->add_subcommand(name, what);
-    e->add_option("case", case_path, "Case file (TOML): the bed")->required();
+    e->add_option("case", case_path, "Case (a TOML file, or a folder holding case.toml): the bed")
+        ->required();
     add_run_options(e, experiment_out, quick_help);
     return e;
   };
@@ -251,7 +296,9 @@ int main(int argc, char** argv) {
       "precision",
       "Speed against error: every fidelity knob's ladder, DIR/report.md + results.json + "
       "presets.toml");
-  precision->add_option("case", case_path, "Case file (TOML): the bed")->required();
+  precision
+      ->add_option("case", case_path, "Case (a TOML file, or a folder holding case.toml): the bed")
+      ->required();
   precision->add_option("--out", precision_out, "Output folder")->capture_default_str();
   precision->add_option("--set", overrides, "Override a key (repeatable)");
   precision->add_flag("--quick", precision_options.quick,
@@ -279,12 +326,18 @@ int main(int argc, char** argv) {
   CLI::App* stability = cli.add_subcommand(
       "stability",
       "The stability map (dt x stiffness x restitution, gas_every x U) against what check says");
-  stability->add_option("case", case_path, "Case file (TOML): the bed")->required();
+  stability
+      ->add_option("case", case_path, "Case (a TOML file, or a folder holding case.toml): the bed")
+      ->required();
   stability->add_option("--out", stability_out, "Output folder")->capture_default_str();
   stability->add_option("--set", overrides, "Override a key (repeatable)");
   stability->add_flag("--quick", stability_options.quick, "A coarse grid, short runs (CI)");
   stability->add_flag("!--no-progress", stability_options.progress, "No line per point");
 
+  if (const std::string problem = command_problem(cli, argc, argv); !problem.empty()) {
+    std::fprintf(stderr, "error: %s\n", problem.c_str());
+    return 1;
+  }
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -380,6 +433,8 @@ int main(int argc, char** argv) {
   bool ok = false;
   const sim::Case setup = load_or_report(case_path, overrides, ok);
   if (!ok) return 2;
+  case_path =
+      setup.source.empty() ? case_path : setup.source;  // as found (a folder: its case.toml)
   for (const std::string& warning : setup.warnings)
     std::fprintf(stderr, "%s: warning: %s\n", case_path.c_str(), warning.c_str());
   const bool angles_given = std::any_of(angle_options.begin(), angle_options.end(),

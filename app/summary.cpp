@@ -1,10 +1,13 @@
 #include "app/summary.h"
 
+#include "app/version.h"
+
 namespace app {
 
 nlohmann::json case_echo(const sim::Case& setup) {
   const sim::Derived& d = setup.derived;
   nlohmann::json j;
+  j["fluidbed"] = build_json();
   j["case_file"] = setup.source;
   j["case_toml"] = sim::to_toml(setup);
   j["derived"] = {{"particle_mass", d.particle_mass},

@@ -35,4 +35,24 @@ if [ "$(id -u)" -ne 0 ]; then
 fi
 echo "setup: installing ${missing[*]}"
 "${sudo_cmd[@]}" apt-get update -qq
-DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# Never remove a package of the user's to make room: ask apt first what it would remove.
+removals=$("${sudo_cmd[@]}" apt-get install -s --no-install-recommends "${missing[@]}" 2>/dev/null |
+  awk '/^Remv/ {print $2}' | tr '\n' ' ')
+if [ -n "$removals" ]; then
+  echo "setup: installing ${missing[*]} would remove: $removals; nothing was changed." >&2
+  if [[ "$removals" == *paraview* ]]; then
+    cat >&2 <<'MSG'
+setup: Debian 12's ParaView (python3-paraview) conflicts with python3-vtk9, which libvtk9-dev (the
+VTK headers FluidBed builds against) needs. To have both on this machine, either
+  - build FluidBed's .deb on another Debian 12 machine (or a container) and install it here: it
+    needs only the VTK runtime (libvtk9.1), which coexists with ParaView:
+      cmake --preset package && cmake --build --preset package && (cd build/package && cpack -G DEB)
+      apt install ./build/package/fluidbed_*_amd64.deb
+  - or remove Debian's ParaView yourself and use ParaView's own binaries (paraview.org), which do
+    not conflict.
+MSG
+  fi
+  exit 1
+fi
+DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-remove \
+  --no-install-recommends "${missing[@]}"

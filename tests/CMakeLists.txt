@@ -68,6 +68,17 @@ if(TARGET fluidbed)
   set_tests_properties(cli.check_names_the_key PROPERTIES
                        PASS_REGULAR_EXPRESSION "contact.stifness: unknown key; did you mean 'stiffness'")
 
+  # Exit codes, --version, unknown commands, a case given as a folder (tests/cases/check_cli.cmake).
+  add_test(NAME cli.conventions
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:fluidbed> -DSOURCE=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_conventions
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_cli.cmake)
+  # cmake --install, then the installed binary finds its cases from another directory.
+  add_test(NAME cli.install
+           COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/install_test
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_install.cmake)
+
   set(tiny_out ${CMAKE_CURRENT_BINARY_DIR}/tiny_run)
   add_test(NAME cli.run_tiny
            COMMAND fluidbed run ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny.toml --out ${tiny_out} --no-progress --force)

@@ -2,6 +2,7 @@
 
 #include "app/experiments/jobs.h"
 #include "app/output_files.h"
+#include "app/version.h"
 
 #include <cmath>
 #include <cstdio>
@@ -67,11 +68,9 @@ std::string no_reference_note(const PaperReference& reference) {
 
 void finish_report(Report& r, const sim::Case& bed, const ExperimentOptions& options, double wall,
                    const char* what) {
-  nlohmann::json j = {{"wall_seconds", wall},
-                      {"jobs", angle_jobs(options)},
-                      {"quick", options.quick},
-                      {"case", bed.source},
-                      {"particles", bed.particles.count}};
+  nlohmann::json j = {{"fluidbed", build_json()},    {"wall_seconds", wall},
+                      {"jobs", angle_jobs(options)}, {"quick", options.quick},
+                      {"case", bed.source},          {"particles", bed.particles.count}};
   j.update(r.json);
   write_file_atomic(r.dir / "results.json", j.dump(2) + "\n");
   r.md << "Wall time: " << fixed(wall, 1) << " s (" << angle_jobs(options)

@@ -11,6 +11,7 @@
 #include "app/output_files.h"
 #include "app/precision/results.h"
 #include "app/precision/unit_store.h"
+#include "app/version.h"
 
 #include <nlohmann/json.hpp>
 
@@ -94,6 +95,7 @@ nlohmann::json results_json(const Study& s) {
                      {"pourings", pourings}});
   }
   return {{"study", "precision"},
+          {"fluidbed", build_json()},
           {"date", today()},
           {"command", s.options.command},
           {"quick", s.options.quick},

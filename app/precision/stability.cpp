@@ -12,6 +12,7 @@
 #include "app/output_files.h"
 #include "app/precision/ladders.h"
 #include "app/precision/measure.h"
+#include "app/version.h"
 
 #include <nlohmann/json.hpp>
 
@@ -175,10 +176,12 @@ void write_map(const sim::Case& bed, const std::vector<Point>& points, double se
     if (p.map == "gas")
       md << "| " << p.gas_every << " | " << p.velocity << " | " << fmt("%.2f", p.cfl) << " | "
          << name_of(p.outcome) << " | " << (p.verdict.refused ? "refuses" : "accepts") << " |\n";
-  write_file_atomic(
-      out_dir / "stability.json",
-      nlohmann::json({{"points", j}, {"missed", missed}, {"over_refused", over_refused}}).dump(2) +
-          "\n");
+  write_file_atomic(out_dir / "stability.json", nlohmann::json({{"fluidbed", build_json()},
+                                                                {"points", j},
+                                                                {"missed", missed},
+                                                                {"over_refused", over_refused}})
+                                                        .dump(2) +
+                                                    "\n");
   write_file_atomic(out_dir / "stability.md", md.str());
   std::fprintf(stderr,
                "stability: %zu points, %d fail (blow up or gain energy), %d of them accepted by "
