@@ -56,6 +56,7 @@ endif()
 # --- Installing: the binary (app/), the cases, the docs; `cpack -G DEB` makes a .deb ---
 include(GNUInstallDirs)
 install(DIRECTORY cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fluidbed/cases)
+install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fluidbed/assets)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 

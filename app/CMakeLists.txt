@@ -30,6 +30,7 @@ add_library(fluidbed_app STATIC
   runner.cpp
   summary.cpp
   ui_app.cpp
+  ui_charts.cpp
   ui_panel.cpp
   version.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version_info.cpp

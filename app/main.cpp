@@ -192,10 +192,16 @@ int main(int argc, char** argv) {
   ui->add_option("case", case_path, "Case: a TOML file, or a folder holding case.toml")
       ->capture_default_str();
   ui->add_option("--set", overrides, "Override a key (repeatable)");
-  ui->add_option("--script", ui_options.script,
-                 "Scripted actions 'T:action[=value];...' (angle, u, pause, resume, step, reset, "
-                 "record, stoprecord, snapshot, screenshot, quit), T in wall s after the run "
-                 "starts, @T in simulated s");
+  ui->add_option(
+      "--script", ui_options.script,
+      "Scripted actions 'T:action[=value];...' (angle, u, ramp=U0,U1,T, say=TEXT, pause, "
+      "resume, step, reset, record, stoprecord, snapshot, screenshot, quit), T in wall s after the "
+      "run "
+      "starts, @T in simulated s");
+  std::string lesson;
+  ui->add_option("--lesson", lesson,
+                 "A lesson file: timed actions and the texts shown over the view (e.g. "
+                 "assets/lessons/fluidization.lesson; see that file for the format)");
   ui->add_option("--width", ui_options.width, "Window width")->capture_default_str();
   ui->add_option("--height", ui_options.height, "Window height")->capture_default_str();
   ui->add_flag("!--no-settle", ui_options.settle, "Start from the poured cloud (no settling)");
@@ -455,7 +461,17 @@ int main(int argc, char** argv) {
     if (bench_dem->parsed()) return app::bench_dem(setup, bench_options);
     if (bench_cfd->parsed()) return app::bench_cfd_dem(setup, bench_options);
     if (bench_render->parsed()) return app::bench_render(setup, render_bench);
-    if (ui->parsed()) return app::run_ui(setup, ui_options);
+    if (ui->parsed()) {
+      if (!lesson.empty()) {
+        ui_options.lesson = app::find_data(lesson);
+        if (ui_options.lesson.empty()) {
+          std::fprintf(stderr, "error: --lesson %s: no such file (here or in %s)\n", lesson.c_str(),
+                       "the installed data directory");
+          return 2;
+        }
+      }
+      return app::run_ui(setup, ui_options);
+    }
     if (experiment_umf->parsed())
       return app::experiment_umf(setup, experiment_options, experiment_out);
     if (experiment_profiles->parsed())

@@ -1,6 +1,7 @@
 #include "app/ui_app.h"
 
 #include "sim/analysis.h"
+#include "sim/analysis/bubbles.h"
 #include "sim/mixing.h"
 
 #include "render/scene.h"
@@ -34,6 +35,9 @@ using Clock = std::chrono::steady_clock;
 constexpr float kPanelWidth = 420;
 constexpr float kStatusHeight = 24;
 constexpr double kMaxViewFps = 20;  // view frames per second, at most
+// UI frames per second, at most: above 30 (smooth controls) and no more, since on 2 cores every
+// UI frame drawn by the software renderer is time the simulation does not get.
+constexpr double kMaxUiFps = 32;
 
 // --- The view renderer thread ---
 
@@ -170,40 +174,92 @@ struct Action {
   std::string name, value;
 };
 
+const std::vector<std::string>& known_actions() {
+  static const std::vector<std::string> known = {
+      "angle", "u",      "ramp",       "say",      "pause",      "resume", "step",
+      "reset", "record", "stoprecord", "snapshot", "screenshot", "quit"};
+  return known;
+}
+
+// One "T:action[=value]" item; `where` names its source in messages.
+Action parse_action(const std::string& item, const std::string& where) {
+  const auto colon = item.find(':');
+  Action a;
+  try {
+    if (colon == std::string::npos) throw std::invalid_argument("no ':'");
+    std::string when = item.substr(0, colon);
+    when.erase(0, when.find_first_not_of(" \t"));
+    a.simulated = !when.empty() && when[0] == '@';
+    a.at = std::stod(a.simulated ? when.substr(1) : when);
+  } catch (const std::exception&) {
+    throw std::invalid_argument(where + ": '" + item +
+                                "' must be T:action[=value], T in wall seconds or @T in "
+                                "simulated seconds (e.g. 2:angle=30, @0.5:quit)");
+  }
+  std::string rest = item.substr(colon + 1);
+  rest.erase(0, rest.find_first_not_of(" \t"));
+  const auto eq = rest.find('=');
+  a.name = rest.substr(0, eq);
+  a.name.erase(a.name.find_last_not_of(" \t") + 1);
+  a.value = eq == std::string::npos ? "" : rest.substr(eq + 1);
+  const auto& known = known_actions();
+  if (std::find(known.begin(), known.end(), a.name) == known.end()) {
+    std::string list;
+    for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+    throw std::invalid_argument(where + ": unknown action '" + a.name + "' (known: " + list + ")");
+  }
+  if (a.name == "ramp") {
+    double u0 = 0, u1 = 0, t = 0;
+    char tail = 0;
+    if (std::sscanf(a.value.c_str(), "%lf,%lf,%lf%c", &u0, &u1, &t, &tail) != 3 || !(t > 0) ||
+        !(u0 >= 0) || !(u1 >= 0))
+      throw std::invalid_argument(where + ": '" + item +
+                                  "': ramp=U0,U1,SECONDS (m/s, m/s, simulated s > 0)");
+  }
+  return a;
+}
+
 std::vector<Action> parse_script(const std::string& text) {
   std::vector<Action> actions;
   std::stringstream in(text);
   std::string item;
   while (std::getline(in, item, ';')) {
     if (item.find_first_not_of(" \t") == std::string::npos) continue;
-    const auto colon = item.find(':');
-    Action a;
-    try {
-      if (colon == std::string::npos) throw std::invalid_argument("no ':'");
-      std::string when = item.substr(0, colon);
-      when.erase(0, when.find_first_not_of(" \t"));
-      a.simulated = !when.empty() && when[0] == '@';
-      a.at = std::stod(a.simulated ? when.substr(1) : when);
-    } catch (const std::exception&) {
-      throw std::invalid_argument("--script: '" + item +
-                                  "' must be T:action[=value], T in wall seconds or @T in "
-                                  "simulated seconds (e.g. 2:angle=30, @0.5:quit)");
-    }
-    const std::string rest = item.substr(colon + 1);
-    const auto eq = rest.find('=');
-    a.name = rest.substr(0, eq);
-    a.value = eq == std::string::npos ? "" : rest.substr(eq + 1);
-    static const std::vector<std::string> known = {"angle",    "u",          "pause",  "resume",
-                                                   "step",     "reset",      "record", "stoprecord",
-                                                   "snapshot", "screenshot", "quit"};
-    if (std::find(known.begin(), known.end(), a.name) == known.end())
-      throw std::invalid_argument("--script: unknown action '" + a.name +
-                                  "' (known: angle, u, pause, resume, step, reset, record, "
-                                  "stoprecord, snapshot, screenshot, quit)");
-    actions.push_back(a);
+    actions.push_back(parse_action(item, "--script"));
   }
   return actions;  // in the order written; each waits for its time
 }
+
+// A lesson file: one action per line (a `say` text may hold ';'), '#' starts a comment line.
+std::vector<Action> parse_lesson(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in)
+    throw std::invalid_argument("--lesson " + path.string() +
+                                ": cannot read it (give a lesson file, e.g. "
+                                "assets/lessons/fluidization.lesson)");
+  std::vector<Action> actions;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    line.erase(line.find_last_not_of(" \t\r") + 1);
+    actions.push_back(parse_action(line, path.string() + ":" + std::to_string(number)));
+  }
+  return actions;
+}
+
+// A U ramp of the script: linear in simulated run time.
+struct Ramp {
+  bool active = false;
+  double u0 = 0, u1 = 0, t0 = 0, duration = 0;  // m/s, m/s, s, s
+  double sent = -1;                             // the last U sent, m/s
+  double at(double run_time) const {
+    const double f = std::clamp((run_time - t0) / duration, 0.0, 1.0);
+    return u0 + (u1 - u0) * f;
+  }
+};
 
 void write_screenshot(const Gl& gl, int w, int h, const std::string& path,
                       const std::shared_ptr<const sim::Snapshot>& snap,
@@ -288,13 +344,18 @@ void* egl_proc(const char* name) {
 }  // namespace
 
 int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) {
-  std::vector<Action> script;
+  std::vector<Action> script, lesson;  // each runs in its own order
   try {
     script = parse_script(options.script);
+    if (!options.lesson.empty()) lesson = parse_lesson(options.lesson);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
   }
+  // Mesa's software renderer draws with one rasterizer thread per core by default; beside the
+  // simulation, the view renderer and the UI those threads only contend (measured on the demo
+  // case, 2 cores: 0.73x real time with the default, 0.81x with one). A user's setting stands.
+  setenv("LP_NUM_THREADS", "1", 0);
   Platform platform;
   Gl gl;
   if (options.offscreen) {
@@ -361,6 +422,8 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
   std::size_t next_action = 0;
   Clock::time_point running_since{};
   bool running_seen = false;
+  std::size_t next_lesson = 0;
+  Ramp ramp;
   auto fps_start = Clock::now();
   int fps_frames = 0;
   int exit_code = 0;
@@ -407,6 +470,7 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
       // DM's boxes sit in the bed as it was when the run (or the last reset) began.
       if (status.resets != dm_resets || dm_height <= 0) {
         dm_height = s.diagnostics.bed_height;
+        if (status.resets != dm_resets) st.dp_curve.clear();  // a new bed: a new curve
         dm_resets = status.resets;
       }
       const double dm = dm_height > 0
@@ -414,6 +478,21 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
                             : std::nan("");
       st.plots.add(status.run_time, s.diagnostics.pressure_drop, s.diagnostics.bed_height,
                    sim::lacey_index(s, 5, 20), dm);
+      if (!s.gas.empty()) {
+        st.dp_curve.add(s.inlet_velocity, s.diagnostics.pressure_drop);
+        try {  // the tracker's detection on this snapshot (a 6 x 60 grid: microseconds)
+          const sim::BubbleFrame f =
+              sim::detect_bubbles(s.gas, s.diagnostics.bed_height, s.angle_deg, s.box.ly,
+                                  st.view.bubble_eps > 0 ? st.view.bubble_eps : 0.8);
+          st.bubbles = static_cast<int>(f.bubbles.size());
+          st.regime = f.slug()                    ? "a slug fills the column: slugging"
+                      : !f.bubbles.empty()        ? "bubbling"
+                      : s.inlet_velocity < st.umf ? "no bubbles, U < u_mf: fixed bed"
+                                                  : "no bubbles";
+        } catch (const std::invalid_argument&) {
+          st.bubbles = -1;
+        }
+      }
       plotted_snapshot = snap.version;
     }
 
@@ -434,6 +513,18 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
                    ImVec2(static_cast<float>(tex_w), static_cast<float>(tex_h)));
     else
       ImGui::TextUnformatted("  preparing the bed (pour, settle) ...");
+    if (!st.lesson.empty()) {  // the lesson's step, over the top of the view
+      const ImVec2 at = ImGui::GetWindowPos();
+      const float w = ImGui::GetWindowWidth() - 24;
+      const float size = ImGui::GetFontSize() * 1.35f;
+      const ImVec2 text = ImGui::GetFont()->CalcTextSizeA(size, w - 16, w - 16, st.lesson.c_str());
+      ImDrawList* d = ImGui::GetWindowDrawList();
+      const ImVec2 lo(at.x + 12, at.y + 34), hi(lo.x + w, lo.y + text.y + 14);
+      d->AddRectFilled(lo, hi, IM_COL32(255, 255, 235, 235), 4.0f);
+      d->AddRect(lo, hi, IM_COL32(120, 120, 90, 255), 4.0f);
+      d->AddText(ImGui::GetFont(), size, ImVec2(lo.x + 8, lo.y + 7), IM_COL32(20, 20, 20, 255),
+                 st.lesson.c_str(), nullptr, w - 16);
+    }
     bool view_changed = false;
     if (ImGui::IsWindowHovered()) {
       if (io.MouseWheel != 0) {
@@ -474,43 +565,73 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
                  ? status.run_time >= a.at
                  : std::chrono::duration<double>(Clock::now() - running_since).count() >= a.at;
     };
-    while (running_seen && next_action < script.size() && due(script[next_action])) {
-      // A screenshot waits for the first view frame (and the actions after it wait in turn).
-      if (script[next_action].name == "screenshot" && tex_w == 0) break;
-      const Action& a = script[next_action++];
-      Command c;
-      if (a.name == "angle") {
-        c.kind = Command::Kind::set_angle;
-        c.value = std::stod(a.value);
-        st.angle_deg = static_cast<float>(c.value);
-      } else if (a.name == "u") {
-        c.kind = Command::Kind::set_inlet_velocity;
-        c.value = std::stod(a.value);
-        st.inlet_velocity = static_cast<float>(c.value);
-      } else if (a.name == "pause") {
-        c.kind = Command::Kind::pause;
-      } else if (a.name == "resume") {
-        c.kind = Command::Kind::resume;
-      } else if (a.name == "step") {
-        c.kind = Command::Kind::step_once;
-      } else if (a.name == "reset") {
-        c.kind = Command::Kind::reset;
-      } else if (a.name == "record") {
-        c.kind = Command::Kind::start_recording;
-        c.path = a.value;
-      } else if (a.name == "stoprecord") {
-        c.kind = Command::Kind::stop_recording;
-      } else if (a.name == "snapshot") {
-        c.kind = Command::Kind::save_snapshot;
-        c.path = a.value;
-      } else if (a.name == "screenshot") {
-        screenshot = a.value;
-        continue;
-      } else if (a.name == "quit") {
-        quit = true;
-        continue;
+    const auto run_due = [&](const std::vector<Action>& list, std::size_t& next) {
+      while (running_seen && next < list.size() && due(list[next])) {
+        // A screenshot waits for the first view frame (and the actions after it wait in turn).
+        if (list[next].name == "screenshot" && tex_w == 0) break;
+        const Action& a = list[next++];
+        Command c;
+        if (a.name == "angle") {
+          c.kind = Command::Kind::set_angle;
+          c.value = std::stod(a.value);
+          st.angle_deg = static_cast<float>(c.value);
+        } else if (a.name == "u") {
+          ramp.active = false;
+          c.kind = Command::Kind::set_inlet_velocity;
+          c.value = std::stod(a.value);
+          st.inlet_velocity = static_cast<float>(c.value);
+        } else if (a.name == "ramp") {
+          std::sscanf(a.value.c_str(), "%lf,%lf,%lf", &ramp.u0, &ramp.u1, &ramp.duration);
+          ramp.t0 = a.simulated ? a.at : status.run_time;  // on schedule, even if seen late
+          ramp.active = true;
+          ramp.sent = -1;
+          continue;
+        } else if (a.name == "say") {
+          st.lesson = a.value;
+          continue;
+        } else if (a.name == "pause") {
+          c.kind = Command::Kind::pause;
+        } else if (a.name == "resume") {
+          c.kind = Command::Kind::resume;
+        } else if (a.name == "step") {
+          c.kind = Command::Kind::step_once;
+        } else if (a.name == "reset") {
+          c.kind = Command::Kind::reset;
+        } else if (a.name == "record") {
+          c.kind = Command::Kind::start_recording;
+          c.path = a.value;
+        } else if (a.name == "stoprecord") {
+          c.kind = Command::Kind::stop_recording;
+        } else if (a.name == "snapshot") {
+          c.kind = Command::Kind::save_snapshot;
+          c.path = a.value;
+        } else if (a.name == "screenshot") {
+          screenshot = a.value;
+          continue;
+        } else if (a.name == "quit") {
+          quit = true;
+          continue;
+        }
+        panel.commands.push_back(c);
       }
-      panel.commands.push_back(c);
+    };
+    // The user's U slider ends a ramp (the script's own u= ends it in run_due).
+    for (const Command& c : panel.commands)
+      if (c.kind == Command::Kind::set_inlet_velocity) ramp.active = false;
+    run_due(script, next_action);
+    run_due(lesson, next_lesson);
+    // A U ramp: a new U each 0.01 m/s of it.
+    if (ramp.active && status.phase == Phase::running) {
+      const double u = ramp.at(status.run_time);
+      if (std::abs(u - ramp.sent) >= 0.01 || (u == ramp.u1 && ramp.sent != u)) {
+        Command c;
+        c.kind = Command::Kind::set_inlet_velocity;
+        c.value = u;
+        panel.commands.push_back(c);
+        st.inlet_velocity = static_cast<float>(u);
+        ramp.sent = u;
+      }
+      if (u == ramp.u1) ramp.active = false;
     }
     for (auto& c : panel.commands) runner.send(std::move(c));
     quit = quit || panel.quit;
@@ -559,8 +680,8 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
       exit_code = 1;
       break;
     }
-    // About 60 UI frames a second at most; the UI never waits for the simulation or the view.
-    std::this_thread::sleep_until(frame_start + std::chrono::microseconds(16000));
+    // kMaxUiFps at most; the UI never waits for the simulation or the view.
+    std::this_thread::sleep_until(frame_start + std::chrono::duration<double>(1.0 / kMaxUiFps));
   }
   runner.stop();
   ImGui_ImplOpenGL3_Shutdown();

@@ -20,8 +20,12 @@ struct UiOptions {
   // angle=DEG, u=M/S, pause, resume, step, reset, record=DIR, stoprecord, snapshot=PATH,
   // screenshot=PNG (also writes PNG.json with the time, controls and mean particle position; it
   // waits for the first view frame),
-  // quit. For demos and the smoke test.
+  // quit; ramp=U0,U1,T (U from U0 to U1 over T simulated s, in steps of 0.01 m/s; a slider or a
+  // later u= ends it); say=TEXT (a lesson's step, shown over the view). For demos and the tests.
   std::string script;
+  // A lesson file: the same actions, one a line ('#': a comment line; a say text may hold ';'),
+  // run beside the script (e.g. assets/lessons/fluidization.lesson).
+  std::filesystem::path lesson;
   int width = 1600, height = 900;  // window, pixels
   bool settle = true;              // pour + settle first (false: start from the poured cloud)
   // No window: the UI is drawn by ImGui's OpenGL3 backend into an EGL pbuffer (no X server, no

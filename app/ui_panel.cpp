@@ -3,6 +3,8 @@
 #include "sim/fidelity.h"
 #include "sim/parameters.h"
 
+#include "app/ui_charts.h"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -32,6 +34,7 @@ UiState initial_ui_state(const sim::Case& setup, unsigned hardware_threads) {
   st.inlet_velocity = static_cast<float>(
       setup.inlet.schedule.empty() ? setup.inlet.velocity : setup.inlet.schedule.front().u);
   st.umf = setup.derived.umf_ergun;
+  st.bed_weight = setup.derived.bed_weight_per_area;
   st.max_inlet_velocity = max_inlet_velocity(setup);
   st.gas = setup.gas.model == sim::GasModel::coupled;
   st.fidelity = fidelity_line(setup);
@@ -90,6 +93,32 @@ void LivePlots::clear() {
   dm.clear();
 }
 
+void DpCurve::add(double u, double dp) {
+  if (!std::isfinite(u) || !std::isfinite(dp) || u < 0 || u > 1000) return;
+  const auto k = static_cast<std::size_t>(u / bin);
+  if (k >= sum.size()) {
+    sum.resize(k + 1, 0.0);
+    count.resize(k + 1, 0);
+  }
+  sum[k] += dp;
+  ++count[k];
+}
+
+void DpCurve::clear() {
+  sum.clear();
+  count.clear();
+}
+
+void DpCurve::points(std::vector<float>& u, std::vector<float>& dp) const {
+  u.clear();
+  dp.clear();
+  for (std::size_t k = 0; k < sum.size(); ++k)
+    if (count[k] > 0) {
+      u.push_back(static_cast<float>((static_cast<double>(k) + 0.5) * bin));
+      dp.push_back(static_cast<float>(sum[k] / count[k]));
+    }
+}
+
 std::string fidelity_line(const sim::Case& setup) {
   const sim::Derived& d = setup.derived;
   char text[200];
@@ -117,23 +146,20 @@ WidgetRect last_item(bool slider) {
   return {lo.x, lo.y, slider ? ImGui::CalcItemWidth() : hi.x - lo.x, hi.y - lo.y};
 }
 
-void plot(const char* label, const std::deque<float>& values, const char* unit) {
-  if (values.empty()) {
-    ImGui::TextDisabled("%s: no data yet", label);
-    return;
-  }
-  const std::vector<float> v(values.begin(), values.end());
-  float lo = 1e30f, hi = -1e30f;  // the scale of the finite values (a NaN would blank the plot)
-  for (float x : v)
-    if (std::isfinite(x)) {
-      lo = std::min(lo, x);
-      hi = std::max(hi, x);
-    }
-  if (lo > hi) lo = hi = 0;
-  char overlay[64];
-  std::snprintf(overlay, sizeof overlay, "%.3g %s", v.back(), unit);
-  ImGui::PlotLines(label, v.data(), static_cast<int>(v.size()), 0, overlay, lo,
-                   hi > lo ? hi : lo + 1e-6f, ImVec2(0, 60));
+// A live plot against the run time, with axes and units; the newest value in the title.
+void time_plot(const char* title, const std::deque<float>& time, const std::deque<float>& values,
+               const char* axis, const char* unit) {
+  Chart c;
+  char text[96];
+  std::snprintf(text, sizeof text, "%s: %.4g %s", title, values.empty() ? 0.0 : values.back(),
+                unit);
+  c.title = text;
+  c.x_axis = "run time, s";
+  c.y_axis = axis;
+  c.height = 55;
+  c.series.push_back({std::vector<float>(time.begin(), time.end()),
+                      std::vector<float>(values.begin(), values.end())});
+  draw_chart(c);
 }
 
 }  // namespace
@@ -227,6 +253,8 @@ PanelResult draw_panels(UiState& st, const RunnerStatus& status, float panel_wid
           Command c = command(Command::Kind::reset);
           c.reset_case = preset_case(st.run_case, presets[i]);
           st.umf = c.reset_case->derived.umf_ergun;
+          st.bed_weight = c.reset_case->derived.bed_weight_per_area;
+          st.dp_curve.clear();
           st.max_inlet_velocity = max_inlet_velocity(*c.reset_case);
           st.fidelity = fidelity_line(*c.reset_case);
           out.commands.push_back(c);
@@ -268,10 +296,30 @@ PanelResult draw_panels(UiState& st, const RunnerStatus& status, float panel_wid
 
   // --- Live plots ---
   if (ImGui::CollapsingHeader("Plots", ImGuiTreeNodeFlags_DefaultOpen)) {
-    plot("dP, Pa", st.plots.pressure_drop, "Pa");
-    plot("bed height", st.plots.bed_height, "m");
-    plot("DM (seed Eq. 15)", st.plots.dm, "");
-    plot("mixing (Lacey)", st.plots.mixing, "");
+    if (st.gas) {
+      Chart c;
+      c.title = "dP against U (mean per 0.05 m/s, whole run)";
+      c.x_axis = "U, m/s";
+      c.y_axis = "dP, Pa";
+      c.height = 80;
+      c.x_lo = 0;
+      c.x_hi = st.max_inlet_velocity;
+      c.y_from_zero = true;
+      ChartSeries curve;
+      curve.points = true;
+      st.dp_curve.points(curve.x, curve.y);
+      c.series.push_back(std::move(curve));
+      c.marks.push_back({true, static_cast<float>(st.umf), "u_mf (Ergun)"});
+      if (st.bed_weight > 0)
+        c.marks.push_back(
+            {false, static_cast<float>(st.bed_weight), "bed weight / area", 0xFF40A040});
+      draw_chart(c);
+      if (st.bubbles >= 0) ImGui::Text("bubbles now: %d  (%s)", st.bubbles, st.regime.c_str());
+    }
+    time_plot("dP", st.plots.time, st.plots.pressure_drop, "dP, Pa", "Pa");
+    time_plot("bed height", st.plots.time, st.plots.bed_height, "height, m", "m");
+    time_plot("DM (seed Eq. 15)", st.plots.time, st.plots.dm, "DM, -", "");
+    time_plot("mixing (Lacey)", st.plots.time, st.plots.mixing, "Lacey, -", "");
   }
   ImGui::End();
 

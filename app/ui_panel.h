@@ -31,6 +31,18 @@ struct LivePlots {
   void clear();
 };
 
+// dP against U over the whole run (not a window, cleared by a reset): the mean dP of the samples
+// in each bin of U, which draws the fixed-bed line, the plateau and u_mf as U is ramped.
+struct DpCurve {
+  double bin = 0.05;  // m/s
+  std::vector<double> sum;
+  std::vector<int> count;
+  void add(double u, double dp);
+  void clear();
+  // The bins with samples: U at the bin centre (m/s) and the mean dP (Pa), ascending in U.
+  void points(std::vector<float>& u, std::vector<float>& dp) const;
+};
+
 // What the UI shows and edits; the UI thread owns it.
 struct UiState {
   float angle_deg = 0;       // slider, 0-60
@@ -45,6 +57,12 @@ struct UiState {
   std::string record_dir = "recording";
   std::string snapshot_path = "snapshot";
   LivePlots plots;
+  DpCurve dp_curve;
+  double bed_weight = 0;  // the bed's weight per distributor area, Pa: the plateau's dP
+  // The bubble tracker's view of the newest snapshot (sim::detect_bubbles): -1 before any.
+  int bubbles = -1;
+  std::string regime;  // "fixed bed", "bubbling", "slugging", ... ("": not known yet)
+  std::string lesson;  // the lesson's current step (the script's `say`), shown over the view
   // What the status line shows about speed and fidelity.
   double ui_fps = 0, view_fps = 0;
   std::string fidelity;  // e.g. "seed dt 2e-4 s = t_c/3.7, realised e 0.80-1.03"

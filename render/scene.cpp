@@ -614,8 +614,14 @@ Image Scene::render(const sim::Snapshot& s) {
   m.particle_title->SetVisibility(m.options.caption);
   m.map_title->SetVisibility(m.options.caption && with_map);
   char text[160];
-  std::snprintf(text, sizeof text, "t = %.3f s    U = %.2f m/s    angle = %.1f deg    N = %zu",
-                s.time, s.inlet_velocity, s.angle_deg, s.size());
+  // One clock for users: the time since the gas went on (without gas: since pouring, said so).
+  if (s.time_since_gas_on >= 0)
+    std::snprintf(text, sizeof text, "t = %.3f s    U = %.2f m/s    angle = %.1f deg    N = %zu",
+                  s.time_since_gas_on, s.inlet_velocity, s.angle_deg, s.size());
+  else
+    std::snprintf(text, sizeof text,
+                  "t = %.3f s since pouring (no gas)    angle = %.1f deg    N = %zu", s.time,
+                  s.angle_deg, s.size());
   m.caption->SetInput(text);
   if (with_map && !m.renderer->HasViewProp(m.map_actor)) {
     m.renderer->AddActor(m.map_actor);

@@ -728,6 +728,10 @@ double written_time(const sim::Snapshot& s) {
   return s.dt > 0 ? static_cast<double>(s.step) * s.dt : s.time;
 }
 
+double series_time(const sim::Snapshot& s) {
+  return s.time_since_gas_on >= 0 ? s.time_since_gas_on : written_time(s);
+}
+
 void write_particles_vtu(const sim::Snapshot& s, const std::filesystem::path& path,
                          const ExportOptions& o) {
   write_vtu(s, 0, s.size(), path, o, nullptr);
@@ -969,7 +973,7 @@ void VtkExporter::write(const sim::Snapshot& s) {
       index_name("particles", count_, particle_extension(options_.particles));
   const std::string gas_file = index_name("gas", count_, ".vti");
   const bool has_gas = !s.gas.empty();
-  const double time = written_time(s);
+  const double time = series_time(s);
   check_entry(time, particles_file, dir_ / "particles.pvd");
 
   if (!column_written_) {  // the box is the run's: once

@@ -37,6 +37,9 @@ const char* particle_extension(sim::ParticleFormat format);
 // for the step (the State's own time is a running sum of dt and drifts, 1.5199999999998652 for
 // step 7600 at dt 2e-4); s.time when the snapshot does not know its dt (dt = 0).
 double written_time(const sim::Snapshot& s);
+// The time a .pvd series gives a snapshot, the users' clock: the time since the gas went on
+// (time_since_gas_on, itself (step - gas-on step) * dt); without gas, written_time().
+double series_time(const sim::Snapshot& s);
 
 // Particles, in both formats: Float64 points, one vertex cell per particle (so ParaView shows
 // them), point arrays id (Int64, the index in the snapshot), group (Int32), radius (Float64),
@@ -136,7 +139,7 @@ class PvdSeries {
 
 // One folder of series: particles_000000.vtu (or .vtp, ExportOptions::particles) ... with
 // particles.pvd, and gas_000000.vti ... with gas.pvd for snapshots that have gas (a gas file has
-// the index of its particle file); the .pvd times are written_time(). The first write also puts
+// the index of its particle file); the .pvd times are series_time(). The first write also puts
 // column.vtp and open_in_paraview.py there. A new exporter starts new series: files of an earlier
 // run in the folder are overwritten as the indices come round, the .pvd files on the first write.
 class VtkExporter {

@@ -224,6 +224,13 @@ if(TARGET fluidbed)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/ui_smoke.cmake)
   set_tests_properties(cli.ui_offscreen_snapshot PROPERTIES
                        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" RUN_SERIAL TRUE)
+  add_test(NAME cli.ui_lesson
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:fluidbed>
+                   -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny.toml -DSOURCE=${PROJECT_SOURCE_DIR}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/ui_lesson
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/ui_lesson.cmake)
+  set_tests_properties(cli.ui_lesson PROPERTIES
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" RUN_SERIAL TRUE)
   find_program(XVFB_RUN xvfb-run)
   if(XVFB_RUN)
     add_test(NAME cli.ui_smoke_under_xvfb

@@ -390,7 +390,8 @@ TEST_F(RunnerTest, RecordingAndSavingWriteVtkFiles) {
                                     "inlet.velocity=0.5"})),
                      pour_only(true));
   ASSERT_TRUE(eventually([&] { return runner.latest() != nullptr; }));
-  const double t0 = runner.latest()->time;
+  const double t0 = runner.latest()->time_since_gas_on;  // the .pvd clock: since gas-on
+  ASSERT_GE(t0, 0);
   runner.send(command(Kind::start_recording, 0, dir_ / "rec"));
   for (int k = 0; k < 35; ++k) runner.send(command(Kind::step_once));
   runner.send(command(Kind::stop_recording));
@@ -410,8 +411,8 @@ TEST_F(RunnerTest, RecordingAndSavingWriteVtkFiles) {
     EXPECT_NEAR(entries[k].time, t0 + 0.002 * static_cast<double>(k), 1e-9);
     const auto back = render::read_particles_snapshot(dir_ / "rec" / "vtk" / entries[k].file);
     EXPECT_EQ(back->size(), 500u);
-    EXPECT_EQ(entries[k].time, static_cast<double>(back->step) * runner.latest()->dt);
-    EXPECT_EQ(back->time, entries[k].time);
+    EXPECT_EQ(back->time, static_cast<double>(back->step) * runner.latest()->dt);  // since pour
+    EXPECT_EQ(back->time_since_gas_on, entries[k].time);
   }
   EXPECT_EQ(render::PvdSeries::read(dir_ / "rec" / "vtk" / "gas.pvd").size(), 4u);
   EXPECT_FALSE(fs::exists(dir_ / "rec" / "frames"));

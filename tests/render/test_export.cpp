@@ -58,7 +58,10 @@ sim::Snapshot make_snapshot(std::size_t n, double time, std::int64_t step, bool 
   s.inlet_velocity = 0.3 / 7.0;
   s.box = {0.0123, 0.1503, 0.9001};
   s.gravity = {0.0, 9.81 * std::sin(0.2), -9.81 * std::cos(0.2)};
-  s.time_since_gas_on = gas ? time / 3.0 : -1.0;
+  // With gas, `time` is the users' clock (since gas-on, the .pvd time) and the pour took 0.25 s
+  // before it: Snapshot::time, the clock since pouring, runs ahead.
+  s.time_since_gas_on = gas ? time : -1.0;
+  if (gas) s.time = time + 0.25;
   auto fill = [n](std::vector<double>& v, double scale, double phase) {
     v.resize(n);
     for (std::size_t i = 0; i < n; ++i)
@@ -432,7 +435,8 @@ TEST_F(ExportPvd, ListsEveryFileInOrderWithItsTime) {
   for (std::size_t i = 0; i < times.size(); ++i) {
     const auto back = render::read_particles_snapshot(
         dir_ / "vtk" / render::PvdSeries::read(dir_ / "vtk" / "particles.pvd")[i].file);
-    EXPECT_EQ(bits(back->time), bits(times[i]));
+    EXPECT_EQ(bits(back->time_since_gas_on), bits(times[i]));  // the .pvd's clock
+    EXPECT_EQ(bits(back->time), bits(times[i] + 0.25));        // the pour's
     EXPECT_EQ(back->step, static_cast<std::int64_t>(i));
   }
 
@@ -530,7 +534,7 @@ class ExportCrash : public ExportTest {
   // Every file a .pvd lists is complete: it reads back as the snapshot of that time.
   void expect_listed_files_complete(const fs::path& dir) {
     for (const auto& e : render::PvdSeries::read(dir / "particles.pvd"))
-      EXPECT_EQ(render::read_particles_snapshot(dir / e.file)->time, e.time) << e.file;
+      EXPECT_EQ(render::read_particles_snapshot(dir / e.file)->time_since_gas_on, e.time) << e.file;
     for (const auto& e : render::PvdSeries::read(dir / "gas.pvd"))
       EXPECT_EQ(render::read_gas_vti(dir / e.file).pressure[0], 1000.0 + e.time) << e.file;
   }
@@ -741,6 +745,9 @@ TEST_F(ExportPvd, TimesAreStepTimesDtWithoutTheSummationDrift) {
     if (k % 400 == 0) {
       sim::Snapshot s = make_snapshot(5, time, k, k >= 4000);
       s.dt = dt;
+      s.time = time;  // the running sum
+      // As take_snapshot makes it ((step - gas-on step) * dt; here the gas went on at step 0).
+      if (k >= 4000) s.time_since_gas_on = static_cast<double>(k) * dt;
       exporter.write(s);
       steps.push_back(k);
       drifted += time != static_cast<double>(k) * dt ? 1 : 0;
