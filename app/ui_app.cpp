@@ -37,7 +37,7 @@ constexpr float kStatusHeight = 24;
 constexpr double kMaxViewFps = 20;  // view frames per second, at most
 // UI frames per second, at most: above 30 (smooth controls) and no more, since on 2 cores every
 // UI frame drawn by the software renderer is time the simulation does not get.
-constexpr double kMaxUiFps = 32;
+constexpr double kMaxUiFps = 34;
 
 // --- The view renderer thread ---
 

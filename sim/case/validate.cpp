@@ -268,8 +268,10 @@ void validate_rotation_and_cfl(CaseReader& in, const Case& setup, const Derived&
         "time.dt: " + format_sig(d.dt, 3) +
         " s leaves the rotational mode of a particle held by 6 "
         "tangential springs unresolved (omega_rot dt = " +
-        format_sig(d.rotational_omega_dt, 3) +
-        " > 2): only Coulomb sliding holds it. Measured at the paper's dt on the default bed: the "
+        format_sig(d.rotational_omega_dt, 3) + " > " +
+        format_sig(d.rotational_omega_dt * d.rotational_limit / d.dt, 3) +
+        ", velocity Verlet's limit for this mode with its tangential dashpot): only Coulomb "
+        "sliding holds it. Measured at the paper's dt on the default bed: the "
         "settled bed spins with 15x its translational energy and packs 8% denser (0.346 against "
         "0.373 m at t_c/20). For settled-bed numbers use time.dt <= " +
         format_sig(floor_two_digits(d.rotational_limit), 2) + " s or time.fidelity = \"resolved\"");
