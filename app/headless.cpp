@@ -75,8 +75,13 @@ struct Run {
 };
 
 // Appends rows to diagnostics.csv; a failed write truncates it back to its last complete row.
+// run_time: the users' clock, s since the gas went on (the run's start), for the run's rows; empty
+// while pouring and settling (their `time` counts from the pour).
 void csv_row(Run& run, const std::string& phase, const sim::Diagnostics& d) {
-  const std::string row = phase + ',' + sim::diagnostics_csv_row(d) + '\n';
+  char run_time[32] = "";
+  if (phase == "run")
+    std::snprintf(run_time, sizeof run_time, "%.6f", static_cast<double>(run.k) * run.state.dt);
+  const std::string row = phase + ',' + run_time + ',' + sim::diagnostics_csv_row(d) + '\n';
   run.csv << row << std::flush;
   if (!run.csv) {
     const fs::path path = run.dir / "diagnostics.csv";
@@ -197,7 +202,7 @@ void start_fresh(Run& run) {
   const fs::path csv_path = run.dir / "diagnostics.csv";
   run.csv.open(csv_path, std::ios::trunc);
   if (!run.csv) throw IoError(csv_path.string() + ": cannot write (is the folder writable?)");
-  const std::string header = "phase," + sim::diagnostics_csv_header() + '\n';
+  const std::string header = "phase,run_time," + sim::diagnostics_csv_header() + '\n';
   run.csv << header << std::flush;
   run.csv_bytes = header.size();
   start_outputs(run);
