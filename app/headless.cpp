@@ -209,7 +209,7 @@ void start_fresh(Run& run) {
   write_summary(run);  // status "running" on disk from the start
 
   const double n = static_cast<double>(run.setup.particles.count);
-  ProgressLine fill_line("settling", run.setup.fill.max_time, run.options.progress);
+  ProgressLine fill_line("settling", run.setup.fill.max_time, run.options.progress, true);
   const auto fill0 = Clock::now();
   std::shared_ptr<const sim::Snapshot> settled;
   sim::RunStartOptions start;

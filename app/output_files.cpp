@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
+#include <unistd.h>
 
 namespace app {
 
@@ -69,8 +70,12 @@ void write_bubbles_csv(const std::filesystem::path& path,
   write_file_atomic(path, text);
 }
 
-ProgressLine::ProgressLine(std::string label, double t_end, bool enabled)
-    : label_(std::move(label)), t_end_(t_end), enabled_(enabled) {
+ProgressLine::ProgressLine(std::string label, double t_end, bool enabled, bool open_ended)
+    : label_(std::move(label)),
+      t_end_(t_end),
+      enabled_(enabled),
+      open_ended_(open_ended),
+      tty_(isatty(fileno(stderr)) != 0) {
   start_ = last_ = std::chrono::steady_clock::now();
 }
 
@@ -78,19 +83,36 @@ void ProgressLine::update(double t, double rate) {
   if (!enabled_) return;
   const auto now = std::chrono::steady_clock::now();
   if (t_start_ < 0) t_start_ = t;
-  if (std::chrono::duration<double>(now - last_).count() < 0.5) return;
+  const double span = t_end_ - t_start_;
+  const int tenths = span > 0 ? static_cast<int>(10 * (t - t_start_) / span) : 0;
+  if (tty_) {
+    if (std::chrono::duration<double>(now - last_).count() < 0.5) return;
+  } else if (tenths <= tenths_shown_) {
+    return;
+  }
+  tenths_shown_ = tenths;
   last_ = now;
   const double wall = std::chrono::duration<double>(now - start_).count();
   const double done = t - t_start_;
-  const double eta = done > 0 ? wall * (t_end_ - t) / done : 0.0;
-  std::fprintf(stderr,
-               "\r%s t = %.3f/%.3f s | %.3g particle-steps/s | sim/wall %.3g | ETA %.0f s   ",
-               label_.c_str(), t, t_end_, rate, wall > 0 ? done / wall : 0.0, eta);
+  const double speed = wall > 0 ? done / wall : 0.0;
+  char text[200];
+  if (open_ended_)
+    std::snprintf(
+        text, sizeof text,
+        "%s t = %.3f s (until at rest, at most %.3g s) | %.3g particle-steps/s | sim/wall "
+        "%.3g",
+        label_.c_str(), t, t_end_, rate, speed);
+  else
+    std::snprintf(text, sizeof text,
+                  "%s t = %.3f/%.3f s | %.3g particle-steps/s | sim/wall %.3g | ETA %.0f s",
+                  label_.c_str(), t, t_end_, rate, speed,
+                  done > 0 ? wall * (t_end_ - t) / done : 0.0);
+  std::fprintf(stderr, tty_ ? "\r%s   " : "%s\n", text);
   std::fflush(stderr);
 }
 
 void ProgressLine::finish() {
-  if (!enabled_) return;
+  if (!enabled_ || !tty_) return;
   std::fprintf(stderr, "\n");
 }
 

@@ -30,17 +30,21 @@ void write_bubbles_csv(const std::filesystem::path& path,
 // Write text to path via a temporary file and rename, so a killed run never leaves half a file.
 void write_file_atomic(const std::filesystem::path& path, const std::string& text);
 
-// "t = 0.120/0.500 s | 2.1e7 particle-steps/s | ETA 12 s" on one terminal line, rate-limited.
+// "t = 0.120/0.500 s | 2.1e7 particle-steps/s | ETA 12 s". On a terminal: one line, redrawn at
+// most twice a second. Into a file or pipe (a log): a line per tenth of the way, no carriage
+// returns. An open-ended phase (settling: it ends when the bed is at rest, t_end only bounds it)
+// shows its time and "at most t_end", with no ETA.
 class ProgressLine {
  public:
-  ProgressLine(std::string label, double t_end, bool enabled);
+  ProgressLine(std::string label, double t_end, bool enabled, bool open_ended = false);
   void update(double t, double particle_steps_per_second);
   void finish();
 
  private:
   std::string label_;
   double t_end_;
-  bool enabled_;
+  bool enabled_, open_ended_, tty_;
+  int tenths_shown_ = -1;  // not a terminal: the tenths of the way already logged
   std::chrono::steady_clock::time_point start_, last_;
   double t_start_ = -1;
 };
