@@ -75,10 +75,10 @@ struct Run {
 };
 
 // Appends rows to diagnostics.csv; a failed write truncates it back to its last complete row.
-// run_time: the users' clock, s since the gas went on (the run's start), for the run's rows; empty
+// run_time: the users' clock, s since the gas went on (the run's start), for the run's rows; nan
 // while pouring and settling (their `time` counts from the pour).
 void csv_row(Run& run, const std::string& phase, const sim::Diagnostics& d) {
-  char run_time[32] = "";
+  char run_time[32] = "nan";
   if (phase == "run")
     std::snprintf(run_time, sizeof run_time, "%.6f", static_cast<double>(run.k) * run.state.dt);
   const std::string row = phase + ',' + run_time + ',' + sim::diagnostics_csv_row(d) + '\n';

@@ -78,7 +78,7 @@ case "$test" in
     ref=$(reference 1); dir="$work/$test"; rm -rf "$dir"
     "$exe" run "$case_file" --out "$dir" --no-progress --set numerics.threads=1 > "$dir.log" 2>&1 &
     pid=$!
-    for _ in $(seq 600); do grep -q "^fill,,0.05" "$dir/diagnostics.csv" 2> /dev/null && break; sleep 0.05; done
+    for _ in $(seq 600); do grep -q "^fill,nan,0.05" "$dir/diagnostics.csv" 2> /dev/null && break; sleep 0.05; done
     kill -KILL $pid; wait $pid 2> /dev/null
     [ -e "$dir/particles_settled.csv" ] && fail "the bed had settled before the kill; kill earlier"
     "$exe" run --resume "$dir" --no-progress > "$dir.resume.log" 2>&1 ||
