@@ -6,6 +6,7 @@
 
 #include "render/scene.h"
 
+#include "app/data_paths.h"
 #include "app/runner.h"
 #include "app/ui_panel.h"
 
@@ -336,6 +337,19 @@ struct Platform {
   }
 };
 
+// A font legible on a projector instead of ImGui's 13-pixel bitmap font: assets/fonts/ui.ttf if
+// there is one (a user's choice), else Debian's DejaVu Sans (fonts-dejavu-core, installed by the
+// setup script), at 15 px for a 720-line window up to 22 px at 1080 lines and above; without
+// either, the built-in font.
+void load_ui_font(int window_height) {
+  std::filesystem::path font = find_data("assets/fonts/ui.ttf");
+  if (font.empty() && std::filesystem::exists("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"))
+    font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+  if (font.empty()) return;
+  const float size = std::clamp(15.0f * static_cast<float>(window_height) / 720.0f, 13.0f, 22.0f);
+  ImGui::GetIO().Fonts->AddFontFromFileTTF(font.c_str(), size);
+}
+
 void* glfw_proc(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
 void* egl_proc(const char* name) {
   return render::HeadlessContext::proc_address(render::Backend::egl, name);
@@ -400,6 +414,7 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;
   ImGui::StyleColorsLight();
+  load_ui_font(options.height);
   if (platform.window != nullptr) ImGui_ImplGlfw_InitForOpenGL(platform.window, true);
   ImGui_ImplOpenGL3_Init("#version 330");
 

@@ -12,6 +12,8 @@ packages=(
   libimgui-dev libstb-dev libglfw3-dev
   # movies, the UI smoke test under a virtual X server (xauth: xvfb-run needs it), screenshots
   ffmpeg xvfb xauth x11-apps imagemagick
+  # the UI's font, legible on a projector (DejaVu Sans)
+  fonts-dejavu-core
 )
 
 missing=()
