@@ -71,5 +71,5 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 # The shared libraries the binary links (VTK 9.1, OSMesa, GLFW, ...) become the package's
 # dependencies; ffmpeg (movies) is recommended, not required.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS ffmpeg)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg, fonts-dejavu-core")
 include(CPack)

@@ -32,6 +32,7 @@ add_library(fluidbed_app STATIC
   ui_app.cpp
   ui_charts.cpp
   ui_panel.cpp
+  ui_script.cpp
   version.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version_info.cpp
 )
