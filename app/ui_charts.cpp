@@ -108,7 +108,9 @@ bool draw_chart(const Chart& c) {
     draw->AddLine(ImVec2(x, top), ImVec2(x, bottom), grid);
     const std::string t = tick_text(v, xstep);
     const ImVec2 size = ImGui::CalcTextSize(t.c_str());
-    draw->AddText(ImVec2(x - size.x / 2, bottom + 2), text, t.c_str());
+    // Centred under its tick, kept inside the frame's width (the last one would be cut off).
+    draw->AddText(ImVec2(std::clamp(x - size.x / 2, origin.x, right - size.x), bottom + 2), text,
+                  t.c_str());
   }
   draw->AddRect(ImVec2(left, top), ImVec2(right, bottom), axis);
   draw->PushClipRect(ImVec2(left, top), ImVec2(right, bottom), true);

@@ -3,10 +3,14 @@
 // runner; a bed preset starts from the case the runner runs.
 #include "sim/parameters.h"
 
+#include "app/ui_charts.h"
 #include "app/ui_panel.h"
 
 #include <gtest/gtest.h>
 #include <imgui.h>
+
+#include <cmath>
+#include <vector>
 
 namespace {
 
@@ -239,6 +243,37 @@ TEST(FidelityLine, NamesStepsPerContactAndRestitution) {
   EXPECT_NE(app::fidelity_line(c).find("demo: dt 0.00019 s = t_c/4.0, gas every 2"),
             std::string::npos)
       << app::fidelity_line(c);
+}
+
+// The live plots' ticks: 1, 2 or 5 x 10^k apart, covering the range, at most the number asked.
+TEST(UiCharts, TicksAreRoundNumbersInsideTheRange) {
+  EXPECT_EQ(app::nice_ticks(0, 4, 5), (std::vector<float>{0, 1, 2, 3, 4}));
+  EXPECT_EQ(app::nice_ticks(0, 1450, 4), (std::vector<float>{0, 500, 1000}));
+  EXPECT_EQ(app::nice_ticks(11.5f, 13.4f, 5), (std::vector<float>{11.5f, 12.0f, 12.5f, 13.0f}));
+  const std::vector<float> small = app::nice_ticks(0.0931f, 0.0944f, 4);
+  ASSERT_GE(small.size(), 2u);
+  EXPECT_NEAR(small[1] - small[0], 0.0005f, 1e-7f);
+  EXPECT_TRUE(app::nice_ticks(1, 1, 4).empty());  // no range: no ticks (the chart pads it)
+}
+
+// dP against U: the mean dP per 0.05 m/s bin over the whole run, bins without samples left out.
+TEST(UiCharts, DpCurveAveragesEachBinOfU) {
+  app::DpCurve c;
+  c.add(0.52, 100);
+  c.add(0.54, 200);
+  c.add(1.01, 50);
+  c.add(std::nan(""), 1e6);  // ignored
+  c.add(0.7, std::nan(""));  // ignored
+  std::vector<float> u, dp;
+  c.points(u, dp);
+  ASSERT_EQ(u.size(), 2u);
+  EXPECT_NEAR(u[0], 0.525, 1e-6);
+  EXPECT_NEAR(dp[0], 150, 1e-4);
+  EXPECT_NEAR(u[1], 1.025, 1e-6);
+  EXPECT_NEAR(dp[1], 50, 1e-4);
+  c.clear();
+  c.points(u, dp);
+  EXPECT_TRUE(u.empty());
 }
 
 }  // namespace
