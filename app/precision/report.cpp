@@ -91,6 +91,7 @@ nlohmann::json results_json(const Study& s) {
                      {"gas_wall", finite_or_null(r.gas_wall)},
                      {"score", r.score},
                      {"pareto", r.pareto},
+                     {"failed_pourings", r.failed},
                      {"errors", errors},
                      {"pourings", pourings}});
   }
@@ -182,6 +183,17 @@ void rung_table(const Study& s, const std::string& knob, std::ostringstream& md)
     const sim::Case c = rung_case(s.bed, r->rung);
     md << " " << fixed(c.derived.dt * 1e6, 1) << " us (t_c/"
        << fixed(c.derived.steps_per_contact, 1) << "), " << c.derived.gas_every << " |";
+  }
+  bool any_failed = false;
+  for (const RungResult* r : rungs) any_failed = any_failed || r->failed > 0;
+  if (any_failed) {  // a blow-up is a finding: said before the numbers of the pourings that ran
+    md << "\n| **blew up** |";
+    for (const RungResult* r : rungs)
+      md << " "
+         << (r->failed > 0 ? "**" + std::to_string(r->failed) + " of " +
+                                 std::to_string(r->pourings.size()) + " pourings**"
+                           : std::string("none"))
+         << " |";
   }
   md << "\n| wall s per sim s |";
   for (const RungResult* r : rungs) md << " " << fixed(r->cost, 2) << " |";

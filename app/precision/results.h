@@ -48,6 +48,7 @@ struct RungResult {
   std::vector<QuantityError> errors;  // per quantities()
   double score = 0;     // the largest error beyond the pouring spread (restitution spread left out)
   bool pareto = false;  // on the front of cost against score (fidelity knobs only)
+  int failed = 0;       // pourings that stopped (a blow-up): such a rung is never on the front
 };
 
 struct Study {

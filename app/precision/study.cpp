@@ -265,7 +265,12 @@ void aggregate(Study& study, const std::vector<std::vector<UnitResult>>& results
   for (RungResult& r : study.rungs) {
     r.pourings = results[r.unit];
     std::vector<double> cost, rate, wall;
+    r.failed = 0;
     for (const UnitResult& u : r.pourings) {
+      if (!u.error.empty()) {  // it stopped: its cost is not that of the setting
+        ++r.failed;
+        continue;
+      }
       cost.push_back(u.cost.wall_per_sim());
       rate.push_back(u.cost.gas_wall > 0 ? u.cost.particle_steps / u.cost.gas_wall : kNaN);
       wall.push_back(u.cost.gas_wall);
@@ -288,11 +293,16 @@ void aggregate(Study& study, const std::vector<std::vector<UnitResult>>& results
   }
   // The front of cost against the largest error, over the fidelity knobs (not the protocol,
   // not the drag law: a model choice).
+  // A rung that blew up in any pouring is not a usable setting: not on the front.
+  const auto candidate = [](const RungResult& r) {
+    return r.rung.knob != "protocol" && r.rung.knob != "drag" && std::isfinite(r.cost) &&
+           r.failed == 0;
+  };
   for (RungResult& r : study.rungs) {
-    if (r.rung.knob == "protocol" || r.rung.knob == "drag" || !std::isfinite(r.cost)) continue;
+    if (!candidate(r)) continue;
     r.pareto = true;
     for (const RungResult& o : study.rungs) {
-      if (o.rung.knob == "protocol" || o.rung.knob == "drag" || !std::isfinite(o.cost)) continue;
+      if (!candidate(o)) continue;
       const bool better = o.cost <= r.cost && o.score <= r.score;
       const bool strictly = o.cost < r.cost || o.score < r.score;
       if (better && strictly) r.pareto = false;
