@@ -111,6 +111,15 @@ void ProgressLine::update(double t, double rate) {
   std::fflush(stderr);
 }
 
+void ProgressLine::update_steps(double t, std::int64_t step, std::size_t particles) {
+  if (step_start_ < 0) step_start_ = step;
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  update(t, wall > 0
+                ? static_cast<double>(particles) * static_cast<double>(step - step_start_) / wall
+                : 0.0);
+}
+
 void ProgressLine::finish() {
   if (!enabled_ || !tty_) return;
   std::fprintf(stderr, "\n");

@@ -4,6 +4,7 @@
 #include "sim/analysis/bubbles.h"
 
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -38,6 +39,8 @@ class ProgressLine {
  public:
   ProgressLine(std::string label, double t_end, bool enabled, bool open_ended = false);
   void update(double t, double particle_steps_per_second);
+  // The same, the rate from the DEM steps done since the first call (particles x steps / wall s).
+  void update_steps(double t, std::int64_t step, std::size_t particles);
   void finish();
 
  private:
@@ -47,6 +50,7 @@ class ProgressLine {
   int tenths_shown_ = -1;  // not a terminal: the tenths of the way already logged
   std::chrono::steady_clock::time_point start_, last_;
   double t_start_ = -1;
+  std::int64_t step_start_ = -1;
 };
 
 }  // namespace app

@@ -193,7 +193,7 @@ FluidizedAngle run_fluidized(const sim::Case& bed, double angle_deg, const Fluid
           ++next_picture;
         }
       }
-      line.update(t, 0);
+      line.update_steps(t, state.step, state.particles.size());
     }
     line.finish();
     // Plateau: the second half of the run; its third and fourth quarters show whether it is one.

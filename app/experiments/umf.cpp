@@ -91,6 +91,7 @@ UmfAngle sweep_bed(GasRun& run, const UmfSweep& sweep, bool progress) {
       sweep.fluidize_time + sweep.hold * static_cast<double>(sweep.levels.size());
   ProgressLine line(label, total_time, progress);
   const double t_start = state.time;
+  line.update_steps(0, state.step, state.particles.size());  // the rate counts from here
   for (std::int64_t k = 0, n = steps_for(sweep.fluidize_time); k < n; ++k) sim::step(state);
 
   for (double u : sweep.levels) {
@@ -115,7 +116,7 @@ UmfAngle sweep_bed(GasRun& run, const UmfSweep& sweep, bool progress) {
     level.voidage = 1.0 - d.solid_fraction;
     level.bed_height = d.bed_height;
     out.levels.push_back(level);
-    line.update(state.time - t_start, 0);
+    line.update_steps(state.time - t_start, state.step, state.particles.size());
   }
   line.finish();
 
