@@ -427,16 +427,22 @@ TEST_F(RunnerTest, RecordingAndSavingWriteVtkFiles) {
   EXPECT_FALSE(render::read_gas_vti(dir_ / "saved" / "snap.vti").empty());
 }
 
+// Once the bed is there: a recording of 250 single steps (0.05 s) into dir, then stop (252
+// commands in all).
+void record_frames(app::Runner& runner, const fs::path& dir) {
+  ASSERT_TRUE(eventually([&] { return runner.latest() != nullptr; }));
+  runner.send(command(Kind::start_recording, 0, dir));
+  for (int k = 0; k < 250; ++k) runner.send(command(Kind::step_once));
+  runner.send(command(Kind::stop_recording));
+}
+
 // A case with no output cadence records 0.02 s frames (and a movie). GL: not under TSan.
 TEST_F(RunnerTest, RecordingWithoutACadenceWritesFrames) {
 #if defined(__SANITIZE_THREAD__)
   GTEST_SKIP() << "frames need Mesa, which TSan is not run over";
 #endif
   app::Runner runner(tiny({"output.resolution=[96,64]"}), pour_only(true));
-  ASSERT_TRUE(eventually([&] { return runner.latest() != nullptr; }));
-  runner.send(command(Kind::start_recording, 0, dir_));
-  for (int k = 0; k < 250; ++k) runner.send(command(Kind::step_once));  // 0.05 s
-  runner.send(command(Kind::stop_recording));
+  record_frames(runner, dir_);
   ASSERT_TRUE(eventually(
       [&] { return runner.applied().size() == 252 && runner.status().recordings_finishing == 0; }));
   const app::RunnerStatus st = runner.status();
@@ -493,10 +499,7 @@ TEST_F(RunnerTest, MovieOfAStoppedRecordingIsWrittenWhenTheRunnerStops) {
 #endif
   {
     app::Runner runner(tiny({"output.resolution=[96,64]"}), pour_only(true));
-    ASSERT_TRUE(eventually([&] { return runner.latest() != nullptr; }));
-    runner.send(command(Kind::start_recording, 0, dir_));
-    for (int k = 0; k < 250; ++k) runner.send(command(Kind::step_once));
-    runner.send(command(Kind::stop_recording));
+    record_frames(runner, dir_);
     ASSERT_TRUE(eventually([&] { return runner.applied().size() == 252; }));
   }
   ASSERT_TRUE(fs::exists(dir_ / "movie.mp4"));  // needs ffmpeg
