@@ -247,9 +247,27 @@ render::Image golden_scene(Backend backend) {
   sim::Snapshot s = split_bed(0.25);
   s.angle_deg = 20;
   s.time = 0.125;
+  s.time_since_gas_on = 0.125;  // the caption's clock (the gas is on)
   s.inlet_velocity = 4;
   s.gas = gas_with_bubble(s, 0.05, 0.12, 0.035);
   return scene.render(s);
+}
+
+// One clock: the caption shows the time since the gas went on, whatever the time since pouring.
+TEST(Caption, CountsFromGasOn) {
+  render::Scene scene(small(Backend::osmesa));
+  sim::Snapshot s = split_bed(0.25);
+  s.inlet_velocity = 4;
+  s.gas = gas_with_bubble(s, 0.05, 0.12, 0.035);
+  s.time_since_gas_on = 0.1;
+  s.time = 0.5;
+  const render::Image a = scene.render(s);
+  s.time = 0.9;  // a longer pour: the same caption
+  const render::Image b = scene.render(s);
+  s.time_since_gas_on = 0.3;  // later in the run: another caption
+  const render::Image c = scene.render(s);
+  EXPECT_TRUE(a.rgba == b.rgba);
+  EXPECT_FALSE(a.rgba == c.rgba);
 }
 
 TEST(Golden, BothBackendsMatchTheGoldenImage) {
