@@ -72,7 +72,17 @@ struct Run {
   std::string bubbles_error;  // why tracking stopped, if it did
   std::string bubbles_text;   // the tracker a resumed run's checkpoint carried
   double bubbles_since = -1;  // s: tracked only since this restart (-1: from the gas on)
+  std::vector<sim::BubblePath> bubble_paths;  // drawn on the frames: the last tracked bubbles
 };
+
+// The snapshot a frame draws: s, with the tracked bubbles' paths when there are any (a copy).
+std::shared_ptr<const sim::Snapshot> with_paths(std::shared_ptr<const sim::Snapshot> s,
+                                                const std::vector<sim::BubblePath>& paths) {
+  if (paths.empty()) return s;
+  auto drawn = std::make_shared<sim::Snapshot>(*s);
+  drawn->bubble_paths = paths;
+  return drawn;
+}
 
 // Appends rows to diagnostics.csv; a failed write truncates it back to its last complete row.
 // run_time: the users' clock, s since the gas went on (the run's start), for the run's rows; nan
@@ -144,6 +154,7 @@ void track_bubbles(Run& run, const sim::Snapshot& s) {
   if (!run.bubbles || !run.bubbles_error.empty() || s.gas.empty()) return;
   try {
     run.bubbles->add(s);
+    run.bubble_paths = sim::live_paths(*run.bubbles);
   } catch (const std::invalid_argument& e) {
     run.bubbles_error = e.what();
     std::fprintf(stderr, "\nwarning: bubble tracking stopped at t = %.4f s: %s\n", s.time,
@@ -329,12 +340,11 @@ void advance(Run& run) {
     ++run.k_session;
     const bool frame = frame_every > 0 && k % frame_every == 0;
     const bool vtk = vtk_every > 0 && k % vtk_every == 0;
-    if (run.output && (frame || vtk)) {
+    const bool output = run.output && (frame || vtk);
+    const bool row = k % out_every == 0 || k == total;
+    if ((output || row) && run.last_good->step != run.state.step)
       run.last_good = sim::take_snapshot(run.state);
-      run.output->push(run.last_good, frame, vtk);
-    }
-    if (k % out_every == 0 || k == total) {
-      if (run.last_good->step != run.state.step) run.last_good = sim::take_snapshot(run.state);
+    if (row) {  // first: a frame of the same step then draws the bubbles just tracked
       csv_row(run, "run", run.last_good->diagnostics);
       track_bubbles(run, *run.last_good);
       if (run.state.gas_on) write_gas_csv(run.dir / "gas_final.csv", run.state.gas);
@@ -342,6 +352,9 @@ void advance(Run& run) {
       line.update(static_cast<double>(k) * dt,
                   run.run_wall > 0 ? n * static_cast<double>(run.k_session) / run.run_wall : 0);
     }
+    if (output)
+      run.output->push(frame ? with_paths(run.last_good, run.bubble_paths) : run.last_good, frame,
+                       vtk);
     run.run_wall = since(run0);
     if (checkpoint_every > 0 && k % checkpoint_every == 0 && k < total) write_run_checkpoint(run);
   }

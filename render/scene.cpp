@@ -196,6 +196,8 @@ struct Scene::Impl {
   vtkNew<vtkActor> map_actor;
   vtkNew<vtkContourFilter> contour;
   vtkSmartPointer<vtkActor> outline_on_particles, outline_on_map;
+  vtkNew<vtkPolyData> tracks;  // the tracked bubbles' centroid paths (Snapshot::bubble_paths)
+  vtkSmartPointer<vtkActor> tracks_on_map;
   vtkSmartPointer<vtkLookupTable> eps_table = sequential_table(kEpsLow, kEpsHigh);
 
   // Frame, captions, bars.
@@ -257,6 +259,7 @@ struct Scene::Impl {
     contour->SetInputData(centres);
     outline_on_particles = line_actor(nullptr, front, 1.0, 1.0, 1.0, 2.0);
     outline_on_map = line_actor(nullptr, map_front, 1.0, 1.0, 1.0, 2.0);
+    tracks_on_map = line_actor(tracks, map_front, 0.95, 0.15, 0.55, 2.5);  // magenta on the map
     scale_bar_actor = line_actor(scale_bar, identity, 0.1, 0.1, 0.1, 3.0);
     renderer->AddActor(scale_bar_actor);
     for (auto* a : {outline_on_particles.Get(), outline_on_map.Get()}) {
@@ -471,6 +474,22 @@ struct Scene::Impl {
     contour->SetValue(0, options.bubble_eps);
   }
 
+  // The paths as polylines through their centroids (at x = 0, like the outlines' contour).
+  void update_tracks(const std::vector<sim::BubblePath>& paths) {
+    vtkNew<vtkPoints> centroids;
+    vtkNew<vtkCellArray> lines;
+    for (const sim::BubblePath& p : paths) {
+      if (p.y.size() < 2) continue;
+      lines->InsertNextCell(static_cast<vtkIdType>(p.y.size()));
+      for (std::size_t i = 0; i < p.y.size(); ++i)
+        lines->InsertCellPoint(centroids->InsertNextPoint(0.0, p.y[i], p.z[i]));
+    }
+    tracks->SetPoints(centroids);
+    tracks->SetLines(lines);
+    tracks->Modified();
+    tracks_on_map->SetVisibility(map_actor->GetVisibility() && lines->GetNumberOfCells() > 0);
+  }
+
   void place_camera() {
     // Bounds of the drawn column(s) in the lab frame, plus margins for titles and the scale bar.
     const double W = box.ly, H = box.lz;
@@ -627,7 +646,8 @@ Image Scene::render(const sim::Snapshot& s) {
     m.renderer->AddActor(m.map_actor);
   }
   if (!with_map && m.renderer->HasViewProp(m.map_actor)) m.renderer->RemoveActor(m.map_actor);
-  for (auto* a : {m.outline_on_particles.Get(), m.outline_on_map.Get()})
+  m.update_tracks(s.bubble_paths);
+  for (auto* a : {m.outline_on_particles.Get(), m.outline_on_map.Get(), m.tracks_on_map.Get()})
     if (!m.renderer->HasViewProp(a)) m.renderer->AddActor(a);
   m.place_camera();
   m.window->Render();

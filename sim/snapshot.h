@@ -24,6 +24,13 @@ struct GasField {
   std::size_t cells() const { return eps.size(); }
 };
 
+// A tracked bubble's path so far: its centroids (column frame, m), oldest first. Drawn on the
+// void-fraction map; filled by whoever tracks the bubbles (sim::live_paths).
+struct BubblePath {
+  int track = 0;
+  std::vector<double> y, z;
+};
+
 struct Snapshot {
   double time = 0;            // s (the State's sum of dt; files record step * dt, without drift)
   std::int64_t step = 0;      // -
@@ -41,6 +48,7 @@ struct Snapshot {
   std::vector<std::int32_t> group;  // tracer group
   GasField gas;
   Diagnostics diagnostics;
+  std::vector<BubblePath> bubble_paths;  // the bubbles tracked in the last tracked snapshot
   std::size_t size() const { return x.size(); }
 };
 

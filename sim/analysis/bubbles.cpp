@@ -264,4 +264,25 @@ BubbleSummary BubbleTracker::summary() const {
   return s;
 }
 
+std::vector<BubblePath> live_paths(const BubbleTracker& tracker) {
+  const std::vector<BubbleRecord>& all = tracker.records();
+  // The last snapshot's records are those at its time (none if it held no bubble).
+  if (all.empty() || tracker.snapshots() == 0 || all.back().time != tracker.last_time()) return {};
+  const double last = all.back().time;
+  std::vector<int> ids;
+  for (auto it = all.rbegin(); it != all.rend() && it->time == last; ++it)
+    ids.push_back(it->bubble.track);
+  std::sort(ids.begin(), ids.end());
+  std::vector<BubblePath> paths(ids.size());
+  for (std::size_t k = 0; k < ids.size(); ++k) paths[k].track = ids[k];
+  for (const BubbleRecord& r : all) {
+    const auto at = std::lower_bound(ids.begin(), ids.end(), r.bubble.track);
+    if (at == ids.end() || *at != r.bubble.track) continue;
+    BubblePath& p = paths[static_cast<std::size_t>(at - ids.begin())];
+    p.y.push_back(r.bubble.y);
+    p.z.push_back(r.bubble.z);
+  }
+  return paths;
+}
+
 }  // namespace sim

@@ -140,6 +140,8 @@ class BubbleTracker {
   const std::vector<BubbleRecord>& add(const Snapshot& s);
 
   const std::vector<BubbleRecord>& records() const { return records_; }  // all, in time order
+  double last_time() const { return last_time_; }  // of the last snapshot added, s (0: none)
+  int snapshots() const { return snapshots_; }      // added so far
   std::vector<BubbleTrack> tracks() const;                               // by id
   BubbleSummary summary() const;
 
@@ -160,5 +162,9 @@ class BubbleTracker {
   int snapshots_ = 0, next_id_ = 0, pockets_ = 0, bubbling_ = 0, slugs_ = 0;
   int births_ = 0, merges_ = 0, splits_ = 0, eruptions_ = 0, disappearances_ = 0;
 };
+
+// The paths (all their centroids so far) of the bubbles the tracker saw in its last snapshot, by
+// track id: what a frame draws over the map.
+std::vector<BubblePath> live_paths(const BubbleTracker& tracker);
 
 }  // namespace sim

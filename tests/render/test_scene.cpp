@@ -253,6 +253,24 @@ render::Image golden_scene(Backend backend) {
   return scene.render(s);
 }
 
+// A tracked bubble's path is drawn on the map in magenta (0.95, 0.15, 0.55); none without paths.
+TEST(BubbleTracks, PathsAreDrawnOnTheMap) {
+  render::Scene scene(small(Backend::osmesa));
+  sim::Snapshot s = split_bed(0.25);
+  s.inlet_velocity = 4;
+  s.gas = gas_with_bubble(s, 0.05, 0.12, 0.035);
+  s.time_since_gas_on = 0.1;
+  const auto magenta = [](const render::Image& im) {
+    int n = 0;
+    for (std::size_t i = 0; i < im.rgba.size(); i += 4)
+      n += im.rgba[i] > 200 && im.rgba[i + 1] < 90 && im.rgba[i + 2] > 100 && im.rgba[i + 2] < 190;
+    return n;
+  };
+  EXPECT_EQ(magenta(scene.render(s)), 0);
+  s.bubble_paths = {{7, {0.05, 0.05, 0.05}, {0.01, 0.06, 0.12}}};
+  EXPECT_GT(magenta(scene.render(s)), 10);
+}
+
 // One clock: the caption shows the time since the gas went on, whatever the time since pouring.
 TEST(Caption, CountsFromGasOn) {
   render::Scene scene(small(Backend::osmesa));

@@ -190,6 +190,24 @@ TEST(BubbleTracker, ARisingDiscIsOneTrackAtItsVelocity) {
   EXPECT_NEAR(s.mean_diameter, 0.04, kCell);
 }
 
+// The path a frame draws: every centroid of the bubbles seen in the last snapshot, oldest
+// first; a track that ended is not drawn.
+TEST(BubbleTracker, LivePathsHoldTheCurrentBubblesCentroids) {
+  sim::BubbleTracker tracker;
+  EXPECT_TRUE(sim::live_paths(tracker).empty());
+  for (int n = 0; n < 4; ++n)
+    tracker.add(0.01 * n, bed_with_disc(0.075, 0.1 + 0.004 * n, 0.02), kBed, 0, kW);
+  std::vector<sim::BubblePath> paths = sim::live_paths(tracker);
+  ASSERT_EQ(paths.size(), 1u);
+  EXPECT_EQ(paths[0].track, 0);
+  ASSERT_EQ(paths[0].z.size(), 4u);
+  for (int n = 0; n < 4; ++n) EXPECT_NEAR(paths[0].z[n], 0.1 + 0.004 * n, kCell) << n;
+  EXPECT_LT(paths[0].z[0], paths[0].z[3]);
+  // The bubble gone (a dense bed): no path left to draw.
+  tracker.add(0.04, bed(), kBed, 0, kW);
+  EXPECT_TRUE(sim::live_paths(tracker).empty());
+}
+
 TEST(BubbleTracker, TwoDiscsThatMergeKeepTheLargerOnesTrack) {
   // A (r = 25 mm) and B (15 mm) close in by 5 mm each per snapshot; at the third they touch.
   sim::BubbleTracker tracker;
