@@ -141,8 +141,8 @@ class BubbleTracker {
 
   const std::vector<BubbleRecord>& records() const { return records_; }  // all, in time order
   double last_time() const { return last_time_; }  // of the last snapshot added, s (0: none)
-  int snapshots() const { return snapshots_; }      // added so far
-  std::vector<BubbleTrack> tracks() const;                               // by id
+  int snapshots() const { return snapshots_; }     // added so far
+  std::vector<BubbleTrack> tracks() const;         // by id
   BubbleSummary summary() const;
 
   // The whole tracker as text (its settings, counts and records, doubles exact), for a checkpoint:
