@@ -154,7 +154,8 @@ void track_bubbles(Run& run, const sim::Snapshot& s) {
   if (!run.bubbles || !run.bubbles_error.empty() || s.gas.empty()) return;
   try {
     run.bubbles->add(s);
-    run.bubble_paths = sim::live_paths(*run.bubbles);
+    // The paths only frames draw (live_paths reads every record so far).
+    if (!run.plan.frames_dir.empty()) run.bubble_paths = sim::live_paths(*run.bubbles);
   } catch (const std::invalid_argument& e) {
     run.bubbles_error = e.what();
     std::fprintf(stderr, "\nwarning: bubble tracking stopped at t = %.4f s: %s\n", s.time,

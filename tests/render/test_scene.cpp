@@ -241,25 +241,29 @@ INSTANTIATE_TEST_SUITE_P(Backends, SceneOn, ::testing::Values(Backend::osmesa, B
                            return std::string(backend_name(param_info.param));
                          });
 
+// The split bed at 4 m/s with a bubble in its gas, t seconds after the gas went on (the caption's
+// clock) and as long after pouring.
+sim::Snapshot bubbling_bed(double t) {
+  sim::Snapshot s = split_bed(0.25);
+  s.time = t;
+  s.time_since_gas_on = t;
+  s.inlet_velocity = 4;
+  s.gas = gas_with_bubble(s, 0.05, 0.12, 0.035);
+  return s;
+}
+
 // A small tilted scene with gas, the caption and the legend, on the given backend.
 render::Image golden_scene(Backend backend) {
   render::Scene scene(small(backend));
-  sim::Snapshot s = split_bed(0.25);
+  sim::Snapshot s = bubbling_bed(0.125);
   s.angle_deg = 20;
-  s.time = 0.125;
-  s.time_since_gas_on = 0.125;  // the caption's clock (the gas is on)
-  s.inlet_velocity = 4;
-  s.gas = gas_with_bubble(s, 0.05, 0.12, 0.035);
   return scene.render(s);
 }
 
 // A tracked bubble's path is drawn on the map in magenta (0.95, 0.15, 0.55); none without paths.
 TEST(BubbleTracks, PathsAreDrawnOnTheMap) {
   render::Scene scene(small(Backend::osmesa));
-  sim::Snapshot s = split_bed(0.25);
-  s.inlet_velocity = 4;
-  s.gas = gas_with_bubble(s, 0.05, 0.12, 0.035);
-  s.time_since_gas_on = 0.1;
+  sim::Snapshot s = bubbling_bed(0.1);
   const auto magenta = [](const render::Image& im) {
     int n = 0;
     for (std::size_t i = 0; i < im.rgba.size(); i += 4)
@@ -274,10 +278,7 @@ TEST(BubbleTracks, PathsAreDrawnOnTheMap) {
 // One clock: the caption shows the time since the gas went on, whatever the time since pouring.
 TEST(Caption, CountsFromGasOn) {
   render::Scene scene(small(Backend::osmesa));
-  sim::Snapshot s = split_bed(0.25);
-  s.inlet_velocity = 4;
-  s.gas = gas_with_bubble(s, 0.05, 0.12, 0.035);
-  s.time_since_gas_on = 0.1;
+  sim::Snapshot s = bubbling_bed(0.1);
   s.time = 0.5;
   const render::Image a = scene.render(s);
   s.time = 0.9;  // a longer pour: the same caption
