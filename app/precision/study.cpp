@@ -1,7 +1,7 @@
 // The study's plan and run: the rungs of the chosen knobs, the distinct settings among them (one
 // unit per setting and pouring), the pourings' reference beds settled once, the units run `jobs`
-// at a time in an interleaved order (the machine's speed drifts: every rung sees the same drift),
-// then each rung's errors against its ladder's most resolved rung.
+// at a time, longest first and otherwise interleaved (the machine's speed drifts: the rungs of
+// one cost see the same drift), then each rung's errors against its ladder's most resolved rung.
 #include "app/precision/study.h"
 
 #include "sim/analysis/statistics.h"
@@ -142,6 +142,17 @@ std::vector<Unit> plan_units(Study& study, const std::vector<std::string>& knobs
   return units;
 }
 
+// A unit's work, in particle steps: its gas phases' simulated time over its dt, its own pour
+// counted as one simulated second (the order of the run, not a figure anyone reads).
+double expected_work(const Unit& u, const PhasePlan& plan) {
+  const Rung& r = u.rung;
+  double sim_time =
+      r.sweep.fluidize_time + r.sweep.hold * static_cast<double>(r.sweep.levels.size());
+  if (!r.sweep_only) sim_time += plan.fixed_time + plan.warmup + plan.duration;
+  if (u.own_bed) sim_time += 1.0;
+  return sim_time / u.c.derived.dt * static_cast<double>(u.c.particles.count);
+}
+
 // Every unit x pouring, interleaved (pouring-major, so that each rung's pourings are spread over
 // the run), each pouring's gas phases from its reference bed; results[unit][pouring].
 // The hash a unit's file carries: its settings and its pouring's seed.
@@ -174,6 +185,12 @@ std::vector<std::vector<UnitResult>> run_units(Study& study, const std::vector<U
       pouring_needed[p] = true;
     }
   }
+  // Longest first (ties in the interleaved order): with `jobs` workers the run then ends when the
+  // work does, not hours later on one long unit started last.
+  std::stable_sort(todo.begin(), todo.end(), [&](int a, int b) {
+    return expected_work(units[a % n_units], study.plan) >
+           expected_work(units[b % n_units], study.plan);
+  });
   if (options.resume)
     std::fprintf(stderr, "precision: %d of %d units from %s, %zu to run\n", study.resumed,
                  n_units * study.pourings, (out_dir / "units").string().c_str(), todo.size());
