@@ -26,6 +26,14 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
+# MPI spreads the experiments' and the study's units over ranks (mpirun -np N fluidbed ...); on
+# where Open MPI's development files are found. Without it everything runs as one process.
+find_package(MPI COMPONENTS CXX QUIET)
+option(FLUIDBED_MPI "Run the experiments' units over MPI ranks (needs libopenmpi-dev)" ${MPI_CXX_FOUND})
+if(FLUIDBED_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "FLUIDBED_MPI=ON but no MPI found: apt-get install libopenmpi-dev, or "
+                      "configure with -DFLUIDBED_MPI=OFF")
+endif()
 
 # One place for warnings; linked PRIVATE by every target.
 add_library(fluidbed_warnings INTERFACE)

@@ -1,8 +1,11 @@
 # app: wires sim and render; the command line, headless runs, benchmarks (and later the UI).
 add_library(fluidbed_app STATIC
   bench.cpp
+  cluster/units.cpp
+  cluster/world.cpp
   data_paths.cpp
   experiments/bubbles.cpp
+  experiments/codec.cpp
   experiments/fluidized.cpp
   experiments/fraction.cpp
   experiments/jobs.cpp
@@ -60,6 +63,11 @@ target_sources(fluidbed_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/measured_presets
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Debian's 1.86: one libimgui.a with backends
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+# MPI (app/cluster): the experiments' and the study's units spread over mpirun's ranks.
+if(FLUIDBED_MPI)
+  target_link_libraries(fluidbed_app PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(fluidbed_app PRIVATE FLUIDBED_MPI)
+endif()
 target_link_libraries(fluidbed_app
   PUBLIC render sim nlohmann_json::nlohmann_json PkgConfig::IMGUI
   PRIVATE PkgConfig::GLFW fluidbed_warnings ${CMAKE_DL_LIBS})

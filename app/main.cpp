@@ -6,6 +6,7 @@
 #include "render/vtk_export.h"
 
 #include "app/bench.h"
+#include "app/cluster/world.h"
 #include "app/data_paths.h"
 #include "app/experiments.h"
 #include "app/headless.h"
@@ -73,9 +74,14 @@ std::string command_problem(CLI::App& cli, int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+// The command the arguments name, run to its exit code.
+int run_command(int argc, char** argv) {
   CLI::App cli{"FluidBed: CFD-DEM simulation of inclined gas-fluidized beds"};
   cli.require_subcommand(1);
+  bool mpi = false;  // read by main, before the parse
+  cli.add_flag("--mpi", mpi,
+               "Join an MPI world even where the launcher is not recognised (mpirun and srun "
+               "are): the experiments' angles run as units over its ranks");
   cli.set_version_flag("--version", app::version_line(),
                        "Print the version, git commit and build type");
   cli.footer(
@@ -352,6 +358,17 @@ int main(int argc, char** argv) {
     return printed == 0 ? 0 : 1;
   }
 
+  // Over MPI ranks only the commands made of units: any other would run whole on every rank.
+  if (app::cluster::active() &&
+      !(experiment_umf->parsed() || experiment_profiles->parsed() || experiment_bubbles->parsed() ||
+        experiment_fraction->parsed() || experiment_mixing->parsed() || reproduce->parsed() ||
+        precision->parsed())) {
+    std::fprintf(
+        stderr,
+        "error: under mpirun only `experiment ...`, `reproduce` and `precision` run (their "
+        "angles and rungs are spread over the ranks); run this command without mpirun\n");
+    return 1;
+  }
   if (bench_ui->parsed()) {
     std::vector<sim::Case> cases;
     for (const auto& path : ui_cases) {
@@ -494,4 +511,21 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+
+int main(int argc, char** argv) {
+  const bool mpi =
+      app::cluster::launched_by_mpi() ||
+      std::any_of(argv + 1, argv + argc, [](const char* a) { return std::string(a) == "--mpi"; });
+  if (mpi) {
+    try {
+      app::cluster::join(argc, argv);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: MPI: %s\n", e.what());
+      return 1;
+    }
+  }
+  const int code = run_command(argc, argv);
+  app::cluster::leave();
+  return code;
 }

@@ -14,6 +14,8 @@ packages=(
   ffmpeg xvfb xauth x11-apps imagemagick
   # the UI's font, legible on a projector (DejaVu Sans)
   fonts-dejavu-core
+  # the experiments and the precision study over MPI ranks (app/cluster; mpirun)
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()

@@ -44,7 +44,7 @@ set_target_properties(test_render PROPERTIES ENABLE_EXPORTS ON)
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60
                      PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 
-add_executable(test_app app/test_output_worker.cpp app/test_process.cpp app/test_runner.cpp
+add_executable(test_app app/test_cluster.cpp app/test_output_worker.cpp app/test_process.cpp app/test_runner.cpp
   app/test_ui_panel.cpp
   app/test_experiments.cpp
 )
@@ -210,6 +210,38 @@ if(TARGET fluidbed)
   set_tests_properties(cli.reproduce_quick PROPERTIES FIXTURES_SETUP reproduce_quick
                        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   set_tests_properties(cli.reproduce_quick_results PROPERTIES FIXTURES_REQUIRED reproduce_quick)
+
+  # Over MPI ranks (app/cluster): the scheduler on 2 and 3 ranks (units spread, longest first,
+  # results exact everywhere, a failed unit named while the others finish), and the quick
+  # reproduction on 2 ranks giving the serial run's results.json numbers (cli.reproduce_quick).
+  if(FLUIDBED_MPI AND MPIEXEC_EXECUTABLE)
+    add_executable(cluster_units mpi/cluster_units_main.cpp)
+    target_link_libraries(cluster_units PRIVATE fluidbed_app fluidbed_warnings)
+    set_target_properties(cluster_units PROPERTIES ENABLE_EXPORTS ON)
+    add_executable(results_equal mpi/results_equal.cpp)
+    target_link_libraries(results_equal PRIVATE nlohmann_json::nlohmann_json fluidbed_warnings)
+    # Open MPI refuses root without these; LeakSanitizer reports Open MPI's own allocations.
+    set(mpi_env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+                ASAN_OPTIONS=detect_leaks=0)
+    foreach(np 2 3)
+      add_test(NAME mpi.units_np${np}
+               COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe
+                       $<TARGET_FILE:cluster_units>)
+      set_tests_properties(mpi.units_np${np} PROPERTIES ENVIRONMENT "${mpi_env}")
+    endforeach()
+    add_test(NAME mpi.reproduce_quick_np2
+             COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
+                     $<TARGET_FILE:fluidbed> reproduce ${PROJECT_SOURCE_DIR}/cases/umf_quick/case.toml
+                     --quick --angles 0,30 --out ${CMAKE_CURRENT_BINARY_DIR}/reproduce_quick_mpi
+                     --no-progress)
+    set_tests_properties(mpi.reproduce_quick_np2 PROPERTIES ENVIRONMENT "${mpi_env}"
+                         FIXTURES_SETUP reproduce_quick_mpi)
+    add_test(NAME mpi.reproduce_quick_matches_serial
+             COMMAND results_equal ${CMAKE_CURRENT_BINARY_DIR}/reproduce_quick/results.json
+                     ${CMAKE_CURRENT_BINARY_DIR}/reproduce_quick_mpi/results.json)
+    set_tests_properties(mpi.reproduce_quick_matches_serial PROPERTIES
+                         FIXTURES_REQUIRED "reproduce_quick;reproduce_quick_mpi")
+  endif()
 
   # The interactive app: without a display it says what to do; under Xvfb it runs a script.
   add_test(NAME cli.ui_without_display_names_xvfb

@@ -77,7 +77,7 @@ std::vector<FluidizedAngle> run_all_fluidized(const sim::Case& bed,
                                               const ExperimentOptions& options,
                                               const FluidizedRun& run) {
   const std::vector<double> heights = profile_heights(bed);
-  return for_each_angle<FluidizedAngle>(bed, options,
+  return for_each_angle<FluidizedAngle>(bed, options, "runs at the bubbling velocity",
                                         [&](const sim::Case& b, double angle, bool progress) {
                                           return run_fluidized(b, angle, run, heights, progress);
                                         });

@@ -68,13 +68,13 @@ std::string no_reference_note(const PaperReference& reference) {
 
 void finish_report(Report& r, const sim::Case& bed, const ExperimentOptions& options, double wall,
                    const char* what) {
-  nlohmann::json j = {{"fluidbed", build_json()},    {"wall_seconds", wall},
-                      {"jobs", angle_jobs(options)}, {"quick", options.quick},
-                      {"case", bed.source},          {"particles", bed.particles.count}};
+  nlohmann::json j = {{"fluidbed", build_json()},        {"wall_seconds", wall},
+                      {"jobs", angle_jobs(options)},     {"mpi_ranks", cluster::size()},
+                      {"quick", options.quick},          {"case", bed.source},
+                      {"particles", bed.particles.count}};
   j.update(r.json);
   write_file_atomic(r.dir / "results.json", j.dump(2) + "\n");
-  r.md << "Wall time: " << fixed(wall, 1) << " s (" << angle_jobs(options)
-       << " angle run(s) at a time, " << cores() << " cores).\n";
+  r.md << "Wall time: " << fixed(wall, 1) << " s (" << how_run(options) << ").\n";
   write_file_atomic(r.dir / "report.md", r.md.str());
   std::fprintf(stderr, "wrote %s: results.json, report.md", r.dir.c_str());
   for (const auto& f : r.figures) std::fprintf(stderr, ", %s", f.c_str());

@@ -57,8 +57,7 @@ void summary_table(std::ostringstream& top, const Reproduced& x) {
   describe_bed(top, bed, options.quick);
   top << "Made by `fluidbed reproduce`" << (options.quick ? " --quick" : "") << " in "
       << fixed(wall, 0) << " s of wall time (u_mf sweeps " << fixed(umf_wall, 0) << " s, runs at "
-      << run.velocity << " m/s " << fixed(fluid_wall, 0) << " s; " << angle_jobs(options)
-      << " angle(s) at a time on " << cores() << " cores).\n\n"
+      << run.velocity << " m/s " << fixed(fluid_wall, 0) << " s; " << how_run(options) << ").\n\n"
       << "| angle | u_mf FluidBed, m/s | paper | Ergun (eps_mf) | DM plateau +- spread | Lacey | "
          "fluidized fraction | upper / lower voidage |\n|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < options.angles.size(); ++i)
@@ -225,7 +224,7 @@ int reproduce(const sim::Case& bed, const ExperimentOptions& options,
   const FluidizedRun run = fluidized_run(bed, options, mixing_seeds(bed, options));
   std::fprintf(stderr, "reproduce: u_mf sweeps at %zu angle(s)\n", options.angles.size());
   const std::vector<UmfAngle> umf =
-      for_each_angle<UmfAngle>(bed, options, [&](const sim::Case& b, double angle, bool progress) {
+      for_each_angle<UmfAngle>(bed, options, "u_mf sweep", [&](const sim::Case& b, double angle, bool progress) {
         return run_umf_sweep(b, angle, sweep, progress);
       });
   const double umf_wall = seconds_since(wall0);

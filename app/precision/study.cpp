@@ -7,6 +7,8 @@
 #include "sim/analysis/statistics.h"
 #include "sim/fidelity.h"
 
+#include "app/cluster/units.h"
+#include "app/cluster/world.h"
 #include "app/experiments/jobs.h"
 #include "app/precision/results.h"
 #include "app/precision/unit_store.h"
@@ -155,6 +157,17 @@ double expected_work(const Unit& u, const PhasePlan& plan) {
 
 // Every unit x pouring, interleaved (pouring-major, so that each rung's pourings are spread over
 // the run), each pouring's gas phases from its reference bed; results[unit][pouring].
+// A pouring's reference bed and what its settling measured, as it travels between MPI ranks.
+struct SettledBed {
+  UnitResult result;
+  sim::ParticleTable bed;
+};
+void to_json(nlohmann::json& j, const SettledBed& s) { j = {{"result", s.result}, {"bed", s.bed}}; }
+void from_json(const nlohmann::json& j, SettledBed& s) {
+  j.at("result").get_to(s.result);
+  j.at("bed").get_to(s.bed);
+}
+
 // The hash a unit's file carries: its settings and its pouring's seed.
 std::string unit_hash(const Unit& unit, int pouring, const sim::Case& bed) {
   return settings_hash(unit.signature + "\nseed " + std::to_string(bed.particles.seed + pouring));
@@ -207,21 +220,39 @@ std::vector<std::vector<UnitResult>> run_units(Study& study, const std::vector<U
   std::vector<int> pourings_to_settle;
   for (int p = 0; p < study.pourings; ++p)
     if (pouring_needed[p]) pourings_to_settle.push_back(p);
-  parallel_for(static_cast<int>(pourings_to_settle.size()), study.jobs, [&](int k) {
-    const int p = pourings_to_settle[k];
+  const auto settle = [&](int p) {
     sim::Case c = with_seed(reference, p, bed);
     c.numerics.threads = per_unit_threads;
     measure_settled(c, reference_settled[p], &beds[p]);
-  });
+  };
+  if (cluster::active()) {  // each rank settles a pouring; every rank gets every bed
+    cluster::UnitPlan plan;
+    plan.count = pourings_to_settle.size();
+    plan.label = [&](std::size_t k) {
+      return "reference pour, pouring " + std::to_string(pourings_to_settle[k] + 1);
+    };
+    plan.progress = options.progress;
+    const std::vector<SettledBed> settled =
+        cluster::run_units<SettledBed>(plan, [&](std::size_t k) {
+          const int p = pourings_to_settle[k];
+          settle(p);
+          return SettledBed{reference_settled[p], *beds[p]};
+        });
+    for (std::size_t k = 0; k < settled.size(); ++k) {
+      const int p = pourings_to_settle[k];
+      reference_settled[p] = settled[k].result;
+      beds[p] = std::make_shared<sim::ParticleTable>(settled[k].bed);
+    }
+  } else {
+    parallel_for(static_cast<int>(pourings_to_settle.size()), study.jobs,
+                 [&](int k) { settle(pourings_to_settle[k]); });
+  }
 
-  std::mutex print;
-  std::atomic<int> done{0};
-  const int total = static_cast<int>(todo.size());
-  std::string save_error;  // the first unit file that could not be written
-  parallel_for(total, study.jobs, [&](int k) {
+  // Unit todo[k], run here.
+  const auto run_unit = [&](int k) {
     const int i = todo[k];
     const int p = i / n_units, u = i % n_units;
-    UnitResult& out = results[u][p];
+    UnitResult out;
     sim::Case c = with_seed(units[u].c, p, bed);
     c.numerics.threads = per_unit_threads;
     try {
@@ -235,21 +266,49 @@ std::vector<std::vector<UnitResult>> run_units(Study& study, const std::vector<U
     } catch (const std::exception& e) {
       out.error = e.what();
     }
+    return out;
+  };
+  std::mutex print;
+  int done = 0;
+  const int total = static_cast<int>(todo.size());
+  std::string save_error;  // the first unit file that could not be written
+  // Unit todo[k] has finished (here or on another rank): on disk, and a line for the user.
+  const auto keep = [&](int k, const UnitResult& out) {
+    const int i = todo[k];
+    const int p = i / n_units, u = i % n_units;
     std::string saved;
     try {
       save_unit(out_dir, u, p, unit_hash(units[u], p, bed), out);
     } catch (const std::exception& e) {
       saved = e.what();
     }
-    const int n = ++done;
     std::lock_guard<std::mutex> lock(print);
+    results[u][p] = out;
+    const int n = ++done;
     if (!saved.empty() && save_error.empty()) save_error = saved;
     if (options.progress)
       std::fprintf(stderr, "  [%d/%d] %s %s, pouring %d: %.1f s wall, %.2f wall s per sim s%s%s\n",
                    n, total, units[u].rung.knob.c_str(), units[u].rung.label.c_str(), p + 1,
                    out.cost.gas_wall + out.cost.settle_wall, out.cost.wall_per_sim(),
                    out.error.empty() ? "" : ": ", out.error.c_str());
-  });
+  };
+  if (cluster::active()) {  // todo is longest first already: the plan keeps that order
+    cluster::UnitPlan plan;
+    plan.count = todo.size();
+    plan.label = [&](std::size_t k) {
+      const Unit& unit = units[todo[k] % n_units];
+      return unit.rung.knob + " " + unit.rung.label + ", pouring " +
+             std::to_string(todo[k] / n_units + 1);
+    };
+    plan.progress = false;  // keep() says it, with the unit's cost
+    const std::vector<UnitResult> ran = cluster::run_units<UnitResult>(
+        plan, [&](std::size_t k) { return run_unit(static_cast<int>(k)); },
+        [&](std::size_t k, const UnitResult& out) { keep(static_cast<int>(k), out); });
+    for (std::size_t k = 0; k < ran.size(); ++k)  // every rank holds them all
+      results[todo[k] % n_units][todo[k] / n_units] = ran[k];
+  } else {
+    parallel_for(total, study.jobs, [&](int k) { keep(k, run_unit(k)); });
+  }
   // The report still gets written; the user learns which file failed and what to do.
   if (!save_error.empty()) std::fprintf(stderr, "precision: %s\n", save_error.c_str());
   return results;
@@ -391,10 +450,15 @@ int precision_study(const sim::Case& bed, const PrecisionOptions& options,
   study.options = options;
   study.plan = PhasePlan::of(bed, options.quick);
   study.pourings = options.seeds > 0 ? options.seeds : (options.quick ? 2 : 3);
-  study.jobs = options.jobs > 0 ? options.jobs : detail::cores();
+  // In an MPI world a unit per rank at a time, each on its share of its machine's cores.
+  study.jobs = cluster::active()  ? cluster::size()
+               : options.jobs > 0 ? options.jobs
+                                  : detail::cores();
   const std::vector<std::string> knobs = options.knobs.empty() ? knob_names() : options.knobs;
   const std::vector<Unit> units = plan_units(study, knobs);
-  const int per_unit_threads = std::max(1, detail::per_job_case(bed, study.jobs).numerics.threads);
+  const int per_unit_threads =
+      std::max(1, detail::per_job_case(bed, cluster::active() ? cluster::ranks_here() : study.jobs)
+                      .numerics.threads);
   std::fprintf(stderr,
                "precision: %zu rungs of %zu knobs, %zu distinct settings x %d pourings, %d at a "
                "time\n",

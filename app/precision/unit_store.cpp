@@ -13,6 +13,38 @@
 #include <sstream>
 #include <stdexcept>
 
+#if defined(__x86_64__) && defined(__GLIBCXX__)
+static_assert(sizeof(sim::ParticleTable) == 344,
+              "a member was added to sim::ParticleTable: send it in to_json / from_json below");
+#endif
+
+namespace sim {
+
+void to_json(nlohmann::json& j, const ParticleTable& t) {
+  j = {{"id", t.id}, {"group", t.group},   {"x", t.x},     {"y", t.y},          {"z", t.z},
+       {"vx", t.vx}, {"vy", t.vy},         {"vz", t.vz},   {"wx", t.wx},        {"wy", t.wy},
+       {"wz", t.wz}, {"radius", t.radius}, {"row", t.row}, {"source", t.source}};
+}
+
+void from_json(const nlohmann::json& j, ParticleTable& t) {
+  j.at("id").get_to(t.id);
+  j.at("group").get_to(t.group);
+  j.at("x").get_to(t.x);
+  j.at("y").get_to(t.y);
+  j.at("z").get_to(t.z);
+  j.at("vx").get_to(t.vx);
+  j.at("vy").get_to(t.vy);
+  j.at("vz").get_to(t.vz);
+  j.at("wx").get_to(t.wx);
+  j.at("wy").get_to(t.wy);
+  j.at("wz").get_to(t.wz);
+  j.at("radius").get_to(t.radius);
+  j.at("row").get_to(t.row);
+  j.at("source").get_to(t.source);
+}
+
+}  // namespace sim
+
 namespace app::precision {
 namespace {
 
@@ -52,6 +84,9 @@ UnitResult unit_from_json(const nlohmann::json& j) {
   u.cost.particle_steps = j.at("particle_steps").get<double>();
   return u;
 }
+
+void to_json(nlohmann::json& j, const UnitResult& u) { j = unit_json(u); }
+void from_json(const nlohmann::json& j, UnitResult& u) { u = unit_from_json(j); }
 
 std::string settings_hash(const std::string& text) {
   std::uint64_t h = 14695981039346656037ull;

@@ -4,6 +4,8 @@
 // settings and pouring: a file left by other settings is not reused.
 #pragma once
 
+#include "sim/initial_state.h"
+
 #include "app/precision/measure.h"
 
 #include <nlohmann/json_fwd.hpp>
@@ -13,11 +15,20 @@
 #include <optional>
 #include <string>
 
+namespace sim {
+// A settled bed, every column, as it travels between MPI ranks (app/cluster/units.h).
+void to_json(nlohmann::json& j, const ParticleTable& t);
+void from_json(const nlohmann::json& j, ParticleTable& t);
+}  // namespace sim
+
 namespace app::precision {
 
 // A unit's result as results.json holds each pouring, and back.
 nlohmann::json unit_json(const UnitResult& u);
 UnitResult unit_from_json(const nlohmann::json& j);
+// The same for nlohmann::json's conversions (a unit run on another MPI rank).
+void to_json(nlohmann::json& j, const UnitResult& u);
+void from_json(const nlohmann::json& j, UnitResult& u);
 
 // 64-bit FNV-1a of the text (the unit's settings and pouring), as 16 hex digits.
 std::string settings_hash(const std::string& text);
