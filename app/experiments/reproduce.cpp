@@ -223,8 +223,8 @@ int reproduce(const sim::Case& bed, const ExperimentOptions& options,
   const UmfSweep sweep = umf_sweep(bed, options);
   const FluidizedRun run = fluidized_run(bed, options, mixing_seeds(bed, options));
   std::fprintf(stderr, "reproduce: u_mf sweeps at %zu angle(s)\n", options.angles.size());
-  const std::vector<UmfAngle> umf =
-      for_each_angle<UmfAngle>(bed, options, "u_mf sweep", [&](const sim::Case& b, double angle, bool progress) {
+  const std::vector<UmfAngle> umf = for_each_angle<UmfAngle>(
+      bed, options, "u_mf sweep", [&](const sim::Case& b, double angle, bool progress) {
         return run_umf_sweep(b, angle, sweep, progress);
       });
   const double umf_wall = seconds_since(wall0);

@@ -341,8 +341,8 @@ int experiment_umf(const sim::Case& bed, const ExperimentOptions& options,
   const UmfSweep sweep = umf_sweep(bed, options);
   Report r = make_report(bed, out_dir);  // before the runs: a bad reference.toml fails at once
   const auto wall0 = Clock::now();
-  const std::vector<UmfAngle> results =
-      for_each_angle<UmfAngle>(bed, options, "u_mf sweep", [&](const sim::Case& b, double angle, bool progress) {
+  const std::vector<UmfAngle> results = for_each_angle<UmfAngle>(
+      bed, options, "u_mf sweep", [&](const sim::Case& b, double angle, bool progress) {
         return run_umf_sweep(b, angle, sweep, progress);
       });
   r.md << "# Minimum fluidization against inclination\n\n";
