@@ -101,9 +101,19 @@ void send_bytes(int to, int tag, const Bytes& b) {
   MPI_Send(b.data(), static_cast<int>(b.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD);
 }
 
-Bytes receive_bytes(int from, int tag, int* source = nullptr) {
+// Waits for a message without spinning: MPI_Recv busy-polls in Open MPI, and a rank that waits
+// (its units done, the others' still running) would take a core from a rank that works.
+MPI_Status wait_for(int from, int tag) {
   MPI_Status status;
-  MPI_Probe(from, tag, MPI_COMM_WORLD, &status);
+  for (int waiting = 0;;) {
+    MPI_Iprobe(from, tag, MPI_COMM_WORLD, &waiting, &status);
+    if (waiting) return status;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+}
+
+Bytes receive_bytes(int from, int tag, int* source = nullptr) {
+  MPI_Status status = wait_for(from, tag);
   int n = 0;
   MPI_Get_count(&status, MPI_BYTE, &n);
   Bytes b(static_cast<std::size_t>(n));
@@ -114,6 +124,7 @@ Bytes receive_bytes(int from, int tag, int* source = nullptr) {
 
 std::int64_t receive_code() {
   std::int64_t code = 0;
+  wait_for(0, detail::kTagWork);
   MPI_Recv(&code, 1, MPI_INT64_T, 0, detail::kTagWork, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
   if (code == detail::kDone) {  // rank 0 has ended the command: nothing here goes on
     MPI_Finalize();
