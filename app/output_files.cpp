@@ -23,7 +23,9 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& tex
 }
 
 void write_particles_csv(const std::filesystem::path& path, const sim::Snapshot& s) {
-  std::string text = "id,group,x,y,z,vx,vy,vz,wx,wy,wz,radius\n";
+  std::string text =
+      "id,group,x [m],y [m],z [m],vx [m/s],vy [m/s],vz [m/s],wx [rad/s],wy [rad/s],wz "
+      "[rad/s],radius [m]\n";
   text.reserve(text.size() + s.size() * 160);
   char line[512];
   for (std::size_t k = 0; k < s.size(); ++k) {
@@ -38,7 +40,7 @@ void write_particles_csv(const std::filesystem::path& path, const sim::Snapshot&
 
 void write_gas_csv(const std::filesystem::path& path, const sim::GasState& gas) {
   const sim::GasGrid& g = gas.grid;
-  std::string text = "j,k,y,z,eps,p,vy,vz\n";
+  std::string text = "j,k,y [m],z [m],eps,p [Pa],vy [m/s],vz [m/s]\n";
   char line[256];
   for (int k = 0; k < g.nz; ++k)
     for (int j = 0; j < g.ny; ++j) {
@@ -57,7 +59,8 @@ void write_gas_csv(const std::filesystem::path& path, const sim::GasState& gas) 
 
 void write_bubbles_csv(const std::filesystem::path& path,
                        const std::vector<sim::BubbleRecord>& records) {
-  std::string text = "time,track,area,diameter,y,z,aspect,cells,wall,distributor\n";
+  std::string text =
+      "time [s],track,area [m^2],diameter [m],y [m],z [m],aspect,cells,wall,distributor\n";
   text.reserve(text.size() + records.size() * 96);
   char line[256];
   for (const sim::BubbleRecord& r : records) {

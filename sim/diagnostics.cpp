@@ -130,10 +130,14 @@ Diagnostics compute_diagnostics(const State& s) {
 }
 
 std::string diagnostics_csv_header() {
-  return "time,step,kinetic_energy,rotational_energy,rms_speed,max_speed,contacts,wall_contacts,"
-         "max_overlap,bottom_overlap,bed_height,solid_fraction,voidage,com_x,com_y,com_z,"
-         "momentum_x,momentum_y,momentum_z,list_builds,inlet_velocity,pressure_drop,eps_mean,"
-         "eps_min,floor_cells,mass_residual,gas_momentum_y,gas_momentum_z,drag_y,drag_z";
+  // Each name with its unit in brackets; counts and fractions have none (overlaps are in
+  // diameters).
+  return "time [s],step,kinetic_energy [J],rotational_energy [J],rms_speed [m/s],"
+         "max_speed [m/s],contacts,wall_contacts,max_overlap [d],bottom_overlap [d],"
+         "bed_height [m],solid_fraction,voidage,com_x [m],com_y [m],com_z [m],"
+         "momentum_x [kg m/s],momentum_y [kg m/s],momentum_z [kg m/s],list_builds,"
+         "inlet_velocity [m/s],pressure_drop [Pa],eps_mean,eps_min,floor_cells,mass_residual,"
+         "gas_momentum_y [kg m/s],gas_momentum_z [kg m/s],drag_y [N],drag_z [N]";
 }
 
 std::string diagnostics_csv_row(const Diagnostics& d) {

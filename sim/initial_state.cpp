@@ -156,8 +156,15 @@ ParticleTable read_particles_csv(const std::filesystem::path& file) {
                                          "vy", "vz",    "wx", "wy", "wz", "radius"};
   std::vector<std::size_t> column;
   Problems problems(source);
+  // A column is named alone or with its unit: "x" or "x [m]" (as fluidbed writes them).
+  const auto names = [](std::string_view cell, std::string_view name) {
+    if (cell == name) return true;
+    return cell.size() > name.size() + 2 && cell.substr(0, name.size()) == name &&
+           cell.substr(name.size(), 2) == " [" && cell.back() == ']';
+  };
   for (const char* name : kColumns) {
-    const auto found = std::find(header.begin(), header.end(), name);
+    const auto found = std::find_if(header.begin(), header.end(),
+                                    [&](std::string_view cell) { return names(cell, name); });
     if (found == header.end()) {
       problems.add("the header has no column '" + std::string(name) +
                    "'; expected id, group, x, y, z, vx, vy, vz, wx, wy, wz, radius");

@@ -15,7 +15,7 @@ if(NOT n EQUAL 501)
 endif()
 file(STRINGS "${OUT}/diagnostics.csv" rows)
 list(GET rows 0 header)
-if(NOT header MATCHES "^phase,run_time,time,step,kinetic_energy")
+if(NOT header MATCHES "^phase,run_time \\[s\\],time \\[s\\],step,kinetic_energy \\[J\\]")
   message(FATAL_ERROR "diagnostics.csv header: ${header}")
 endif()
 # One clock: pour and settle rows have no run time; the first run row is the run's t = 0.

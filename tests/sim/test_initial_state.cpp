@@ -159,6 +159,34 @@ TEST(InitialState, EveryBadRowIsNamedWithTheFix) {
   EXPECT_NE(refusal("", setup).find("empty; expected a header row"), std::string::npos);
 }
 
+TEST(InitialState, ColumnsAreNamedAloneOrWithTheirUnitAsFluidbedWritesThem) {
+  const fs::path file = temp_file("units.csv");
+  {
+    std::ofstream out(file);
+    out << "radius [m],id,group,x [m],y [m],z [m],vx [m/s],vy [m/s],vz [m/s],wx,wy,wz [rad/s]\n"
+        << "0.002,7,1,0.005,0.07,0.03,0.5,0,0,0,0,9\n";
+  }
+  const sim::ParticleTable t = sim::read_particles_csv(file);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t.id[0], 7);
+  EXPECT_EQ(t.x[0], 0.005);
+  EXPECT_EQ(t.vx[0], 0.5);
+  EXPECT_EQ(t.wz[0], 9.0);
+  EXPECT_EQ(t.radius[0], 0.002);
+  // A bracket that is not a unit suffix does not name the column.
+  {
+    std::ofstream out(file);
+    out << "id,group,x [m,y,z,vx,vy,vz,wx,wy,wz,radius\n0,0,0.005,0.07,0.03,0,0,0,0,0,0,0.002\n";
+  }
+  try {
+    sim::read_particles_csv(file);
+    FAIL() << "'x [m' read as x";
+  } catch (const sim::InitialStateError& e) {
+    EXPECT_NE(std::string(e.what()).find("the header has no column 'x'"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(InitialState, ManyBadRowsAreListedUpToALimit) {
   const sim::Case setup = small_case(100);
   std::string text = kHeader;

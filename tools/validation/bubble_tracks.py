@@ -25,7 +25,9 @@ def slope(t, z):
 
 
 def run(folder):
-    rows = list(csv.DictReader(open(f"{folder}/bubbles.csv")))
+    # Columns by name without their unit ("diameter [m]" -> "diameter").
+    rows = [{k.split(" [")[0]: v for k, v in r.items()}
+            for r in csv.DictReader(open(f"{folder}/bubbles.csv"))]
     tracks = {}
     for r in rows:
         tracks.setdefault(r["track"], []).append(r)
