@@ -1,6 +1,6 @@
 // What the speed-against-error study measured for each fidelity preset, as committed in
-// docs/precision/presets.toml (built into the program): `fluidbed check` prints the line of the
-// case's preset.
+// docs/precision/presets.toml (built into the program; one [[study]] per bed measured):
+// `fluidbed check` prints the line of the case's preset from the bed nearest the case's.
 #pragma once
 
 #include "sim/case.h"

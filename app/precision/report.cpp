@@ -297,15 +297,19 @@ void write_presets_toml(const Study& s, const fs::path& file) {
   // (written whole through a temporary name, as every file of a report)
   const RungResult* paper = find(s, "presets", "paper");
   std::ostringstream t;
-  t << "# The fidelity presets' measured cost and error (sim/fidelity.cpp), written by\n"
-    << "# `" << s.options.command << "`; regenerate with that command and copy here.\n"
+  // One [[study]] of docs/precision/presets.toml, which holds one per bed measured.
+  t << "# The fidelity presets' measured cost and error (sim/fidelity.cpp) on one bed, written by\n"
+    << "# `" << s.options.command << "`; append to docs/precision/presets.toml (in place of\n"
+    << "# that bed's earlier [[study]]).\n"
+    << "[[study]]\n"
     << "date = \"" << today() << "\"\n"
     << "command = \"" << s.options.command << "\"\n"
+    << "particles = " << s.bed.particles.count << "\n"
     << "bed = \"" << s.bed.particles.count << " particles, " << s.bed.column.angle_deg << " deg, "
     << s.pourings << " pourings" << (s.options.quick ? ", quick" : "") << "\"\n";
   for (const RungResult& r : s.rungs) {
     if (r.rung.knob != "presets") continue;
-    t << "\n[[preset]]\nname = \"" << r.rung.label << "\"\n"
+    t << "\n[[study.preset]]\nname = \"" << r.rung.label << "\"\n"
       << "wall_per_sim = " << fixed(r.cost, 3) << "\n"
       << "speedup_over_paper = " << (paper ? fixed(paper->cost / r.cost, 3) : "0") << "\n"
       << "errors = \"" << (r.rung.truth ? "the reference" : preset_line(s, r)) << "\"\n";
