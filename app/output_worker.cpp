@@ -1,5 +1,7 @@
 #include "app/output_worker.h"
 
+#include "sim/step.h"
+
 #include "app/process.h"
 
 #include <algorithm>
@@ -20,8 +22,10 @@ double since(Clock::time_point t0) {
 }
 }  // namespace
 
-render::ViewOptions view_options(const sim::OutputConfig& o) {
+render::ViewOptions view_options(const sim::Case& setup) {
+  const sim::OutputConfig& o = setup.output;
   render::ViewOptions v;
+  v.group_names = sim::tracer_group_names(setup);
   v.width = o.width;
   v.height = o.height;
   switch (o.colour_by) {
@@ -67,7 +71,7 @@ OutputPlan output_plan(const sim::Case& setup, const std::filesystem::path& out_
   OutputPlan plan;
   if (setup.output.frame_every > 0) plan.frames_dir = out_dir / "frames";
   if (setup.output.vtk_every > 0) plan.vtk_dir = out_dir / "vtk";
-  plan.view = view_options(setup.output);
+  plan.view = view_options(setup);
   plan.vtk = export_options(setup.output);
   return plan;
 }

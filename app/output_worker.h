@@ -82,7 +82,7 @@ class OutputWorker {
 };
 
 // The view and export options of a case's [output] section.
-render::ViewOptions view_options(const sim::OutputConfig& output);
+render::ViewOptions view_options(const sim::Case& setup);
 render::ExportOptions export_options(const sim::OutputConfig& output);
 // A run's plan: out/frames when output.frame_every > 0, out/vtk when output.vtk_every > 0.
 OutputPlan output_plan(const sim::Case& setup, const std::filesystem::path& out_dir);

@@ -99,7 +99,7 @@ int bench_render(const sim::Case& setup, const RenderBenchOptions& options) {
                 "png ms (lvl 4)", "png ms (lvl 1)", "frame total ms");
   for (const auto backend : {render::Backend::osmesa, render::Backend::egl}) {
     for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{640, 360}}) {
-      render::ViewOptions view = view_options(setup.output);
+      render::ViewOptions view = view_options(setup);
       view.backend = backend;
       view.width = w;
       view.height = h;

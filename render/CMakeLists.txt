@@ -13,6 +13,7 @@ find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 add_library(render STATIC
   chart.cpp
   headless_context.cpp
+  layout.cpp
   offscreen_window.cpp
   palette.cpp
   scene.cpp

@@ -43,6 +43,16 @@ Rgb sequential_colour(double t) {
   return through(kStops, std::clamp(std::isfinite(t) ? t : 0.0, 0.0, 1.0));
 }
 
+Rgb speed_colour(double t) {
+  // Piecewise-linear through inferno at 0, 1/4, 1/2, 3/4, 1.
+  static constexpr std::array<Rgb, 5> kStops = {{{0.001f, 0.000f, 0.014f},
+                                                 {0.341f, 0.062f, 0.429f},
+                                                 {0.735f, 0.216f, 0.330f},
+                                                 {0.978f, 0.557f, 0.035f},
+                                                 {0.988f, 0.998f, 0.645f}}};
+  return through(kStops, std::clamp(std::isfinite(t) ? t : 0.0, 0.0, 1.0));
+}
+
 Rgb diverging_colour(double t) {
   // Piecewise-linear through the end and middle points of ColorBrewer's RdBu (reversed).
   static constexpr std::array<Rgb, 5> kStops = {{{0.129f, 0.400f, 0.675f},

@@ -1,5 +1,6 @@
 #include "render/scene.h"
 
+#include "render/layout.h"
 #include "render/offscreen_window.h"
 #include "render/palette.h"
 
@@ -38,6 +39,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -59,12 +61,13 @@ constexpr const char* kSphereSplat =
     "ambientColor *= shade;\n"
     "diffuseColor *= shade;\n";
 
-vtkSmartPointer<vtkLookupTable> sequential_table(double low, double high) {
+vtkSmartPointer<vtkLookupTable> sequential_table(double low, double high,
+                                                 Rgb (*colour)(double) = sequential_colour) {
   auto t = vtkSmartPointer<vtkLookupTable>::New();
   t->SetNumberOfTableValues(256);
   t->SetRange(low, high);
   for (int i = 0; i < 256; ++i) {
-    const Rgb c = sequential_colour(i / 255.0);
+    const Rgb c = colour(i / 255.0);
     t->SetTableValue(i, c[0], c[1], c[2], 1.0);
   }
   t->Build();
@@ -195,7 +198,9 @@ struct Scene::Impl {
   vtkNew<vtkDataSetMapper> map_mapper;
   vtkNew<vtkActor> map_actor;
   vtkNew<vtkContourFilter> contour;
-  vtkSmartPointer<vtkActor> outline_on_particles, outline_on_map;
+  // Bubble outlines: white over a wider black line, so that they show on the light and the dark
+  // colours of both panels.
+  vtkSmartPointer<vtkActor> outline_on_particles, outline_on_map, halo_on_particles, halo_on_map;
   vtkNew<vtkPolyData> tracks;  // the tracked bubbles' centroid paths (Snapshot::bubble_paths)
   vtkSmartPointer<vtkActor> tracks_on_map;
   vtkSmartPointer<vtkLookupTable> eps_table = sequential_table(kEpsLow, kEpsHigh);
@@ -214,6 +219,7 @@ struct Scene::Impl {
   vtkNew<vtkSphereSource> legend_dot;       // the legend's symbol
   std::vector<std::int32_t> groups_seen;    // distinct groups of the snapshot being drawn
   std::vector<std::int32_t> legend_groups;  // those the legend shows
+  std::vector<std::string> legend_names;    // ... under the names they had
   vtkSmartPointer<vtkLookupTable> velocity_table;
 
   // Geometry of the last frame.
@@ -257,12 +263,15 @@ struct Scene::Impl {
     map_actor->SetUserTransform(map);
     map_actor->GetProperty()->LightingOff();
     contour->SetInputData(centres);
+    halo_on_particles = line_actor(nullptr, front, 0.0, 0.0, 0.0, 4.5);
+    halo_on_map = line_actor(nullptr, map_front, 0.0, 0.0, 0.0, 4.5);
     outline_on_particles = line_actor(nullptr, front, 1.0, 1.0, 1.0, 2.0);
     outline_on_map = line_actor(nullptr, map_front, 1.0, 1.0, 1.0, 2.0);
     tracks_on_map = line_actor(tracks, map_front, 0.95, 0.15, 0.55, 2.5);  // magenta on the map
     scale_bar_actor = line_actor(scale_bar, identity, 0.1, 0.1, 0.1, 3.0);
     renderer->AddActor(scale_bar_actor);
-    for (auto* a : {outline_on_particles.Get(), outline_on_map.Get()}) {
+    for (auto* a : {halo_on_particles.Get(), halo_on_map.Get(), outline_on_particles.Get(),
+                    outline_on_map.Get()}) {
       static_cast<vtkPolyDataMapper*>(a->GetMapper())->SetInputConnection(contour->GetOutputPort());
     }
 
@@ -275,19 +284,22 @@ struct Scene::Impl {
     caption->SetPosition(0.01, 0.955);
     for (auto* t : {scale_label.Get(), gravity_label.Get(), particle_title.Get(), map_title.Get()})
       t->GetPositionCoordinate()->SetCoordinateSystemToWorld();
+    for (auto* t : {particle_title.Get(), map_title.Get()})  // placed in pixels (place_camera)
+      t->GetPositionCoordinate()->SetCoordinateSystemToDisplay();
     for (auto* t : {particle_title.Get(), map_title.Get(), scale_label.Get()})
       t->GetTextProperty()->SetJustificationToCentered();
 
     for (auto* bar : {eps_bar.Get(), velocity_bar.Get()}) {
-      bar->SetNumberOfLabels(5);
       bar->SetOrientationToVertical();
       bar->SetWidth(0.06);
       bar->SetHeight(0.4);
-      bar->SetLabelFormat("%.2f");
       bar->UnconstrainedFontSizeOn();
       renderer->AddActor2D(bar);
     }
     eps_bar->SetLookupTable(eps_table);
+    const BarTicks eps_ticks = fixed_ticks(kEpsLow, kEpsHigh, 0.1);  // 0.3, 0.4, ... 1.0
+    eps_bar->SetNumberOfLabels(eps_ticks.count);
+    eps_bar->SetLabelFormat(eps_ticks.format.c_str());
     eps_bar->SetTitle("void fraction");
     eps_bar->SetPosition(0.91, 0.5);
     velocity_bar->SetPosition(0.91, 0.05);
@@ -378,6 +390,7 @@ struct Scene::Impl {
     const double a = s.angle_deg * kPi / 180.0;
     const double up_y = -std::sin(a), up_z = std::cos(a);  // -g direction in the column frame
     double top = options.speed_max;
+    BarTicks ticks;
     if (top <= 0 && options.colour_by != ColourBy::group) {
       // The 98th percentile of |value|, so that a few fast particles do not wash out the rest.
       std::vector<double> v(s.size());
@@ -392,6 +405,10 @@ struct Scene::Impl {
       }
       top = std::max(top, 0.05);
     }
+    if (options.colour_by != ColourBy::group) {  // the bar ends on a round value at or above it
+      ticks = velocity_ticks(top, options.colour_by == ColourBy::vertical_velocity);
+      top = ticks.high;
+    }
     for (vtkIdType i = 0; i < n; ++i) {
       const auto k = static_cast<std::size_t>(i);
       xyz[3 * k] = static_cast<float>(s.x[k]);
@@ -402,10 +419,14 @@ struct Scene::Impl {
       switch (options.colour_by) {
         case ColourBy::group:
           c = group_colour(s.group[k]);
+          // The legend's groups (few: the linear search runs on a change of group only).
+          if ((k == 0 || s.group[k] != s.group[k - 1]) &&
+              std::find(groups_seen.begin(), groups_seen.end(), s.group[k]) == groups_seen.end())
+            groups_seen.push_back(s.group[k]);
           break;
         case ColourBy::speed:
-          c = sequential_colour(
-              std::sqrt(s.vx[k] * s.vx[k] + s.vy[k] * s.vy[k] + s.vz[k] * s.vz[k]) / top);
+          c = speed_colour(std::sqrt(s.vx[k] * s.vx[k] + s.vy[k] * s.vy[k] + s.vz[k] * s.vz[k]) /
+                           top);
           break;
         case ColourBy::vertical_velocity:
           c = diverging_colour((s.vy[k] * up_y + s.vz[k] * up_z) / top);
@@ -426,23 +447,27 @@ struct Scene::Impl {
       // The distinct groups, from the colouring loop above; the legend is rebuilt only when they
       // change (not every frame).
       std::sort(groups_seen.begin(), groups_seen.end());
-      if (groups_seen != legend_groups) {
+      if (groups_seen != legend_groups || options.group_names != legend_names) {
         legend_groups = groups_seen;
+        legend_names = options.group_names;
         const int shown = static_cast<int>(std::min<std::size_t>(legend_groups.size(), 8));
         legend->SetNumberOfEntries(shown);
         for (int e = 0; e < shown; ++e) {
           const std::int32_t g = legend_groups[static_cast<std::size_t>(e)];
           const Rgb c = group_colour(g);
           double colour[3] = {c[0], c[1], c[2]};
-          legend->SetEntry(e, legend_dot->GetOutput(), ("group " + std::to_string(g)).c_str(),
+          legend->SetEntry(e, legend_dot->GetOutput(), group_label(options.group_names, g).c_str(),
                            colour);
         }
-        legend->SetPosition2(0.11, 0.04 * shown + 0.02);
+        legend->SetPosition(0.78, 0.05);
+        legend->SetPosition2(0.21, 0.045 * shown + 0.02);
       }
     } else {
-      velocity_table =
-          options.colour_by == ColourBy::speed ? sequential_table(0, top) : diverging_table(top);
+      velocity_table = options.colour_by == ColourBy::speed ? sequential_table(0, top, speed_colour)
+                                                            : diverging_table(top);
       velocity_bar->SetLookupTable(velocity_table);
+      velocity_bar->SetNumberOfLabels(ticks.count);
+      velocity_bar->SetLabelFormat(ticks.format.c_str());
       velocity_bar->SetTitle(options.colour_by == ColourBy::speed ? "speed, m/s"
                                                                   : "vertical velocity, m/s");
     }
@@ -455,6 +480,8 @@ struct Scene::Impl {
     const bool outlines = !g.empty() && options.bubble_eps > 0 && options.bubble_eps < 1;
     outline_on_particles->SetVisibility(outlines);
     outline_on_map->SetVisibility(outlines && show);
+    halo_on_particles->SetVisibility(outlines);
+    halo_on_map->SetVisibility(outlines && show);
     if (g.empty()) return;
     cells->SetDimensions(1, g.ny + 1, g.nz + 1);
     cells->SetSpacing(1, g.dy, g.dz);
@@ -543,14 +570,32 @@ struct Scene::Impl {
     scale_bar_actor->SetVisibility(options.caption);
     scale_label->SetInput(format("%.0f mm", bar * 1000).c_str());
     scale_label->GetPositionCoordinate()->SetValue(box.lx, lo[1] + 0.5 * bar, z_bar - 0.05 * H);
-    // Titles under the distributors.
-    const auto under = [&](vtkTransform* t, vtkTextActor* text) {
-      double p[3] = {box.lx, 0.5 * W, -0.015 * H};
+    // Titles on one line under the lowest distributor corner, each centred under its panel as far
+    // as the title before it allows (a tilted pair of panels sits close together).
+    const auto display = [&](vtkTransform* t, double y, double z) {
+      double p[3] = {box.lx, y, z};
       t->TransformPoint(p, p);
-      text->GetPositionCoordinate()->SetValue(p[0], p[1], p[2] - 0.06 * H);
+      renderer->SetWorldPoint(p[0], p[1], p[2], 1.0);
+      renderer->WorldToDisplay();
+      double d[3];
+      renderer->GetDisplayPoint(d);
+      return std::array<double, 2>{d[0], d[1]};
     };
-    under(lab, particle_title);
-    under(map, map_title);
+    const int text_px = std::max(8, std::min(options.height / 32, options.width / 48));
+    double lowest = 1e300;
+    std::vector<TitleBox> titles;
+    std::vector<vtkTextActor*> title_actors = {particle_title};
+    if (map_actor->GetVisibility()) title_actors.push_back(map_title);
+    for (vtkTextActor* text : title_actors) {
+      vtkTransform* t = text == particle_title.Get() ? lab.Get() : map.Get();
+      const double plate = -0.015 * H;
+      for (double y : {-0.02 * W, 1.02 * W}) lowest = std::min(lowest, display(t, y, plate)[1]);
+      const double chars = static_cast<double>(std::string(text->GetInput()).size());
+      titles.push_back({display(t, 0.5 * W, plate)[0], 0.55 * text_px * chars});
+    }
+    const std::vector<double> title_x = spread_titles(titles, 1.0 * text_px);
+    for (std::size_t k = 0; k < title_actors.size(); ++k)
+      title_actors[k]->SetPosition(title_x[k], lowest - 1.6 * text_px);
 
     // The gravity arrow right of the columns: unit arrow along +X rotated to -Z (lab).
     const double length = 0.12 * H;

@@ -39,6 +39,9 @@ struct ViewOptions {
   double elevation_deg = 0;  // 3-D camera elevation, degrees
   double zoom = 1;           // > 1 magnifies
   bool caption = true;       // time, U, angle, scale bar, legend / colour bars
+  // The legend's name of each tracer group ("lower half at start", ...; sim::tracer_group_names);
+  // "group g" where none is given.
+  std::vector<std::string> group_names;
   Backend backend = Backend::osmesa;
 };
 

@@ -308,6 +308,19 @@ SettleReport settle(State& s, const Case& setup,
   return rep;
 }
 
+std::vector<std::string> tracer_group_names(const Case& setup) {
+  if (!setup.particles.from.empty()) return {};
+  switch (setup.particles.tracer) {
+    case TracerLayout::none:
+      return {"all particles"};
+    case TracerLayout::left_right:
+      return {"upper-wall half at start", "lower-wall half at start"};
+    case TracerLayout::lower_upper:
+      return {"lower half at start", "upper half at start"};
+  }
+  return {};
+}
+
 void assign_tracer_groups(State& s, const Case& setup) {
   Particles& p = s.particles;
   const std::size_t n = p.size();

@@ -5,6 +5,8 @@
 #include "sim/state.h"
 
 #include <functional>
+#include <string>
+#include <vector>
 
 namespace sim {
 
@@ -53,6 +55,10 @@ SettleReport settle(State& state, const Case& setup,
 // Tracer groups after settling, per particles.tracer (lower/upper half along gravity, or
 // upper-wall/ lower-wall half across Y).
 void assign_tracer_groups(State& state, const Case& setup);
+
+// What each tracer group of the case means, by group: {"lower half at start", "upper half at
+// start"} and so on; empty for a bed read from a file (its groups are the file's).
+std::vector<std::string> tracer_group_names(const Case& setup);
 
 // Switch the gas on (gas.model = "coupled"): the grid, the inlet, and a first gas step so that the
 // particles feel the gas from the next DEM step on.

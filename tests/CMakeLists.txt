@@ -29,6 +29,7 @@ gtest_discover_tests(test_sim DISCOVERY_TIMEOUT 60)
 add_subdirectory(fuzz)
 
 add_executable(test_render render/test_palette.cpp
+  render/test_layout.cpp
   render/test_chart.cpp
   render/test_scene.cpp
   render/test_export.cpp

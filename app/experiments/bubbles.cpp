@@ -1,5 +1,6 @@
 // The bubbles experiment (paper Fig. 3): where the voids rise, what they look like, pictures.
 #include "sim/analysis.h"
+#include "sim/step.h"
 
 #include "render/chart.h"
 #include "render/scene.h"
@@ -18,9 +19,10 @@ using namespace detail;
 
 namespace detail {
 
-void bubbles_section(Report& r, const std::vector<FluidizedAngle>& results) {
+void bubbles_section(Report& r, const sim::Case& bed, const std::vector<FluidizedAngle>& results) {
   // Pictures, on this thread (one GL context).
   render::ViewOptions view;
+  view.group_names = sim::tracer_group_names(bed);
   view.width = 960;
   view.height = 540;
   render::Scene scene(view);
@@ -78,8 +80,8 @@ int experiment_bubbles(const sim::Case& bed, const ExperimentOptions& options,
                        const std::filesystem::path& out_dir) {
   return fluidized_experiment(
       bed, options, out_dir, 1, "Where the voids rise", "bubbles",
-      [](Report& r, const std::vector<FluidizedAngle>& results, const FluidizedRun&) {
-        bubbles_section(r, results);
+      [&bed](Report& r, const std::vector<FluidizedAngle>& results, const FluidizedRun&) {
+        bubbles_section(r, bed, results);
         for (const FluidizedAngle& a : results)
           std::fprintf(stderr,
                        "  %4.0f deg: upper/lower voidage %.3f +- %.3f; snapshots bubbles %d, "

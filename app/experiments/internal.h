@@ -66,7 +66,7 @@ void print_umf(const std::vector<UmfAngle>& results);
 nlohmann::json run_json(const FluidizedRun& run);
 void describe_run(std::ostringstream& md, const FluidizedRun& run);
 
-void bubbles_section(Report& r, const std::vector<FluidizedAngle>& results);
+void bubbles_section(Report& r, const sim::Case& bed, const std::vector<FluidizedAngle>& results);
 
 void profiles_report(Report& r, const std::vector<const FluidizedAngle*>& results, double diameter);
 

@@ -244,7 +244,7 @@ int reproduce(const sim::Case& bed, const ExperimentOptions& options,
 
   umf_section(r, options, sweep, umf);
   describe_run(r.md, run);
-  bubbles_section(r, fluid);
+  bubbles_section(r, bed, fluid);
   std::vector<const FluidizedAngle*> profiled;
   for (const auto& a : fluid)
     if (std::abs(a.angle_deg - 30) < 1e-9) profiled.push_back(&a);

@@ -36,4 +36,15 @@ TEST(Palette, SequentialMapIsMonotoneInLuminanceAndClamped) {
   EXPECT_EQ(render::sequential_colour(NAN), render::sequential_colour(0.0));
 }
 
+TEST(Palette, TheSpeedMapIsMonotoneInLuminanceAndUnlikeTheVoidFractions) {
+  double prev = -1, apart = 0;
+  for (int k = 0; k <= 100; ++k) {
+    const render::Rgb s = render::speed_colour(k / 100.0), v = render::sequential_colour(k / 100.0);
+    EXPECT_GT(luminance(s), prev) << "at t = " << k / 100.0;
+    prev = luminance(s);
+    apart += std::hypot(s[0] - v[0], s[1] - v[1], s[2] - v[2]) / 101;
+  }
+  EXPECT_GT(apart, 0.25) << "speed and void fraction would read as one scale";
+}
+
 }  // namespace

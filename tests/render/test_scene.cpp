@@ -2,7 +2,7 @@
 // blank, the tracer groups and a known bubble appear where they are, a splat has the particle's
 // true radius, both backends agree, and a small scene matches its golden image.
 //
-// Golden image: tests/render/golden/scene_320x180.png, made by this test with
+// Golden image: assets/golden/scene_320x180.png, made by this test with
 // FLUIDBED_UPDATE_GOLDEN=1. Mesa is pinned by Debian 12 and repeated renders are bit-identical,
 // but the tolerance (mean |difference| <= 1 level of 255, <= 0.5% of pixels off by > 40) leaves
 // room for a rasteriser update that moves edge pixels.
@@ -291,7 +291,7 @@ TEST(Caption, CountsFromGasOn) {
 
 TEST(Golden, BothBackendsMatchTheGoldenImage) {
   const std::filesystem::path golden =
-      std::filesystem::path(FLUIDBED_SOURCE_DIR) / "tests/render/golden/scene_320x180.png";
+      std::filesystem::path(FLUIDBED_SOURCE_DIR) / "assets/golden/scene_320x180.png";
   const render::Image osmesa = golden_scene(Backend::osmesa);
   if (std::getenv("FLUIDBED_UPDATE_GOLDEN") != nullptr) {
     std::filesystem::create_directories(golden.parent_path());

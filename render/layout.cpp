@@ -1,0 +1,65 @@
+#include "render/layout.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace render {
+
+double nice_step(double x) {
+  if (!(x > 0) || !std::isfinite(x)) return 1;
+  const double decade = std::pow(10.0, std::floor(std::log10(x)));
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+    if (m * decade >= x * (1 - 1e-12)) return m * decade;
+  return 10 * decade;
+}
+
+namespace {
+// Enough decimals for labels that are multiples of step.
+std::string format_for(double step) {
+  int decimals = 0;
+  for (double s = step; decimals < 6 && std::fabs(s - std::round(s)) > 1e-9 * std::max(1.0, s);
+       s *= 10)
+    ++decimals;
+  return "%." + std::to_string(decimals) + "f";
+}
+}  // namespace
+
+BarTicks velocity_ticks(double top, bool diverging) {
+  BarTicks t;
+  const double step = nice_step(top / (diverging ? 3 : 5));
+  const int n = std::max(diverging ? 1 : 2, static_cast<int>(std::ceil(top / step - 1e-9)));
+  t.low = diverging ? -n * step : 0;
+  t.high = n * step;
+  t.count = diverging ? 2 * n + 1 : n + 1;
+  t.format = format_for(step);
+  return t;
+}
+
+BarTicks fixed_ticks(double low, double high, double step) {
+  BarTicks t;
+  t.low = low;
+  t.high = high;
+  t.count = static_cast<int>(std::lround((high - low) / step)) + 1;
+  t.format = format_for(step);
+  return t;
+}
+
+std::vector<double> spread_titles(const std::vector<TitleBox>& titles, double gap) {
+  std::vector<double> centres;
+  double right = -1e300;  // right edge of the title before
+  for (const TitleBox& t : titles) {
+    const double c = std::max(t.centre, right + gap + 0.5 * t.width);
+    centres.push_back(c);
+    right = c + 0.5 * t.width;
+  }
+  return centres;
+}
+
+std::string group_label(const std::vector<std::string>& names, int group) {
+  if (group >= 0 && static_cast<std::size_t>(group) < names.size() &&
+      !names[static_cast<std::size_t>(group)].empty())
+    return names[static_cast<std::size_t>(group)];
+  return "group " + std::to_string(group);
+}
+
+}  // namespace render

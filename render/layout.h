@@ -1,0 +1,39 @@
+// Layout arithmetic of a frame, free of VTK: colour-bar ticks at round values, and panel titles
+// placed so that they never overlap (render::Scene uses both; tests/render/test_layout.cpp).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace render {
+
+// A colour bar's range and labels: `count` labels from `low` to `high` in equal, round steps.
+struct BarTicks {
+  double low = 0, high = 1;
+  int count = 2;
+  std::string format = "%g";  // printf format of a label
+};
+
+// The smallest of 1, 2, 2.5, 5 x 10^k that is >= x (x > 0; 1 otherwise).
+double nice_step(double x);
+
+// [0, top] in about 5 round steps (speed), or [-top, top] in about 3 each side (vertical velocity),
+// the end rounded up to the next step: at most 1.4 top.
+BarTicks velocity_ticks(double top, bool diverging);
+
+// [low, high] labelled every `step` (the void fraction: 0.3, 0.4, ... 1.0).
+BarTicks fixed_ticks(double low, double high, double step);
+
+// A title to place under its panel: its wanted centre and width along the frame's x, pixels.
+struct TitleBox {
+  double centre = 0, width = 0;
+};
+
+// The titles' centres, left to right in the order given, each as near its wanted centre as the
+// one before it (and `gap` pixels between them) allows.
+std::vector<double> spread_titles(const std::vector<TitleBox>& titles, double gap);
+
+// Names of the tracer groups for the legend: names[g] where given and not empty, else "group g".
+std::string group_label(const std::vector<std::string>& names, int group);
+
+}  // namespace render
