@@ -285,11 +285,12 @@ std::string preset_line(const Study& s, const RungResult& r) {
     if (e.n == 0 || !std::isfinite(e.error) || std::string(q.key) == "restitution_sd") continue;
     line << (first ? "" : ", ") << q.name << " "
          << (q.absolute ? fixed(e.delta, 3) : percent(e.delta / std::fabs(e.truth_mean)));
-    if (std::isfinite(e.spread) && e.spread > 0 && !q.absolute)
-      line << " (spread " << percent(e.spread / std::fabs(e.truth_mean)) << ")";
+    const double spread =
+        k < s.spread.size() && std::isfinite(s.spread[k]) ? s.spread[k] : e.spread;
+    if (std::isfinite(spread) && spread > 0 && !q.absolute)
+      line << " (spread " << percent(spread / std::fabs(e.truth_mean)) << ")";
     first = false;
   }
-  (void)s;
   return line.str();
 }
 
@@ -300,7 +301,9 @@ void write_presets_toml(const Study& s, const fs::path& file) {
   // One [[study]] of docs/precision/presets.toml, which holds one per bed measured.
   t << "# The fidelity presets' measured cost and error (sim/fidelity.cpp) on one bed, written by\n"
     << "# `" << s.options.command << "`; append to docs/precision/presets.toml (in place of\n"
-    << "# that bed's earlier [[study]]).\n"
+    << "# that bed's earlier [[study]]). Errors against \"resolved\", paired by pouring; spread: "
+       "the\n"
+    << "# pouring-to-pouring standard deviation pooled over the study's settings.\n"
     << "[[study]]\n"
     << "date = \"" << today() << "\"\n"
     << "command = \"" << s.options.command << "\"\n"

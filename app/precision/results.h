@@ -58,9 +58,13 @@ struct Study {
   int pourings = 0;
   int jobs = 1;
   std::vector<RungResult> rungs;
-  int units = 0;                // distinct settings run
-  double wall_seconds = 0;      // of this run
-  int resumed = 0;              // unit x pourings read from DIR/units (--resume), not run
+  int units = 0;            // distinct settings run
+  double wall_seconds = 0;  // of this run
+  int resumed = 0;          // unit x pourings read from DIR/units (--resume), not run
+  // Per quantity (in the order of quantities()): the pouring-to-pouring SD pooled over the study's
+  // distinct settings (NaN with none). With 2-3 pourings one rung's own spread is too rough to
+  // judge an error by; presets.toml quotes this one.
+  std::vector<double> spread;
   bool self_check = true;       // the skin ladder within the pouring spread
   std::string self_check_note;  // what failed, if it did
 };

@@ -338,6 +338,9 @@ double pooled_spread(const Study& study, const QuantityDef& q) {
 // Each rung's pourings, cost and errors against its ladder's truth rung; the front; the
 // self-check.
 void aggregate(Study& study, const std::vector<std::vector<UnitResult>>& results) {
+  for (RungResult& r : study.rungs) r.pourings = results[r.unit];
+  study.spread.clear();
+  for (const QuantityDef& q : quantities()) study.spread.push_back(pooled_spread(study, q));
   for (RungResult& r : study.rungs) {
     r.pourings = results[r.unit];
     std::vector<double> cost, rate, wall;

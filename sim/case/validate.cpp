@@ -271,9 +271,10 @@ void validate_rotation_and_cfl(CaseReader& in, const Case& setup, const Derived&
         format_sig(d.rotational_omega_dt, 3) + " > " +
         format_sig(d.rotational_omega_dt * d.rotational_limit / d.dt, 3) +
         ", velocity Verlet's limit for this mode with its tangential dashpot): only Coulomb "
-        "sliding holds it. Measured at the paper's dt on the default bed: the "
-        "settled bed spins with 15x its translational energy and packs 8% denser (0.346 against "
-        "0.373 m at t_c/20). For settled-bed numbers use time.dt <= " +
+        "sliding holds it. Measured at the paper's dt on the default bed (30 deg, 2 pourings, "
+        "docs/precision/default_30): the settled bed spins with 5x its translational energy "
+        "(0.4x at t_c/20) and packs 10% denser and 10% lower (0.344 against 0.382 m). For "
+        "settled-bed numbers use time.dt <= " +
         format_sig(floor_two_digits(d.rotational_limit), 2) + " s or time.fidelity = \"resolved\"");
   }
   if (!in.good({"time.dt", "time.fidelity", "gas.model", "gas.cells", "gas.cell_size",

@@ -885,7 +885,7 @@ TEST(CaseWarnings, ThePapersStepLosesTheRotationalModeAndSaysSo) {
   EXPECT_NEAR(seed.derived.rotational_omega_dt, 2.09, 0.01);
   ASSERT_EQ(seed.warnings.size(), 1u);
   EXPECT_NE(seed.warnings[0].find("rotational mode"), std::string::npos) << seed.warnings[0];
-  EXPECT_NE(seed.warnings[0].find("packs 8% denser"), std::string::npos);
+  EXPECT_NE(seed.warnings[0].find("packs 10% denser and 10% lower"), std::string::npos);
   EXPECT_NE(seed.warnings[0].find("time.dt <= 1.8e-4 s"), std::string::npos) << seed.warnings[0];
   // t_c/20 resolves it (omega_rot dt = 0.39): no warning.
   const sim::Case resolved = sim::load_case_string("[time]\nfidelity = \"resolved\"\n");
