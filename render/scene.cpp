@@ -611,8 +611,8 @@ struct Scene::Impl {
       const double a = angle_deg * kPi / 180.0;
       gravity_arrow->SetPosition(ax, ay - 0.5 * length * std::sin(a),
                                  az + 0.5 * length * std::cos(a));
-      gravity_arrow->RotateY(90);
-      gravity_arrow->RotateX(-angle_deg);
+      gravity_arrow->RotateY(90);                           // +X -> -Z, then about the world X
+      gravity_arrow->RotateWXYZ(angle_deg, 1.0, 0.0, 0.0);  // axis: -Z -> (0, sin, -cos)
     }
     gravity_label->SetVisibility(options.caption);
     gravity_label->SetInput("g");
@@ -692,7 +692,8 @@ Image Scene::render(const sim::Snapshot& s) {
   }
   if (!with_map && m.renderer->HasViewProp(m.map_actor)) m.renderer->RemoveActor(m.map_actor);
   m.update_tracks(s.bubble_paths);
-  for (auto* a : {m.outline_on_particles.Get(), m.outline_on_map.Get(), m.tracks_on_map.Get()})
+  for (auto* a : {m.halo_on_particles.Get(), m.halo_on_map.Get(), m.outline_on_particles.Get(),
+                  m.outline_on_map.Get(), m.tracks_on_map.Get()})
     if (!m.renderer->HasViewProp(a)) m.renderer->AddActor(a);
   m.place_camera();
   m.window->Render();

@@ -227,9 +227,11 @@ if(TARGET fluidbed)
     set_target_properties(cluster_units PROPERTIES ENABLE_EXPORTS ON)
     add_executable(results_equal mpi/results_equal.cpp)
     target_link_libraries(results_equal PRIVATE nlohmann_json::nlohmann_json fluidbed_warnings)
-    # Open MPI refuses root without these; LeakSanitizer reports Open MPI's own allocations.
+    # Open MPI refuses root without the first two; in a container its shared-memory transport
+    # may not attach to another process (ptrace): copy through the buffer instead. LeakSanitizer
+    # reports Open MPI's own allocations.
     set(mpi_env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-                ASAN_OPTIONS=detect_leaks=0)
+                OMPI_MCA_btl_vader_single_copy_mechanism=none ASAN_OPTIONS=detect_leaks=0)
     foreach(np 2 3)
       add_test(NAME mpi.units_np${np}
                COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} --oversubscribe
