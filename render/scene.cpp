@@ -265,6 +265,8 @@ struct Scene::Impl {
     contour->SetInputData(centres);
     halo_on_particles = line_actor(nullptr, front, 0.0, 0.0, 0.0, 4.5);
     halo_on_map = line_actor(nullptr, map_front, 0.0, 0.0, 0.0, 4.5);
+    // Behind the white lines (the camera looks along -X): the depth test keeps white on top.
+    for (auto* halo : {halo_on_particles.Get(), halo_on_map.Get()}) halo->SetPosition(-2e-4, 0, 0);
     outline_on_particles = line_actor(nullptr, front, 1.0, 1.0, 1.0, 2.0);
     outline_on_map = line_actor(nullptr, map_front, 1.0, 1.0, 1.0, 2.0);
     tracks_on_map = line_actor(tracks, map_front, 0.95, 0.15, 0.55, 2.5);  // magenta on the map
