@@ -59,8 +59,7 @@ std::string measured_preset_summary(const sim::Case& setup) {
       const toml::table* p = node.as_table();
       if (!p || (*p)["name"].value_or(std::string()) != name) continue;
       char cost[160];
-      std::snprintf(cost, sizeof cost,
-                    "%.2f wall s per simulated s (%.2fx the speed of \"paper\")",
+      std::snprintf(cost, sizeof cost, "%.2f wall s per simulated s (%.2fx the speed of \"paper\")",
                     (*p)["wall_per_sim"].value_or(0.0), (*p)["speedup_over_paper"].value_or(0.0));
       std::string out =
           "Measured for time.fidelity = \"" + name + "\" (docs/precision/presets.toml, " + date +
