@@ -338,9 +338,6 @@ double pooled_spread(const Study& study, const QuantityDef& q) {
 // Each rung's pourings, cost and errors against its ladder's truth rung; the front; the
 // self-check.
 void aggregate(Study& study, const std::vector<std::vector<UnitResult>>& results) {
-  for (RungResult& r : study.rungs) r.pourings = results[r.unit];
-  study.spread.clear();
-  for (const QuantityDef& q : quantities()) study.spread.push_back(pooled_spread(study, q));
   for (RungResult& r : study.rungs) {
     r.pourings = results[r.unit];
     std::vector<double> cost, rate, wall;
@@ -387,6 +384,8 @@ void aggregate(Study& study, const std::vector<std::vector<UnitResult>>& results
       if (better && strictly) r.pareto = false;
     }
   }
+  study.spread.clear();
+  for (const QuantityDef& q : quantities()) study.spread.push_back(pooled_spread(study, q));
   // The study's own check: the skin changes only the order of sums, after which the trajectories
   // diverge as two realisations of the same bed do. A paired difference of n pourings then has a
   // standard deviation of at most sqrt(2/n) sigma, sigma the pouring-to-pouring spread; sigma is
