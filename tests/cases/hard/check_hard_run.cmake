@@ -31,7 +31,9 @@ endif()
 
 file(STRINGS "${OUT}/diagnostics.csv" rows)
 list(GET rows 0 header)
-string(REPLACE "," ";" columns "${header}")
+# Column names without their units: "time [s]" -> "time".
+string(REGEX REPLACE " \\[[^]]*\\]" "" names "${header}")
+string(REPLACE "," ";" columns "${names}")
 foreach(name phase time mass_residual floor_cells inlet_velocity)
   list(FIND columns ${name} col_${name})
   if(col_${name} LESS 0)
