@@ -17,6 +17,7 @@ add_library(render STATIC
   offscreen_window.cpp
   palette.cpp
   scene.cpp
+  scene_parts.cpp
   vtk_export.cpp
 )
 target_include_directories(render PUBLIC ${PROJECT_SOURCE_DIR})

@@ -55,6 +55,14 @@ std::vector<double> spread_titles(const std::vector<TitleBox>& titles, double ga
   return centres;
 }
 
+double scale_bar_length(double width) {
+  const double target = 0.6 * width;
+  const double decade = std::pow(10.0, std::floor(std::log10(target)));
+  for (double m : {5.0, 2.0, 1.0})
+    if (m * decade <= target) return m * decade;
+  return decade;
+}
+
 std::string group_label(const std::vector<std::string>& names, int group) {
   if (group >= 0 && static_cast<std::size_t>(group) < names.size() &&
       !names[static_cast<std::size_t>(group)].empty())

@@ -33,6 +33,9 @@ struct TitleBox {
 // one before it (and `gap` pixels between them) allows.
 std::vector<double> spread_titles(const std::vector<TitleBox>& titles, double gap);
 
+// A round scale-bar length up to 0.6 of the column width: 10, 20, 50, 100 mm ...
+double scale_bar_length(double width);
+
 // Names of the tracer groups for the legend: names[g] where given and not empty, else "group g".
 std::string group_label(const std::vector<std::string>& names, int group);
 

@@ -1,17 +1,11 @@
 #include "app/experiments/codec.h"
 
+#include "app/json_members.h"
+
 #include <memory>
 
-// Every member, by name. The sizes below are this platform's (x86-64, libstdc++): a member added
-// to one of these structs changes its size and stops the build here, until the list names it.
-#define FLUIDBED_JSON_MEMBERS(Type, ...)                                         \
-  void to_json(nlohmann::json& nlohmann_json_j, const Type& nlohmann_json_t) {   \
-    NLOHMANN_JSON_EXPAND(NLOHMANN_JSON_PASTE(NLOHMANN_JSON_TO, __VA_ARGS__))     \
-  }                                                                              \
-  void from_json(const nlohmann::json& nlohmann_json_j, Type& nlohmann_json_t) { \
-    NLOHMANN_JSON_EXPAND(NLOHMANN_JSON_PASTE(NLOHMANN_JSON_FROM, __VA_ARGS__))   \
-  }
-
+// The sizes below are this platform's (x86-64, libstdc++): a member added to one of these structs
+// changes its size and stops the build here, until its FLUIDBED_JSON_MEMBERS list names it.
 #if defined(__x86_64__) && defined(__GLIBCXX__)
 static_assert(sizeof(sim::UmfFit) == 176 && sizeof(sim::WallSideVoidage) == 64 &&
                   sizeof(sim::BinStats) == 40 && sizeof(sim::GasField) == 168 &&
@@ -55,6 +49,12 @@ FLUIDBED_JSON_MEMBERS(Diagnostics, time, step, kinetic_energy, rotational_energy
                       momentum_z, list_builds, inlet_velocity, pressure_drop, eps_mean, eps_min,
                       floor_cells, mass_residual, gas_momentum_y, gas_momentum_z, drag_y, drag_z)
 FLUIDBED_JSON_MEMBERS(BubblePath, track, y, z)
+// FluidizedAngle::pictures: shared snapshots, written as the snapshots themselves.
+void to_json(nlohmann::json& j, const std::shared_ptr<const Snapshot>& s) { j = *s; }
+void from_json(const nlohmann::json& j, std::shared_ptr<const Snapshot>& s) {
+  s = std::make_shared<const Snapshot>(j.get<Snapshot>());
+}
+
 FLUIDBED_JSON_MEMBERS(Snapshot, time, step, dt, angle_deg, inlet_velocity, box, gravity,
                       time_since_gas_on, x, y, z, vx, vy, vz, wx, wy, wz, fx, fy, fz, radius, group,
                       gas, diagnostics, bubble_paths)
@@ -76,44 +76,8 @@ FLUIDBED_JSON_MEMBERS(MixingSeries, seed, settled_height, t, dm, dm_random, lace
 
 // FluidizedAngle's pictures are shared snapshots: written as the snapshots themselves.
 
-void to_json(nlohmann::json& j, const FluidizedAngle& v) {
-  j = {{"angle_deg", v.angle_deg}, {"seeds", v.seeds},       {"side", v.side},
-       {"snapshots", v.snapshots}, {"none", v.none},         {"bubbles", v.bubbles},
-       {"slugs", v.slugs},         {"plugs", v.plugs},       {"heights", v.heights},
-       {"profiles", v.profiles},   {"field", v.field},       {"field_ny", v.field_ny},
-       {"field_nz", v.field_nz},   {"gas_y", v.gas_y},       {"gas_u", v.gas_u},
-       {"gas_u_se", v.gas_u_se},   {"gas_z_lo", v.gas_z_lo}, {"gas_z_hi", v.gas_z_hi},
-       {"width", v.width},         {"mixing", v.mixing},     {"wall_seconds", v.wall_seconds}};
-  nlohmann::json pictures = nlohmann::json::array();
-  for (const auto& s : v.pictures) pictures.push_back(*s);
-  j["pictures"] = std::move(pictures);
-}
-
-void from_json(const nlohmann::json& j, FluidizedAngle& v) {
-  j.at("angle_deg").get_to(v.angle_deg);
-  j.at("seeds").get_to(v.seeds);
-  j.at("side").get_to(v.side);
-  j.at("snapshots").get_to(v.snapshots);
-  j.at("none").get_to(v.none);
-  j.at("bubbles").get_to(v.bubbles);
-  j.at("slugs").get_to(v.slugs);
-  j.at("plugs").get_to(v.plugs);
-  j.at("heights").get_to(v.heights);
-  j.at("profiles").get_to(v.profiles);
-  j.at("field").get_to(v.field);
-  j.at("field_ny").get_to(v.field_ny);
-  j.at("field_nz").get_to(v.field_nz);
-  j.at("gas_y").get_to(v.gas_y);
-  j.at("gas_u").get_to(v.gas_u);
-  j.at("gas_u_se").get_to(v.gas_u_se);
-  j.at("gas_z_lo").get_to(v.gas_z_lo);
-  j.at("gas_z_hi").get_to(v.gas_z_hi);
-  j.at("width").get_to(v.width);
-  j.at("mixing").get_to(v.mixing);
-  j.at("wall_seconds").get_to(v.wall_seconds);
-  v.pictures.clear();
-  for (const auto& s : j.at("pictures"))
-    v.pictures.push_back(std::make_shared<const sim::Snapshot>(s.get<sim::Snapshot>()));
-}
+FLUIDBED_JSON_MEMBERS(FluidizedAngle, angle_deg, seeds, side, snapshots, none, bubbles, slugs,
+                      plugs, pictures, heights, profiles, field, field_ny, field_nz, gas_y, gas_u,
+                      gas_u_se, gas_z_lo, gas_z_hi, width, mixing, wall_seconds)
 
 }  // namespace app

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <memory>
+
 namespace sim {
 void to_json(nlohmann::json& j, const UmfFit& v);
 void from_json(const nlohmann::json& j, UmfFit& v);
@@ -22,6 +24,8 @@ void to_json(nlohmann::json& j, const FieldCell& v);
 void from_json(const nlohmann::json& j, FieldCell& v);
 void to_json(nlohmann::json& j, const Snapshot& v);
 void from_json(const nlohmann::json& j, Snapshot& v);
+void to_json(nlohmann::json& j, const std::shared_ptr<const Snapshot>& v);
+void from_json(const nlohmann::json& j, std::shared_ptr<const Snapshot>& v);
 }  // namespace sim
 
 namespace app {

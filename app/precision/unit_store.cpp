@@ -2,6 +2,7 @@
 #include "app/precision/unit_store.h"
 
 #include "app/experiments/report.h"
+#include "app/json_members.h"
 #include "app/output_files.h"
 #include "app/precision/results.h"
 
@@ -20,28 +21,8 @@ static_assert(sizeof(sim::ParticleTable) == 344,
 
 namespace sim {
 
-void to_json(nlohmann::json& j, const ParticleTable& t) {
-  j = {{"id", t.id}, {"group", t.group},   {"x", t.x},     {"y", t.y},          {"z", t.z},
-       {"vx", t.vx}, {"vy", t.vy},         {"vz", t.vz},   {"wx", t.wx},        {"wy", t.wy},
-       {"wz", t.wz}, {"radius", t.radius}, {"row", t.row}, {"source", t.source}};
-}
-
-void from_json(const nlohmann::json& j, ParticleTable& t) {
-  j.at("id").get_to(t.id);
-  j.at("group").get_to(t.group);
-  j.at("x").get_to(t.x);
-  j.at("y").get_to(t.y);
-  j.at("z").get_to(t.z);
-  j.at("vx").get_to(t.vx);
-  j.at("vy").get_to(t.vy);
-  j.at("vz").get_to(t.vz);
-  j.at("wx").get_to(t.wx);
-  j.at("wy").get_to(t.wy);
-  j.at("wz").get_to(t.wz);
-  j.at("radius").get_to(t.radius);
-  j.at("row").get_to(t.row);
-  j.at("source").get_to(t.source);
-}
+FLUIDBED_JSON_MEMBERS(ParticleTable, id, group, x, y, z, vx, vy, vz, wx, wy, wz, radius, row,
+                      source)
 
 }  // namespace sim
 
