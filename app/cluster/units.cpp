@@ -24,7 +24,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 struct Outcome {
-  bool ran = false, ok = false;
+  bool ok = false;
   int rank = 0;
   double wall = 0;
   Bytes bytes;        // the result (ok)
@@ -34,7 +34,6 @@ struct Outcome {
 // Runs unit k here: its result or its error, and how long it took.
 Outcome run_here(const std::function<Bytes(std::size_t)>& run, std::size_t k) {
   Outcome o;
-  o.ran = true;
   o.rank = rank();
   const auto t0 = Clock::now();
   try {
@@ -206,7 +205,6 @@ std::vector<Bytes> run_as_rank0(const UnitPlan& plan, const std::function<Bytes(
     const auto k = take<std::int64_t>(m, at);
     if (k >= 0) {
       Outcome o;
-      o.ran = true;
       o.rank = from;
       o.ok = take<std::int64_t>(m, at) == 1;
       o.wall = take<double>(m, at);
