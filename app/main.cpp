@@ -181,6 +181,11 @@ int run_command(int argc, char** argv) {
   render_cmd->add_option("--bubble-eps", rerender.view.bubble_eps, "Bubble outline level (0: none)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.999));
+  render_cmd
+      ->add_option("--view-height", rerender.view_height,
+                   "m of the column drawn above the distributor (0: all; default: the "
+                   "run's output.view_height)")
+      ->check(CLI::NonNegativeNumber);
   render_cmd->add_flag("--three-d", rerender.view.three_d,
                        "Perspective view instead of the front view");
   render_cmd->add_option("--azimuth", rerender.view.azimuth_deg, "3-D camera azimuth, degrees");

@@ -41,6 +41,7 @@ render::ViewOptions view_options(const sim::Case& setup) {
   }
   v.frame = o.view == sim::ViewMode::lab ? render::ViewFrame::lab : render::ViewFrame::column;
   v.voidage_map = o.voidage_map;
+  v.view_height = o.view_height;
   v.bubble_eps = o.bubble_eps;
   v.backend = o.backend == sim::RenderBackend::egl ? render::Backend::egl : render::Backend::osmesa;
   return v;

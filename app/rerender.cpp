@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <unistd.h>
@@ -28,6 +29,23 @@ double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 }  // namespace
+
+render::ViewOptions run_view_options(const RerenderOptions& options) {
+  render::ViewOptions view = options.view;
+  view.view_height = options.view_height.value_or(0.0);
+  std::ifstream in(options.run_dir / "summary.json");
+  if (!in) return view;
+  try {
+    const nlohmann::json summary = nlohmann::json::parse(in);
+    const sim::Case run = sim::load_case_string(summary.at("case_toml").get<std::string>());
+    view.group_names = sim::tracer_group_names(run);
+    if (!options.view_height) view.view_height = run.output.view_height;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "warning: %s: no case read (%s); tracer groups are named by number\n",
+                 (options.run_dir / "summary.json").c_str(), e.what());
+  }
+  return view;
+}
 
 int rerender(const RerenderOptions& options) {
   const fs::path vtk = options.run_dir / "vtk";
@@ -52,7 +70,8 @@ int rerender(const RerenderOptions& options) {
   const fs::path frames = out / "frames";
   fs::remove_all(frames);
   fs::create_directories(frames);
-  render::Scene scene(options.view);
+  const render::ViewOptions view = run_view_options(options);
+  render::Scene scene(view);
   ProgressLine line("render", entries.back().time - entries.front().time, options.progress);
   const auto t0 = Clock::now();
   for (std::size_t k = 0; k < entries.size(); ++k) {

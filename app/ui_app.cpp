@@ -328,6 +328,7 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
   UiState st = initial_ui_state(setup, std::thread::hardware_concurrency());
   st.view.caption = true;
   st.view.group_names = sim::tracer_group_names(setup);
+  st.view.view_height = setup.output.view_height;
   st.view.width = std::max(64, options.width - static_cast<int>(kPanelWidth));
   st.view.height = std::max(64, options.height - static_cast<int>(kStatusHeight));
 

@@ -124,7 +124,9 @@ struct Scene::Impl {
   sim::Box box;
   double map_offset = 0;  // Y offset of the void-fraction panel, m
   double angle_deg = 0;
+  double shown_height = 0;  // m of the column drawn (ViewOptions::view_height, at most box.lz)
   bool built = false;
+  double built_shown = 0;
   sim::Box built_box;
   bool built_map = false;
 
@@ -244,19 +246,20 @@ struct Scene::Impl {
   void build_frame(const sim::Box& b, bool with_map) {
     for (auto& a : frame_actors) renderer->RemoveActor(a);
     frame_actors.clear();
-    const double W = b.ly, H = b.lz, D = b.lx;
+    const double W = b.ly, H = shown_height, D = b.lx;
+    const bool cut = shown_height < b.lz;  // the column goes on above the picture: no lid drawn
     const double x_front = D * 1.01;
     const double plate = 0.015 * H;  // distributor plate thickness as drawn
     const auto add = [&](vtkSmartPointer<vtkActor> a) {
       frame_actors.push_back(a);
       renderer->AddActor(a);
     };
-    add(line_actor(rectangle(x_front, 0, W, 0, H), lab, 0.15, 0.15, 0.15, 2.0));
+    add(line_actor(rectangle(x_front, 0, W, 0, H, cut), lab, 0.15, 0.15, 0.15, 2.0));
     add(line_actor(filled_rectangle(x_front, -0.02 * W, 1.02 * W, -plate, 0), lab, 0.45, 0.45, 0.45,
                    1.0));
     if (with_map) {
-      add(line_actor(rectangle(x_front, map_offset, map_offset + W, 0, H), lab, 0.15, 0.15, 0.15,
-                     2.0));
+      add(line_actor(rectangle(x_front, map_offset, map_offset + W, 0, H, cut), lab, 0.15, 0.15,
+                     0.15, 2.0));
       add(line_actor(
           filled_rectangle(x_front, map_offset - 0.02 * W, map_offset + 1.02 * W, -plate, 0), lab,
           0.45, 0.45, 0.45, 1.0));
@@ -279,7 +282,9 @@ struct Scene::Impl {
 
   void update_particles(const sim::Snapshot& s) {
     groups_seen.clear();
-    const auto n = static_cast<vtkIdType>(s.size());
+    // The particles below the top of the picture (all of them unless view_height cuts it).
+    vtkIdType n = 0;
+    for (std::size_t k = 0; k < s.size(); ++k) n += s.z[k] <= shown_height ? 1 : 0;
     points->SetDataTypeToFloat();
     points->SetNumberOfPoints(n);
     radius->SetNumberOfTuples(n);
@@ -290,6 +295,7 @@ struct Scene::Impl {
     const double a = s.angle_deg * kPi / 180.0;
     const double up_y = -std::sin(a), up_z = std::cos(a);  // -g direction in the column frame
     double top = options.speed_max;
+    std::int32_t last_group = 0;
     BarTicks ticks;
     if (top <= 0 && options.colour_by != ColourBy::group) {
       // The 98th percentile of |value|, so that a few fast particles do not wash out the rest.
@@ -309,20 +315,22 @@ struct Scene::Impl {
       ticks = velocity_ticks(top, options.colour_by == ColourBy::vertical_velocity);
       top = ticks.high;
     }
-    for (vtkIdType i = 0; i < n; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      xyz[3 * k] = static_cast<float>(s.x[k]);
-      xyz[3 * k + 1] = static_cast<float>(s.y[k]);
-      xyz[3 * k + 2] = static_cast<float>(s.z[k]);
-      r[k] = static_cast<float>(s.radius[k]);
+    std::size_t j = 0;  // the particle's place among those drawn
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      if (s.z[k] > shown_height) continue;
+      xyz[3 * j] = static_cast<float>(s.x[k]);
+      xyz[3 * j + 1] = static_cast<float>(s.y[k]);
+      xyz[3 * j + 2] = static_cast<float>(s.z[k]);
+      r[j] = static_cast<float>(s.radius[k]);
       Rgb c;
       switch (options.colour_by) {
         case ColourBy::group:
           c = group_colour(s.group[k]);
           // The legend's groups (few: the linear search runs on a change of group only).
-          if ((k == 0 || s.group[k] != s.group[k - 1]) &&
+          if ((j == 0 || s.group[k] != last_group) &&
               std::find(groups_seen.begin(), groups_seen.end(), s.group[k]) == groups_seen.end())
             groups_seen.push_back(s.group[k]);
+          last_group = s.group[k];
           break;
         case ColourBy::speed:
           c = speed_colour(std::sqrt(s.vx[k] * s.vx[k] + s.vy[k] * s.vy[k] + s.vz[k] * s.vz[k]) /
@@ -332,9 +340,10 @@ struct Scene::Impl {
           c = diverging_colour((s.vy[k] * up_y + s.vz[k] * up_z) / top);
           break;
       }
-      rgb[3 * k] = to_byte(c[0]);
-      rgb[3 * k + 1] = to_byte(c[1]);
-      rgb[3 * k + 2] = to_byte(c[2]);
+      rgb[3 * j] = to_byte(c[0]);
+      rgb[3 * j + 1] = to_byte(c[1]);
+      rgb[3 * j + 2] = to_byte(c[2]);
+      ++j;
     }
     points->Modified();
     radius->Modified();
@@ -383,17 +392,20 @@ struct Scene::Impl {
     halo_on_particles->SetVisibility(outlines);
     halo_on_map->SetVisibility(outlines && show);
     if (g.empty()) return;
-    cells->SetDimensions(1, g.ny + 1, g.nz + 1);
+    // The rows of cells below the top of the picture (row-major: Y fastest, Z slowest).
+    const int nz = std::clamp(static_cast<int>(std::ceil(shown_height / g.dz - 1e-9)), 1, g.nz);
+    const auto drawn = static_cast<std::size_t>(g.ny) * static_cast<std::size_t>(nz);
+    cells->SetDimensions(1, g.ny + 1, nz + 1);
     cells->SetSpacing(1, g.dy, g.dz);
     cells->SetOrigin(0, 0, 0);
     vtkNew<vtkFloatArray> eps;
     eps->SetName("eps");
-    eps->SetNumberOfTuples(static_cast<vtkIdType>(g.cells()));
-    for (std::size_t c = 0; c < g.cells(); ++c)
+    eps->SetNumberOfTuples(static_cast<vtkIdType>(drawn));
+    for (std::size_t c = 0; c < drawn; ++c)
       eps->SetValue(static_cast<vtkIdType>(c), static_cast<float>(g.eps[c]));
     cells->GetCellData()->SetScalars(eps);
     cells->Modified();
-    centres->SetDimensions(1, g.ny, g.nz);
+    centres->SetDimensions(1, g.ny, nz);
     centres->SetSpacing(1, g.dy, g.dz);
     centres->SetOrigin(0, 0.5 * g.dy, 0.5 * g.dz);
     centres->GetPointData()->SetScalars(eps);
@@ -419,7 +431,7 @@ struct Scene::Impl {
 
   void place_camera() {
     // Bounds of the drawn column(s) in the lab frame, plus margins for titles and the scale bar.
-    const double W = box.ly, H = box.lz;
+    const double W = box.ly, H = shown_height;  // the drawn part of the column
     const double y1 = map_actor->GetVisibility() ? map_offset + W : W;
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
     for (double y : {-0.02 * W, y1 + 0.02 * W})
@@ -459,9 +471,14 @@ struct Scene::Impl {
     cam->Zoom(options.zoom);
     renderer->ResetCameraClippingRange();
 
-    // Scale bar: horizontal in the picture, below the lowest point, from the leftmost point.
+    // Scale bar: horizontal in the picture, below the lowest point and the titles (at least 2.3
+    // text heights; a picture limited by its width has room to spare below), from the leftmost
+    // point; its label 1.25 text heights under it.
+    const int text_px = std::max(8, std::min(options.height / 32, options.width / 48));
+    const double per_px = 2 * scale / (options.height * options.zoom);  // m per pixel
     const double bar = scale_bar_length(W);
-    const double z_bar = lo[2] + 0.035 * H;
+    const double z_bar = std::min(lo[2] + 0.035 * H, lo[2] + 0.14 * H - 2.3 * text_px * per_px);
+    const double label_gap = std::max(0.05 * H, 1.25 * text_px * per_px);
     vtkPoints* bp = scale_bar->GetPoints();
     bp->SetPoint(0, box.lx * 1.01, lo[1], z_bar);
     bp->SetPoint(1, box.lx * 1.01, lo[1] + bar, z_bar);
@@ -469,7 +486,7 @@ struct Scene::Impl {
     scale_bar->Modified();
     scale_bar_actor->SetVisibility(options.caption);
     scale_label->SetInput(format("%.0f mm", bar * 1000).c_str());
-    scale_label->GetPositionCoordinate()->SetValue(box.lx, lo[1] + 0.5 * bar, z_bar - 0.05 * H);
+    scale_label->GetPositionCoordinate()->SetValue(box.lx, lo[1] + 0.5 * bar, z_bar - label_gap);
     // Titles on one line under the lowest distributor corner, each centred under its panel as far
     // as the title before it allows (a tilted pair of panels sits close together).
     const auto display = [&](vtkTransform* t, double y, double z) {
@@ -481,7 +498,6 @@ struct Scene::Impl {
       renderer->GetDisplayPoint(d);
       return std::array<double, 2>{d[0], d[1]};
     };
-    const int text_px = std::max(8, std::min(options.height / 32, options.width / 48));
     double lowest = 1e300;
     std::vector<TitleBox> titles;
     std::vector<vtkTextActor*> title_actors = {particle_title};
@@ -561,13 +577,15 @@ Image Scene::render(const sim::Snapshot& s) {
   m.box = s.box;
   m.angle_deg = s.angle_deg;
   m.map_offset = s.box.ly * 1.3;
+  m.shown_height = m.options.view_height > 0 ? std::min(m.options.view_height, s.box.lz) : s.box.lz;
   m.update_transforms(s.angle_deg);
   if (!m.built || m.built_box.ly != s.box.ly || m.built_box.lz != s.box.lz ||
-      m.built_box.lx != s.box.lx || m.built_map != with_map) {
+      m.built_box.lx != s.box.lx || m.built_map != with_map || m.built_shown != m.shown_height) {
     m.build_frame(s.box, with_map);
     m.built = true;
     m.built_box = s.box;
     m.built_map = with_map;
+    m.built_shown = m.shown_height;
   }
   m.update_particles(s);
   m.update_gas(s.gas);

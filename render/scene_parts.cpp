@@ -51,16 +51,20 @@ void style_text(vtkTextProperty* p, int size) {
   p->SetFontFamilyToArial();
 }
 
-// A closed rectangle y in [y0, y1], z in [z0, z1] at depth x, as a polyline.
-vtkSmartPointer<vtkPolyData> rectangle(double x, double y0, double y1, double z0, double z1) {
+// A rectangle y in [y0, y1], z in [z0, z1] at depth x, as a polyline.
+vtkSmartPointer<vtkPolyData> rectangle(double x, double y0, double y1, double z0, double z1,
+                                       bool open_top) {
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->InsertNextPoint(x, y0, z0);
   points->InsertNextPoint(x, y1, z0);
   points->InsertNextPoint(x, y1, z1);
   points->InsertNextPoint(x, y0, z1);
   auto lines = vtkSmartPointer<vtkCellArray>::New();
-  const vtkIdType ids[5] = {0, 1, 2, 3, 0};
-  lines->InsertNextCell(5, ids);
+  const vtkIdType closed[5] = {0, 1, 2, 3, 0}, open[4] = {3, 0, 1, 2};
+  if (open_top)
+    lines->InsertNextCell(4, open);
+  else
+    lines->InsertNextCell(5, closed);
   auto poly = vtkSmartPointer<vtkPolyData>::New();
   poly->SetPoints(points);
   poly->SetLines(lines);

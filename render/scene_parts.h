@@ -26,8 +26,10 @@ vtkSmartPointer<vtkLookupTable> diverging_table(double half_range);
 std::uint8_t to_byte(float c);
 void style_text(vtkTextProperty* p, int size);
 
-// A closed rectangle y in [y0, y1], z in [z0, z1] at depth x, as a polyline; filled, as a quad.
-vtkSmartPointer<vtkPolyData> rectangle(double x, double y0, double y1, double z0, double z1);
+// A closed rectangle y in [y0, y1], z in [z0, z1] at depth x, as a polyline (without its top
+// side when open_top: a column cut off above); filled, as a quad.
+vtkSmartPointer<vtkPolyData> rectangle(double x, double y0, double y1, double z0, double z1,
+                                       bool open_top = false);
 vtkSmartPointer<vtkPolyData> filled_rectangle(double x, double y0, double y1, double z0, double z1);
 // One line from (y0, z0) to (y1, z1) at depth x.
 vtkSmartPointer<vtkPolyData> segment(double x, double y0, double z0, double y1, double z1);

@@ -149,6 +149,9 @@ struct OutputConfig {
   ColourMode colour_by = ColourMode::group;  // "group" | "speed" | "vertical_velocity"
   ViewMode view = ViewMode::lab;             // "lab" (column tilted) | "column" (upright)
   bool voidage_map = true;                   // draw the gas void-fraction map beside the particles
+  // m of the column drawn above the distributor in frames and the UI (the empty freeboard above
+  // is left out, so the bed fills the picture); 0 = the whole column.
+  double view_height = 0;
   // Void fraction of the bubble outlines and of the bubbles a coupled run tracks (bubbles.csv,
   // sim/analysis/bubbles.h), in (0, 1); 0 = no outlines, no tracking.
   double bubble_eps = 0.8;

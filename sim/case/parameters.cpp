@@ -431,6 +431,10 @@ std::vector<Parameter> run_keys() {
              "lab: the column drawn tilted, gravity down the picture; column: upright"),
       boolean("output.voidage_map", FIELD(output.voidage_map),
               "draw the gas void-fraction map beside the particles"),
+      number("output.view_height", FIELD(output.view_height), "m", non_negative,
+             "height of the column drawn in frames and the UI, from the distributor (the "
+             "freeboard above is left out)",
+             "; 0 = the whole column"),
       number("output.bubble_eps", FIELD(output.bubble_eps), "-", fraction_open,
              "void fraction of the bubble outlines and the tracked bubbles (bubbles.csv)",
              ", or 0 for no bubble outlines or tracking", zero),

@@ -230,6 +230,12 @@ void validate_pairs(CaseReader& in, Case& setup) {
     require("output.every", setup.output.every <= setup.time.end,
             "must be <= time.end = " + format_double(setup.time.end) + " s", setup.output.every);
   }
+  if (good({"output.view_height", "column.height"})) {
+    require("output.view_height", setup.output.view_height <= column.height,
+            "must be <= column.height = " + format_double(column.height) +
+                " m (0 draws the whole column)",
+            setup.output.view_height);
+  }
   for (const auto& [path, every] :
        {std::pair<std::string_view, double>{"output.frame_every", setup.output.frame_every},
         {"output.vtk_every", setup.output.vtk_every}}) {

@@ -9,6 +9,7 @@
 #include "app/rerender.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -96,6 +97,25 @@ TEST_F(OutputWorkerTest, RerenderReadsVtuSeriesAndOldVtpSeries) {
     for (std::size_t f = 0; f < 3; ++f)
       EXPECT_TRUE(fs::exists(run / "rerender" / "frames" / app::frame_name(f))) << f;
   }
+}
+
+// `fluidbed render` names the tracer groups and crops the view as the run's case did (its
+// summary.json); --view-height overrides the case; without a summary the groups are numbered.
+TEST_F(OutputWorkerTest, RerenderTakesGroupNamesAndViewHeightFromTheRun) {
+  app::RerenderOptions options;
+  options.run_dir = dir_;
+  EXPECT_TRUE(app::run_view_options(options).group_names.empty());
+  EXPECT_EQ(app::run_view_options(options).view_height, 0.0);
+  sim::Case run = sim::load_case_string(
+      "[column]\nheight = 0.6\n[particles]\ncount = 2000\ntracer = \"left_right\"\n"
+      "[output]\nview_height = 0.25\n");
+  std::ofstream(dir_ / "summary.json") << nlohmann::json{{"case_toml", sim::to_toml(run)}}.dump();
+  const render::ViewOptions view = app::run_view_options(options);
+  EXPECT_EQ(view.group_names,
+            (std::vector<std::string>{"upper-wall half at start", "lower-wall half at start"}));
+  EXPECT_EQ(view.view_height, 0.25);
+  options.view_height = 0.0;  // --view-height 0: the whole column
+  EXPECT_EQ(app::run_view_options(options).view_height, 0.0);
 }
 
 TEST_F(OutputWorkerTest, AFullQueueHoldsTheProducerBack) {

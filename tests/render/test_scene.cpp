@@ -275,6 +275,48 @@ TEST(BubbleTracks, PathsAreDrawnOnTheMap) {
   EXPECT_GT(magenta(scene.render(s)), 10);
 }
 
+// output.view_height: the picture shows the column up to that height, magnified to fill it; the
+// particles and gas cells above are left out (here a large particle and a bubble just above the
+// cut, both drawn when the whole column is shown).
+TEST(ViewHeight, CropsTheFreeboardAndWhatIsInIt) {
+  render::ViewOptions o = small(Backend::osmesa);
+  o.width = 640;
+  o.height = 360;
+  o.caption = false;
+  o.bubble_eps = 0;
+  sim::Snapshot s = split_bed(0.2);
+  const double y0 = 0.075, z_above = 0.415, cut = 0.4;
+  add_particle(s, 0.01, y0, z_above, 0.008, 1);
+  s.gas = gas_with_bubble(s, y0, z_above, 0.012);
+  const render::Rgb bubble = render::sequential_colour(1.0);
+  const render::Rgb particle = render::group_colour(1);
+
+  render::Scene whole(o);
+  const render::Image full = whole.render(s);
+  const double full_px = whole.particle_pixel(y0, 0).y - whole.particle_pixel(y0, cut).y;
+  EXPECT_GT(similarity(window_mean(full, whole.particle_pixel(y0, z_above), 1), particle), 0.97);
+  const render::Rgb dense = render::sequential_colour((0.42 - 0.3) / 0.7);
+  const render::Rgb map_colour = window_mean(full, whole.voidage_pixel(y0, z_above), 1);
+  EXPECT_LT(distance(map_colour, bubble), 0.5 * distance(map_colour, dense));
+
+  o.view_height = cut;
+  render::Scene cropped(o);
+  const render::Image im = cropped.render(s);
+  const double cropped_px = cropped.particle_pixel(y0, 0).y - cropped.particle_pixel(y0, cut).y;
+  // 0.4 m of 1.0 m fills the height: about 2.5x larger (less the margins' share).
+  EXPECT_GT(cropped_px, 2.0 * full_px);
+  const render::PixelPoint p = cropped.particle_pixel(y0, z_above),
+                           m = cropped.voidage_pixel(y0, z_above);
+  ASSERT_GT(p.y, 0);  // inside the picture, above the cut: the background shows there
+  ASSERT_GT(m.y, 0);
+  EXPECT_GT(luminance(im.pixel(static_cast<int>(p.x), static_cast<int>(p.y))), 0.95);
+  EXPECT_GT(luminance(im.pixel(static_cast<int>(m.x), static_cast<int>(m.y))), 0.95);
+  // Below the cut the bed is still drawn in its colours.
+  EXPECT_GT(fraction_nearer(im, cropped.particle_pixel(0.12, 0.1), render::group_colour(1),
+                            render::group_colour(0)),
+            0.8);
+}
+
 // One clock: the caption shows the time since the gas went on, whatever the time since pouring.
 TEST(Caption, CountsFromGasOn) {
   render::Scene scene(small(Backend::osmesa));

@@ -1485,6 +1485,17 @@ std::vector<BadCase> bad_cases() {
        {"output.every: must be <= time.end = 0.01 s (got 0.1)"},
        1},
       // --- output: rendering and export ---
+      {"ViewHeightAboveTheColumn",
+       "[column]\nheight = 0.6\n[particles]\ncount = 2000\n[output]\nview_height = 0.7\n",
+       {},
+       {"output.view_height: must be <= column.height = 0.6 m (0 draws the whole column) (got "
+        "0.7)"},
+       1},
+      {"ViewHeightNegative",
+       "[output]\nview_height = -0.1\n",
+       {},
+       {"output.view_height: must be >= 0 m; 0 = the whole column (got -0.1)"},
+       1},
       {"FrameEveryNotANumber",
        "[output]\nframe_every = \"often\"\n",
        {},
