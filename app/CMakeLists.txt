@@ -26,6 +26,7 @@ add_library(fluidbed_app STATIC
   interrupt.cpp
   output_files.cpp
   output_worker.cpp
+  palette_file.cpp
   process.cpp
   recording_finisher.cpp
   rerender.cpp
@@ -34,6 +35,7 @@ add_library(fluidbed_app STATIC
   summary.cpp
   ui_app.cpp
   ui_charts.cpp
+  ui_layout.cpp
   ui_panel.cpp
   ui_script.cpp
   version.cpp
@@ -54,12 +56,11 @@ set_source_files_properties(data_paths.cpp PROPERTIES
   COMPILE_DEFINITIONS FLUIDBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The presets' measured cost and error (docs/precision/presets.toml), built in for `fluidbed check`;
 # editing the file reconfigures.
-set(FLUIDBED_PRESETS_FILE ${PROJECT_SOURCE_DIR}/docs/precision/presets.toml)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${FLUIDBED_PRESETS_FILE})
-file(READ ${FLUIDBED_PRESETS_FILE} FLUIDBED_PRESETS_TEXT)
-configure_file(precision/measured_presets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/measured_presets_text.cpp
-               @ONLY)
-target_sources(fluidbed_app PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/measured_presets_text.cpp)
+include(${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake)
+fluidbed_embed_text(fluidbed_app ${PROJECT_SOURCE_DIR}/docs/precision/presets.toml
+                    measured_presets_toml app)
+fluidbed_embed_text(fluidbed_app ${PROJECT_SOURCE_DIR}/assets/ui/layout.toml default_ui_layout_toml
+                    app)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)  # Debian's 1.86: one libimgui.a with backends
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)

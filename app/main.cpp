@@ -11,6 +11,7 @@
 #include "app/experiments.h"
 #include "app/headless.h"
 #include "app/interrupt.h"
+#include "app/palette_file.h"
 #include "app/precision/measured_presets.h"
 #include "app/precision/stability.h"
 #include "app/precision/study.h"
@@ -363,6 +364,13 @@ int run_command(int argc, char** argv) {
     return printed == 0 ? 0 : 1;
   }
 
+  try {  // the colours of every picture: assets/palettes/palettes.toml, where installed
+    app::use_palette_file();
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "error: %s (fix the file, or remove it for the built-in colours)\n",
+                 e.what());
+    return 2;
+  }
   // Over MPI ranks only the commands made of units: any other would run whole on every rank.
   if (app::cluster::active() &&
       !(experiment_umf->parsed() || experiment_profiles->parsed() || experiment_bubbles->parsed() ||

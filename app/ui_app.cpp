@@ -35,8 +35,6 @@ namespace app {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr float kPanelWidth = 420;
-constexpr float kStatusHeight = 24;
 constexpr double kMaxViewFps = 20;  // view frames per second, at most
 // UI frames per second, at most: above 30 (smooth controls) and no more, since on 2 cores every
 // UI frame drawn by the software renderer is time the simulation does not get.
@@ -248,13 +246,20 @@ struct Platform {
 // there is one (a user's choice), else Debian's DejaVu Sans (fonts-dejavu-core, installed by the
 // setup script), at 15 px for a 720-line window up to 22 px at 1080 lines and above; without
 // either, the built-in font.
-void load_ui_font(int window_height) {
-  std::filesystem::path font = find_data("assets/fonts/ui.ttf");
+void load_ui_font(const UiLayout& layout, int window_height) {
+  std::filesystem::path font =
+      layout.font.empty() ? find_data("assets/fonts/ui.ttf") : std::filesystem::path(layout.font);
   if (font.empty() && std::filesystem::exists("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"))
     font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
   if (font.empty()) return;
-  const float size = std::clamp(15.0f * static_cast<float>(window_height) / 720.0f, 13.0f, 22.0f);
-  ImGui::GetIO().Fonts->AddFontFromFileTTF(font.c_str(), size);
+  if (!std::filesystem::exists(font)) {
+    std::fprintf(
+        stderr,
+        "warning: font %s (assets/ui/layout.toml font.file) not found; the UI uses ImGui's own\n",
+        font.c_str());
+    return;
+  }
+  ImGui::GetIO().Fonts->AddFontFromFileTTF(font.c_str(), layout.font_size(window_height));
 }
 
 void* glfw_proc(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
@@ -266,9 +271,11 @@ void* egl_proc(const char* name) {
 
 int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) {
   std::vector<Action> script, lesson;  // each runs in its own order
+  UiLayout layout;
   try {
     script = parse_script(options.script);
     if (!options.lesson.empty()) lesson = parse_lesson(options.lesson);
+    layout = load_ui_layout();
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;
@@ -321,7 +328,7 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;
   ImGui::StyleColorsLight();
-  load_ui_font(options.height);
+  load_ui_font(layout, options.height);
   if (platform.window != nullptr) ImGui_ImplGlfw_InitForOpenGL(platform.window, true);
   ImGui_ImplOpenGL3_Init("#version 330");
 
@@ -329,8 +336,8 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
   st.view.caption = true;
   st.view.group_names = sim::tracer_group_names(setup);
   st.view.view_height = setup.output.view_height;
-  st.view.width = std::max(64, options.width - static_cast<int>(kPanelWidth));
-  st.view.height = std::max(64, options.height - static_cast<int>(kStatusHeight));
+  st.view.width = std::max(64, options.width - static_cast<int>(layout.panel_width));
+  st.view.height = std::max(64, options.height - static_cast<int>(layout.status_height));
 
   RunnerOptions runner_options;
   runner_options.settle = options.settle;
@@ -427,7 +434,7 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
     // The view: left of the panel; drag orbits (3-D), the wheel zooms.
     ImGui::SetNextWindowPos(ImVec2(0, 0));
     ImGui::SetNextWindowSize(
-        ImVec2(io.DisplaySize.x - kPanelWidth, io.DisplaySize.y - kStatusHeight));
+        ImVec2(io.DisplaySize.x - layout.panel_width, io.DisplaySize.y - layout.status_height));
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
     ImGui::Begin("view", nullptr,
                  ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
@@ -467,14 +474,14 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
     ImGui::End();
     ImGui::PopStyleVar();
     st.view_fps = view.fps();
-    PanelResult panel = draw_panels(st, status, kPanelWidth);
+    PanelResult panel = draw_panels(st, status, layout);
     ImGui::Render();
 
     // The window size sets the view size (re-rendered at the new size).
     int fb_w = 0, fb_h = 0;
     platform.framebuffer_size(fb_w, fb_h);
-    const int want_w = std::max(64, fb_w - static_cast<int>(kPanelWidth));
-    const int want_h = std::max(64, fb_h - static_cast<int>(kStatusHeight));
+    const int want_w = std::max(64, fb_w - static_cast<int>(layout.panel_width));
+    const int want_h = std::max(64, fb_h - static_cast<int>(layout.status_height));
     if (want_w != st.view.width || want_h != st.view.height) {
       st.view.width = want_w;
       st.view.height = want_h;

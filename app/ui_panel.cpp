@@ -164,13 +164,14 @@ void time_plot(const char* title, const std::deque<float>& time, const std::dequ
 
 }  // namespace
 
-PanelResult draw_panels(UiState& st, const RunnerStatus& status, float panel_width) {
+PanelResult draw_panels(UiState& st, const RunnerStatus& status, const UiLayout& layout) {
+  const float panel_width = layout.panel_width, status_height = layout.status_height;
   follow_runner(st, status);
   PanelResult out;
   const render::ViewOptions before = st.view;
   const ImGuiIO& io = ImGui::GetIO();
   ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - panel_width, 0));
-  ImGui::SetNextWindowSize(ImVec2(panel_width, io.DisplaySize.y - 24));
+  ImGui::SetNextWindowSize(ImVec2(panel_width, io.DisplaySize.y - status_height));
   ImGui::Begin("FluidBed", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
 
@@ -318,14 +319,14 @@ PanelResult draw_panels(UiState& st, const RunnerStatus& status, float panel_wid
     }
     time_plot("dP", st.plots.time, st.plots.pressure_drop, "dP, Pa", "Pa");
     time_plot("bed height", st.plots.time, st.plots.bed_height, "height, m", "m");
-    time_plot("DM (seed Eq. 15)", st.plots.time, st.plots.dm, "DM, -", "");
+    time_plot("DM (paper Eq. 15)", st.plots.time, st.plots.dm, "DM, -", "");
     time_plot("mixing (Lacey)", st.plots.time, st.plots.mixing, "Lacey, -", "");
   }
   ImGui::End();
 
   // --- Status line (bottom of the display) ---
-  ImGui::SetNextWindowPos(ImVec2(0, io.DisplaySize.y - 24));
-  ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x, 24));
+  ImGui::SetNextWindowPos(ImVec2(0, io.DisplaySize.y - status_height));
+  ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x, status_height));
   ImGui::Begin(
       "status", nullptr,
       ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings);

@@ -8,6 +8,7 @@
 #include "render/scene.h"
 
 #include "app/runner.h"
+#include "app/ui_layout.h"
 
 #include <deque>
 #include <string>
@@ -102,8 +103,9 @@ struct PanelResult {
 };
 
 // Builds the panels in the current ImGui frame (between NewFrame and Render) at the right of a
-// display of the given size. Reads the runner's status (follow_runner() first); edits `state`.
-PanelResult draw_panels(UiState& state, const RunnerStatus& status, float panel_width);
+// display, sized by `layout` (assets/ui/layout.toml). Reads the runner's status (follow_runner()
+// first); edits `state`.
+PanelResult draw_panels(UiState& state, const RunnerStatus& status, const UiLayout& layout);
 
 // The U slider's top for a case: 6 m/s, or the gas CFL limit where that is lower.
 float max_inlet_velocity(const sim::Case& setup);

@@ -20,6 +20,9 @@ add_library(render STATIC
   scene_parts.cpp
   vtk_export.cpp
 )
+include(${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake)
+fluidbed_embed_text(render ${PROJECT_SOURCE_DIR}/assets/palettes/palettes.toml
+                    default_palette_toml render)
 target_include_directories(render PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(render PRIVATE ${OSMESA_INCLUDE_DIR})
 # OSMesa first: its gl* entry points must win symbol lookup over glvnd's libGL (else the image is

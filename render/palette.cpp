@@ -1,66 +1,108 @@
 #include "render/palette.h"
 
+#include <toml++/toml.h>
+
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <stdexcept>
 
 namespace render {
 
-Rgb group_colour(std::int32_t group) {
-  static constexpr std::array<Rgb, 8> kOkabeIto = {{{0.902f, 0.624f, 0.000f},
-                                                    {0.337f, 0.706f, 0.914f},
-                                                    {0.000f, 0.620f, 0.451f},
-                                                    {0.941f, 0.894f, 0.259f},
-                                                    {0.000f, 0.447f, 0.698f},
-                                                    {0.835f, 0.369f, 0.000f},
-                                                    {0.800f, 0.475f, 0.655f},
-                                                    {0.000f, 0.000f, 0.000f}}};
-  const auto k = static_cast<std::size_t>(((group % 8) + 8) % 8);
-  return kOkabeIto[k];
-}
-
 namespace {
 
+[[noreturn]] void refuse(const std::string& source, const std::string& key,
+                         const std::string& what) {
+  throw std::invalid_argument(source + ": " + key + ": " + what);
+}
+
+std::vector<Rgb> read_colours(const toml::table& root, const std::string& source,
+                              const std::string& table, const char* list, std::size_t at_least) {
+  const std::string key = table + "." + list;
+  const toml::array* colours = root.at_path(key).as_array();
+  if (colours == nullptr) refuse(source, key, "missing: a list of [red, green, blue] colours");
+  if (colours->size() < at_least)
+    refuse(source, key, "needs at least " + std::to_string(at_least) + " colours");
+  std::vector<Rgb> out;
+  for (std::size_t i = 0; i < colours->size(); ++i) {
+    const std::string at = key + "[" + std::to_string(i) + "]";
+    const toml::array* c = colours->get(i)->as_array();
+    if (c == nullptr || c->size() != 3) refuse(source, at, "must be [red, green, blue]");
+    Rgb rgb;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const std::optional<double> v = c->get(k)->value<double>();
+      if (!v || !(*v >= 0.0 && *v <= 1.0))
+        refuse(source, at, "each of red, green, blue must be a number in [0, 1]");
+      rgb[k] = static_cast<float>(*v);
+    }
+    out.push_back(rgb);
+  }
+  return out;
+}
+
 // Piecewise-linear through equally spaced stops, s in [0, 1].
-template <std::size_t N>
-Rgb through(const std::array<Rgb, N>& stops, double s) {
-  const double x = s * (N - 1);
-  const auto i = std::min(static_cast<std::size_t>(x), N - 2);
+Rgb through(const std::vector<Rgb>& stops, double s) {
+  const std::size_t n = stops.size();
+  const double x = s * static_cast<double>(n - 1);
+  const auto i = std::min(static_cast<std::size_t>(x), n - 2);
   const auto w = static_cast<float>(x - static_cast<double>(i));
   Rgb c;
-  for (int k = 0; k < 3; ++k) c[k] = stops[i][k] * (1 - w) + stops[i + 1][k] * w;
+  for (std::size_t k = 0; k < 3; ++k) c[k] = stops[i][k] * (1 - w) + stops[i + 1][k] * w;
   return c;
+}
+
+double finite_or_zero(double t) { return std::isfinite(t) ? t : 0.0; }
+
+// Set by use_palette() before any thread draws; read-only afterwards.
+std::unique_ptr<const Palette>& replaced() {
+  static std::unique_ptr<const Palette> p;
+  return p;
 }
 
 }  // namespace
 
+Palette parse_palette(std::string_view toml_text, const std::string& source) {
+  toml::table root;
+  try {
+    root = toml::parse(toml_text, std::string_view(source));
+  } catch (const toml::parse_error& e) {
+    refuse(source, "line " + std::to_string(e.source().begin.line), std::string(e.description()));
+  }
+  Palette p;
+  p.groups = read_colours(root, source, "groups", "colours", 1);
+  p.void_fraction = read_colours(root, source, "void_fraction", "stops", 2);
+  p.speed = read_colours(root, source, "speed", "stops", 2);
+  p.vertical_velocity = read_colours(root, source, "vertical_velocity", "stops", 2);
+  return p;
+}
+
+const Palette& palette() {
+  if (const std::unique_ptr<const Palette>& p = replaced()) return *p;
+  // A magic static: parsed once, safely from any thread.
+  static const Palette built_in =
+      parse_palette(default_palette_toml(), "assets/palettes/palettes.toml (built in)");
+  return built_in;
+}
+
+void use_palette(Palette p) { replaced() = std::make_unique<const Palette>(std::move(p)); }
+
+Rgb group_colour(std::int32_t group) {
+  const std::vector<Rgb>& g = palette().groups;
+  const auto n = static_cast<std::int64_t>(g.size());
+  return g[static_cast<std::size_t>(((group % n) + n) % n)];
+}
+
 Rgb sequential_colour(double t) {
-  // Piecewise-linear through viridis control points.
-  static constexpr std::array<Rgb, 5> kStops = {{{0.267f, 0.005f, 0.329f},
-                                                 {0.229f, 0.322f, 0.545f},
-                                                 {0.128f, 0.567f, 0.551f},
-                                                 {0.369f, 0.789f, 0.383f},
-                                                 {0.993f, 0.906f, 0.144f}}};
-  return through(kStops, std::clamp(std::isfinite(t) ? t : 0.0, 0.0, 1.0));
+  return through(palette().void_fraction, std::clamp(finite_or_zero(t), 0.0, 1.0));
 }
 
 Rgb speed_colour(double t) {
-  // Piecewise-linear through inferno at 0, 1/4, 1/2, 3/4, 1.
-  static constexpr std::array<Rgb, 5> kStops = {{{0.001f, 0.000f, 0.014f},
-                                                 {0.341f, 0.062f, 0.429f},
-                                                 {0.735f, 0.216f, 0.330f},
-                                                 {0.978f, 0.557f, 0.035f},
-                                                 {0.988f, 0.998f, 0.645f}}};
-  return through(kStops, std::clamp(std::isfinite(t) ? t : 0.0, 0.0, 1.0));
+  return through(palette().speed, std::clamp(finite_or_zero(t), 0.0, 1.0));
 }
 
 Rgb diverging_colour(double t) {
-  // Piecewise-linear through the end and middle points of ColorBrewer's RdBu (reversed).
-  static constexpr std::array<Rgb, 5> kStops = {{{0.129f, 0.400f, 0.675f},
-                                                 {0.573f, 0.773f, 0.871f},
-                                                 {0.969f, 0.969f, 0.969f},
-                                                 {0.957f, 0.647f, 0.510f},
-                                                 {0.698f, 0.094f, 0.169f}}};
-  return through(kStops, (std::clamp(std::isfinite(t) ? t : 0.0, -1.0, 1.0) + 1.0) * 0.5);
+  return through(palette().vertical_velocity,
+                 (std::clamp(finite_or_zero(t), -1.0, 1.0) + 1.0) * 0.5);
 }
 
 }  // namespace render

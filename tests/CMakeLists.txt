@@ -47,6 +47,7 @@ gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60
 
 add_executable(test_app app/test_cluster.cpp app/test_output_worker.cpp app/test_process.cpp app/test_runner.cpp
   app/test_ui_panel.cpp
+  app/test_ui_layout.cpp
   app/test_experiments.cpp
 )
 target_link_libraries(test_app PRIVATE fluidbed_app GTest::gtest_main fluidbed_warnings)

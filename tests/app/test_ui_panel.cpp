@@ -41,7 +41,7 @@ class PanelTest : public ::testing::Test {
     io.MousePos = ImVec2(x, y);
     io.MouseDown[0] = down;
     ImGui::NewFrame();
-    app::PanelResult r = app::draw_panels(state_, status_, 420);
+    app::PanelResult r = app::draw_panels(state_, status_, app::load_ui_layout());
     ImGui::Render();
     for (const auto& c : r.commands) emitted_.push_back(c);
     return r;

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
 
 namespace {
 
@@ -45,6 +48,57 @@ TEST(Palette, TheSpeedMapIsMonotoneInLuminanceAndUnlikeTheVoidFractions) {
     apart += std::hypot(s[0] - v[0], s[1] - v[1], s[2] - v[2]) / 101;
   }
   EXPECT_GT(apart, 0.25) << "speed and void fraction would read as one scale";
+}
+
+// The palette is data: the shipped file is what the build carries, its values are those drawn
+// (Okabe-Ito orange for group 0), an edited palette replaces them, and a bad file is refused with
+// the key named.
+TEST(PaletteFile, TheShippedFileIsTheBuiltInPalette) {
+  std::ifstream in(std::string(FLUIDBED_SOURCE_DIR) + "/assets/palettes/palettes.toml");
+  std::ostringstream text;
+  text << in.rdbuf();
+  ASSERT_TRUE(in) << "assets/palettes/palettes.toml";
+  EXPECT_EQ(text.str(), std::string(render::default_palette_toml()));
+  const render::Palette p = render::parse_palette(text.str(), "palettes.toml");
+  EXPECT_EQ(p.groups.size(), 8u);
+  EXPECT_EQ(p.groups[0], (render::Rgb{0.902f, 0.624f, 0.000f}));
+  EXPECT_EQ(render::group_colour(0), p.groups[0]);
+  EXPECT_EQ(render::sequential_colour(1.0), p.void_fraction.back());
+}
+
+TEST(PaletteFile, AnEditedPaletteIsDrawn) {
+  const render::Palette shipped = render::palette();
+  render::Palette two = shipped;
+  two.groups = {{1.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}};
+  two.speed = {{0.0f, 0.0f, 0.0f}, {1.0f, 1.0f, 1.0f}};
+  render::use_palette(two);
+  EXPECT_EQ(render::group_colour(2), (render::Rgb{1.0f, 0.0f, 0.0f}));  // wraps after two
+  EXPECT_EQ(render::speed_colour(0.5), (render::Rgb{0.5f, 0.5f, 0.5f}));
+  render::use_palette(shipped);
+  EXPECT_EQ(render::group_colour(2), shipped.groups[2]);
+}
+
+TEST(PaletteFile, BadFilesAreRefusedWithTheKey) {
+  const std::string good(render::default_palette_toml());
+  const auto refused = [](const std::string& text) {
+    try {
+      render::parse_palette(text, "my.toml");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  std::string bright = good;
+  bright.replace(bright.find("[0.902, 0.624, 0.000]"), 21, "[1.902, 0.624, 0.000]");
+  EXPECT_EQ(refused(bright),
+            "my.toml: groups.colours[0]: each of red, green, blue must be a number in [0, 1]");
+  std::string no_speed = good;
+  no_speed.replace(no_speed.find("[speed]"), 7, "[speeds]");
+  EXPECT_EQ(refused(no_speed),
+            "my.toml: speed.stops: missing: a list of [red, green, blue] colours");
+  EXPECT_EQ(refused("[groups]\ncolours = [[0, 0]]\n"),
+            "my.toml: groups.colours[0]: must be [red, green, blue]");
+  EXPECT_NE(refused("[groups\n").find("my.toml: line 1"), std::string::npos);
 }
 
 }  // namespace
