@@ -70,4 +70,23 @@ std::string group_label(const std::vector<std::string>& names, int group) {
   return "group " + std::to_string(group);
 }
 
+FrameFit fit_frame(double y_lo, double y_hi, double z_lo, double z_hi, int width, int height,
+                   int text_px) {
+  const double aspect = static_cast<double>(width) / height;
+  const double margins = (kCaptionLines + kBelowLines) * text_px / height;  // share of the height
+  const double by_height = 0.5 * (z_hi - z_lo) / std::max(0.2, 1.0 - margins);
+  const double by_width = 0.5 * (y_hi - y_lo) / (kDrawnShare * aspect);
+  FrameFit f;
+  f.scale = std::max(by_height, by_width) * 1.02;
+  f.per_px = 2 * f.scale / height;
+  // The drawing's centre at 41% of the width, or left of that as far as a wide drawing needs to
+  // end at kDrawnShare.
+  const double view_w = 2 * f.scale * aspect;
+  const double at = std::min(0.41, kDrawnShare - 0.5 * (y_hi - y_lo) / view_w);
+  f.centre_y = 0.5 * (y_lo + y_hi) + (0.5 - at) * view_w;
+  f.centre_z = 0.5 * ((z_lo - kBelowLines * text_px * f.per_px) +
+                      (z_hi + kCaptionLines * text_px * f.per_px));
+  return f;
+}
+
 }  // namespace render

@@ -36,6 +36,20 @@ std::vector<double> spread_titles(const std::vector<TitleBox>& titles, double ga
 // A round scale-bar length up to 0.6 of the column width: 10, 20, 50, 100 mm ...
 double scale_bar_length(double width);
 
+// Where the front view's camera looks: what is drawn spans [y_lo, y_hi] x [z_lo, z_hi] in the lab
+// frame (m); the picture is width x height pixels, its text text_px high. The drawing gets the
+// left kDrawnShare of the width (the colour bars and the arrow the rest), kCaptionLines text
+// heights above it (the caption) and kBelowLines below (the titles, the scale bar and its label),
+// and is centred in what remains: a picture limited by its width spreads its spare height evenly.
+struct FrameFit {
+  double scale = 1;                   // the camera's parallel scale: half the view's height, m
+  double centre_y = 0, centre_z = 0;  // the view's centre, m
+  double per_px = 1;                  // m per pixel (before any zoom)
+};
+inline constexpr double kDrawnShare = 0.78, kCaptionLines = 1.8, kBelowLines = 4.1;
+FrameFit fit_frame(double y_lo, double y_hi, double z_lo, double z_hi, int width, int height,
+                   int text_px);
+
 // Names of the tracer groups for the legend: names[g] where given and not empty, else "group g".
 std::string group_label(const std::vector<std::string>& names, int group);
 

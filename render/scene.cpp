@@ -443,15 +443,11 @@ struct Scene::Impl {
           hi[d] = std::max(hi[d], p[d]);
         }
       }
-    // Room on the right for the colour bars and the gravity arrow (about 18% of the width).
+    const int text_px = std::max(8, std::min(options.height / 32, options.width / 48));
+    const FrameFit fit =
+        fit_frame(lo[1], hi[1], lo[2], hi[2], options.width, options.height, text_px);
     const double aspect = static_cast<double>(options.width) / options.height;
-    lo[2] -= 0.14 * H;  // titles and the scale bar below, the caption above
-    hi[2] += 0.06 * H;
-    const double half_h = 0.5 * (hi[2] - lo[2]);
-    const double half_w = 0.5 * (hi[1] - lo[1]);
-    const double scale = std::max(half_h, half_w / (0.78 * aspect)) * 1.02;
-    const double centre_y = 0.5 * (lo[1] + hi[1]) + 0.18 * scale * aspect;
-    const double centre_z = 0.5 * (lo[2] + hi[2]);
+    const double scale = fit.scale, centre_y = fit.centre_y, centre_z = fit.centre_z;
     vtkCamera* cam = renderer->GetActiveCamera();
     cam->SetFocalPoint(0.5 * box.lx, centre_y, centre_z);
     cam->SetPosition(0.5 * box.lx + 10 * H, centre_y, centre_z);
@@ -471,14 +467,12 @@ struct Scene::Impl {
     cam->Zoom(options.zoom);
     renderer->ResetCameraClippingRange();
 
-    // Scale bar: horizontal in the picture, below the lowest point and the titles (at least 2.3
-    // text heights; a picture limited by its width has room to spare below), from the leftmost
-    // point; its label 1.25 text heights under it.
-    const int text_px = std::max(8, std::min(options.height / 32, options.width / 48));
-    const double per_px = 2 * scale / (options.height * options.zoom);  // m per pixel
+    // Scale bar: horizontal in the picture, 2.4 text heights below the lowest point (under the
+    // titles), from the leftmost point; its label 1.3 text heights under it (layout.h).
+    const double per_px = fit.per_px / options.zoom;  // m per pixel
     const double bar = scale_bar_length(W);
-    const double z_bar = std::min(lo[2] + 0.035 * H, lo[2] + 0.14 * H - 2.3 * text_px * per_px);
-    const double label_gap = std::max(0.05 * H, 1.25 * text_px * per_px);
+    const double z_bar = lo[2] - 2.4 * text_px * per_px;
+    const double label_gap = 1.3 * text_px * per_px;
     vtkPoints* bp = scale_bar->GetPoints();
     bp->SetPoint(0, box.lx * 1.01, lo[1], z_bar);
     bp->SetPoint(1, box.lx * 1.01, lo[1] + bar, z_bar);
@@ -514,11 +508,11 @@ struct Scene::Impl {
       title_actors[k]->SetPosition(title_x[k], lowest - 1.6 * text_px);
 
     // The gravity arrow right of the columns: unit arrow along +X rotated to -Z (lab).
-    const double length = 0.12 * H;
+    const double length = 0.2 * scale;
     gravity_arrow->SetVisibility(options.caption);
     gravity_arrow->SetOrientation(0, 0, 0);
     gravity_arrow->SetScale(length, length, length);
-    const double ax = 0.5 * box.lx, ay = hi[1] + 0.1 * scale * aspect, az = 0.45 * H;
+    const double ax = 0.5 * box.lx, ay = hi[1] + 0.1 * scale * aspect, az = centre_z;
     if (options.frame == ViewFrame::lab) {
       gravity_arrow->SetPosition(ax, ay, az + 0.5 * length);
       gravity_arrow->RotateY(90);  // +X -> -Z
@@ -532,7 +526,7 @@ struct Scene::Impl {
     }
     gravity_label->SetVisibility(options.caption);
     gravity_label->SetInput("g");
-    gravity_label->GetPositionCoordinate()->SetValue(ax, ay + 0.03 * H, az + 0.6 * length);
+    gravity_label->GetPositionCoordinate()->SetValue(ax, ay + 0.25 * length, az + 0.6 * length);
   }
 
   void to_pixel(const double column[3], vtkTransform* t, PixelPoint& out) const {

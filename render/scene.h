@@ -41,7 +41,7 @@ struct ViewOptions {
   // m of the column drawn above the distributor: the particles, gas cells and walls above are
   // left out and the picture is laid out for what remains; 0 (or the column's height) = all.
   double view_height = 0;
-  bool caption = true;       // time, U, angle, scale bar, legend / colour bars
+  bool caption = true;  // time, U, angle, scale bar, legend / colour bars
   // The legend's name of each tracer group ("lower half at start", ...; sim::tracer_group_names);
   // "group g" where none is given.
   std::vector<std::string> group_names;

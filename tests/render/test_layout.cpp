@@ -67,4 +67,34 @@ TEST(Layout, TheLegendNamesGroupsByTheirMeaningWhereKnown) {
   EXPECT_EQ(render::group_label({}, 0), "group 0");
 }
 
+// The drawing fits the picture with the caption's lines above and the titles, scale bar and label
+// below, in pixels, whether its height or its width limits it; spare height is shared evenly.
+TEST(Layout, TheDrawingFillsThePictureAndLeavesRoomForItsText) {
+  const int w = 1280, h = 720, text = 22;
+  const auto check = [&](double y_lo, double y_hi, double z_lo, double z_hi) {
+    const render::FrameFit f = render::fit_frame(y_lo, y_hi, z_lo, z_hi, w, h, text);
+    const double top = f.centre_z + f.scale, bottom = f.centre_z - f.scale;
+    const double left = f.centre_y - f.scale * w / h, right = f.centre_y + f.scale * w / h;
+    EXPECT_NEAR(f.per_px, 2 * f.scale / h, 1e-15);
+    EXPECT_GE((top - z_hi) / f.per_px, render::kCaptionLines * text - 1e-6);
+    EXPECT_GE((z_lo - bottom) / f.per_px, render::kBelowLines * text - 1e-6);
+    EXPECT_GE(y_lo, left);
+    EXPECT_LE(y_hi, left + render::kDrawnShare * (right - left) + 1e-12);  // bars to the right
+    return f;
+  };
+  // A tall column (1 m by 0.345 m): its height fills the picture but for the text's lines.
+  const render::FrameFit tall = check(0, 0.345, 0, 1.0);
+  // (the 2% slack of the fit: the spare pixels are the text's lines plus 2% of the height)
+  EXPECT_NEAR(2 * tall.scale / tall.per_px - (1.0 / tall.per_px),
+              ((render::kCaptionLines + render::kBelowLines) * text + 0.02 * h) / 1.02, 1e-9);
+  // A wide, cropped pair of panels (0.69 m by 0.35 m): its width limits it; the spare height is
+  // split evenly around the drawing and its text.
+  const render::FrameFit wide = check(0, 0.69, 0, 0.35);
+  const double above =
+      wide.centre_z + wide.scale - 0.35 - render::kCaptionLines * text * wide.per_px;
+  const double below = -render::kBelowLines * text * wide.per_px - (wide.centre_z - wide.scale);
+  EXPECT_NEAR(above, below, 1e-12);
+  EXPECT_GT(above / wide.per_px, 30);  // pixels to spare, above and below
+}
+
 }  // namespace
