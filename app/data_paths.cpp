@@ -58,4 +58,12 @@ fs::path find_data(const fs::path& relative) {
   return {};
 }
 
+fs::path text_font(const std::string& configured) {
+  if (!configured.empty()) return fs::path(configured);
+  if (fs::path own = find_data("assets/fonts/ui.ttf"); !own.empty()) return own;
+  const fs::path dejavu = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+  std::error_code error;
+  return fs::is_regular_file(dejavu, error) ? dejavu : fs::path();
+}
+
 }  // namespace app

@@ -20,4 +20,9 @@ std::string resolve_case_path(const std::string& path);
 // empty when none exists.
 std::filesystem::path find_data(const std::filesystem::path& relative);
 
+// The typeface of FluidBed's text (frames, charts, the UI): `configured` where given (the UI
+// layout's font.file), else assets/fonts/ui.ttf below data_dirs(), else Debian's DejaVu Sans
+// (fonts-dejavu-core); empty when none exists (VTK's Arial and ImGui's own font then).
+std::filesystem::path text_font(const std::string& configured = "");
+
 }  // namespace app

@@ -3,6 +3,7 @@
 #include "sim/initial_state.h"
 #include "sim/parameters.h"
 
+#include "render/font.h"
 #include "render/vtk_export.h"
 
 #include "app/bench.h"
@@ -364,6 +365,7 @@ int run_command(int argc, char** argv) {
     return printed == 0 ? 0 : 1;
   }
 
+  render::use_font_file(app::text_font());  // the typeface of frames and charts
   try {  // the colours of every picture: assets/palettes/palettes.toml, where installed
     app::use_palette_file();
   } catch (const std::invalid_argument& e) {

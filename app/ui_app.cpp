@@ -247,16 +247,13 @@ struct Platform {
 // setup script), at 15 px for a 720-line window up to 22 px at 1080 lines and above; without
 // either, the built-in font.
 void load_ui_font(const UiLayout& layout, int window_height) {
-  std::filesystem::path font =
-      layout.font.empty() ? find_data("assets/fonts/ui.ttf") : std::filesystem::path(layout.font);
-  if (font.empty() && std::filesystem::exists("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"))
-    font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+  const std::filesystem::path font = text_font(layout.font);
   if (font.empty()) return;
   if (!std::filesystem::exists(font)) {
-    std::fprintf(
-        stderr,
-        "warning: font %s (assets/ui/layout.toml font.file) not found; the UI uses ImGui's own\n",
-        font.c_str());
+    std::fprintf(stderr,
+                 "warning: font %s (assets/ui/layout.toml font.file) not found; the UI uses "
+                 "ImGui's own\n",
+                 font.c_str());
     return;
   }
   ImGui::GetIO().Fonts->AddFontFromFileTTF(font.c_str(), layout.font_size(window_height));

@@ -12,6 +12,7 @@ find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 
 add_library(render STATIC
   chart.cpp
+  font.cpp
   headless_context.cpp
   layout.cpp
   offscreen_window.cpp

@@ -1,5 +1,6 @@
 #include "render/chart.h"
 
+#include "render/font.h"
 #include "render/offscreen_window.h"
 #include "render/palette.h"
 #include "render/scene.h"
@@ -72,14 +73,18 @@ void write_chart(const Chart& chart, const std::filesystem::path& png, Backend b
 
   xy->SetTitle(chart.title);
   xy->GetTitleProperties()->SetFontSize(18);
+  apply_font(xy->GetTitleProperties());
   xy->GetAxis(vtkAxis::BOTTOM)->SetTitle(chart.x_label);
   xy->GetAxis(vtkAxis::LEFT)->SetTitle(chart.y_label);
   for (int a : {vtkAxis::BOTTOM, vtkAxis::LEFT}) {
     xy->GetAxis(a)->GetTitleProperties()->SetFontSize(16);
     xy->GetAxis(a)->GetLabelProperties()->SetFontSize(14);
+    apply_font(xy->GetAxis(a)->GetTitleProperties());
+    apply_font(xy->GetAxis(a)->GetLabelProperties());
   }
   xy->SetShowLegend(true);
   xy->GetLegend()->GetLabelProperties()->SetFontSize(14);
+  apply_font(xy->GetLegend()->GetLabelProperties());
   // Data mostly rise to the right; on log-log work-precision charts they fall to the right.
   xy->GetLegend()->SetVerticalAlignment(chart.y_log ? vtkChartLegend::TOP : vtkChartLegend::BOTTOM);
 

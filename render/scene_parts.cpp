@@ -1,6 +1,8 @@
 // The VTK pieces render::Scene is built of (render/scene_parts.h).
 #include "render/scene_parts.h"
 
+#include "render/font.h"
+
 #include <vtkCellArray.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
@@ -48,7 +50,7 @@ std::uint8_t to_byte(float c) {
 void style_text(vtkTextProperty* p, int size) {
   p->SetFontSize(size);
   p->SetColor(0.1, 0.1, 0.1);
-  p->SetFontFamilyToArial();
+  apply_font(p);
 }
 
 // A rectangle y in [y0, y1], z in [z0, z1] at depth x, as a polyline.

@@ -6,6 +6,7 @@
 // FLUIDBED_UPDATE_GOLDEN=1. Mesa is pinned by Debian 12 and repeated renders are bit-identical,
 // but the tolerance (mean |difference| <= 1 level of 255, <= 0.5% of pixels off by > 40) leaves
 // room for a rasteriser update that moves edge pixels.
+#include "render/font.h"
 #include "render/palette.h"
 #include "render/scene.h"
 
@@ -315,6 +316,22 @@ TEST(ViewHeight, CropsTheFreeboardAndWhatIsInIt) {
   EXPECT_GT(fraction_nearer(im, cropped.particle_pixel(0.12, 0.1), render::group_colour(1),
                             render::group_colour(0)),
             0.8);
+}
+
+// The typeface set at start is the one drawn (DejaVu Sans from fonts-dejavu-core, which the setup
+// script installs); unset, VTK's Arial (the golden image's).
+TEST(Caption, IsDrawnInTheFontInUse) {
+  const std::filesystem::path dejavu = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+  if (!std::filesystem::exists(dejavu)) GTEST_SKIP() << dejavu << " is not installed";
+  const sim::Snapshot s = bubbling_bed(0.1);
+  const auto draw = [&] { return render::Scene(small(Backend::osmesa)).render(s); };
+  const render::Image arial = draw();
+  render::use_font_file(dejavu);  // for the scenes made from now on
+  const render::Image own = draw();
+  render::use_font_file({});
+  const render::Image again = draw();
+  EXPECT_FALSE(own.rgba == arial.rgba);
+  EXPECT_TRUE(again.rgba == arial.rgba);
 }
 
 // One clock: the caption shows the time since the gas went on, whatever the time since pouring.
