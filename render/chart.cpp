@@ -86,7 +86,9 @@ void write_chart(const Chart& chart, const std::filesystem::path& png, Backend b
   xy->GetLegend()->GetLabelProperties()->SetFontSize(14);
   apply_font(xy->GetLegend()->GetLabelProperties());
   // Data mostly rise to the right; on log-log work-precision charts they fall to the right.
-  xy->GetLegend()->SetVerticalAlignment(chart.y_log ? vtkChartLegend::TOP : vtkChartLegend::BOTTOM);
+  xy->GetLegend()->SetVerticalAlignment(
+      chart.y_log || chart.legend_top_left ? vtkChartLegend::TOP : vtkChartLegend::BOTTOM);
+  if (chart.legend_top_left) xy->GetLegend()->SetHorizontalAlignment(vtkChartLegend::LEFT);
 
   double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300;
   std::vector<vtkSmartPointer<vtkTable>> tables;  // alive while the chart draws
@@ -117,7 +119,7 @@ void write_chart(const Chart& chart, const std::filesystem::path& png, Backend b
       segments->SetMarkerStyle(vtkPlotPoints::NONE);
       segments->SetLabel(s.label);
       segments->SetLegendVisibility(!s.label.empty());
-      colour_plot(segments, s.colour, 1.5f);
+      colour_plot(segments, s.colour, s.width > 0 ? s.width : 1.5f);
       continue;
     }
     const bool joined = s.line && s.x.size() >= 2;  // VTK refuses a line of one point
@@ -125,7 +127,7 @@ void write_chart(const Chart& chart, const std::filesystem::path& png, Backend b
       vtkPlot* line = xy->AddPlot(vtkChart::LINE);
       line->SetInputData(tables.back(), 0, 1);
       line->SetLabel(s.label);
-      colour_plot(line, s.colour, 2.0f);
+      colour_plot(line, s.colour, s.width > 0 ? s.width : 2.0f);
       static_cast<vtkPlotPoints*>(line)->SetMarkerStyle(s.points ? vtkPlotPoints::CIRCLE
                                                                  : vtkPlotPoints::NONE);
     }

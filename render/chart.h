@@ -18,6 +18,7 @@ struct Series {
   bool line = true;             // lines between them
   int colour = 0;               // index into the group palette (palette.h)
   bool segments = false;        // x, y hold point pairs: disjoint segments (arrows), no markers
+  float width = 0;              // line width, pixels; 0: 2 (lines), 1.5 (segments, error bars)
 };
 
 struct Chart {
@@ -27,6 +28,9 @@ struct Chart {
   bool x_from_zero = false, y_from_zero = false;
   // Logarithmic axes (values must be > 0 there; a non-positive value is refused by write_chart).
   bool x_log = false, y_log = false;
+  // The legend in the top left corner (where rising data leave room) instead of the default (the
+  // bottom right; the top right on log-log charts).
+  bool legend_top_left = false;
 };
 
 // Draws the chart and writes it as a PNG (temporary name + rename). Throws std::runtime_error

@@ -230,7 +230,7 @@ void umf_json(Report& r, const UmfSweep& sweep, const std::vector<UmfAngle>& res
 // Figure: dP against U, one curve per angle (paper Fig. 2).
 void umf_chart(Report& r, const std::vector<UmfAngle>& results) {
   render::Chart chart;
-  chart.title = "Bed pressure drop during defluidization";
+  chart.title = "Bed pressure drop during defluidization (vertical lines: u_mf)";
   chart.x_label = "U, m/s";
   chart.y_label = "pressure drop, Pa";
   chart.x_from_zero = chart.y_from_zero = true;
@@ -246,6 +246,30 @@ void umf_chart(Report& r, const std::vector<UmfAngle>& results) {
     }
     chart.series.push_back(s);
   }
+  // u_mf: FluidBed's as a line in its angle's colour up to its plateau; the paper's (0 and 30
+  // degrees) as black points at FluidBed's plateau of that angle.
+  render::Series paper;
+  paper.label = "paper's u_mf";
+  paper.line = false;
+  paper.colour = 7;  // black
+  colour = 0;
+  for (const UmfAngle& a : results) {
+    const int c = curve_colour(colour++);
+    if (!(a.fit.umf > 0) || !std::isfinite(a.fit.plateau_dp)) continue;
+    render::Series mark;
+    mark.segments = true;
+    mark.width = 4;  // wider than the error bars
+    mark.colour = c;
+    mark.x = {a.fit.umf, a.fit.umf};
+    mark.y = {0, a.fit.plateau_dp};
+    chart.series.push_back(mark);
+    if (const double u = r.reference.umf_at(a.angle_deg); std::isfinite(u) && u > 0) {
+      paper.x.push_back(u);
+      paper.y.push_back(a.fit.plateau_dp);
+    }
+  }
+  if (!paper.x.empty()) chart.series.push_back(paper);
+  chart.legend_top_left = true;
   r.figure(chart, "dp_vs_u.png");
 }
 
