@@ -4,7 +4,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonColor CommonTransforms
   FiltersCore FiltersSources FiltersGeometry
   RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType
-  IOImage IOXML IOXMLParser
+  ImagingCore IOImage IOXML IOXMLParser
   ChartsCore RenderingContext2D RenderingContextOpenGL2)
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 find_library(EGL_LIBRARY EGL REQUIRED)
@@ -14,6 +14,7 @@ add_library(render STATIC
   chart.cpp
   font.cpp
   headless_context.cpp
+  image_compare.cpp
   layout.cpp
   offscreen_window.cpp
   palette.cpp

@@ -4,9 +4,10 @@
 //
 // Golden image: assets/golden/scene_320x180.png, made by this test with
 // FLUIDBED_UPDATE_GOLDEN=1. Mesa is pinned by Debian 12 and repeated renders are bit-identical,
-// but the tolerance (mean |difference| <= 1 level of 255, <= 0.5% of pixels off by > 40) leaves
+// but the comparison (vtkImageDifference: two pixels' shift, VTK's regression threshold) leaves
 // room for a rasteriser update that moves edge pixels.
 #include "render/font.h"
+#include "render/image_compare.h"
 #include "render/palette.h"
 #include "render/scene.h"
 
@@ -357,26 +358,21 @@ TEST(Golden, BothBackendsMatchTheGoldenImage) {
     render::write_png(osmesa, golden, 9);
     GTEST_SKIP() << "wrote " << golden;
   }
+  // Compared as VTK's regression tests compare (render::compare_images, vtkImageDifference).
   const render::Image expected = render::read_png(golden);
   for (const auto backend : {Backend::osmesa, Backend::egl}) {
     const render::Image im = backend == Backend::osmesa ? osmesa : golden_scene(backend);
     ASSERT_EQ(im.width, expected.width);
     ASSERT_EQ(im.height, expected.height);
-    double sum = 0;
-    std::size_t off = 0;
-    for (std::size_t i = 0; i < im.rgba.size(); i += 4) {
-      int worst = 0;
-      for (int k = 0; k < 3; ++k) {
-        const int d = std::abs(im.rgba[i + k] - expected.rgba[i + k]);
-        sum += d;
-        worst = std::max(worst, d);
-      }
-      off += worst > 40 ? 1 : 0;
-    }
-    const double pixels = static_cast<double>(im.rgba.size() / 4);
-    EXPECT_LE(sum / (3 * pixels), 1.0) << backend_name(backend);
-    EXPECT_LE(static_cast<double>(off) / pixels, 0.005) << backend_name(backend);
+    EXPECT_LE(render::compare_images(im, expected).thresholded_error, render::kRegressionThreshold)
+        << backend_name(backend);
   }
+  // The comparison tells a changed picture apart: the same bed 5 degrees steeper fails it.
+  render::Scene scene(small(Backend::osmesa));
+  sim::Snapshot s = bubbling_bed(0.125);
+  s.angle_deg = 25;
+  EXPECT_GT(render::compare_images(scene.render(s), expected).thresholded_error,
+            render::kRegressionThreshold);
 }
 
 }  // namespace
