@@ -46,7 +46,7 @@ struct FrameFit {
   double centre_y = 0, centre_z = 0;  // the view's centre, m
   double per_px = 1;                  // m per pixel (before any zoom)
 };
-inline constexpr double kDrawnShare = 0.78, kCaptionLines = 1.8, kBelowLines = 4.1;
+inline constexpr double kDrawnShare = 0.78, kCaptionLines = 1.8, kBelowLines = 4.4;
 FrameFit fit_frame(double y_lo, double y_hi, double z_lo, double z_hi, int width, int height,
                    int text_px);
 

@@ -468,11 +468,12 @@ struct Scene::Impl {
     renderer->ResetCameraClippingRange();
 
     // Scale bar: horizontal in the picture, 2.4 text heights below the lowest point (under the
-    // titles), from the leftmost point; its label 1.3 text heights under it (layout.h).
+    // titles), from the leftmost point; its label 1.5 text heights under it (a line of text is
+    // about 1.2 text heights tall; layout.h leaves room for both).
     const double per_px = fit.per_px / options.zoom;  // m per pixel
     const double bar = scale_bar_length(W);
     const double z_bar = lo[2] - 2.4 * text_px * per_px;
-    const double label_gap = 1.3 * text_px * per_px;
+    const double label_gap = 1.5 * text_px * per_px;
     vtkPoints* bp = scale_bar->GetPoints();
     bp->SetPoint(0, box.lx * 1.01, lo[1], z_bar);
     bp->SetPoint(1, box.lx * 1.01, lo[1] + bar, z_bar);
