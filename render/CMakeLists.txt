@@ -12,6 +12,7 @@ find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 
 add_library(render STATIC
   chart.cpp
+  data_file.cpp
   font.cpp
   headless_context.cpp
   image_compare.cpp

@@ -1,6 +1,6 @@
 #include "render/palette.h"
 
-#include <toml++/toml.h>
+#include "render/data_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,28 +11,23 @@ namespace render {
 
 namespace {
 
-[[noreturn]] void refuse(const std::string& source, const std::string& key,
-                         const std::string& what) {
-  throw std::invalid_argument(source + ": " + key + ": " + what);
-}
-
 std::vector<Rgb> read_colours(const toml::table& root, const std::string& source,
                               const std::string& table, const char* list, std::size_t at_least) {
   const std::string key = table + "." + list;
   const toml::array* colours = root.at_path(key).as_array();
-  if (colours == nullptr) refuse(source, key, "missing: a list of [red, green, blue] colours");
+  if (colours == nullptr) refuse_data(source, key, "missing: a list of [red, green, blue] colours");
   if (colours->size() < at_least)
-    refuse(source, key, "needs at least " + std::to_string(at_least) + " colours");
+    refuse_data(source, key, "needs at least " + std::to_string(at_least) + " colours");
   std::vector<Rgb> out;
   for (std::size_t i = 0; i < colours->size(); ++i) {
     const std::string at = key + "[" + std::to_string(i) + "]";
     const toml::array* c = colours->get(i)->as_array();
-    if (c == nullptr || c->size() != 3) refuse(source, at, "must be [red, green, blue]");
+    if (c == nullptr || c->size() != 3) refuse_data(source, at, "must be [red, green, blue]");
     Rgb rgb;
     for (std::size_t k = 0; k < 3; ++k) {
       const std::optional<double> v = c->get(k)->value<double>();
       if (!v || !(*v >= 0.0 && *v <= 1.0))
-        refuse(source, at, "each of red, green, blue must be a number in [0, 1]");
+        refuse_data(source, at, "each of red, green, blue must be a number in [0, 1]");
       rgb[k] = static_cast<float>(*v);
     }
     out.push_back(rgb);
@@ -62,12 +57,7 @@ std::unique_ptr<const Palette>& replaced() {
 }  // namespace
 
 Palette parse_palette(std::string_view toml_text, const std::string& source) {
-  toml::table root;
-  try {
-    root = toml::parse(toml_text, std::string_view(source));
-  } catch (const toml::parse_error& e) {
-    refuse(source, "line " + std::to_string(e.source().begin.line), std::string(e.description()));
-  }
+  const toml::table root = parse_data_toml(toml_text, source);
   Palette p;
   p.groups = read_colours(root, source, "groups", "colours", 1);
   p.void_fraction = read_colours(root, source, "void_fraction", "stops", 2);

@@ -1,12 +1,12 @@
 // The UI's layout is data (assets/ui/layout.toml): the shipped file is the built-in default and the
 // one found at start, its font size follows the window's height within its bounds, and a bad file
 // is refused with the key named.
+#include "render/data_file.h"
+
 #include "app/ui_layout.h"
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -22,11 +22,8 @@ std::string refused(const std::string& text) {
 }
 
 TEST(UiLayout, TheShippedFileIsTheDefaultAndIsFound) {
-  std::ifstream in(std::string(FLUIDBED_SOURCE_DIR) + "/assets/ui/layout.toml");
-  std::ostringstream text;
-  text << in.rdbuf();
-  ASSERT_TRUE(in) << "assets/ui/layout.toml";
-  EXPECT_EQ(text.str(), std::string(app::default_ui_layout_toml()));
+  EXPECT_EQ(render::read_data_file(std::string(FLUIDBED_SOURCE_DIR) + "/assets/ui/layout.toml"),
+            std::string(app::default_ui_layout_toml()));
   const app::UiLayout l = app::load_ui_layout();
   EXPECT_EQ(l.panel_width, 420.0f);
   EXPECT_EQ(l.status_height, 24.0f);

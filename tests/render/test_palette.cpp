@@ -1,11 +1,10 @@
 // Colours: tracer groups are told apart, the sequential map runs dark to light.
+#include "render/data_file.h"
 #include "render/palette.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace {
@@ -54,12 +53,10 @@ TEST(Palette, TheSpeedMapIsMonotoneInLuminanceAndUnlikeTheVoidFractions) {
 // (Okabe-Ito orange for group 0), an edited palette replaces them, and a bad file is refused with
 // the key named.
 TEST(PaletteFile, TheShippedFileIsTheBuiltInPalette) {
-  std::ifstream in(std::string(FLUIDBED_SOURCE_DIR) + "/assets/palettes/palettes.toml");
-  std::ostringstream text;
-  text << in.rdbuf();
-  ASSERT_TRUE(in) << "assets/palettes/palettes.toml";
-  EXPECT_EQ(text.str(), std::string(render::default_palette_toml()));
-  const render::Palette p = render::parse_palette(text.str(), "palettes.toml");
+  const std::string text =
+      render::read_data_file(std::string(FLUIDBED_SOURCE_DIR) + "/assets/palettes/palettes.toml");
+  EXPECT_EQ(text, std::string(render::default_palette_toml()));
+  const render::Palette p = render::parse_palette(text, "palettes.toml");
   EXPECT_EQ(p.groups.size(), 8u);
   EXPECT_EQ(p.groups[0], (render::Rgb{0.902f, 0.624f, 0.000f}));
   EXPECT_EQ(render::group_colour(0), p.groups[0]);
