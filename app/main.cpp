@@ -288,15 +288,16 @@ int run_command(int argc, char** argv) {
       "1.3 s sampled (CI)");
   add_umf(experiment_fraction);
   CLI::App* experiment_mixing = add_experiment(
-      "mixing", "DM (seed Eq. 15) and Lacey index against time, several pourings (Fig. 9)",
+      "mixing", "DM (paper Eq. 15) and Lacey index against time, several pourings (Fig. 9)",
       "1.5 s of gas, 2 pourings (CI)");
   add_seeds(experiment_mixing, "Pourings per angle (default experiment.seeds; --quick 2)");
   for (CLI::App* e : {experiment_bubbles, experiment_profiles, experiment_fraction})
     add_seeds(e, "Pourings per angle, pooled (default 1)");
 
   // fluidbed reproduce: every experiment on one bed, one report.
-  CLI::App* reproduce = cli.add_subcommand(
-      "reproduce", "Every result of the seed paper on one bed: DIR/report.md + results.json");
+  CLI::App* reproduce = cli.add_subcommand("reproduce",
+                                           "Every result of the paper (Chaikittisilp et al. 2006) "
+                                           "on one bed: DIR/report.md + results.json");
   std::string reproduce_case;
   std::filesystem::path reproduce_out = "out/reproduce";
   reproduce->add_option("case", reproduce_case,

@@ -1,6 +1,7 @@
 #include "render/chart.h"
 
 #include "render/font.h"
+#include "render/layout.h"
 #include "render/offscreen_window.h"
 #include "render/palette.h"
 #include "render/scene.h"
@@ -52,6 +53,60 @@ void colour_plot(vtkPlot* plot, int colour, float width) {
   plot->SetWidth(width);
 }
 
+// The legend in the corner of the plot its entries cover least data in (layout.h), the data
+// sampled along their lines in the axes' own (linear or log) coordinates.
+void place_legend(const Chart& chart, vtkChartXY* xy) {
+  vtkAxis* xa = xy->GetAxis(vtkAxis::BOTTOM);
+  vtkAxis* ya = xy->GetAxis(vtkAxis::LEFT);
+  const auto to_axis = [](double v, bool log) { return log ? std::log10(std::max(v, 1e-300)) : v; };
+  const double x0 = to_axis(xa->GetUnscaledMinimum(), chart.x_log);
+  const double x1 = to_axis(xa->GetUnscaledMaximum(), chart.x_log);
+  const double y0 = to_axis(ya->GetUnscaledMinimum(), chart.y_log);
+  const double y1 = to_axis(ya->GetUnscaledMaximum(), chart.y_log);
+  std::vector<std::array<double, 2>> points;
+  std::size_t entries = 0, longest = 0;
+  const auto add = [&](double x, double y) {
+    if (x1 > x0 && y1 > y0)
+      points.push_back(
+          {(to_axis(x, chart.x_log) - x0) / (x1 - x0), (to_axis(y, chart.y_log) - y0) / (y1 - y0)});
+  };
+  for (const Series& s : chart.series) {
+    if (!s.label.empty() && !s.x.empty()) {
+      ++entries;
+      longest = std::max(longest, s.label.size());
+    }
+    const bool joined = s.line || s.segments;
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      add(s.x[i], s.y[i]);
+      if (!s.y_error.empty()) {
+        add(s.x[i], s.y[i] - s.y_error[i]);
+        add(s.x[i], s.y[i] + s.y_error[i]);
+      }
+      const bool next = joined && i + 1 < s.x.size() && !(s.segments && i % 2 == 1);
+      for (int k = 1; next && k < 16; ++k) {  // along the line to the next point
+        const double f = k / 16.0;
+        add(s.x[i] + f * (s.x[i + 1] - s.x[i]), s.y[i] + f * (s.y[i + 1] - s.y[i]));
+      }
+    }
+  }
+  // The legend's box at these font sizes (14 px labels): about 8 px a character plus the symbol,
+  // 21 px a line; the plot area is the chart less about 90 x 80 px of axes and title.
+  const double plot_w = std::max(100, chart.width - 90), plot_h = std::max(100, chart.height - 80);
+  const double w = (8.0 * static_cast<double>(longest) + 50) / plot_w;
+  const double h = (21.0 * static_cast<double>(entries) + 12) / plot_h;
+  // Rising data leave the bottom right or the top left; falling (work-precision) the top right.
+  const std::vector<Corner> preference =
+      chart.y_log ? std::vector<Corner>{Corner::top_right, Corner::bottom_left, Corner::top_left,
+                                        Corner::bottom_right}
+                  : std::vector<Corner>{Corner::bottom_right, Corner::top_left, Corner::top_right,
+                                        Corner::bottom_left};
+  const Corner c = emptiest_corner(points, w, h, preference);
+  const bool right = c == Corner::bottom_right || c == Corner::top_right;
+  const bool top = c == Corner::top_right || c == Corner::top_left;
+  xy->GetLegend()->SetHorizontalAlignment(right ? vtkChartLegend::RIGHT : vtkChartLegend::LEFT);
+  xy->GetLegend()->SetVerticalAlignment(top ? vtkChartLegend::TOP : vtkChartLegend::BOTTOM);
+}
+
 }  // namespace
 
 void write_chart(const Chart& chart, const std::filesystem::path& png, Backend backend) {
@@ -85,10 +140,6 @@ void write_chart(const Chart& chart, const std::filesystem::path& png, Backend b
   xy->SetShowLegend(true);
   xy->GetLegend()->GetLabelProperties()->SetFontSize(14);
   apply_font(xy->GetLegend()->GetLabelProperties());
-  // Data mostly rise to the right; on log-log work-precision charts they fall to the right.
-  xy->GetLegend()->SetVerticalAlignment(
-      chart.y_log || chart.legend_top_left ? vtkChartLegend::TOP : vtkChartLegend::BOTTOM);
-  if (chart.legend_top_left) xy->GetLegend()->SetHorizontalAlignment(vtkChartLegend::LEFT);
 
   double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300;
   std::vector<vtkSmartPointer<vtkTable>> tables;  // alive while the chart draws
@@ -176,6 +227,7 @@ void write_chart(const Chart& chart, const std::filesystem::path& png, Backend b
     xy->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
     xy->GetAxis(vtkAxis::LEFT)->SetRange(y_lo - (chart.y_from_zero ? 0 : ym), y_hi + ym);
   }
+  place_legend(chart, xy);
   window->Render();
 
   const Image image = offscreen.read(chart.width, chart.height);

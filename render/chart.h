@@ -28,9 +28,6 @@ struct Chart {
   bool x_from_zero = false, y_from_zero = false;
   // Logarithmic axes (values must be > 0 there; a non-positive value is refused by write_chart).
   bool x_log = false, y_log = false;
-  // The legend in the top left corner (where rising data leave room) instead of the default (the
-  // bottom right; the top right on log-log charts).
-  bool legend_top_left = false;
 };
 
 // Draws the chart and writes it as a PNG (temporary name + rename). Throws std::runtime_error

@@ -89,4 +89,23 @@ FrameFit fit_frame(double y_lo, double y_hi, double z_lo, double z_hi, int width
   return f;
 }
 
+Corner emptiest_corner(const std::vector<std::array<double, 2>>& points, double w, double h,
+                       const std::vector<Corner>& preference) {
+  Corner best = preference.empty() ? Corner::bottom_right : preference.front();
+  std::size_t fewest = static_cast<std::size_t>(-1);
+  for (const Corner c : preference) {
+    const bool right = c == Corner::bottom_right || c == Corner::top_right;
+    const bool top = c == Corner::top_right || c == Corner::top_left;
+    const double x0 = right ? 1 - w : 0, y0 = top ? 1 - h : 0;
+    std::size_t covered = 0;
+    for (const auto& p : points)
+      covered += p[0] >= x0 && p[0] <= x0 + w && p[1] >= y0 && p[1] <= y0 + h ? 1 : 0;
+    if (covered < fewest) {
+      fewest = covered;
+      best = c;
+    }
+  }
+  return best;
+}
+
 }  // namespace render

@@ -2,6 +2,7 @@
 // placed so that they never overlap (render::Scene uses both; tests/render/test_layout.cpp).
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,13 @@ struct FrameFit {
 inline constexpr double kDrawnShare = 0.78, kCaptionLines = 1.8, kBelowLines = 4.4;
 FrameFit fit_frame(double y_lo, double y_hi, double z_lo, double z_hi, int width, int height,
                    int text_px);
+
+// A chart legend's corner: the one whose box (w x h, as fractions of the plot area) covers the
+// fewest of `points` (fractions of the plot area, (0, 0) bottom left: the data and the lines
+// between them, sampled); ties go to the corner first in `preference`.
+enum class Corner { bottom_right, top_right, top_left, bottom_left };
+Corner emptiest_corner(const std::vector<std::array<double, 2>>& points, double w, double h,
+                       const std::vector<Corner>& preference);
 
 // Names of the tracer groups for the legend: names[g] where given and not empty, else "group g".
 std::string group_label(const std::vector<std::string>& names, int group);

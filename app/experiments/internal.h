@@ -94,7 +94,7 @@ struct MixingRanking {
   double angle_deg = 0, next_angle_deg = 0;
   double best = 0, next = 0;  // the index at the two angles
   double margin = 0;          // best - next
-  double spread = 0;          // hypot of their seed-to-seed sd; NaN with one pouring
+  double spread = 0;          // hypot of their pouring-to-pouring sd; NaN with one pouring
 };
 
 struct MixingReport {

@@ -1,5 +1,5 @@
 // The mixing experiment (paper Fig. 9): DM and the Lacey index against time, several pourings per
-// angle, and which angle mixes best against the seed-to-seed spread.
+// angle, and which angle mixes best against the pouring-to-pouring spread.
 #include "sim/analysis.h"
 
 #include "render/chart.h"
@@ -158,7 +158,7 @@ void mixing_markdown(Report& r, const std::vector<FluidizedAngle>& results, cons
         "`particles.tracer = \"lower_upper\"`; the paper's Fig. 8 is missing from our copy). "
         "Sampling boxes A-D, one in each quadrant of the settled bed: Y 0.1-0.4 and 0.6-0.9 of "
         "W, Z 0.1-0.4 and 0.6-0.9 of the settled height (so DM = 0 when the gas goes on). DM is "
-        "seed Eq. 15 over the four boxes; a random mixture scores 1 - 1/sqrt(n), not 1 "
+        "paper Eq. 15 over the four boxes; a random mixture scores 1 - 1/sqrt(n), not 1 "
         "(docs/model.md), "
         "so the table gives that level too. The Lacey index is taken over "
      << kLaceyCellsY << " x " << kLaceyCellsZ
@@ -188,7 +188,8 @@ void mixing_markdown(Report& r, const std::vector<FluidizedAngle>& results, cons
     for (const auto& s : a.mixing)
       md << "| " << a.angle_deg << " | " << s.seed << " | " << fixed(s.dm_third_quarter, 3) << " | "
          << fixed(s.dm_last_quarter, 3) << " |\n";
-  // Which angle mixes best, and is it more than the seed-to-seed spread? By DM, then by Lacey.
+  // Which angle mixes best, and is it more than the pouring-to-pouring spread? By DM, then by
+  // Lacey.
   if (out.size() > 1) {
     report.by_dm = rank_mixing(out, &MixingSummary::dm_plateau, &MixingSummary::dm_spread, seeds);
     report.by_lacey =
@@ -198,7 +199,7 @@ void mixing_markdown(Report& r, const std::vector<FluidizedAngle>& results, cons
           std::tuple{"Lacey", "mixing_best_lacey", *report.by_lacey}}) {
       md << "\nBest mixed by " << index << ": " << k.angle_deg << " deg (" << fixed(k.best, 3)
          << "), then " << k.next_angle_deg << " deg (" << fixed(k.next, 3) << "): a difference of "
-         << fixed(k.margin, 3) << " against a combined seed-to-seed spread of "
+         << fixed(k.margin, 3) << " against a combined pouring-to-pouring spread of "
          << fixed(k.spread, 3) << " ("
          << (!std::isfinite(k.spread)  ? "one pouring per angle: no spread to compare with"
              : k.margin > 2 * k.spread ? "larger than twice the spread"
@@ -220,7 +221,7 @@ MixingReport mixing_section(Report& r, const std::vector<FluidizedAngle>& result
   MixingReport report;
   nlohmann::json mixing = nlohmann::json::array(), series = nlohmann::json::array();
   render::Chart dm_chart, lacey_chart;
-  dm_chart.title = "Degree of mixedness (seed Eq. 15), boxes A-D";
+  dm_chart.title = "Degree of mixedness (paper Eq. 15), boxes A-D";
   lacey_chart.title = "Lacey index over the column";
   dm_chart.x_label = lacey_chart.x_label = "time since the gas went on, s";
   dm_chart.y_label = "DM";

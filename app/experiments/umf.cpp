@@ -269,7 +269,6 @@ void umf_chart(Report& r, const std::vector<UmfAngle>& results) {
     }
   }
   if (!paper.x.empty()) chart.series.push_back(paper);
-  chart.legend_top_left = true;
   r.figure(chart, "dp_vs_u.png");
 }
 

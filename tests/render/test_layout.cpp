@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -95,6 +97,28 @@ TEST(Layout, TheDrawingFillsThePictureAndLeavesRoomForItsText) {
   const double below = -render::kBelowLines * text * wide.per_px - (wide.centre_z - wide.scale);
   EXPECT_NEAR(above, below, 1e-12);
   EXPECT_GT(above / wide.per_px, 30);  // pixels to spare, above and below
+}
+
+// A chart's legend goes where the data are not: rising data leave the bottom right free, a curve
+// that falls along the bottom (the gas velocity across a tilted bed) the top right, data rising
+// to the top right the top left; ties keep the first preference.
+TEST(Layout, TheLegendTakesTheCornerWithTheLeastData) {
+  using render::Corner;
+  const std::vector<Corner> order = {Corner::bottom_right, Corner::top_left, Corner::top_right,
+                                     Corner::bottom_left};
+  std::vector<std::array<double, 2>> rising, falling, plateau;
+  for (int k = 0; k <= 100; ++k) {
+    const double x = k / 100.0;
+    rising.push_back({x, x});
+    falling.push_back({x, std::max(0.05, 1 - 2 * x)});  // down to a floor along the bottom
+    plateau.push_back({x, x < 0.5 ? 2 * x : 0.9});      // up to a plateau at the top right
+  }
+  EXPECT_EQ(render::emptiest_corner(rising, 0.3, 0.2, order), Corner::bottom_right);
+  EXPECT_EQ(render::emptiest_corner(falling, 0.3, 0.2, order), Corner::top_right);
+  EXPECT_EQ(render::emptiest_corner(plateau, 0.3, 0.2, order), Corner::bottom_right);
+  plateau.push_back({0.9, 0.05});  // a point in the bottom right: the top left is emptier
+  EXPECT_EQ(render::emptiest_corner(plateau, 0.3, 0.2, order), Corner::top_left);
+  EXPECT_EQ(render::emptiest_corner({}, 0.3, 0.2, order), Corner::bottom_right);
 }
 
 }  // namespace
