@@ -157,7 +157,7 @@ void mixing_claim(std::ostringstream& top, const Reproduced& x) {
     text << "by " << index << " at " << k.angle_deg << " deg, ahead by " << fixed(k.margin, 3)
          << (std::isfinite(k.spread)
                  ? " against a pouring-to-pouring spread of " + fixed(k.spread, 3)
-                 : std::string(" (no seed spread: one pouring)"))
+                 : std::string(" (no pouring-to-pouring spread: one pouring)"))
          << " ("
          << (!std::isfinite(paper_best)                  ? "no paper value to compare"
              : std::abs(k.angle_deg - paper_best) < 1e-9 ? "agrees"
