@@ -1,5 +1,7 @@
 #include "app/version.h"
 
+#include <ctime>
+
 namespace app {
 
 std::string version_line() {
@@ -13,6 +15,13 @@ nlohmann::json build_json() {
   return {{"version", std::string(version())},
           {"git_commit", std::string(git_commit())},
           {"build_type", std::string(build_type())}};
+}
+
+std::string today_utc() {
+  const std::time_t now = std::time(nullptr);
+  char text[16];
+  std::strftime(text, sizeof text, "%Y-%m-%d", std::gmtime(&now));
+  return text;
 }
 
 }  // namespace app

@@ -19,4 +19,7 @@ std::string version_line();
 // {"version": ..., "git_commit": ..., "build_type": ...}
 nlohmann::json build_json();
 
+// Today's date in UTC, "2026-12-22": the day a study or report was made.
+std::string today_utc();
+
 }  // namespace app

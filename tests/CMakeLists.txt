@@ -180,6 +180,14 @@ if(TARGET fluidbed)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_precision_resume.cmake)
   set_tests_properties(cli.precision_resume PROPERTIES FIXTURES_REQUIRED precision_quick
                        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  # The report and figures redrawn from results.json alone (--report-only), numbers and date kept.
+  add_test(NAME cli.precision_report_only
+           COMMAND ${CMAKE_COMMAND} -DFLUIDBED=$<TARGET_FILE:fluidbed>
+                   -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/precision/case.toml
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/precision_quick
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_precision_report_only.cmake)
+  set_tests_properties(cli.precision_report_only PROPERTIES FIXTURES_REQUIRED precision_quick
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   # The stability map on the same bed (coarse grid): every point that blows up or gains energy must
   # be one `check` refuses (exit 3 otherwise), and the grid must hold such points: dt at 2x the
   # packed-bed limit blows up, and gas_every 8 at 16 m/s (CFL 8.5).

@@ -32,13 +32,6 @@ using detail::fixed;
 
 constexpr double kErrorFloor = 1e-5;  // errors below this are drawn at it (log axis)
 
-std::string today() {
-  const std::time_t now = std::time(nullptr);
-  char text[16];
-  std::strftime(text, sizeof text, "%Y-%m-%d", std::gmtime(&now));
-  return text;
-}
-
 std::string percent(double error) {
   if (!std::isfinite(error)) return "-";
   char text[32];
@@ -96,8 +89,8 @@ nlohmann::json results_json(const Study& s) {
                      {"pourings", pourings}});
   }
   return {{"study", "precision"},
-          {"fluidbed", build_json()},
-          {"date", today()},
+          {"fluidbed", s.build},
+          {"date", s.date},
           {"command", s.options.command},
           {"quick", s.options.quick},
           {"case", s.bed.source},
@@ -305,7 +298,7 @@ void write_presets_toml(const Study& s, const fs::path& file) {
        "the\n"
     << "# pouring-to-pouring standard deviation pooled over the study's settings.\n"
     << "[[study]]\n"
-    << "date = \"" << today() << "\"\n"
+    << "date = \"" << s.date << "\"\n"
     << "command = \"" << s.options.command << "\"\n"
     << "particles = " << s.bed.particles.count << "\n"
     << "bed = \"" << s.bed.particles.count << " particles, " << s.bed.column.angle_deg << " deg, "
@@ -327,14 +320,18 @@ void write_study(const Study& s, const fs::path& dir) {
   figures(s, r);
   std::ostringstream& md = r.md;
   md << "# Speed against error\n\n"
-     << "`" << s.options.command << "` on " << today() << ": " << s.bed.particles.count
+     << "`" << s.options.command << "` on " << s.date << ": " << s.bed.particles.count
      << " particles at " << s.bed.column.angle_deg << " deg, " << s.pourings << " pourings, "
      << s.units << " distinct settings, " << s.jobs << " at a time; " << fixed(s.wall_seconds, 0)
      << " s wall";
   if (s.resumed > 0)
     md << " (resumed: " << s.resumed << " of " << s.units * s.pourings
        << " unit x pourings came from an earlier run)";
-  md << (s.options.quick ? " (**quick**: short ladders and phases)" : "") << ".\n\n"
+  md << (s.options.quick ? " (**quick**: short ladders and phases)" : "") << ".";
+  if (!s.redrawn.empty())
+    md << " Report and figures redrawn from its results.json on " << s.redrawn << " by fluidbed "
+       << build_json().value("git_commit", std::string("?")) << " (`--report-only`).";
+  md << "\n\n"
      << "**Method.** Every rung is the reference (fidelity `resolved`: dt = t_c/20, a gas step "
         "every DEM step, the case's cells, stiffness, drag and skin) with one knob changed. Each "
         "pouring's bed is settled once at the reference and every rung's gas phases start from "

@@ -9,6 +9,8 @@
 #include "app/precision/measure.h"
 #include "app/precision/study.h"
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -60,7 +62,12 @@ struct Study {
   std::vector<RungResult> rungs;
   int units = 0;            // distinct settings run
   double wall_seconds = 0;  // of this run
-  int resumed = 0;          // unit x pourings read from DIR/units (--resume), not run
+  // When the units ran, and the build that ran them (--report-only keeps the earlier run's);
+  // redrawn: the day the report was written again from results.json (empty for a run).
+  std::string date;
+  nlohmann::json build;
+  std::string redrawn;
+  int resumed = 0;  // unit x pourings read from DIR/units (--resume), not run
   // Per quantity (in the order of quantities()): the pouring-to-pouring SD pooled over the study's
   // distinct settings (NaN with none). With 2-3 pourings one rung's own spread is too rough to
   // judge an error by; presets.toml quotes this one.

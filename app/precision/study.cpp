@@ -12,6 +12,7 @@
 #include "app/experiments/jobs.h"
 #include "app/precision/results.h"
 #include "app/precision/unit_store.h"
+#include "app/version.h"
 
 #include <nlohmann/json.hpp>
 
@@ -476,7 +477,12 @@ int precision_study(const sim::Case& bed, const PrecisionOptions& options,
     aggregate(study, read_units(study, units, j, file));
     study.wall_seconds = j.at("wall_seconds").get<double>();
     study.resumed = j.value("resumed_units", 0);
+    study.date = j.value("date", std::string("?"));
+    study.build = j.contains("fluidbed") ? j.at("fluidbed") : nlohmann::json();
+    study.redrawn = today_utc();
   } else {
+    study.date = today_utc();
+    study.build = build_json();
     aggregate(study, run_units(study, units, per_unit_threads, out_dir));
     study.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
   }
