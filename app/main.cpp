@@ -336,6 +336,14 @@ int run_command(int argc, char** argv) {
   precision->add_flag("!--no-progress", precision_options.progress, "No line per finished unit");
   precision->add_flag("--report-only", precision_options.report_only,
                       "Rewrite DIR's report from its results.json (same case, knobs, --quick)");
+  precision->add_flag("--plan", precision_options.plan,
+                      "Print the units, their simulated time and particle steps, and the "
+                      "estimated wall time; run nothing");
+  precision
+      ->add_option("--rate", precision_options.rate,
+                   "Particle steps per second of one unit, for --plan (default 3.9e6: the "
+                   "committed studies' median)")
+      ->check(CLI::PositiveNumber);
   precision->add_flag("--resume", precision_options.resume,
                       "Reuse the units an interrupted run of the same options finished "
                       "(DIR/units), run the rest");

@@ -180,6 +180,14 @@ if(TARGET fluidbed)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_precision_resume.cmake)
   set_tests_properties(cli.precision_resume PROPERTIES FIXTURES_REQUIRED precision_quick
                        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  # The plan (--plan) of the same study: its units, and particle steps the study then counted.
+  add_test(NAME cli.precision_plan
+           COMMAND ${CMAKE_COMMAND} -DFLUIDBED=$<TARGET_FILE:fluidbed>
+                   -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/precision/case.toml
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/precision_quick
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_precision_plan.cmake)
+  set_tests_properties(cli.precision_plan PROPERTIES FIXTURES_REQUIRED precision_quick
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   # The report and figures redrawn from results.json alone (--report-only), numbers and date kept.
   add_test(NAME cli.precision_report_only
            COMMAND ${CMAKE_COMMAND} -DFLUIDBED=$<TARGET_FILE:fluidbed>

@@ -156,6 +156,55 @@ double expected_work(const Unit& u, const PhasePlan& plan) {
   return sim_time / u.c.derived.dt * static_cast<double>(u.c.particles.count);
 }
 
+std::string duration(double seconds) {
+  char text[32];
+  if (seconds < 120)
+    std::snprintf(text, sizeof text, "%.0f s", seconds);
+  else if (seconds < 7200)
+    std::snprintf(text, sizeof text, "%.0f min", seconds / 60);
+  else
+    std::snprintf(text, sizeof text, "%.1f h", seconds / 3600);
+  return text;
+}
+
+// `--plan`: the units in the order they run, what each costs in simulated time and particle steps
+// (the settling of a DEM rung's own pour, and of each pouring's reference bed, counted as one
+// simulated second, as expected_work does), and the wall time that makes at `rate`.
+void print_plan(const Study& study, const std::vector<Unit>& units, double rate) {
+  const PhasePlan& plan = study.plan;
+  std::vector<std::size_t> order(units.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return expected_work(units[a], plan) > expected_work(units[b], plan);
+  });
+  std::printf("# fluidbed precision --plan: %s, %d particles, %d pourings, %d units at a time\n",
+              study.bed.source.c_str(), study.bed.particles.count, study.pourings, study.jobs);
+  std::printf("%4s %10s %6s %10s %14s  %s\n", "unit", "dt [s]", "gas/", "sim [s]", "p-steps",
+              "rungs");
+  const sim::Case reference = reference_case(study.bed);
+  const double settle_steps = 1.0 / reference.derived.dt * reference.particles.count;
+  double total = settle_steps * study.pourings;
+  for (std::size_t i : order) {
+    const Unit& u = units[i];
+    const double work = expected_work(u, plan);
+    total += work * study.pourings;
+    std::string rungs;
+    for (const RungResult& r : study.rungs)
+      if (r.unit == static_cast<int>(i))
+        rungs += (rungs.empty() ? "" : ", ") + r.rung.knob + " " + r.rung.label;
+    std::printf("%4zu %10.3g %6d %10.1f %14.3g  %s\n", i, u.c.derived.dt, u.c.derived.gas_every,
+                work * u.c.derived.dt / u.c.particles.count, work, rungs.c_str());
+  }
+  std::printf("%4s %10.3g %6d %10.1f %14.3g  each pouring's reference bed, settled once\n", "-",
+              reference.derived.dt, reference.derived.gas_every, 1.0, settle_steps);
+  const double longest = units.empty() ? 0.0 : expected_work(units[order.front()], plan) / rate;
+  std::printf(
+      "total: %zu units x %d pourings + %d reference beds = %.3g particle steps; at %.3g particle "
+      "steps/s a unit, %d at a time: %s (the longest unit alone: %s)\n",
+      units.size(), study.pourings, study.pourings, total, rate, study.jobs,
+      duration(total / (rate * std::max(1, study.jobs))).c_str(), duration(longest).c_str());
+}
+
 // Every unit x pouring, interleaved (pouring-major, so that each rung's pourings are spread over
 // the run), each pouring's gas phases from its reference bed; results[unit][pouring].
 // A pouring's reference bed and what its settling measured, as it travels between MPI ranks.
@@ -447,7 +496,6 @@ int precision_study(const sim::Case& bed, const PrecisionOptions& options,
                     const std::filesystem::path& out_dir) {
   using namespace precision;
   const auto wall0 = Clock::now();
-  std::filesystem::create_directories(out_dir);
   Study study;
   study.bed = bed;
   study.options = options;
@@ -466,6 +514,11 @@ int precision_study(const sim::Case& bed, const PrecisionOptions& options,
                "precision: %zu rungs of %zu knobs, %zu distinct settings x %d pourings, %d at a "
                "time\n",
                study.rungs.size(), knobs.size(), units.size(), study.pourings, study.jobs);
+  if (options.plan) {
+    print_plan(study, units, options.rate > 0 ? options.rate : kPlanRate);
+    return 0;
+  }
+  std::filesystem::create_directories(out_dir);
   if (options.report_only) {  // the earlier run's numbers, command and wall time
     const std::filesystem::path file = out_dir / "results.json";
     std::ifstream in(file);

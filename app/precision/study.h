@@ -27,7 +27,16 @@ struct PrecisionOptions {
   // Reuse the units an earlier run of the same case and options finished (DIR/units/*.json,
   // written as each unit finishes); run only the rest.
   bool resume = false;
+  // Print the plan (each distinct setting, the rungs it serves, its simulated time and particle
+  // steps) and its estimated wall time at `rate` particle steps per second per unit, run nothing.
+  bool plan = false;
+  double rate = 0;  // 0: kPlanRate
 };
+
+// The speed of one unit when `jobs` units share the machine, for the plan's estimate: the median
+// over the 90 unit x pourings of the committed studies (docs/precision, 2 units on 2 cores of the
+// 2-vCPU machine that ran them; its speed drifts by +-30%).
+inline constexpr double kPlanRate = 3.9e6;  // particle steps / s
 
 // Runs the study and writes its files; returns 0. The study's own check (the neighbour skin must
 // change nothing beyond the pouring spread) is reported in report.md and results.json
