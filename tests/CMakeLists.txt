@@ -162,40 +162,32 @@ if(TARGET fluidbed)
   # `fluidbed precision --quick` end to end on a 300-particle bed (tests/cases/precision): the
   # study's self-check (skin) and the dt ladder against the contact physics. (The presets knob is
   # the same machinery; its committed table is read by cli.check_prints_measured_preset.)
+  set(precision_quick_args --quick --knobs dt,skin --set fill.max_time=0.6)
   add_test(NAME cli.precision_quick
-           COMMAND fluidbed precision ${CMAKE_CURRENT_SOURCE_DIR}/cases/precision/case.toml --quick
-                   --knobs dt,skin --set fill.max_time=0.6
-                   --out ${CMAKE_CURRENT_BINARY_DIR}/precision_quick --no-progress)
+           COMMAND fluidbed precision ${CMAKE_CURRENT_SOURCE_DIR}/cases/precision/case.toml
+                   ${precision_quick_args} --out ${CMAKE_CURRENT_BINARY_DIR}/precision_quick
+                   --no-progress)
   add_test(NAME cli.precision_quick_results
            COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/precision_quick
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_precision_quick.cmake)
   set_tests_properties(cli.precision_quick PROPERTIES FIXTURES_SETUP precision_quick
                        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   set_tests_properties(cli.precision_quick_results PROPERTIES FIXTURES_REQUIRED precision_quick)
-  # An interrupted study resumes (--resume) from its finished units to the same numbers.
-  add_test(NAME cli.precision_resume
-           COMMAND ${CMAKE_COMMAND} -DFLUIDBED=$<TARGET_FILE:fluidbed>
-                   -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/precision/case.toml
-                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/precision_quick
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_precision_resume.cmake)
-  set_tests_properties(cli.precision_resume PROPERTIES FIXTURES_REQUIRED precision_quick
-                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
-  # The plan (--plan) of the same study: its units, and particle steps the study then counted.
-  add_test(NAME cli.precision_plan
-           COMMAND ${CMAKE_COMMAND} -DFLUIDBED=$<TARGET_FILE:fluidbed>
-                   -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/precision/case.toml
-                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/precision_quick
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_precision_plan.cmake)
-  set_tests_properties(cli.precision_plan PROPERTIES FIXTURES_REQUIRED precision_quick
-                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
-  # The report and figures redrawn from results.json alone (--report-only), numbers and date kept.
-  add_test(NAME cli.precision_report_only
-           COMMAND ${CMAKE_COMMAND} -DFLUIDBED=$<TARGET_FILE:fluidbed>
-                   -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/precision/case.toml
-                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/precision_quick
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_precision_report_only.cmake)
-  set_tests_properties(cli.precision_report_only PROPERTIES FIXTURES_REQUIRED precision_quick
-                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  # The same study again, each from a copy of its folder (tests/cases/check_precision_NAME.cmake):
+  #   resume: interrupted (a unit file removed, one damaged), it resumes to the same numbers;
+  #   plan: --plan lists its units and the particle steps the study then counted;
+  #   report_only: the report and figures redrawn from results.json alone, numbers and date kept.
+  string(REPLACE ";" "\\;" precision_quick_list "${precision_quick_args}")
+  foreach(t resume plan report_only)
+    add_test(NAME cli.precision_${t}
+             COMMAND ${CMAKE_COMMAND} -DFLUIDBED=$<TARGET_FILE:fluidbed>
+                     -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/precision/case.toml
+                     -DSTUDY_ARGS=${precision_quick_list}
+                     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/precision_quick
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_precision_${t}.cmake)
+    set_tests_properties(cli.precision_${t} PROPERTIES FIXTURES_REQUIRED precision_quick
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  endforeach()
   # The stability map on the same bed (coarse grid): every point that blows up or gains energy must
   # be one `check` refuses (exit 3 otherwise), and the grid must hold such points: dt at 2x the
   # packed-bed limit blows up, and gas_every 8 at 16 m/s (CFL 8.5).

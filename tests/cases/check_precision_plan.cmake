@@ -2,16 +2,12 @@
 # settings (4 units x 2 pourings: dt 2e-4 s, t_c/10, t_c/20 shared by the skin's 0.5 d, skin 1 d),
 # and its particle steps for the reference unit (no pour of its own) equal those the quick study in
 # OUT counted for its gas phases (to 1%: the plan rounds to 3 digits).
-# FLUIDBED, CASE: the program and the study's case; OUT: the study's folder (read, not changed).
+# FLUIDBED, CASE, STUDY_ARGS: the program, the study's case and options; OUT: the study's folder
+# (read, not changed).
 set(dir "${OUT}_plan")
 file(REMOVE_RECURSE "${dir}")
-execute_process(
-  COMMAND "${FLUIDBED}" precision "${CASE}" --quick --knobs dt,skin --set fill.max_time=0.6
-          --out "${dir}" --plan
-  RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE plan)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "--plan exited ${rc}:\n${err}")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/run_checks.cmake)
+rerun_precision_study("${dir}" plan --plan)
 if(EXISTS "${dir}")
   message(FATAL_ERROR "--plan created ${dir}")
 endif()

@@ -3,7 +3,9 @@
 # figures (one per quantity measured) and presets.toml are written again without running a unit. They keep the study's date,
 # build and every number (the report's text equals the original's apart from the date and the
 # line saying when it was redrawn); results.json's rungs are unchanged.
-# FLUIDBED, CASE: the program and the study's case; OUT: the study's folder (copied, not changed).
+# FLUIDBED, CASE, STUDY_ARGS: the program, the study's case and options; OUT: the study's folder
+# (copied, not changed).
+include(${CMAKE_CURRENT_LIST_DIR}/run_checks.cmake)
 set(dir "${OUT}_report_only")
 file(REMOVE_RECURSE "${dir}")
 file(MAKE_DIRECTORY "${dir}")
@@ -14,13 +16,7 @@ if(old STREQUAL before)
   message(FATAL_ERROR "${OUT}/results.json: no \"date\": \"${date}\" member to set back")
 endif()
 file(WRITE "${dir}/results.json" "${old}")
-execute_process(
-  COMMAND "${FLUIDBED}" precision "${CASE}" --quick --knobs dt,skin --set fill.max_time=0.6
-          --out "${dir}" --no-progress --report-only
-  RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "the redraw exited ${rc}:\n${err}")
-endif()
+rerun_precision_study("${dir}" out --report-only)
 if(EXISTS "${dir}/units")
   message(FATAL_ERROR "--report-only ran units (${dir}/units exists)")
 endif()

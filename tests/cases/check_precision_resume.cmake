@@ -2,7 +2,8 @@
 # unit's file is removed and one is damaged (both of the first pouring: one bed to settle again);
 # the resumed run must reuse the other units, run those two again, and give every pouring of every
 # rung the same quantities as the uninterrupted run, to the last digit (each unit is deterministic: one thread, the same seed, the same settled bed).
-# FLUIDBED, CASE: the program and the study's case; OUT: the study's folder (copied, not changed).
+# FLUIDBED, CASE, STUDY_ARGS: the program, the study's case and options; OUT: the study's folder
+# (copied, not changed).
 include(${CMAKE_CURRENT_LIST_DIR}/run_checks.cmake)
 set(dir "${OUT}_resume")
 file(REMOVE_RECURSE "${dir}")
@@ -15,13 +16,8 @@ if(n_units LESS 4)
 endif()
 file(REMOVE "${dir}/units/u0_p0.json")
 file(WRITE "${dir}/units/u1_p0.json" "{ \"settings_hash\": \"trunc")
-execute_process(
-  COMMAND "${FLUIDBED}" precision "${CASE}" --quick --knobs dt,skin --set fill.max_time=0.6
-          --out "${dir}" --no-progress --resume
-  RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "the resumed study exited ${rc}:\n${err}")
-endif()
+rerun_precision_study("${dir}" out --resume)
+set(err "${out_err}")
 math(EXPR reused "${n_units} - 2")
 if(NOT err MATCHES "precision: ${reused} of ${n_units} units from [^\n]*, 2 to run")
   message(FATAL_ERROR "expected ${reused} of ${n_units} units reused and 2 run:\n${err}")

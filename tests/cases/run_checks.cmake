@@ -1,4 +1,4 @@
-# Helpers for the cmake -P scripts that check what `fluidbed run` wrote.
+# Helpers for the cmake -P scripts that check what `fluidbed run` and `fluidbed precision` wrote.
 
 # Fails unless every file exists in dir.
 function(require_files dir)
@@ -20,3 +20,18 @@ function(read_summary dir expected out_var)
   endif()
   set(${out_var} "${summary}" PARENT_SCOPE)
 endfunction()
+
+# Runs `FLUIDBED precision CASE STUDY_ARGS --out dir` with the extra flags (the quick study of
+# tests/CMakeLists.txt again, as --resume, --plan or --report-only): its stdout into the variable
+# out_var; fails with its stderr unless it exits 0. Its stderr is left in <out_var>_err.
+function(rerun_precision_study dir out_var)
+  execute_process(
+    COMMAND "${FLUIDBED}" precision "${CASE}" ${STUDY_ARGS} --out "${dir}" --no-progress ${ARGN}
+    RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "fluidbed precision ... ${ARGN} exited ${rc}:\n${err}")
+  endif()
+  set(${out_var} "${out}" PARENT_SCOPE)
+  set(${out_var}_err "${err}" PARENT_SCOPE)
+endfunction()
+

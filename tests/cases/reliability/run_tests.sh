@@ -100,17 +100,22 @@ case "$test" in
       fail "the refusal does not name the other run: $(cat "$dir.second.log")"
     ;;
   previous_run)
+    # One thread here and in disk_full: beside another test under ctest -j2, OpenMP's spinning
+    # threads made these short runs take 12-30 s instead of 2.
     dir="$work/previous"; rm -rf "$dir"; mkdir -p "$dir"
     echo "my notes" > "$dir/notes.txt"
-    "$exe" run "$case_file" --out "$dir" --no-progress --set time.end=0.02 \
-      --set output.frame_every=0 --set output.vtk_every=0 > /dev/null 2>&1 || fail "first run failed"
-    "$exe" run "$case_file" --out "$dir" --no-progress --set time.end=0.02 > "$dir.log" 2>&1
+    "$exe" run "$case_file" --out "$dir" --no-progress --set numerics.threads=1 \
+      --set time.end=0.02 --set output.frame_every=0 --set output.vtk_every=0 > /dev/null 2>&1 ||
+      fail "first run failed"
+    "$exe" run "$case_file" --out "$dir" --no-progress --set numerics.threads=1 \
+      --set time.end=0.02 > "$dir.log" 2>&1
     rc=$?
     [ "$rc" = 1 ] || fail "a run into a folder with a previous run exited $rc, expected 1"
     grep -q "holds a previous run" "$dir.log" || fail "no reason given: $(cat "$dir.log")"
     [ -f "$dir/summary.json" ] || fail "the refused run touched the previous one"
-    "$exe" run "$case_file" --out "$dir" --no-progress --set time.end=0.02 --force \
-      --set output.frame_every=0 --set output.vtk_every=0 > "$dir.log" 2>&1 || fail "--force failed"
+    "$exe" run "$case_file" --out "$dir" --no-progress --set numerics.threads=1 \
+      --set time.end=0.02 --force --set output.frame_every=0 --set output.vtk_every=0 \
+      > "$dir.log" 2>&1 || fail "--force failed"
     grep -q "moved the previous run in .* into .*previous_run_1" "$dir.log" || fail "no word of the move"
     [ -f "$dir/previous_run_1/summary.json" ] || fail "the previous run was not kept"
     [ "$(cat "$dir/notes.txt")" = "my notes" ] || fail "a user file was touched"
@@ -120,7 +125,8 @@ case "$test" in
     # writes fail with EFBIG): diagnostics.csv, a row every step, outgrows it first.
     dir="$work/full"; rm -rf "$dir"
     ( trap '' XFSZ; ulimit -f 128
-      exec "$exe" run "$case_file" --out "$dir" --no-progress --set output.every=0.0002 \
+      exec "$exe" run "$case_file" --out "$dir" --no-progress --set numerics.threads=1 \
+        --set output.every=0.0002 \
         --set output.checkpoint_every=0 --set output.frame_every=0 --set output.vtk_every=0 \
       ) > "$dir.log" 2>&1
     rc=$?
