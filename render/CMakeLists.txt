@@ -19,9 +19,11 @@ add_library(render STATIC
   layout.cpp
   offscreen_window.cpp
   palette.cpp
+  paraview_script.cpp
   scene.cpp
   scene_parts.cpp
   vtk_export.cpp
+  vtk_import.cpp
 )
 include(${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake)
 fluidbed_embed_text(render ${PROJECT_SOURCE_DIR}/assets/palettes/palettes.toml
