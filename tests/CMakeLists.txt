@@ -3,6 +3,8 @@ include(GoogleTest)
 
 add_executable(test_sim
   sim/test_case_loading.cpp
+  sim/test_case_refusals.cpp
+  sim/test_case_toml.cpp
   sim/test_parameters.cpp
   sim/test_checkpoint.cpp
   sim/test_initial_state.cpp
