@@ -35,6 +35,8 @@ add_executable(test_render render/test_palette.cpp
   render/test_chart.cpp
   render/test_scene.cpp
   render/test_export.cpp
+  render/test_export_failures.cpp
+  render/test_export_readers.cpp
 )
 # test_export also reads the files back with VTK's own XML readers, as ParaView does.
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
