@@ -167,6 +167,20 @@ std::string duration(double seconds) {
   return text;
 }
 
+// The study's particle steps: every unit x pouring (expected_work) and each pouring's reference
+// bed, settled once (one simulated second at the reference dt).
+double planned_particle_steps(const Study& study, const std::vector<Unit>& units) {
+  const sim::Case reference = reference_case(study.bed);
+  double total = study.pourings / reference.derived.dt * reference.particles.count;
+  for (const Unit& u : units) total += expected_work(u, study.plan) * study.pourings;
+  return total;
+}
+
+// Its wall time at `rate` particle steps per second a unit, study.jobs at a time.
+std::string planned_duration(const Study& study, const std::vector<Unit>& units, double rate) {
+  return duration(planned_particle_steps(study, units) / (rate * std::max(1, study.jobs)));
+}
+
 // `--plan`: the units in the order they run, what each costs in simulated time and particle steps
 // (the settling of a DEM rung's own pour, and of each pouring's reference bed, counted as one
 // simulated second, as expected_work does), and the wall time that makes at `rate`.
@@ -183,11 +197,9 @@ void print_plan(const Study& study, const std::vector<Unit>& units, double rate)
               "rungs");
   const sim::Case reference = reference_case(study.bed);
   const double settle_steps = 1.0 / reference.derived.dt * reference.particles.count;
-  double total = settle_steps * study.pourings;
   for (std::size_t i : order) {
     const Unit& u = units[i];
     const double work = expected_work(u, plan);
-    total += work * study.pourings;
     std::string rungs;
     for (const RungResult& r : study.rungs)
       if (r.unit == static_cast<int>(i))
@@ -201,8 +213,8 @@ void print_plan(const Study& study, const std::vector<Unit>& units, double rate)
   std::printf(
       "total: %zu units x %d pourings + %d reference beds = %.3g particle steps; at %.3g particle "
       "steps/s a unit, %d at a time: %s (the longest unit alone: %s)\n",
-      units.size(), study.pourings, study.pourings, total, rate, study.jobs,
-      duration(total / (rate * std::max(1, study.jobs))).c_str(), duration(longest).c_str());
+      units.size(), study.pourings, study.pourings, planned_particle_steps(study, units), rate,
+      study.jobs, planned_duration(study, units, rate).c_str(), duration(longest).c_str());
 }
 
 // Every unit x pouring, interleaved (pouring-major, so that each rung's pourings are spread over
@@ -514,10 +526,16 @@ int precision_study(const sim::Case& bed, const PrecisionOptions& options,
                "precision: %zu rungs of %zu knobs, %zu distinct settings x %d pourings, %d at a "
                "time\n",
                study.rungs.size(), knobs.size(), units.size(), study.pourings, study.jobs);
+  const double rate = options.rate > 0 ? options.rate : kPlanRate;
   if (options.plan) {
-    print_plan(study, units, options.rate > 0 ? options.rate : kPlanRate);
+    print_plan(study, units, rate);
     return 0;
   }
+  if (!options.report_only)
+    std::fprintf(stderr,
+                 "precision: about %s at %.3g particle steps/s a unit (every unit; --plan lists "
+                 "them)\n",
+                 planned_duration(study, units, rate).c_str(), rate);
   std::filesystem::create_directories(out_dir);
   if (options.report_only) {  // the earlier run's numbers, command and wall time
     const std::filesystem::path file = out_dir / "results.json";
