@@ -44,6 +44,9 @@ struct UmfLevel {
   double dp_second_half = 0;    // their difference shows whether the level had converged, Pa
   double voidage = 0;           // bed voidage 1 - solid fraction at the end of the level, -
   double bed_height = 0;        // m
+  // RMS particle speed over the averaged part (every 10th step), m/s: near 0 in a fixed bed, the
+  // mark of a level the gas keeps moving (a fluidized, lifted or slugging bed).
+  double particle_speed = 0;
   // dP above 1.2x the bed weight per area (times cos theta): the gas pushes the bed against the
   // lid, which then carries the excess (a fluidized bed cannot hold more than its weight). Such a
   // level is kept in the results but left out of the u_mf fit.

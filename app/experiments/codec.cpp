@@ -12,7 +12,7 @@ static_assert(sizeof(sim::UmfFit) == 176 && sizeof(sim::WallSideVoidage) == 64 &
                   sizeof(sim::Diagnostics) == 240 && sizeof(sim::BubblePath) == 56 &&
                   sizeof(sim::Snapshot) == 864,
               "a member was added to a sim result: name it in its FLUIDBED_JSON_MEMBERS below");
-static_assert(sizeof(app::UmfLevel) == 88 && sizeof(app::UmfAngle) == 664 &&
+static_assert(sizeof(app::UmfLevel) == 96 && sizeof(app::UmfAngle) == 664 &&
                   sizeof(app::MixingSeries) == 152 && sizeof(app::FluidizedAngle) == 336,
               "a member was added to an experiment result: name it in its codec below");
 #endif
@@ -64,7 +64,8 @@ FLUIDBED_JSON_MEMBERS(Snapshot, time, step, dt, angle_deg, inlet_velocity, box, 
 namespace app {
 
 FLUIDBED_JSON_MEMBERS(UmfLevel, u, dp, dp_se, dp_tau_int, dp_se_reliable, dp_se_batch,
-                      dp_first_half, dp_second_half, voidage, bed_height, lid_supported)
+                      dp_first_half, dp_second_half, voidage, bed_height, particle_speed,
+                      lid_supported)
 FLUIDBED_JSON_MEMBERS(UmfAngle, angle_deg, levels, fit, fit_first_half, fit_second_half,
                       umf_uncertainty_statistical, umf_uncertainty_protocol, umf_uncertainty,
                       plateau_dp_uncertainty_statistical, plateau_dp_uncertainty_protocol,

@@ -25,6 +25,14 @@ namespace {
 
 constexpr double kLidSupported = 1.2;  // dP / (weight per area x cos theta) above: lid-supported
 
+// Mean of |v|^2 over the particles, m^2/s^2 (0 for none).
+double mean_square_speed(const sim::Particles& p) {
+  double sum = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    sum += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
+  return p.size() > 0 ? sum / static_cast<double>(p.size()) : 0.0;
+}
+
 }  // namespace
 
 UmfSweep UmfSweep::of(const sim::ExperimentConfig& e) {
@@ -98,9 +106,15 @@ UmfAngle sweep_bed(GasRun& run, const UmfSweep& sweep, bool progress) {
     state.controls.inlet_velocity = u;
     for (std::int64_t k = 0, n = steps_for(sweep.skip); k < n; ++k) sim::step(state);
     std::vector<double> dp;
+    double speed2 = 0;
+    std::int64_t speed_samples = 0;
     for (std::int64_t k = 0, n = steps_for(sweep.hold - sweep.skip); k < n; ++k) {
       sim::step(state);
       dp.push_back(state.gas.stats.pressure_drop);
+      if (k % 10 == 0) {
+        speed2 += mean_square_speed(state.particles);
+        ++speed_samples;
+      }
     }
     UmfLevel level;
     level.u = u;
@@ -115,6 +129,8 @@ UmfAngle sweep_bed(GasRun& run, const UmfSweep& sweep, bool progress) {
     const sim::Diagnostics d = sim::compute_diagnostics(state);
     level.voidage = 1.0 - d.solid_fraction;
     level.bed_height = d.bed_height;
+    level.particle_speed =
+        speed_samples > 0 ? std::sqrt(speed2 / static_cast<double>(speed_samples)) : 0.0;
     out.levels.push_back(level);
     line.update_steps(state.time - t_start, state.step, state.particles.size());
   }
@@ -186,6 +202,7 @@ void umf_json(Report& r, const UmfSweep& sweep, const std::vector<UmfAngle>& res
                         {"dp_second_half", l.dp_second_half},
                         {"voidage", l.voidage},
                         {"bed_height", l.bed_height},
+                        {"particle_speed", l.particle_speed},
                         {"lid_supported", l.lid_supported}});
     const double cos_t = std::cos(a.angle_deg * kPi / 180.0);
     umf.push_back(
@@ -278,14 +295,16 @@ void umf_levels_table(std::ostringstream& md, const std::vector<UmfAngle>& resul
         "the second; a level that was still drifting shows a difference well above its "
         "standard error; tau_int the integrated autocorrelation time of the recorded drop, "
         "`*` where the window was too short to resolve it and the error is the conservative "
-        "one):\n\n| angle | U | dP | +- | tau_int, s | first half | second half | voidage |\n"
-        "|---|---|---|---|---|---|---|---|\n";
+        "one; rms speed: of the particles over the window, near 0 in a fixed bed):\n\n"
+        "| angle | U | dP | +- | tau_int, s | first half | second half | voidage | rms speed, "
+        "m/s |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const UmfAngle& a : results)
     for (const auto& l : a.levels)
       md << "| " << a.angle_deg << " | " << l.u << " | " << fixed(l.dp, 0) << " | "
          << fixed(l.dp_se, 0) << " | " << fixed(l.dp_tau_int, 3) << (l.dp_se_reliable ? "" : "*")
          << " | " << fixed(l.dp_first_half, 0) << " | " << fixed(l.dp_second_half, 0) << " | "
-         << fixed(l.voidage, 3) << (l.lid_supported ? " (lid)" : "") << " |\n";
+         << fixed(l.voidage, 3) << (l.lid_supported ? " (lid)" : "") << " | "
+         << fixed(l.particle_speed, 3) << " |\n";
   md << "\n";
 }
 
