@@ -18,7 +18,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -330,7 +329,7 @@ void write_study(const Study& s, const fs::path& dir) {
   md << (s.options.quick ? " (**quick**: short ladders and phases)" : "") << ".";
   if (!s.redrawn.empty())
     md << " Report and figures redrawn from its results.json on " << s.redrawn << " by fluidbed "
-       << build_json().value("git_commit", std::string("?")) << " (`--report-only`).";
+       << git_commit() << " (`--report-only`).";
   md << "\n\n"
      << "**Method.** Every rung is the reference (fidelity `resolved`: dt = t_c/20, a gas step "
         "every DEM step, the case's cells, stiffness, drag and skin) with one knob changed. Each "

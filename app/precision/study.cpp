@@ -167,11 +167,17 @@ std::string duration(double seconds) {
   return text;
 }
 
-// The study's particle steps: every unit x pouring (expected_work) and each pouring's reference
-// bed, settled once (one simulated second at the reference dt).
-double planned_particle_steps(const Study& study, const std::vector<Unit>& units) {
+// The particle steps of settling one pouring's reference bed, counted as one simulated second at
+// the reference dt (as expected_work counts a DEM rung's own pour).
+double reference_bed_work(const Study& study) {
   const sim::Case reference = reference_case(study.bed);
-  double total = study.pourings / reference.derived.dt * reference.particles.count;
+  return 1.0 / reference.derived.dt * reference.particles.count;
+}
+
+// The study's particle steps: every unit x pouring (expected_work) and each pouring's reference
+// bed.
+double planned_particle_steps(const Study& study, const std::vector<Unit>& units) {
+  double total = reference_bed_work(study) * study.pourings;
   for (const Unit& u : units) total += expected_work(u, study.plan) * study.pourings;
   return total;
 }
@@ -195,8 +201,6 @@ void print_plan(const Study& study, const std::vector<Unit>& units, double rate)
               study.bed.source.c_str(), study.bed.particles.count, study.pourings, study.jobs);
   std::printf("%4s %10s %6s %10s %14s  %s\n", "unit", "dt [s]", "gas/", "sim [s]", "p-steps",
               "rungs");
-  const sim::Case reference = reference_case(study.bed);
-  const double settle_steps = 1.0 / reference.derived.dt * reference.particles.count;
   for (std::size_t i : order) {
     const Unit& u = units[i];
     const double work = expected_work(u, plan);
@@ -207,8 +211,9 @@ void print_plan(const Study& study, const std::vector<Unit>& units, double rate)
     std::printf("%4zu %10.3g %6d %10.1f %14.3g  %s\n", i, u.c.derived.dt, u.c.derived.gas_every,
                 work * u.c.derived.dt / u.c.particles.count, work, rungs.c_str());
   }
+  const sim::Case reference = reference_case(study.bed);
   std::printf("%4s %10.3g %6d %10.1f %14.3g  each pouring's reference bed, settled once\n", "-",
-              reference.derived.dt, reference.derived.gas_every, 1.0, settle_steps);
+              reference.derived.dt, reference.derived.gas_every, 1.0, reference_bed_work(study));
   const double longest = units.empty() ? 0.0 : expected_work(units[order.front()], plan) / rate;
   std::printf(
       "total: %zu units x %d pourings + %d reference beds = %.3g particle steps; at %.3g particle "
