@@ -287,14 +287,9 @@ SettleReport settle(State& s, const Case& setup,
   SettleReport rep;
   while (s.time - t_start < setup.fill.max_time) {
     for (std::int64_t k = 0; k < check_every; ++k) step(s);
-    double sum2 = 0, max2 = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
-      sum2 += v2;
-      max2 = std::max(max2, v2);
-    }
-    rep.rms_speed = std::sqrt(sum2 / static_cast<double>(std::max<std::size_t>(1, p.size())));
-    rep.max_speed = std::sqrt(max2);
+    const SpeedStats speeds = speed_stats(p);
+    rep.rms_speed = std::sqrt(speeds.mean_square);
+    rep.max_speed = std::sqrt(speeds.max_square);
     if (on_progress) on_progress(s);
     if (s.time - t_start >= t_min && rep.rms_speed < setup.fill.rest_velocity &&
         rep.max_speed < setup.fill.max_velocity) {

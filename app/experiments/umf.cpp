@@ -25,14 +25,6 @@ namespace {
 
 constexpr double kLidSupported = 1.2;  // dP / (weight per area x cos theta) above: lid-supported
 
-// Mean of |v|^2 over the particles, m^2/s^2 (0 for none).
-double mean_square_speed(const sim::Particles& p) {
-  double sum = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    sum += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
-  return p.size() > 0 ? sum / static_cast<double>(p.size()) : 0.0;
-}
-
 }  // namespace
 
 UmfSweep UmfSweep::of(const sim::ExperimentConfig& e) {
@@ -112,7 +104,7 @@ UmfAngle sweep_bed(GasRun& run, const UmfSweep& sweep, bool progress) {
       sim::step(state);
       dp.push_back(state.gas.stats.pressure_drop);
       if (k % 10 == 0) {
-        speed2 += mean_square_speed(state.particles);
+        speed2 += sim::speed_stats(state.particles).mean_square;
         ++speed_samples;
       }
     }

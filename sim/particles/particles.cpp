@@ -1,5 +1,7 @@
 #include "sim/particles/particles.h"
 
+#include <algorithm>
+
 namespace sim {
 
 namespace {
@@ -50,6 +52,16 @@ void Particles::permute(const std::vector<std::uint32_t>& order, int threads) {
     }
   }
   wall_history.swap(tmp);
+}
+
+SpeedStats speed_stats(const Particles& p) {
+  double sum2 = 0, max2 = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
+    sum2 += v2;
+    max2 = std::max(max2, v2);
+  }
+  return {sum2 / static_cast<double>(std::max<std::size_t>(1, p.size())), max2};
 }
 
 }  // namespace sim

@@ -40,4 +40,11 @@ struct Particles {
   void permute(const std::vector<std::uint32_t>& order, int threads = 1);
 };
 
+// The particles' speeds: the mean and the largest of |v|^2 (0 for no particles), m^2/s^2. Summed
+// in index order (the same result for any thread count).
+struct SpeedStats {
+  double mean_square = 0, max_square = 0;
+};
+SpeedStats speed_stats(const Particles& p);
+
 }  // namespace sim
