@@ -34,6 +34,7 @@ add_library(fluidbed_app STATIC
   runner.cpp
   summary.cpp
   ui_app.cpp
+  ui_bench.cpp
   ui_charts.cpp
   ui_layout.cpp
   ui_panel.cpp

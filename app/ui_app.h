@@ -49,8 +49,10 @@ struct UiRunStats {
 // commands) or a bad script.
 int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats = nullptr);
 
-// `fluidbed bench ui`: the offscreen UI on each case for `seconds` of running (the script tilts
-// the column and changes U half-way), printing UI fps, view fps and simulated/wall ratio.
+// `fluidbed bench ui` (app/ui_bench.cpp): the offscreen UI on each case for `seconds` of running
+// (the script tilts the column and changes U half-way), printing UI fps, view fps and the
+// simulated/wall ratio; then the same bed and script on the simulation thread alone, and what the
+// UI cost it.
 int bench_ui(const std::vector<sim::Case>& cases, double seconds, bool json);
 
 }  // namespace app

@@ -285,6 +285,12 @@ if(TARGET fluidbed)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/ui_lesson.cmake)
   set_tests_properties(cli.ui_lesson PROPERTIES
                        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" RUN_SERIAL TRUE)
+  add_test(NAME cli.bench_ui_json
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:fluidbed>
+                   -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny.toml
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_bench_ui.cmake)
+  set_tests_properties(cli.bench_ui_json PROPERTIES
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" RUN_SERIAL TRUE)
   find_program(XVFB_RUN xvfb-run)
   if(XVFB_RUN)
     add_test(NAME cli.ui_smoke_under_xvfb
