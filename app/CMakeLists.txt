@@ -22,6 +22,7 @@ add_library(fluidbed_app STATIC
   precision/report.cpp
   precision/stability.cpp
   precision/study.cpp
+  precision/tiers.cpp
   precision/unit_store.cpp
   interrupt.cpp
   output_files.cpp

@@ -52,14 +52,14 @@ Case load_text(const std::string& text, const std::string& source,
   CaseReader in(root);
   in.check_names(known_sections());
   read_values(in, setup);
-  // particles.from is relative to the case file's folder.
-  if (!setup.particles.from.empty() && source != "<string>") {
-    const std::filesystem::path from(setup.particles.from);
-    if (from.is_relative())
-      setup.particles.from =
-          std::filesystem::absolute(std::filesystem::path(source).parent_path() / from)
-              .lexically_normal()
-              .string();
+  // particles.from and experiment.ladder_bed are relative to the case file's folder.
+  for (std::string* path : {&setup.particles.from, &setup.experiment.ladder_bed}) {
+    if (path->empty() || source == "<string>") continue;
+    const std::filesystem::path p(*path);
+    if (p.is_relative())
+      *path = std::filesystem::absolute(std::filesystem::path(source).parent_path() / p)
+                  .lexically_normal()
+                  .string();
   }
   validate(in, setup);
   problems.insert(problems.end(), in.problems.begin(), in.problems.end());

@@ -192,6 +192,25 @@ if(TARGET fluidbed)
     set_tests_properties(cli.precision_${t} PROPERTIES FIXTURES_REQUIRED precision_quick
                          ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   endforeach()
+  # A case with experiment.ladder_bed: the presets on its bed, the other ladders on the ladder bed
+  # tilted to its angle, one report of both (tests/cases/check_precision_two_beds.cmake).
+  set(two_beds_args --quick --knobs presets,skin --set fill.max_time=0.6
+      --set experiment.ladder_bed=ladder_bed.toml)
+  add_test(NAME cli.precision_two_beds
+           COMMAND fluidbed precision ${CMAKE_CURRENT_SOURCE_DIR}/cases/precision/case.toml
+                   ${two_beds_args} --out ${CMAKE_CURRENT_BINARY_DIR}/precision_two_beds
+                   --no-progress)
+  string(REPLACE ";" "\\;" two_beds_list "${two_beds_args}")
+  add_test(NAME cli.precision_two_beds_results
+           COMMAND ${CMAKE_COMMAND} -DFLUIDBED=$<TARGET_FILE:fluidbed>
+                   -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/precision/case.toml
+                   -DSTUDY_ARGS=${two_beds_list}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/precision_two_beds
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_precision_two_beds.cmake)
+  set_tests_properties(cli.precision_two_beds PROPERTIES FIXTURES_SETUP precision_two_beds
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  set_tests_properties(cli.precision_two_beds_results PROPERTIES
+                       FIXTURES_REQUIRED precision_two_beds ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   # The stability map on the same bed (coarse grid): every point that blows up or gains energy must
   # be one `check` refuses (exit 3 otherwise), and the grid must hold such points: dt at 2x the
   # packed-bed limit blows up, and gas_every 8 at 16 m/s (CFL 8.5).

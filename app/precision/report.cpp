@@ -222,7 +222,8 @@ std::size_t quantity_index(const char* key) {
 
 // The gap to the paper's u_mf at this angle, split: the numerical part (the paper preset against
 // the resolved one), the protocol part (the case's holds against the longest), what remains.
-void paper_gap(const Study& s, const detail::Report& r, std::ostringstream& md) {
+void paper_gap(const Study& s, const Study& ladders, const detail::Report& r,
+               std::ostringstream& md) {
   const double paper_umf = r.reference.umf_at(s.bed.column.angle_deg);
   const RungResult* paper = find(s, "presets", "paper");
   const RungResult* resolved = find(s, "presets", "resolved");
@@ -243,17 +244,26 @@ void paper_gap(const Study& s, const detail::Report& r, std::ostringstream& md) 
      << "- **numerical part** (the paper's dt against t_c/20): " << fixed(fb_paper - fb_resolved, 2)
      << " m/s" << (e.beyond_spread ? ", beyond the pouring spread" : ", within the pouring spread")
      << ";\n";
+  // Measured on another bed (the ladder bed), a shift is carried over as a fraction of u_mf.
+  const bool elsewhere = &ladders != &s;
+  const std::string where = elsewhere ? " on the " + std::to_string(ladders.bed.particles.count) +
+                                            "-particle bed, as a fraction of its u_mf"
+                                      : "";
+  const auto shift = [&](const QuantityError& p) {
+    return elsewhere ? p.delta / std::fabs(p.truth_mean) * fb_resolved : p.delta;
+  };
   double protocol_shift = 0;
   const RungResult* hold = nullptr;
-  for (const RungResult& rr : s.rungs)
+  for (const RungResult& rr : ladders.rungs)
     if (rr.rung.knob == "protocol" && rr.rung.paper) hold = &rr;
   if (hold && !hold->rung.truth) {
     const QuantityError& p = hold->errors[k_umf];
-    protocol_shift = p.delta;
+    protocol_shift = shift(p);
     md << "- **protocol part** (the case's sweep, " << hold->rung.label
-       << ", against the longest hold): " << fixed(p.delta, 2) << " m/s ("
-       << percent(p.delta / std::fabs(p.truth_mean)) << ", pouring spread " << fixed(p.spread, 2)
-       << " m/s): held levels still settling read high;\n";
+       << ", against the longest hold" << where << "): " << fixed(protocol_shift, 2) << " m/s ("
+       << percent(p.delta / std::fabs(p.truth_mean)) << ", pouring spread "
+       << percent(p.spread / std::fabs(p.truth_mean))
+       << "): held levels still settling read high;\n";
   }
   md << "- **what remains** (resolved, with the longest hold, against the paper): "
      << fixed(fb_resolved - protocol_shift - paper_umf, 2)
@@ -261,10 +271,10 @@ void paper_gap(const Study& s, const detail::Report& r, std::ostringstream& md) 
      << fixed(paper->errors[k_solid].truth_mean, 3)
      << " at t_c/20 (the paper quotes about 0.56 for its 0.4 m bed); it is narrower (the walls "
         "carry more of it) and shallower than the paper's.";
-  const RungResult* gidaspow = find(s, "drag", "gidaspow");
+  const RungResult* gidaspow = find(ladders, "drag", "gidaspow");
   if (gidaspow)
-    md << " The drag law moves u_mf by " << fixed(gidaspow->errors[k_umf].delta, 2)
-       << " m/s (Gidaspow's constants against the paper's).";
+    md << " The drag law moves u_mf by " << fixed(shift(gidaspow->errors[k_umf]), 2)
+       << " m/s (Gidaspow's constants against the paper's" << where << ").";
   md << "\n";
 }
 
@@ -312,11 +322,28 @@ void write_presets_toml(const Study& s, const fs::path& file) {
   write_file_atomic(file, t.str());
 }
 
+// The two beds of a study whose case names an experiment.ladder_bed.
+void ladder_bed_note(const Study& s, const Study& l, std::ostringstream& md) {
+  md << "**Two beds.** The presets ran on this bed (" << s.bed.particles.count << " particles, "
+     << fixed(s.wall_seconds, 0) << " s wall); every other knob's ladder on the bed of `"
+     << l.bed.source << "` (" << l.bed.particles.count << " particles, tilted to "
+     << s.bed.column.angle_deg << " deg, " << l.pourings << " pourings, " << l.units
+     << " distinct settings, " << fixed(l.wall_seconds, 0)
+     << " s wall; its own report: [ladders/report.md](ladders/report.md)), the case's "
+        "`experiment.ladder_bed`. Together: "
+     << fixed(s.wall_seconds + l.wall_seconds, 0)
+     << " s wall. A ladder measures what one knob does to the contacts and the gas; its "
+        "errors are relative, and the presets on this bed show how they add up here.\n\n";
+}
+
 }  // namespace
 
-void write_study(const Study& s, const fs::path& dir) {
+void write_study(const Study& s, const fs::path& dir, const Study* ladders) {
   detail::Report r = detail::make_report(s.bed, dir);
   figures(s, r);
+  // The ladders (and so the skin's self-check): this study's, or those of the ladder bed's study
+  // in dir/ladders.
+  const Study& l = ladders ? *ladders : s;
   std::ostringstream& md = r.md;
   md << "# Speed against error\n\n"
      << "`" << s.options.command << "` on " << s.date << ": " << s.bed.particles.count
@@ -349,22 +376,31 @@ void write_study(const Study& s, const fs::path& dir) {
         "move by more than 4 sqrt(2/n) x its pouring spread pooled over every setting of the "
         "study; u_mf and the plateau, whose break-point fit can flip between two modes, are left "
         "out): "
-     << (s.self_check ? "passed." : "**FAILED**: " + s.self_check_note) << "\n\n";
+     << (l.self_check ? "passed." : "**FAILED**: " + l.self_check_note) << "\n\n";
+  if (ladders) ladder_bed_note(s, *ladders, md);
   if (find(s, "presets", "paper")) {
     md << "## The presets\n\n";
     rung_table(s, "presets", md);
   }
   md << "\n## Work-precision figures\n\n";
   for (const std::string& f : r.figures) md << "![" << f << "](" << f << ")\n";
+  if (ladders) {
+    md << "\n## On the " << l.bed.particles.count << "-particle bed: the ladders\n\n"
+       << "From [ladders/report.md](ladders/report.md).\n\n";
+    for (const QuantityDef& q : quantities()) {
+      const std::string f = std::string("ladders/wp_") + q.key + ".png";
+      if (fs::exists(dir / f)) md << "![" << f << "](" << f << ")\n";
+    }
+  }
   md << "\n## The front (cost against the largest error beyond the pouring spread)\n\n"
      << "| knob | rung | wall s per sim s | largest error beyond the spread |\n|---|---|---|---|\n";
-  for (const RungResult& rr : s.rungs)
+  for (const RungResult& rr : l.rungs)
     if (rr.pareto)
       md << "| " << rr.rung.knob << " | " << rr.rung.label << " | " << fixed(rr.cost, 2) << " | "
          << percent(rr.score) << " |\n";
   md << "\n## The ladders\n\nThe truth rung shows its mean +- the pouring spread; the others "
         "their error.\n";
-  for (const std::string& knob : knobs_in(s)) {
+  for (const std::string& knob : knobs_in(l)) {
     if (knob == "presets") continue;
     md << "\n### " << knob << "\n\n";
     if (knob == "protocol")
@@ -372,10 +408,16 @@ void write_study(const Study& s, const fs::path& dir) {
             "the same rate, so compare the gas phases' wall s.\n\n";
     if (knob == "drag")
       md << "A model choice, not a numerical setting: the model's sensitivity, not an error.\n\n";
-    rung_table(s, knob, md);
+    rung_table(l, knob, md);
   }
-  paper_gap(s, r, md);
-  write_file_atomic(dir / "results.json", results_json(s).dump(2) + "\n");
+  paper_gap(s, l, r, md);
+  nlohmann::json j = results_json(s);
+  if (ladders)
+    j["ladder_bed"] = {{"case", ladders->bed.source},
+                       {"particles", ladders->bed.particles.count},
+                       {"wall_seconds", ladders->wall_seconds},
+                       {"results", "ladders/results.json"}};
+  write_file_atomic(dir / "results.json", j.dump(2) + "\n");
   write_file_atomic(dir / "report.md", md.str());
   write_presets_toml(s, dir / "presets.toml");
   std::fprintf(stderr, "wrote %s: results.json, report.md, presets.toml and %zu figures\n",

@@ -74,9 +74,22 @@ struct Study {
   std::vector<double> spread;
   bool self_check = true;       // the skin ladder within the pouring spread
   std::string self_check_note;  // what failed, if it did
+  double planned_steps = 0;     // particle steps of every unit x pouring and reference bed
 };
 
-// Writes results.json, report.md (with its figures) and presets.toml into dir.
-void write_study(const Study& study, const std::filesystem::path& dir);
+// One study of one bed (app/precision/study.cpp): runs it (or, with options.plan, prints its plan
+// and runs nothing; with options.report_only, reads DIR/results.json), writes its files, returns
+// what it measured.
+Study run_study(const sim::Case& bed, const PrecisionOptions& options,
+                const std::filesystem::path& out_dir);
+
+// "12 min", "2.3 h": a wall time as the plan prints it.
+std::string duration_text(double seconds);
+
+// Writes results.json, report.md (with its figures) and presets.toml into dir. With `ladders`
+// (the study of the case's experiment.ladder_bed, in dir/ladders), the report adds that study's
+// front, figures and ladders, and splits the gap to the paper with its protocol and drag rungs.
+void write_study(const Study& study, const std::filesystem::path& dir,
+                 const Study* ladders = nullptr);
 
 }  // namespace app::precision

@@ -31,6 +31,18 @@
 
 namespace app {
 namespace precision {
+
+std::string duration_text(double seconds) {
+  char text[32];
+  if (seconds < 120)
+    std::snprintf(text, sizeof text, "%.0f s", seconds);
+  else if (seconds < 7200)
+    std::snprintf(text, sizeof text, "%.0f min", seconds / 60);
+  else
+    std::snprintf(text, sizeof text, "%.1f h", seconds / 3600);
+  return text;
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -156,17 +168,6 @@ double expected_work(const Unit& u, const PhasePlan& plan) {
   return sim_time / u.c.derived.dt * static_cast<double>(u.c.particles.count);
 }
 
-std::string duration(double seconds) {
-  char text[32];
-  if (seconds < 120)
-    std::snprintf(text, sizeof text, "%.0f s", seconds);
-  else if (seconds < 7200)
-    std::snprintf(text, sizeof text, "%.0f min", seconds / 60);
-  else
-    std::snprintf(text, sizeof text, "%.1f h", seconds / 3600);
-  return text;
-}
-
 // The particle steps of settling one pouring's reference bed, counted as one simulated second at
 // the reference dt (as expected_work counts a DEM rung's own pour).
 double reference_bed_work(const Study& study) {
@@ -184,7 +185,7 @@ double planned_particle_steps(const Study& study, const std::vector<Unit>& units
 
 // Its wall time at `rate` particle steps per second a unit, study.jobs at a time.
 std::string planned_duration(const Study& study, const std::vector<Unit>& units, double rate) {
-  return duration(planned_particle_steps(study, units) / (rate * std::max(1, study.jobs)));
+  return duration_text(planned_particle_steps(study, units) / (rate * std::max(1, study.jobs)));
 }
 
 // `--plan`: the units in the order they run, what each costs in simulated time and particle steps
@@ -219,7 +220,7 @@ void print_plan(const Study& study, const std::vector<Unit>& units, double rate)
       "total: %zu units x %d pourings + %d reference beds = %.3g particle steps; at %.3g particle "
       "steps/s a unit, %d at a time: %s (the longest unit alone: %s)\n",
       units.size(), study.pourings, study.pourings, planned_particle_steps(study, units), rate,
-      study.jobs, planned_duration(study, units, rate).c_str(), duration(longest).c_str());
+      study.jobs, planned_duration(study, units, rate).c_str(), duration_text(longest).c_str());
 }
 
 // Every unit x pouring, interleaved (pouring-major, so that each rung's pourings are spread over
@@ -507,11 +508,9 @@ std::vector<std::vector<UnitResult>> read_units(const Study& study, const std::v
 }
 
 }  // namespace
-}  // namespace precision
 
-int precision_study(const sim::Case& bed, const PrecisionOptions& options,
-                    const std::filesystem::path& out_dir) {
-  using namespace precision;
+Study run_study(const sim::Case& bed, const PrecisionOptions& options,
+                const std::filesystem::path& out_dir) {
   const auto wall0 = Clock::now();
   Study study;
   study.bed = bed;
@@ -532,9 +531,10 @@ int precision_study(const sim::Case& bed, const PrecisionOptions& options,
                "time\n",
                study.rungs.size(), knobs.size(), units.size(), study.pourings, study.jobs);
   const double rate = options.rate > 0 ? options.rate : kPlanRate;
+  study.planned_steps = planned_particle_steps(study, units);
   if (options.plan) {
     print_plan(study, units, rate);
-    return 0;
+    return study;
   }
   if (!options.report_only)
     std::fprintf(stderr,
@@ -567,7 +567,8 @@ int precision_study(const sim::Case& bed, const PrecisionOptions& options,
     std::fprintf(stderr, "precision: SELF-CHECK FAILED: %s\n", study.self_check_note.c_str());
   std::fprintf(stderr, "precision: %.0f s wall; %s\n", study.wall_seconds,
                (out_dir / "report.md").string().c_str());
-  return 0;
+  return study;
 }
 
+}  // namespace precision
 }  // namespace app

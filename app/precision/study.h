@@ -38,8 +38,11 @@ struct PrecisionOptions {
 // 2-vCPU machine that ran them; its speed drifts by +-30%).
 inline constexpr double kPlanRate = 3.9e6;  // particle steps / s
 
-// Runs the study and writes its files; returns 0. The study's own check (the neighbour skin must
-// change nothing beyond the pouring spread) is reported in report.md and results.json
+// Runs the study and writes its files; returns 0. Where the case names an experiment.ladder_bed
+// (app/precision/tiers.cpp), the presets run on this bed (out_dir) and every other knob's ladder on
+// that bed tilted to this angle (out_dir/ladders), and out_dir/report.md reports both. The study's
+// own check (the neighbour skin must change nothing beyond the pouring spread) is reported in
+// report.md and results.json
 // ("self_check"), and on stderr when it fails.
 int precision_study(const sim::Case& bed, const PrecisionOptions& options,
                     const std::filesystem::path& out_dir);

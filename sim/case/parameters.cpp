@@ -476,6 +476,10 @@ std::vector<Parameter> experiment_keys() {
              "each level is held this long (> umf_skip)"),
       number("experiment.umf_skip", FIELD(experiment.umf_skip), "s", non_negative,
              "... its first part discarded (the transient after the step)"),
+      text("experiment.ladder_bed", FIELD(experiment.ladder_bed), "a case file, or \"\"",
+           "`fluidbed precision` runs the presets on this bed and every other knob's ladder on "
+           "that case's bed, tilted to this case's angle (\"\": all on this bed); relative to "
+           "the case's folder"),
   };
 }
 
@@ -493,6 +497,11 @@ std::vector<Parameter> make_table() {
     if (p.path == "time.dt")
       p.write = [](const Case& c) {
         return format_double(c.time.fidelity == Fidelity::custom ? c.time.dt : 0.0);
+      };
+    // Unset, it is left out of the resolved case (a study's units hash that text).
+    if (p.path == "experiment.ladder_bed")
+      p.write = [](const Case& c) {
+        return c.experiment.ladder_bed.empty() ? std::string() : quote(c.experiment.ladder_bed);
       };
     if (p.path == "inlet.velocity")
       p.write = [](const Case& c) {
@@ -548,7 +557,9 @@ std::vector<ParameterInfo> parameter_list() {
   std::vector<ParameterInfo> list;
   for (const casefile::Parameter& p : casefile::parameter_table()) {
     std::string value = p.write(defaults);
-    list.push_back({p.path, p.type, value.empty() ? "-" : value, p.unit, p.allowed, p.doc});
+    // Empty: an alternative's key (it sets this one), or an optional string left unset.
+    if (value.empty()) value = p.alternative.empty() ? "\"\"" : "-";
+    list.push_back({p.path, p.type, value, p.unit, p.allowed, p.doc});
   }
   return list;
 }

@@ -1,5 +1,6 @@
 // The resolved case as TOML text: every key of the table with the value in use and its unit and
-// doc as a comment, loadable by load_case_string.
+// doc as a comment (an optional key left unset, experiment.ladder_bed, left out), loadable by
+// load_case_string.
 #include "sim/case.h"
 #include "sim/case/parameter_table.h"
 
@@ -18,8 +19,9 @@ std::string to_toml(const Case& setup) {
       out << "\n[" << section << "]\n";
     }
     const std::string value = p.write(setup);
-    if (value.empty()) {
-      out << "# " << p.key() << ": not used, " << p.alternative << " sets it\n";
+    if (value.empty()) {  // an alternative's, or an optional key left unset
+      if (!p.alternative.empty())
+        out << "# " << p.key() << ": not used, " << p.alternative << " sets it\n";
       continue;
     }
     std::string assignment = std::string(p.key()) + " = " + value;

@@ -210,6 +210,17 @@ void validate_pairs(CaseReader& in, Case& setup) {
                  quote(setup.particles.from));
     }
   }
+  if (!setup.experiment.ladder_bed.empty() && good({"experiment.ladder_bed"})) {
+    const std::filesystem::path bed(setup.experiment.ladder_bed);
+    std::error_code error;
+    if (bed.extension() != ".toml")
+      in.problem("experiment.ladder_bed", "must be a case file (.toml)",
+                 quote(setup.experiment.ladder_bed));
+    else if (!std::filesystem::is_regular_file(bed, error))
+      in.problem("experiment.ladder_bed",
+                 "no such file (relative paths start at the case file's folder)",
+                 quote(setup.experiment.ladder_bed));
+  }
   if (good({"fill.rest_velocity", "fill.max_velocity"})) {
     require("fill.max_velocity", setup.fill.max_velocity >= setup.fill.rest_velocity,
             "must be >= fill.rest_velocity = " + format_double(setup.fill.rest_velocity) + " m/s",

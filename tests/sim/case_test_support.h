@@ -109,6 +109,7 @@ inline void expect_same_inputs(const sim::Case& a, const sim::Case& b) {
   EXPECT_EQ(a.experiment.umf_levels, b.experiment.umf_levels);
   EXPECT_EQ(a.experiment.umf_hold, b.experiment.umf_hold);
   EXPECT_EQ(a.experiment.umf_skip, b.experiment.umf_skip);
+  EXPECT_EQ(a.experiment.ladder_bed, b.experiment.ladder_bed);
   EXPECT_EQ(a.derived.dt, b.derived.dt);
   EXPECT_EQ(a.derived.stability_limit, b.derived.stability_limit);
   EXPECT_EQ(a.derived.gas_cell_y, b.derived.gas_cell_y);

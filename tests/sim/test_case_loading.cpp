@@ -73,9 +73,11 @@ TEST(CaseLoading, DefaultCaseFileLoads) {
   EXPECT_TRUE(setup.inlet.schedule.empty());
   EXPECT_EQ(setup.contact.wall_restitution, setup.contact.restitution);
   EXPECT_EQ(setup.contact.wall_friction, setup.contact.friction);
-  // Apart from the angle, end time, output intervals, the coupled gas and its velocity it holds the
-  // struct defaults.
+  // Apart from the angle, end time, output intervals, the coupled gas and its velocity (and the
+  // precision study's ladder bed, cases/umf_quick) it holds the struct defaults.
   sim::Case expected;
+  expected.experiment.ladder_bed =
+      (kDefaultCase.parent_path() / ".." / "umf_quick" / "case.toml").lexically_normal().string();
   expected.column.angle_deg = 30.0;
   expected.time.end = 0.5;
   expected.output.every = 0.01;
@@ -208,12 +210,13 @@ TEST(CaseLoading, ScheduleParses) {
 }
 
 TEST(CaseLoading, DefaultCaseScheduleExampleLoads) {
-  // The commented schedule in cases/default/case.toml, put in place of its velocity, loads.
+  // The commented schedule in cases/default/case.toml, put in place of its velocity, loads (as a
+  // string: without the case's folder, so without its relative experiment.ladder_bed).
   std::istringstream lines(read_text(kDefaultCase));
   std::string text;
   std::string example;
   for (std::string line; std::getline(lines, line);) {
-    if (line.rfind("velocity = ", 0) == 0) continue;
+    if (line.rfind("velocity = ", 0) == 0 || line.rfind("ladder_bed = ", 0) == 0) continue;
     if (line.rfind("# schedule = ", 0) == 0) example = line.substr(2);
     text += line + "\n";
   }

@@ -182,6 +182,41 @@ TEST(CaseToToml, FidelityStepIsNotWrittenBack) {
 
 // --- Fidelity presets (sim/fidelity.h) ---
 
+// experiment.ladder_bed: relative to the case's folder like particles.from; an unset one is left
+// out of the resolved text (the precision study hashes that text: adding the key must not change
+// the hash of a case that does not use it); a set one round-trips.
+TEST(CaseToToml, LadderBedIsTheCaseFoldersAndLeftOutWhenUnset) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "fluidbed_ladder_bed";
+  std::filesystem::create_directories(dir / "small");
+  {
+    std::ofstream(dir / "small" / "case.toml") << "[particles]\ncount = 200\n";
+    std::ofstream(dir / "big.toml") << "[experiment]\nladder_bed = \"small/case.toml\"\n";
+  }
+  const sim::Case big = sim::load_case(dir / "big.toml");
+  EXPECT_EQ(big.experiment.ladder_bed, (dir / "small" / "case.toml").lexically_normal().string());
+  const std::string text = sim::to_toml(big);
+  EXPECT_NE(text.find("ladder_bed = \"" + big.experiment.ladder_bed + "\""), std::string::npos);
+  expect_same_inputs(big, sim::load_case_string(text));
+  EXPECT_EQ(sim::to_toml(sim::load_case_string("")).find("ladder_bed"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CaseRefusals, LadderBedMustBeACaseFileThatExists) {
+  const auto named = [](const std::vector<std::string>& problems, const std::string& text) {
+    return std::any_of(problems.begin(), problems.end(), [&](const std::string& p) {
+      return p.find("experiment.ladder_bed") != std::string::npos &&
+             p.find(text) != std::string::npos;
+    });
+  };
+  EXPECT_TRUE(
+      named(problems_of("[experiment]\nladder_bed = \"/no/such/case.toml\"\n"), "no such file"));
+  EXPECT_TRUE(named(problems_of("[experiment]\nladder_bed = \"" +
+                                kDefaultCase.parent_path().string() + "/README.md\"\n"),
+                    "must be a case file (.toml)"));
+  EXPECT_TRUE(
+      problems_of("[experiment]\nladder_bed = \"" + kDefaultCase.string() + "\"\n").empty());
+}
+
 TEST(FidelityPresets, EachPresetSetsItsStepAndGasCadence) {
   // t_c = 7.475e-4 s for the default particles (CaseDerived above).
   struct Expect {

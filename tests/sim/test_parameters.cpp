@@ -67,13 +67,17 @@ TEST(CaseParameters, KeysAreUniqueAndEachHasTypeUnitAndDoc) {
 
 TEST(CaseParameters, EveryDefaultIsAllowedAndIsWrittenBack) {
   // Each key alone at its default loads (the default lies in its own range), and the resolved
-  // TOML of the defaults names every key.
+  // TOML of the defaults names every key but the one optional path left out when unset.
   const std::string written = sim::to_toml(sim::load_case_string(""));
   for (const sim::ParameterInfo& p : sim::parameter_list()) {
     if (p.default_value == "-") continue;  // written as its alternative
     const std::vector<std::string> problems = problems_of(one_key(p.key, p.default_value));
     EXPECT_TRUE(problems.empty()) << p.key << " = " << p.default_value << ": " << problems.front();
     const std::string key = p.key.substr(p.key.find('.') + 1);
+    if (p.key == "experiment.ladder_bed") {  // optional: left out unset (CaseToToml.LadderBed...)
+      EXPECT_EQ(written.find(key), std::string::npos) << p.key << " written unset";
+      continue;
+    }
     EXPECT_NE(written.find("\n" + key + " = "), std::string::npos) << p.key << " not written";
   }
 }
