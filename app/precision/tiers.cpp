@@ -44,13 +44,15 @@ int precision_study(const sim::Case& bed, const PrecisionOptions& options,
   main.experiment.ladder_bed.clear();
   const sim::Case small = ladder_case(bed);
   const std::filesystem::path ladder_dir = out_dir / "ladders";
-  std::fprintf(stderr,
-               "precision: %s on this bed (%d particles) in %s; %s on the bed of %s (%d "
-               "particles, at %g deg) in %s\n",
-               here.empty() ? "no presets" : "the presets", bed.particles.count,
-               out_dir.string().c_str(), there.empty() ? "no ladders" : "the other ladders",
-               small.source.c_str(), small.particles.count, bed.column.angle_deg,
-               ladder_dir.string().c_str());
+  if (!here.empty())
+    std::fprintf(stderr, "precision: the presets on this bed (%d particles) in %s\n",
+                 bed.particles.count, out_dir.string().c_str());
+  if (!there.empty())
+    std::fprintf(stderr,
+                 "precision: %s on the bed of %s (experiment.ladder_bed: %d particles, at %g "
+                 "deg) in %s\n",
+                 here.empty() ? "the ladders" : "every other ladder", small.source.c_str(),
+                 small.particles.count, bed.column.angle_deg, ladder_dir.string().c_str());
   Study presets, ladders;
   if (!here.empty()) {
     PrecisionOptions o = options;
