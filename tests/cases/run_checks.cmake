@@ -35,3 +35,16 @@ function(rerun_precision_study dir out_var)
   set(${out_var}_err "${err}" PARENT_SCOPE)
 endfunction()
 
+
+# The member `member` (a path, e.g. "label" or "pourings 0 particle_steps") of every rung of the
+# study results.json text `json`, in order, into the list named by out_var.
+function(rung_members json out_var)
+  string(JSON n LENGTH "${json}" rungs)
+  math(EXPR last "${n} - 1")
+  set(values "")
+  foreach(i RANGE ${last})
+    string(JSON v GET "${json}" rungs ${i} ${ARGN})
+    list(APPEND values "${v}")
+  endforeach()
+  set(${out_var} "${values}" PARENT_SCOPE)
+endfunction()
