@@ -322,11 +322,19 @@ void write_presets_toml(const Study& s, const fs::path& file) {
   write_file_atomic(file, t.str());
 }
 
+// A case file's path as the report shows it: relative to the working folder when inside it.
+std::string shown_path(const fs::path& file) {
+  std::error_code error;
+  const fs::path relative = fs::relative(file, error);
+  return !error && !relative.empty() && *relative.begin() != ".." ? relative.string()
+                                                                  : file.string();
+}
+
 // The two beds of a study whose case names an experiment.ladder_bed.
 void ladder_bed_note(const Study& s, const Study& l, std::ostringstream& md) {
   md << "**Two beds.** The presets ran on this bed (" << s.bed.particles.count << " particles, "
      << fixed(s.wall_seconds, 0) << " s wall); every other knob's ladder on the bed of `"
-     << l.bed.source << "` (" << l.bed.particles.count << " particles, tilted to "
+     << shown_path(l.bed.source) << "` (" << l.bed.particles.count << " particles, tilted to "
      << s.bed.column.angle_deg << " deg, " << l.pourings << " pourings, " << l.units
      << " distinct settings, " << fixed(l.wall_seconds, 0)
      << " s wall; its own report: [ladders/report.md](ladders/report.md)), the case's "
