@@ -75,6 +75,7 @@ struct Study {
   bool self_check = true;       // the skin ladder within the pouring spread
   std::string self_check_note;  // what failed, if it did
   double planned_steps = 0;     // particle steps of every unit x pouring and reference bed
+  double plan_rate = 0;         // particle steps/s a unit the plan assumes (--rate, kPlanRate)
 };
 
 // One study of one bed (app/precision/study.cpp): runs it (or, with options.plan, prints its plan

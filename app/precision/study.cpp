@@ -530,7 +530,8 @@ Study run_study(const sim::Case& bed, const PrecisionOptions& options,
                "precision: %zu rungs of %zu knobs, %zu distinct settings x %d pourings, %d at a "
                "time\n",
                study.rungs.size(), knobs.size(), units.size(), study.pourings, study.jobs);
-  const double rate = options.rate > 0 ? options.rate : kPlanRate;
+  study.plan_rate = options.rate > 0 ? options.rate : kPlanRate;
+  const double rate = study.plan_rate;
   study.planned_steps = planned_particle_steps(study, units);
   if (options.plan) {
     print_plan(study, units, rate);

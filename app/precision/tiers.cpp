@@ -65,12 +65,12 @@ int precision_study(const sim::Case& bed, const PrecisionOptions& options,
     ladders = run_study(small, o, ladder_dir);
   }
   if (options.plan) {
-    const double rate = options.rate > 0 ? options.rate : kPlanRate;
-    const int jobs = std::max(1, here.empty() ? ladders.jobs : presets.jobs);
+    const Study& either = here.empty() ? ladders : presets;  // same rate and jobs in both
+    const double steps = presets.planned_steps + ladders.planned_steps;
+    const int jobs = std::max(1, either.jobs);
     std::printf(
         "both beds: %.3g particle steps; at %.3g particle steps/s a unit, %d at a time: %s\n",
-        presets.planned_steps + ladders.planned_steps, rate, jobs,
-        duration_text((presets.planned_steps + ladders.planned_steps) / (rate * jobs)).c_str());
+        steps, either.plan_rate, jobs, duration_text(steps / (either.plan_rate * jobs)).c_str());
     return 0;
   }
   if (!here.empty() && !there.empty()) write_study(presets, out_dir, &ladders);
