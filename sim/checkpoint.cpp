@@ -397,6 +397,7 @@ void read_checkpoint(const std::filesystem::path& file, State& state, Checkpoint
     throw CheckpointError(file.string() +
                           ": the neighbour list does not match the particles; "
                           "the checkpoint is damaged, use an earlier one");
+  loaded.neighbors.uniform_radius = common_radius(loaded.particles);  // derived, not stored
   loaded.threads = state.threads > 0 ? state.threads : 1;
   loaded.timers = state.timers;
   state = std::move(loaded);

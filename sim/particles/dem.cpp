@@ -15,7 +15,8 @@ namespace {
 // listed pairs are apart), and their forces are added into the block's band in pair order.
 constexpr std::size_t kChunk = 256;
 
-// kUniform: every particle has the mass 1/p.uniform_inv_mass, so the dashpots are constants.
+// kUniform: every particle has the mass 1/p.uniform_inv_mass and the radius nl.uniform_radius, so
+// the dashpots and the contact distance are constants (no per-pair loads of them).
 template <bool kUniform>
 ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw& law, double dt,
                          int threads) {
@@ -42,6 +43,7 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
   const double k_n = law.k_n, k_t = law.k_t, c_n = law.c_n_pp, c_t = law.c_t_pp, mu = law.mu_pp;
   const bool clamp = law.clamp_normal;
   const double sqrt_mstar_uniform = kUniform ? std::sqrt(0.5 / p.uniform_inv_mass) : 0.0;
+  const double r_uniform = nl.uniform_radius;
 
   const bool record = nl.record_pair_forces;
   if (record)
@@ -67,7 +69,7 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
         const std::size_t k = k0 + q;
         const std::uint32_t i = own[k], j = pj[k];
         const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
-        const double rsum = rad[i] + rad[j];
+        const double rsum = kUniform ? r_uniform + r_uniform : rad[i] + rad[j];
         const std::uint8_t t = dx * dx + dy * dy + dz * dz < rsum * rsum ? 1 : 0;
         touch[q] = t;
         fresh[q] = t & (was_touching[k] ^ 1);
@@ -88,7 +90,7 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
         const std::uint32_t k = tk[t];
         const std::uint32_t i = own[k], j = pj[k];
         const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
-        const double ri = rad[i], rj = rad[j];
+        const double ri = kUniform ? r_uniform : rad[i], rj = kUniform ? r_uniform : rad[j];
         const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
         const double inv = 1.0 / dist;
         const double delta = ri + rj - dist;
@@ -150,8 +152,9 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
 
 ContactStats compute_pair_forces(const Particles& p, NeighborList& nl, const ContactLaw& law,
                                  double dt, int threads) {
-  return p.uniform_inv_mass > 0 ? pair_forces<true>(p, nl, law, dt, threads)
-                                : pair_forces<false>(p, nl, law, dt, threads);
+  return p.uniform_inv_mass > 0 && nl.uniform_radius > 0
+             ? pair_forces<true>(p, nl, law, dt, threads)
+             : pair_forces<false>(p, nl, law, dt, threads);
 }
 
 void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactLaw& law,

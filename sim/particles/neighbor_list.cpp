@@ -262,6 +262,14 @@ void carry_springs(NeighborList& nl, std::size_t n, std::size_t total, bool have
 
 }  // namespace
 
+double common_radius(const Particles& p) {
+  if (p.radius.empty()) return 0.0;
+  const double r = p.radius[0];
+  for (double ri : p.radius)
+    if (ri != r) return 0.0;
+  return r;
+}
+
 void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, double skin,
                            int threads) {
   const std::size_t n = p.size();
@@ -293,6 +301,7 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
   nl.y0 = p.y;
   nl.z0 = p.z;
   nl.skin = skin;
+  nl.uniform_radius = common_radius(p);
   nl.shift_x = nl.shift_y = nl.shift_z = 0;
   ++nl.builds;
 }

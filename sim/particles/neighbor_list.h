@@ -65,6 +65,9 @@ struct NeighborList {
   std::vector<double> fx, fy, fz, gx, gy, gz;
   std::vector<double> x0, y0, z0;  // positions at the last build, m
   double skin = 0;                 // skin of the current list, m
+  // The radius every particle has, set by the rebuild when all radii are equal (the pair kernel
+  // then needs no radius loads), else 0, m.
+  double uniform_radius = 0;
   // Reference displacement: pairs stay valid while every particle's displacement since the build
   // differs from it by less than skin/2 (|d_i - d_j| <= |d_i - s| + |d_j - s|, any s). Following
   // the bed's common motion (a rising plug, a sloshing bed) saves rebuilds; walls need no list.
@@ -74,6 +77,9 @@ struct NeighborList {
 
   std::size_t pairs() const { return partner.size(); }
 };
+
+// The radius every particle has, or 0 when they differ (or there are none), m.
+double common_radius(const Particles& p);
 
 // Sort the particles by cell, rebuild the list with the given skin, carry the tangential histories
 // of open contacts over to the new pairs. threads: OpenMP threads to use (>= 1).
