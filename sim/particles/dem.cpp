@@ -3,6 +3,11 @@
 // linear_contact, is inline in contact_law.h (it must inline into the vectorised pair loop).
 #include "sim/particles/dem.h"
 
+#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__)
+#include <immintrin.h>
+#define FLUIDBED_AVX512_PAIRS 1
+#endif
+
 #include <algorithm>
 #include <cmath>
 
@@ -14,6 +19,60 @@ namespace {
 // contact's spring starts from 0), the contact law runs on those only (in a fluidized bed most
 // listed pairs are apart), and their forces are added into the block's band in pair order.
 constexpr std::size_t kChunk = 256;
+
+// The pairs k0 .. k0 + len - 1 that touch: their indices into tk (ascending), returns how many.
+// Updates the contact flags and zeroes the spring of a pair that has just come into contact.
+// tk must have room for len + 16 entries (the vector path stores whole lanes). kRadius: every
+// radius is r_uniform.
+template <bool kRadius>
+inline std::size_t touching_pairs(const double* __restrict x, const double* __restrict y,
+                                  const double* __restrict z, const double* __restrict rad,
+                                  double r_uniform, const std::uint32_t* __restrict own,
+                                  const std::uint32_t* __restrict pj,
+                                  std::uint8_t* __restrict was_touching, std::size_t k0,
+                                  std::size_t len, double* __restrict hx, double* __restrict hy,
+                                  double* __restrict hz, std::uint32_t* __restrict tk) {
+  std::uint8_t touch[kChunk], fresh[kChunk];
+#pragma omp simd simdlen(8)
+  for (std::size_t q = 0; q < len; ++q) {
+    const std::size_t k = k0 + q;
+    const std::uint32_t i = own[k], j = pj[k];
+    const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
+    const double rsum = kRadius ? r_uniform + r_uniform : rad[i] + rad[j];
+    const std::uint8_t t = dx * dx + dy * dy + dz * dz < rsum * rsum ? 1 : 0;
+    touch[q] = t;
+    fresh[q] = t & (was_touching[k] ^ 1);
+    was_touching[k] = t;
+  }
+  std::size_t nt = 0;
+#ifdef FLUIDBED_AVX512_PAIRS
+  // The indices of the touching pairs, 16 flags at a time (no branch per pair).
+  const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  for (std::size_t q = 0; q < len; q += 16) {
+    const std::size_t left = len - q;
+    const __mmask16 m = left >= 16 ? static_cast<__mmask16>(0xFFFF)
+                                   : static_cast<__mmask16>((1u << left) - 1u);
+    const __m128i t = _mm_maskz_loadu_epi8(m, touch + q);
+    const __m128i f = _mm_maskz_loadu_epi8(m, fresh + q);
+    const __mmask16 hit = _mm_test_epi8_mask(t, t);
+    for (unsigned bits = _mm_test_epi8_mask(f, f); bits != 0; bits &= bits - 1) {
+      const std::size_t k = k0 + q + static_cast<std::size_t>(__builtin_ctz(bits));
+      hx[k] = hy[k] = hz[k] = 0.0;
+    }
+    const __m512i idx = _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(k0 + q)), lane);
+    _mm512_storeu_si512(tk + nt, _mm512_maskz_compress_epi32(hit, idx));
+    nt += static_cast<std::size_t>(__builtin_popcount(static_cast<unsigned>(hit)));
+  }
+#else
+  for (std::size_t q = 0; q < len; ++q) {
+    const auto k = static_cast<std::uint32_t>(k0 + q);
+    tk[nt] = k;
+    nt += touch[q];
+    if (fresh[q]) hx[k] = hy[k] = hz[k] = 0.0;
+  }
+#endif
+  return nt;
+}
 
 // kUniform: every particle has the mass 1/p.uniform_inv_mass and the radius nl.uniform_radius, so
 // the dashpots and the contact distance are constants (no per-pair loads of them).
@@ -61,28 +120,14 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
     const std::size_t k_end = rs[std::min(n, base + kPairBlock)];
     for (std::size_t k0 = rs[base]; k0 < k_end; k0 += kChunk) {
       const std::size_t len = std::min(kChunk, k_end - k0);
-      // 1. Which pairs touch, and which of those just came into contact (a fresh contact's
-      //    spring starts from 0; a few per step, so the branch is rarely taken).
-      std::uint8_t touch[kChunk], fresh[kChunk];
-#pragma omp simd simdlen(8)
-      for (std::size_t q = 0; q < len; ++q) {
-        const std::size_t k = k0 + q;
-        const std::uint32_t i = own[k], j = pj[k];
-        const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
-        const double rsum = kUniform ? r_uniform + r_uniform : rad[i] + rad[j];
-        const std::uint8_t t = dx * dx + dy * dy + dz * dz < rsum * rsum ? 1 : 0;
-        touch[q] = t;
-        fresh[q] = t & (was_touching[k] ^ 1);
-        was_touching[k] = t;
-      }
-      std::uint32_t tk[kChunk];
-      std::size_t nt = 0;
-      for (std::size_t q = 0; q < len; ++q) {
-        const auto k = static_cast<std::uint32_t>(k0 + q);
-        tk[nt] = k;
-        nt += touch[q];
-        if (fresh[q]) hx[k] = hy[k] = hz[k] = 0.0;
-      }
+      // 1. Which pairs touch (their indices into tk, in pair order), and which of those just came
+      //    into contact (a fresh contact's spring starts from 0; a few per step).
+      std::uint32_t tk[kChunk + 16];
+      const std::size_t nt = kUniform
+                                 ? touching_pairs<true>(x, y, z, rad, r_uniform, own, pj,
+                                                        was_touching, k0, len, hx, hy, hz, tk)
+                                 : touching_pairs<false>(x, y, z, rad, r_uniform, own, pj,
+                                                         was_touching, k0, len, hx, hy, hz, tk);
       // 2. The contact law on the touching pairs.
       double ofx[kChunk], ofy[kChunk], ofz[kChunk], ogx[kChunk], ogy[kChunk], ogz[kChunk];
 #pragma omp simd simdlen(8) reduction(max : max_overlap)
