@@ -82,20 +82,47 @@ inline std::size_t append_within(const double* __restrict x, const double* __res
 
 namespace {
 
-// 1. Stable counting sort of the particles by cell: w.order[new index] = old index.
-void sort_by_cell(const Particles& p, const Grid& grid, NeighborScratch& w) {
+// 1. Stable counting sort of the particles by cell: w.order[new index] = old index. Each thread
+//    counts and places a contiguous chunk of the particles; a cell's particles from chunk t go
+//    after those from chunks before t, so the order is that of the serial stable sort for any
+//    thread count.
+void sort_by_cell(const Particles& p, const Grid& grid, NeighborScratch& w, int nt) {
   const std::size_t n = p.size();
-  const int ncell = grid.nx * grid.ny * grid.nz;
+  const auto ncell = static_cast<std::size_t>(grid.nx) * grid.ny * grid.nz;
   w.cell.resize(n);
-  w.cell_start.assign(static_cast<std::size_t>(ncell) + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    w.cell[i] = grid.cell_of(p.x[i], p.y[i], p.z[i]);
-    ++w.cell_start[static_cast<std::size_t>(w.cell[i]) + 1];
-  }
-  for (int c = 0; c < ncell; ++c) w.cell_start[c + 1] += w.cell_start[c];
   w.order.resize(n);
-  w.fill.assign(w.cell_start.begin(), w.cell_start.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) w.order[w.fill[w.cell[i]]++] = static_cast<std::uint32_t>(i);
+  w.cell_start.assign(ncell + 1, 0);
+  w.fill.assign(ncell * static_cast<std::size_t>(nt), 0);  // per thread: count, then next slot
+#pragma omp parallel num_threads(nt)
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const auto nth = static_cast<std::size_t>(nt);
+    const std::size_t lo = n * t / nth, hi = n * (t + 1) / nth;
+    std::uint32_t* count = w.fill.data() + ncell * t;
+    for (std::size_t i = lo; i < hi; ++i) {
+      const int c = grid.cell_of(p.x[i], p.y[i], p.z[i]);
+      w.cell[i] = c;
+      ++count[c];
+    }
+#pragma omp barrier
+    // Cell totals and each chunk's first slot in every cell, cells split among the threads.
+#pragma omp for schedule(static)
+    for (std::size_t c = 0; c < ncell; ++c) {
+      std::uint32_t total = 0;
+      for (std::size_t u = 0; u < nth; ++u) {
+        const std::uint32_t k = w.fill[ncell * u + c];
+        w.fill[ncell * u + c] = total;  // offset within the cell
+        total += k;
+      }
+      w.cell_start[c + 1] = total;
+    }
+#pragma omp single
+    for (std::size_t c = 0; c < ncell; ++c) w.cell_start[c + 1] += w.cell_start[c];
+    for (std::size_t i = lo; i < hi; ++i) {
+      const auto c = static_cast<std::size_t>(w.cell[i]);
+      w.order[w.cell_start[c] + count[c]++] = static_cast<std::uint32_t>(i);
+    }
+  }
 }
 
 // 4. The half list of the sorted particles; returns the number of pairs.
@@ -183,10 +210,11 @@ std::size_t build_half_list(const Particles& p, NeighborList& nl, const Grid& gr
 
 // 5. Force blocks: how far each block's pairs reach, the first block reaching into each, and
 //    where each block's band of force sums starts.
-void lay_out_force_blocks(NeighborList& nl, std::size_t n) {
+void lay_out_force_blocks(NeighborList& nl, std::size_t n, int nt) {
   const std::size_t nb = (n + kPairBlock - 1) / kPairBlock;
   nl.block_reach.resize(nb);
   nl.block_cover.resize(nb);
+#pragma omp parallel for schedule(static) num_threads(nt)
   for (std::size_t b = 0; b < nb; ++b) {
     const std::size_t lo = b * kPairBlock, hi = std::min(n, lo + kPairBlock);
     std::uint32_t reach = static_cast<std::uint32_t>(hi - 1);
@@ -216,14 +244,19 @@ void carry_springs(NeighborList& nl, std::size_t n, std::size_t total, bool have
   //    it changes nothing; the old pairs are visited in order, so the new rows are read almost in
   //    sequence. The search over a row (a few partners) is branch-free.
   nl.owner.resize(total);
-  for (std::size_t i = 0; i < n; ++i)
-    std::fill(nl.owner.begin() + nl.row_start[i], nl.owner.begin() + nl.row_start[i + 1],
-              static_cast<std::uint32_t>(i));
   for (auto* a : {&nl.hx, &nl.hy, &nl.hz}) a->resize(total);  // valid only where contact = 1
-  nl.contact.assign(total, 0);
+  nl.contact.resize(total);
+  if (have_old) w.fill.resize(n);  // new index of each old particle
+#pragma omp parallel for schedule(static) num_threads(nt)
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t r0 = nl.row_start[i], r1 = nl.row_start[i + 1];
+    for (std::uint32_t k = r0; k < r1; ++k) {
+      nl.owner[k] = static_cast<std::uint32_t>(i);
+      nl.contact[k] = 0;
+    }
+    if (have_old) w.fill[w.order[i]] = static_cast<std::uint32_t>(i);
+  }
   if (have_old) {
-    w.fill.resize(n);  // new index of each old particle
-    for (std::size_t k = 0; k < n; ++k) w.fill[w.order[k]] = static_cast<std::uint32_t>(k);
     const std::size_t old_total = w.old_partner.size();
 #pragma omp parallel num_threads(nt)
     {
@@ -278,7 +311,8 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
   const Grid grid = make_grid(box, 2 * rmax + skin);
   NeighborScratch& w = nl.scratch;
 
-  sort_by_cell(p, grid, w);
+  const int nt = std::max(1, threads);
+  sort_by_cell(p, grid, w, nt);
   // 2. Keep the old list (old indices) for carrying the springs over.
   const bool have_old = nl.row_start.size() == n + 1;
   std::swap(w.old_partner, nl.partner);
@@ -291,15 +325,20 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
   // 3. Reorder the particles.
   p.permute(w.order, threads);
   w.sorted_cell.resize(n);
+#pragma omp parallel for schedule(static) num_threads(nt)
   for (std::size_t k = 0; k < n; ++k) w.sorted_cell[k] = w.cell[w.order[k]];
 
-  const std::size_t total = build_half_list(p, nl, grid, skin, threads);
-  lay_out_force_blocks(nl, n);
-  carry_springs(nl, n, total, have_old, std::max(1, threads));
+  const std::size_t total = build_half_list(p, nl, grid, skin, nt);
+  lay_out_force_blocks(nl, n, nt);
+  carry_springs(nl, n, total, have_old, nt);
 
-  nl.x0 = p.x;
-  nl.y0 = p.y;
-  nl.z0 = p.z;
+  for (auto* a : {&nl.x0, &nl.y0, &nl.z0}) a->resize(n);
+#pragma omp parallel for schedule(static) num_threads(nt)
+  for (std::size_t i = 0; i < n; ++i) {
+    nl.x0[i] = p.x[i];
+    nl.y0[i] = p.y[i];
+    nl.z0[i] = p.z[i];
+  }
   nl.skin = skin;
   nl.uniform_radius = common_radius(p);
   nl.shift_x = nl.shift_y = nl.shift_z = 0;
