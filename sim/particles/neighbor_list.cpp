@@ -127,7 +127,7 @@ void sort_by_cell(const Particles& p, const Grid& grid, NeighborScratch& w, int 
 
 // 4. The half list of the sorted particles; returns the number of pairs.
 std::size_t build_half_list(const Particles& p, NeighborList& nl, const Grid& grid, double skin,
-                            int threads) {
+                            double cutoff, double box_x, int threads) {
   NeighborScratch& w = nl.scratch;
   const std::size_t n = p.size();
   const std::vector<std::uint32_t>& cell_start = w.cell_start;
@@ -137,6 +137,9 @@ std::size_t build_half_list(const Particles& p, NeighborList& nl, const Grid& gr
   //    are built in thread-contiguous chunks and concatenated in order, so the list does not depend
   //    on the thread count. Candidates are written unconditionally and kept by advancing the count
   //    (no unpredictable branch).
+  // Narrow grids (a few cells in x, as in a thin bed) merge the forward rows into two ranges; that
+  // needs cells wider in x than the largest cutoff, with a margin for the rounding of cell_of.
+  const bool merge_rows = grid.nx <= 4 && box_x / grid.nx > 1.001 * cutoff;
   const int nt = std::max(1, threads);
   if (w.partner.size() < static_cast<std::size_t>(nt))
     w.partner.resize(static_cast<std::size_t>(nt));
@@ -163,6 +166,29 @@ std::size_t build_half_list(const Particles& p, NeighborList& nl, const Grid& gr
       // Cells (jx-1..jx+1, jy, jz) are consecutive in the linear index, so each of the five
       // forward rows (dz, dy) is one contiguous particle range.
       const int x_lo = std::max(ix - 1, 0), x_hi = std::min(ix + 1, grid.nx - 1);
+      if (merge_rows) {
+        // Two ranges: the own row from i on with the row above it (dz = 0), and the three rows
+        // of the layer above (dz = 1). The cells between the rows of a range are at least a cell
+        // away in x, beyond every cutoff, so they add candidates but never pairs.
+        const int y_hi = std::min(iy + 1, grid.ny - 1);
+        const auto i1 = static_cast<std::uint32_t>(i + 1);
+        const std::uint32_t a1 = cell_start[(iz * grid.ny + y_hi) * grid.nx + x_hi + 1];
+        if (a1 > i1) {
+          if (count + (a1 - i1) + 8 > out.size()) out.resize(2 * (count + (a1 - i1) + 8));
+          count = append_within(px, py, pz, pr, i1, a1, xi, yi, zi, ri, out.data(), count);
+        }
+        if (iz + 1 < grid.nz) {
+          const int up = (iz + 1) * grid.ny;
+          const std::uint32_t b0 = cell_start[(up + std::max(iy - 1, 0)) * grid.nx + x_lo];
+          const std::uint32_t b1 = cell_start[(up + y_hi) * grid.nx + x_hi + 1];
+          if (b1 > b0) {
+            if (count + (b1 - b0) + 8 > out.size()) out.resize(2 * (count + (b1 - b0) + 8));
+            count = append_within(px, py, pz, pr, b0, b1, xi, yi, zi, ri, out.data(), count);
+          }
+        }
+        nl.row_start[i + 1] = static_cast<std::uint32_t>(count);  // local count, fixed below
+        continue;
+      }
       for (int r = 0; r < 5; ++r) {
         const int dz = r < 2 ? 0 : 1;
         const int dy = r == 0 ? 0 : (r == 1 ? 1 : r - 3);
@@ -328,7 +354,7 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
 #pragma omp parallel for schedule(static) num_threads(nt)
   for (std::size_t k = 0; k < n; ++k) w.sorted_cell[k] = w.cell[w.order[k]];
 
-  const std::size_t total = build_half_list(p, nl, grid, skin, nt);
+  const std::size_t total = build_half_list(p, nl, grid, skin, 2 * rmax + skin, box.lx, nt);
   lay_out_force_blocks(nl, n, nt);
   carry_springs(nl, n, total, have_old, nt);
 

@@ -142,6 +142,23 @@ TEST(NeighborList, HoldsExactlyThePairsWithinCutoffOnce) {
   EXPECT_EQ(nl.builds, 2);
 }
 
+// Thin boxes (at most 4 cells across x) search two merged ranges of cells per particle, others
+// five rows of cells: both must give exactly the pairs within the cutoff. The cell here is
+// 2 r_max + skin = 6 mm.
+TEST(NeighborList, HoldsExactlyThePairsWithinCutoffInEveryGridShape) {
+  const double skin = 1.0e-3;
+  for (const double lx :
+       {0.006, 0.013, 0.018, 0.024, 0.05}) {  // 1, 2, 3 (cells exactly 6 mm), 4, 8
+    const sim::Box box{lx, 0.05, 0.05};
+    sim::Particles p = random_particles(box, 11);
+    const std::set<IdPair> expect = brute_force_pairs(p, skin);
+    ASSERT_GT(expect.size(), 300u) << "lx " << lx;
+    sim::NeighborList nl;
+    sim::rebuild_neighbor_list(p, nl, box, skin, 2);
+    EXPECT_EQ(checked_list_pairs(p, nl, skin), expect) << "lx " << lx;
+  }
+}
+
 TEST(NeighborList, ListDoesNotDependOnThreadCount) {
   const sim::Box box{0.02, 0.15, 0.03};
   const double skin = 1.0e-3;
