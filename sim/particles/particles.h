@@ -2,6 +2,7 @@
 // Arrays are reordered in space by the neighbour list; `id` keeps each particle's identity.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -33,7 +34,14 @@ struct Particles {
 
   std::size_t size() const { return x.size(); }
   void resize(std::size_t n);
-  std::vector<double> scratch;  // reordering workspace (not state), kept to avoid reallocation
+  std::vector<double> scratch;  // per-particle workspace (not state), e.g. the drag coefficients
+  // Reordering workspace (not state), kept to avoid reallocation: one array per reordered field.
+  struct PermuteScratch {
+    std::array<std::vector<double>, 16> real;  // 15 fields and the wall history
+    std::vector<std::int32_t> group;
+    std::vector<std::int64_t> id;
+    std::vector<std::uint8_t> wall_touch;
+  } permute_scratch;
   // Reorder the arrays so that new index k holds old particle order[k]. Forces and torques are not
   // carried (the neighbour list reorders between drift and the force evaluation that overwrites
   // them).
