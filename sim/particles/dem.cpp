@@ -50,8 +50,8 @@ inline std::size_t touching_pairs(const double* __restrict x, const double* __re
   const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   for (std::size_t q = 0; q < len; q += 16) {
     const std::size_t left = len - q;
-    const __mmask16 m = left >= 16 ? static_cast<__mmask16>(0xFFFF)
-                                   : static_cast<__mmask16>((1u << left) - 1u);
+    const __mmask16 m =
+        left >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << left) - 1u);
     const __m128i t = _mm_maskz_loadu_epi8(m, touch + q);
     const __m128i f = _mm_maskz_loadu_epi8(m, fresh + q);
     const __mmask16 hit = _mm_test_epi8_mask(t, t);
