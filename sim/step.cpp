@@ -50,21 +50,43 @@ void check_particles(const State& s) {
 }
 
 // The reference displacement of the list for the next step: the mean displacement of every 16th
-// particle (serial, a fixed order: the same for any thread count).
+// particle, summed in index order. On several threads each thread adds the samples of its own
+// share of the particles (the share of the static loops, whose cache lines it holds), continuing
+// the running sum of the thread before it: the same sum as a serial loop, without one core reading
+// the other core's lines just before that core writes them again.
 void follow_common_motion(State& s) {
   const Particles& p = s.particles;
   NeighborList& nl = s.neighbors;
+  const std::size_t n = p.size();
+  if (n == 0) return;
   double sx = 0, sy = 0, sz = 0;
-  std::size_t count = 0;
-  for (std::size_t i = 0; i < p.size(); i += 16, ++count) {
-    sx += p.x[i] - nl.x0[i];
-    sy += p.y[i] - nl.y0[i];
-    sz += p.z[i] - nl.z0[i];
+  auto add_samples = [&](std::size_t lo, std::size_t hi) {
+    for (std::size_t i = (lo + 15) / 16 * 16; i < hi; i += 16) {
+      sx += p.x[i] - nl.x0[i];
+      sy += p.y[i] - nl.y0[i];
+      sz += p.z[i] - nl.z0[i];
+    }
+  };
+  if (s.threads <= 1) {
+    add_samples(0, n);
+  } else {
+#pragma omp parallel num_threads(s.threads)
+    {
+      // The share schedule(static) gives thread t: n / nth each, one more for the first n % nth.
+      const auto t = static_cast<std::size_t>(omp_get_thread_num());
+      const auto nth = static_cast<std::size_t>(omp_get_num_threads());
+      const std::size_t q = n / nth, r = n % nth;
+      const std::size_t lo = t * q + std::min(t, r), hi = lo + q + (t < r ? 1 : 0);
+      for (std::size_t u = 0; u < nth; ++u) {
+        if (u == t) add_samples(lo, hi);
+#pragma omp barrier
+      }
+    }
   }
-  if (count == 0) return;
-  nl.shift_x = sx / static_cast<double>(count);
-  nl.shift_y = sy / static_cast<double>(count);
-  nl.shift_z = sz / static_cast<double>(count);
+  const auto count = static_cast<double>((n + 15) / 16);
+  nl.shift_x = sx / count;
+  nl.shift_y = sy / count;
+  nl.shift_z = sz / count;
 }
 
 // glibc serves blocks above its mmap threshold (128 kB at first) from fresh mappings, so every
