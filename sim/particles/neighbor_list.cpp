@@ -96,7 +96,7 @@ void sort_by_cell(const Particles& p, const Grid& grid, NeighborScratch& w, int 
 #pragma omp parallel num_threads(nt)
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
-    const auto nth = static_cast<std::size_t>(nt);
+    const auto nth = static_cast<std::size_t>(omp_get_num_threads());  // <= nt
     const std::size_t lo = n * t / nth, hi = n * (t + 1) / nth;
     std::uint32_t* count = w.fill.data() + ncell * t;
     for (std::size_t i = lo; i < hi; ++i) {
@@ -166,41 +166,34 @@ std::size_t build_half_list(const Particles& p, NeighborList& nl, const Grid& gr
       // Cells (jx-1..jx+1, jy, jz) are consecutive in the linear index, so each of the five
       // forward rows (dz, dy) is one contiguous particle range.
       const int x_lo = std::max(ix - 1, 0), x_hi = std::min(ix + 1, grid.nx - 1);
+      // Candidates j0 .. j1 - 1 (a contiguous range of sorted particles).
+      auto search = [&](std::uint32_t j0, std::uint32_t j1) {
+        if (j1 <= j0) return;
+        if (count + (j1 - j0) + 8 > out.size()) out.resize(2 * (count + (j1 - j0) + 8));
+        count = append_within(px, py, pz, pr, j0, j1, xi, yi, zi, ri, out.data(), count);
+      };
       if (merge_rows) {
         // Two ranges: the own row from i on with the row above it (dz = 0), and the three rows
         // of the layer above (dz = 1). The cells between the rows of a range are at least a cell
         // away in x, beyond every cutoff, so they add candidates but never pairs.
         const int y_hi = std::min(iy + 1, grid.ny - 1);
-        const auto i1 = static_cast<std::uint32_t>(i + 1);
-        const std::uint32_t a1 = cell_start[(iz * grid.ny + y_hi) * grid.nx + x_hi + 1];
-        if (a1 > i1) {
-          if (count + (a1 - i1) + 8 > out.size()) out.resize(2 * (count + (a1 - i1) + 8));
-          count = append_within(px, py, pz, pr, i1, a1, xi, yi, zi, ri, out.data(), count);
-        }
+        search(static_cast<std::uint32_t>(i + 1),
+               cell_start[(iz * grid.ny + y_hi) * grid.nx + x_hi + 1]);
         if (iz + 1 < grid.nz) {
           const int up = (iz + 1) * grid.ny;
-          const std::uint32_t b0 = cell_start[(up + std::max(iy - 1, 0)) * grid.nx + x_lo];
-          const std::uint32_t b1 = cell_start[(up + y_hi) * grid.nx + x_hi + 1];
-          if (b1 > b0) {
-            if (count + (b1 - b0) + 8 > out.size()) out.resize(2 * (count + (b1 - b0) + 8));
-            count = append_within(px, py, pz, pr, b0, b1, xi, yi, zi, ri, out.data(), count);
-          }
+          search(cell_start[(up + std::max(iy - 1, 0)) * grid.nx + x_lo],
+                 cell_start[(up + y_hi) * grid.nx + x_hi + 1]);
         }
-        nl.row_start[i + 1] = static_cast<std::uint32_t>(count);  // local count, fixed below
-        continue;
-      }
-      for (int r = 0; r < 5; ++r) {
-        const int dz = r < 2 ? 0 : 1;
-        const int dy = r == 0 ? 0 : (r == 1 ? 1 : r - 3);
-        const int jz = iz + dz, jy = iy + dy;
-        if (jz >= grid.nz || jy < 0 || jy >= grid.ny) continue;
-        const int row = (jz * grid.ny + jy) * grid.nx;
-        const std::uint32_t j0 =
-            r == 0 ? static_cast<std::uint32_t>(i + 1) : cell_start[row + x_lo];
-        const std::uint32_t j1 = cell_start[row + x_hi + 1];
-        if (j1 <= j0) continue;
-        if (count + (j1 - j0) + 8 > out.size()) out.resize(2 * (count + (j1 - j0) + 8));
-        count = append_within(px, py, pz, pr, j0, j1, xi, yi, zi, ri, out.data(), count);
+      } else {
+        for (int r = 0; r < 5; ++r) {
+          const int dz = r < 2 ? 0 : 1;
+          const int dy = r == 0 ? 0 : (r == 1 ? 1 : r - 3);
+          const int jz = iz + dz, jy = iy + dy;
+          if (jz >= grid.nz || jy < 0 || jy >= grid.ny) continue;
+          const int row = (jz * grid.ny + jy) * grid.nx;
+          search(r == 0 ? static_cast<std::uint32_t>(i + 1) : cell_start[row + x_lo],
+                 cell_start[row + x_hi + 1]);
+        }
       }
       nl.row_start[i + 1] = static_cast<std::uint32_t>(count);  // local count, fixed below
     }
@@ -271,18 +264,15 @@ void carry_springs(NeighborList& nl, std::size_t n, std::size_t total, bool have
   //    sequence. The search over a row (a few partners) is branch-free.
   nl.owner.resize(total);
   for (auto* a : {&nl.hx, &nl.hy, &nl.hz}) a->resize(total);  // valid only where contact = 1
-  nl.contact.resize(total);
-  if (have_old) w.fill.resize(n);  // new index of each old particle
+  nl.contact.assign(total, 0);
 #pragma omp parallel for schedule(static) num_threads(nt)
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint32_t r0 = nl.row_start[i], r1 = nl.row_start[i + 1];
-    for (std::uint32_t k = r0; k < r1; ++k) {
-      nl.owner[k] = static_cast<std::uint32_t>(i);
-      nl.contact[k] = 0;
-    }
-    if (have_old) w.fill[w.order[i]] = static_cast<std::uint32_t>(i);
-  }
+  for (std::size_t i = 0; i < n; ++i)
+    std::fill(nl.owner.begin() + nl.row_start[i], nl.owner.begin() + nl.row_start[i + 1],
+              static_cast<std::uint32_t>(i));
   if (have_old) {
+    w.fill.resize(n);  // new index of each old particle
+#pragma omp parallel for schedule(static) num_threads(nt)
+    for (std::size_t k = 0; k < n; ++k) w.fill[w.order[k]] = static_cast<std::uint32_t>(k);
     const std::size_t old_total = w.old_partner.size();
 #pragma omp parallel num_threads(nt)
     {
@@ -321,19 +311,29 @@ void carry_springs(NeighborList& nl, std::size_t n, std::size_t total, bool have
 
 }  // namespace
 
-double common_radius(const Particles& p) {
-  if (p.radius.empty()) return 0.0;
-  const double r = p.radius[0];
-  for (double ri : p.radius)
-    if (ri != r) return 0.0;
+namespace {
+struct RadiusRange {
+  double min = 0, max = 0;
+};
+RadiusRange radius_range(const Particles& p) {
+  if (p.radius.empty()) return {};
+  RadiusRange r{p.radius[0], p.radius[0]};
+  for (double ri : p.radius) {
+    r.min = std::min(r.min, ri);
+    r.max = std::max(r.max, ri);
+  }
   return r;
 }
+double common_of(const RadiusRange& r) { return r.min == r.max ? r.max : 0.0; }
+}  // namespace
+
+double common_radius(const Particles& p) { return common_of(radius_range(p)); }
 
 void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, double skin,
                            int threads) {
   const std::size_t n = p.size();
-  double rmax = 0;
-  for (double r : p.radius) rmax = std::max(rmax, r);
+  const RadiusRange radii = radius_range(p);
+  const double rmax = std::max(0.0, radii.max);
   const Grid grid = make_grid(box, 2 * rmax + skin);
   NeighborScratch& w = nl.scratch;
 
@@ -366,7 +366,7 @@ void rebuild_neighbor_list(Particles& p, NeighborList& nl, const Box& box, doubl
     nl.z0[i] = p.z[i];
   }
   nl.skin = skin;
-  nl.uniform_radius = common_radius(p);
+  nl.uniform_radius = common_of(radii);
   nl.shift_x = nl.shift_y = nl.shift_z = 0;
   ++nl.builds;
 }
