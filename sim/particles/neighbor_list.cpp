@@ -255,6 +255,48 @@ void lay_out_force_blocks(NeighborList& nl, std::size_t n, int nt) {
   nl.band.resize(nl.band_start[nb]);
 }
 
+// owner[k] = i for every pair k of row i. A row is a few pairs long, so a loop per row mispredicts
+// its end about once a row; one masked 16-lane store covers a row of up to 16.
+void fill_owners(const std::uint32_t* __restrict rs, std::size_t n, std::uint32_t* __restrict owner,
+                 int nt) {
+#pragma omp parallel for schedule(static) num_threads(nt)
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto v = static_cast<std::uint32_t>(i);
+#ifdef FLUIDBED_AVX512_SEARCH
+    const __m512i vi = _mm512_set1_epi32(static_cast<int>(v));
+    for (std::uint32_t k = rs[i]; k < rs[i + 1]; k += 16) {
+      const std::uint32_t left = rs[i + 1] - k;
+      const __mmask16 m =
+          left >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << left) - 1u);
+      _mm512_mask_storeu_epi32(owner + k, m, vi);
+    }
+#else
+    std::fill(owner + rs[i], owner + rs[i + 1], v);
+#endif
+  }
+}
+
+// The position of j in partner[r0, r1), or none (the row holds each partner once).
+inline std::uint32_t find_in_row(const std::uint32_t* __restrict partner, std::uint32_t r0,
+                                 std::uint32_t r1, std::uint32_t j, std::uint32_t none) {
+#ifdef FLUIDBED_AVX512_SEARCH
+  const __m512i vj = _mm512_set1_epi32(static_cast<int>(j));
+  for (std::uint32_t k = r0; k < r1; k += 16) {
+    const std::uint32_t left = r1 - k;
+    const __mmask16 m =
+        left >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << left) - 1u);
+    const __mmask16 hit =
+        _mm512_mask_cmpeq_epi32_mask(m, _mm512_maskz_loadu_epi32(m, partner + k), vj);
+    if (hit) return k + static_cast<std::uint32_t>(__builtin_ctz(static_cast<unsigned>(hit)));
+  }
+  return none;
+#else
+  std::uint32_t found = none;
+  for (std::uint32_t k = r0; k < r1; ++k) found = partner[k] == j ? k : found;
+  return found;
+#endif
+}
+
 void carry_springs(NeighborList& nl, std::size_t n, std::size_t total, bool have_old, int nt) {
   NeighborScratch& w = nl.scratch;
   // 6. Carry the springs over: each old pair holding one (in contact at the last force evaluation)
@@ -265,10 +307,7 @@ void carry_springs(NeighborList& nl, std::size_t n, std::size_t total, bool have
   nl.owner.resize(total);
   for (auto* a : {&nl.hx, &nl.hy, &nl.hz}) a->resize(total);  // valid only where contact = 1
   nl.contact.assign(total, 0);
-#pragma omp parallel for schedule(static) num_threads(nt)
-  for (std::size_t i = 0; i < n; ++i)
-    std::fill(nl.owner.begin() + nl.row_start[i], nl.owner.begin() + nl.row_start[i + 1],
-              static_cast<std::uint32_t>(i));
+  fill_owners(nl.row_start.data(), n, nl.owner.data(), nt);
   if (have_old) {
     w.fill.resize(n);  // new index of each old particle
 #pragma omp parallel for schedule(static) num_threads(nt)
@@ -289,21 +328,31 @@ void carry_springs(NeighborList& nl, std::size_t n, std::size_t total, bool have
         held[count] = static_cast<std::uint32_t>(q);
         count += w.old_contact[q];
       }
-      const std::uint32_t* inv = w.fill.data();
+      // Local restrict pointers: the stores cannot alias the list's arrays or their addresses.
+      const std::uint32_t* __restrict inv = w.fill.data();
+      const std::uint32_t* __restrict o_owner = w.old_owner.data();
+      const std::uint32_t* __restrict o_partner = w.old_partner.data();
+      const double* __restrict o_hx = w.old_hx.data();
+      const double* __restrict o_hy = w.old_hy.data();
+      const double* __restrict o_hz = w.old_hz.data();
+      const std::uint32_t* __restrict rs = nl.row_start.data();
+      const std::uint32_t* __restrict partner = nl.partner.data();
+      double* __restrict hx = nl.hx.data();
+      double* __restrict hy = nl.hy.data();
+      double* __restrict hz = nl.hz.data();
+      std::uint8_t* __restrict contact = nl.contact.data();
       for (std::size_t m = 0; m < count; ++m) {
         const std::uint32_t q = held[m];
-        std::uint32_t i = inv[w.old_owner[q]], j = inv[w.old_partner[q]];
+        std::uint32_t i = inv[o_owner[q]], j = inv[o_partner[q]];
         // The old spring is of the old first particle relative to the second.
         const double sign = i < j ? 1.0 : -1.0;
         if (i > j) std::swap(i, j);
-        const std::uint32_t r0 = nl.row_start[i], r1 = nl.row_start[i + 1];
-        std::uint32_t found = total;
-        for (std::uint32_t k = r0; k < r1; ++k) found = nl.partner[k] == j ? k : found;
+        const std::uint32_t found = find_in_row(partner, rs[i], rs[i + 1], j, total);
         if (found == total) continue;  // apart by more than the cutoff: the contact is over
-        nl.hx[found] = sign * w.old_hx[q];
-        nl.hy[found] = sign * w.old_hy[q];
-        nl.hz[found] = sign * w.old_hz[q];
-        nl.contact[found] = 1;
+        hx[found] = sign * o_hx[q];
+        hy[found] = sign * o_hy[q];
+        hz[found] = sign * o_hz[q];
+        contact[found] = 1;
       }
     }
   }
