@@ -173,6 +173,78 @@ TEST(NeighborList, ListDoesNotDependOnThreadCount) {
   EXPECT_EQ(la.block_reach, lb.block_reach);
 }
 
+// Rows far longer than one 16-lane group (a dense cluster, a wide skin): every pair's owner is
+// written, and every flagged spring is carried to its pair in the new list, sign and all, wherever
+// it sits in its row. Springs are labelled by their pair's ids, so a spring put in the wrong slot,
+// or a row cut short at 16, fails.
+TEST(NeighborList, SpringsCarriedAcrossLongRows) {
+  const sim::Box box{0.01, 0.01, 0.01};
+  const double skin = 3.0e-3;  // cells of 2 r + skin = 5 mm: 2 x 2 x 2
+  Rng rng(17);
+  sim::Particles p;
+  const std::size_t n = 300;
+  p.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    p.radius[i] = 1.0e-3;
+    p.x[i] = box.lx * rng.uniform();
+    p.y[i] = box.ly * rng.uniform();
+    p.z[i] = box.lz * rng.uniform();
+    p.inv_mass[i] = p.inv_inertia[i] = 1.0;
+  }
+  for (int threads : {1, 2}) {
+    sim::Particles q = p;
+    sim::NeighborList nl;
+    sim::rebuild_neighbor_list(q, nl, box, skin, threads);
+    std::uint32_t longest = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      longest = std::max(longest, nl.row_start[i + 1] - nl.row_start[i]);
+    ASSERT_GT(longest, 40u) << "rows must span several 16-lane groups";
+    // Label every pair's spring by its ids (first id relative to the second) and flag it.
+    auto label = [](std::int64_t a, std::int64_t b) {
+      return std::array<double, 3>{static_cast<double>(a * 1000 + b), 0.5 * static_cast<double>(a),
+                                   -0.25 * static_cast<double>(b)};
+    };
+    std::set<IdPair> old_pairs;
+    for (std::size_t k = 0; k < nl.pairs(); ++k) {
+      const std::int64_t a = q.id[nl.owner[k]], b = q.id[nl.partner[k]];
+      const auto h = label(a, b);
+      nl.hx[k] = h[0];
+      nl.hy[k] = h[1];
+      nl.hz[k] = h[2];
+      nl.contact[k] = 1;
+      old_pairs.insert({std::min(a, b), std::max(a, b)});
+    }
+    // Move everyone by up to 0.8 mm (the sort reorders them) and rebuild over the old list.
+    for (std::size_t i = 0; i < n; ++i) {
+      q.x[i] = std::clamp(q.x[i] + 0.8e-3 * (2 * rng.uniform() - 1), 0.0, box.lx);
+      q.y[i] = std::clamp(q.y[i] + 0.8e-3 * (2 * rng.uniform() - 1), 0.0, box.ly);
+      q.z[i] = std::clamp(q.z[i] + 0.8e-3 * (2 * rng.uniform() - 1), 0.0, box.lz);
+    }
+    const std::set<IdPair> expect = brute_force_pairs(q, skin);
+    sim::rebuild_neighbor_list(q, nl, box, skin, threads);
+    EXPECT_EQ(checked_list_pairs(q, nl, skin), expect);  // owners included
+    std::size_t carried = 0;
+    for (std::size_t k = 0; k < nl.pairs(); ++k) {
+      const std::int64_t a = q.id[nl.owner[k]], b = q.id[nl.partner[k]];
+      const bool was_listed = old_pairs.count({std::min(a, b), std::max(a, b)}) > 0;
+      ASSERT_EQ(nl.contact[k], was_listed ? 1 : 0) << "pair " << a << "-" << b;
+      if (!was_listed) continue;
+      // The old spring was of the lower old index's particle; labels say which that was.
+      const auto same = label(a, b), flipped = label(b, a);
+      const bool kept = nl.hx[k] == same[0];
+      const auto& h = kept ? same : flipped;
+      const double sign = kept ? 1.0 : -1.0;
+      if (!kept) {
+        ASSERT_EQ(nl.hx[k], -flipped[0]) << "pair " << a << "-" << b;
+      }
+      EXPECT_EQ(nl.hy[k], sign * h[1]) << "pair " << a << "-" << b;
+      EXPECT_EQ(nl.hz[k], sign * h[2]) << "pair " << a << "-" << b;
+      ++carried;
+    }
+    EXPECT_GT(carried, expect.size() / 2) << "threads " << threads;
+  }
+}
+
 // --- Tangential springs across a rebuild ---
 
 // A (id 0) and B (id 1) touch across the cell corner (y, z) = (0.075, 0.05) (cells are 5 mm:
