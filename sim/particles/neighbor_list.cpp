@@ -255,6 +255,13 @@ void lay_out_force_blocks(NeighborList& nl, std::size_t n, int nt) {
   nl.band.resize(nl.band_start[nb]);
 }
 
+#ifdef FLUIDBED_AVX512_SEARCH
+// The first min(left, 16) of 16 lanes.
+inline __mmask16 first_lanes(std::uint32_t left) {
+  return left >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << left) - 1u);
+}
+#endif
+
 // owner[k] = i for every pair k of row i. A row is a few pairs long, so a loop per row mispredicts
 // its end about once a row; one masked 16-lane store covers a row of up to 16.
 void fill_owners(const std::uint32_t* __restrict rs, std::size_t n, std::uint32_t* __restrict owner,
@@ -264,12 +271,8 @@ void fill_owners(const std::uint32_t* __restrict rs, std::size_t n, std::uint32_
     const auto v = static_cast<std::uint32_t>(i);
 #ifdef FLUIDBED_AVX512_SEARCH
     const __m512i vi = _mm512_set1_epi32(static_cast<int>(v));
-    for (std::uint32_t k = rs[i]; k < rs[i + 1]; k += 16) {
-      const std::uint32_t left = rs[i + 1] - k;
-      const __mmask16 m =
-          left >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << left) - 1u);
-      _mm512_mask_storeu_epi32(owner + k, m, vi);
-    }
+    for (std::uint32_t k = rs[i]; k < rs[i + 1]; k += 16)
+      _mm512_mask_storeu_epi32(owner + k, first_lanes(rs[i + 1] - k), vi);
 #else
     std::fill(owner + rs[i], owner + rs[i + 1], v);
 #endif
@@ -282,9 +285,7 @@ inline std::uint32_t find_in_row(const std::uint32_t* __restrict partner, std::u
 #ifdef FLUIDBED_AVX512_SEARCH
   const __m512i vj = _mm512_set1_epi32(static_cast<int>(j));
   for (std::uint32_t k = r0; k < r1; k += 16) {
-    const std::uint32_t left = r1 - k;
-    const __mmask16 m =
-        left >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << left) - 1u);
+    const __mmask16 m = first_lanes(r1 - k);
     const __mmask16 hit =
         _mm512_mask_cmpeq_epi32_mask(m, _mm512_maskz_loadu_epi32(m, partner + k), vj);
     if (hit) return k + static_cast<std::uint32_t>(__builtin_ctz(static_cast<unsigned>(hit)));
