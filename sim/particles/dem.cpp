@@ -130,6 +130,9 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
                                                          was_touching, k0, len, hx, hy, hz, tk);
       // 2. The contact law on the touching pairs.
       double ofx[kChunk], ofy[kChunk], ofz[kChunk], ogx[kChunk], ogy[kChunk], ogz[kChunk];
+      // The updated springs, stored back to their pairs below: scalar stores cost less than the
+      // vector loop's scatter.
+      double ohx[kChunk], ohy[kChunk], ohz[kChunk];
 #pragma omp simd simdlen(8) reduction(max : max_overlap)
       for (std::size_t t = 0; t < nt; ++t) {
         const std::uint32_t k = tk[t];
@@ -145,9 +148,9 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
             dx * inv, dy * inv, dz * inv, delta, vx[i] - vx[j], vy[i] - vy[j], vz[i] - vz[j],
             ri * wx[i] + rj * wx[j], ri * wy[i] + rj * wy[j], ri * wz[i] + rj * wz[j], k_n,
             c_n * sqrt_mstar, k_t, c_t * sqrt_mstar, mu, clamp, dt, h0, h1, h2);
-        hx[k] = h0;
-        hy[k] = h1;
-        hz[k] = h2;
+        ohx[t] = h0;
+        ohy[t] = h1;
+        ohz[t] = h2;
         ofx[t] = c.fx;
         ofy[t] = c.fy;
         ofz[t] = c.fz;
@@ -157,9 +160,13 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
         max_overlap = std::max(max_overlap, delta / (2.0 * std::min(ri, rj)));
       }
       contacts += nt;
-      // 3. Into the band, in pair order: i gets f, j gets -f, both get n x F_t.
+      // 3. The springs back to their pairs; into the band, in pair order: i gets f, j gets -f,
+      //    both get n x F_t.
       for (std::size_t t = 0; t < nt; ++t) {
         const std::uint32_t k = tk[t];
+        hx[k] = ohx[t];
+        hy[k] = ohy[t];
+        hz[k] = ohz[t];
         double* ai = acc + 6 * (own[k] - base);
         double* aj = acc + 6 * (pj[k] - base);
         ai[0] += ofx[t];
