@@ -4,7 +4,7 @@
 #include "sim/particles/dem.h"
 
 #if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__)
-#include <immintrin.h>
+#include "sim/particles/lanes.h"
 #define FLUIDBED_AVX512_PAIRS 1
 #endif
 
@@ -49,9 +49,7 @@ inline std::size_t touching_pairs(const double* __restrict x, const double* __re
   // The indices of the touching pairs, 16 flags at a time (no branch per pair).
   const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
   for (std::size_t q = 0; q < len; q += 16) {
-    const std::size_t left = len - q;
-    const __mmask16 m =
-        left >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << left) - 1u);
+    const __mmask16 m = first_lanes16(len - q);
     const __m128i t = _mm_maskz_loadu_epi8(m, touch + q);
     const __m128i f = _mm_maskz_loadu_epi8(m, fresh + q);
     const __mmask16 hit = _mm_test_epi8_mask(t, t);

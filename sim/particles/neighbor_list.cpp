@@ -5,7 +5,7 @@
 #include <omp.h>
 
 #if defined(__AVX512F__) && defined(__AVX512VL__)
-#include <immintrin.h>
+#include "sim/particles/lanes.h"
 #define FLUIDBED_AVX512_SEARCH 1
 #endif
 
@@ -52,9 +52,7 @@ inline std::size_t append_within(const double* __restrict x, const double* __res
                 vr = _mm512_set1_pd(ri);
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
   for (std::uint32_t j = j0; j < j1; j += 8) {
-    const std::uint32_t left = j1 - j;
-    const __mmask8 m =
-        left >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << left) - 1u);
+    const __mmask8 m = first_lanes8(j1 - j);
     const __m512d dx = _mm512_sub_pd(_mm512_maskz_loadu_pd(m, x + j), vx);
     const __m512d dy = _mm512_sub_pd(_mm512_maskz_loadu_pd(m, y + j), vy);
     const __m512d dz = _mm512_sub_pd(_mm512_maskz_loadu_pd(m, z + j), vz);
@@ -77,10 +75,6 @@ inline std::size_t append_within(const double* __restrict x, const double* __res
 #endif
   return count;
 }
-
-}  // namespace
-
-namespace {
 
 // 1. Stable counting sort of the particles by cell: w.order[new index] = old index. Each thread
 //    counts and places a contiguous chunk of the particles; a cell's particles from chunk t go
@@ -255,13 +249,6 @@ void lay_out_force_blocks(NeighborList& nl, std::size_t n, int nt) {
   nl.band.resize(nl.band_start[nb]);
 }
 
-#ifdef FLUIDBED_AVX512_SEARCH
-// The first min(left, 16) of 16 lanes.
-inline __mmask16 first_lanes(std::uint32_t left) {
-  return left >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << left) - 1u);
-}
-#endif
-
 // owner[k] = i for every pair k of row i. A row is a few pairs long, so a loop per row mispredicts
 // its end about once a row; one masked 16-lane store covers a row of up to 16.
 void fill_owners(const std::uint32_t* __restrict rs, std::size_t n, std::uint32_t* __restrict owner,
@@ -272,7 +259,7 @@ void fill_owners(const std::uint32_t* __restrict rs, std::size_t n, std::uint32_
 #ifdef FLUIDBED_AVX512_SEARCH
     const __m512i vi = _mm512_set1_epi32(static_cast<int>(v));
     for (std::uint32_t k = rs[i]; k < rs[i + 1]; k += 16)
-      _mm512_mask_storeu_epi32(owner + k, first_lanes(rs[i + 1] - k), vi);
+      _mm512_mask_storeu_epi32(owner + k, first_lanes16(rs[i + 1] - k), vi);
 #else
     std::fill(owner + rs[i], owner + rs[i + 1], v);
 #endif
@@ -285,7 +272,7 @@ inline std::uint32_t find_in_row(const std::uint32_t* __restrict partner, std::u
 #ifdef FLUIDBED_AVX512_SEARCH
   const __m512i vj = _mm512_set1_epi32(static_cast<int>(j));
   for (std::uint32_t k = r0; k < r1; k += 16) {
-    const __mmask16 m = first_lanes(r1 - k);
+    const __mmask16 m = first_lanes16(r1 - k);
     const __mmask16 hit =
         _mm512_mask_cmpeq_epi32_mask(m, _mm512_maskz_loadu_epi32(m, partner + k), vj);
     if (hit) return k + static_cast<std::uint32_t>(__builtin_ctz(static_cast<unsigned>(hit)));
@@ -304,7 +291,7 @@ void carry_springs(NeighborList& nl, std::size_t n, std::size_t total, bool have
   //    is looked up in the new row of the smaller of its new indices. A carried spring whose pair
   //    no longer touches is unflagged by the next force evaluation before it is used, so carrying
   //    it changes nothing; the old pairs are visited in order, so the new rows are read almost in
-  //    sequence. The search over a row (a few partners) is branch-free.
+  //    sequence. A row (a few partners) is searched 16 at a time (find_in_row).
   nl.owner.resize(total);
   for (auto* a : {&nl.hx, &nl.hy, &nl.hz}) a->resize(total);  // valid only where contact = 1
   nl.contact.assign(total, 0);
@@ -359,9 +346,6 @@ void carry_springs(NeighborList& nl, std::size_t n, std::size_t total, bool have
   }
 }
 
-}  // namespace
-
-namespace {
 struct RadiusRange {
   double min = 0, max = 0;
 };
