@@ -201,11 +201,13 @@ Case load_case_string(const std::string& toml_text, const std::vector<std::strin
 // --- derive ---
 
 // Model.md section 2. Also resolves wall_restitution/wall_friction < 0 to the particle-particle
-// values, so the code reading the Case never sees the "same as" marker.
+// values (and front_back_friction < 0 to the wall's), so the code reading the Case never sees the
+// "same as" marker.
 void derive(Case& setup) {
   ContactConfig& contact = setup.contact;
   if (contact.wall_restitution < 0) contact.wall_restitution = contact.restitution;
   if (contact.wall_friction < 0) contact.wall_friction = contact.friction;
+  if (contact.front_back_friction < 0) contact.front_back_friction = contact.wall_friction;
 
   Derived& d = setup.derived;
   const double diameter = setup.particles.diameter;

@@ -52,6 +52,8 @@ struct ContactConfig {
   double tangential_ratio = 0;
   double wall_restitution = -1;  // e for particle-wall; < 0 means "same as restitution"
   double wall_friction = -1;     // mu_f for particle-wall; < 0 means "same as friction"
+  // mu_f on the front and back walls (X = 0 and X = D, the thin direction); < 0: wall_friction.
+  double front_back_friction = -1;
   // eta_t = 2 zeta sqrt(m* k_t) (mindlin) or eta_t = eta_n (normal, as some Tsuji codes did).
   TangentialDamping tangential_damping = TangentialDamping::mindlin;
   bool clamp_normal = false;  // forbid attractive normal force at the end of a contact
@@ -126,6 +128,8 @@ struct FillConfig {
   double rest_velocity = 0.01;     // m/s, settled when the rms particle speed falls below this
   double max_velocity = 0.25;      // m/s, ... and no particle moves faster than this (rattlers)
   bool settle = true;              // settle the poured (or read) bed before the run
+  // mu_f of every contact (particle and wall) while pouring and settling; < 0: the run's own.
+  double friction = -1;
 };
 
 struct NumericsConfig {
@@ -178,6 +182,9 @@ struct ExperimentConfig {
   // The u_mf sweep (defluidization): fluidize, then hold each level from high to low.
   double fluidize_velocity = 4.5;  // m/s
   double fluidize_time = 1.0;      // s
+  // Every experiment's gas comes on as a linear ramp from 0 to its velocity over this time (the
+  // u_mf sweep's before its fluidizing hold, a bubbling run's inside its warm-up); 0: a step.
+  double gas_ramp = 0;  // s
   std::vector<double> umf_levels = {4.5,  4.0, 3.5,  3.0, 2.75, 2.5, 2.25, 2.0,
                                     1.75, 1.5, 1.25, 1.0, 0.75, 0.5, 0.25};  // m/s
   double umf_hold = 0.6;                                                     // s each level is held

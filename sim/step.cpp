@@ -307,6 +307,9 @@ SettleReport settle(State& s, const Case& setup,
   const double t_min =
       std::sqrt(2.0 * std::max(0.0, ztop - setup.derived.expected_bed_height) / kGravity);
   SettleReport rep;
+  // fill.friction: every contact's friction while the bed settles, the run's own again after.
+  const ContactLaw run_law = s.law;
+  if (setup.fill.friction >= 0) s.law.mu_pp = s.law.mu_pw = s.law.mu_fb = setup.fill.friction;
   while (s.time - t_start < setup.fill.max_time) {
     for (std::int64_t k = 0; k < check_every; ++k) step(s);
     const SpeedStats speeds = speed_stats(p);
@@ -319,6 +322,7 @@ SettleReport settle(State& s, const Case& setup,
       break;
     }
   }
+  s.law = run_law;
   rep.time = s.time - t_start;
   rep.steps = static_cast<std::int64_t>(std::llround(rep.time / s.dt));
   rep.wall_seconds = seconds_since(t0);

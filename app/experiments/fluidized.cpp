@@ -32,6 +32,8 @@ GasRun start_gas_run(const sim::Case& bed, double angle_deg, double velocity,
   c.particles.seed = bed.particles.seed + seed_offset;
   c.gas.model = sim::GasModel::coupled;
   c.inlet.schedule.clear();
+  if (const double ramp = bed.experiment.gas_ramp; ramp > 0)
+    c.inlet.schedule = {{0.0, 0.0}, {ramp, velocity}};
   c.inlet.velocity = velocity;
   sim::derive(c);
   sim::RunStartOptions start;

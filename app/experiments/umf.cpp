@@ -87,11 +87,17 @@ UmfAngle sweep_bed(GasRun& run, const UmfSweep& sweep, bool progress) {
   out.settled = run.settle.settled;
   char label[48];
   std::snprintf(label, sizeof label, "u_mf sweep %g deg", angle_deg);
-  const double total_time =
-      sweep.fluidize_time + sweep.hold * static_cast<double>(sweep.levels.size());
+  const double total_time = c.experiment.gas_ramp + sweep.fluidize_time +
+                            sweep.hold * static_cast<double>(sweep.levels.size());
   ProgressLine line(label, total_time, progress);
   const double t_start = state.time;
   line.update_steps(0, state.step, state.particles.size());  // the rate counts from here
+  // The gas ramp (experiment.gas_ramp, the run's inlet schedule), then the fluidizing hold; the
+  // levels after it are set one by one.
+  if (c.experiment.gas_ramp > 0 && !state.inlet.schedule.empty())
+    for (std::int64_t k = 0, n = steps_for(c.experiment.gas_ramp); k < n; ++k) sim::step(state);
+  state.inlet.schedule.clear();
+  state.controls.inlet_velocity = sweep.fluidize_velocity;
   for (std::int64_t k = 0, n = steps_for(sweep.fluidize_time); k < n; ++k) sim::step(state);
 
   for (double u : sweep.levels) {

@@ -329,6 +329,9 @@ std::vector<Parameter> bed_keys() {
              "e, particle-wall", ", or < 0 for the same as contact.restitution", negative),
       number("contact.wall_friction", FIELD(contact.wall_friction), "-", non_negative,
              "mu_f, particle-wall", ", or < 0 for the same as contact.friction", negative),
+      number("contact.front_back_friction", FIELD(contact.front_back_friction), "-",
+             non_negative, "mu_f on the front and back walls (X = 0, X = D: the thin direction)",
+             ", or < 0 for the same as contact.wall_friction", negative),
       choice("contact.tangential_damping", FIELD(contact.tangential_damping), kDampingNames,
              "eta_t from k_t (mindlin), or eta_t = eta_n (normal)"),
       boolean("contact.clamp_normal", FIELD(contact.clamp_normal),
@@ -405,6 +408,10 @@ std::vector<Parameter> run_keys() {
              "... and no particle is faster than this (rattlers)"),
       boolean("fill.settle", FIELD(fill.settle),
               "settle the poured or read bed before the run (false: start as poured or read)"),
+      number("fill.friction", FIELD(fill.friction), "-", non_negative,
+             "mu_f of every contact, particle and wall, while pouring and settling (a looser "
+             "or denser packing)",
+             ", or < 0 for the run's own", negative),
       // [numerics]
       number("numerics.skin", FIELD(numerics.skin), "-", Range{0.05, 1.0},
              "neighbour-list skin, in particle diameters"),
@@ -470,6 +477,10 @@ std::vector<Parameter> experiment_keys() {
              positive_velocity, "the u_mf sweep first loosens the settled bed at this velocity"),
       number("experiment.fluidize_time", FIELD(experiment.fluidize_time), "s", non_negative,
              "... for this long"),
+      number("experiment.gas_ramp", FIELD(experiment.gas_ramp), "s", non_negative,
+             "every experiment's gas comes on as a linear ramp from 0 over this time (the u_mf "
+             "sweep's before its fluidizing hold, a bubbling run's inside its warm-up)",
+             "; 0 = a step"),
       number_list("experiment.umf_levels", FIELD(experiment.umf_levels), "m/s", 4, inlet,
                   "the u_mf sweep's levels, held from high to low"),
       number("experiment.umf_hold", FIELD(experiment.umf_hold), "s", positive,

@@ -237,6 +237,11 @@ void validate_pairs(CaseReader& in, Case& setup) {
             "must be > experiment.umf_skip = " + format_double(experiment.umf_skip) +
                 " s (something left to average)",
             experiment.umf_hold);
+  if (good({"experiment.gas_ramp", "experiment.warmup"}))
+    require("experiment.gas_ramp", experiment.gas_ramp <= experiment.warmup,
+            "must be <= experiment.warmup = " + format_double(experiment.warmup) +
+                " s (a bubbling run averages only after its gas is fully on)",
+            experiment.gas_ramp);
   if (good({"output.every", "time.end"})) {
     require("output.every", setup.output.every <= setup.time.end,
             "must be <= time.end = " + format_double(setup.time.end) + " s", setup.output.every);

@@ -19,6 +19,7 @@ struct ContactLaw {
   double c_n_pp = 0, c_t_pp = 0;  // particle-particle, sqrt(N s / m... ) i.e. N s m^-1 kg^-1/2
   double c_n_pw = 0, c_t_pw = 0;  // particle-wall (m* = m)
   double mu_pp = 0, mu_pw = 0;    // sliding friction coefficients, -
+  double mu_fb = 0;               // ... on the front and back walls (X = 0, X = D), -
   bool clamp_normal = false;      // no attractive normal force
 };
 

@@ -215,7 +215,8 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
   const std::size_t* __restrict band_start = nl.band_start.data();
   const std::uint32_t* __restrict reach = nl.block_reach.data();
   const std::uint32_t* __restrict cover = nl.block_cover.data();
-  const double k_n = law.k_n, k_t = law.k_t, c_n = law.c_n_pw, c_t = law.c_t_pw, mu = law.mu_pw;
+  const double k_n = law.k_n, k_t = law.k_t, c_n = law.c_n_pw, c_t = law.c_t_pw;
+  const double mu_wall[6] = {law.mu_fb, law.mu_fb, law.mu_pw, law.mu_pw, law.mu_pw, law.mu_pw};
   const bool clamp = law.clamp_normal;
   const double half = 0.5 * dt;
   const bool ext = p.ext_fx.size() == n;
@@ -306,7 +307,8 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
         const ContactOut c =
             linear_contact(kWallN[w][0], kWallN[w][1], kWallN[w][2], delta[w], P_vx[i], P_vy[i],
                            P_vz[i], ri * P_wx[i], ri * P_wy[i], ri * P_wz[i], k_n, c_n * sqrt_m,
-                           k_t, c_t * sqrt_m, mu, clamp, dt, h[3 * w], h[3 * w + 1], h[3 * w + 2]);
+                           k_t, c_t * sqrt_m, mu_wall[w], clamp, dt, h[3 * w], h[3 * w + 1],
+                           h[3 * w + 2]);
         fx += c.fx;
         fy += c.fy;
         fz += c.fz;

@@ -47,6 +47,7 @@ inline void expect_same_inputs(const sim::Case& a, const sim::Case& b) {
   EXPECT_EQ(a.contact.poisson, b.contact.poisson);
   EXPECT_EQ(a.contact.wall_restitution, b.contact.wall_restitution);
   EXPECT_EQ(a.contact.wall_friction, b.contact.wall_friction);
+  EXPECT_EQ(a.contact.front_back_friction, b.contact.front_back_friction);
   EXPECT_EQ(a.contact.tangential_damping, b.contact.tangential_damping);
   EXPECT_EQ(a.contact.clamp_normal, b.contact.clamp_normal);
   EXPECT_EQ(a.gas.model, b.gas.model);
@@ -81,6 +82,7 @@ inline void expect_same_inputs(const sim::Case& a, const sim::Case& b) {
   EXPECT_EQ(a.fill.max_time, b.fill.max_time);
   EXPECT_EQ(a.fill.rest_velocity, b.fill.rest_velocity);
   EXPECT_EQ(a.fill.max_velocity, b.fill.max_velocity);
+  EXPECT_EQ(a.fill.friction, b.fill.friction);
   EXPECT_EQ(a.numerics.skin, b.numerics.skin);
   EXPECT_EQ(a.numerics.threads, b.numerics.threads);
   EXPECT_EQ(a.output.every, b.output.every);
@@ -106,6 +108,7 @@ inline void expect_same_inputs(const sim::Case& a, const sim::Case& b) {
   EXPECT_EQ(a.experiment.seeds, b.experiment.seeds);
   EXPECT_EQ(a.experiment.fluidize_velocity, b.experiment.fluidize_velocity);
   EXPECT_EQ(a.experiment.fluidize_time, b.experiment.fluidize_time);
+  EXPECT_EQ(a.experiment.gas_ramp, b.experiment.gas_ramp);
   EXPECT_EQ(a.experiment.umf_levels, b.experiment.umf_levels);
   EXPECT_EQ(a.experiment.umf_hold, b.experiment.umf_hold);
   EXPECT_EQ(a.experiment.umf_skip, b.experiment.umf_skip);
