@@ -47,10 +47,13 @@ struct UmfLevel {
   // RMS particle speed over the averaged part (every 10th step), m/s: near 0 in a fixed bed, the
   // mark of a level the gas keeps moving (a fluidized, lifted or slugging bed).
   double particle_speed = 0;
-  // dP above 1.2x the bed weight per area (times cos theta): the gas pushes the bed against the
-  // lid, which then carries the excess (a fluidized bed cannot hold more than its weight). Such a
-  // level is kept in the results but left out of the u_mf fit.
+  // dP above 1.2x the bed weight per area (times cos theta): something other than the gas carries
+  // the excess (a fluidized bed cannot hold more than its weight): the lid, or the walls'
+  // friction on a plug. Such a level is kept in the results but left out of the u_mf fit.
   bool lid_supported = false;  // (and out of the figure)
+  // The share of the held window in which a particle touched the lid (sampled every 10th step):
+  // near 1 for a bed pressed against the lid, 0 for a plug held by the walls alone.
+  double lid_contact = 0;
 };
 
 struct UmfAngle {
@@ -72,7 +75,11 @@ struct UmfAngle {
   double umf_uncertainty_statistical = 0, umf_uncertainty_protocol = 0, umf_uncertainty = 0;
   double plateau_dp_uncertainty_statistical = 0, plateau_dp_uncertainty_protocol = 0,
          plateau_dp_uncertainty = 0;
+  // u_mf by each definition (sim::umf_readouts against the weight per area times cos theta);
+  // readouts.fit is fit.umf.
+  sim::UmfReadouts readouts;
   double eps_mf = 0;           // bed voidage at u_mf (interpolated between the levels), -
+  double settled_height = 0;   // m, the poured bed before the gas went on
   double weight_per_area = 0;  // buoyant bed weight / cross-section, Pa (vertical)
   double ergun_g = 0, ergun_g_cos = 0, wen_yu = 0;  // u_mf correlations with eps_mf, m/s
   double wall_seconds = 0;

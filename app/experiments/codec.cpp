@@ -10,9 +10,9 @@
 static_assert(sizeof(sim::UmfFit) == 176 && sizeof(sim::WallSideVoidage) == 64 &&
                   sizeof(sim::BinStats) == 40 && sizeof(sim::GasField) == 168 &&
                   sizeof(sim::Diagnostics) == 240 && sizeof(sim::BubblePath) == 56 &&
-                  sizeof(sim::Snapshot) == 864,
+                  sizeof(sim::Snapshot) == 864 && sizeof(sim::UmfReadouts) == 48,
               "a member was added to a sim result: name it in its FLUIDBED_JSON_MEMBERS below");
-static_assert(sizeof(app::UmfLevel) == 96 && sizeof(app::UmfAngle) == 664 &&
+static_assert(sizeof(app::UmfLevel) == 104 && sizeof(app::UmfAngle) == 720 &&
                   sizeof(app::MixingSeries) == 152 && sizeof(app::FluidizedAngle) == 336,
               "a member was added to an experiment result: name it in its codec below");
 #endif
@@ -37,6 +37,7 @@ FLUIDBED_JSON_MEMBERS(UmfFit, umf, umf_uncertainty, plateau_dp, plateau_dp_uncer
                       umf_break_uncertainty, plateau_dp_break_uncertainty, break_index, fixed_slope,
                       fixed_quadratic, cov_aa, cov_ab, cov_bb, cost, fixed_chi2_dof,
                       plateau_chi2_dof, weighted, break_in_gap, levels, split_cost)
+FLUIDBED_JSON_MEMBERS(UmfReadouts, weight, fit, onset, onset_plateau_dp, onset_levels, spread)
 FLUIDBED_JSON_MEMBERS(WallSideVoidage, snapshots, upper_voidage, lower_voidage, ratio, ratio_se,
                       upper_bubble_area, lower_bubble_area, bubble_upper_share)
 FLUIDBED_JSON_MEMBERS(BinStats, mean_vy, se_vy, mean_vz, se_vz, count)
@@ -65,12 +66,12 @@ namespace app {
 
 FLUIDBED_JSON_MEMBERS(UmfLevel, u, dp, dp_se, dp_tau_int, dp_se_reliable, dp_se_batch,
                       dp_first_half, dp_second_half, voidage, bed_height, particle_speed,
-                      lid_supported)
+                      lid_supported, lid_contact)
 FLUIDBED_JSON_MEMBERS(UmfAngle, angle_deg, levels, fit, fit_first_half, fit_second_half,
                       umf_uncertainty_statistical, umf_uncertainty_protocol, umf_uncertainty,
                       plateau_dp_uncertainty_statistical, plateau_dp_uncertainty_protocol,
-                      plateau_dp_uncertainty, eps_mf, weight_per_area, ergun_g, ergun_g_cos, wen_yu,
-                      wall_seconds, settled)
+                      plateau_dp_uncertainty, readouts, eps_mf, settled_height, weight_per_area,
+                      ergun_g, ergun_g_cos, wen_yu, wall_seconds, settled)
 FLUIDBED_JSON_MEMBERS(MixingSeries, seed, settled_height, t, dm, dm_random, lacey,
                       lacey_particles_per_cell, dm_plateau, lacey_plateau, dm_third_quarter,
                       dm_last_quarter)

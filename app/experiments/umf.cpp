@@ -25,6 +25,14 @@ namespace {
 
 constexpr double kLidSupported = 1.2;  // dP / (weight per area x cos theta) above: lid-supported
 
+// Whether a particle touches the column's top (the lid) now.
+bool touches_lid(const sim::State& s) {
+  const sim::Particles& p = s.particles;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.z[i] + p.radius[i] >= s.box.lz) return true;
+  return false;
+}
+
 }  // namespace
 
 UmfSweep UmfSweep::of(const sim::ExperimentConfig& e) {
@@ -105,13 +113,14 @@ UmfAngle sweep_bed(GasRun& run, const UmfSweep& sweep, bool progress) {
     for (std::int64_t k = 0, n = steps_for(sweep.skip); k < n; ++k) sim::step(state);
     std::vector<double> dp;
     double speed2 = 0;
-    std::int64_t speed_samples = 0;
+    std::int64_t speed_samples = 0, lid_samples = 0;
     for (std::int64_t k = 0, n = steps_for(sweep.hold - sweep.skip); k < n; ++k) {
       sim::step(state);
       dp.push_back(state.gas.stats.pressure_drop);
       if (k % 10 == 0) {
         speed2 += sim::speed_stats(state.particles).mean_square;
         ++speed_samples;
+        if (touches_lid(state)) ++lid_samples;
       }
     }
     UmfLevel level;
@@ -129,6 +138,9 @@ UmfAngle sweep_bed(GasRun& run, const UmfSweep& sweep, bool progress) {
     level.bed_height = d.bed_height;
     level.particle_speed =
         speed_samples > 0 ? std::sqrt(speed2 / static_cast<double>(speed_samples)) : 0.0;
+    level.lid_contact = speed_samples > 0
+                            ? static_cast<double>(lid_samples) / static_cast<double>(speed_samples)
+                            : 0.0;
     out.levels.push_back(level);
     line.update_steps(state.time - t_start, state.step, state.particles.size());
   }
@@ -137,6 +149,8 @@ UmfAngle sweep_bed(GasRun& run, const UmfSweep& sweep, bool progress) {
   const double weight_cos = out.weight_per_area * std::cos(angle_deg * kPi / 180.0);
   for (auto& l : out.levels) l.lid_supported = l.dp > kLidSupported * weight_cos;
   out.fit = fit_umf_levels(out.levels);
+  out.readouts = sim::umf_readouts(out.fit, weight_cos);
+  out.settled_height = run.settled_height;
   out.umf_uncertainty_statistical =
       std::hypot(out.fit.umf_uncertainty, out.fit.umf_break_uncertainty);
   out.plateau_dp_uncertainty_statistical =
@@ -201,7 +215,8 @@ void umf_json(Report& r, const UmfSweep& sweep, const std::vector<UmfAngle>& res
                         {"voidage", l.voidage},
                         {"bed_height", l.bed_height},
                         {"particle_speed", l.particle_speed},
-                        {"lid_supported", l.lid_supported}});
+                        {"lid_supported", l.lid_supported},
+                        {"lid_contact", l.lid_contact}});
     const double cos_t = std::cos(a.angle_deg * kPi / 180.0);
     umf.push_back(
         {{"angle_deg", a.angle_deg},
@@ -213,6 +228,12 @@ void umf_json(Report& r, const UmfSweep& sweep, const std::vector<UmfAngle>& res
          {"umf_uncertainty_break", a.fit.umf_break_uncertainty},
          {"umf_first_half", finite_or_null(a.fit_first_half.umf)},
          {"umf_second_half", finite_or_null(a.fit_second_half.umf)},
+         {"umf_weight", finite_or_null(a.readouts.weight)},
+         {"umf_onset", finite_or_null(a.readouts.onset)},
+         {"umf_readout_spread", finite_or_null(a.readouts.spread)},
+         {"onset_plateau_dp", finite_or_null(a.readouts.onset_plateau_dp)},
+         {"onset_levels", a.readouts.onset_levels},
+         {"settled_height", a.settled_height},
          {"eps_mf", a.eps_mf},
          {"plateau_dp", a.fit.plateau_dp},
          {"plateau_dp_uncertainty", finite_or_null(a.plateau_dp_uncertainty)},
@@ -287,6 +308,13 @@ void umf_chart(Report& r, const std::vector<UmfAngle>& results) {
   r.figure(chart, "dp_vs_u.png");
 }
 
+// A held level's mark in the tables: "(lid)" where the bed touched the lid for most of the window,
+// "(walls)" where it did not (a plug carried by the walls' friction).
+const char* held_mark(const UmfLevel& l) {
+  if (!l.lid_supported) return "";
+  return l.lid_contact >= 0.5 ? " (lid)" : " (walls)";
+}
+
 // The convergence table: each held level's first against second half.
 void umf_levels_table(std::ostringstream& md, const std::vector<UmfAngle>& results) {
   md << "\nConvergence of the held levels (mean of the first half of the averaged window against "
@@ -301,8 +329,7 @@ void umf_levels_table(std::ostringstream& md, const std::vector<UmfAngle>& resul
       md << "| " << a.angle_deg << " | " << l.u << " | " << fixed(l.dp, 0) << " | "
          << fixed(l.dp_se, 0) << " | " << fixed(l.dp_tau_int, 3) << (l.dp_se_reliable ? "" : "*")
          << " | " << fixed(l.dp_first_half, 0) << " | " << fixed(l.dp_second_half, 0) << " | "
-         << fixed(l.voidage, 3) << (l.lid_supported ? " (lid)" : "") << " | "
-         << fixed(l.particle_speed, 3) << " |\n";
+         << fixed(l.voidage, 3) << held_mark(l) << " | " << fixed(l.particle_speed, 3) << " |\n";
   md << "\n";
 }
 
@@ -329,15 +356,20 @@ void umf_section(Report& r, const ExperimentOptions& options, const UmfSweep& sw
         "the first and to the second halves of the held windows (levels not yet steady), added in "
         "quadrature.\n\n"
      << "![dP against U](dp_vs_u.png)\n\n"
-     << "| angle | u_mf FluidBed (stat, protocol) | paper | Ergun (eps_mf, g) | Ergun (eps_mf, g "
-        "cos) | Wen-Yu | "
-        "eps_mf | plateau dP | plateau / weight | plateau / (weight cos) |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|\n";
+     << "u_mf by the three read-outs (sim/analysis/umf.h): *fit* the break point above; "
+        "*weight* where the fixed-bed fit meets the weight per area times cos theta; *onset* "
+        "where dP stops changing (the levels from the top within 5% of their mean; a plateau "
+        "that rises with U puts it high). *spread* is half their range.\n\n"
+     << "| angle | u_mf fit (stat, protocol) | weight | onset | spread | paper | Ergun (eps_mf, "
+        "g) | Ergun (eps_mf, g cos) | Wen-Yu | eps_mf | plateau dP | plateau / weight | plateau / "
+        "(weight cos) |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const UmfAngle& a : results) {
     const double cos_t = std::cos(a.angle_deg * kPi / 180.0);
     md << "| " << a.angle_deg << " | " << fixed(a.fit.umf, 2) << " +- "
        << fixed(a.umf_uncertainty, 2) << " (" << fixed(a.umf_uncertainty_statistical, 2) << ", "
-       << fixed(a.umf_uncertainty_protocol, 2) << ") | "
+       << fixed(a.umf_uncertainty_protocol, 2) << ") | " << fixed(a.readouts.weight, 2) << " | "
+       << fixed(a.readouts.onset, 2) << " | " << fixed(a.readouts.spread, 2) << " | "
        << fixed(r.reference.umf_at(a.angle_deg), 1) << " | " << fixed(a.ergun_g, 2) << " | "
        << fixed(a.ergun_g_cos, 2) << " | " << fixed(a.wen_yu, 2) << " | " << fixed(a.eps_mf, 3)
        << " | " << fixed(a.fit.plateau_dp, 0) << " +- " << fixed(a.plateau_dp_uncertainty, 0)
@@ -351,11 +383,12 @@ void umf_section(Report& r, const ExperimentOptions& options, const UmfSweep& sw
   for (const UmfAngle& a : results)
     for (const auto& l : a.levels) any_lid = any_lid || l.lid_supported;
   if (any_lid)
-    md << "\n**Lid-supported levels.** Where the mean pressure drop exceeds 1.2x the bed weight "
-          "per area (times cos theta) the gas has pushed the bed up against the lid as a plug, "
-          "which the lid then holds: the pressure drop is that of a packed bed, not of a fluidized "
-          "one. Those levels (marked `lid` below) are left out of the u_mf fit and of the "
-          "figure.\n";
+    md << "\n**Held levels.** Where the mean pressure drop exceeds 1.2x the bed weight per area "
+          "(times cos theta) something other than the gas carries the excess: the lid, where the "
+          "gas has pushed the bed up against it as a plug (marked `lid` below: a particle touched "
+          "the lid in at least half the window), or the walls' friction on a plug that does not "
+          "reach the lid (marked `walls`). The pressure drop is then that of a packed plug, not of "
+          "a fluidized bed; those levels are left out of the u_mf fit and of the figure.\n";
   umf_levels_table(md, results);
 }
 
@@ -363,10 +396,11 @@ void print_umf(const std::vector<UmfAngle>& results) {
   for (const UmfAngle& a : results)
     std::fprintf(stderr,
                  "  %4.0f deg: u_mf %.2f +- %.2f (stat %.2f, protocol %.2f) m/s (Ergun %.2f with "
-                 "eps_mf %.3f), plateau %.0f Pa = %.3f of the weight\n",
+                 "eps_mf %.3f), plateau %.0f Pa = %.3f of the weight; read-outs: weight %.2f, "
+                 "onset %.2f m/s\n",
                  a.angle_deg, a.fit.umf, a.umf_uncertainty, a.umf_uncertainty_statistical,
                  a.umf_uncertainty_protocol, a.ergun_g, a.eps_mf, a.fit.plateau_dp,
-                 a.fit.plateau_dp / a.weight_per_area);
+                 a.fit.plateau_dp / a.weight_per_area, a.readouts.weight, a.readouts.onset);
 }
 
 UmfSweep umf_sweep(const sim::Case& bed, const ExperimentOptions& options) {

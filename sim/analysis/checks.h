@@ -18,6 +18,7 @@ using checks::require;
 using checks::require_positive;
 
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
 inline void require_angle(double angle_deg) {
   // The case's own range (sim/parameters.h): whatever `fluidbed check` accepts, the analysis takes.

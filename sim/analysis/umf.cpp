@@ -199,4 +199,41 @@ UmfFit detect_umf(std::vector<PressureLevel> levels, FixedBedFit model) {
   return out;
 }
 
+// --- the three read-outs ---
+
+UmfReadouts umf_readouts(const UmfFit& fit, double weight_dp, double tolerance) {
+  require(weight_dp > 0 && std::isfinite(weight_dp),
+          "u_mf read-outs: the weight per area must be > 0 (got " + number(weight_dp) + ")");
+  require(tolerance > 0 && tolerance < 1,
+          "u_mf read-outs: the tolerance must be in (0, 1) (got " + number(tolerance) + ")");
+  UmfReadouts r;
+  r.fit = fit.umf;
+  r.weight = crossing(fit.fixed_slope, fit.fixed_quadratic, weight_dp);
+  r.onset = r.onset_plateau_dp = kNaN;
+  const std::vector<PressureLevel>& lv = fit.levels;  // sorted by U
+  if (lv.size() >= 2) {
+    std::size_t first = lv.size() - 1;  // the plateau run is [first, end)
+    double sum = lv[first].dp;
+    while (first > 0) {
+      const double mean = sum / static_cast<double>(lv.size() - first);
+      if (!(std::abs(lv[first - 1].dp - mean) <= tolerance * std::abs(mean))) break;
+      --first;
+      sum += lv[first].dp;
+    }
+    r.onset_levels = lv.size() - first;
+    r.onset_plateau_dp = sum / static_cast<double>(r.onset_levels);
+    if (first > 0) {
+      const PressureLevel &lo = lv[first - 1], &hi = lv[first];
+      const double rise = hi.dp - lo.dp;
+      const double w = rise > 0 ? (r.onset_plateau_dp - lo.dp) / rise : 1.0;
+      r.onset = lo.u + std::clamp(w, 0.0, 1.0) * (hi.u - lo.u);
+    }
+  }
+  double lo = kInf, hi = -kInf;
+  for (double u : {r.weight, r.fit, r.onset})
+    if (std::isfinite(u)) lo = std::min(lo, u), hi = std::max(hi, u);
+  r.spread = hi >= lo ? (hi - lo) / 2 : kNaN;
+  return r;
+}
+
 }  // namespace sim

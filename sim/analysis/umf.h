@@ -65,4 +65,23 @@ struct UmfFit {
 // plateau at U > 0.
 UmfFit detect_umf(std::vector<PressureLevel> levels, FixedBedFit model = FixedBedFit::ergun);
 
+// The three read-outs of u_mf from one defluidization curve, and how far they disagree:
+//   weight:  the fixed-bed branch of `fit` (a U + b U^2) meets the bed's weight per area
+//            (W cos theta / A, the caller's `weight_dp`): the textbook definition, where the gas
+//            carries the bed;
+//   fit:     the break point of detect_umf (the fixed-bed branch meets the fitted plateau);
+//   onset:   where dP stops changing (the paper's reading): from the highest U down, the run of
+//            levels whose dP stays within `tolerance` of the run's mean is the plateau; u_mf is
+//            where the segment from the first level below the run to the run's lowest level
+//            reaches the run's mean (between those two levels). A plateau that rises with U
+//            (wall friction on slugs) has a short run, and `onset` then sits well above `fit`.
+// spread is half the range of the finite read-outs, the read-out term of u_mf's error.
+struct UmfReadouts {
+  double weight = 0, fit = 0, onset = 0;  // m/s (NaN where a read-out does not exist)
+  double onset_plateau_dp = 0;            // the plateau run's mean dP, Pa
+  std::size_t onset_levels = 0;           // levels in that run
+  double spread = 0;                      // m/s
+};
+UmfReadouts umf_readouts(const UmfFit& fit, double weight_dp, double tolerance = 0.05);
+
 }  // namespace sim

@@ -2,8 +2,10 @@
 // a case, as cases/default/reference.toml documents it; the u_mf error bars against the scatter
 // of real pourings (app/experiments.h, run_umf_sweep).
 #include "sim/case.h"
+#include "sim/step.h"
 
 #include "app/experiments.h"
+#include "app/experiments/internal.h"
 #include "app/experiments/reference.h"
 
 #include <gtest/gtest.h>
@@ -125,6 +127,39 @@ sim::Case small_umf_bed(std::uint64_t seed) {
   return sim::load_case(FLUIDBED_SOURCE_DIR "/cases/umf_quick/case.toml",
                         {"column.width=0.03", "particles.count=500", "gas.cells=[3, 100]",
                          "numerics.threads=1", seed_key});
+}
+
+// experiment.gas_ramp: the gas comes on as a ramp, U(t) = U t / ramp, and the packed bed is not
+// launched. The step puts the full drag on the packed bed at once (at 4.5 m/s about 2x Ergun's
+// u_mf: drag several times the weight), and the bed answers as a plug whose pressure drop
+// overshoots the weight several times; the ramp passes u_mf slowly enough for the bed to loosen
+// first. Peak instantaneous dP over the ramp and 0.3 s after it, against the step's over as long.
+TEST(GasRamp, RampsTheInletAndDoesNotLaunchThePackedBed) {
+  const auto peak_over_weight = [](double ramp) {
+    sim::Case bed = small_umf_bed(1);
+    bed.experiment.gas_ramp = ramp;
+    bed.experiment.warmup = std::max(bed.experiment.warmup, ramp);
+    app::detail::GasRun run = app::detail::start_gas_run(bed, 0.0, 4.5);
+    const double weight = run.c.derived.bed_weight_per_area;
+    double peak = 0;
+    // The ramp and 0.3 s at the full velocity (the step: the same 1.3 s).
+    for (std::int64_t k = 0, n = run.steps_for(1.3); k < n; ++k) {
+      sim::step(run.state);
+      peak = std::max(peak, run.state.gas.stats.pressure_drop / weight);
+      const double t = run.state.time - run.t0;
+      if (ramp > 0 && k % 500 == 0) {
+        EXPECT_NEAR(run.state.controls.inlet_velocity, 4.5 * std::min(1.0, t / ramp), 1e-9);
+      }
+    }
+    return peak;
+  };
+  const double step = peak_over_weight(0.0), ramp = peak_over_weight(1.0);
+  std::printf("peak dP / weight in the first 1.3 s: step %.2f, 1 s ramp %.2f\n", step, ramp);
+  // Measured (release, seed 1): step 4.43, ramp 1.32. The ramped bed's peak is the breathing of
+  // a bubbling and slugging bed (the instantaneous drop swings about its weight by a third); the
+  // step's is the plug launch. The bounds sit between the two with room on both sides.
+  EXPECT_GT(step, 3.0);
+  EXPECT_LT(ramp, 2.0);
 }
 
 // Pourings 1..5 of the small bed, each swept once (the quick levels held 0.2 s, 0.05 s skipped,

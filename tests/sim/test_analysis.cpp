@@ -248,6 +248,64 @@ TEST(AnalysisUmf, RefusesWhatItCannotFit) {
 // s.
 const sim::BedMaterial kDefaults{4.0e-3, 2700.0, 1.205, 1.8e-5};
 
+// --- the three u_mf read-outs (sim::umf_readouts) ---
+
+// On the flat curve with the plateau at the weight, the three read-outs are the same u_mf: the
+// fixed branch meets W at u_mf exactly, the break fit is exact (above), and the plateau run's
+// first level below sits on the fixed branch, so the segment from it reaches the plateau at the
+// next level (2.25), the onset read-out's resolution on a 0.25 m/s sweep.
+TEST(AnalysisUmfReadouts, AgreeOnAFlatPlateauAtTheWeight) {
+  const Curve c;
+  const sim::UmfReadouts r = sim::umf_readouts(sim::detect_umf(levels_of(c)), c.plateau);
+  EXPECT_NEAR(r.weight, c.umf, 1e-12 * c.umf);
+  EXPECT_NEAR(r.fit, c.umf, 1e-12 * c.umf);
+  EXPECT_NEAR(r.onset_plateau_dp, c.plateau, 1e-9 * c.plateau);
+  EXPECT_EQ(r.onset_levels, 10u);  // 2.25 ... 4.5 m/s
+  EXPECT_GE(r.onset, 2.0);
+  EXPECT_LE(r.onset, 2.25);
+  EXPECT_LE(r.spread, 0.125);  // half a level step at most
+}
+
+// Shaped like the measured sweeps: the fixed bed expands before u_mf (its dP bends below the
+// Ergun line over the last two levels), the plateau rises 15% per m/s above u_mf (slug friction),
+// and two top levels are lid-held (dP 3x the weight, left out as the experiment leaves them out).
+// The weight read-out keeps to where the gas carries the bed; the break fit moves with the
+// sloped plateau; the onset finds only the top of the slope. Each read-out fails if its
+// definition is broken: the weight crossing drifts with the plateau, an onset that ignores the
+// tolerance takes every level.
+TEST(AnalysisUmfReadouts, SeparateOnASlopedPlateau) {
+  const Curve c;
+  std::vector<sim::PressureLevel> levels;
+  for (int i = 0; i <= 16; ++i) {  // 0 ... 4.0 m/s; 4.25 and 4.5 lid-held, not given
+    const double u = 0.25 * i;
+    double dp = c.dp(u);
+    if (u < c.umf && u > c.umf - 0.6) dp *= 1 - 0.1 * (u - (c.umf - 0.6));  // expanding
+    if (u >= c.umf) dp = c.plateau * (1 + 0.15 * (u - c.umf));
+    levels.push_back({u, dp, 0.0});
+  }
+  const sim::UmfFit fit = sim::detect_umf(levels);
+  const sim::UmfReadouts r = sim::umf_readouts(fit, c.plateau);
+  EXPECT_NEAR(r.weight, c.umf, 0.05 * c.umf);  // the expanding branch pulls it a little
+  EXPECT_GT(r.fit, r.weight);                  // the plateau above the weight moves the break up
+  EXPECT_GT(r.onset, 3.0);                     // only the top levels are within 5% of their mean
+  EXPECT_LT(r.onset_levels, 6u);
+  EXPECT_GT(r.spread, 0.4);
+  // A flat plateau at 1.2x the weight (no slope): the weight read-out sits below the others.
+  for (auto& l : levels)
+    if (l.u >= c.umf) l.dp = 1.2 * c.plateau;
+  const sim::UmfReadouts flat = sim::umf_readouts(sim::detect_umf(levels), c.plateau);
+  EXPECT_LT(flat.weight, flat.fit);
+  EXPECT_NEAR(flat.onset, flat.fit, 0.25);
+}
+
+TEST(AnalysisUmfReadouts, RefuseABadWeight) {
+  const sim::UmfFit fit = sim::detect_umf(levels_of(Curve{}));
+  EXPECT_NE(refusal([&] { sim::umf_readouts(fit, 0.0); }).find("weight per area must be > 0"),
+            std::string::npos);
+  EXPECT_NE(refusal([&] { sim::umf_readouts(fit, 5900, 1.5); }).find("tolerance"),
+            std::string::npos);
+}
+
 TEST(AnalysisUmfCorrelations, ErgunByHand) {
   // eps 0.45, g 9.81: a = 1.75 rho_g / (eps^3 d) = 5785.3224, b = 150 mu (1-eps) / (eps^3 d^2)
   // = 1018.5185, c = (rho_p - rho_g) g = 26475.179; U = (-b + sqrt(b^2 + 4ac)) / 2a = 2.0530053.

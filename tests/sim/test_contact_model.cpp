@@ -443,6 +443,76 @@ TEST(SlidingOnFloor, EndsRollingAtFiveSeventhsAfterTwoV0OverSevenMuG) {
   EXPECT_NEAR(-kR * p.wx[0], 5.0 / 7.0 * v0, 0.002 * 5.0 / 7.0 * v0);
 }
 
+// --- The front and back walls' own friction (contact.front_back_friction) ---
+
+// A sphere pressed against the front wall (X = 0) by a steady force m g (no gravity) and sliding
+// along +Y at v0: the same sliding-to-rolling history as on the floor, with the front wall's
+// friction. Returns the time the slip stops (-1: never) and v_y after 2 t_roll of the mu given.
+struct FrontWallSlide {
+  double t_stop = -1, vy = 0;
+};
+FrontWallSlide slide_on_front_wall(const sim::Case& setup, double t_end) {
+  const double m = mass(), g = sim::kGravity, dt = setup.derived.dt;
+  sim::State s = make_scene(
+      setup, {Ball{.x = kR - m * g / setup.contact.stiffness, .y = 0.05, .z = 0.05, .vy = 0.5}},
+      0.0);
+  sim::Particles& p = s.particles;
+  p.ext_fx.assign(1, -m * g);
+  p.ext_fy.assign(1, 0.0);
+  p.ext_fz.assign(1, 0.0);
+  FrontWallSlide out;
+  const double mu = setup.contact.front_back_friction;
+  for (int n = 0, steps = static_cast<int>(t_end / dt); n < steps; ++n) {
+    sim::step(s);
+    const double fn = p.fx[0] + m * g;  // the wall's normal force (total minus the push)
+    if (out.t_stop < 0 && std::fabs(p.fy[0]) < 0.99 * mu * fn) out.t_stop = s.time;
+  }
+  out.vy = p.vy[0];
+  return out;
+}
+
+TEST(FrontBackFriction, TheThinDirectionsWallsSlideWithTheirOwnFriction) {
+  // mu = 0.1 on the front and back walls, 0.3 (contact.friction) everywhere else. On the front
+  // wall the slip stops at 2 v0 / (7 mu a) and the sphere rolls on at 5/7 v0 (tolerances as on the
+  // floor above); with the floor's 0.3 it would stop 3x sooner. At 0 it never stops and keeps v0.
+  sim::Case setup = scene_case(kE, kMu);
+  setup.column.width = 0.6;  // 0.15 m of travel at v0 over 2 t_roll, clear of the side walls
+  setup.contact.front_back_friction = 0.1;
+  sim::derive(setup);
+  const double v0 = 0.5, g = sim::kGravity, dt = setup.derived.dt;
+  const double t_roll = 2.0 * v0 / (7.0 * 0.1 * g);
+  const FrontWallSlide slow = slide_on_front_wall(setup, 2.0 * t_roll);
+  EXPECT_NEAR(slow.t_stop, t_roll, 3.0 * dt);
+  EXPECT_NEAR(slow.vy, 5.0 / 7.0 * v0, 0.002 * 5.0 / 7.0 * v0);
+  setup.contact.front_back_friction = 0.0;
+  const FrontWallSlide free = slide_on_front_wall(setup, 2.0 * t_roll);
+  EXPECT_LT(free.t_stop, 0);
+  EXPECT_NEAR(free.vy, v0, 1e-12);
+}
+
+TEST(FrontBackFriction, DefaultsToTheWallsFrictionAndLeavesTheFloorsAlone) {
+  // Unset (< 0) it resolves to contact.wall_friction; set to 0 the floor keeps wall_friction:
+  // a sphere sliding on the floor stops slipping at 2 v0 / (7 mu_wall g) either way.
+  sim::Case setup;
+  setup.contact.wall_friction = 0.2;
+  sim::derive(setup);
+  EXPECT_EQ(setup.contact.front_back_friction, 0.2);
+  setup = scene_case(kE, kMu);
+  setup.contact.front_back_friction = 0.0;
+  sim::derive(setup);
+  const double m = mass(), g = sim::kGravity, dt = setup.derived.dt, v0 = 0.5;
+  sim::State s = make_scene(
+      setup, {Ball{.x = 0.01, .y = 0.02, .z = kR - m * g / setup.contact.stiffness, .vy = v0}}, g);
+  const double t_roll = 2.0 * v0 / (7.0 * kMu * g);
+  double t_stop = -1;
+  for (int n = 0, steps = static_cast<int>(2.0 * t_roll / dt); n < steps; ++n) {
+    sim::step(s);
+    const double fn = s.particles.fz[0] + m * g;
+    if (t_stop < 0 && std::fabs(s.particles.fy[0]) < 0.99 * kMu * fn) t_stop = s.time;
+  }
+  EXPECT_NEAR(t_stop, t_roll, 3.0 * dt);
+}
+
 // --- Resting overlap and bounce heights ---
 
 TEST(RestingOnFloor, OverlapIsWeightOverStiffness) {

@@ -125,6 +125,24 @@ TEST(SettledBed, VerticalBedPacksRandomlyAndItsHeightMatchesItsVolume) {
   EXPECT_NEAR(h / h_volume, 1.0, 0.05);
 }
 
+TEST(SettledBed, FillFrictionSetsThePackingAndTheRunKeepsItsOwn) {
+  // fill.friction = 0 while settling: frictionless spheres slide into a denser packing (towards
+  // random close packing, 0.64) than the mu = 0.3 bed above (about 0.59); after settling the
+  // contacts have the run's friction again. The 0.02 margin is several times the slab median's
+  // scatter between pourings (the 0.55..0.68 window above is for any pouring).
+  const Bed& rough = settled_bed(0.0);
+  sim::Case setup = small_bed_case(0.0);
+  setup.fill.friction = 0.0;
+  const std::unique_ptr<Bed> smooth = settle_bed(setup);
+  ASSERT_TRUE(smooth->report.settled);
+  std::printf("vertical bed: solid fraction %.4f settled with friction 0, %.4f with 0.3\n",
+              smooth->diag.solid_fraction, rough.diag.solid_fraction);
+  EXPECT_GT(smooth->diag.solid_fraction, rough.diag.solid_fraction + 0.02);
+  EXPECT_EQ(smooth->state.law.mu_pp, 0.3);
+  EXPECT_EQ(smooth->state.law.mu_pw, 0.3);
+  EXPECT_EQ(smooth->state.law.mu_fb, 0.3);
+}
+
 // --- Determinism ---
 
 // Pour + settle (capped at 0.3 s) + 200 steps of a 1000-particle bed.
