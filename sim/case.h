@@ -54,6 +54,9 @@ struct ContactConfig {
   double wall_friction = -1;     // mu_f for particle-wall; < 0 means "same as friction"
   // mu_f on the front and back walls (X = 0 and X = D, the thin direction); < 0: wall_friction.
   double front_back_friction = -1;
+  // mu_r, rolling resistance of every contact (particle and wall): a torque mu_r R* k_n delta
+  // against the relative rolling (sim/particles/contact_law.h); 0: none.
+  double rolling_friction = 0;
   // eta_t = 2 zeta sqrt(m* k_t) (mindlin) or eta_t = eta_n (normal, as some Tsuji codes did).
   TangentialDamping tangential_damping = TangentialDamping::mindlin;
   bool clamp_normal = false;  // forbid attractive normal force at the end of a contact

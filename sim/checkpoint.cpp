@@ -207,7 +207,7 @@ void state_fields(Archive& a, S& s) {
   a.field("law.c_n_pp", law.c_n_pp), a.field("law.c_t_pp", law.c_t_pp);
   a.field("law.c_n_pw", law.c_n_pw), a.field("law.c_t_pw", law.c_t_pw);
   a.field("law.mu_pp", law.mu_pp), a.field("law.mu_pw", law.mu_pw);
-  a.field("law.mu_fb", law.mu_fb);
+  a.field("law.mu_fb", law.mu_fb), a.field("law.mu_r", law.mu_r);
   a.field("law.clamp_normal", law.clamp_normal);
   a.field("box.lx", s.box.lx), a.field("box.ly", s.box.ly), a.field("box.lz", s.box.lz);
   a.field("controls.angle_deg", s.controls.angle_deg);

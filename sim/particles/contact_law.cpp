@@ -36,6 +36,7 @@ ContactLaw make_contact_law(const Case& setup) {
   law.mu_pp = c.friction;
   law.mu_pw = c.wall_friction >= 0 ? c.wall_friction : c.friction;
   law.mu_fb = c.front_back_friction >= 0 ? c.front_back_friction : law.mu_pw;
+  law.mu_r = c.rolling_friction;
   law.clamp_normal = c.clamp_normal;
   return law;
 }

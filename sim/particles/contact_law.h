@@ -20,6 +20,7 @@ struct ContactLaw {
   double c_n_pw = 0, c_t_pw = 0;  // particle-wall (m* = m)
   double mu_pp = 0, mu_pw = 0;    // sliding friction coefficients, -
   double mu_fb = 0;               // ... on the front and back walls (X = 0, X = D), -
+  double mu_r = 0;                // rolling resistance coefficient (0: none), -
   bool clamp_normal = false;      // no attractive normal force
 };
 
@@ -76,6 +77,26 @@ struct ContactOut {
   hz = slide ? -ftz * inv_kt : hz;
   return {fn * nx + ftx,       fn * ny + fty,       fn * nz + ftz,
           ny * ftz - nz * fty, nz * ftx - nx * ftz, nx * fty - ny * ftx};
+}
+
+// Rolling resistance (the constant directional torque, "model A" of Ai, Chen, Rotter and Ooi,
+// Powder Technol. 206 (2011) 269-282): on i, M = -cap w_t / |w_t|, w_t the tangential part of the
+// relative spin w_i - w_j (the twist about n is not resisted), cap = mu_r R* |F_n| with the
+// elastic normal force k_n delta. Below a spin of cap / stop (stop = I* / dt, I* the reduced
+// moment of inertia) the torque is that which stops the relative spin in one step, so it never
+// reverses it: M = -stop w_t (the usual remedy for the constant torque's chatter at rest). The
+// torque on j is -M.
+struct RollingOut {
+  double tx, ty, tz;
+};
+[[gnu::always_inline]] inline RollingOut rolling_resistance(double nx, double ny, double nz,
+                                                            double wrx, double wry, double wrz,
+                                                            double cap, double stop) {
+  const double wn = wrx * nx + wry * ny + wrz * nz;
+  const double tx = wrx - wn * nx, ty = wry - wn * ny, tz = wrz - wn * nz;
+  const double w = std::sqrt(tx * tx + ty * ty + tz * tz);
+  const double k = w * stop > cap ? cap / w : stop;  // |M| = min(cap, stop |w_t|)
+  return {-k * tx, -k * ty, -k * tz};
 }
 
 }  // namespace sim

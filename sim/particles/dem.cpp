@@ -74,7 +74,7 @@ inline std::size_t touching_pairs(const double* __restrict x, const double* __re
 
 // kUniform: every particle has the mass 1/p.uniform_inv_mass and the radius nl.uniform_radius, so
 // the dashpots and the contact distance are constants (no per-pair loads of them).
-template <bool kUniform>
+template <bool kUniform, bool kRolling>
 ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw& law, double dt,
                          int threads) {
   const std::size_t n = p.size(), npairs = nl.pairs();
@@ -90,6 +90,7 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
   const double* __restrict wz = p.wz.data();
   const double* __restrict rad = p.radius.data();
   const double* __restrict im = p.inv_mass.data();
+  const double* __restrict ii = p.inv_inertia.data();
   const std::uint32_t* __restrict own = nl.owner.data();
   const std::uint32_t* __restrict pj = nl.partner.data();
   const std::uint32_t* __restrict rs = nl.row_start.data();
@@ -101,6 +102,10 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
   const bool clamp = law.clamp_normal;
   const double sqrt_mstar_uniform = kUniform ? std::sqrt(0.5 / p.uniform_inv_mass) : 0.0;
   const double r_uniform = nl.uniform_radius;
+  const double mu_r = law.mu_r;
+  // The reduced moment of inertia I_i I_j / (I_i + I_j) of equal spheres (rolling resistance).
+  const double inertia_uniform =
+      kUniform ? 0.5 * 0.4 * r_uniform * r_uniform / p.uniform_inv_mass : 0.0;
 
   const bool record = nl.record_pair_forces;
   if (record)
@@ -131,6 +136,7 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
       // The updated springs, stored back to their pairs below: scalar stores cost less than the
       // vector loop's scatter.
       double ohx[kChunk], ohy[kChunk], ohz[kChunk];
+      double omx[kChunk], omy[kChunk], omz[kChunk];  // rolling torque on i (kRolling)
 #pragma omp simd simdlen(8) reduction(max : max_overlap)
       for (std::size_t t = 0; t < nt; ++t) {
         const std::uint32_t k = tk[t];
@@ -155,6 +161,16 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
         ogx[t] = c.gx;
         ogy[t] = c.gy;
         ogz[t] = c.gz;
+        if constexpr (kRolling) {
+          const double inertia =
+              kUniform ? inertia_uniform : 1.0 / (ii[i] + ii[j]);  // 1 / (1/I_i + 1/I_j)
+          const RollingOut m = rolling_resistance(
+              dx * inv, dy * inv, dz * inv, wx[i] - wx[j], wy[i] - wy[j], wz[i] - wz[j],
+              mu_r * ri * rj / (ri + rj) * k_n * delta, inertia / dt);
+          omx[t] = m.tx;
+          omy[t] = m.ty;
+          omz[t] = m.tz;
+        }
         max_overlap = std::max(max_overlap, delta / (2.0 * std::min(ri, rj)));
       }
       contacts += nt;
@@ -179,6 +195,16 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
         aj[3] += ogx[t];
         aj[4] += ogy[t];
         aj[5] += ogz[t];
+        if constexpr (kRolling) {  // the band holds torque / r: i gets +M / r_i, j -M / r_j
+          const double inv_ri = kUniform ? 1.0 / r_uniform : 1.0 / rad[own[k]];
+          const double inv_rj = kUniform ? inv_ri : 1.0 / rad[pj[k]];
+          ai[3] += omx[t] * inv_ri;
+          ai[4] += omy[t] * inv_ri;
+          ai[5] += omz[t] * inv_ri;
+          aj[3] -= omx[t] * inv_rj;
+          aj[4] -= omy[t] * inv_rj;
+          aj[5] -= omz[t] * inv_rj;
+        }
       }
       if (record)
         for (std::size_t t = 0; t < nt; ++t) {
@@ -202,9 +228,12 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
 
 ContactStats compute_pair_forces(const Particles& p, NeighborList& nl, const ContactLaw& law,
                                  double dt, int threads) {
-  return p.uniform_inv_mass > 0 && nl.uniform_radius > 0
-             ? pair_forces<true>(p, nl, law, dt, threads)
-             : pair_forces<false>(p, nl, law, dt, threads);
+  const bool uniform = p.uniform_inv_mass > 0 && nl.uniform_radius > 0;
+  if (law.mu_r > 0)
+    return uniform ? pair_forces<true, true>(p, nl, law, dt, threads)
+                   : pair_forces<false, true>(p, nl, law, dt, threads);
+  return uniform ? pair_forces<true, false>(p, nl, law, dt, threads)
+                 : pair_forces<false, false>(p, nl, law, dt, threads);
 }
 
 void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactLaw& law,
@@ -217,6 +246,7 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
   const std::uint32_t* __restrict cover = nl.block_cover.data();
   const double k_n = law.k_n, k_t = law.k_t, c_n = law.c_n_pw, c_t = law.c_t_pw;
   const double mu_wall[6] = {law.mu_fb, law.mu_fb, law.mu_pw, law.mu_pw, law.mu_pw, law.mu_pw};
+  const double mu_r = law.mu_r;
   const bool clamp = law.clamp_normal;
   const double half = 0.5 * dt;
   const bool ext = p.ext_fx.size() == n;
@@ -304,17 +334,24 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
         }
         ++wall_contacts;
         max_overlap = std::max(max_overlap, delta[w] / (2.0 * ri));
-        const ContactOut c =
-            linear_contact(kWallN[w][0], kWallN[w][1], kWallN[w][2], delta[w], P_vx[i], P_vy[i],
-                           P_vz[i], ri * P_wx[i], ri * P_wy[i], ri * P_wz[i], k_n, c_n * sqrt_m,
-                           k_t, c_t * sqrt_m, mu_wall[w], clamp, dt, h[3 * w], h[3 * w + 1],
-                           h[3 * w + 2]);
+        const ContactOut c = linear_contact(
+            kWallN[w][0], kWallN[w][1], kWallN[w][2], delta[w], P_vx[i], P_vy[i], P_vz[i],
+            ri * P_wx[i], ri * P_wy[i], ri * P_wz[i], k_n, c_n * sqrt_m, k_t, c_t * sqrt_m,
+            mu_wall[w], clamp, dt, h[3 * w], h[3 * w + 1], h[3 * w + 2]);
         fx += c.fx;
         fy += c.fy;
         fz += c.fz;
         twx += c.gx;
         twy += c.gy;
         twz += c.gz;
+        if (mu_r > 0) {  // a wall is a sphere of infinite radius and inertia: R* = r_i, I* = I_i
+          const RollingOut roll = rolling_resistance(
+              kWallN[w][0], kWallN[w][1], kWallN[w][2], P_wx[i], P_wy[i], P_wz[i],
+              mu_r * ri * k_n * delta[w], 1.0 / (P_inv_inertia[i] * dt));
+          twx += roll.tx / ri;
+          twy += roll.ty / ri;
+          twz += roll.tz / ri;
+        }
       }
       gx += twx;
       gy += twy;

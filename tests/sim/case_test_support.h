@@ -48,6 +48,7 @@ inline void expect_same_inputs(const sim::Case& a, const sim::Case& b) {
   EXPECT_EQ(a.contact.wall_restitution, b.contact.wall_restitution);
   EXPECT_EQ(a.contact.wall_friction, b.contact.wall_friction);
   EXPECT_EQ(a.contact.front_back_friction, b.contact.front_back_friction);
+  EXPECT_EQ(a.contact.rolling_friction, b.contact.rolling_friction);
   EXPECT_EQ(a.contact.tangential_damping, b.contact.tangential_damping);
   EXPECT_EQ(a.contact.clamp_normal, b.contact.clamp_normal);
   EXPECT_EQ(a.gas.model, b.gas.model);

@@ -513,6 +513,81 @@ TEST(FrontBackFriction, DefaultsToTheWallsFrictionAndLeavesTheFloorsAlone) {
   EXPECT_NEAR(t_stop, t_roll, 3.0 * dt);
 }
 
+// --- Rolling resistance (contact.rolling_friction) ---
+
+TEST(RollingResistance, ASphereRollingOnTheFloorStopsAfterSevenV0SquaredOverTenMuRG) {
+  // Rolling without slip at v0 (R w = v0), the torque mu_r R m g against the spin dissipates
+  // mu_r m g v; the kinetic energy 7/10 m v^2 falls to 0 over s = 7 v0^2 / (10 mu_r g), at
+  // constant deceleration 5/7 mu_r g (t = 7 v0 / (5 mu_r g)). The floor's friction keeps the
+  // sphere rolling (it needs 2/7 mu_r m g, far below mu m g). Tolerance 1%: the normal force is
+  // m g to within the resting spring's ringing, damped out in 0.05 s; the step's quantisation of
+  // the stop is 1e-4 of t. Without rolling resistance (mu_r = 0) the sphere keeps 0.99 v0.
+  for (double mu_r : {0.2, 0.0}) {
+    sim::Case setup = scene_case(kE, kMu);
+    setup.column.width = 0.6;
+    setup.contact.rolling_friction = mu_r;
+    sim::derive(setup);
+    const double m = mass(), g = sim::kGravity, dt = setup.derived.dt, v0 = 0.5;
+    sim::State s = make_scene(setup,
+                              {Ball{.x = 0.01,
+                                    .y = 0.02,
+                                    .z = kR - m * g / setup.contact.stiffness,
+                                    .vy = v0,
+                                    .wx = -v0 / kR}},
+                              g);
+    const double t_stop = 7.0 * v0 / (5.0 * 0.2 * g), s_stop = 7.0 * v0 * v0 / (10.0 * 0.2 * g);
+    double stopped_at = -1;
+    for (int n = 0, steps = static_cast<int>(1.2 * t_stop / dt); n < steps; ++n) {
+      sim::step(s);
+      if (stopped_at < 0 && s.particles.vy[0] < 1e-3 * v0) stopped_at = s.time;
+    }
+    const sim::Particles& p = s.particles;
+    std::printf(
+        "rolling, mu_r %.1f: stops at %.4f s after %.4f m (expect %.4f s, %.4f m), v %.2e\n", mu_r,
+        stopped_at, p.y[0] - 0.02, t_stop, s_stop, p.vy[0]);
+    if (mu_r > 0) {
+      EXPECT_NEAR(stopped_at, t_stop, 0.01 * t_stop);
+      EXPECT_NEAR(p.y[0] - 0.02, s_stop, 0.01 * s_stop);
+      EXPECT_NEAR(p.vy[0], 0.0, 1e-4 * v0);       // at rest, not rolling back
+      EXPECT_NEAR(p.wx[0], 0.0, 1e-4 * v0 / kR);  // and not spinning
+    } else {
+      EXPECT_LT(stopped_at, 0);
+      EXPECT_GT(p.vy[0], 0.99 * v0);
+    }
+  }
+}
+
+TEST(RollingResistance, TwoSpheresRollingOnEachOtherStopTogether) {
+  // Two spheres pressed together by F = m g (no gravity), spinning at +w0 and -w0 about an axis
+  // across the normal: they roll on each other without slip (r w_i + r w_j = 0). The torque
+  // mu_r R* F (R* = r/2) on each against w_i - w_j stops both at t = I w0 / (mu_r R* F), I = 2/5
+  // m r^2. Tolerance 1% plus a step, as on the floor; both stop at once and neither turns back.
+  sim::Case setup = scene_case(kE, kMu);
+  setup.contact.rolling_friction = 0.1;
+  sim::derive(setup);
+  const double m = mass(), f = m * sim::kGravity, dt = setup.derived.dt, w0 = 100.0;
+  const double gap = 2 * kR - f / setup.contact.stiffness;
+  sim::State s = make_scene(setup,
+                            {Ball{.x = 0.006, .y = 0.05, .z = 0.05, .wy = w0},
+                             Ball{.x = 0.006 + gap, .y = 0.05, .z = 0.05, .wy = -w0}},
+                            0.0);
+  sim::Particles& p = s.particles;
+  p.ext_fx = {f, -f};
+  p.ext_fy = {0.0, 0.0};
+  p.ext_fz = {0.0, 0.0};
+  const double inertia = 0.4 * m * kR * kR, t_stop = inertia * w0 / (0.1 * 0.5 * kR * f);
+  double stopped_at = -1;
+  for (int n = 0, steps = static_cast<int>(1.3 * t_stop / dt); n < steps; ++n) {
+    sim::step(s);
+    if (stopped_at < 0 && std::fabs(p.wy[0]) < 1e-3 * w0) stopped_at = s.time;
+  }
+  std::printf("two spheres rolling: stop at %.5f s (expect %.5f), w %.2e %.2e\n", stopped_at,
+              t_stop, p.wy[0], p.wy[1]);
+  EXPECT_NEAR(stopped_at, t_stop, 0.01 * t_stop + dt);
+  EXPECT_NEAR(p.wy[0], 0.0, 1e-4 * w0);
+  EXPECT_NEAR(p.wy[1], 0.0, 1e-4 * w0);
+}
+
 // --- Resting overlap and bounce heights ---
 
 TEST(RestingOnFloor, OverlapIsWeightOverStiffness) {
