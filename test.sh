@@ -7,6 +7,8 @@ cd "$(dirname "$0")"
 scripts/setup-debian.sh
 # House style is checked first: a formatting slip fails fast.
 clang-format --dry-run --Werror $(git ls-files '*.cpp' '*.h' 2>/dev/null || find app sim render tests -name '*.cpp' -o -name '*.h')
+# ... and so are the layers: no include cycle (file, module, folder), nothing included upwards.
+python3 scripts/check_include_cycles.py
 cmake --preset asan >/dev/null
 cmake --build --preset asan
 ctest --preset asan -j2

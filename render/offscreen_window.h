@@ -3,7 +3,7 @@
 #pragma once
 
 #include "render/headless_context.h"
-#include "render/scene.h"
+#include "render/image.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>

@@ -15,6 +15,7 @@
 #include "sim/snapshot.h"
 
 #include "render/headless_context.h"
+#include "render/image.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -46,17 +47,6 @@ struct ViewOptions {
   // "group g" where none is given.
   std::vector<std::string> group_names;
   Backend backend = Backend::osmesa;
-};
-
-// Pixels with the top row first, 4 bytes (RGBA) each.
-struct Image {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> rgba;
-  std::uint8_t* pixel(int x, int y) {
-    return rgba.data() + 4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-                              static_cast<std::size_t>(x));
-  }
-  const std::uint8_t* pixel(int x, int y) const { return const_cast<Image*>(this)->pixel(x, y); }
 };
 
 // Where things land in the image: pixel position (x right, y down from the top) of a point in

@@ -23,6 +23,7 @@ add_library(sim STATIC
   checkpoint.cpp
   correlations.cpp
   diagnostics.cpp
+  gas_step.cpp
   initial_state.cpp
   run_start.cpp
   snapshot.cpp
@@ -31,7 +32,6 @@ add_library(sim STATIC
   coupling/void_fraction.cpp
   fluid/band_cholesky.cpp
   fluid/boundaries.cpp
-  fluid/gas.cpp
   fluid/momentum.cpp
   fluid/pressure_projection.cpp
   particles/contact_law.cpp

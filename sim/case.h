@@ -2,6 +2,7 @@
 // Plain structs in SI units; every default sits on its field. load_case() checks everything once.
 #pragma once
 
+#include "sim/fidelity.h"
 #include "sim/parameters.h"
 
 #include <cstdint>
@@ -112,10 +113,6 @@ double inlet_velocity(const InletConfig& inlet, double t);
 // The most velocity the jets add to U anywhere over the distributor (jets that overlap add up,
 // whenever each is open), m/s; 0 without jets.
 double peak_jet_velocity(const std::vector<InletJet>& jets);
-
-// The presets of sim/fidelity.h (paper: the seed's dt = 2e-4 s; demo, movie, resolved: fractions
-// of the contact time) and custom (time.dt as given). "seed" is read as paper.
-enum class Fidelity { paper, demo, movie, resolved, custom };
 
 struct TimeConfig {
   Fidelity fidelity = Fidelity::paper;

@@ -4,12 +4,14 @@
 // docs/precision/presets.toml (`fluidbed precision` writes it; `fluidbed check` prints it).
 #pragma once
 
-#include "sim/case.h"
-
 #include <span>
 #include <string_view>
 
 namespace sim {
+
+// The presets (paper: the seed's dt = 2e-4 s; demo, movie, resolved: fractions of the contact
+// time) and custom (time.dt as given). "seed" is read as paper.
+enum class Fidelity { paper, demo, movie, resolved, custom };
 
 struct FidelityPreset {
   Fidelity fidelity = Fidelity::paper;

@@ -1,7 +1,7 @@
 #include "sim/step.h"
 
 #include "sim/fluid/boundaries.h"
-#include "sim/fluid/gas.h"
+#include "sim/gas_step.h"
 #include "sim/random.h"
 
 #include <omp.h>

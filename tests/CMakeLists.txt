@@ -54,7 +54,7 @@ add_executable(test_app app/test_cluster.cpp app/test_output_worker.cpp app/test
   app/test_ui_layout.cpp
   app/test_experiments.cpp
 )
-target_link_libraries(test_app PRIVATE fluidbed_app GTest::gtest_main fluidbed_warnings)
+target_link_libraries(test_app PRIVATE fluidbed_ui fluidbed_studies fluidbed_run GTest::gtest_main fluidbed_warnings)
 target_compile_definitions(test_app PRIVATE FLUIDBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(test_app PROPERTIES ENABLE_EXPORTS ON)
 gtest_discover_tests(test_app DISCOVERY_TIMEOUT 60
@@ -250,12 +250,24 @@ if(TARGET fluidbed)
                        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   set_tests_properties(cli.reproduce_quick_results PROPERTIES FIXTURES_REQUIRED reproduce_quick)
 
+  # The model study's machinery on the quick bed: two settings, one pouring each.
+  add_test(NAME cli.model_study_quick
+           COMMAND fluidbed model-study ${PROJECT_SOURCE_DIR}/cases/umf_quick/case.toml --quick
+                   --seeds 1 --settings reconstruction,ramp
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/model_study_quick --no-progress)
+  add_test(NAME cli.model_study_quick_results
+           COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/model_study_quick
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_model_study_quick.cmake)
+  set_tests_properties(cli.model_study_quick PROPERTIES FIXTURES_SETUP model_study_quick
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  set_tests_properties(cli.model_study_quick_results PROPERTIES FIXTURES_REQUIRED model_study_quick)
+
   # Over MPI ranks (app/cluster): the scheduler on 2 and 3 ranks (units spread, longest first,
   # results exact everywhere, a failed unit named while the others finish), and the quick
   # reproduction on 2 ranks giving the serial run's results.json numbers (cli.reproduce_quick).
   if(FLUIDBED_MPI AND MPIEXEC_EXECUTABLE)
     add_executable(cluster_units mpi/cluster_units_main.cpp)
-    target_link_libraries(cluster_units PRIVATE fluidbed_app fluidbed_warnings)
+    target_link_libraries(cluster_units PRIVATE fluidbed_studies fluidbed_warnings)
     set_target_properties(cluster_units PROPERTIES ENABLE_EXPORTS ON)
     add_executable(results_equal mpi/results_equal.cpp)
     target_link_libraries(results_equal PRIVATE nlohmann_json::nlohmann_json fluidbed_warnings)

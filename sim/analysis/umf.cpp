@@ -216,7 +216,8 @@ UmfReadouts umf_readouts(const UmfFit& fit, double weight_dp, double tolerance) 
     double sum = lv[first].dp;
     while (first > 0) {
       const double mean = sum / static_cast<double>(lv.size() - first);
-      if (!(std::abs(lv[first - 1].dp - mean) <= tolerance * std::abs(mean))) break;
+      const double allowed = std::max(tolerance * std::abs(mean), 2.0 * lv[first - 1].dp_se);
+      if (!(std::abs(lv[first - 1].dp - mean) <= allowed)) break;
       --first;
       sum += lv[first].dp;
     }

@@ -71,7 +71,8 @@ UmfFit detect_umf(std::vector<PressureLevel> levels, FixedBedFit model = FixedBe
 //            carries the bed;
 //   fit:     the break point of detect_umf (the fixed-bed branch meets the fitted plateau);
 //   onset:   where dP stops changing (the paper's reading): from the highest U down, the run of
-//            levels whose dP stays within `tolerance` of the run's mean is the plateau; u_mf is
+//            levels whose dP stays within `tolerance` of the run's mean (or within twice the
+//            level's own standard error, where that is wider) is the plateau; u_mf is
 //            where the segment from the first level below the run to the run's lowest level
 //            reaches the run's mean (between those two levels). A plateau that rises with U
 //            (wall friction on slugs) has a short run, and `onset` then sits well above `fit`.

@@ -2,18 +2,11 @@
 // dilute ones, with the seed paper's or Gidaspow's constants, or a smooth blend.
 #pragma once
 
-#include "sim/case.h"
+#include "sim/drag_parameters.h"
 
 #include <cmath>
 
 namespace sim {
-
-struct DragParameters {
-  DragModel model = DragModel::seed;
-  double diameter = 0;   // d_p, m
-  double density = 0;    // rho_g, kg/m^3
-  double viscosity = 0;  // mu, Pa s
-};
 
 // beta, kg m^-3 s^-1, at void fraction eps and slip speed |v - u_p| (m/s), with
 //   Re = eps rho_g |slip| d / mu.

@@ -1,6 +1,6 @@
 // The state of the locally averaged gas (docs/model.md section 3): a 2-D staggered grid in the
 // column's Y-Z plane, averaged over the depth X, coupled both ways to the DEM particles. The data
-// every stage of the gas step reads and writes; the step itself is in sim/fluid/gas.h.
+// every stage of the gas step reads and writes; the step itself is in sim/gas_step.h.
 //
 // Scheme: a non-incremental pressure projection with the interphase drag implicit. Per gas step,
 //   (eps' u' - eps u)/dt + div(eps u u) = -(eps'/rho) grad P' + (1/rho) sum_p w_p c_p (u_p - u')/V
@@ -21,7 +21,7 @@
 #pragma once
 
 #include "sim/case.h"
-#include "sim/coupling/drag_model.h"
+#include "sim/drag_parameters.h"
 
 #include <memory>
 #include <vector>

@@ -1,8 +1,8 @@
 // The unit scheduler in a world of one (app/cluster/units.h; across real ranks:
 // tests/mpi/cluster_units_main.cpp) and the codecs its results travel in between ranks.
-#include "app/cluster/units.h"
-#include "app/cluster/world.h"
-#include "app/experiments/codec.h"
+#include "app/studies/cluster/units.h"
+#include "app/studies/cluster/world.h"
+#include "app/studies/experiments/codec.h"
 
 #include <gtest/gtest.h>
 

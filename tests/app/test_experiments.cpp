@@ -4,9 +4,9 @@
 #include "sim/case.h"
 #include "sim/step.h"
 
-#include "app/experiments.h"
-#include "app/experiments/internal.h"
-#include "app/experiments/reference.h"
+#include "app/studies/experiments.h"
+#include "app/studies/experiments/internal.h"
+#include "app/studies/experiments/reference.h"
 
 #include <gtest/gtest.h>
 

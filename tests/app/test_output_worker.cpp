@@ -4,9 +4,9 @@
 // from a .vtu series and from an old .vtp one.
 #include "render/vtk_export.h"
 
-#include "app/output_worker.h"
-#include "app/process.h"
-#include "app/rerender.h"
+#include "app/run/output_worker.h"
+#include "app/run/process.h"
+#include "app/run/rerender.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

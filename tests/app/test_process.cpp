@@ -1,6 +1,6 @@
 // Child processes without a shell: the arguments reach the program verbatim (nothing in them is
 // run), its output lands in the log, and its exit status comes back.
-#include "app/process.h"
+#include "app/run/process.h"
 
 #include <gtest/gtest.h>
 

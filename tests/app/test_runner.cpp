@@ -7,7 +7,7 @@
 
 #include "render/vtk_export.h"
 
-#include "app/runner.h"
+#include "app/ui/runner.h"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 // is refused with the key named.
 #include "render/data_file.h"
 
-#include "app/ui_layout.h"
+#include "app/ui/layout.h"
 
 #include <gtest/gtest.h>
 

@@ -3,8 +3,8 @@
 // runner; a bed preset starts from the case the runner runs.
 #include "sim/parameters.h"
 
-#include "app/ui_charts.h"
-#include "app/ui_panel.h"
+#include "app/ui/charts.h"
+#include "app/ui/panels.h"
 
 #include <gtest/gtest.h>
 #include <imgui.h>

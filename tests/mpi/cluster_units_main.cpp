@@ -7,8 +7,8 @@
 //     error names the failed unit, its rank and the message.
 // Rank 0 prints what failed and exits 1, or "cluster units: ok" and 0; the others leave when
 // rank 0 does (cluster::leave), never returning past the last call.
-#include "app/cluster/units.h"
-#include "app/cluster/world.h"
+#include "app/studies/cluster/units.h"
+#include "app/studies/cluster/world.h"
 
 #include <chrono>
 #include <cstdio>

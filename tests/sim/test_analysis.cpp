@@ -298,6 +298,28 @@ TEST(AnalysisUmfReadouts, SeparateOnASlopedPlateau) {
   EXPECT_NEAR(flat.onset, flat.fit, 0.25);
 }
 
+// A plateau that scatters by +-8% with standard errors of 9% is one plateau: each level is
+// within twice its error of the run's mean, so the onset is found at the knee (2.0-2.25 m/s), not
+// at the top level; with errors of 1% the same scatter ends the run at once.
+TEST(AnalysisUmfReadouts, ANoisyPlateauWithinItsErrorsIsOnePlateau) {
+  const Curve c;
+  const auto onset = [&](double se_share) {
+    std::vector<sim::PressureLevel> levels;
+    for (int i = 0; i <= 18; ++i) {
+      const double u = 0.25 * i;
+      const double dp = u < c.umf ? c.dp(u) : c.plateau * (i % 2 ? 1.08 : 0.92);
+      levels.push_back({u, dp, se_share * c.plateau + 1.0});
+    }
+    return sim::umf_readouts(sim::detect_umf(levels), c.plateau);
+  };
+  const sim::UmfReadouts wide = onset(0.09), narrow = onset(0.01);
+  // 10 plateau levels, and the fixed-bed level at 2.0 m/s (11% below) too: within twice its 9%.
+  EXPECT_GE(wide.onset_levels, 10u);
+  EXPECT_LE(wide.onset_levels, 11u);
+  EXPECT_NEAR(wide.onset, 2.0, 0.26);
+  EXPECT_LT(narrow.onset_levels, 3u);
+}
+
 TEST(AnalysisUmfReadouts, RefuseABadWeight) {
   const sim::UmfFit fit = sim::detect_umf(levels_of(Curve{}));
   EXPECT_NE(refusal([&] { sim::umf_readouts(fit, 0.0); }).find("weight per area must be > 0"),

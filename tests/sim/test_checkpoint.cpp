@@ -182,7 +182,9 @@ TEST(Checkpoint, DamagedCutForeignAndOtherVersionFilesAreRefused) {
   std::string other = bytes;
   other[8] = static_cast<char>(sim::kCheckpointVersion + 1);
   write_bytes(version, other);
-  EXPECT_NE(refusal(version).find("format version 2"), std::string::npos) << refusal(version);
+  EXPECT_NE(refusal(version).find("format version " + std::to_string(sim::kCheckpointVersion + 1)),
+            std::string::npos)
+      << refusal(version);
 
   const fs::path foreign = temp_file("foreign.fbck");
   write_bytes(foreign, "id,group,x,y,z\n0,0,1,2,3\n");

@@ -4,7 +4,7 @@
 #include "sim/coupling/drag_model.h"
 #include "sim/coupling/void_fraction.h"
 #include "sim/fluid/band_cholesky.h"
-#include "sim/fluid/gas.h"
+#include "sim/gas_step.h"
 #include "sim/particles/particles.h"
 #include "sim/step.h"
 

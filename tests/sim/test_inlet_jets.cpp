@@ -3,7 +3,7 @@
 // the column, the jet's velocity peak above its orifice, and a pulse's open interval.
 #include "sim/case.h"
 #include "sim/fluid/boundaries.h"
-#include "sim/fluid/gas.h"
+#include "sim/gas_step.h"
 #include "sim/particles/particles.h"
 
 #include <gtest/gtest.h>

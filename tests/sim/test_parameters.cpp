@@ -1,4 +1,5 @@
-// The parameter table: every key declared once drives reading, writing and the README's table.
+// The parameter table: every key declared once drives reading, writing and docs/case_files.md's
+// table.
 #include "sim/case.h"
 #include "sim/parameters.h"
 
@@ -42,12 +43,13 @@ std::string one_key(const std::string& path, const std::string& value) {
 }
 
 TEST(CaseParameters, ReadmeTableMatchesTheParameterTable) {
-  // The README's case-file table is `fluidbed check --keys`; a key added to the table (or a doc
-  // line changed) without regenerating the README fails here.
-  const std::string readme = read_text(std::filesystem::path(FLUIDBED_SOURCE_DIR) / "README.md");
+  // The case-file reference's table (docs/case_files.md) is `fluidbed check --keys`; a key added
+  // to the table (or a doc line changed) without regenerating the page fails here.
+  const std::string readme =
+      read_text(std::filesystem::path(FLUIDBED_SOURCE_DIR) / "docs" / "case_files.md");
   const std::string table = sim::parameter_table_markdown();
   EXPECT_NE(readme.find(table), std::string::npos)
-      << "README.md's case-file table is out of date; replace it by the output of "
+      << "docs/case_files.md's table is out of date; replace it by the output of "
          "`fluidbed check --keys`:\n"
       << table;
 }

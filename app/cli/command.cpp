@@ -1,0 +1,34 @@
+#include "app/cli/command.h"
+
+#include "app/run/data_paths.h"
+
+#include <cstdio>
+
+namespace app::cli {
+
+CLI::Option* add_case(CLI::App& c, CaseArgs& args, bool required, const char* what) {
+  CLI::Option* o = c.add_option("case", args.path, what);
+  if (required)
+    o->required();
+  else
+    o->capture_default_str();
+  c.add_option("--set", args.overrides, "Override a key: --set column.angle_deg=30 (repeatable)");
+  return o;
+}
+
+std::optional<sim::Case> load(CaseArgs& args) {
+  try {
+    sim::Case setup = sim::load_case(resolve_case_path(args.path), args.overrides);
+    if (!setup.source.empty()) args.path = setup.source;
+    for (const std::string& warning : setup.warnings)
+      std::fprintf(stderr, "%s: warning: %s\n", args.path.c_str(), warning.c_str());
+    return setup;
+  } catch (const sim::CaseError& e) {
+    std::fprintf(stderr, "%s: %zu problem%s:\n", args.path.c_str(), e.problems().size(),
+                 e.problems().size() == 1 ? "" : "s");
+    for (const std::string& p : e.problems()) std::fprintf(stderr, "  %s\n", p.c_str());
+    return std::nullopt;
+  }
+}
+
+}  // namespace app::cli

@@ -1,0 +1,29 @@
+// The options the experiments and `reproduce` share: the angles, the output folder, --quick, the
+// angles run at once, the pourings and the measured u_mf.
+#pragma once
+
+#include "app/cli/command.h"
+#include "app/studies/experiments.h"
+
+#include <filesystem>
+#include <vector>
+
+namespace app::cli {
+
+struct StudyArgs {
+  CaseArgs bed;
+  ExperimentOptions options;
+  std::filesystem::path out;
+  std::vector<CLI::Option*> angle_options;  // --angles of each subcommand
+};
+
+// --angles, --out, --set, --quick (what it reduces: quick_help), --jobs, --no-progress.
+void add_study_options(CLI::App& c, StudyArgs& a, const char* quick_help);
+// --seeds (pourings per angle) and --umf (the vertical bed's u_mf for the fluidized fraction).
+void add_seeds(CLI::App& c, StudyArgs& a, const char* what);
+void add_umf(CLI::App& c, StudyArgs& a);
+
+// The case's experiment.angles, unless --angles was given.
+void default_angles(StudyArgs& a, const sim::Case& setup);
+
+}  // namespace app::cli

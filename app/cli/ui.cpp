@@ -1,0 +1,58 @@
+// fluidbed ui [CASE]: the interactive window (app/ui/window.h): tilt the column and turn the gas
+// while it runs; scripted or offscreen for tests and lessons.
+#include "app/cli/command.h"
+#include "app/run/data_paths.h"
+#include "app/ui/window.h"
+
+#include <cstdio>
+#include <memory>
+
+namespace app::cli {
+
+namespace {
+
+struct UiArgs {
+  CaseArgs bed;
+  UiOptions options;
+  std::string lesson;
+};
+
+int run_ui_command(UiArgs& a) {
+  const std::optional<sim::Case> setup = load(a.bed);
+  if (!setup) return 2;
+  if (!a.lesson.empty()) {
+    a.options.lesson = find_data(a.lesson);
+    if (a.options.lesson.empty()) {
+      std::fprintf(stderr, "error: --lesson %s: no such file (here or in %s)\n", a.lesson.c_str(),
+                   "the installed data directory");
+      return 2;
+    }
+  }
+  return run_ui(*setup, a.options);
+}
+
+}  // namespace
+
+void add_ui(CLI::App& cli, Commands& out) {
+  auto a = std::make_shared<UiArgs>();
+  UiOptions& o = a->options;
+  CLI::App* c = cli.add_subcommand(
+      "ui", "Interactive window: tilt the column and turn the gas while it runs (needs a display)");
+  add_case(*c, a->bed, false);
+  c->add_option("--script", o.script,
+                "Scripted actions 'T:action[=value];...' (angle, u, ramp=U0,U1,T, say=TEXT, pause, "
+                "resume, step, reset, record, stoprecord, snapshot, screenshot, quit), T in wall s "
+                "after the run starts, @T in simulated s");
+  c->add_option("--lesson", a->lesson,
+                "A lesson file: timed actions and the texts shown over the view (e.g. "
+                "assets/lessons/fluidization.lesson; see that file for the format)");
+  c->add_option("--width", o.width, "Window width")->capture_default_str();
+  c->add_option("--height", o.height, "Window height")->capture_default_str();
+  c->add_flag("!--no-settle", o.settle, "Start from the poured cloud (no settling)");
+  c->add_flag("--offscreen", o.offscreen,
+              "No window: draw the UI into an EGL pbuffer (tests, benchmarks; use --script)");
+  c->add_option("--seconds", o.max_seconds, "Quit after this many seconds of running");
+  out.push_back({c, [a] { return run_ui_command(*a); }});
+}
+
+}  // namespace app::cli

@@ -1,0 +1,193 @@
+#include "app/run/rerender.h"
+
+#include "sim/run_start.h"
+#include "sim/snapshot.h"
+#include "sim/step.h"
+
+#include "render/vtk_export.h"
+
+#include "app/run/output_files.h"
+#include "app/run/output_worker.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <unistd.h>
+
+namespace app {
+
+namespace fs = std::filesystem;
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+}  // namespace
+
+render::ViewOptions run_view_options(const RerenderOptions& options) {
+  render::ViewOptions view = options.view;
+  view.view_height = options.view_height.value_or(0.0);
+  std::ifstream in(options.run_dir / "summary.json");
+  if (!in) return view;
+  try {
+    const nlohmann::json summary = nlohmann::json::parse(in);
+    const sim::Case run = sim::load_case_string(summary.at("case_toml").get<std::string>());
+    view.group_names = sim::tracer_group_names(run);
+    if (!options.view_height) view.view_height = run.output.view_height;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "warning: %s: no case read (%s); tracer groups are named by number\n",
+                 (options.run_dir / "summary.json").c_str(), e.what());
+  }
+  return view;
+}
+
+int rerender(const RerenderOptions& options) {
+  const fs::path vtk = options.run_dir / "vtk";
+  const fs::path particles_pvd = vtk / "particles.pvd";
+  if (!fs::exists(particles_pvd)) {
+    std::fprintf(stderr,
+                 "error: %s not found: `fluidbed render` needs the ParaView files of a run; run "
+                 "the case with output.vtk_every > 0 (e.g. --set output.vtk_every=0.01)\n",
+                 particles_pvd.c_str());
+    return 2;
+  }
+  const std::vector<render::PvdEntry> entries = render::PvdSeries::read(particles_pvd);
+  if (entries.empty()) {
+    std::fprintf(stderr, "error: %s lists no files\n", particles_pvd.c_str());
+    return 2;
+  }
+  std::map<double, std::string> gas_files;  // by time
+  if (fs::exists(vtk / "gas.pvd"))
+    for (const auto& e : render::PvdSeries::read(vtk / "gas.pvd")) gas_files[e.time] = e.file;
+
+  const fs::path out = options.out_dir.empty() ? options.run_dir / "rerender" : options.out_dir;
+  const fs::path frames = out / "frames";
+  fs::remove_all(frames);
+  fs::create_directories(frames);
+  const render::ViewOptions view = run_view_options(options);
+  render::Scene scene(view);
+  ProgressLine line("render", entries.back().time - entries.front().time, options.progress);
+  const auto t0 = Clock::now();
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    auto snapshot = render::read_particles_snapshot(vtk / entries[k].file);  // .vtu or .vtp
+    if (const auto g = gas_files.find(entries[k].time); g != gas_files.end())
+      snapshot->gas = render::read_gas_vti(vtk / g->second);
+    render::write_png(scene.render(*snapshot), frames / frame_name(k));
+    line.update(entries[k].time - entries.front().time, 0);
+  }
+  line.finish();
+  std::fprintf(stderr, "rendered %zu frames into %s in %.1f s (%s, %dx%d)\n", entries.size(),
+               frames.c_str(), since(t0),
+               std::string(render::backend_name(options.view.backend)).c_str(), options.view.width,
+               options.view.height);
+  if (options.movie) {
+    const std::string problem = make_movie(frames, out / "movie.mp4", options.movie_fps);
+    if (problem.empty())
+      std::fprintf(stderr, "movie: %s\n", (out / "movie.mp4").c_str());
+    else
+      std::fprintf(stderr, "movie: %s\n", problem.c_str());
+  }
+  return 0;
+}
+
+int bench_render(const sim::Case& setup, const RenderBenchOptions& options) {
+  // A poured (not settled) bed of the case's particles with its gas field: a realistic frame.
+  sim::RunStartOptions poured;
+  poured.settle = false;
+  sim::State state = sim::start_run(setup, poured).state;
+  // 0.05 s of the falling cloud: moving particles and a gas field, as in a run (a bed at rest
+  // would flatter the compression of the velocity and force arrays).
+  for (int k = 0; k < 250; ++k) sim::step(state);
+  const auto snapshot = sim::take_snapshot(state);
+  const fs::path tmp =
+      fs::temp_directory_path() / ("fluidbed_bench_render_" + std::to_string(::getpid()));
+  fs::create_directories(tmp);
+
+  nlohmann::json rows = nlohmann::json::array();
+  if (!options.json)
+    std::printf("# bench render: %zu particles, gas %s, %d timed frames per row\n",
+                snapshot->size(), snapshot->gas.empty() ? "off" : "on", options.frames);
+  if (!options.json)
+    std::printf("%-8s %-10s %10s %10s %14s %14s %14s\n", "backend", "size", "first ms", "render ms",
+                "png ms (lvl 4)", "png ms (lvl 1)", "frame total ms");
+  for (const auto backend : {render::Backend::osmesa, render::Backend::egl}) {
+    for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{640, 360}}) {
+      render::ViewOptions view = view_options(setup);
+      view.backend = backend;
+      view.width = w;
+      view.height = h;
+      auto t0 = Clock::now();
+      render::Scene scene(view);
+      render::Image image = scene.render(*snapshot);
+      const double first = since(t0);
+      double render_s = 0, png_s = 0, png1_s = 0;
+      for (int k = 0; k < options.frames; ++k) {
+        t0 = Clock::now();
+        image = scene.render(*snapshot);
+        render_s += since(t0);
+        t0 = Clock::now();
+        render::write_png(image, tmp / "frame.png");
+        png_s += since(t0);
+        t0 = Clock::now();
+        render::write_png(image, tmp / "frame1.png", 1);
+        png1_s += since(t0);
+      }
+      const double r = 1e3 * render_s / options.frames, p = 1e3 * png_s / options.frames;
+      const double p1 = 1e3 * png1_s / options.frames;
+      rows.push_back({{"kind", "frame"},
+                      {"backend", render::backend_name(backend)},
+                      {"width", w},
+                      {"height", h},
+                      {"first_frame_ms", 1e3 * first},
+                      {"render_ms", r},
+                      {"png_ms", p},
+                      {"png_level1_ms", p1},
+                      {"frame_ms", r + p}});
+      if (!options.json)
+        std::printf("%-8s %4dx%-5d %10.1f %10.1f %14.1f %14.1f %14.1f\n",
+                    std::string(render::backend_name(backend)).c_str(), w, h, 1e3 * first, r, p, p1,
+                    r + p);
+    }
+  }
+  if (!options.json)
+    std::printf("\n%-12s %14s %12s %12s\n", "compression", "export ms", "vtp MB", "vti MB");
+  for (const auto& [name, c] :
+       {std::pair{"zlib", render::Compression::zlib}, std::pair{"lz4", render::Compression::lz4},
+        std::pair{"none", render::Compression::none}}) {
+    render::VtkExporter exporter(tmp / name, {c});
+    exporter.write(*snapshot);  // untimed: creates the folder, first .pvd
+    const auto t0 = Clock::now();
+    for (int k = 0; k < options.frames; ++k) exporter.write(*snapshot);
+    const double ms = 1e3 * since(t0) / options.frames;
+    const auto size_of = [&](const char* file) {
+      std::error_code ec;
+      const auto bytes = fs::file_size(tmp / name / file, ec);
+      return ec ? 0.0 : static_cast<double>(bytes) / 1e6;
+    };
+    const double vtp = size_of("particles_000000.vtp"), vti = size_of("gas_000000.vti");
+    rows.push_back({{"kind", "export"},
+                    {"compression", name},
+                    {"export_ms", ms},
+                    {"vtp_mb", vtp},
+                    {"vti_mb", vti}});
+    if (!options.json) std::printf("%-12s %14.1f %12.3f %12.3f\n", name, ms, vtp, vti);
+  }
+  fs::remove_all(tmp);
+  if (options.json) {
+    nlohmann::json j = {{"bench", "render"},
+                        {"particles", snapshot->size()},
+                        {"gas", !snapshot->gas.empty()},
+                        {"frames_per_row", options.frames},
+                        {"rows", rows}};
+    std::cout << j.dump(2) << "\n";
+  }
+  return 0;
+}
+
+}  // namespace app

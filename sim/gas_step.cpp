@@ -1,0 +1,129 @@
+// The gas step as a sequence of named stages (docs/model.md section 3); the stages live in
+// coupling/void_fraction, coupling/interphase_force, fluid/momentum, fluid/pressure_projection and
+// fluid/boundaries. Here: the set-up, the sequence, and the step's diagnostics.
+#include "sim/gas_step.h"
+
+#include "sim/coupling/interphase_force.h"
+#include "sim/coupling/void_fraction.h"
+#include "sim/fluid/boundaries.h"
+#include "sim/fluid/momentum.h"
+#include "sim/fluid/pressure_projection.h"
+#include "sim/fluid/staggered.h"
+#include "sim/particles/particles.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace sim {
+
+GasState make_gas(const Case& setup) {
+  GasState g;
+  g.grid.ny = setup.gas.cells_y;
+  g.grid.nz = setup.gas.cells_z;
+  g.grid.dy = setup.column.width / g.grid.ny;
+  g.grid.dz = setup.column.height / g.grid.nz;
+  g.grid.depth = setup.column.depth;
+  g.drag = {setup.gas.drag, setup.particles.diameter, setup.gas.density, setup.gas.viscosity};
+  g.density = setup.gas.density;
+  g.band_solver = g.grid.ny <= kBandSolverMaxWidth;
+  g.eps_floor = setup.gas.eps_floor;
+  const auto nc = static_cast<std::size_t>(g.grid.cells());
+  g.solid.assign(nc, 0.0);
+  g.eps.assign(nc, 1.0);
+  g.eps_old.assign(nc, 1.0);
+  g.p.assign(nc, 0.0);
+  const auto nv = static_cast<std::size_t>((g.grid.ny + 1) * g.grid.nz);
+  const auto nw = static_cast<std::size_t>(g.grid.ny * (g.grid.nz + 1));
+  g.v.assign(nv, 0.0);
+  g.kv.assign(nv, 0.0);
+  g.mv.assign(nv, 0.0);
+  g.w.assign(nw, 0.0);
+  for (auto* a : {&g.work.v_hat, &g.work.dv, &g.work.gpy}) a->assign(nv, 0.0);
+  for (auto* a : {&g.work.w_hat, &g.work.dw, &g.work.gpz}) a->assign(nw, 0.0);
+  g.kw.assign(nw, 0.0);
+  g.mw.assign(nw, 0.0);
+  g.inlet.assign(static_cast<std::size_t>(g.grid.ny), 0.0);
+  return g;
+}
+
+namespace {
+
+// Gas momentum, drag on the gas (incl. the boundary faces) and the continuity residual of the
+// corrected field, into gas.stats (its inlet_velocity set by set_inlet_flux); counts the step.
+void gas_diagnostics(GasState& gas, double dt) {
+  const GasGrid& g = gas.grid;
+  const int ny = g.ny, nz = g.nz;
+  const double rho = gas.density, vc = g.cell_volume(), dy = g.dy, dz = g.dz;
+  const fluid::Fields F{gas};
+  GasStats& s = gas.stats;
+  double dgy = 0, dgz = 0, my = 0, mz = 0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j <= ny; ++j) {
+      const std::size_t f = static_cast<std::size_t>(g.vface(j, k));
+      dgy -= (gas.kv[f] * gas.v[f] - gas.mv[f]) * vc;
+      if (j > 0 && j < ny) my += rho * F.ev(j, k) * gas.v[f] * vc;
+    }
+  for (int k = 0; k <= nz; ++k)
+    for (int j = 0; j < ny; ++j) {
+      const std::size_t f = static_cast<std::size_t>(g.wface(j, k));
+      dgz -= (gas.kw[f] * gas.w[f] - gas.mw[f]) * vc;
+      if (k > 0 && k < nz) mz += rho * F.ew(j, k) * gas.w[f] * vc;
+    }
+  s.drag_on_gas_y = dgy;
+  s.drag_on_gas_z = dgz;
+  s.momentum_y = my;
+  s.momentum_z = mz;
+  // Continuity residual of the corrected field, per cell, times dt (dimensionless).
+  double res = 0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j) {
+      const double fe = j + 1 < ny ? F.ev(j + 1, k) * F.V(j + 1, k) : 0.0;
+      const double fw = j > 0 ? F.ev(j, k) * F.V(j, k) : 0.0;
+      const double fn = F.ew(j, k + 1) * F.W(j, k + 1);
+      const double fs = k > 0 ? F.ew(j, k) * F.W(j, k) : gas.inlet[static_cast<std::size_t>(j)];
+      const double r = (F.E1(j, k) - F.E0(j, k)) / dt + (fe - fw) / dy + (fn - fs) / dz;
+      res = std::max(res, std::fabs(r) * dt);
+    }
+  s.mass_residual = res;
+  ++s.steps;
+}
+
+}  // namespace
+
+void gas_step(GasState& gas, Particles& p, double dt, double inlet_velocity, int threads) {
+  set_inlet_flux(gas, inlet_velocity, {}, 0.0);
+  gas_step(gas, p, dt, threads);
+}
+
+void gas_step(GasState& gas, Particles& p, double dt, int threads) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  // Coupling, particles to gas: void fraction, drag coefficients with the slip to the old gas
+  // velocity, and those spread to the faces.
+  update_void_fraction(gas, p, threads);
+  if (!gas.started) start_from_inlet_flow(gas);
+  particle_stencils(gas, p, threads);
+  drag_coefficients(gas, p, threads);
+  drag_to_faces(gas, p, threads);
+  const auto t1 = Clock::now();
+  // The gas: momentum predictor, pressure projection, boundary faces.
+  momentum_predictor(gas, dt);
+  assemble_pressure_equation(gas, dt);
+  solve_pressure(gas);
+  correct_velocity(gas);
+  apply_wall_velocity(gas);
+  apply_inlet_velocity(gas);
+  const auto t2 = Clock::now();
+  // Coupling, gas to particles: drag + pressure-gradient force at the new gas field.
+  interior_pressure_gradient(gas);
+  boundary_pressure_gradient(gas);
+  force_on_particles(gas, p, threads);
+  gas_diagnostics(gas, dt);
+  const auto t3 = Clock::now();
+  GasStats& s = gas.stats;
+  s.coupling_seconds += std::chrono::duration<double>((t1 - t0) + (t3 - t2)).count();
+  s.solve_seconds += std::chrono::duration<double>(t2 - t1).count();
+}
+
+}  // namespace sim
