@@ -1,5 +1,7 @@
 #include "render/scene.h"
 
+#include "sim/angles.h"
+
 #include "render/layout.h"
 #include "render/offscreen_window.h"
 #include "render/palette.h"
@@ -51,7 +53,7 @@ using namespace detail;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using sim::kPi;
 constexpr double kEpsLow = 0.3, kEpsHigh = 1.0;  // range of the void-fraction colour map
 
 // Sphere splat: discard outside the unit disc (TriangleScale 1 makes the disc the true radius),
@@ -292,7 +294,7 @@ struct Scene::Impl {
     auto* xyz = static_cast<float*>(points->GetVoidPointer(0));
     float* r = radius->GetPointer(0);
     std::uint8_t* rgb = colours->GetPointer(0);
-    const double a = s.angle_deg * kPi / 180.0;
+    const double a = sim::radians(s.angle_deg);
     const double up_y = -std::sin(a), up_z = std::cos(a);  // -g direction in the column frame
     double top = options.speed_max;
     std::int32_t last_group = 0;
@@ -455,7 +457,7 @@ struct Scene::Impl {
     if (options.three_d) {
       cam->ParallelProjectionOff();
       cam->SetViewAngle(30);
-      const double distance = scale / std::tan(15.0 * kPi / 180.0);
+      const double distance = scale / std::tan(sim::radians(15.0));
       cam->SetPosition(0.5 * box.lx + distance, centre_y, centre_z);
       cam->Azimuth(options.azimuth_deg);
       cam->Elevation(options.elevation_deg);
@@ -519,7 +521,7 @@ struct Scene::Impl {
       gravity_arrow->RotateY(90);  // +X -> -Z
     } else {
       // In the column frame gravity is g0 (0, sin theta, -cos theta).
-      const double a = angle_deg * kPi / 180.0;
+      const double a = sim::radians(angle_deg);
       gravity_arrow->SetPosition(ax, ay - 0.5 * length * std::sin(a),
                                  az + 0.5 * length * std::cos(a));
       gravity_arrow->RotateY(90);                           // +X -> -Z, then about the world X

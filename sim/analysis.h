@@ -1,5 +1,5 @@
 // Analysis: the quantities the seed paper reports (docs/model.md section 5), as pure functions and
-// accumulators over Snapshots and GasFields, for `fluidbed reproduce` (issue 6). No I/O, no
+// accumulators over Snapshots and GasFields, for `fluidbed reproduce`. No I/O, no
 // threads. One header per purpose under sim/analysis/; this one includes them all.
 //
 // --- Index ---

@@ -5,6 +5,7 @@
 // sim/case/validate.cpp.
 #include "sim/case.h"
 
+#include "sim/angles.h"
 #include "sim/case/format.h"
 #include "sim/case/names.h"
 #include "sim/case/parameter_table.h"
@@ -72,13 +73,13 @@ Case load_text(const std::string& text, const std::string& source,
 // Model.md section 2: the damping ratio that gives restitution e for a linear spring-dashpot.
 double damping_ratio(double restitution) {
   const double log_e = std::log(restitution);
-  return -log_e / std::sqrt(std::numbers::pi * std::numbers::pi + log_e * log_e);
+  return -log_e / std::sqrt(kPi * kPi + log_e * log_e);
 }
 
 // Duration of a linear spring-dashpot contact, t_c = pi / sqrt(k/m - (eta/2m)^2).
 double contact_time(double stiffness, double mass, double eta) {
   const double damped = stiffness / mass - (eta / (2 * mass)) * (eta / (2 * mass));
-  return std::numbers::pi / std::sqrt(damped);
+  return kPi / std::sqrt(damped);
 }
 
 // Contacts of a particle in a packed bed, for the packed-bed stability limit.
@@ -114,10 +115,10 @@ double drag_coefficient_times_re(double re, double newton) {
 double terminal_velocity(double delta_rho, double rho_g, double mu, double diameter, double g,
                          double newton) {
   if (!(delta_rho > 0 && rho_g > 0 && mu > 0 && diameter > 0 && g > 0)) return 0;
-  const double weight = delta_rho * std::numbers::pi * diameter * diameter * diameter / 6 * g;
+  const double weight = delta_rho * kPi * diameter * diameter * diameter / 6 * g;
   const auto drag = [&](double u) {
     const double re = rho_g * u * diameter / mu;
-    return std::numbers::pi / 8 * mu * diameter * u * drag_coefficient_times_re(re, newton);
+    return kPi / 8 * mu * diameter * u * drag_coefficient_times_re(re, newton);
   };
   double low = 0;
   double high = std::sqrt(4 * delta_rho * g * diameter / (3 * 0.4 * rho_g));
@@ -213,7 +214,7 @@ void derive(Case& setup) {
   const double diameter = setup.particles.diameter;
   const double radius = diameter / 2;
   const double k_n = contact.stiffness;
-  d.particle_volume = std::numbers::pi * diameter * diameter * diameter / 6;
+  d.particle_volume = kPi * diameter * diameter * diameter / 6;
   d.particle_mass = setup.particles.density * d.particle_volume;
   d.moment_of_inertia = 0.4 * d.particle_mass * radius * radius;
   d.reduced_mass_pp = d.particle_mass / 2;
@@ -224,7 +225,7 @@ void derive(Case& setup) {
   d.k_t = tangential_stiffness(contact);
   d.contact_time_pp = contact_time(k_n, d.reduced_mass_pp, d.eta_n_pp);
   d.contact_time_pw = contact_time(k_n, d.particle_mass, d.eta_n_pw);
-  d.tsuji_dt = 2 * std::numbers::pi * std::sqrt(d.particle_mass / k_n) / 10;
+  d.tsuji_dt = 2 * kPi * std::sqrt(d.particle_mass / k_n) / 10;
   const FidelityPreset& preset = fidelity_preset(setup.time.fidelity);
   d.dt = setup.time.fidelity == Fidelity::custom ? setup.time.dt
                                                  : preset_dt(preset, d.contact_time_pp);
@@ -249,7 +250,7 @@ void derive(Case& setup) {
 
   const double base_area = setup.column.width * setup.column.depth;
   const double solid_volume = setup.particles.count * d.particle_volume;
-  const double theta = setup.column.angle_deg * std::numbers::pi / 180;
+  const double theta = sim::radians(setup.column.angle_deg);
   d.expected_bed_height = solid_volume / (kSettledSolidFraction * base_area);
   d.bed_weight_per_area = solid_volume * (setup.particles.density - setup.gas.density) * kGravity *
                           std::cos(theta) / base_area;

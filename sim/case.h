@@ -169,7 +169,7 @@ struct OutputConfig {
   ParticleFormat particle_format = ParticleFormat::vtu;   // "vtu" | "vtp"
 };
 
-// The paper's experiments on this bed (`fluidbed experiment ...`, `fluidbed reproduce`; issue 6).
+// The paper's experiments on this bed (`fluidbed experiment ...`, `fluidbed reproduce`).
 // Plain values; app/experiments maps them onto its runs. Command-line options override them.
 struct ExperimentConfig {
   std::vector<double> angles = {0, 10, 20, 30};  // degrees, each 0..90

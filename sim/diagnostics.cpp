@@ -1,5 +1,7 @@
 #include "sim/diagnostics.h"
 
+#include "sim/angles.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,7 +19,7 @@ BedProfile bed_profile(const Particles& p, const Box& box) {
   // Volume of a sphere (radius r, centre 0) below height t: pi (r^2 t - t^3/3 + 2 r^3/3).
   auto below = [](double r, double t) {
     t = std::clamp(t, -r, r);
-    return M_PI * (r * r * t - t * t * t / 3.0 + 2.0 * r * r * r / 3.0);
+    return kPi * (r * r * t - t * t * t / 3.0 + 2.0 * r * r * r / 3.0);
   };
   double ztop = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {

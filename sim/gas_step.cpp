@@ -3,6 +3,7 @@
 // fluid/boundaries. Here: the set-up, the sequence, and the step's diagnostics.
 #include "sim/gas_step.h"
 
+#include "sim/clock.h"
 #include "sim/coupling/interphase_force.h"
 #include "sim/coupling/void_fraction.h"
 #include "sim/fluid/boundaries.h"
@@ -97,7 +98,6 @@ void gas_step(GasState& gas, Particles& p, double dt, double inlet_velocity, int
 }
 
 void gas_step(GasState& gas, Particles& p, double dt, int threads) {
-  using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   // Coupling, particles to gas: void fraction, drag coefficients with the slip to the old gas
   // velocity, and those spread to the faces.

@@ -1,6 +1,7 @@
 // A bed given particle by particle (see initial_state.h).
 #include "sim/initial_state.h"
 
+#include "sim/angles.h"
 #include "sim/checkpoint.h"
 #include "sim/particles/dem.h"
 
@@ -225,7 +226,7 @@ void place_checked(State& s, const Case& setup, const ParticleTable& t) {
   problems.throw_if_any();
   Particles& p = s.particles;
   p.resize(t.size());
-  const double mass = setup.particles.density * M_PI * std::pow(setup.particles.diameter, 3) / 6;
+  const double mass = setup.particles.density * kPi * std::pow(setup.particles.diameter, 3) / 6;
   std::map<std::int64_t, std::size_t> row_of_id;
   for (std::size_t i = 0; i < t.size(); ++i) {
     p.id[i] = t.id[i];

@@ -1,5 +1,7 @@
 #include "sim/step.h"
 
+#include "sim/angles.h"
+#include "sim/clock.h"
 #include "sim/fluid/boundaries.h"
 #include "sim/gas_step.h"
 #include "sim/random.h"
@@ -20,11 +22,7 @@ namespace sim {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
+using Clock = sim::Clock;
 void rebuild(State& s) {
   rebuild_neighbor_list(s.particles, s.neighbors, s.box, s.skin, s.threads);
 }
@@ -199,7 +197,7 @@ void enable_gas(State& s, const Case& setup) {
 }
 
 Vec3 gravity_vector(double angle_deg, double g0) {
-  const double th = angle_deg * M_PI / 180.0;
+  const double th = sim::radians(angle_deg);
   return {0.0, g0 * std::sin(th), -g0 * std::cos(th)};
 }
 
@@ -220,7 +218,7 @@ void pour(State& s, const Case& setup) {
   const int n = setup.particles.count;
   const double d = setup.particles.diameter, r = 0.5 * d;
   const double lx = s.box.lx, ly = s.box.ly;
-  const double vp = M_PI * d * d * d / 6.0;
+  const double vp = kPi * d * d * d / 6.0;
   const double h_fill =
       std::min(s.box.lz, n * vp / (setup.fill.packing_fraction * lx * ly) + 2.0 * r);
   Particles& p = s.particles;

@@ -142,7 +142,7 @@ if(TARGET fluidbed)
   set_tests_properties(cli.render_from_vtk PROPERTIES FIXTURES_SETUP tiny_rerender)
   set_tests_properties(cli.render_from_vtk_outputs PROPERTIES FIXTURES_REQUIRED
                        "tiny_frames;tiny_rerender")
-  # The experiments end to end on the quick bed (issue 6): `fluidbed experiment NAME --quick`, then
+  # The experiments end to end on the quick bed: `fluidbed experiment NAME --quick`, then
   # tests/cases/check_NAME_quick.cmake on its output. u_mf: files, finite numbers, u_mf(0 deg)
   # within 20% of Ergun with the run's own eps_mf; mixing: two pourings that start segregated and
   # mix. Bubbles, profiles and fraction run the same code as `reproduce` (below).

@@ -1,5 +1,6 @@
 #include "app/run/bench.h"
 
+#include "sim/clock.h"
 #include "sim/diagnostics.h"
 #include "sim/run_start.h"
 #include "sim/step.h"
@@ -15,7 +16,7 @@
 namespace app {
 
 namespace {
-using Clock = std::chrono::steady_clock;
+using sim::Clock;
 
 struct Row {
   std::string phase;

@@ -5,6 +5,7 @@
 
 #include "sim/analysis/bubbles.h"
 #include "sim/checkpoint.h"
+#include "sim/clock.h"
 #include "sim/diagnostics.h"
 #include "sim/initial_state.h"
 #include "sim/run_start.h"
@@ -32,11 +33,7 @@ namespace app {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+using sim::Clock;
 
 // A signal stopped the run (while settling it cannot be checkpointed: --resume settles again).
 struct Interrupted {
@@ -232,7 +229,7 @@ void start_fresh(Run& run) {
     run.summary["initial_state"] = run.setup.particles.from;
   start.on_progress = [&](const sim::State& s) {
     if (const int signal = interrupt_signal()) throw Interrupted{signal};
-    const double wall = since(fill0);
+    const double wall = sim::seconds_since(fill0);
     fill_line.update(s.time, wall > 0 ? n * static_cast<double>(s.step) / wall : 0.0);
     csv_row(run, "fill", sim::compute_diagnostics(s));
   };
@@ -349,18 +346,18 @@ void advance(Run& run) {
       csv_row(run, "run", run.last_good->diagnostics);
       track_bubbles(run, *run.last_good);
       if (run.state.gas_on) write_gas_csv(run.dir / "gas_final.csv", run.state.gas);
-      run.run_wall = since(run0);
+      run.run_wall = sim::seconds_since(run0);
       line.update(static_cast<double>(k) * dt,
                   run.run_wall > 0 ? n * static_cast<double>(run.k_session) / run.run_wall : 0);
     }
     if (output)
       run.output->push(frame ? with_paths(run.last_good, run.bubble_paths) : run.last_good, frame,
                        vtk);
-    run.run_wall = since(run0);
+    run.run_wall = sim::seconds_since(run0);
     if (checkpoint_every > 0 && k % checkpoint_every == 0 && k < total) write_run_checkpoint(run);
   }
   line.finish();
-  run.run_wall = since(run0);
+  run.run_wall = sim::seconds_since(run0);
 }
 
 // --- End ---
@@ -421,7 +418,7 @@ void finish_summary(Run& run) {
   run.summary["finite"] = lost == 0 && std::isfinite(final_snap->diagnostics.kinetic_energy);
   run.summary["run_steps"] = run.k;
   run.summary["simulated_time"] = state.time;
-  run.summary["wall_seconds"] = since(run.wall0);
+  run.summary["wall_seconds"] = sim::seconds_since(run.wall0);
   const double run_wall = run.run_wall_before + run.run_wall;
   run.summary["run_wall_seconds"] = run_wall;
   run.summary["particle_steps_per_second"] =

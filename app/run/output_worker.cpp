@@ -1,5 +1,6 @@
 #include "app/run/output_worker.h"
 
+#include "sim/clock.h"
 #include "sim/step.h"
 
 #include "app/run/process.h"
@@ -16,10 +17,7 @@
 namespace app {
 
 namespace {
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+using sim::Clock;
 }  // namespace
 
 render::ViewOptions view_options(const sim::Case& setup) {
@@ -112,7 +110,7 @@ void OutputWorker::push(std::shared_ptr<const sim::Snapshot> snapshot, bool fram
   if (closing_) throw std::logic_error("OutputWorker::push after finish");
   const auto t0 = Clock::now();
   changed_.wait(lock, [&] { return queue_.size() < plan_.queue_capacity || error_; });
-  stats_.wait_seconds += since(t0);
+  stats_.wait_seconds += sim::seconds_since(t0);
   if (error_) std::rethrow_exception(error_);
   queue_.push_back({std::move(snapshot), frame, vtk});
   changed_.notify_all();
@@ -166,7 +164,7 @@ void OutputWorker::run() {
         const bool first = !scene.has_value();
         if (first) scene.emplace(plan_.view);
         const render::Image image = scene->render(s);
-        render_s = since(t0);
+        render_s = sim::seconds_since(t0);
         if (first) first_s = render_s;
         t0 = Clock::now();
         std::size_t index;
@@ -175,7 +173,7 @@ void OutputWorker::run() {
           index = plan_.first_frame + stats_.frames;
         }
         render::write_png(image, plan_.frames_dir / frame_name(index), plan_.png_compression);
-        png_s = since(t0);
+        png_s = sim::seconds_since(t0);
       }
       if (job.vtk) {
         const auto t0 = Clock::now();
@@ -184,7 +182,7 @@ void OutputWorker::run() {
           if (plan_.first_vtk > 0) exporter->resume(plan_.first_vtk);
         }
         exporter->write(s);
-        vtk_s = since(t0);
+        vtk_s = sim::seconds_since(t0);
       }
       std::unique_lock lock(mutex_);
       stats_.frames += job.frame ? 1 : 0;

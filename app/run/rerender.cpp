@@ -1,5 +1,6 @@
 #include "app/run/rerender.h"
 
+#include "sim/clock.h"
 #include "sim/run_start.h"
 #include "sim/snapshot.h"
 #include "sim/step.h"
@@ -24,10 +25,7 @@ namespace app {
 namespace fs = std::filesystem;
 
 namespace {
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+using sim::Clock;
 }  // namespace
 
 render::ViewOptions run_view_options(const RerenderOptions& options) {
@@ -83,7 +81,7 @@ int rerender(const RerenderOptions& options) {
   }
   line.finish();
   std::fprintf(stderr, "rendered %zu frames into %s in %.1f s (%s, %dx%d)\n", entries.size(),
-               frames.c_str(), since(t0),
+               frames.c_str(), sim::seconds_since(t0),
                std::string(render::backend_name(options.view.backend)).c_str(), options.view.width,
                options.view.height);
   if (options.movie) {
@@ -125,18 +123,18 @@ int bench_render(const sim::Case& setup, const RenderBenchOptions& options) {
       auto t0 = Clock::now();
       render::Scene scene(view);
       render::Image image = scene.render(*snapshot);
-      const double first = since(t0);
+      const double first = sim::seconds_since(t0);
       double render_s = 0, png_s = 0, png1_s = 0;
       for (int k = 0; k < options.frames; ++k) {
         t0 = Clock::now();
         image = scene.render(*snapshot);
-        render_s += since(t0);
+        render_s += sim::seconds_since(t0);
         t0 = Clock::now();
         render::write_png(image, tmp / "frame.png");
-        png_s += since(t0);
+        png_s += sim::seconds_since(t0);
         t0 = Clock::now();
         render::write_png(image, tmp / "frame1.png", 1);
-        png1_s += since(t0);
+        png1_s += sim::seconds_since(t0);
       }
       const double r = 1e3 * render_s / options.frames, p = 1e3 * png_s / options.frames;
       const double p1 = 1e3 * png1_s / options.frames;
@@ -164,7 +162,7 @@ int bench_render(const sim::Case& setup, const RenderBenchOptions& options) {
     exporter.write(*snapshot);  // untimed: creates the folder, first .pvd
     const auto t0 = Clock::now();
     for (int k = 0; k < options.frames; ++k) exporter.write(*snapshot);
-    const double ms = 1e3 * since(t0) / options.frames;
+    const double ms = 1e3 * sim::seconds_since(t0) / options.frames;
     const auto size_of = [&](const char* file) {
       std::error_code ec;
       const auto bytes = fs::file_size(tmp / name / file, ec);

@@ -1,4 +1,4 @@
-// The paper's experiments (issue 6), run headless on any bed a case file describes; one file per
+// The paper's experiments, run headless on any bed a case file describes; one file per
 // experiment under app/experiments/ (with the report writer, report.cpp, and the job scheduler,
 // jobs.cpp). The paper's numbers come from reference.toml beside the case file.
 // `fluidbed experiment umf CASE --angles 0,30 --out DIR`: the defluidization sweep of the seed's

@@ -4,6 +4,7 @@
 #include "app/studies/model_study.h"
 
 #include "sim/analysis.h"
+#include "sim/angles.h"
 #include "sim/diagnostics.h"
 #include "sim/snapshot.h"
 #include "sim/step.h"
@@ -81,7 +82,7 @@ const ModelSetting& find_setting(const std::string& name) {
 // fit's).
 void judge_sweep(ModelUnit& u) {
   const UmfAngle& a = u.sweep;
-  const double w = a.weight_per_area * std::cos(a.angle_deg * detail::kPi / 180.0);
+  const double w = a.weight_per_area * std::cos(sim::radians(a.angle_deg));
   const double umf = std::isfinite(a.readouts.weight) ? a.readouts.weight : a.fit.umf;
   for (const UmfLevel& l : a.levels) {
     if (l.lid_supported) ++(l.lid_contact >= 0.5 ? u.lid_levels : u.wall_levels);

@@ -1,5 +1,7 @@
 #include "app/studies/model_study_report.h"
 
+#include "sim/angles.h"
+
 #include "render/chart.h"
 
 #include "app/run/output_files.h"
@@ -111,7 +113,7 @@ void chart(detail::Report& r, const std::vector<Row>& rows) {
     if (row.units.empty()) continue;
     std::map<double, std::pair<double, int>> at;
     for (const ModelUnit* u : row.units) {
-      const double w = u->sweep.weight_per_area * std::cos(u->sweep.angle_deg * detail::kPi / 180);
+      const double w = u->sweep.weight_per_area * std::cos(sim::radians(u->sweep.angle_deg));
       for (const UmfLevel& l : u->sweep.levels) {
         at[l.u].first += l.dp / w;
         ++at[l.u].second;

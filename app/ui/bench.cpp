@@ -1,6 +1,8 @@
 // `fluidbed bench ui`: the offscreen UI on each case, and beside it the same bed and script with
 // the simulation thread alone (no UI, no view), so that what the UI costs the simulation is
 // measured rather than guessed from a different headless run.
+#include "sim/clock.h"
+
 #include "app/ui/runner.h"
 #include "app/ui/window.h"
 
@@ -14,11 +16,7 @@
 namespace app {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
+using sim::Clock;
 
 // The bench's script: the column tilts to 45 degrees half-way and U goes to 3 m/s 0.1 s later
 // (wall seconds after the bed began running).
@@ -45,7 +43,7 @@ UiRunStats runner_alone(const sim::Case& c, double seconds) {
       running_since = Clock::now();
     }
     if (!running) continue;
-    const double t = since(running_since);
+    const double t = sim::seconds_since(running_since);
     if (!window && t >= 1.0) {
       window = true;
       window_start = Clock::now();
@@ -61,7 +59,7 @@ UiRunStats runner_alone(const sim::Case& c, double seconds) {
     }
     if (t > seconds) break;
   }
-  st.seconds = since(window_start);
+  st.seconds = sim::seconds_since(window_start);
   st.sim_speed = (status.run_time - sim0) / st.seconds;
   st.particle_steps_per_second = status.particle_steps_per_second;
   st.particles = status.particles;

@@ -1,5 +1,6 @@
 #include "app/ui/panels.h"
 
+#include "sim/angles.h"
 #include "sim/fidelity.h"
 #include "sim/parameters.h"
 
@@ -28,13 +29,27 @@ float max_inlet_velocity(const sim::Case& setup) {
   return static_cast<float>(limit > 0 ? std::min(6.0, limit) : 6.0);
 }
 
+double upright_bed_weight(const sim::Case& setup) {
+  const double area = setup.column.width * setup.column.depth;
+  return static_cast<double>(setup.particles.count) * setup.derived.particle_volume *
+         (setup.particles.density - setup.gas.density) * sim::kGravity / area;
+}
+
+double bed_weight_mark(const UiState& st) {
+  return st.bed_weight * std::cos(sim::radians(st.angle_deg));
+}
+
+double umf_tick_fraction(const UiState& st) {
+  return st.max_inlet_velocity > 0 ? std::clamp(st.umf / st.max_inlet_velocity, 0.0, 1.0) : 0.0;
+}
+
 UiState initial_ui_state(const sim::Case& setup, unsigned hardware_threads) {
   UiState st;
   st.angle_deg = static_cast<float>(setup.column.angle_deg);
   st.inlet_velocity = static_cast<float>(
       setup.inlet.schedule.empty() ? setup.inlet.velocity : setup.inlet.schedule.front().u);
   st.umf = setup.derived.umf_ergun;
-  st.bed_weight = setup.derived.bed_weight_per_area;
+  st.bed_weight = upright_bed_weight(setup);
   st.max_inlet_velocity = max_inlet_velocity(setup);
   st.gas = setup.gas.model == sim::GasModel::coupled;
   st.fidelity = fidelity_line(setup);
@@ -162,169 +177,163 @@ void time_plot(const char* title, const std::deque<float>& time, const std::dequ
   draw_chart(c);
 }
 
-}  // namespace
+// --- The panels, one function each (draw_panels() calls them in this order) ---
 
-PanelResult draw_panels(UiState& st, const RunnerStatus& status, const UiLayout& layout) {
-  const float panel_width = layout.panel_width, status_height = layout.status_height;
-  follow_runner(st, status);
-  PanelResult out;
-  const render::ViewOptions before = st.view;
+// Run control: pause, step, reset, quit, record, snapshot.
+void run_panel(UiState& st, const RunnerStatus& status, PanelResult& out) {
+  if (!ImGui::CollapsingHeader("Run", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  const bool paused = status.phase == Phase::paused;
+  if (ImGui::Button(paused ? "Resume" : "Pause")) {
+    out.commands.push_back(command(paused ? Command::Kind::resume : Command::Kind::pause));
+  }
+  out.pause = last_item(false);
+  ImGui::SameLine();
+  if (ImGui::Button("Step")) out.commands.push_back(command(Command::Kind::step_once));
+  ImGui::SameLine();
+  if (ImGui::Button("Reset")) out.commands.push_back(command(Command::Kind::reset));
+  out.reset = last_item(false);
+  ImGui::SameLine();
+  if (ImGui::Button("Quit")) out.quit = true;
+  if (!status.recording) {
+    if (ImGui::Button("Record")) {
+      Command c = command(Command::Kind::start_recording);
+      c.path = st.record_dir;
+      out.commands.push_back(c);
+    }
+  } else if (ImGui::Button("Stop recording")) {
+    out.commands.push_back(command(Command::Kind::stop_recording));
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Save snapshot")) {
+    Command c = command(Command::Kind::save_snapshot);
+    c.path = st.snapshot_path;
+    out.commands.push_back(c);
+  }
+  if (status.recording)
+    ImGui::Text("recording to %s: %zu frames", status.recording_dir.c_str(),
+                status.frames_recorded);
+  if (status.recordings_finishing > 0)
+    ImGui::Text("writing the movie of %zu stopped recording%s", status.recordings_finishing,
+                status.recordings_finishing == 1 ? "" : "s");
+}
+
+// Physics: the angle and U sliders (u_mf marked under U), the bed presets.
+void physics_panel(UiState& st, float panel_width, PanelResult& out) {
+  if (!ImGui::CollapsingHeader("Physics", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  ImGui::PushItemWidth(panel_width * 0.55f);
+  if (ImGui::SliderFloat("angle, deg", &st.angle_deg, static_cast<float>(sim::kAngleRange.lo),
+                         static_cast<float>(sim::kAngleRange.hi), "%.1f")) {
+    Command c = command(Command::Kind::set_angle);
+    c.value = st.angle_deg;
+    out.commands.push_back(c);
+  }
+  out.angle = last_item(true);
+  if (st.gas) {
+    if (ImGui::SliderFloat("U, m/s", &st.inlet_velocity, 0.0f, st.max_inlet_velocity, "%.2f")) {
+      Command c = command(Command::Kind::set_inlet_velocity);
+      c.value = st.inlet_velocity;
+      out.commands.push_back(c);
+    }
+    out.inlet_velocity = last_item(true);
+    // u_mf marked under the slider: a tick at its position along the frame.
+    const ImVec2 lo = ImGui::GetItemRectMin();
+    const float frame = ImGui::CalcItemWidth();
+    const float x = lo.x + frame * static_cast<float>(umf_tick_fraction(st));
+    const float y = ImGui::GetItemRectMax().y;
+    ImGui::GetWindowDrawList()->AddTriangleFilled(ImVec2(x, y - 6), ImVec2(x - 4, y + 2),
+                                                  ImVec2(x + 4, y + 2), IM_COL32(230, 80, 40, 255));
+    ImGui::Text("u_mf (Ergun, eps 0.45) = %.2f m/s%s", st.umf,
+                st.inlet_velocity > st.umf ? ": fluidized" : ": fixed bed");
+  } else {
+    ImGui::TextDisabled("no gas in this case (gas.model = \"none\")");
+  }
+  const auto& presets = bed_presets();
+  const char* current = st.preset < 0 ? "the case's bed" : presets[st.preset].name.c_str();
+  const bool open = ImGui::BeginCombo("bed", current);
+  if (!open) out.bed = last_item(true);  // (open, the last item is the list's window)
+  if (open) {
+    for (int i = 0; i < static_cast<int>(presets.size()); ++i) {
+      const bool picked = ImGui::Selectable(presets[i].name.c_str(), i == st.preset);
+      out.bed_items.push_back(last_item(false));
+      if (picked) {
+        st.preset = i;
+        Command c = command(Command::Kind::reset);
+        c.reset_case = preset_case(st.run_case, presets[i]);
+        st.umf = c.reset_case->derived.umf_ergun;
+        st.bed_weight = c.reset_case->derived.bed_weight_per_area;
+        st.dp_curve.clear();
+        st.max_inlet_velocity = max_inlet_velocity(*c.reset_case);
+        st.fidelity = fidelity_line(*c.reset_case);
+        out.commands.push_back(c);
+        st.plots.clear();
+      }
+    }
+    ImGui::EndCombo();
+  }
+  ImGui::PopItemWidth();
+}
+
+// View: colouring, the void map, outlines, 3-D camera, zoom.
+void view_panel(UiState& st) {
+  if (!ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  int colour = static_cast<int>(st.view.colour_by);
+  ImGui::RadioButton("group", &colour, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("speed", &colour, 1);
+  ImGui::SameLine();
+  ImGui::RadioButton("vertical v", &colour, 2);
+  st.view.colour_by = static_cast<render::ColourBy>(colour);
+  ImGui::Checkbox("void fraction map", &st.view.voidage_map);
+  ImGui::SameLine();
+  bool outlines = st.view.bubble_eps > 0;
+  if (ImGui::Checkbox("bubbles", &outlines)) st.view.bubble_eps = outlines ? 0.8 : 0.0;
+  ImGui::Checkbox("3-D", &st.view.three_d);
+  ImGui::SameLine();
+  bool lab = st.view.frame == render::ViewFrame::lab;
+  if (ImGui::Checkbox("lab frame", &lab))
+    st.view.frame = lab ? render::ViewFrame::lab : render::ViewFrame::column;
+  if (st.view.three_d) {
+    float az = static_cast<float>(st.view.azimuth_deg);
+    float el = static_cast<float>(st.view.elevation_deg);
+    if (ImGui::SliderFloat("azimuth", &az, -180.0f, 180.0f, "%.0f")) st.view.azimuth_deg = az;
+    if (ImGui::SliderFloat("elevation", &el, -80.0f, 80.0f, "%.0f")) st.view.elevation_deg = el;
+  }
+  float zoom = static_cast<float>(st.view.zoom);
+  if (ImGui::SliderFloat("zoom", &zoom, 0.5f, 4.0f, "%.2f")) st.view.zoom = zoom;
+}
+
+// Live plots: dP against U with u_mf and the weight marked, and the time plots.
+void plots_panel(UiState& st) {
+  if (!ImGui::CollapsingHeader("Plots", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (st.gas) {
+    Chart c;
+    c.title = "dP against U (mean per 0.05 m/s, whole run)";
+    c.x_axis = "U, m/s";
+    c.y_axis = "dP, Pa";
+    c.height = 80;
+    c.x_lo = 0;
+    c.x_hi = st.max_inlet_velocity;
+    c.y_from_zero = true;
+    ChartSeries curve;
+    curve.points = true;
+    st.dp_curve.points(curve.x, curve.y);
+    c.series.push_back(std::move(curve));
+    c.marks.push_back({true, static_cast<float>(st.umf), "u_mf (Ergun)"});
+    if (st.bed_weight > 0)
+      c.marks.push_back(
+          {false, static_cast<float>(bed_weight_mark(st)), "bed weight / area", 0xFF40A040});
+    draw_chart(c);
+    if (st.bubbles >= 0) ImGui::Text("bubbles now: %d  (%s)", st.bubbles, st.regime.c_str());
+  }
+  time_plot("dP", st.plots.time, st.plots.pressure_drop, "dP, Pa", "Pa");
+  time_plot("bed height", st.plots.time, st.plots.bed_height, "height, m", "m");
+  time_plot("DM (paper Eq. 15)", st.plots.time, st.plots.dm, "DM, -", "");
+  time_plot("mixing (Lacey)", st.plots.time, st.plots.mixing, "Lacey, -", "");
+}
+
+// The status line along the bottom of the display.
+void status_line(const UiState& st, const RunnerStatus& status, float status_height) {
   const ImGuiIO& io = ImGui::GetIO();
-  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - panel_width, 0));
-  ImGui::SetNextWindowSize(ImVec2(panel_width, io.DisplaySize.y - status_height));
-  ImGui::Begin("FluidBed", nullptr,
-               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
-
-  // --- Run control ---
-  if (ImGui::CollapsingHeader("Run", ImGuiTreeNodeFlags_DefaultOpen)) {
-    const bool paused = status.phase == Phase::paused;
-    if (ImGui::Button(paused ? "Resume" : "Pause")) {
-      out.commands.push_back(command(paused ? Command::Kind::resume : Command::Kind::pause));
-    }
-    out.pause = last_item(false);
-    ImGui::SameLine();
-    if (ImGui::Button("Step")) out.commands.push_back(command(Command::Kind::step_once));
-    ImGui::SameLine();
-    if (ImGui::Button("Reset")) out.commands.push_back(command(Command::Kind::reset));
-    out.reset = last_item(false);
-    ImGui::SameLine();
-    if (ImGui::Button("Quit")) out.quit = true;
-    if (!status.recording) {
-      if (ImGui::Button("Record")) {
-        Command c = command(Command::Kind::start_recording);
-        c.path = st.record_dir;
-        out.commands.push_back(c);
-      }
-    } else if (ImGui::Button("Stop recording")) {
-      out.commands.push_back(command(Command::Kind::stop_recording));
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Save snapshot")) {
-      Command c = command(Command::Kind::save_snapshot);
-      c.path = st.snapshot_path;
-      out.commands.push_back(c);
-    }
-    if (status.recording)
-      ImGui::Text("recording to %s: %zu frames", status.recording_dir.c_str(),
-                  status.frames_recorded);
-    if (status.recordings_finishing > 0)
-      ImGui::Text("writing the movie of %zu stopped recording%s", status.recordings_finishing,
-                  status.recordings_finishing == 1 ? "" : "s");
-  }
-
-  // --- Physics ---
-  if (ImGui::CollapsingHeader("Physics", ImGuiTreeNodeFlags_DefaultOpen)) {
-    ImGui::PushItemWidth(panel_width * 0.55f);
-    if (ImGui::SliderFloat("angle, deg", &st.angle_deg, static_cast<float>(sim::kAngleRange.lo),
-                           static_cast<float>(sim::kAngleRange.hi), "%.1f")) {
-      Command c = command(Command::Kind::set_angle);
-      c.value = st.angle_deg;
-      out.commands.push_back(c);
-    }
-    out.angle = last_item(true);
-    if (st.gas) {
-      if (ImGui::SliderFloat("U, m/s", &st.inlet_velocity, 0.0f, st.max_inlet_velocity, "%.2f")) {
-        Command c = command(Command::Kind::set_inlet_velocity);
-        c.value = st.inlet_velocity;
-        out.commands.push_back(c);
-      }
-      out.inlet_velocity = last_item(true);
-      // u_mf marked under the slider: a tick at its position along the frame.
-      const ImVec2 lo = ImGui::GetItemRectMin();
-      const float frame = ImGui::CalcItemWidth();
-      const float x = lo.x + frame * static_cast<float>(std::clamp(st.umf / 6.0, 0.0, 1.0));
-      const float y = ImGui::GetItemRectMax().y;
-      ImGui::GetWindowDrawList()->AddTriangleFilled(
-          ImVec2(x, y - 6), ImVec2(x - 4, y + 2), ImVec2(x + 4, y + 2), IM_COL32(230, 80, 40, 255));
-      ImGui::Text("u_mf (Ergun, eps 0.45) = %.2f m/s%s", st.umf,
-                  st.inlet_velocity > st.umf ? ": fluidized" : ": fixed bed");
-    } else {
-      ImGui::TextDisabled("no gas in this case (gas.model = \"none\")");
-    }
-    const auto& presets = bed_presets();
-    const char* current = st.preset < 0 ? "the case's bed" : presets[st.preset].name.c_str();
-    const bool open = ImGui::BeginCombo("bed", current);
-    if (!open) out.bed = last_item(true);  // (open, the last item is the list's window)
-    if (open) {
-      for (int i = 0; i < static_cast<int>(presets.size()); ++i) {
-        const bool picked = ImGui::Selectable(presets[i].name.c_str(), i == st.preset);
-        out.bed_items.push_back(last_item(false));
-        if (picked) {
-          st.preset = i;
-          Command c = command(Command::Kind::reset);
-          c.reset_case = preset_case(st.run_case, presets[i]);
-          st.umf = c.reset_case->derived.umf_ergun;
-          st.bed_weight = c.reset_case->derived.bed_weight_per_area;
-          st.dp_curve.clear();
-          st.max_inlet_velocity = max_inlet_velocity(*c.reset_case);
-          st.fidelity = fidelity_line(*c.reset_case);
-          out.commands.push_back(c);
-          st.plots.clear();
-        }
-      }
-      ImGui::EndCombo();
-    }
-    ImGui::PopItemWidth();
-  }
-
-  // --- View ---
-  if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) {
-    int colour = static_cast<int>(st.view.colour_by);
-    ImGui::RadioButton("group", &colour, 0);
-    ImGui::SameLine();
-    ImGui::RadioButton("speed", &colour, 1);
-    ImGui::SameLine();
-    ImGui::RadioButton("vertical v", &colour, 2);
-    st.view.colour_by = static_cast<render::ColourBy>(colour);
-    ImGui::Checkbox("void fraction map", &st.view.voidage_map);
-    ImGui::SameLine();
-    bool outlines = st.view.bubble_eps > 0;
-    if (ImGui::Checkbox("bubbles", &outlines)) st.view.bubble_eps = outlines ? 0.8 : 0.0;
-    ImGui::Checkbox("3-D", &st.view.three_d);
-    ImGui::SameLine();
-    bool lab = st.view.frame == render::ViewFrame::lab;
-    if (ImGui::Checkbox("lab frame", &lab))
-      st.view.frame = lab ? render::ViewFrame::lab : render::ViewFrame::column;
-    if (st.view.three_d) {
-      float az = static_cast<float>(st.view.azimuth_deg);
-      float el = static_cast<float>(st.view.elevation_deg);
-      if (ImGui::SliderFloat("azimuth", &az, -180.0f, 180.0f, "%.0f")) st.view.azimuth_deg = az;
-      if (ImGui::SliderFloat("elevation", &el, -80.0f, 80.0f, "%.0f")) st.view.elevation_deg = el;
-    }
-    float zoom = static_cast<float>(st.view.zoom);
-    if (ImGui::SliderFloat("zoom", &zoom, 0.5f, 4.0f, "%.2f")) st.view.zoom = zoom;
-  }
-
-  // --- Live plots ---
-  if (ImGui::CollapsingHeader("Plots", ImGuiTreeNodeFlags_DefaultOpen)) {
-    if (st.gas) {
-      Chart c;
-      c.title = "dP against U (mean per 0.05 m/s, whole run)";
-      c.x_axis = "U, m/s";
-      c.y_axis = "dP, Pa";
-      c.height = 80;
-      c.x_lo = 0;
-      c.x_hi = st.max_inlet_velocity;
-      c.y_from_zero = true;
-      ChartSeries curve;
-      curve.points = true;
-      st.dp_curve.points(curve.x, curve.y);
-      c.series.push_back(std::move(curve));
-      c.marks.push_back({true, static_cast<float>(st.umf), "u_mf (Ergun)"});
-      if (st.bed_weight > 0)
-        c.marks.push_back(
-            {false, static_cast<float>(st.bed_weight), "bed weight / area", 0xFF40A040});
-      draw_chart(c);
-      if (st.bubbles >= 0) ImGui::Text("bubbles now: %d  (%s)", st.bubbles, st.regime.c_str());
-    }
-    time_plot("dP", st.plots.time, st.plots.pressure_drop, "dP, Pa", "Pa");
-    time_plot("bed height", st.plots.time, st.plots.bed_height, "height, m", "m");
-    time_plot("DM (paper Eq. 15)", st.plots.time, st.plots.dm, "DM, -", "");
-    time_plot("mixing (Lacey)", st.plots.time, st.plots.mixing, "Lacey, -", "");
-  }
-  ImGui::End();
-
-  // --- Status line (bottom of the display) ---
   ImGui::SetNextWindowPos(ImVec2(0, io.DisplaySize.y - status_height));
   ImGui::SetNextWindowSize(ImVec2(io.DisplaySize.x, status_height));
   ImGui::Begin(
@@ -337,6 +346,26 @@ PanelResult draw_panels(UiState& st, const RunnerStatus& status, const UiLayout&
       status.particle_steps_per_second, st.ui_fps, st.view_fps, status.particles,
       st.fidelity.c_str(), status.error.empty() ? "" : " | ERROR: ", status.error.c_str());
   ImGui::End();
+}
+
+}  // namespace
+
+PanelResult draw_panels(UiState& st, const RunnerStatus& status, const UiLayout& layout) {
+  const float panel_width = layout.panel_width, status_height = layout.status_height;
+  follow_runner(st, status);
+  PanelResult out;
+  const render::ViewOptions before = st.view;
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - panel_width, 0));
+  ImGui::SetNextWindowSize(ImVec2(panel_width, io.DisplaySize.y - status_height));
+  ImGui::Begin("FluidBed", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  run_panel(st, status, out);
+  physics_panel(st, panel_width, out);
+  view_panel(st);
+  plots_panel(st);
+  ImGui::End();
+  status_line(st, status, status_height);
 
   const render::ViewOptions& a = before;
   const render::ViewOptions& b = st.view;

@@ -46,7 +46,7 @@ struct DpCurve {
 
 // What the UI shows and edits; the UI thread owns it.
 struct UiState {
-  float angle_deg = 0;       // slider, 0-60
+  float angle_deg = 0;       // slider, over sim::kAngleRange
   float inlet_velocity = 0;  // slider, 0 to max_inlet_velocity
   // The slider's top: 6 m/s, or lower where the gas convection's CFL limit of the case's dt,
   // gas_every and cells is lower (above it the explicit convection diverges), m/s.
@@ -59,7 +59,9 @@ struct UiState {
   std::string snapshot_path = "snapshot";
   LivePlots plots;
   DpCurve dp_curve;
-  double bed_weight = 0;  // the bed's weight per distributor area, Pa: the plateau's dP
+  // The bed's buoyant weight per distributor area in the upright column, Pa; the plateau's dP
+  // at an angle is this times cos(angle) (bed_weight_mark()).
+  double bed_weight = 0;
   // The bubble tracker's view of the newest snapshot (sim::detect_bubbles): -1 before any.
   int bubbles = -1;
   std::string regime;  // "fixed bed", "bubbling", "slugging", ... ("": not known yet)
@@ -106,6 +108,17 @@ struct PanelResult {
 // display, sized by `layout` (assets/ui/layout.toml). Reads the runner's status (follow_runner()
 // first); edits `state`.
 PanelResult draw_panels(UiState& state, const RunnerStatus& status, const UiLayout& layout);
+
+// The dP a fluidized bed carries at the slider's angle now: the upright weight per area times
+// cos(angle), Pa (the "bed weight / area" mark of the dP-U plot).
+double bed_weight_mark(const UiState& state);
+
+// Where u_mf sits along the U slider, 0..1 of its frame (the slider runs from 0 to
+// state.max_inlet_velocity).
+double umf_tick_fraction(const UiState& state);
+
+// The upright bed's buoyant weight per distributor area of a case, Pa.
+double upright_bed_weight(const sim::Case& setup);
 
 // The U slider's top for a case: 6 m/s, or the gas CFL limit where that is lower.
 float max_inlet_velocity(const sim::Case& setup);

@@ -1,5 +1,6 @@
 #include "app/ui/runner.h"
 
+#include "sim/clock.h"
 #include "sim/run_start.h"
 #include "sim/step.h"
 
@@ -20,11 +21,7 @@ namespace app {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+using sim::Clock;
 
 constexpr double kDefaultFrameEvery = 0.02;  // s: frames of a recording when the case asks none
 constexpr double kRateWindow = 1.0;          // wall s over which the speeds are measured
@@ -318,7 +315,7 @@ void Runner::rebuild(sim::Case setup) {
     };
     start.on_progress = [&](const sim::State& st) {
       if (interrupted()) throw Interrupted{};
-      if (since(L.last_publish) >= options_.publish_every_seconds) {
+      if (sim::seconds_since(L.last_publish) >= options_.publish_every_seconds) {
         auto snapshot = sim::take_snapshot(st);
         publish_status(st);
         snapshots_.publish(std::move(snapshot));
@@ -364,7 +361,7 @@ void Runner::advance(bool force_publish) {
       }
     }
   }
-  if (force_publish || since(L.last_publish) >= options_.publish_every_seconds) {
+  if (force_publish || sim::seconds_since(L.last_publish) >= options_.publish_every_seconds) {
     if (!snapshot) snapshot = sim::take_snapshot(L.state);
     L.publish_pending = false;
     publish_status(L.state);
@@ -402,7 +399,7 @@ void Runner::publish_status(const sim::State& state) {
     L.window_wall = Clock::now();
     L.window_time = state.time;
     L.window_step = state.step;
-  } else if (const double wall = since(L.window_wall); wall >= kRateWindow) {
+  } else if (const double wall = sim::seconds_since(L.window_wall); wall >= kRateWindow) {
     L.sim_speed = (state.time - L.window_time) / wall;
     L.particle_steps_per_second = static_cast<double>(state.particles.size()) *
                                   static_cast<double>(state.step - L.window_step) / wall;

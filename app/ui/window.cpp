@@ -2,7 +2,8 @@
 
 #include "sim/analysis.h"
 #include "sim/analysis/bubbles.h"
-#include "sim/mixing.h"
+#include "sim/analysis/mixing.h"
+#include "sim/clock.h"
 #include "sim/step.h"
 
 #include "render/scene.h"
@@ -34,7 +35,7 @@ namespace app {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using sim::Clock;
 constexpr double kMaxViewFps = 20;  // view frames per second, at most
 // UI frames per second, at most: above 30 (smooth controls) and no more, since on 2 cores every
 // UI frame drawn by the software renderer is time the simulation does not get.
@@ -105,7 +106,7 @@ class ViewRenderer {
         shown_snapshot = snap.version;
         shown_view = view_version;
         ++frames_in_window;
-        const double dt = std::chrono::duration<double>(Clock::now() - window_start).count();
+        const double dt = sim::seconds_since(window_start);
         if (dt > 1.0) {
           fps_ = frames_in_window / dt;
           frames_in_window = 0;
@@ -489,9 +490,7 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
     // Script actions due now, through the same command path as the panels.
     std::string screenshot;
     const auto due = [&](const Action& a) {
-      return a.simulated
-                 ? status.run_time >= a.at
-                 : std::chrono::duration<double>(Clock::now() - running_since).count() >= a.at;
+      return a.simulated ? status.run_time >= a.at : sim::seconds_since(running_since) >= a.at;
     };
     const auto run_due = [&](const std::vector<Action>& list, std::size_t& next) {
       while (running_seen && next < list.size() && due(list[next])) {
@@ -572,7 +571,7 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
     platform.swap();
 
     ++fps_frames;
-    const double fps_dt = std::chrono::duration<double>(Clock::now() - fps_start).count();
+    const double fps_dt = sim::seconds_since(fps_start);
     if (fps_dt > 1.0) {
       st.ui_fps = fps_frames / fps_dt;
       if (running_seen && status.phase == Phase::running) {
@@ -601,7 +600,7 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
       fps_start = Clock::now();
     }
     if (options.max_seconds > 0 && running_seen &&
-        std::chrono::duration<double>(Clock::now() - running_since).count() > options.max_seconds)
+        sim::seconds_since(running_since) > options.max_seconds)
       quit = true;
     if (const std::string e = view.error(); !e.empty()) {
       std::fprintf(stderr, "error: the view renderer failed: %s\n", e.c_str());

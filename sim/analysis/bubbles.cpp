@@ -4,6 +4,7 @@
 #include "sim/analysis/checks.h"
 #include "sim/analysis/regions.h"
 #include "sim/analysis/statistics.h"
+#include "sim/angles.h"
 #include "sim/case.h"
 
 #include <algorithm>
@@ -43,7 +44,7 @@ Bubble bubble_of(const CellRegion& r, const GasField& g) {
   b.y = sy / b.cells;
   b.z = sz / b.cells;
   b.area = b.cells * g.dy * g.dz;
-  b.diameter = std::sqrt(4 * b.area / std::numbers::pi);
+  b.diameter = std::sqrt(4 * b.area / kPi);
   b.aspect = (r.k_max - r.k_min + 1) * g.dz / ((r.j_max - r.j_min + 1) * g.dy);
   b.wall = r.j_min == 0 || r.j_max == g.ny - 1;
   b.distributor = r.k_min == 0;
@@ -104,7 +105,7 @@ BubbleFrame detect_bubbles(const GasField& g, double bed_height, double angle_de
   for (std::size_t c = 0; c < g.cells(); ++c) gas[c] = g.eps[c] >= bubble_eps;
   const CellRegions regions = label_regions(g.ny, g.nz, gas);
   f.freeboard.assign(g.cells(), 0);
-  const double tan_t = std::tan(angle_deg * std::numbers::pi / 180.0);
+  const double tan_t = std::tan(sim::radians(angle_deg));
   for (const CellRegion& r : regions.regions) {
     if (r.k_max == g.nz - 1) {  // joined to the top row: the freeboard
       for (const std::size_t c : r.cells) f.freeboard[c] = 1;

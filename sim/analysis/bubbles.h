@@ -1,4 +1,4 @@
-// Bubbles one by one (issue 16, item 2): the voids of each snapshot, followed from snapshot to
+// Bubbles one by one: the voids of each snapshot, followed from snapshot to
 // snapshot, with their births, coalescences, splits and eruptions and their rise velocities.
 // See sim/analysis.h for the conventions; voids.h has the bed-wide void classifier.
 //

@@ -2,6 +2,7 @@
 #include "sim/analysis/fraction.h"
 
 #include "sim/analysis/checks.h"
+#include "sim/angles.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,7 +19,7 @@ using namespace analysis_detail;
 std::vector<double> vertical_superficial_velocity(const GasField& gas, double angle_deg) {
   require_gas(gas);
   require_angle(angle_deg);
-  const double theta = angle_deg * std::numbers::pi / 180;
+  const double theta = sim::radians(angle_deg);
   const double c = std::cos(theta), sn = std::sin(theta);
   std::vector<double> v(gas.cells());
   for (std::size_t i = 0; i < v.size(); ++i) v[i] = gas.eps[i] * (gas.uz[i] * c - gas.uy[i] * sn);

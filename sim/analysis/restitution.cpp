@@ -1,5 +1,6 @@
 #include "sim/analysis/restitution.h"
 
+#include "sim/angles.h"
 #include "sim/state.h"
 #include "sim/step.h"
 
@@ -24,7 +25,7 @@ double head_on(const Case& pair_case, double speed, double phase) {
   const double zc = pair_case.column.height / 2;
   Particles& p = s.particles;
   p.resize(2);
-  const double mass = pair_case.particles.density * std::numbers::pi * 8 * r * r * r / 6;
+  const double mass = pair_case.particles.density * kPi * 8 * r * r * r / 6;
   for (std::size_t i = 0; i < 2; ++i) {
     const double side = i == 0 ? -1.0 : 1.0;
     p.id[i] = static_cast<std::int64_t>(i);

@@ -1,5 +1,7 @@
 #include "sim/analysis/spectrum.h"
 
+#include "sim/angles.h"
+
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -24,8 +26,8 @@ SpectralPeak dominant_frequency(const std::vector<double>& v, double sample_dt, 
   std::vector<double> w(n);
   double spread = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    const double hann = 0.5 - 0.5 * std::cos(2 * std::numbers::pi * static_cast<double>(k) /
-                                             static_cast<double>(n - 1));
+    const double hann =
+        0.5 - 0.5 * std::cos(2 * kPi * static_cast<double>(k) / static_cast<double>(n - 1));
     w[k] = hann * (v[k] - mean);
     spread += std::fabs(v[k] - mean);
   }
@@ -33,7 +35,7 @@ SpectralPeak dominant_frequency(const std::vector<double>& v, double sample_dt, 
   double best = -1, total = 0;
   for (int b = 0; b < bins; ++b) {
     const double f = f_lo + (f_hi - f_lo) * b / (bins - 1);
-    const double step = 2 * std::numbers::pi * f * sample_dt;
+    const double step = 2 * kPi * f * sample_dt;
     double re = 0, im = 0;
     for (std::size_t k = 0; k < n; ++k) {
       re += w[k] * std::cos(step * static_cast<double>(k));

@@ -2,6 +2,7 @@
 // (regions.h), shared with the bubble tracker.
 #include "sim/analysis/regions.h"
 #include "sim/analysis/voids.h"
+#include "sim/angles.h"
 
 #include <algorithm>
 #include <cmath>
@@ -23,7 +24,7 @@ VoidKind void_kind(const CellRegion& region, int ny) {
 VoidKind classify_voids(const GasField& g, double bed_height, double angle_deg, double width,
                         double bubble_eps) {
   if (g.empty()) return VoidKind::none;
-  const double tan_t = std::tan(angle_deg * std::numbers::pi / 180.0);
+  const double tan_t = std::tan(sim::radians(angle_deg));
   // In the bed: below the naturally level surface z = h + (y - W/2) tan(theta).
   const auto in_bed = [&](int j, int k) {
     const double y = (j + 0.5) * g.dy, z = (k + 0.5) * g.dz;

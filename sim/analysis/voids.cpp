@@ -2,6 +2,7 @@
 #include "sim/analysis/voids.h"
 
 #include "sim/analysis/checks.h"
+#include "sim/angles.h"
 
 #include <algorithm>
 #include <cmath>
@@ -34,8 +35,7 @@ void WallSideVoidageAccumulator::add(const GasField& gas, double bed_height, dou
   require(bed_height >= 0 && std::isfinite(bed_height),
           "wall-side voidage: bed_height must be >= 0 and finite (got " + number(bed_height) + ")");
   const double width = gas.ny * gas.dy, half = width / 2;
-  const double tilt =
-      surface_ == BedSurface::level ? std::tan(angle_deg * std::numbers::pi / 180) : 0.0;
+  const double tilt = surface_ == BedSurface::level ? std::tan(sim::radians(angle_deg)) : 0.0;
   double w_up = 0, w_lo = 0, e_up = 0, e_lo = 0, b_up = 0, b_lo = 0;
   for (int j = 0; j < gas.ny; ++j) {
     const double yc = (j + 0.5) * gas.dy;

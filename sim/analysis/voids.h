@@ -9,7 +9,7 @@
 
 namespace sim {
 
-// --- Where bubbles rise (docs/model.md section 5, "Bubbles"; issue 6) ---
+// --- Where bubbles rise (docs/model.md section 5, "Bubbles") ---
 
 // Which gas cells are inside the bed, given its mean height h:
 //   flat:  below z = h (the surface square to the column axis);

@@ -2,6 +2,7 @@
 // dilute ones, with the seed paper's or Gidaspow's constants, or a smooth blend.
 #pragma once
 
+#include "sim/angles.h"
 #include "sim/drag_parameters.h"
 
 #include <cmath>
@@ -49,7 +50,7 @@ inline double drag_beta(const DragParameters& q, double eps, double slip) {
     case DragModel::gidaspow:
       return eps <= 0.8 ? drag_detail::ergun(q, eps, re) : drag_detail::wen_yu(q, eps, re);
     case DragModel::gidaspow_smooth: {
-      const double phi = 0.5 + std::atan(262.5 * (eps - 0.8)) / M_PI;
+      const double phi = 0.5 + std::atan(262.5 * (eps - 0.8)) / kPi;
       return phi * drag_detail::wen_yu(q, eps, re) + (1.0 - phi) * drag_detail::ergun(q, eps, re);
     }
   }

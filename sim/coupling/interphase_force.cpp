@@ -1,5 +1,6 @@
 #include "sim/coupling/interphase_force.h"
 
+#include "sim/angles.h"
 #include "sim/coupling/drag_model.h"
 #include "sim/coupling/stencil.h"
 #include "sim/particles/particles.h"
@@ -24,7 +25,7 @@ void drag_coefficients(GasState& gas, Particles& p, int threads) {
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (std::size_t i = 0; i < n; ++i) {
     const double r = pr[i], eps = eps_p[i];
-    const double vol = 4.0 / 3.0 * M_PI * r * r * r;
+    const double vol = 4.0 / 3.0 * kPi * r * r * r;
     c[i] = vol * drag_beta(drag, eps, slip_p[i]) / std::max(1.0 - eps, 1e-6);
   }
 }
@@ -127,7 +128,7 @@ void force_on_particles(GasState& gas, Particles& p, int threads) {
     const double dpy = interp(ggy, vbase[i], v_wy[i], v_wz[i], ov);
     const double dpz = interp(ggz, wbase[i], w_wy[i], w_wz[i], ow);
     const double r = pr[i];
-    const double vol = 4.0 / 3.0 * M_PI * r * r * r;
+    const double vol = 4.0 / 3.0 * kPi * r * r * r;
     const double fy = c[i] * (gy - pvy[i]), fz = c[i] * (gz - pvz[i]);
     drag_y += fy;
     drag_z += fz;

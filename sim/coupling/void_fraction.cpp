@@ -1,5 +1,6 @@
 #include "sim/coupling/void_fraction.h"
 
+#include "sim/angles.h"
 #include "sim/coupling/stencil.h"
 #include "sim/particles/particles.h"
 
@@ -20,7 +21,7 @@ inline double sphere_below(double t, double inv_r) {
 }
 
 void deposit_particle(const GasGrid& g, double y, double z, double r, double* solid, int off) {
-  const double vol = 4.0 / 3.0 * M_PI * r * r * r;
+  const double vol = 4.0 / 3.0 * kPi * r * r * r;
   // Cells the sphere overlaps in each direction (at most 8); the outermost of them take what lies
   // beyond (walls included), so the volume is conserved exactly. The fraction in cell j is
   // F(face j+1) - F(face j), F the sphere's volume fraction below a plane, 0 and 1 at the ends.
@@ -69,7 +70,7 @@ void deposit_small(const GasGrid& g, const double* __restrict py, const double* 
   for (std::size_t q = 0; q < n; ++q) {
     const std::size_t i = i0 + q;
     const double y = py[i], z = pz[i], r = pr[i], inv_r = 1.0 / r;
-    const double vol = 4.0 / 3.0 * M_PI * r * r * r;
+    const double vol = 4.0 / 3.0 * kPi * r * r * r;
     const int j0 = std::min(std::max(static_cast<int>(std::floor((y - r) * inv_dy)), 0), ny - 1);
     const int k0 = std::min(std::max(static_cast<int>(std::floor((z - r) * inv_dz)), 0), nz - 1);
     const bool j_in = j0 + 1 < ny, k_in = k0 + 1 < nz;  // else the last cell takes it all

@@ -2,6 +2,7 @@
 // give the restitution coefficients, friction. The force arithmetic is inline in contact_law.h.
 #include "sim/particles/contact_law.h"
 
+#include "sim/angles.h"
 #include "sim/case.h"
 
 #include <cmath>
@@ -13,7 +14,7 @@ namespace {
 // law).
 double damping_ratio(double e) {
   const double l = std::log(e);
-  return -l / std::sqrt(M_PI * M_PI + l * l);
+  return -l / std::sqrt(kPi * kPi + l * l);
 }
 }  // namespace
 

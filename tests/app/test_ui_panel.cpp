@@ -10,6 +10,7 @@
 #include <imgui.h>
 
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 namespace {
@@ -103,6 +104,38 @@ TEST_F(PanelTest, DraggingTheAngleSliderSetsTheAngle) {
   // The values increase as the mouse moves right.
   for (std::size_t k = 1; k < emitted_.size(); ++k)
     EXPECT_GE(emitted_[k].value, emitted_[k - 1].value);
+}
+
+TEST_F(PanelTest, TheWeightMarkFollowsTheTilt) {
+  // A bed made at 30 degrees, then tilted upright with the slider: the "bed weight / area" mark
+  // of the dP-U plot is the weight per area times cos(angle) at the slider's angle, not at the
+  // case's. Upright it is the whole weight (the 30-degree value / cos 30); tilted to 60 degrees
+  // half of it.
+  sim::Case tilted = setup_;
+  tilted.column.angle_deg = 30;
+  sim::derive(tilted);
+  state_ = app::initial_ui_state(tilted, 4);
+  const double at_30 = tilted.derived.bed_weight_per_area;
+  EXPECT_NEAR(app::bed_weight_mark(state_), at_30, 1e-9 * at_30);
+  idle();
+  set_slider(idle().angle, 0.0f);  // the slider's left end: 0 degrees
+  ASSERT_NEAR(state_.angle_deg, 0.0, 1e-6);
+  const double upright = at_30 / std::cos(std::numbers::pi / 6);
+  EXPECT_NEAR(app::bed_weight_mark(state_), upright, 1e-6 * upright);
+  state_.angle_deg = 60;
+  EXPECT_NEAR(app::bed_weight_mark(state_), 0.5 * upright, 1e-6 * upright);
+}
+
+TEST_F(PanelTest, TheUmfTickSitsAtUmfOverTheSlidersTop) {
+  // The U slider runs from 0 to max_inlet_velocity: u_mf 2 m/s on a 4 m/s slider is half way,
+  // on a 6 m/s one a third; above the top it stays at the end.
+  state_.umf = 2.0;
+  state_.max_inlet_velocity = 4.0f;
+  EXPECT_NEAR(app::umf_tick_fraction(state_), 0.5, 1e-12);
+  state_.max_inlet_velocity = 6.0f;
+  EXPECT_NEAR(app::umf_tick_fraction(state_), 1.0 / 3.0, 1e-7);
+  state_.umf = 7.0;
+  EXPECT_EQ(app::umf_tick_fraction(state_), 1.0);
 }
 
 TEST_F(PanelTest, DraggingTheGasSliderSetsTheInletVelocity) {

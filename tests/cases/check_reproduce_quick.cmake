@@ -1,7 +1,7 @@
 # Checks `fluidbed reproduce --quick --angles 0,30` (the 2,000-particle bed) in OUT: every file of
 # the report is there; results.json has umf, mixing, fluidized_fraction, bubbles and wall_seconds
 # with finite numbers for both angles; u_mf at 0 deg lies within 20% of Ergun with the run's own
-# eps_mf (the issue's tolerance; measured 1.87 against 1.90 m/s); the tilted bed puts its voids on
+# eps_mf (measured 1.87 against 1.90 m/s); the tilted bed puts its voids on
 # the upper-wall side (ratio > 1; measured 1.44) and fluidizes a smaller share of its width than
 # the vertical one (measured 0.56 against 1.00); DM starts near 0 (segregated halves) and its
 # plateau lies above where it started (mixing happened) and below 1.

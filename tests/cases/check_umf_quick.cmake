@@ -1,6 +1,6 @@
 # Checks `fluidbed experiment umf cases/umf_quick/case.toml --quick --angles 0` in OUT: the files
 # are there, the numbers finite, and u_mf at 0 deg within 20% of Ergun with the run's own eps_mf
-# (the issue's tolerance: a quick sweep of 8 levels held 0.3 s brackets u_mf to +-0.25 m/s, and a
+# (the tolerance: a quick sweep of 8 levels held 0.3 s brackets u_mf to +-0.25 m/s, and a
 # 0.09 m bed in a 60 mm column feels its walls; measured here 1.89 against 1.86 m/s), and the
 # particles at rest in the fixed bed and moving in the fluidized one.
 include(${CMAKE_CURRENT_LIST_DIR}/run_checks.cmake)

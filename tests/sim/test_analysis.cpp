@@ -7,8 +7,8 @@
 // are a few dozen floating-point operations from the input, so rounding stays below 1e-13.
 // Statistical checks say in a comment how far off chance alone could put them.
 #include "sim/analysis.h"
+#include "sim/analysis/mixing.h"
 #include "sim/case.h"
-#include "sim/mixing.h"
 #include "sim/random.h"
 
 #include <gtest/gtest.h>

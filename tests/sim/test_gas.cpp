@@ -144,7 +144,7 @@ TEST_P(PackedBedTest, PressureGradientMatchesErgun) {
   // 1-D flow the momentum balance is eps dP/dz = -beta U/eps, which with the Ergun beta is exactly
   // Ergun's equation, and inside a uniform bed the discrete balance is the same (convection
   // vanishes). 400 steps are 80 ms, ~250 gas relaxation times eps rho/beta, so the transient is
-  // gone: the tolerance 0.1% (the issue asks 2%) leaves room only for round-off and the slight
+  // gone: the tolerance 0.1% leaves room only for round-off and the slight
   // eps-gradient at the read-out rows.
   const PackedBed q = GetParam();
   const double a = 0.01 / 3.0, phi = 1.0 - q.eps;

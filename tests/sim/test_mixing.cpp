@@ -1,6 +1,6 @@
 // Lacey index on constructed particle sets with known answers: fully segregated 0, a perfect
 // checkerboard at the sampling-cell scale 1 + 1/(n-1)... and a random mixture close to 1.
-#include "sim/mixing.h"
+#include "sim/analysis/mixing.h"
 #include "sim/random.h"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,7 @@
 #include "app/studies/cluster/units.h"
 
+#include "sim/clock.h"
+
 #include "app/studies/cluster/protocol.h"
 #include "app/studies/cluster/world.h"
 
@@ -21,7 +23,7 @@
 namespace app::cluster {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using sim::Clock;
 
 struct Outcome {
   bool ok = false;

@@ -2,6 +2,7 @@
 // mixing experiments share: one run per pouring and angle, the time averages and mixing series
 // taken from it; and the start of every experiment's run (start_gas_run).
 #include "sim/analysis.h"
+#include "sim/clock.h"
 #include "sim/diagnostics.h"
 #include "sim/run_start.h"
 #include "sim/snapshot.h"
@@ -213,7 +214,7 @@ FluidizedAngle run_fluidized(const sim::Case& bed, double angle_deg, const Fluid
   out.gas_y = gas_profile->y();
   out.gas_u = gas_profile->mean();
   out.gas_u_se = gas_profile->standard_error();
-  out.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+  out.wall_seconds = sim::seconds_since(wall0);
   return out;
 }
 

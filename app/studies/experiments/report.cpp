@@ -1,5 +1,7 @@
 #include "app/studies/experiments/report.h"
 
+#include "sim/clock.h"
+
 #include "app/run/output_files.h"
 #include "app/run/version.h"
 #include "app/studies/experiments/jobs.h"
@@ -8,10 +10,6 @@
 #include <cstdio>
 
 namespace app::detail {
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 void Report::figure(const render::Chart& chart, const std::string& name) {
   write_chart(chart, dir / name);

@@ -2,7 +2,9 @@
 // (Markdown + JSON), the charts they show, and the paper's reference values beside the case.
 #pragma once
 
+#include "sim/angles.h"
 #include "sim/case.h"
+#include "sim/clock.h"
 
 #include "render/chart.h"
 
@@ -19,10 +21,10 @@
 
 namespace app::detail {
 
-using Clock = std::chrono::steady_clock;
-inline constexpr double kPi = 3.14159265358979323846;
+using sim::Clock;
+using sim::kPi;
 
-double seconds_since(Clock::time_point t0);
+using sim::seconds_since;
 
 // One results.json and one report.md under construction, the folder their figures go to, and the
 // paper's values for the bed (reference.toml beside the case; found = false when there is none).

@@ -1,6 +1,8 @@
 // The u_mf experiment (paper Fig. 2): the defluidization sweep at each angle, u_mf detected from
 // it next to Ergun and Wen-Yu; its section of the report.
 #include "sim/analysis.h"
+#include "sim/angles.h"
+#include "sim/clock.h"
 #include "sim/diagnostics.h"
 #include "sim/step.h"
 
@@ -91,7 +93,7 @@ UmfAngle sweep_bed(GasRun& run, const UmfSweep& sweep, bool progress) {
   const auto steps_for = [&](double seconds) { return run.steps_for(seconds); };
   UmfAngle out;
   out.angle_deg = angle_deg;
-  out.weight_per_area = c.derived.bed_weight_per_area / std::cos(angle_deg * kPi / 180.0);
+  out.weight_per_area = c.derived.bed_weight_per_area / std::cos(sim::radians(angle_deg));
   out.settled = run.settle.settled;
   char label[48];
   std::snprintf(label, sizeof label, "u_mf sweep %g deg", angle_deg);
@@ -146,7 +148,7 @@ UmfAngle sweep_bed(GasRun& run, const UmfSweep& sweep, bool progress) {
   }
   line.finish();
 
-  const double weight_cos = out.weight_per_area * std::cos(angle_deg * kPi / 180.0);
+  const double weight_cos = out.weight_per_area * std::cos(sim::radians(angle_deg));
   for (auto& l : out.levels) l.lid_supported = l.dp > kLidSupported * weight_cos;
   out.fit = fit_umf_levels(out.levels);
   out.readouts = sim::umf_readouts(out.fit, weight_cos);
@@ -190,9 +192,9 @@ UmfAngle sweep_bed(GasRun& run, const UmfSweep& sweep, bool progress) {
                                   c.gas.viscosity};
   out.ergun_g = sim::ergun_umf(material, out.eps_mf, sim::kGravity);
   out.ergun_g_cos =
-      sim::ergun_umf(material, out.eps_mf, sim::kGravity * std::cos(angle_deg * kPi / 180.0));
+      sim::ergun_umf(material, out.eps_mf, sim::kGravity * std::cos(sim::radians(angle_deg)));
   out.wen_yu = sim::wen_yu_umf(material, sim::kGravity);
-  out.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+  out.wall_seconds = sim::seconds_since(wall0);
   return out;
 }
 
@@ -217,7 +219,7 @@ void umf_json(Report& r, const UmfSweep& sweep, const std::vector<UmfAngle>& res
                         {"particle_speed", l.particle_speed},
                         {"lid_supported", l.lid_supported},
                         {"lid_contact", l.lid_contact}});
-    const double cos_t = std::cos(a.angle_deg * kPi / 180.0);
+    const double cos_t = std::cos(sim::radians(a.angle_deg));
     umf.push_back(
         {{"angle_deg", a.angle_deg},
          {"umf", a.fit.umf},
@@ -366,7 +368,7 @@ void umf_section(Report& r, const ExperimentOptions& options, const UmfSweep& sw
         "(weight cos) |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const UmfAngle& a : results) {
-    const double cos_t = std::cos(a.angle_deg * kPi / 180.0);
+    const double cos_t = std::cos(sim::radians(a.angle_deg));
     md << "| " << a.angle_deg << " | " << fixed(a.fit.umf, 2) << " +- "
        << fixed(a.umf_uncertainty, 2) << " (" << fixed(a.umf_uncertainty_statistical, 2) << ", "
        << fixed(a.umf_uncertainty_protocol, 2) << ") | " << fixed(a.readouts.weight, 2) << " | "

@@ -1,6 +1,6 @@
-// The ladders of issue 14's study, one function per knob. Every rung is the reference case with one
-// change; a rung whose settings equal another's (the reference appears on most ladders) is run
-// once by the study.
+// The ladders of the speed-against-error study, one function per knob. Every rung is the reference
+// case with one change; a rung whose settings equal another's (the reference appears on most
+// ladders) is run once by the study.
 #include "app/studies/precision/ladders.h"
 
 #include "sim/fidelity.h"

@@ -5,6 +5,7 @@
 #include "app/studies/precision/study.h"
 
 #include "sim/analysis/statistics.h"
+#include "sim/clock.h"
 #include "sim/fidelity.h"
 
 #include "app/run/version.h"
@@ -45,7 +46,7 @@ std::string duration_text(double seconds) {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using sim::Clock;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The settings a rung runs, as text: the resolved case with dt and gas_every spelled out (two
@@ -561,7 +562,7 @@ Study run_study(const sim::Case& bed, const PrecisionOptions& options,
     study.date = today_utc();
     study.build = build_json();
     aggregate(study, run_units(study, units, per_unit_threads, out_dir));
-    study.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+    study.wall_seconds = sim::seconds_since(wall0);
   }
   write_study(study, out_dir);
   if (!study.self_check)
