@@ -37,27 +37,27 @@ int run_model_study(ModelStudyArgs& a) {
 }  // namespace
 
 void add_model_study(CLI::App& cli, Commands& out, const std::string& command_line) {
-  auto a = std::make_shared<ModelStudyArgs>();
+  const auto a = std::make_shared<ModelStudyArgs>();
   a->command = command_line;
-  ModelStudyOptions& o = a->options;
   CLI::App* c = cli.add_subcommand(
       "model-study",
       "The paper's unstated bed (cross-section, walls, top, gas start, packing): each setting "
       "over several pourings against the 0-degree observations");
   add_case(*c, a->bed, false);
   c->add_option("--out", a->out, "Output folder")->capture_default_str();
-  c->add_option("--settings", o.settings, "Settings to run (default all; --list names them)")
+  c->add_option("--settings", a->options.settings,
+                "Settings to run (default all; --list names them)")
       ->delimiter(',');
-  c->add_option("--seeds", o.seeds, "Pourings per setting")
+  c->add_option("--seeds", a->options.seeds, "Pourings per setting")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
-  c->add_option("--jobs", o.jobs, "Units run at once (default: one per core)")
+  c->add_option("--jobs", a->options.jobs, "Units run at once (default: one per core)")
       ->check(CLI::Range(1, 64));
-  c->add_option("--angle", o.angle_deg, "Inclination, degrees")
+  c->add_option("--angle", a->options.angle_deg, "Inclination, degrees")
       ->check(CLI::Range(0.0, 90.0))
       ->capture_default_str();
-  c->add_flag("--quick", o.quick, "The quick u_mf sweep and a short bubbling run (CI)");
-  c->add_flag("!--no-progress", o.progress, "No line per finished unit");
+  c->add_flag("--quick", a->options.quick, "The quick u_mf sweep and a short bubbling run (CI)");
+  c->add_flag("!--no-progress", a->options.progress, "No line per finished unit");
   c->add_flag("--list", a->list, "Print the settings and their overrides; run nothing");
   out.push_back({c, [a] { return run_model_study(*a); }});
 }

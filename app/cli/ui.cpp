@@ -35,23 +35,22 @@ int run_ui_command(UiArgs& a) {
 
 void add_ui(CLI::App& cli, Commands& out) {
   auto a = std::make_shared<UiArgs>();
-  UiOptions& o = a->options;
   CLI::App* c = cli.add_subcommand(
       "ui", "Interactive window: tilt the column and turn the gas while it runs (needs a display)");
   add_case(*c, a->bed, false);
-  c->add_option("--script", o.script,
+  c->add_option("--script", a->options.script,
                 "Scripted actions 'T:action[=value];...' (angle, u, ramp=U0,U1,T, say=TEXT, pause, "
                 "resume, step, reset, record, stoprecord, snapshot, screenshot, quit), T in wall s "
                 "after the run starts, @T in simulated s");
   c->add_option("--lesson", a->lesson,
                 "A lesson file: timed actions and the texts shown over the view (e.g. "
                 "assets/lessons/fluidization.lesson; see that file for the format)");
-  c->add_option("--width", o.width, "Window width")->capture_default_str();
-  c->add_option("--height", o.height, "Window height")->capture_default_str();
-  c->add_flag("!--no-settle", o.settle, "Start from the poured cloud (no settling)");
-  c->add_flag("--offscreen", o.offscreen,
+  c->add_option("--width", a->options.width, "Window width")->capture_default_str();
+  c->add_option("--height", a->options.height, "Window height")->capture_default_str();
+  c->add_flag("!--no-settle", a->options.settle, "Start from the poured cloud (no settling)");
+  c->add_flag("--offscreen", a->options.offscreen,
               "No window: draw the UI into an EGL pbuffer (tests, benchmarks; use --script)");
-  c->add_option("--seconds", o.max_seconds, "Quit after this many seconds of running");
+  c->add_option("--seconds", a->options.max_seconds, "Quit after this many seconds of running");
   out.push_back({c, [a] { return run_ui_command(*a); }});
 }
 

@@ -113,21 +113,9 @@ void bubbling_phase(detail::GasRun& run, bool quick, ModelUnit& u) {
     if (k % every != 0) continue;
     const auto snap = sim::take_snapshot(s);
     ++u.snapshots;
-    switch (sim::classify_voids(snap->gas, snap->diagnostics.bed_height, run.c.column.angle_deg,
-                                run.c.column.width)) {
-      case sim::VoidKind::none:
-        ++u.none;
-        break;
-      case sim::VoidKind::bubbles:
-        ++u.bubbles;
-        break;
-      case sim::VoidKind::slug:
-        ++u.slugs;
-        break;
-      case sim::VoidKind::plug:
-        ++u.plugs;
-        break;
-    }
+    ++sim::counter_of(sim::classify_voids(snap->gas, snap->diagnostics.bed_height,
+                                          run.c.column.angle_deg, run.c.column.width),
+                      u.none, u.bubbles, u.slugs, u.plugs);
   }
 }
 

@@ -103,11 +103,9 @@ std::string percent(int part, int whole) {
 
 // dP / (W cos theta) against U, the mean over each setting's pourings (the levels are the same).
 void chart(detail::Report& r, const std::vector<Row>& rows) {
-  render::Chart c;
-  c.title = "Defluidization: dP over the bed's weight (mean over the pourings)";
-  c.x_label = "U, m/s";
-  c.y_label = "dP / (W cos theta / A)";
-  c.x_from_zero = c.y_from_zero = true;
+  render::Chart c =
+      detail::zeroed_chart("Defluidization: dP over the bed's weight (mean over the pourings)",
+                           "U, m/s", "dP / (W cos theta / A)");
   int colour = 0;
   for (const Row& row : rows) {
     if (row.units.empty()) continue;

@@ -58,6 +58,22 @@ enum class VoidKind { none, bubbles, slug, plug };
 VoidKind classify_voids(const GasField& gas, double bed_height, double angle_deg, double width,
                         double bubble_eps = 0.8);
 
+// Of four counters of snapshots by kind, the one `kind` adds to: ++counter_of(kind, ...).
+template <class T>
+T& counter_of(VoidKind kind, T& none, T& bubbles, T& slugs, T& plugs) {
+  switch (kind) {
+    case VoidKind::bubbles:
+      return bubbles;
+    case VoidKind::slug:
+      return slugs;
+    case VoidKind::plug:
+      return plugs;
+    case VoidKind::none:
+      break;
+  }
+  return none;
+}
+
 // The kind of one region as classify_voids rates it, on a grid ny cells across W (the bubble
 // tracker, bubbles.h, uses the same rule for the voids it finds).
 VoidKind void_kind(const CellRegion& region, int ny);

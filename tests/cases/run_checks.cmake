@@ -48,3 +48,11 @@ function(rung_members json out_var)
   endforeach()
   set(${out_var} "${values}" PARENT_SCOPE)
 endfunction()
+
+# Fails unless the JSON text `json` has `expected` entries under the member path given after it.
+function(require_json_length json expected)
+  string(JSON n LENGTH "${json}" ${ARGN})
+  if(NOT n EQUAL expected)
+    message(FATAL_ERROR "results.json: ${n} entries in ${ARGN}, expected ${expected}")
+  endif()
+endfunction()

@@ -171,21 +171,9 @@ FluidizedAngle run_fluidized(const sim::Case& bed, double angle_deg, const Fluid
       if (k >= averaged_from) {
         side.add(*snap);
         ++out.snapshots;
-        switch (sim::classify_voids(snap->gas, snap->diagnostics.bed_height, angle_deg,
-                                    c.column.width)) {
-          case sim::VoidKind::none:
-            ++out.none;
-            break;
-          case sim::VoidKind::bubbles:
-            ++out.bubbles;
-            break;
-          case sim::VoidKind::slug:
-            ++out.slugs;
-            break;
-          case sim::VoidKind::plug:
-            ++out.plugs;
-            break;
-        }
+        ++sim::counter_of(
+            sim::classify_voids(snap->gas, snap->diagnostics.bed_height, angle_deg, c.column.width),
+            out.none, out.bubbles, out.slugs, out.plugs);
         for (auto& p : profiles) p.add(*snap);
         field.add(*snap);
         gas_profile->add(*snap);

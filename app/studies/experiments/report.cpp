@@ -23,6 +23,15 @@ Report make_report(const sim::Case& bed, const std::filesystem::path& out_dir) {
   return r;
 }
 
+render::Chart zeroed_chart(std::string title, std::string x_label, std::string y_label) {
+  render::Chart c;
+  c.title = std::move(title);
+  c.x_label = std::move(x_label);
+  c.y_label = std::move(y_label);
+  c.x_from_zero = c.y_from_zero = true;
+  return c;
+}
+
 std::string fixed(double v, int digits) {
   if (!std::isfinite(v)) return "-";
   char text[32];

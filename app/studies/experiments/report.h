@@ -45,6 +45,9 @@ std::string fixed(double v, int digits);
 nlohmann::json finite_or_null(double v);
 std::string angle_name(double angle);  // "30 deg"
 
+// An empty chart with its title and axes, both axes from zero (the reports' curves of dP, U, t).
+render::Chart zeroed_chart(std::string title, std::string x_label, std::string y_label);
+
 // Palette index of the k-th curve of a chart: the group colours without the yellow (index 3),
 // which is hard to read on white.
 int curve_colour(int k);

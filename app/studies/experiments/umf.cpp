@@ -267,11 +267,9 @@ void umf_json(Report& r, const UmfSweep& sweep, const std::vector<UmfAngle>& res
 
 // Figure: dP against U, one curve per angle (paper Fig. 2).
 void umf_chart(Report& r, const std::vector<UmfAngle>& results) {
-  render::Chart chart;
-  chart.title = "Bed pressure drop during defluidization (vertical lines: u_mf)";
-  chart.x_label = "U, m/s";
-  chart.y_label = "pressure drop, Pa";
-  chart.x_from_zero = chart.y_from_zero = true;
+  render::Chart chart =
+      zeroed_chart("Bed pressure drop during defluidization (vertical lines: u_mf)", "U, m/s",
+                   "pressure drop, Pa");
   int colour = 0;
   for (const UmfAngle& a : results) {
     render::Series s;
