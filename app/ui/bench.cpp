@@ -50,11 +50,11 @@ UiRunStats runner_alone(const sim::Case& c, double seconds) {
       sim0 = status.run_time;
     }
     if (!tilted && t >= 0.5 * seconds) {
-      runner.send({Command::Kind::set_angle, kAngle, {}, {}});
+      runner.send({Command::Kind::set_angle, kAngle, {}, {}, {}});
       tilted = true;
     }
     if (!faster && t >= 0.5 * seconds + 0.1) {
-      runner.send({Command::Kind::set_inlet_velocity, kVelocity, {}, {}});
+      runner.send({Command::Kind::set_inlet_velocity, kVelocity, {}, {}, {}});
       faster = true;
     }
     if (t > seconds) break;

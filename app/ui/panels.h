@@ -46,8 +46,9 @@ struct DpCurve {
 
 // What the UI shows and edits; the UI thread owns it.
 struct UiState {
-  float angle_deg = 0;       // slider, over sim::kAngleRange
-  float inlet_velocity = 0;  // slider, 0 to max_inlet_velocity
+  float angle_deg = 0;                // slider, over sim::kAngleRange
+  float inlet_velocity = 0;           // slider, 0 to max_inlet_velocity
+  bool inlet_follows_runner = false;  // a U(t) ramp runs: the slider shows the simulation's U
   // The slider's top: 6 m/s, or lower where the gas convection's CFL limit of the case's dt,
   // gas_every and cells is lower (above it the explicit convection diverges), m/s.
   float max_inlet_velocity = 6;

@@ -51,6 +51,8 @@ std::string_view name_of(Command::Kind kind) {
       return "set_angle";
     case Command::Kind::set_inlet_velocity:
       return "set_inlet_velocity";
+    case Command::Kind::set_inlet_schedule:
+      return "set_inlet_schedule";
     case Command::Kind::start_recording:
       return "start_recording";
     case Command::Kind::stop_recording:
@@ -276,6 +278,9 @@ void Runner::apply(Command& command, bool superseded_reset) {
                    number(L.state.controls.inlet_velocity);
       }
       break;
+    case Kind::set_inlet_schedule:
+      set_schedule(command.schedule);
+      break;
     case Kind::start_recording:
       start_recording(command.path);
       break;
@@ -287,7 +292,7 @@ void Runner::apply(Command& command, bool superseded_reset) {
       break;
   }
   publish_status(L.state);  // before the log: a command in applied() shows in status()
-  Command logged{command.kind, command.value, command.path, std::nullopt};
+  Command logged{command.kind, command.value, command.path, std::nullopt, command.schedule};
   std::lock_guard lock(applied_mutex_);
   applied_.push_back(std::move(logged));
 }
@@ -494,6 +499,36 @@ bool Runner::collect_recordings(const std::vector<RecordingFinisher::Outcome>& d
 
 // PATH.vtu (or .vtp, output.particle_format) and, with the gas on, PATH.vti: the current state,
 // or after a failure the last good snapshot (the one on screen).
+void Runner::set_schedule(const std::vector<sim::InletPoint>& schedule) {
+  Loop& L = *loop_;
+  if (L.setup.gas.model == sim::GasModel::none) {
+    L.note = "set_inlet_schedule ignored: the case has gas.model = \"none\" (DEM only)";
+    return;
+  }
+  if (!L.ready || !L.state.gas_on) {
+    L.note = "set_inlet_schedule ignored: no running bed (being made, or failed)";
+    return;
+  }
+  // Run time (from L.run_t0) to the inlet's time (from the gas going on).
+  const double shift = L.run_t0 - L.state.gas_time0;
+  std::vector<sim::InletPoint> points;
+  for (const sim::InletPoint& p : schedule) {
+    if (!std::isfinite(p.t) || !std::isfinite(p.u) ||
+        (!points.empty() && p.t + shift < points.back().t)) {
+      L.note = "set_inlet_schedule ignored: times must be finite and non-decreasing";
+      return;
+    }
+    points.push_back({p.t + shift, sim::kInletVelocityRange.clamp(p.u)});
+  }
+  if (points.empty()) {
+    L.note = "set_inlet_schedule ignored: no points";
+    return;
+  }
+  L.state.inlet.schedule = std::move(points);
+  L.state.controls.inlet_velocity =
+      sim::inlet_velocity(L.state.inlet, L.state.time - L.state.gas_time0);
+}
+
 void Runner::save_snapshot(const fs::path& path) {
   Loop& L = *loop_;
   std::shared_ptr<const sim::Snapshot> s;

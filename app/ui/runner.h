@@ -80,6 +80,9 @@ struct Command {
     set_angle,           // value: degrees from vertical, clamped to [0, 90]
     set_inlet_velocity,  // value: superficial gas velocity, m/s, clamped to [0, 100]; drops the
                          // case's inlet schedule; ignored (with a note) when gas.model = none
+    set_inlet_schedule,  // schedule: U(t) piecewise linear, t in run time (RunnerStatus::run_time),
+                         // U clamped as above; the simulation follows it step by step (a ramp is
+                         // two points); ignored (with a note) when gas.model = none or invalid
     start_recording,     // path: folder for frames/ and vtk/ at the case's output cadence
     stop_recording,      // finish the files (and movie.mp4 if frames were written), off the
                          // simulation thread: see RunnerStatus::recordings_finishing
@@ -88,7 +91,8 @@ struct Command {
   Kind kind = Kind::pause;
   double value = 0;
   std::filesystem::path path;
-  std::optional<sim::Case> reset_case;  // another bed (particle count/size presets) or none
+  std::optional<sim::Case> reset_case;    // another bed (particle count/size presets) or none
+  std::vector<sim::InletPoint> schedule;  // set_inlet_schedule's U(t)
 };
 
 std::string_view name_of(Command::Kind kind);
@@ -186,6 +190,7 @@ class Runner {
   bool collect_recordings(const std::vector<RecordingFinisher::Outcome>& done);
   void wake();  // a recording has been finished: the thread takes it in (even while paused)
   void save_snapshot(const std::filesystem::path& path);
+  void set_schedule(const std::vector<sim::InletPoint>& schedule);
   bool interrupted() const;
 
   RunnerOptions options_;

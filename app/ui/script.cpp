@@ -84,9 +84,4 @@ std::vector<Action> parse_lesson(const std::filesystem::path& path) {
   return actions;
 }
 
-double Ramp::at(double run_time) const {
-  const double f = std::clamp((run_time - t0) / duration, 0.0, 1.0);
-  return u0 + (u1 - u0) * f;
-}
-
 }  // namespace app

@@ -27,12 +27,4 @@ std::vector<Action> parse_script(const std::string& text);
 // A lesson file: one action a line ('#' starts a comment line; a say text may hold ';').
 std::vector<Action> parse_lesson(const std::filesystem::path& path);
 
-// A U ramp of the script: linear in simulated run time.
-struct Ramp {
-  bool active = false;
-  double u0 = 0, u1 = 0, t0 = 0, duration = 0;  // m/s, m/s, s, s
-  double sent = -1;                             // the last U sent, m/s
-  double at(double run_time) const;
-};
-
 }  // namespace app

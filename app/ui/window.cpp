@@ -352,7 +352,6 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
   Clock::time_point running_since{};
   bool running_seen = false;
   std::size_t next_lesson = 0;
-  Ramp ramp;
   auto fps_start = Clock::now();
   int fps_frames = 0;
   int exit_code = 0;
@@ -503,16 +502,17 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
           c.value = std::stod(a.value);
           st.angle_deg = static_cast<float>(c.value);
         } else if (a.name == "u") {
-          ramp.active = false;
+          st.inlet_follows_runner = false;
           c.kind = Command::Kind::set_inlet_velocity;
           c.value = std::stod(a.value);
           st.inlet_velocity = static_cast<float>(c.value);
-        } else if (a.name == "ramp") {
-          std::sscanf(a.value.c_str(), "%lf,%lf,%lf", &ramp.u0, &ramp.u1, &ramp.duration);
-          ramp.t0 = a.simulated ? a.at : status.run_time;  // on schedule, even if seen late
-          ramp.active = true;
-          ramp.sent = -1;
-          continue;
+        } else if (a.name == "ramp") {  // U0,U1,T: U(t) in the simulation, from now (or @T)
+          double u0 = 0, u1 = 0, duration = 0;
+          std::sscanf(a.value.c_str(), "%lf,%lf,%lf", &u0, &u1, &duration);
+          const double t0 = a.simulated ? a.at : status.run_time;  // on schedule, even if late
+          c.kind = Command::Kind::set_inlet_schedule;
+          c.schedule = {{t0, u0}, {t0 + duration, u1}};
+          st.inlet_follows_runner = true;
         } else if (a.name == "say") {
           st.lesson = a.value;
           continue;
@@ -542,24 +542,13 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
         panel.commands.push_back(c);
       }
     };
-    // The user's U slider ends a ramp (the script's own u= ends it in run_due).
+    // The user's U slider ends a ramp (the script's own u= ends it in run_due); while one runs
+    // the slider shows the simulation's U.
     for (const Command& c : panel.commands)
-      if (c.kind == Command::Kind::set_inlet_velocity) ramp.active = false;
+      if (c.kind == Command::Kind::set_inlet_velocity) st.inlet_follows_runner = false;
     run_due(script, next_action);
     run_due(lesson, next_lesson);
-    // A U ramp: a new U each 0.01 m/s of it.
-    if (ramp.active && status.phase == Phase::running) {
-      const double u = ramp.at(status.run_time);
-      if (std::abs(u - ramp.sent) >= 0.01 || (u == ramp.u1 && ramp.sent != u)) {
-        Command c;
-        c.kind = Command::Kind::set_inlet_velocity;
-        c.value = u;
-        panel.commands.push_back(c);
-        st.inlet_velocity = static_cast<float>(u);
-        ramp.sent = u;
-      }
-      if (u == ramp.u1) ramp.active = false;
-    }
+    if (st.inlet_follows_runner) st.inlet_velocity = static_cast<float>(status.inlet_velocity);
     for (auto& c : panel.commands) runner.send(std::move(c));
     quit = quit || panel.quit;
 

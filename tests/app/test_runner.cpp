@@ -188,6 +188,32 @@ TEST_F(RunnerTest, ControlsAreClampedAndTheInletNeedsGas) {
   EXPECT_EQ(gas.latest()->inlet_velocity, 100);  // not the schedule's U(dt) = 0.5003
 }
 
+TEST_F(RunnerTest, AnInletScheduleIsFollowedStepByStepInTheSimulation) {
+  // A ramp from 0.5 to 2.5 m/s over 0.2 s of run time, sent while paused at run time 0: each
+  // step then takes U(t) from the schedule (not the UI's frames), so after n steps U is
+  // 0.5 + 10 n dt. A slider value afterwards drops the schedule. Without gas it is refused.
+  app::Runner runner(tiny(with_gas()), pour_only(true));
+  ASSERT_TRUE(eventually([&] { return runner.latest() != nullptr; }));
+  Command ramp = command(Kind::set_inlet_schedule);
+  ramp.schedule = {{0.0, 0.5}, {0.2, 2.5}};
+  runner.send(ramp);
+  for (int k = 0; k < 5; ++k) runner.send(command(Kind::step_once));
+  ASSERT_TRUE(eventually([&] { return runner.applied().size() == 6; }));
+  ASSERT_TRUE(eventually([&] { return runner.status().run_time > 0; }));
+  const app::RunnerStatus st = runner.status();
+  EXPECT_NEAR(st.inlet_velocity, 0.5 + 10.0 * st.run_time, 1e-9) << "run time " << st.run_time;
+  EXPECT_GT(st.inlet_velocity, 0.5);
+  runner.send(command(Kind::set_inlet_velocity, 1.0));
+  runner.send(command(Kind::step_once));
+  ASSERT_TRUE(eventually([&] { return runner.applied().size() == 8; }));
+  ASSERT_TRUE(eventually([&] { return runner.status().inlet_velocity == 1.0; }));
+
+  app::Runner dry(tiny(), pour_only(true));  // gas.model = none
+  dry.send(ramp);
+  ASSERT_TRUE(eventually([&] { return dry.applied().size() == 1; }));
+  ASSERT_TRUE(eventually([&] { return dry.status().note.find("ignored") != std::string::npos; }));
+}
+
 TEST_F(RunnerTest, SnapshotsArriveInOrder) {
   app::Runner runner(tiny(with_gas()), pour_only());
   // A polling consumer (the UI's frame loop) while the UI also sends commands, each of which
