@@ -152,14 +152,16 @@ void mixing_claim(std::ostringstream& top, const Reproduced& x) {
     lowest = std::min(lowest, m.dm_plateau / m.dm_random);
     rising += m.rising ? 1 : 0;
   }
-  const auto claim = [&](const char* index, const MixingRanking& k) {
+  // The paper ranks by DM (its Eq. 15); the Lacey index is reported beside it, not compared.
+  const auto claim = [&](const char* index, const MixingRanking& k, bool papers_metric) {
     std::ostringstream text;
     text << "by " << index << " at " << k.angle_deg << " deg, ahead by " << fixed(k.margin, 3)
          << (std::isfinite(k.spread)
                  ? " against a pouring-to-pouring spread of " + fixed(k.spread, 3)
                  : std::string(" (no pouring-to-pouring spread: one pouring)"))
          << " ("
-         << (!std::isfinite(paper_best)                  ? "no paper value to compare"
+         << (!papers_metric                              ? "not the paper's ranking metric"
+             : !std::isfinite(paper_best)                ? "no paper value to compare"
              : std::abs(k.angle_deg - paper_best) < 1e-9 ? "agrees"
                                                          : "does not agree")
          << (!std::isfinite(k.spread) || k.margin > k.spread ? "" : "; the order is not resolved")
@@ -173,8 +175,8 @@ void mixing_claim(std::ostringstream& top, const Reproduced& x) {
         << (x.reference.found ? std::string("reference.toml gives no mixing.best_angle_deg")
                               : no_reference_phrase(x.reference))
         << ". ";
-  top << "FluidBed mixes best " << claim("DM", *mixing_report.by_dm) << ", and "
-      << claim("the Lacey index", *mixing_report.by_lacey) << ". "
+  top << "FluidBed mixes best " << claim("DM", *mixing_report.by_dm, true) << ", and "
+      << claim("the Lacey index", *mixing_report.by_lacey, false) << ". "
       << (rising > 0 ? "DM still rises at the end of the run at " + std::to_string(rising) +
                            " of " + std::to_string(mixing.size()) +
                            " angles: the order is that of the mixing over " +

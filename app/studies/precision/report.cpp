@@ -265,12 +265,13 @@ void paper_gap(const Study& s, const Study& ladders, const detail::Report& r,
        << percent(p.spread / std::fabs(p.truth_mean))
        << "): held levels still settling read high;\n";
   }
-  md << "- **what remains** (resolved, with the longest hold, against the paper): "
-     << fixed(fb_resolved - protocol_shift - paper_umf, 2)
-     << " m/s: the model and the bed. This bed settles to a solid fraction of "
+  md << "- **what remains** (resolved, with the longest hold, against the paper's value): "
+     << fixed(fb_resolved - protocol_shift - paper_umf, 2) << " m/s on this bed of "
+     << s.bed.particles.count << " particles, which settles to a solid fraction of "
      << fixed(paper->errors[k_solid].truth_mean, 3)
-     << " at t_c/20 (the paper quotes about 0.56 for its 0.4 m bed); it is narrower (the walls "
-        "carry more of it) and shallower than the paper's.";
+     << " at t_c/20. Where this is not the paper's bed, the remainder is not the paper's gap: it "
+        "mixes the model with a different bed (the paper gives only a bed height of about 40 cm "
+        "for its 20,000 particles; docs/model_study.md).";
   const RungResult* gidaspow = find(ladders, "drag", "gidaspow");
   if (gidaspow)
     md << " The drag law moves u_mf by " << fixed(shift(gidaspow->errors[k_umf]), 2)
