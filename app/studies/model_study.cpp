@@ -11,7 +11,6 @@
 
 #include "app/studies/experiments/internal.h"
 #include "app/studies/experiments/jobs.h"
-#include "app/studies/model_study_report.h"
 
 #include <algorithm>
 #include <cmath>

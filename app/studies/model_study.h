@@ -53,6 +53,13 @@ struct ModelUnit {
 
 // Runs every setting x pouring; returns 0. Throws std::invalid_argument for an unknown setting
 // (naming the known ones) and sim::CaseError for a setting the case refuses.
+// The report (model_study_report.cpp): results.json, report.md and the dP-U figure, one row per
+// setting over its pourings.
+void write_model_study(const sim::Case& bed, const std::vector<ModelSetting>& settings,
+                       const std::vector<ModelUnit>& units, const ModelStudyOptions& options,
+                       const std::filesystem::path& out_dir, const std::string& command,
+                       double wall_seconds, int jobs);
+
 // case_file and overrides: the bed as the command line gave it; each setting's overrides follow.
 int model_study(const std::string& case_file, const std::vector<std::string>& overrides,
                 const ModelStudyOptions& options, const std::filesystem::path& out_dir,

@@ -1,5 +1,4 @@
-#include "app/studies/model_study_report.h"
-
+// The model study's report (app/studies/model_study.h): results.json, report.md, the figure.
 #include "sim/angles.h"
 
 #include "render/chart.h"
@@ -8,6 +7,7 @@
 #include "app/run/version.h"
 #include "app/studies/experiments/codec.h"
 #include "app/studies/experiments/report.h"
+#include "app/studies/model_study.h"
 
 #include <nlohmann/json.hpp>
 
