@@ -1,7 +1,9 @@
 #include "app/cli/command.h"
 
 #include "app/run/data_paths.h"
+#include "app/studies/cluster/world.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace app::cli {
@@ -28,6 +30,26 @@ std::optional<sim::Case> load(CaseArgs& args) {
                  e.problems().size() == 1 ? "" : "s");
     for (const std::string& p : e.problems()) std::fprintf(stderr, "  %s\n", p.c_str());
     return std::nullopt;
+  }
+}
+
+int run_given(const Commands& commands) {
+  const auto given = std::find_if(commands.begin(), commands.end(),
+                                  [](const Command& c) { return c.app->parsed(); });
+  if (given == commands.end()) return 0;
+  // Over MPI ranks only the commands made of units: any other would run whole on every rank.
+  if (cluster::active() && !given->units) {
+    std::fprintf(
+        stderr,
+        "error: under mpirun only `experiment ...`, `reproduce` and `precision` run (their "
+        "angles and rungs are spread over the ranks); run this command without mpirun\n");
+    return 1;
+  }
+  try {
+    return given->run();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
   }
 }
 

@@ -34,6 +34,10 @@ CLI::Option* add_case(CLI::App& c, CaseArgs& args, bool required,
 // args.path set to the file as found (a folder: its case.toml).
 std::optional<sim::Case> load(CaseArgs& args);
 
+// Runs the command that was parsed (0 when none was): refused under MPI ranks unless it is made of
+// units; an exception it throws is reported as "error: ..." and exit 1.
+int run_given(const Commands& commands);
+
 // The subcommands, in the order `fluidbed --help` lists them.
 void add_check(CLI::App& cli, Commands& out);
 void add_run(CLI::App& cli, Commands& out);

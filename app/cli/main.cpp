@@ -6,7 +6,6 @@
 #include "app/cli/usage.h"
 #include "app/run/data_paths.h"
 #include "app/run/palette_file.h"
-#include "app/run/version.h"
 #include "app/studies/cluster/world.h"
 
 #include <algorithm>
@@ -16,17 +15,8 @@ namespace {
 
 int run_command(int argc, char** argv) {
   CLI::App cli{"FluidBed: CFD-DEM simulation of inclined gas-fluidized beds"};
-  cli.require_subcommand(1);
   bool mpi = false;  // read by main, before the parse
-  cli.add_flag("--mpi", mpi,
-               "Join an MPI world even where the launcher is not recognised (mpirun and srun "
-               "are): the experiments' angles run as units over its ranks");
-  cli.set_version_flag("--version", app::version_line(),
-                       "Print the version, git commit and build type");
-  cli.footer(
-      "Exit codes: 0 done; 1 usage (an unknown command or option, a folder holding a previous "
-      "run); 2 a bad case file, --set or initial-state file; 3 the run blew up; 4 a write failed "
-      "or the output folder is in use; 130, 143 stopped by SIGINT, SIGTERM (checkpointed).");
+  app::cli::describe_fluidbed(cli, mpi);
   std::string line = "fluidbed";
   for (int i = 1; i < argc; ++i) line.append(" ").append(argv[i]);
   app::cli::Commands commands;
@@ -40,7 +30,6 @@ int run_command(int argc, char** argv) {
   app::cli::add_precision(cli, commands, line);
   app::cli::add_stability(cli, commands);
   app::cli::add_model_study(cli, commands, line);
-
   if (const std::string problem = app::cli::command_problem(cli, argc, argv); !problem.empty()) {
     std::fprintf(stderr, "error: %s\n", problem.c_str());
     return 1;
@@ -59,23 +48,7 @@ int run_command(int argc, char** argv) {
                  e.what());
     return 2;
   }
-  const auto given = std::find_if(commands.begin(), commands.end(),
-                                  [](const app::cli::Command& c) { return c.app->parsed(); });
-  if (given == commands.end()) return 0;
-  // Over MPI ranks only the commands made of units: any other would run whole on every rank.
-  if (app::cluster::active() && !given->units) {
-    std::fprintf(
-        stderr,
-        "error: under mpirun only `experiment ...`, `reproduce` and `precision` run (their "
-        "angles and rungs are spread over the ranks); run this command without mpirun\n");
-    return 1;
-  }
-  try {
-    return given->run();
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
-  }
+  return app::cli::run_given(commands);
 }
 
 }  // namespace

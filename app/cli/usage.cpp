@@ -1,5 +1,7 @@
 #include "app/cli/usage.h"
 
+#include "app/run/version.h"
+
 namespace app::cli {
 
 namespace {
@@ -32,6 +34,18 @@ std::string command_problem(CLI::App& cli, int argc, char** argv) {
   if (at->get_require_subcommand_min() > 0)
     return path + " needs a command: " + command_names(*at) + " (" + path + " --help)";
   return "";
+}
+
+void describe_fluidbed(CLI::App& cli, bool& mpi) {
+  cli.require_subcommand(1);
+  cli.add_flag("--mpi", mpi,
+               "Join an MPI world even where the launcher is not recognised (mpirun and srun "
+               "are): the experiments' angles run as units over its ranks");
+  cli.set_version_flag("--version", version_line(), "Print the version, git commit and build type");
+  cli.footer(
+      "Exit codes: 0 done; 1 usage (an unknown command or option, a folder holding a previous "
+      "run); 2 a bad case file, --set or initial-state file; 3 the run blew up; 4 a write failed "
+      "or the output folder is in use; 130, 143 stopped by SIGINT, SIGTERM (checkpointed).");
 }
 
 }  // namespace app::cli

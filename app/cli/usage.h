@@ -12,4 +12,7 @@ namespace app::cli {
 // what the choices are; "" when they are fine (options, from the first "-" on, are CLI11's).
 std::string command_problem(CLI::App& cli, int argc, char** argv);
 
+// The top level's own options and text: --mpi (into `mpi`), --version, the exit codes.
+void describe_fluidbed(CLI::App& cli, bool& mpi);
+
 }  // namespace app::cli
