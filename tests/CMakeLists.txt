@@ -17,6 +17,7 @@ add_executable(test_sim
   sim/test_fluidization.cpp
   sim/test_mixing.cpp
   sim/test_analysis.cpp
+  sim/test_umf.cpp
   sim/test_statistics.cpp
   sim/test_voids.cpp
   sim/test_bubbles.cpp
