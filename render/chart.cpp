@@ -109,7 +109,7 @@ void place_legend(const Chart& chart, vtkChartXY* xy) {
 
 }  // namespace
 
-void write_chart(const Chart& chart, const std::filesystem::path& png, Backend backend) {
+void write_chart(const Chart& chart, const std::filesystem::path& png, sim::RenderBackend backend) {
   HeadlessContext context(backend, chart.width, chart.height);
   detail::OffscreenWindow offscreen;
   vtkGenericOpenGLRenderWindow* window = offscreen.window;

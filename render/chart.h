@@ -33,6 +33,6 @@ struct Chart {
 // Draws the chart and writes it as a PNG (temporary name + rename). Throws std::runtime_error
 // naming the path on a write error.
 void write_chart(const Chart& chart, const std::filesystem::path& png,
-                 Backend backend = Backend::osmesa);
+                 sim::RenderBackend backend = sim::RenderBackend::osmesa);
 
 }  // namespace render

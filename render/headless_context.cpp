@@ -11,7 +11,7 @@ namespace render {
 namespace {
 
 // The backend of the context current on this thread; the GLEW interposers below ask it.
-thread_local Backend current_backend = Backend::osmesa;
+thread_local sim::RenderBackend current_backend = sim::RenderBackend::osmesa;
 thread_local bool any_current = false;
 
 }  // namespace
@@ -27,7 +27,7 @@ thread_local bool any_current = false;
 extern "C" {
 __attribute__((visibility("default"))) void (*glXGetProcAddressARB(const unsigned char* name))() {
   const char* n = reinterpret_cast<const char*>(name);
-  if (render::any_current && render::current_backend == render::Backend::egl)
+  if (render::any_current && render::current_backend == sim::RenderBackend::egl)
     return reinterpret_cast<void (*)()>(eglGetProcAddress(n));
   return reinterpret_cast<void (*)()>(OSMesaGetProcAddress(n));
 }
@@ -36,8 +36,8 @@ __attribute__((visibility("default"))) unsigned int glxewInit() { return 0; }  /
 
 namespace render {
 
-std::string_view backend_name(Backend backend) {
-  return backend == Backend::osmesa ? "osmesa" : "egl";
+std::string_view backend_name(sim::RenderBackend backend) {
+  return backend == sim::RenderBackend::osmesa ? "osmesa" : "egl";
 }
 
 struct HeadlessContext::Impl {
@@ -53,7 +53,7 @@ struct HeadlessContext::Impl {
 
 namespace {
 
-[[noreturn]] void fail(Backend backend, const std::string& what) {
+[[noreturn]] void fail(sim::RenderBackend backend, const std::string& what) {
   throw std::runtime_error(std::string("headless GL (") + std::string(backend_name(backend)) +
                            "): " + what);
 }
@@ -71,10 +71,10 @@ EGLSurface make_pbuffer(EGLDisplay display, EGLConfig config, int width, int hei
 
 }  // namespace
 
-HeadlessContext::HeadlessContext(Backend backend, int width, int height)
+HeadlessContext::HeadlessContext(sim::RenderBackend backend, int width, int height)
     : backend_(backend), width_(width), height_(height), impl_(std::make_unique<Impl>()) {
   if (width < 1 || height < 1) fail(backend, "width and height must be >= 1 pixel");
-  if (backend == Backend::osmesa) {
+  if (backend == sim::RenderBackend::osmesa) {
     const int attributes[] = {OSMESA_FORMAT,
                               OSMESA_RGBA,
                               OSMESA_DEPTH_BITS,
@@ -137,7 +137,7 @@ HeadlessContext::HeadlessContext(Backend backend, int width, int height)
 }
 
 HeadlessContext::~HeadlessContext() {
-  if (backend_ == Backend::osmesa) {
+  if (backend_ == sim::RenderBackend::osmesa) {
     if (impl_->osmesa != nullptr) OSMesaDestroyContext(impl_->osmesa);
   } else if (impl_->display != EGL_NO_DISPLAY) {
     eglMakeCurrent(impl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
@@ -152,7 +152,7 @@ void HeadlessContext::resize(int width, int height) {
   if (width < 1 || height < 1) fail(backend_, "width and height must be >= 1 pixel");
   width_ = width;
   height_ = height;
-  if (backend_ == Backend::osmesa) {
+  if (backend_ == sim::RenderBackend::osmesa) {
     impl_->buffer.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 0);
   } else {
     if (impl_->surface != EGL_NO_SURFACE) {
@@ -168,7 +168,7 @@ void HeadlessContext::resize(int width, int height) {
 }
 
 void HeadlessContext::make_current() {
-  if (backend_ == Backend::osmesa) {
+  if (backend_ == sim::RenderBackend::osmesa) {
     if (!OSMesaMakeCurrent(impl_->osmesa, impl_->buffer.data(), GL_UNSIGNED_BYTE, width_, height_))
       fail(backend_, "OSMesaMakeCurrent failed");
   } else if (!eglMakeCurrent(impl_->display, impl_->surface, impl_->surface, impl_->context)) {
@@ -178,16 +178,16 @@ void HeadlessContext::make_current() {
   any_current = true;
 }
 
-void* HeadlessContext::proc_address(Backend backend, const char* name) {
-  return backend == Backend::osmesa ? reinterpret_cast<void*>(OSMesaGetProcAddress(name))
-                                    : reinterpret_cast<void*>(eglGetProcAddress(name));
+void* HeadlessContext::proc_address(sim::RenderBackend backend, const char* name) {
+  return backend == sim::RenderBackend::osmesa ? reinterpret_cast<void*>(OSMesaGetProcAddress(name))
+                                               : reinterpret_cast<void*>(eglGetProcAddress(name));
 }
 
 std::string HeadlessContext::gl_version() const {
   using GetString = const unsigned char* (*)(unsigned int);
-  const auto get_string =
-      reinterpret_cast<GetString>(backend_ == Backend::osmesa ? OSMesaGetProcAddress("glGetString")
-                                                              : eglGetProcAddress("glGetString"));
+  const auto get_string = reinterpret_cast<GetString>(backend_ == sim::RenderBackend::osmesa
+                                                          ? OSMesaGetProcAddress("glGetString")
+                                                          : eglGetProcAddress("glGetString"));
   if (get_string == nullptr) return "?";
   const auto* version = get_string(GL_VERSION);
   const auto* renderer = get_string(GL_RENDERER);

@@ -11,37 +11,37 @@
 // context per thread; a context is used by the thread that made it.
 #pragma once
 
+#include "sim/output_choices.h"
+
 #include <memory>
 #include <string>
 #include <string_view>
 
 namespace render {
 
-enum class Backend { osmesa, egl };
-
-std::string_view backend_name(Backend backend);
+std::string_view backend_name(sim::RenderBackend backend);
 
 class HeadlessContext {
  public:
   // Throws std::runtime_error naming the backend and what failed.
-  HeadlessContext(Backend backend, int width, int height);
+  HeadlessContext(sim::RenderBackend backend, int width, int height);
   ~HeadlessContext();
   HeadlessContext(const HeadlessContext&) = delete;
   HeadlessContext& operator=(const HeadlessContext&) = delete;
 
   void make_current();
   void resize(int width, int height);  // the drawable; the context and its objects are kept
-  Backend backend() const { return backend_; }
+  sim::RenderBackend backend() const { return backend_; }
   int width() const { return width_; }
   int height() const { return height_; }
   std::string gl_version() const;  // GL_VERSION and GL_RENDERER of the current context
   // A GL entry point of this backend (OSMesaGetProcAddress / eglGetProcAddress), for code that
   // draws into the context itself (the offscreen UI).
-  static void* proc_address(Backend backend, const char* name);
+  static void* proc_address(sim::RenderBackend backend, const char* name);
 
  private:
   struct Impl;
-  Backend backend_;
+  sim::RenderBackend backend_;
   int width_, height_;
   std::unique_ptr<Impl> impl_;
 };

@@ -270,7 +270,7 @@ struct Scene::Impl {
 
   void update_transforms(double angle) {
     lab->Identity();
-    if (options.frame == ViewFrame::lab) lab->RotateX(-angle);  // column-frame gravity -> -Z
+    if (options.frame == sim::ViewMode::lab) lab->RotateX(-angle);  // column-frame gravity -> -Z
     front->Identity();
     front->Concatenate(lab);
     front->Translate(box.lx * 1.005, 0, 0);
@@ -299,11 +299,11 @@ struct Scene::Impl {
     double top = options.speed_max;
     std::int32_t last_group = 0;
     BarTicks ticks;
-    if (top <= 0 && options.colour_by != ColourBy::group) {
+    if (top <= 0 && options.colour_by != sim::ColourMode::group) {
       // The 98th percentile of |value|, so that a few fast particles do not wash out the rest.
       std::vector<double> v(s.size());
       for (std::size_t i = 0; i < s.size(); ++i)
-        v[i] = options.colour_by == ColourBy::speed
+        v[i] = options.colour_by == sim::ColourMode::speed
                    ? std::sqrt(s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i])
                    : std::abs(s.vy[i] * up_y + s.vz[i] * up_z);
       if (!v.empty()) {
@@ -313,8 +313,9 @@ struct Scene::Impl {
       }
       top = std::max(top, 0.05);
     }
-    if (options.colour_by != ColourBy::group) {  // the bar ends on a round value at or above it
-      ticks = velocity_ticks(top, options.colour_by == ColourBy::vertical_velocity);
+    if (options.colour_by !=
+        sim::ColourMode::group) {  // the bar ends on a round value at or above it
+      ticks = velocity_ticks(top, options.colour_by == sim::ColourMode::vertical_velocity);
       top = ticks.high;
     }
     std::size_t j = 0;  // the particle's place among those drawn
@@ -326,7 +327,7 @@ struct Scene::Impl {
       r[j] = static_cast<float>(s.radius[k]);
       Rgb c;
       switch (options.colour_by) {
-        case ColourBy::group:
+        case sim::ColourMode::group:
           c = group_colour(s.group[k]);
           // The legend's groups (few: the linear search runs on a change of group only).
           if ((j == 0 || s.group[k] != last_group) &&
@@ -334,11 +335,11 @@ struct Scene::Impl {
             groups_seen.push_back(s.group[k]);
           last_group = s.group[k];
           break;
-        case ColourBy::speed:
+        case sim::ColourMode::speed:
           c = speed_colour(std::sqrt(s.vx[k] * s.vx[k] + s.vy[k] * s.vy[k] + s.vz[k] * s.vz[k]) /
                            top);
           break;
-        case ColourBy::vertical_velocity:
+        case sim::ColourMode::vertical_velocity:
           c = diverging_colour((s.vy[k] * up_y + s.vz[k] * up_z) / top);
           break;
       }
@@ -352,9 +353,9 @@ struct Scene::Impl {
     colours->Modified();
     particles->Modified();
 
-    legend->SetVisibility(options.caption && options.colour_by == ColourBy::group);
-    velocity_bar->SetVisibility(options.caption && options.colour_by != ColourBy::group);
-    if (options.colour_by == ColourBy::group) {
+    legend->SetVisibility(options.caption && options.colour_by == sim::ColourMode::group);
+    velocity_bar->SetVisibility(options.caption && options.colour_by != sim::ColourMode::group);
+    if (options.colour_by == sim::ColourMode::group) {
       // The distinct groups, from the colouring loop above; the legend is rebuilt only when they
       // change (not every frame).
       std::sort(groups_seen.begin(), groups_seen.end());
@@ -374,13 +375,14 @@ struct Scene::Impl {
         legend->SetPosition2(0.21, 0.045 * shown + 0.02);
       }
     } else {
-      velocity_table = options.colour_by == ColourBy::speed ? sequential_table(0, top, speed_colour)
-                                                            : diverging_table(top);
+      velocity_table = options.colour_by == sim::ColourMode::speed
+                           ? sequential_table(0, top, speed_colour)
+                           : diverging_table(top);
       velocity_bar->SetLookupTable(velocity_table);
       velocity_bar->SetNumberOfLabels(ticks.count);
       velocity_bar->SetLabelFormat(ticks.format.c_str());
-      velocity_bar->SetTitle(options.colour_by == ColourBy::speed ? "speed, m/s"
-                                                                  : "vertical velocity, m/s");
+      velocity_bar->SetTitle(
+          options.colour_by == sim::ColourMode::speed ? "speed, m/s" : "vertical velocity, m/s");
     }
   }
 
@@ -516,7 +518,7 @@ struct Scene::Impl {
     gravity_arrow->SetOrientation(0, 0, 0);
     gravity_arrow->SetScale(length, length, length);
     const double ax = 0.5 * box.lx, ay = hi[1] + 0.1 * scale * aspect, az = centre_z;
-    if (options.frame == ViewFrame::lab) {
+    if (options.frame == sim::ViewMode::lab) {
       gravity_arrow->SetPosition(ax, ay, az + 0.5 * length);
       gravity_arrow->RotateY(90);  // +X -> -Z
     } else {
@@ -565,7 +567,7 @@ void Scene::set_options(const ViewOptions& options) {
 }
 
 const ViewOptions& Scene::options() const { return impl_->options; }
-Backend Scene::backend() const { return impl_->options.backend; }
+sim::RenderBackend Scene::backend() const { return impl_->options.backend; }
 
 Image Scene::render(const sim::Snapshot& s) {
   Impl& m = *impl_;

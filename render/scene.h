@@ -12,6 +12,7 @@
 // A Scene owns its headless GL context: make it, use it and destroy it on one thread.
 #pragma once
 
+#include "sim/output_choices.h"
 #include "sim/snapshot.h"
 
 #include "render/headless_context.h"
@@ -25,13 +26,10 @@
 
 namespace render {
 
-enum class ColourBy { group, speed, vertical_velocity };
-enum class ViewFrame { lab, column };
-
 struct ViewOptions {
   int width = 1280, height = 720;  // pixels
-  ColourBy colour_by = ColourBy::group;
-  ViewFrame frame = ViewFrame::lab;
+  sim::ColourMode colour_by = sim::ColourMode::group;
+  sim::ViewMode frame = sim::ViewMode::lab;
   bool voidage_map = true;   // the void-fraction panel beside the particles
   double bubble_eps = 0.8;   // outline level; <= 0 or >= 1: no outlines
   double speed_max = 0;      // m/s, top of the speed / velocity colour bar; 0 = from the snapshot
@@ -46,7 +44,7 @@ struct ViewOptions {
   // The legend's name of each tracer group ("lower half at start", ...; sim::tracer_group_names);
   // "group g" where none is given.
   std::vector<std::string> group_names;
-  Backend backend = Backend::osmesa;
+  sim::RenderBackend backend = sim::RenderBackend::osmesa;
 };
 
 // Where things land in the image: pixel position (x right, y down from the top) of a point in
@@ -64,7 +62,7 @@ class Scene {
 
   void set_options(const ViewOptions& options);  // a new size resizes the context
   const ViewOptions& options() const;
-  Backend backend() const;
+  sim::RenderBackend backend() const;
 
   Image render(const sim::Snapshot& snapshot);
   // The particle panel's point (y, z) at depth x = D/2, and the same point on the void-fraction

@@ -88,14 +88,14 @@ void configure(vtkXMLWriter* w, const ExportOptions& o) {
   w->EncodeAppendedDataOff();  // raw binary after <AppendedData>, no base64
   w->SetHeaderTypeToUInt64();
   switch (o.compression) {
-    case Compression::none:
+    case sim::VtkCompression::none:
       w->SetCompressorTypeToNone();
       break;
-    case Compression::zlib:
+    case sim::VtkCompression::zlib:
       w->SetCompressorTypeToZLib();
       w->SetCompressionLevel(1);  // level 5 costs ~15% more time for ~2% less size (toolchain.md)
       break;
-    case Compression::lz4:
+    case sim::VtkCompression::lz4:
       w->SetCompressorTypeToLZ4();
       break;
   }

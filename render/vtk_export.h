@@ -11,6 +11,7 @@
 
 #include "sim/case.h"
 #include "sim/initial_state.h"
+#include "sim/output_choices.h"
 #include "sim/snapshot.h"
 
 #include <cstddef>
@@ -23,10 +24,9 @@
 
 namespace render {
 
-enum class Compression { none, zlib, lz4 };
-
 struct ExportOptions {
-  Compression compression = Compression::zlib;  // zlib at level 1; LZ4 at VTK's default setting
+  sim::VtkCompression compression =
+      sim::VtkCompression::zlib;  // zlib at level 1; LZ4 at VTK's default setting
   sim::ParticleFormat particles = sim::ParticleFormat::vtu;  // of VtkExporter, write_particles
 };
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "sim/fidelity.h"
+#include "sim/output_choices.h"
 #include "sim/parameters.h"
 
 #include <cstdint>
@@ -136,13 +137,6 @@ struct NumericsConfig {
   double skin = 0.5;  // neighbour-list skin as a fraction of the largest diameter, -
   int threads = 0;    // OpenMP threads; 0 = all available
 };
-
-// Rendering and export: plain values here; render/ and app/ map them onto VTK and GL.
-enum class ColourMode { group, speed, vertical_velocity };  // what colours the particles
-enum class ViewMode { lab, column };       // lab: drawn tilted, gravity down; column: upright
-enum class RenderBackend { osmesa, egl };  // headless GL
-enum class VtkCompression { none, zlib, lz4 };
-enum class ParticleFormat { vtu, vtp };  // particle files: unstructured grid or poly data
 
 struct OutputConfig {
   double every = 0.01;     // s of simulated time between diagnostics rows and snapshots

@@ -4,8 +4,10 @@
 #include "app/run/rerender.h"
 
 #include <cstdio>
+#include <initializer_list>
 #include <map>
 #include <memory>
+#include <string>
 
 namespace app::cli {
 
@@ -13,9 +15,40 @@ namespace {
 
 struct RenderArgs {
   RerenderOptions options;
-  std::string colour = "group", view = "lab", backend = "osmesa", resolution = "1280x720";
+  std::string resolution = "1280x720";
   bool no_map = false;
 };
+
+// The case-file spelling of each value (sim::name_of) -> the value: what --colour-by, --view and
+// --backend accept, so the command line and the case files spell a choice one way.
+template <class E>
+std::map<std::string, E> spelled(std::initializer_list<E> values) {
+  std::map<std::string, E> m;
+  for (E v : values) m.emplace(std::string(sim::name_of(v)), v);
+  return m;
+}
+
+// Adds an option that takes one of `values` by its case-file spelling; the default shown is
+// the spelling of the value it starts with.
+template <class E>
+void add_choice(CLI::App& c, const char* name, E& value, std::initializer_list<E> values,
+                const char* what) {
+  std::string names;
+  for (E v : values) names += (names.empty() ? "" : "|") + std::string(sim::name_of(v));
+  const std::map<std::string, E> m = spelled(values);
+  // The spelling becomes the value (CLI11 reads an enum from its number); anything else is
+  // refused naming the spellings.
+  const auto to_value = [m, names](std::string& text) -> std::string {
+    const auto it = m.find(text);
+    if (it == m.end()) return "'" + text + "' is not one of " + names;
+    text = std::to_string(static_cast<int>(it->second));
+    return {};
+  };
+  c.add_option(name, value, what)
+      ->transform(CLI::Validator(to_value, ""))
+      ->type_name(names)
+      ->default_str(std::string(sim::name_of(value)));
+}
 
 int run_render(RenderArgs& a) {
   int w = 0, h = 0;
@@ -30,13 +63,6 @@ int run_render(RenderArgs& a) {
   render::ViewOptions& view = a.options.view;
   view.width = w;
   view.height = h;
-  const std::map<std::string, render::ColourBy> colours = {
-      {"group", render::ColourBy::group},
-      {"speed", render::ColourBy::speed},
-      {"vertical_velocity", render::ColourBy::vertical_velocity}};
-  view.colour_by = colours.at(a.colour);
-  view.frame = a.view == "lab" ? render::ViewFrame::lab : render::ViewFrame::column;
-  view.backend = a.backend == "egl" ? render::Backend::egl : render::Backend::osmesa;
   view.voidage_map = !a.no_map;
   return rerender(a.options);
 }
@@ -52,15 +78,13 @@ void add_render(CLI::App& cli, Commands& out) {
       ->required()
       ->check(CLI::ExistingDirectory);
   c->add_option("--out", o.out_dir, "Where frames/ and movie.mp4 go (default DIR/rerender)");
-  c->add_option("--colour-by", a->colour, "group | speed | vertical_velocity")
-      ->check(CLI::IsMember({"group", "speed", "vertical_velocity"}))
-      ->capture_default_str();
-  c->add_option("--view", a->view, "lab (tilted, gravity down) | column (upright)")
-      ->check(CLI::IsMember({"lab", "column"}))
-      ->capture_default_str();
-  c->add_option("--backend", a->backend, "osmesa | egl")
-      ->check(CLI::IsMember({"osmesa", "egl"}))
-      ->capture_default_str();
+  add_choice(*c, "--colour-by", o.view.colour_by,
+             {sim::ColourMode::group, sim::ColourMode::speed, sim::ColourMode::vertical_velocity},
+             "group | speed | vertical_velocity");
+  add_choice(*c, "--view", o.view.frame, {sim::ViewMode::lab, sim::ViewMode::column},
+             "lab (tilted, gravity down) | column (upright)");
+  add_choice(*c, "--backend", o.view.backend, {sim::RenderBackend::osmesa, sim::RenderBackend::egl},
+             "osmesa | egl");
   c->add_option("--resolution", a->resolution, "WIDTHxHEIGHT in pixels")->capture_default_str();
   c->add_flag("--no-map", a->no_map, "No void-fraction map");
   c->add_option("--bubble-eps", o.view.bubble_eps, "Bubble outline level (0: none)")

@@ -26,38 +26,18 @@ render::ViewOptions view_options(const sim::Case& setup) {
   v.group_names = sim::tracer_group_names(setup);
   v.width = o.width;
   v.height = o.height;
-  switch (o.colour_by) {
-    case sim::ColourMode::group:
-      v.colour_by = render::ColourBy::group;
-      break;
-    case sim::ColourMode::speed:
-      v.colour_by = render::ColourBy::speed;
-      break;
-    case sim::ColourMode::vertical_velocity:
-      v.colour_by = render::ColourBy::vertical_velocity;
-      break;
-  }
-  v.frame = o.view == sim::ViewMode::lab ? render::ViewFrame::lab : render::ViewFrame::column;
+  v.colour_by = o.colour_by;
+  v.frame = o.view;
   v.voidage_map = o.voidage_map;
   v.view_height = o.view_height;
   v.bubble_eps = o.bubble_eps;
-  v.backend = o.backend == sim::RenderBackend::egl ? render::Backend::egl : render::Backend::osmesa;
+  v.backend = o.backend;
   return v;
 }
 
 render::ExportOptions export_options(const sim::OutputConfig& o) {
   render::ExportOptions e;
-  switch (o.vtk_compression) {
-    case sim::VtkCompression::none:
-      e.compression = render::Compression::none;
-      break;
-    case sim::VtkCompression::zlib:
-      e.compression = render::Compression::zlib;
-      break;
-    case sim::VtkCompression::lz4:
-      e.compression = render::Compression::lz4;
-      break;
-  }
+  e.compression = o.vtk_compression;
   e.particles = o.particle_format;
   return e;
 }

@@ -114,7 +114,7 @@ int bench_render(const sim::Case& setup, const RenderBenchOptions& options) {
   if (!options.json)
     std::printf("%-8s %-10s %10s %10s %14s %14s %14s\n", "backend", "size", "first ms", "render ms",
                 "png ms (lvl 4)", "png ms (lvl 1)", "frame total ms");
-  for (const auto backend : {render::Backend::osmesa, render::Backend::egl}) {
+  for (const auto backend : {sim::RenderBackend::osmesa, sim::RenderBackend::egl}) {
     for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{640, 360}}) {
       render::ViewOptions view = view_options(setup);
       view.backend = backend;
@@ -156,8 +156,8 @@ int bench_render(const sim::Case& setup, const RenderBenchOptions& options) {
   if (!options.json)
     std::printf("\n%-12s %14s %12s %12s\n", "compression", "export ms", "vtp MB", "vti MB");
   for (const auto& [name, c] :
-       {std::pair{"zlib", render::Compression::zlib}, std::pair{"lz4", render::Compression::lz4},
-        std::pair{"none", render::Compression::none}}) {
+       {std::pair{"zlib", sim::VtkCompression::zlib}, std::pair{"lz4", sim::VtkCompression::lz4},
+        std::pair{"none", sim::VtkCompression::none}}) {
     render::VtkExporter exporter(tmp / name, {c});
     exporter.write(*snapshot);  // untimed: creates the folder, first .pvd
     const auto t0 = Clock::now();

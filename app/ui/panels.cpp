@@ -282,16 +282,16 @@ void view_panel(UiState& st) {
   ImGui::RadioButton("speed", &colour, 1);
   ImGui::SameLine();
   ImGui::RadioButton("vertical v", &colour, 2);
-  st.view.colour_by = static_cast<render::ColourBy>(colour);
+  st.view.colour_by = static_cast<sim::ColourMode>(colour);
   ImGui::Checkbox("void fraction map", &st.view.voidage_map);
   ImGui::SameLine();
   bool outlines = st.view.bubble_eps > 0;
   if (ImGui::Checkbox("bubbles", &outlines)) st.view.bubble_eps = outlines ? 0.8 : 0.0;
   ImGui::Checkbox("3-D", &st.view.three_d);
   ImGui::SameLine();
-  bool lab = st.view.frame == render::ViewFrame::lab;
+  bool lab = st.view.frame == sim::ViewMode::lab;
   if (ImGui::Checkbox("lab frame", &lab))
-    st.view.frame = lab ? render::ViewFrame::lab : render::ViewFrame::column;
+    st.view.frame = lab ? sim::ViewMode::lab : sim::ViewMode::column;
   if (st.view.three_d) {
     float az = static_cast<float>(st.view.azimuth_deg);
     float el = static_cast<float>(st.view.elevation_deg);

@@ -47,7 +47,7 @@ class ViewRenderer {
  public:
   ViewRenderer(const Runner& runner, const render::ViewOptions& view)
       : runner_(runner), view_(view) {
-    view_.backend = render::Backend::egl;  // beside the GLFW/GLX window (toolchain.md 3, 7)
+    view_.backend = sim::RenderBackend::egl;  // beside the GLFW/GLX window (toolchain.md 3, 7)
     thread_ = std::thread([this] { run(); });
   }
   ~ViewRenderer() {
@@ -57,7 +57,7 @@ class ViewRenderer {
   void set_view(const render::ViewOptions& view) {
     std::lock_guard lock(mutex_);
     view_ = view;
-    view_.backend = render::Backend::egl;
+    view_.backend = sim::RenderBackend::egl;
     ++view_version_;
   }
   Mailbox<render::Image>::Entry frame() const { return frames_.read(); }
@@ -262,7 +262,7 @@ void load_ui_font(const UiLayout& layout, int window_height) {
 
 void* glfw_proc(const char* name) { return reinterpret_cast<void*>(glfwGetProcAddress(name)); }
 void* egl_proc(const char* name) {
-  return render::HeadlessContext::proc_address(render::Backend::egl, name);
+  return render::HeadlessContext::proc_address(sim::RenderBackend::egl, name);
 }
 
 }  // namespace
@@ -285,7 +285,7 @@ int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats) 
   Platform platform;
   Gl gl;
   if (options.offscreen) {
-    platform.pbuffer = std::make_unique<render::HeadlessContext>(render::Backend::egl,
+    platform.pbuffer = std::make_unique<render::HeadlessContext>(sim::RenderBackend::egl,
                                                                  options.width, options.height);
     platform.width = options.width;
     platform.height = options.height;

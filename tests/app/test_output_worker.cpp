@@ -52,7 +52,7 @@ class OutputWorkerTest : public ::testing::Test {
     if (vtk) p.vtk_dir = dir_ / "vtk";
     p.view.width = 96;
     p.view.height = 64;
-    p.vtk.compression = render::Compression::none;
+    p.vtk.compression = sim::VtkCompression::none;
     p.queue_capacity = capacity;
     return p;
   }
@@ -83,7 +83,7 @@ TEST_F(OutputWorkerTest, RerenderReadsVtuSeriesAndOldVtpSeries) {
   for (const sim::ParticleFormat format : {sim::ParticleFormat::vtu, sim::ParticleFormat::vtp}) {
     const fs::path run = dir_ / std::string(sim::name_of(format));
     SCOPED_TRACE(run.string());
-    render::VtkExporter exporter(run / "vtk", {render::Compression::none, format});
+    render::VtkExporter exporter(run / "vtk", {sim::VtkCompression::none, format});
     for (int k = 0; k < 3; ++k) exporter.write(*snapshot_at(0.01 * k));
     ASSERT_EQ(render::PvdSeries::read(run / "vtk" / "particles.pvd")[2].file,
               std::string("particles_000002") + render::particle_extension(format));

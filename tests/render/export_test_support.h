@@ -249,13 +249,13 @@ class ExportTest : public ::testing::Test {
   fs::path dir_;
 };
 
-inline std::string compression_name(const ::testing::TestParamInfo<render::Compression>& p) {
+inline std::string compression_name(const ::testing::TestParamInfo<sim::VtkCompression>& p) {
   switch (p.param) {
-    case render::Compression::none:
+    case sim::VtkCompression::none:
       return "none";
-    case render::Compression::zlib:
+    case sim::VtkCompression::zlib:
       return "zlib";
-    case render::Compression::lz4:
+    case sim::VtkCompression::lz4:
       return "lz4";
   }
   return "unknown";

@@ -13,7 +13,7 @@ using namespace export_test;
 // --- Round trips, for each compression ---
 
 class ExportRoundTrip : public ExportTest,
-                        public ::testing::WithParamInterface<render::Compression> {};
+                        public ::testing::WithParamInterface<sim::VtkCompression> {};
 
 TEST_P(ExportRoundTrip, ParticlesReadBackBitExact) {
   const sim::Snapshot s = make_snapshot(300, 1.25 + 1e-15, 6250);
@@ -32,7 +32,7 @@ TEST_P(ExportRoundTrip, ParticlesReadBackBitExact) {
 
 // A particle file of make_snapshot(300, ...) as inspect_vtk_file sees it, in either format.
 void expect_particle_file(const fs::path& p, const sim::Snapshot& s, const char* data_type,
-                          render::Compression compression) {
+                          sim::VtkCompression compression) {
   const render::VtkFileInfo info = render::inspect_vtk_file(p);
   EXPECT_EQ(info.data_type, data_type);
   EXPECT_EQ(info.points, 300);
@@ -64,8 +64,8 @@ void expect_particle_file(const fs::path& p, const sim::Snapshot& s, const char*
                         "NumberOfComponents=\"3\" format=\"appended\""),
             std::string::npos)
       << header;
-  const char* compressor = compression == render::Compression::zlib  ? "vtkZLibDataCompressor"
-                           : compression == render::Compression::lz4 ? "vtkLZ4DataCompressor"
+  const char* compressor = compression == sim::VtkCompression::zlib  ? "vtkZLibDataCompressor"
+                           : compression == sim::VtkCompression::lz4 ? "vtkLZ4DataCompressor"
                                                                      : nullptr;
   if (compressor)
     EXPECT_NE(header.find(std::string("compressor=\"") + compressor + "\""), std::string::npos)
@@ -121,8 +121,8 @@ TEST_P(ExportRoundTrip, GasReadsBackBitExactOnTheRightGrid) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ExportCompressions, ExportRoundTrip,
-                         ::testing::Values(render::Compression::none, render::Compression::zlib,
-                                           render::Compression::lz4),
+                         ::testing::Values(sim::VtkCompression::none, sim::VtkCompression::zlib,
+                                           sim::VtkCompression::lz4),
                          compression_name);
 
 class ExportFiles : public ExportTest {};
@@ -133,7 +133,7 @@ TEST_F(ExportFiles, CompressionMakesFilesSmaller) {
   const char* names[3] = {"p0.vtp", "p1.vtp", "p2.vtp"};
   for (int c = 0; c < 3; ++c) {
     const fs::path p = dir_ / names[c];
-    render::write_particles_vtp(s, p, {static_cast<render::Compression>(c)});
+    render::write_particles_vtp(s, p, {static_cast<sim::VtkCompression>(c)});
     size[c] = fs::file_size(p);
   }
   // Raw: 2000 x (24 points + 8 id + 4 group + 8 radius + 72 vectors + 16 vertex cells) bytes.
@@ -265,7 +265,7 @@ TEST_F(ExportPvd, MalformedFilesThrowWithThePath) {
 }
 
 TEST_F(ExportPvd, SnapshotsWithoutGasMakeNoGasSeries) {
-  render::VtkExporter exporter(dir_ / "out", {render::Compression::lz4});
+  render::VtkExporter exporter(dir_ / "out", {sim::VtkCompression::lz4});
   exporter.write(make_snapshot(10, 0.0, 0, false));
   exporter.write(make_snapshot(10, 0.1, 1, false));
   EXPECT_EQ(render::PvdSeries::read(dir_ / "out" / "particles.pvd").size(), 2u);
@@ -309,7 +309,7 @@ TEST_F(ExportPieces, APieceHoldsItsRangeAndTheWholeSnapshotsFieldData) {
 
 TEST_F(ExportPvd, TimesAreStepTimesDtWithoutTheSummationDrift) {
   const double dt = 2e-4;  // the paper's step
-  render::VtkExporter exporter(dir_ / "vtk", {render::Compression::none});
+  render::VtkExporter exporter(dir_ / "vtk", {sim::VtkCompression::none});
   double time = 0;  // as sim::step accumulates it
   int drifted = 0;
   std::vector<std::int64_t> steps;

@@ -78,7 +78,7 @@ class ExportCrashPoint : public ExportCrash, public ::testing::WithParamInterfac
 
 TEST_P(ExportCrashPoint, ListedFilesStayCompleteAndTheRetryContinues) {
   const fs::path out = dir_ / "vtk";
-  render::VtkExporter exporter(out, {render::Compression::lz4});
+  render::VtkExporter exporter(out, {sim::VtkCompression::lz4});
   exporter.write(make_snapshot(100, 0.01, 1));
   exporter.write(make_snapshot(100, 0.02, 2));
   int renames = 0;
@@ -120,8 +120,8 @@ TEST_F(ExportBadInput, MissingFilesThrowWithThePath) {
 
 TEST_F(ExportBadInput, TruncatedFilesThrowWithThePath) {
   const sim::Snapshot s = make_snapshot(300, 0.5, 5);
-  for (const render::Compression c :
-       {render::Compression::none, render::Compression::zlib, render::Compression::lz4}) {
+  for (const sim::VtkCompression c :
+       {sim::VtkCompression::none, sim::VtkCompression::zlib, sim::VtkCompression::lz4}) {
     const fs::path vtp = dir_ / "whole.vtp", vti = dir_ / "whole.vti";
     render::write_particles_vtp(s, vtp, {c});
     render::write_gas_vti(s, vti, {c});

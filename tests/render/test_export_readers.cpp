@@ -167,7 +167,7 @@ TEST_F(ExportInitialState, ParticleFilesReadBackAsATableInEitherFormat) {
   for (const sim::ParticleFormat format : kFormats) {
     const fs::path p = dir_ / (std::string("bed") + render::particle_extension(format));
     SCOPED_TRACE(p.filename().string());
-    render::write_particles(s, p, {render::Compression::zlib, format});
+    render::write_particles(s, p, {sim::VtkCompression::zlib, format});
     const sim::ParticleTable t = render::read_particles_vtk(p);
     ASSERT_EQ(t.size(), 300u);
     EXPECT_EQ(t.source, p.string());

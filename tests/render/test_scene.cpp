@@ -20,7 +20,7 @@
 
 namespace {
 
-using render::Backend;
+using sim::RenderBackend;
 
 sim::Snapshot column(double width = 0.15, double depth = 0.02, double height = 1.0) {
   sim::Snapshot s;
@@ -133,7 +133,7 @@ double distance(const render::Rgb& a, const render::Rgb& b) {
                    (a[2] - b[2]) * (a[2] - b[2]));
 }
 
-render::ViewOptions small(Backend backend) {
+render::ViewOptions small(sim::RenderBackend backend) {
   render::ViewOptions o;
   o.backend = backend;
   o.width = 320;
@@ -141,7 +141,7 @@ render::ViewOptions small(Backend backend) {
   return o;
 }
 
-class SceneOn : public ::testing::TestWithParam<Backend> {};
+class SceneOn : public ::testing::TestWithParam<sim::RenderBackend> {};
 
 TEST_P(SceneOn, ImageIsNotBlank) {
   render::Scene scene(small(GetParam()));
@@ -158,7 +158,7 @@ TEST_P(SceneOn, GroupColoursAppearWhereTheirParticlesAre) {
   render::ViewOptions o = small(GetParam());
   o.width = 400;
   o.height = 400;
-  o.frame = render::ViewFrame::column;
+  o.frame = sim::ViewMode::column;
   o.voidage_map = false;
   o.caption = false;
   render::Scene scene(o);
@@ -183,7 +183,7 @@ TEST_P(SceneOn, VoidFractionMapShowsTheBubbleWhereItIs) {
   o.height = 360;
   o.caption = false;
   o.bubble_eps = 0;  // no outline over the sampled pixels
-  for (const auto frame : {render::ViewFrame::column, render::ViewFrame::lab}) {
+  for (const auto frame : {sim::ViewMode::column, sim::ViewMode::lab}) {
     o.frame = frame;
     render::Scene scene(o);
     sim::Snapshot s = split_bed(0.2);
@@ -202,7 +202,7 @@ TEST_P(SceneOn, VoidFractionMapShowsTheBubbleWhereItIs) {
 TEST_P(SceneOn, SplatHasTheTrueRadius) {
   render::ViewOptions o = small(GetParam());
   o.width = o.height = 400;
-  o.frame = render::ViewFrame::column;
+  o.frame = sim::ViewMode::column;
   o.voidage_map = false;
   o.caption = false;
   render::Scene scene(o);
@@ -222,7 +222,7 @@ TEST_P(SceneOn, SplatHasTheTrueRadius) {
 
 TEST_P(SceneOn, SpeedColouringAndThreeDViewRender) {
   render::ViewOptions o = small(GetParam());
-  o.colour_by = render::ColourBy::vertical_velocity;
+  o.colour_by = sim::ColourMode::vertical_velocity;
   o.three_d = true;
   o.azimuth_deg = 35;
   o.elevation_deg = 20;
@@ -230,7 +230,7 @@ TEST_P(SceneOn, SpeedColouringAndThreeDViewRender) {
   sim::Snapshot s = column();
   for (int i = 0; i < 400; ++i) add_particle(s, 0.01, 0.01 + 0.0003 * i, 0.1, 0.002, 0, i - 200.0);
   EXPECT_GT(luminance_stddev(scene.render(s)), 0.05);
-  o.colour_by = render::ColourBy::speed;
+  o.colour_by = sim::ColourMode::speed;
   o.width = 200;  // a resize keeps the scene usable
   scene.set_options(o);
   const render::Image im = scene.render(s);
@@ -238,9 +238,10 @@ TEST_P(SceneOn, SpeedColouringAndThreeDViewRender) {
   EXPECT_GT(luminance_stddev(im), 0.05);
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, SceneOn, ::testing::Values(Backend::osmesa, Backend::egl),
+INSTANTIATE_TEST_SUITE_P(Backends, SceneOn,
+                         ::testing::Values(sim::RenderBackend::osmesa, sim::RenderBackend::egl),
                          [](const auto& param_info) {
-                           return std::string(backend_name(param_info.param));
+                           return std::string(render::backend_name(param_info.param));
                          });
 
 // The split bed at 4 m/s with a bubble in its gas, t seconds after the gas went on (the caption's
@@ -255,7 +256,7 @@ sim::Snapshot bubbling_bed(double t) {
 }
 
 // A small tilted scene with gas, the caption and the legend, on the given backend.
-render::Image golden_scene(Backend backend) {
+render::Image golden_scene(sim::RenderBackend backend) {
   render::Scene scene(small(backend));
   sim::Snapshot s = bubbling_bed(0.125);
   s.angle_deg = 20;
@@ -264,7 +265,7 @@ render::Image golden_scene(Backend backend) {
 
 // A tracked bubble's path is drawn on the map in magenta (0.95, 0.15, 0.55); none without paths.
 TEST(BubbleTracks, PathsAreDrawnOnTheMap) {
-  render::Scene scene(small(Backend::osmesa));
+  render::Scene scene(small(sim::RenderBackend::osmesa));
   sim::Snapshot s = bubbling_bed(0.1);
   const auto magenta = [](const render::Image& im) {
     int n = 0;
@@ -281,7 +282,7 @@ TEST(BubbleTracks, PathsAreDrawnOnTheMap) {
 // particles and gas cells above are left out (here a large particle and a bubble just above the
 // cut, both drawn when the whole column is shown).
 TEST(ViewHeight, CropsTheFreeboardAndWhatIsInIt) {
-  render::ViewOptions o = small(Backend::osmesa);
+  render::ViewOptions o = small(sim::RenderBackend::osmesa);
   o.width = 640;
   o.height = 360;
   o.caption = false;
@@ -325,7 +326,7 @@ TEST(Caption, IsDrawnInTheFontInUse) {
   const std::filesystem::path dejavu = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
   if (!std::filesystem::exists(dejavu)) GTEST_SKIP() << dejavu << " is not installed";
   const sim::Snapshot s = bubbling_bed(0.1);
-  const auto draw = [&] { return render::Scene(small(Backend::osmesa)).render(s); };
+  const auto draw = [&] { return render::Scene(small(sim::RenderBackend::osmesa)).render(s); };
   const render::Image arial = draw();
   render::use_font_file(dejavu);  // for the scenes made from now on
   const render::Image own = draw();
@@ -337,7 +338,7 @@ TEST(Caption, IsDrawnInTheFontInUse) {
 
 // One clock: the caption shows the time since the gas went on, whatever the time since pouring.
 TEST(Caption, CountsFromGasOn) {
-  render::Scene scene(small(Backend::osmesa));
+  render::Scene scene(small(sim::RenderBackend::osmesa));
   sim::Snapshot s = bubbling_bed(0.1);
   s.time = 0.5;
   const render::Image a = scene.render(s);
@@ -352,7 +353,7 @@ TEST(Caption, CountsFromGasOn) {
 TEST(Golden, BothBackendsMatchTheGoldenImage) {
   const std::filesystem::path golden =
       std::filesystem::path(FLUIDBED_SOURCE_DIR) / "assets/golden/scene_320x180.png";
-  const render::Image osmesa = golden_scene(Backend::osmesa);
+  const render::Image osmesa = golden_scene(sim::RenderBackend::osmesa);
   if (std::getenv("FLUIDBED_UPDATE_GOLDEN") != nullptr) {
     std::filesystem::create_directories(golden.parent_path());
     render::write_png(osmesa, golden, 9);
@@ -360,15 +361,15 @@ TEST(Golden, BothBackendsMatchTheGoldenImage) {
   }
   // Compared as VTK's regression tests compare (render::compare_images, vtkImageDifference).
   const render::Image expected = render::read_png(golden);
-  for (const auto backend : {Backend::osmesa, Backend::egl}) {
-    const render::Image im = backend == Backend::osmesa ? osmesa : golden_scene(backend);
+  for (const auto backend : {sim::RenderBackend::osmesa, sim::RenderBackend::egl}) {
+    const render::Image im = backend == sim::RenderBackend::osmesa ? osmesa : golden_scene(backend);
     ASSERT_EQ(im.width, expected.width);
     ASSERT_EQ(im.height, expected.height);
     EXPECT_LE(render::compare_images(im, expected).thresholded_error, render::kRegressionThreshold)
-        << backend_name(backend);
+        << render::backend_name(backend);
   }
   // The comparison tells a changed picture apart: the same bed 5 degrees steeper fails it.
-  render::Scene scene(small(Backend::osmesa));
+  render::Scene scene(small(sim::RenderBackend::osmesa));
   sim::Snapshot s = bubbling_bed(0.125);
   s.angle_deg = 25;
   EXPECT_GT(render::compare_images(scene.render(s), expected).thresholded_error,
