@@ -9,6 +9,8 @@ scripts/setup-debian.sh
 clang-format --dry-run --Werror $(git ls-files '*.cpp' '*.h' 2>/dev/null || find app sim render tests -name '*.cpp' -o -name '*.h')
 # ... and so are the layers: no include cycle (file, module, folder), nothing included upwards.
 python3 scripts/check_include_cycles.py
+# ... and the sizes: no source file over 700 lines, no function over 150 (data tables aside).
+python3 scripts/check_sizes.py
 cmake --preset asan >/dev/null
 cmake --build --preset asan
 ctest --preset asan -j2

@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(test_sim
   sim/test_case_loading.cpp
   sim/test_case_refusals.cpp
+  sim/test_output_refusals.cpp
   sim/test_case_toml.cpp
   sim/test_parameters.cpp
   sim/test_checkpoint.cpp

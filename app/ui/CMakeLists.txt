@@ -8,6 +8,8 @@ add_library(fluidbed_ui STATIC
   panels.cpp
   runner.cpp
   script.cpp
+  platform.cpp
+  view_renderer.cpp
   window.cpp
 )
 include(${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake)

@@ -1,9 +1,10 @@
 // `fluidbed ui [CASE]`: the interactive application. Three threads:
 //   - the simulation (app::Runner) steps the bed and publishes snapshots;
-//   - the view renderer owns a headless EGL context and a render::Scene, draws the newest
-//     snapshot and publishes RGBA frames (latest-value mailboxes both ways);
-//   - the UI thread (GLFW window, GL 3.3 core, Dear ImGui) only uploads the newest frame as a
-//     texture, draws the panels and sends commands.
+//   - the view renderer (view_renderer.h) owns a headless EGL context and a render::Scene, draws
+//     the newest snapshot and publishes RGBA frames (latest-value mailboxes both ways);
+//   - the UI thread (platform.h: a GLFW window, GL 3.3 core, Dear ImGui) only uploads the newest
+//     frame as a texture, draws the panels and sends commands, one frame as named stages
+//     (window.cpp, Frames::run).
 #pragma once
 
 #include "sim/case.h"
@@ -20,8 +21,9 @@ struct UiOptions {
   // angle=DEG, u=M/S, pause, resume, step, reset, record=DIR, stoprecord, snapshot=PATH,
   // screenshot=PNG (also writes PNG.json with the time, controls and mean particle position; it
   // waits for the first view frame),
-  // quit; ramp=U0,U1,T (U from U0 to U1 over T simulated s, in steps of 0.01 m/s; a slider or a
-  // later u= ends it); say=TEXT (a lesson's step, shown over the view). For demos and the tests.
+  // quit; ramp=U0,U1,T (U from U0 to U1 over T simulated s, linear, as the simulation's inlet
+  // schedule; a slider or a later u= ends it); say=TEXT (a lesson's step, shown over the view). For
+  // demos and the tests.
   std::string script;
   // A lesson file: the same actions, one a line ('#': a comment line; a say text may hold ';'),
   // run beside the script (e.g. assets/lessons/fluidization.lesson).
@@ -49,7 +51,7 @@ struct UiRunStats {
 // commands) or a bad script.
 int run_ui(const sim::Case& setup, const UiOptions& options, UiRunStats* stats = nullptr);
 
-// `fluidbed bench ui` (app/ui_bench.cpp): the offscreen UI on each case for `seconds` of running
+// `fluidbed bench ui` (app/ui/bench.cpp): the offscreen UI on each case for `seconds` of running
 // (the script tilts the column and changes U half-way), printing UI fps, view fps and the
 // simulated/wall ratio; then the same bed and script on the simulation thread alone, and what the
 // UI cost it.

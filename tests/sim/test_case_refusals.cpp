@@ -15,23 +15,12 @@
 #include <string_view>
 #include <vector>
 
+#include "tests/sim/bad_case.h"
 #include "tests/sim/case_test_support.h"
 
-namespace {
-
-using namespace case_test;
+namespace case_test {
 
 // --- Malformed and out-of-range cases ---
-
-struct BadCase {
-  const char* name;
-  std::string text;
-  std::vector<std::string> overrides;
-  std::vector<std::string> expected;  // substrings, each in some problem
-  int problem_count = -1;             // checked when >= 0 (catches cascades)
-};
-
-void PrintTo(const BadCase& bad, std::ostream* out) { *out << bad.name; }
 
 std::vector<BadCase> bad_cases() {
   return {
@@ -487,232 +476,6 @@ std::vector<BadCase> bad_cases() {
        {},
        {"output.every: must be <= time.end = 0.01 s (got 0.1)"},
        1},
-      // --- output: rendering and export ---
-      {"ViewHeightAboveTheColumn",
-       "[column]\nheight = 0.6\n[particles]\ncount = 2000\n[output]\nview_height = 0.7\n",
-       {},
-       {"output.view_height: must be <= column.height = 0.6 m (0 draws the whole column) (got "
-        "0.7)"},
-       1},
-      {"ViewHeightNegative",
-       "[output]\nview_height = -0.1\n",
-       {},
-       {"output.view_height: must be >= 0 m; 0 = the whole column (got -0.1)"},
-       1},
-      {"FrameEveryNotANumber",
-       "[output]\nframe_every = \"often\"\n",
-       {},
-       {"output.frame_every: must be a number (got \"often\")"},
-       1},
-      {"FrameEveryNegative",
-       "[output]\nframe_every = -0.01\n",
-       {},
-       {"output.frame_every: must be >= 0 s; 0 = no frames (got -0.01)"},
-       1},
-      {"FrameEveryAfterEnd",
-       "[time]\nend = 0.01\n[output]\nevery = 0.01\nframe_every = 0.1\n",
-       {},
-       {"output.frame_every: must be <= time.end = 0.01 s; 0 = none (got 0.1)"},
-       1},
-      {"FrameEveryBelowSeedDt",
-       "[output]\nframe_every = 1e-4\n",
-       {},
-       {"output.frame_every: is shorter than the time step dt = 2e-4 s (time.fidelity = "
-        "\"paper\"); "
-        "raise output.frame_every to at least dt = 2e-4 s (or 0 for none) (got 1e-4)"},
-       1},
-      {"FrameEveryBelowResolvedDt",
-       "[time]\nfidelity = \"resolved\"\n[output]\nframe_every = 1e-5\n",
-       {},
-       {"output.frame_every: is shorter than the time step dt = 3.74e-5 s (time.fidelity = "
-        "\"resolved\"); raise output.frame_every to at least dt = 3.8e-5 s",
-        "(got 1e-5)"},
-       1},
-      {"FrameEveryBelowDtByOverride",
-       "",
-       {"output.frame_every=5e-5"},
-       {"output.frame_every: is shorter than the time step dt = 2e-4 s", "(got 5e-5)"},
-       1},
-      {"VtkEveryNotFinite",
-       "[output]\nvtk_every = inf\n",
-       {},
-       {"output.vtk_every: must be a finite number (got inf)"},
-       1},
-      {"VtkEveryNegative",
-       "[output]\nvtk_every = -1\n",
-       {},
-       {"output.vtk_every: must be >= 0 s; 0 = no ParaView files (got -1)"},
-       1},
-      {"VtkEveryAfterEnd",
-       "[output]\nvtk_every = 0.75\n",
-       {},
-       {"output.vtk_every: must be <= time.end = 0.5 s; 0 = none (got 0.75)"},
-       1},
-      {"VtkEveryBelowCustomDt",
-       "[time]\ndt = 1e-4\n[output]\nvtk_every = 5e-5\n",
-       {},
-       {"output.vtk_every: is shorter than the time step dt = 1e-4 s (time.dt); raise "
-        "output.vtk_every to at least dt = 1e-4 s (or 0 for none) (got 5e-5)"},
-       1},
-      {"FrameAndVtkEveryBothBelowDt",
-       "[output]\nframe_every = 1e-4\nvtk_every = 1e-4\n",
-       {},
-       {"output.frame_every: is shorter than", "output.vtk_every: is shorter than"},
-       2},
-      {"BadDtSkipsTheFrameRule",
-       "[time]\ndt = -1\n[output]\nframe_every = 1e-6\n",
-       {},
-       {"time.dt: must be >= 0 s"},
-       1},
-      {"ResolutionOneNumber",
-       "[output]\nresolution = [1280]\n",
-       {},
-       {"output.resolution: must be an array of two integers [width, height] in pixels, e.g. "
-        "[1280, 720] (got [1280])"},
-       1},
-      {"ResolutionThreeNumbers",
-       "[output]\nresolution = [1280, 720, 3]\n",
-       {},
-       {"output.resolution: must be an array of two integers [width, height] in pixels",
-        "(got [1280, 720, 3])"},
-       1},
-      {"ResolutionFloats",
-       "[output]\nresolution = [1280.0, 720]\n",
-       {},
-       {"output.resolution: must be an array of two integers", "(got [1280.0, 720])"},
-       1},
-      {"ResolutionNotAnArray",
-       "[output]\nresolution = \"1280x720\"\n",
-       {},
-       {"output.resolution: must be an array of two integers", "(got \"1280x720\")"},
-       1},
-      {"ResolutionOverrideNotAnArray",
-       "",
-       {"output.resolution=640x360"},
-       {"output.resolution: must be an array of two integers", "(got \"640x360\")"},
-       1},
-      {"ResolutionTooSmall",
-       "[output]\nresolution = [8, 720]\n",
-       {},
-       {"output.resolution: each must be in 16..7680 pixels (got [8, 720])"},
-       1},
-      {"ResolutionTooLarge",
-       "[output]\nresolution = [1280, 8000]\n",
-       {},
-       {"output.resolution: each must be in 16..7680 pixels (got [1280, 8000])"},
-       1},
-      {"ColourByUnknownWithHint",
-       "[output]\ncolour_by = \"sped\"\n",
-       {},
-       {"output.colour_by: must be one of \"group\", \"speed\", \"vertical_velocity\" (got "
-        "\"sped\"); did you mean 'speed'?"},
-       1},
-      {"ColourByWithHyphen",
-       "[output]\ncolour_by = \"vertical-velocity\"\n",
-       {},
-       {"output.colour_by: must be one of", "did you mean 'vertical_velocity'?"},
-       1},
-      {"ColourByNotAString",
-       "[output]\ncolour_by = 2\n",
-       {},
-       {"output.colour_by: must be one of", "(got 2)"},
-       1},
-      {"ColorBySpelledAmerican",
-       "[output]\ncolor_by = \"speed\"\n",
-       {},
-       {"output.color_by: unknown key; did you mean 'colour_by'?"},
-       1},
-      {"ViewUnknownWithHint",
-       "[output]\nview = \"colum\"\n",
-       {},
-       {"output.view: must be one of \"lab\", \"column\" (got \"colum\"); did you mean "
-        "'column'?"},
-       1},
-      {"ViewUnknownWithoutHint",
-       "[output]\nview = \"perspective\"\n",
-       {},
-       {"output.view: must be one of \"lab\", \"column\" (got \"perspective\")"},
-       1},
-      {"VoidageMapNotABoolean",
-       "[output]\nvoidage_map = \"yes\"\n",
-       {},
-       {"output.voidage_map: must be true or false (got \"yes\")"},
-       1},
-      {"BubbleEpsOne",
-       "[output]\nbubble_eps = 1.0\n",
-       {},
-       {"output.bubble_eps: must be in (0, 1), or 0 for no bubble outlines or tracking (got 1.0)"},
-       1},
-      {"BubbleEpsNegative",
-       "[output]\nbubble_eps = -0.2\n",
-       {},
-       {"output.bubble_eps: must be in (0, 1), or 0 for no bubble outlines or tracking (got -0.2)"},
-       1},
-      {"BubbleEpsNotANumber",
-       "[output]\nbubble_eps = true\n",
-       {},
-       {"output.bubble_eps: must be a number (got true)"},
-       1},
-      {"MovieNotABoolean",
-       "[output]\nmovie = 1\n",
-       {},
-       {"output.movie: must be true or false (got 1)"},
-       1},
-      {"MovieFpsZero",
-       "[output]\nmovie_fps = 0\n",
-       {},
-       {"output.movie_fps: must be in 1..120 (got 0)"},
-       1},
-      {"MovieFpsTooHigh",
-       "[output]\nmovie_fps = 240\n",
-       {},
-       {"output.movie_fps: must be in 1..120 (got 240)"},
-       1},
-      {"MovieFpsNotAnInteger",
-       "[output]\nmovie_fps = 29.97\n",
-       {},
-       {"output.movie_fps: must be an integer (got 29.97)"},
-       1},
-      {"BackendUnknownWithHint",
-       "[output]\nbackend = \"osmsa\"\n",
-       {},
-       {"output.backend: must be one of \"osmesa\", \"egl\" (got \"osmsa\"); did you mean "
-        "'osmesa'?"},
-       1},
-      {"BackendNotAString",
-       "[output]\nbackend = [\"egl\"]\n",
-       {},
-       {"output.backend: must be one of", "(got [\"egl\"])"},
-       1},
-      {"VtkCompressionUnknownWithHint",
-       "[output]\nvtk_compression = \"lz5\"\n",
-       {},
-       {"output.vtk_compression: must be one of \"zlib\", \"lz4\", \"none\" (got \"lz5\"); did "
-        "you mean 'lz4'?"},
-       1},
-      {"VtkCompressionNotAString",
-       "[output]\nvtk_compression = false\n",
-       {},
-       {"output.vtk_compression: must be one of", "(got false)"},
-       1},
-      {"UnknownOutputKeyWithHint",
-       "[output]\nframe_evry = 0.01\n",
-       {},
-       {"output.frame_evry: unknown key; did you mean 'frame_every'?"},
-       1},
-      {"UnknownOutputKeyWithoutHint",
-       "[output]\nformat = \"png\"\n",
-       {},
-       {"output.format: unknown key (known: every, ", "vtk_compression"},
-       1},
-      {"SeveralOutputProblemsAllReported",
-       "[output]\nframe_every = -1\nresolution = [0, 0]\ncolour_by = \"rainbow\"\nmovie_fps = "
-       "0\n",
-       {"output.backend=glx", "output.bubble_eps=2"},
-       {"output.frame_every: must be >= 0", "output.resolution: each must be in 16..7680 pixels",
-        "output.colour_by", "output.movie_fps: must be in 1..120", "output.backend: must be one of",
-        "output.bubble_eps: must be in (0, 1)"},
-       6},
       {"SkinOutOfRange",
        "[numerics]\nskin = 2.0\n",
        {},
@@ -771,32 +534,23 @@ std::vector<BadCase> bad_cases() {
   };
 }
 
+}  // namespace case_test
+
+namespace {
+
+using namespace case_test;
+
 class BadCaseTest : public testing::TestWithParam<BadCase> {};
 
-TEST_P(BadCaseTest, ReportsTheProblem) {
-  const BadCase& bad = GetParam();
-  const std::vector<std::string> problems = problems_of(bad.text, bad.overrides);
-  std::string all;
-  for (const auto& problem : problems) all += "\n  " + problem;
-  ASSERT_FALSE(problems.empty()) << bad.name << " loaded without a problem";
-  for (const auto& expected : bad.expected) {
-    const bool found = std::any_of(problems.begin(), problems.end(), [&](const std::string& p) {
-      return p.find(expected) != std::string::npos;
-    });
-    EXPECT_TRUE(found) << "no problem contains: " << expected << "\nproblems:" << all;
-  }
-  if (bad.problem_count >= 0) {
-    EXPECT_EQ(static_cast<int>(problems.size()), bad.problem_count) << "problems:" << all;
-  }
-  // Every problem reads "key.path: message" (or names the case file / override).
-  for (const auto& problem : problems) EXPECT_NE(problem.find(": "), std::string::npos) << problem;
-}
+TEST_P(BadCaseTest, ReportsTheProblem) { expect_refused(GetParam()); }
 
 INSTANTIATE_TEST_SUITE_P(MalformedCases, BadCaseTest, testing::ValuesIn(bad_cases()),
                          [](const testing::TestParamInfo<BadCase>& param_info) {
                            return std::string(param_info.param.name);
                          });
 
-TEST(CaseLoading, TableHasAtLeastTwentyBadCases) { EXPECT_GE(bad_cases().size(), 20u); }
+TEST(CaseLoading, TableHasAtLeastTwentyBadCases) {
+  EXPECT_GE(bad_cases().size() + bad_output_cases().size(), 20u);
+}
 
 }  // namespace
