@@ -314,7 +314,10 @@ std::string describe_derived(const Case& setup) {
   row("particle mass", "m", v(d.particle_mass), "kg");
   row("moment of inertia", "I", v(d.moment_of_inertia), "kg m^2", "2/5 m r^2");
   row("reduced mass p-p", "m*", v(d.reduced_mass_pp), "kg", "m / 2");
-  row("tangential stiffness", "k_t", v(d.k_t), "N/m", "2(1-nu)/(2-nu) k_n");
+  row("tangential stiffness", "k_t", v(d.k_t), "N/m",
+      setup.contact.tangential_ratio > 0
+          ? "contact.tangential_ratio " + format_sig(setup.contact.tangential_ratio, 4) + " k_n"
+          : std::string("2(1-nu)/(2-nu) k_n"));
   row("damping ratio p-p", "zeta_pp", v(d.zeta_pp), "-");
   row("damping ratio p-w", "zeta_pw", v(d.zeta_pw), "-");
   row("normal dashpot p-p", "eta_n_pp", v(d.eta_n_pp), "N s/m");

@@ -183,6 +183,7 @@ struct ExperimentConfig {
                                     1.75, 1.5, 1.25, 1.0, 0.75, 0.5, 0.25};  // m/s
   double umf_hold = 0.6;                                                     // s each level is held
   double umf_skip = 0.2;  // s of it discarded (the transient after the step)
+  int umf_seeds = 1;      // pourings per angle for the u_mf sweep (particles.seed, seed + 1, ...)
   // `fluidbed precision`: the case whose bed runs every knob's ladder but the presets' (tilted
   // to this case's angle); "" = this bed. An absolute path once loaded.
   std::string ladder_bed;

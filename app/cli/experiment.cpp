@@ -27,7 +27,7 @@ void add_experiment(CLI::App& cli, Commands& out) {
                    [a, run] {
                      const std::optional<sim::Case> setup = load(a->bed);
                      if (!setup) return 2;
-                     default_angles(*a, *setup);
+                     options_from_case(*a, *setup);
                      return run(*setup, a->options, a->out);
                    },
                    true});

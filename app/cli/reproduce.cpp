@@ -28,7 +28,7 @@ void add_reproduce(CLI::App& cli, Commands& out) {
                          a->options.quick ? "cases/umf_quick/case.toml" : "cases/default/case.toml";
                    const std::optional<sim::Case> setup = load(a->bed);
                    if (!setup) return 2;
-                   default_angles(*a, *setup);
+                   options_from_case(*a, *setup);
                    return reproduce(*setup, a->options, a->out);
                  },
                  true});

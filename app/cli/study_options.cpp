@@ -1,5 +1,7 @@
 #include "app/cli/study_options.h"
 
+#include "app/studies/precision/measured_presets.h"
+
 #include <algorithm>
 
 namespace app::cli {
@@ -29,10 +31,11 @@ void add_umf(CLI::App& c, StudyArgs& a) {
       ->check(CLI::Range(0.001, 100.0));
 }
 
-void default_angles(StudyArgs& a, const sim::Case& setup) {
+void options_from_case(StudyArgs& a, const sim::Case& setup) {
   const bool given = std::any_of(a.angle_options.begin(), a.angle_options.end(),
                                  [](const CLI::Option* o) { return o->count() > 0; });
   if (!given) a.options.angles = setup.experiment.angles;
+  a.options.umf_dt_bias = measured_umf_bias(setup);
 }
 
 }  // namespace app::cli

@@ -23,7 +23,8 @@ void add_study_options(CLI::App& c, StudyArgs& a, const char* quick_help);
 void add_seeds(CLI::App& c, StudyArgs& a, const char* what);
 void add_umf(CLI::App& c, StudyArgs& a);
 
-// The case's experiment.angles, unless --angles was given.
-void default_angles(StudyArgs& a, const sim::Case& setup);
+// From the case: its experiment.angles unless --angles was given; the measured u_mf bias of its
+// fidelity (docs/precision/presets.toml).
+void options_from_case(StudyArgs& a, const sim::Case& setup);
 
 }  // namespace app::cli

@@ -14,6 +14,7 @@ add_library(fluidbed_studies STATIC
   experiments/report.cpp
   experiments/reproduce.cpp
   experiments/umf.cpp
+  experiments/umf_pourings.cpp
   model_study.cpp
   model_study_report.cpp
   precision/ladders.cpp

@@ -157,6 +157,15 @@ std::vector<double> profile_heights(const sim::Case& bed);
 FluidizedAngle run_fluidized(const sim::Case& bed, double angle_deg, const FluidizedRun& run,
                              const std::vector<double>& heights, bool progress);
 
+// u_mf's bias at the case's fidelity against "resolved", as the speed-against-error study measured
+// it (app/studies/precision/measured_presets.h): part of u_mf's error bar.
+struct UmfDtBias {
+  bool found = false;   // false: not measured for this fidelity (the error bar leaves it out)
+  double relative = 0;  // (u_mf at the preset - u_mf at resolved) / u_mf at resolved
+  double spread = 0;    // the study's pouring-to-pouring spread of that figure, relative
+  std::string source;   // "docs/precision/presets.toml, DATE, BED"
+};
+
 // What the command line sets; the rest comes from the case's [experiment] section.
 struct ExperimentOptions {
   std::vector<double> angles = {0, 10, 20, 30};  // the command line's, else experiment.angles
@@ -165,7 +174,30 @@ struct ExperimentOptions {
   int jobs = 0;    // angles run at once (each on numerics.threads / jobs threads); 0 = one per core
   int seeds = 0;   // pourings per angle for the runs at 4 m/s; 0 = the experiment's default
   double umf = 0;  // u_mf of the vertical bed for the fluidized fraction, m/s; 0 = Ergun (0.45)
+  UmfDtBias umf_dt_bias;  // from the measured presets of the case's bed (set by the command line)
 };
+
+// Mean and sample standard deviation of a quantity over pourings (sd NaN below 2).
+struct MeanSpread {
+  double mean = 0, sd = 0;
+  int n = 0;
+};
+
+// u_mf of one angle over its pourings (particles.seed, +1, ...).
+struct UmfPourings {
+  double angle_deg = 0;
+  std::vector<UmfAngle> pourings;
+  MeanSpread weight, fit, onset, eps_mf, settled_height;  // read-outs, m/s; eps_mf; m
+  int held_lid = 0, held_walls = 0, levels = 0;           // held levels (lid, walls) of all levels
+  double worst_plateau = 0;  // max |dP / (W cos theta / A) - 1| of the levels above 1.15 u_mf
+  // The error bar of the quoted u_mf (the break fit's mean), m/s, in quadrature: the pouring sd,
+  // readout_spread (half the range of the three read-outs' means), protocol and statistical (the
+  // pourings' rms), dt_bias (|relative bias| x u_mf, where measured).
+  double readout_spread = 0, protocol = 0, statistical = 0, dt_bias = 0, total = 0;
+  bool dt_bias_found = false;
+  std::string dt_bias_source;
+};
+UmfPourings combine_pourings(const std::vector<UmfAngle>& pourings, const UmfDtBias& bias);
 
 // Writes DIR/results.json ("umf": [...], "wall_seconds"), DIR/report.md and DIR/dp_vs_u.png.
 int experiment_umf(const sim::Case& bed, const ExperimentOptions& options,

@@ -491,6 +491,10 @@ std::vector<Parameter> experiment_keys() {
              "each level is held this long (> umf_skip)"),
       number("experiment.umf_skip", FIELD(experiment.umf_skip), "s", non_negative,
              "... its first part discarded (the transient after the step)"),
+      integer("experiment.umf_seeds", FIELD(experiment.umf_seeds), "-", 1, 100,
+              "pourings per angle for the u_mf sweep (particles.seed, +1, ...): its spread is "
+              "part of u_mf's error bar",
+              " pourings per angle"),
       text("experiment.ladder_bed", FIELD(experiment.ladder_bed), "a case file, or \"\"",
            "`fluidbed precision` runs the presets on this bed and every other knob's ladder on "
            "that case's bed, tilted to this case's angle (\"\": all on this bed); relative to "

@@ -63,6 +63,16 @@ void umf_section(Report& r, const ExperimentOptions& options, const UmfSweep& sw
                  const std::vector<UmfAngle>& results);
 void print_umf(const std::vector<UmfAngle>& results);
 
+// The u_mf sweep of every angle over `seeds` pourings (particles.seed, +1, ...), the units
+// (angle, pouring) run `jobs` at a time; umf_seeds: experiment.umf_seeds (--quick: 1).
+std::vector<UmfPourings> run_umf_pourings(const sim::Case& bed, const ExperimentOptions& options,
+                                          const UmfSweep& sweep, int seeds);
+int umf_seeds(const sim::Case& bed, const ExperimentOptions& options);
+// The table of the read-outs over the pourings, each with its spread and the error bar's terms
+// (results.json "umf_pourings").
+void umf_pourings_section(Report& r, const std::vector<UmfPourings>& angles);
+void print_umf_pourings(const std::vector<UmfPourings>& angles);
+
 nlohmann::json run_json(const FluidizedRun& run);
 void describe_run(std::ostringstream& md, const FluidizedRun& run);
 

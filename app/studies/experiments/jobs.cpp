@@ -18,6 +18,11 @@ int angle_jobs(const ExperimentOptions& options) {
   return std::clamp(jobs, 1, static_cast<int>(std::max<std::size_t>(1, options.angles.size())));
 }
 
+int unit_jobs(const ExperimentOptions& options, std::size_t count) {
+  const int jobs = options.jobs > 0 ? options.jobs : cores();
+  return std::clamp(jobs, 1, static_cast<int>(std::max<std::size_t>(1, count)));
+}
+
 std::string how_run(const ExperimentOptions& options) {
   const std::string at_once = std::to_string(angle_jobs(options)) + " angle(s) at a time";
   if (cluster::active()) return at_once + " over " + cluster::describe();

@@ -27,7 +27,8 @@ struct Reproduced {
   const ExperimentOptions& options;
   const PaperReference& reference;
   const FluidizedRun& run;
-  const std::vector<UmfAngle>& umf;
+  const std::vector<UmfPourings>& pourings;  // per angle, every pouring's sweep
+  const std::vector<UmfAngle>& umf;          // per angle, the first pouring's (the figures)
   const std::vector<FluidizedAngle>& fluid;
   const std::vector<FractionResult>& fractions;
   const MixingReport& mixing_report;
@@ -58,24 +59,34 @@ void summary_table(std::ostringstream& top, const Reproduced& x) {
   top << "Made by `fluidbed reproduce`" << (options.quick ? " --quick" : "") << " in "
       << fixed(wall, 0) << " s of wall time (u_mf sweeps " << fixed(umf_wall, 0) << " s, runs at "
       << run.velocity << " m/s " << fixed(fluid_wall, 0) << " s; " << how_run(options) << ").\n\n"
-      << "| angle | u_mf FluidBed, m/s | paper | Ergun (eps_mf) | DM plateau +- spread | Lacey | "
-         "fluidized fraction | upper / lower voidage |\n|---|---|---|---|---|---|---|---|\n";
+      << "| angle | u_mf FluidBed, m/s (" << x.pourings.front().pourings.size() << " pouring"
+      << (x.pourings.front().pourings.size() > 1 ? "s" : "")
+      << ") | weight | onset | paper | Ergun (eps_mf) | held levels | DM plateau +- "
+         "spread | Lacey | fluidized fraction | upper / lower voidage |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < options.angles.size(); ++i)
-    top << "| " << options.angles[i] << " | " << fixed(umf[i].fit.umf, 2) << " +- "
-        << fixed(umf[i].umf_uncertainty, 2) << " | "
+    top << "| " << options.angles[i] << " | " << fixed(x.pourings[i].fit.mean, 2) << " +- "
+        << fixed(x.pourings[i].total, 2) << " | " << fixed(x.pourings[i].weight.mean, 2) << " | "
+        << fixed(x.pourings[i].onset.mean, 2) << " | "
         << fixed(reference.umf_at(options.angles[i]), 1) << " | " << fixed(umf[i].ergun_g, 2)
-        << " | " << fixed(mixing[i].dm_plateau, 3) << " +- " << fixed(mixing[i].dm_spread, 3)
-        << " | " << fixed(mixing[i].lacey_plateau, 3) << " | " << fixed(fractions[i].fraction, 3)
-        << " | " << fixed(fluid[i].side.ratio, 3) << " |\n";
+        << " | " << x.pourings[i].held_lid + x.pourings[i].held_walls << " of "
+        << x.pourings[i].levels << " | " << fixed(mixing[i].dm_plateau, 3) << " +- "
+        << fixed(mixing[i].dm_spread, 3) << " | " << fixed(mixing[i].lacey_plateau, 3) << " | "
+        << fixed(fractions[i].fraction, 3) << " | " << fixed(fluid[i].side.ratio, 3) << " |\n";
+  top << "\nu_mf: the break fit's mean over the pourings +- the full error bar (pouring spread, "
+         "read-out spread, hold protocol, fit statistics and dt bias in quadrature; the table "
+         "under Fig. 2 gives each term); *weight* and *onset*: the other two read-outs' means.\n";
   if (!reference.found) top << "\n" << no_reference_note(reference) << "\n";
 }
 
 // u_mf from 0 to 30 deg against the paper's (reference.toml: umf at 0 and 30 deg).
 void umf_claim(std::ostringstream& top, const Reproduced& x, int i0, int i30) {
-  const std::vector<UmfAngle>& umf = x.umf;
-  const double ours = umf[i30].fit.umf / umf[i0].fit.umf;
-  top << "- **u_mf falls with the angle.** FluidBed " << fixed(umf[i0].fit.umf, 2) << " -> "
-      << fixed(umf[i30].fit.umf, 2) << " m/s from 0 to 30 deg (x" << fixed(ours, 2) << ")";
+  const UmfPourings &a0 = x.pourings[i0], &a30 = x.pourings[i30];
+  const double u0 = a0.fit.mean, u30 = a30.fit.mean, ours = u30 / u0;
+  const double ours_error = ours * std::hypot(a0.total / u0, a30.total / u30);
+  top << "- **u_mf falls with the angle.** FluidBed " << fixed(u0, 2) << " +- "
+      << fixed(a0.total, 2) << " -> " << fixed(u30, 2) << " +- " << fixed(a30.total, 2)
+      << " m/s from 0 to 30 deg (x" << fixed(ours, 2) << " +- " << fixed(ours_error, 2) << ")";
   const double paper0 = x.reference.umf_at(0), paper30 = x.reference.umf_at(30);
   if (!std::isfinite(paper0) || !std::isfinite(paper30)) {
     top << ": " << (ours < 1 ? "the trend agrees" : "the trend does NOT agree")
@@ -86,16 +97,20 @@ void umf_claim(std::ostringstream& top, const Reproduced& x, int i0, int i30) {
     return;
   }
   const double paper_ratio = paper30 / paper0;
+  const auto off = [](double ours_u, double paper_u) {
+    return fixed(100 * std::abs(ours_u / paper_u - 1), 0) + "% " +
+           (ours_u < paper_u ? "below" : "above");
+  };
   top << ", the paper " << paper0 << " -> " << paper30 << " m/s (x" << fixed(paper_ratio, 2)
-      << "): " << (ours < 1 ? "the trend agrees" : "the trend does NOT agree") << "; "
-      << (std::abs(ours - paper_ratio) < 0.1 ? "the ratio agrees within 0.1"
-                                             : "the ratio differs by more than 0.1")
-      << ". At 0 deg FluidBed's u_mf is " << fixed(100 * std::abs(umf[i0].fit.umf / paper0 - 1), 0)
-      << "% " << (umf[i0].fit.umf < paper0 ? "below" : "above") << " the paper's and within "
-      << fixed(100 * std::abs(umf[i0].fit.umf / umf[i0].ergun_g - 1), 0)
-      << "% of Ergun with its own eps_mf (" << fixed(umf[i0].eps_mf, 3)
-      << "), so the paper's higher value points to a looser bed or other constants (its "
-         "Table 1 is missing from our copy).\n";
+      << "): " << (ours < 1 ? "the trend agrees" : "the trend does NOT agree") << "; the ratio "
+      << (std::abs(ours - paper_ratio) <= std::max(ours_error, 0.05) ? "agrees" : "differs")
+      << " within its error. At 0 deg the three read-outs are " << off(u0, paper0)
+      << " (break fit), " << off(a0.weight.mean, paper0) << " (weight) and "
+      << off(a0.onset.mean, paper0) << " (onset) the paper's " << paper0
+      << " m/s; Ergun with the bed's own eps_mf (" << fixed(a0.eps_mf.mean, 3) << ") gives "
+      << fixed(x.umf[i0].ergun_g, 2) << " m/s. At 30 deg, predicted from the bed chosen at 0 "
+      << "deg with nothing changed: " << off(u30, paper30) << " the paper's " << paper30
+      << " m/s.\n";
 }
 
 // Where the voids rise at 0 and 30 deg.
@@ -211,8 +226,10 @@ std::string summary(const Reproduced& x) {
       << fixed(bed.column.depth / bed.particles.diameter, 1)
       << " diameters deep with one gas cell through it, so the walls carry part of the bed and "
          "voids fill the depth; the paper's Table 1 (its exact parameters) and Fig. 8 (its box "
-         "layout) are missing from our copy, so the stiffness, friction, wall treatment and box "
-         "positions here are docs/model.md's defaults.\n\n";
+         "layout) are missing from our copy, so the column's height, the gas start, the "
+         "tangential stiffness, the wall treatment and the box positions are reconstructed "
+         "(docs/model.md section 4; the model study, docs/model_study.md, chooses them from the "
+         "paper's 0-degree observations only).\n\n";
   return top.str();
 }
 
@@ -225,11 +242,12 @@ int reproduce(const sim::Case& bed, const ExperimentOptions& options,
   const auto wall0 = Clock::now();
   const UmfSweep sweep = umf_sweep(bed, options);
   const FluidizedRun run = fluidized_run(bed, options, mixing_seeds(bed, options));
-  std::fprintf(stderr, "reproduce: u_mf sweeps at %zu angle(s)\n", options.angles.size());
-  const std::vector<UmfAngle> umf = for_each_angle<UmfAngle>(
-      bed, options, "u_mf sweep", [&](const sim::Case& b, double angle, bool progress) {
-        return run_umf_sweep(b, angle, sweep, progress);
-      });
+  std::fprintf(stderr, "reproduce: u_mf sweeps at %zu angle(s), %d pouring(s) each\n",
+               options.angles.size(), umf_seeds(bed, options));
+  const std::vector<UmfPourings> pourings =
+      run_umf_pourings(bed, options, sweep, umf_seeds(bed, options));
+  std::vector<UmfAngle> umf;
+  for (const UmfPourings& a : pourings) umf.push_back(a.pourings.front());
   const double umf_wall = seconds_since(wall0);
   std::fprintf(stderr, "reproduce: runs at %g m/s, %d pouring(s) per angle\n", run.velocity,
                run.seeds);
@@ -239,13 +257,14 @@ int reproduce(const sim::Case& bed, const ExperimentOptions& options,
 
   // The fraction's threshold: the measured u_mf of the vertical bed when swept, else as given.
   auto [umf0, source] = fraction_threshold(bed, options);
-  for (const UmfAngle& a : umf)
+  for (const UmfPourings& a : pourings)
     if (std::abs(a.angle_deg) < 1e-9 && options.umf <= 0) {
-      umf0 = a.fit.umf;
+      umf0 = a.fit.mean;
       source = "measured here at 0 deg";
     }
 
   umf_section(r, options, sweep, umf);
+  umf_pourings_section(r, pourings);
   describe_run(r.md, run);
   bubbles_section(r, bed, fluid);
   std::vector<const FluidizedAngle*> profiled;
@@ -261,13 +280,14 @@ int reproduce(const sim::Case& bed, const ExperimentOptions& options,
   r.json["wall_seconds_umf"] = umf_wall;
   r.json["wall_seconds_fluidized"] = fluid_wall;
 
-  const Reproduced x{bed,           options, r.reference, run,  umf,      fluid,     fractions,
-                     mixing_report, umf0,    source,      wall, umf_wall, fluid_wall};
+  const Reproduced x{bed,       options,       r.reference, run,    pourings, umf,      fluid,
+                     fractions, mixing_report, umf0,        source, wall,     umf_wall, fluid_wall};
   std::ostringstream whole;
   whole << summary(x) << r.md.str();
   std::swap(r.md, whole);
   finish_report(r, bed, options, wall, "reproduce");
   print_umf(umf);
+  print_umf_pourings(pourings);
   return 0;
 }
 

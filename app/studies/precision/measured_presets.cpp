@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <regex>
 #include <stdexcept>
 
 namespace app {
@@ -32,20 +33,52 @@ const toml::table* nearest_study(const toml::table& table, int particles) {
   return best;
 }
 
+toml::table built_in_table() {
+  try {
+    return toml::parse(measured_presets_toml(), std::string_view("docs/precision/presets.toml"));
+  } catch (const toml::parse_error& e) {
+    throw std::runtime_error(std::string("built-in docs/precision/presets.toml: ") +
+                             std::string(e.description()));
+  }
+}
+
 }  // namespace
+
+UmfDtBias measured_umf_bias(const sim::Case& setup) {
+  UmfDtBias out;
+  if (setup.time.fidelity == sim::Fidelity::custom) return out;
+  const std::string name(sim::fidelity_preset(setup.time.fidelity).name);
+  const toml::table table = built_in_table();
+  const toml::table* study = nearest_study(table, setup.particles.count);
+  if (!study) return out;
+  out.source = "docs/precision/presets.toml, " + (*study)["date"].value_or(std::string("?")) +
+               ", " + (*study)["bed"].value_or(std::string("?"));
+  if (name == "resolved") {
+    out.found = true;
+    return out;
+  }
+  const toml::array* presets = (*study)["preset"].as_array();
+  if (!presets) return out;
+  static const std::regex figure(R"(u_mf (-?[0-9.]+)% \(spread ([0-9.]+)%\))");
+  for (const toml::node& node : *presets) {
+    const toml::table* p = node.as_table();
+    if (!p || (*p)["name"].value_or(std::string()) != name) continue;
+    const std::string errors = (*p)["errors"].value_or(std::string());
+    std::smatch m;
+    if (!std::regex_search(errors, m, figure)) return out;
+    out.found = true;
+    out.relative = std::stod(m[1].str()) / 100;
+    out.spread = std::stod(m[2].str()) / 100;
+  }
+  return out;
+}
 
 std::string measured_preset_summary(const sim::Case& setup) {
   const std::string name(sim::fidelity_preset(setup.time.fidelity).name);
   if (setup.time.fidelity == sim::Fidelity::custom)
     return "time.fidelity = \"custom\" is not a measured preset: the dt and gas_every ladders of "
            "docs/precision/report.md give what a custom step costs and buys.";
-  toml::table table;
-  try {
-    table = toml::parse(measured_presets_toml(), std::string_view("docs/precision/presets.toml"));
-  } catch (const toml::parse_error& e) {
-    throw std::runtime_error(std::string("built-in docs/precision/presets.toml: ") +
-                             std::string(e.description()));
-  }
+  const toml::table table = built_in_table();
   const toml::table* study = nearest_study(table, setup.particles.count);
   if (!study)
     return "docs/precision/presets.toml holds no study; run `fluidbed precision` to measure the "

@@ -5,6 +5,8 @@
 
 #include "sim/case.h"
 
+#include "app/studies/experiments.h"
+
 #include <string>
 #include <string_view>
 
@@ -18,5 +20,10 @@ std::string_view measured_presets_toml();
 // ladder of the report gives their cost). Throws std::runtime_error if the built-in table does not
 // parse (a build from a broken docs/precision/presets.toml).
 std::string measured_preset_summary(const sim::Case& setup);
+
+// u_mf's bias at the case's preset against "resolved" as the nearest study measured it (the
+// "u_mf X% (spread Y%)" of its errors): found = false where the table holds no such figure (a
+// custom dt, a preset not measured). "resolved" is the reference: found, bias 0.
+UmfDtBias measured_umf_bias(const sim::Case& setup);
 
 }  // namespace app
