@@ -34,7 +34,9 @@
 #include <fstream>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 #include <system_error>
+#include <vector>
 
 namespace render {
 
@@ -47,10 +49,103 @@ using detail::VtkErrors;
   throw std::runtime_error("cannot read " + path.string() + ": " + what);
 }
 
+// The most a file FluidBed reads may declare: its particles (particles.count's limit), the
+// components of an array (a 3 x 3 tensor), image extents (points along an axis, in all).
+constexpr long long kMaxDeclaredPoints = 5'000'000;
+constexpr long long kMaxComponents = 9;
+constexpr long long kMaxExtent = 100'000;
+constexpr long long kMaxImagePoints = 100'000'000;
+constexpr std::size_t kMaxXmlScan = std::size_t{1} << 30;  // bytes of XML read for the check
+
+// The XML part of a file (up to <AppendedData>, or all of it), at most kMaxXmlScan bytes.
+std::string xml_part(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) bad_file(path, "cannot open");
+  std::string text;
+  std::vector<char> chunk(1 << 20);
+  while (in && text.size() < kMaxXmlScan) {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    const std::size_t from = text.size() > 16 ? text.size() - 16 : 0;
+    text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+    if (const std::size_t at = text.find("<AppendedData", from); at != std::string::npos) {
+      text.resize(at);
+      break;
+    }
+  }
+  return text;
+}
+
+// Every value of an attribute `name="..."` in text, as its text.
+std::vector<std::string> attribute_values(const std::string& text, const std::string& name) {
+  std::vector<std::string> out;
+  const std::string key = " " + name + "=\"";
+  for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + 1)) {
+    const std::size_t begin = at + key.size(), end = text.find('"', begin);
+    if (end == std::string::npos || end - begin > 200) break;
+    out.push_back(text.substr(begin, end - begin));
+  }
+  return out;
+}
+
+// The integers of an attribute value ("12", "0 1 0 40 0 6"); false when one is not an integer.
+bool integers_of(const std::string& value, std::vector<long long>& out) {
+  out.clear();
+  const char* p = value.data();
+  const char* end = value.data() + value.size();
+  while (p < end) {
+    while (p < end && std::isspace(static_cast<unsigned char>(*p))) ++p;
+    if (p == end) break;
+    long long v = 0;
+    const auto [next, error] = std::from_chars(p, end, v);
+    if (error != std::errc() || (next < end && !std::isspace(static_cast<unsigned char>(*next))))
+      return false;
+    out.push_back(v);
+    p = next;
+  }
+  return true;
+}
+
+// The sizes the XML header declares, checked before VTK's reader allocates or indexes with
+// them: counts non-negative and within what a FluidBed file can hold, extents ordered and
+// bounded.
+void require_sane_sizes(const fs::path& path) {
+  const std::string text = xml_part(path);
+  std::vector<long long> values;
+  for (const char* name : {"NumberOfPoints", "NumberOfCells", "NumberOfVerts", "NumberOfLines",
+                           "NumberOfStrips", "NumberOfPolys", "NumberOfTuples"})
+    for (const std::string& value : attribute_values(text, name)) {
+      if (!integers_of(value, values) || values.size() != 1 || values[0] < 0 ||
+          values[0] > kMaxDeclaredPoints)
+        bad_file(path, std::string(name) + "=\"" + value + "\" is not a count in 0.." +
+                           std::to_string(kMaxDeclaredPoints));
+    }
+  for (const std::string& value : attribute_values(text, "NumberOfComponents"))
+    if (!integers_of(value, values) || values.size() != 1 || values[0] < 1 ||
+        values[0] > kMaxComponents)
+      bad_file(path, "NumberOfComponents=\"" + value + "\" is not in 1.." +
+                         std::to_string(kMaxComponents));
+  for (const char* name : {"WholeExtent", "Extent"})
+    for (const std::string& value : attribute_values(text, name)) {
+      long long points = 1;
+      bool good = integers_of(value, values) && values.size() == 6;
+      for (std::size_t a = 0; good && a < 3; ++a) {
+        const long long lo = values[2 * a], hi = values[2 * a + 1];
+        good = lo >= -kMaxExtent && hi <= kMaxExtent && hi >= lo;
+        if (good) points *= hi - lo + 1;
+      }
+      if (!good || points > kMaxImagePoints)
+        bad_file(path, std::string(name) + "=\"" + value +
+                           "\" is not an extent of 6 ordered integers within +-" +
+                           std::to_string(kMaxExtent) + " and " + std::to_string(kMaxImagePoints) +
+                           " points");
+    }
+}
+
 void require_file(const fs::path& path) {
   std::error_code ec;
-  if (fs::is_regular_file(path, ec)) return;
-  bad_file(path, fs::exists(path, ec) ? "not a regular file" : "no such file");
+  if (!fs::is_regular_file(path, ec))
+    bad_file(path, fs::exists(path, ec) ? "not a regular file" : "no such file");
+  require_sane_sizes(path);
 }
 
 // A VTK XML file ends with its root's closing tag. VTK's parser stops at <AppendedData>, and a

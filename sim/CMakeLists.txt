@@ -21,6 +21,7 @@ add_library(sim STATIC
   case/to_toml.cpp
   case/validate.cpp
   checkpoint.cpp
+  state_check.cpp
   correlations.cpp
   diagnostics.cpp
   gas_step.cpp

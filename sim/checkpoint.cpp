@@ -2,6 +2,9 @@
 // reading, so a field cannot be written and forgotten on the way back.
 #include "sim/checkpoint.h"
 
+#include "sim/state_check.h"
+
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -260,36 +263,65 @@ void state_fields(Archive& a, S& s) {
   }
 }
 
-std::string read_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw CheckpointError(file.string() + ": cannot open the checkpoint");
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+// A checkpoint is at most this large: 5 million particles with their pairs and a fine gas grid
+// fit in a few GB.
+constexpr std::uint64_t kMaxPayload = std::uint64_t{16} << 30;
 
-// The payload of a checkpoint file, its header checked.
+// The payload of a checkpoint file, its header checked before the payload is read: a regular
+// file (not a device or a pipe), the magic, the version, a length that the file's size matches
+// and that is below kMaxPayload, then the checksum.
 std::string checked_payload(const std::filesystem::path& file) {
-  const std::string bytes = read_file(file);
   const std::string name = file.string();
-  if (bytes.size() < kHeaderSize || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+  std::error_code error;
+  const auto status = std::filesystem::status(file, error);
+  if (error || !std::filesystem::exists(status))
+    throw CheckpointError(name + ": cannot open the checkpoint");
+  if (!std::filesystem::is_regular_file(status))
+    throw CheckpointError(name +
+                          ": not a regular file (a device, a pipe or a folder); a "
+                          "checkpoint is a .fbck file");
+  const std::uintmax_t size = std::filesystem::file_size(file, error);
+  std::ifstream in(file, std::ios::binary);
+  if (error || !in) throw CheckpointError(name + ": cannot open the checkpoint");
+  char header[kHeaderSize];
+  if (size < kHeaderSize || !in.read(header, kHeaderSize) ||
+      std::memcmp(header, kMagic, sizeof kMagic) != 0)
     throw CheckpointError(name + ": not a FluidBed checkpoint (.fbck)");
   std::uint32_t version = 0;
   std::uint64_t length = 0, checksum = 0;
-  std::memcpy(&version, bytes.data() + 8, 4);
-  std::memcpy(&length, bytes.data() + 12, 8);
-  std::memcpy(&checksum, bytes.data() + 20, 8);
+  std::memcpy(&version, header + 8, 4);
+  std::memcpy(&length, header + 12, 8);
+  std::memcpy(&checksum, header + 20, 8);
   if (version != kCheckpointVersion)
     throw CheckpointError(name + ": checkpoint format version " + std::to_string(version) +
                           ", this FluidBed reads version " + std::to_string(kCheckpointVersion) +
                           "; resume it with the FluidBed that wrote it");
-  if (bytes.size() - kHeaderSize != length)
-    throw CheckpointError(name + ": the checkpoint is cut short (" +
-                          std::to_string(bytes.size() - kHeaderSize) + " of " +
-                          std::to_string(length) + " bytes); use an earlier one");
-  std::string payload = bytes.substr(kHeaderSize);
-  if (checkpoint_checksum(payload) != checksum)
+  if (size - kHeaderSize != length)
+    throw CheckpointError(name + ": the checkpoint is cut short or too long (" +
+                          std::to_string(size - kHeaderSize) + " of " + std::to_string(length) +
+                          " bytes); use an earlier one");
+  if (length > kMaxPayload)
+    throw CheckpointError(name + ": a checkpoint of " + std::to_string(length) +
+                          " bytes is larger than any run writes (" + std::to_string(kMaxPayload) +
+                          "); use an earlier one");
+  // The checksum over the file in chunks first: a damaged or crafted file is refused before the
+  // payload is allocated.
+  std::uint64_t sum = checkpoint_checksum({});
+  std::vector<char> chunk(1 << 20);
+  for (std::uint64_t left = length; left > 0;) {
+    const auto part = static_cast<std::streamsize>(std::min<std::uint64_t>(left, chunk.size()));
+    if (!in.read(chunk.data(), part)) throw CheckpointError(name + ": cannot read the checkpoint");
+    sum = checkpoint_checksum({chunk.data(), static_cast<std::size_t>(part)}, sum);
+    left -= static_cast<std::uint64_t>(part);
+  }
+  if (sum != checksum)
     throw CheckpointError(name +
                           ": the checkpoint's checksum does not match (the file was "
                           "altered or damaged); use an earlier one");
+  std::string payload(length, '\0');
+  in.seekg(kHeaderSize);
+  if (!in.read(payload.data(), static_cast<std::streamsize>(length)))
+    throw CheckpointError(name + ": cannot read the checkpoint");
   return payload;
 }
 
@@ -309,8 +341,7 @@ void extras_fields(Reader& r, CheckpointExtras& extras) {
 
 }  // namespace
 
-std::uint64_t checkpoint_checksum(std::string_view bytes) {
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a, 64 bits
+std::uint64_t checkpoint_checksum(std::string_view bytes, std::uint64_t h) {
   for (const char c : bytes) {
     h ^= static_cast<unsigned char>(c);
     h *= 1099511628211ull;
@@ -365,39 +396,18 @@ void read_checkpoint(const std::filesystem::path& file, State& state, Checkpoint
   State loaded;
   r.field("gas_on", loaded.gas_on);
   state_fields(r, loaded);
+  if (const std::string problem = state_problem(loaded); !problem.empty())
+    throw CheckpointError(file.string() + ": " + problem +
+                          "; the checkpoint is damaged, use an earlier one");
   if (loaded.gas_on) {
-    GasGrid& grid = loaded.gas.grid;
-    if (grid.ny <= 0 || grid.nz <= 0)
-      throw CheckpointError(file.string() + ": the gas grid has " + std::to_string(grid.ny) +
-                            " x " + std::to_string(grid.nz) +
-                            " cells; the checkpoint is damaged, use an earlier one");
-    const auto ny = static_cast<std::size_t>(grid.ny), nz = static_cast<std::size_t>(grid.nz);
-    const std::size_t nc = ny * nz, nv = (ny + 1) * nz, nw = ny * (nz + 1);
-    const GasState& g = loaded.gas;
-    const auto sizes_are = [](std::size_t size, auto... fields) {
-      return ((fields->size() == size) && ...);
-    };
-    if (!sizes_are(nc, &g.solid, &g.eps, &g.eps_old, &g.p) || !sizes_are(nv, &g.v, &g.kv, &g.mv) ||
-        !sizes_are(nw, &g.w, &g.kw, &g.mw))
-      throw CheckpointError(file.string() +
-                            ": the gas fields do not match the gas grid; the checkpoint is "
-                            "damaged, use an earlier one");
     // The predictor's workspaces hold zeros on the boundary faces, which no step writes.
+    const auto ny = static_cast<std::size_t>(loaded.gas.grid.ny);
+    const auto nz = static_cast<std::size_t>(loaded.gas.grid.nz);
+    const std::size_t nv = (ny + 1) * nz, nw = ny * (nz + 1);
     auto& work = loaded.gas.work;
     for (auto* a : {&work.v_hat, &work.dv, &work.gpy}) a->assign(nv, 0.0);
     for (auto* a : {&work.w_hat, &work.dw, &work.gpz}) a->assign(nw, 0.0);
   }
-  const std::size_t n = loaded.particles.x.size();
-  for (const std::vector<double>* a :
-       {&loaded.particles.vx, &loaded.particles.radius, &loaded.particles.fx, &loaded.particles.wz})
-    if (a->size() != n)
-      throw CheckpointError(file.string() +
-                            ": particle arrays of unequal length; the "
-                            "checkpoint is damaged, use an earlier one");
-  if (loaded.neighbors.row_start.size() != n + 1)
-    throw CheckpointError(file.string() +
-                          ": the neighbour list does not match the particles; "
-                          "the checkpoint is damaged, use an earlier one");
   loaded.neighbors.uniform_radius = common_radius(loaded.particles);  // derived, not stored
   loaded.threads = state.threads > 0 ? state.threads : 1;
   loaded.timers = state.timers;

@@ -37,8 +37,10 @@ struct CheckpointExtras {
   std::map<std::string, std::string> texts;
 };
 
-// The checksum of a payload (FNV-1a, 64 bits), as the header holds it.
-std::uint64_t checkpoint_checksum(std::string_view bytes);
+// The checksum of a payload (FNV-1a, 64 bits), as the header holds it; `h` continues the sum of
+// the bytes before (the offset basis for the first).
+inline constexpr std::uint64_t kChecksumBasis = 1469598103934665603ull;
+std::uint64_t checkpoint_checksum(std::string_view bytes, std::uint64_t h = kChecksumBasis);
 
 // Writes `state` and `extras` to `file` atomically (FILE.tmp, flushed, renamed). Throws
 // CheckpointError naming the path and the cause (disk full, not writable).

@@ -3,6 +3,7 @@
 // ranges shared with other code (the UI's sliders, the analysis) are declared here, once.
 #pragma once
 
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -31,6 +32,8 @@ inline constexpr double kUnbounded = std::numeric_limits<double>::infinity();
 inline constexpr Range kAngleRange{0, 90};
 // inlet.velocity, inlet.schedule, the experiments' velocities; the UI's gas slider.
 inline constexpr Range kInletVelocityRange{0, 100};
+// particles.count's upper end; a checkpoint holds no more.
+inline constexpr std::int64_t kMaxParticles = 5'000'000;
 
 // One case key as documented: `fluidbed check --keys`, the README's case-file table.
 struct ParameterInfo {

@@ -8,6 +8,7 @@ add_executable(test_sim
   sim/test_case_toml.cpp
   sim/test_parameters.cpp
   sim/test_checkpoint.cpp
+  sim/test_checkpoint_crafted.cpp
   sim/test_initial_state.cpp
   sim/test_snapshot.cpp
   sim/test_gas.cpp
@@ -55,6 +56,7 @@ add_executable(test_app app/test_cluster.cpp app/test_output_worker.cpp app/test
   app/test_ui_panel.cpp
   app/test_ui_layout.cpp
   app/test_experiments.cpp
+  app/test_run_directory.cpp
 )
 target_link_libraries(test_app PRIVATE fluidbed_ui fluidbed_studies fluidbed_run GTest::gtest_main fluidbed_warnings)
 target_compile_definitions(test_app PRIVATE FLUIDBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -380,7 +382,8 @@ if(TARGET fluidbed)
                    $<TARGET_FILE:fluidbed>)
   set_tests_properties(cli.reliability.reference PROPERTIES FIXTURES_SETUP reliability_reference
                        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
-  foreach(t resume_1 resume_2 resume_settling sigint sigterm lock previous_run disk_full quoting)
+  foreach(t resume_1 resume_2 resume_settling sigint sigterm lock previous_run disk_full quoting
+            foreign_checkpoint)
     add_test(NAME cli.reliability.${t}
              COMMAND bash ${reliability_sh} $<TARGET_FILE:fluidbed> ${reliability_dir} ${t})
     set_tests_properties(cli.reliability.${t} PROPERTIES FIXTURES_REQUIRED reliability_reference

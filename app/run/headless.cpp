@@ -26,6 +26,7 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -105,6 +106,15 @@ void write_summary(Run& run) {
 
 fs::path checkpoint_dir(const fs::path& dir) { return dir / "checkpoint"; }
 
+// A run's identity, in its summary.json and every checkpoint it writes: a resumed run continues
+// only its own checkpoints (not one of another run dropped into its folder).
+std::string new_run_id() {
+  std::random_device random;
+  char id[40];
+  std::snprintf(id, sizeof id, "%08x%08x%08x", random(), random(), random());
+  return id;
+}
+
 // Checkpoints in the folder, newest (largest step) first.
 std::vector<fs::path> checkpoints(const fs::path& dir) {
   std::vector<fs::path> found;
@@ -129,6 +139,7 @@ void write_run_checkpoint(Run& run) {
     extras.numbers["vtk"] = static_cast<double>(run.plan.first_vtk + st.vtk_files);
   }
   extras.texts["settle"] = run.summary.value("settle", nlohmann::json::object()).dump();
+  extras.texts["run_id"] = run.summary.value("run_id", std::string());
   if (run.bubbles) extras.texts["bubbles"] = run.bubbles->to_text();
   if (!run.bubbles_error.empty()) extras.texts["bubbles_error"] = run.bubbles_error;
   fs::create_directories(checkpoint_dir(run.dir));
@@ -258,10 +269,13 @@ void start_fresh(Run& run) {
 // Continues the run in DIR from its newest readable checkpoint; a run stopped before its first
 // checkpoint (while settling) starts again from its case (pour and settle are deterministic).
 void start_resumed(Run& run) {
+  std::ifstream in(run.dir / "summary.json");
+  const nlohmann::json previous = nlohmann::json::parse(in, nullptr, false);
+  const bool have_summary = in && !previous.is_discarded() && previous.is_object();
+  const std::string folder_id =
+      have_summary ? previous.value("run_id", std::string()) : std::string();
   if (checkpoints(run.dir).empty()) {
-    std::ifstream in(run.dir / "summary.json");
-    nlohmann::json previous = nlohmann::json::parse(in, nullptr, false);
-    if (!in || previous.is_discarded() || !previous.contains("case_toml"))
+    if (!have_summary || !previous.contains("case_toml") || !previous["case_toml"].is_string())
       throw sim::InitialStateError({run.dir.string() +
                                     ": no checkpoint and no summary.json with the case to "
                                     "resume; start a new run without --resume"});
@@ -269,6 +283,7 @@ void start_resumed(Run& run) {
     std::fprintf(stderr, "no checkpoint in %s: the run starts again from its case\n",
                  run.dir.c_str());
     run.summary = case_echo(run.setup);
+    run.summary["run_id"] = folder_id.empty() ? new_run_id() : folder_id;
     run.summary["status"] = "running";
     remove_partial_files(run.dir);
     start_fresh(run);
@@ -278,6 +293,12 @@ void start_resumed(Run& run) {
   for (const fs::path& file : checkpoints(run.dir)) {
     try {
       sim::CheckpointExtras extras = sim::read_checkpoint_extras(file);
+      const std::string id = extras.texts["run_id"];
+      if (!folder_id.empty() && id != folder_id)
+        throw sim::CheckpointError(file.string() + ": the checkpoint of another run (run id " +
+                                   (id.empty() ? std::string("none") : id) +
+                                   "; this folder's run is " + folder_id +
+                                   " in summary.json); not resumed");
       run.setup = sim::load_case_string(extras.case_toml);
       run.state = sim::make_state(run.setup);
       sim::read_checkpoint(file, run.state, extras);
@@ -285,6 +306,7 @@ void start_resumed(Run& run) {
       run.csv_bytes = static_cast<std::uint64_t>(extras.numbers.at("csv_bytes"));
       run.run_wall_before = extras.numbers.at("run_wall");
       run.summary = case_echo(run.setup);
+      run.summary["run_id"] = id;
       run.summary["status"] = "running";
       run.summary["settle"] = nlohmann::json::parse(extras.texts.at("settle"));
       run.summary["resumed_from"] = file.filename().string();
@@ -491,6 +513,7 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
       start_resumed(run);
     } else {
       run.summary = case_echo(setup);
+      run.summary["run_id"] = new_run_id();
       run.summary["status"] = "running";
       start_fresh(run);
     }

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
+#include <regex>
 #include <string>
 #include <sys/file.h>
 #include <unistd.h>
@@ -100,16 +101,23 @@ RunDirectory::~RunDirectory() {
   }
 }
 
+bool is_partial_file(const std::string& sub, const std::string& name) {
+  if (sub != "" && sub != "frames" && sub != "vtk" && sub != "checkpoint") return false;
+  static const std::regex temporary(
+      R"(^[A-Za-z0-9_.-]+\.(json|csv|fbck|vtp|vti|vtu|pvd|py|png|txt)\.tmp(\.png)?$)");
+  static const std::regex movie(R"(^[A-Za-z0-9_-]+\.tmp\.mp4$)");
+  return std::regex_match(name, temporary) || (sub.empty() && std::regex_match(name, movie));
+}
+
 std::size_t remove_partial_files(const fs::path& dir) {
   std::size_t removed = 0;
-  std::error_code error;
-  for (fs::recursive_directory_iterator it(dir, error), end; !error && it != end;
-       it.increment(error)) {
-    const std::string name = it->path().filename().string();
-    const bool partial = name.find(".tmp") != std::string::npos && it->is_regular_file(error);
-    if (partial && it.depth() <= 1) {
-      fs::remove(it->path(), error);
-      ++removed;
+  for (const std::string sub : {"", "frames", "vtk", "checkpoint"}) {
+    std::error_code error;
+    for (const auto& entry : fs::directory_iterator(sub.empty() ? dir : dir / sub, error)) {
+      std::error_code status_error;
+      if (!entry.is_regular_file(status_error) || entry.is_symlink(status_error)) continue;
+      if (!is_partial_file(sub, entry.path().filename().string())) continue;
+      if (fs::remove(entry.path(), status_error)) ++removed;
     }
   }
   return removed;

@@ -47,8 +47,14 @@ class RunDirectory {
 // The files and folders a headless run writes into its folder (what --force moves aside).
 const std::vector<std::string>& run_outputs();
 
-// Leftovers of a run killed mid-write: temporary files (*.tmp, *.tmp.png, movie.tmp.mp4) under
-// dir, removed; returns how many.
+// Whether `name` is a temporary name FluidBed writes in a run folder's `sub`folder ("" the folder
+// itself, or "frames", "vtk", "checkpoint"): FILE.tmp where FILE is one of its outputs (.json,
+// .csv, .fbck, .vtp, .vti, .vtu, .pvd, .py, .png, .txt), FILE.tmp.png (a frame) or NAME.tmp.mp4
+// (the movie). Nothing else is FluidBed's to delete: a user's notes.tmp or a.tmp.py is not.
+bool is_partial_file(const std::string& sub, const std::string& name);
+
+// Leftovers of a run killed mid-write: the files is_partial_file names in dir and its frames/,
+// vtk/ and checkpoint/ folders, removed; returns how many.
 std::size_t remove_partial_files(const std::filesystem::path& dir);
 
 }  // namespace app

@@ -30,7 +30,6 @@ std::string Range::text() const {
 namespace casefile {
 namespace {
 
-constexpr std::int64_t kMaxParticles = 5'000'000;
 constexpr std::int64_t kMinPixels = 16, kMaxPixels = 7680;
 constexpr std::int64_t kMaxThreads = 1024;
 constexpr std::int64_t kIntMax = std::numeric_limits<int>::max();

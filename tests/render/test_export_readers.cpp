@@ -242,6 +242,59 @@ TEST_F(ExportInitialState, MissingArraysAndOtherFilesAreNamed) {
                       "no such file");
 }
 
+// A file's text with the first `attribute="..."` value replaced.
+std::string with_attribute(const std::string& text, const std::string& attribute,
+                           const std::string& value) {
+  const std::string key = " " + attribute + "=\"";
+  const std::size_t at = text.find(key);
+  if (at == std::string::npos) return text;
+  const std::size_t begin = at + key.size(), end = text.find('"', begin);
+  return text.substr(0, begin) + value + text.substr(end);
+}
+
+// Crafted headers (negative or huge declared sizes) are refused with the file and the attribute
+// before VTK's reader allocates or indexes with them (it crashed on NumberOfPoints="-5").
+TEST_F(ExportInitialState, CraftedSizesInTheHeaderAreRefusedBeforeVtkReadsThem) {
+  const sim::Snapshot s = make_snapshot(50, 0.5, 5);
+  render::write_particles(s, dir_ / "bed.vtu",
+                          {sim::VtkCompression::none, sim::ParticleFormat::vtu});
+  render::write_gas_vti(s, dir_ / "gas.vti", {});
+  const auto text_of = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  };
+  const std::string vtu = text_of(dir_ / "bed.vtu"), vti = text_of(dir_ / "gas.vti");
+  struct Craft {
+    const char* name;
+    const std::string* text;
+    const char* attribute;
+    const char* value;
+  };
+  for (const Craft& c : {Craft{"negative.vtu", &vtu, "NumberOfPoints", "-5"},
+                         Craft{"huge.vtu", &vtu, "NumberOfPoints", "900000000000"},
+                         Craft{"words.vtu", &vtu, "NumberOfCells", "many"},
+                         Craft{"components.vtu", &vtu, "NumberOfComponents", "100000000"},
+                         Craft{"extent.vti", &vti, "WholeExtent", "0 1 0 -40 0 6"},
+                         Craft{"hugeextent.vti", &vti, "WholeExtent", "0 1 0 99999 0 99999"}}) {
+    SCOPED_TRACE(c.name);
+    const std::string crafted = with_attribute(*c.text, c.attribute, c.value);
+    ASSERT_NE(crafted, *c.text);
+    const fs::path p = dir_ / c.name;
+    std::ofstream(p, std::ios::binary) << crafted;
+    const std::string what = std::string(c.attribute) + "=\"" + c.value + "\"";
+    if (p.extension() == ".vtu") {
+      expect_error_saying([&] { render::read_particles_vtk(p); }, p, what);
+      expect_error_saying([&] { render::read_particles_snapshot(p); }, p, what);
+    } else {
+      expect_error_saying([&] { render::read_gas_vti(p); }, p, what);
+    }
+    expect_error_saying([&] { render::inspect_vtk_file(p); }, p, what);
+  }
+  // The untouched files still read.
+  EXPECT_EQ(render::read_particles_vtk(dir_ / "bed.vtu").size(), 50u);
+  EXPECT_EQ(render::read_gas_vti(dir_ / "gas.vti").ny, s.gas.ny);
+}
+
 TEST_F(ExportInitialState, APouredBedStartsAgainFromItsVtu) {
   const sim::Case setup = sim::load_case_string(
       "[column]\nwidth = 0.04\nheight = 0.2\n[particles]\ncount = 300\n", {"numerics.threads=1"});

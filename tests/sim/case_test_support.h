@@ -49,6 +49,7 @@ inline void expect_same_inputs(const sim::Case& a, const sim::Case& b) {
   EXPECT_EQ(a.contact.wall_friction, b.contact.wall_friction);
   EXPECT_EQ(a.contact.front_back_friction, b.contact.front_back_friction);
   EXPECT_EQ(a.contact.rolling_friction, b.contact.rolling_friction);
+  EXPECT_EQ(a.contact.tangential_ratio, b.contact.tangential_ratio);
   EXPECT_EQ(a.contact.tangential_damping, b.contact.tangential_damping);
   EXPECT_EQ(a.contact.clamp_normal, b.contact.clamp_normal);
   EXPECT_EQ(a.gas.model, b.gas.model);
@@ -113,6 +114,7 @@ inline void expect_same_inputs(const sim::Case& a, const sim::Case& b) {
   EXPECT_EQ(a.experiment.umf_levels, b.experiment.umf_levels);
   EXPECT_EQ(a.experiment.umf_hold, b.experiment.umf_hold);
   EXPECT_EQ(a.experiment.umf_skip, b.experiment.umf_skip);
+  EXPECT_EQ(a.experiment.umf_seeds, b.experiment.umf_seeds);
   EXPECT_EQ(a.experiment.ladder_bed, b.experiment.ladder_bed);
   EXPECT_EQ(a.derived.dt, b.derived.dt);
   EXPECT_EQ(a.derived.stability_limit, b.derived.stability_limit);

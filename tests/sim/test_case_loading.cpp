@@ -73,8 +73,10 @@ TEST(CaseLoading, DefaultCaseFileLoads) {
   EXPECT_TRUE(setup.inlet.schedule.empty());
   EXPECT_EQ(setup.contact.wall_restitution, setup.contact.restitution);
   EXPECT_EQ(setup.contact.wall_friction, setup.contact.friction);
-  // Apart from the angle, end time, output intervals, the coupled gas and its velocity (and the
-  // precision study's ladder bed, cases/umf_quick) it holds the struct defaults.
+  // Apart from the angle, end time, output intervals, the coupled gas and its velocity, the
+  // precision study's ladder bed (cases/umf_quick) and the model study's choice of what the paper
+  // leaves unstated (docs/model_study.md: a 2 m column with its 10 mm cells, k_t = 2/7 k_n, the
+  // experiments' 1 s gas ramp; the experiments' pourings and times) it holds the struct defaults.
   sim::Case expected;
   expected.experiment.ladder_bed =
       (kDefaultCase.parent_path() / ".." / "umf_quick" / "case.toml").lexically_normal().string();
@@ -86,6 +88,15 @@ TEST(CaseLoading, DefaultCaseFileLoads) {
   expected.output.vtk_compression = sim::VtkCompression::lz4;
   expected.gas.model = sim::GasModel::coupled;
   expected.inlet.velocity = 4.0;
+  expected.column.height = 2.0;
+  expected.gas.cells_z = 200;
+  expected.contact.tangential_ratio = 2.0 / 7.0;
+  expected.output.view_height = 1.0;
+  expected.experiment.gas_ramp = 1.0;
+  expected.experiment.warmup = 1.0;
+  expected.experiment.duration = 8.0;
+  expected.experiment.seeds = 5;
+  expected.experiment.umf_seeds = 3;
   sim::derive(expected);
   expect_same_inputs(setup, expected);
 }
@@ -552,7 +563,7 @@ TEST(CaseDerived, TerminalVelocityBalancesTheWeightInEveryRegime) {
 TEST(CaseDerived, DescribeDerivedShowsTheGasBlock) {
   const std::string report = sim::describe_derived(sim::load_case(kDefaultCase));
   for (const char* expected :
-       {"Gas (docs/model.md section 3)", "coupled", "drag \"seed\"", "15 x 100", "mm", "2.5 d_p",
+       {"Gas (docs/model.md section 3)", "coupled", "drag \"seed\"", "15 x 200", "mm", "2.5 d_p",
         "2.053", "1.905", "g cos(30 deg)", "1.772", "16.51", "C_D 0.43", "m/s", "1.95 u_mf"}) {
     EXPECT_NE(report.find(expected), std::string::npos) << expected << " not in\n" << report;
   }

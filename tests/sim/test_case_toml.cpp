@@ -143,7 +143,7 @@ TEST(CaseToToml, DefaultCaseRoundTrips) {
   const sim::Case first = sim::load_case(kDefaultCase);
   const std::string written = sim::to_toml(first);
   for (const char* expected :
-       {"model = \"coupled\"", "cells = [15, 100]", "cell_size = 0.0", "drag = \"seed\"",
+       {"model = \"coupled\"", "cells = [15, 200]", "cell_size = 0.0", "drag = \"seed\"",
         "eps_floor = 0.3", "velocity = 4.0", "schedule = []", "gas_every = 0"}) {
     EXPECT_NE(written.find(expected), std::string::npos) << expected << " not in\n" << written;
   }
@@ -367,7 +367,7 @@ TEST(CaseOverrides, OverridingAnAlternativeReplacesTheOtherFromTheFile) {
   // them (a sweep puts a schedule on a case with a constant velocity), it is not a conflict.
   const sim::Case a = sim::load_case(kDefaultCase, {"gas.cell_size=0.005"});
   EXPECT_EQ(a.gas.cells_y, 30);
-  EXPECT_EQ(a.gas.cells_z, 200);
+  EXPECT_EQ(a.gas.cells_z, 400);  // the 2 m column
   const sim::Case b = sim::load_case(kDefaultCase, {"inlet.schedule=[[0, 4.5], [2, 0]]"});
   ASSERT_EQ(b.inlet.schedule.size(), 2u);
   EXPECT_DOUBLE_EQ(sim::inlet_velocity(b.inlet, 1.0), 2.25);

@@ -3,7 +3,8 @@
 #   run_tests.sh FLUIDBED WORKDIR TEST
 # TEST: reference (the uninterrupted runs the others compare with), resume_1 / resume_2 (SIGKILL after gas-on and after a checkpoint, then --resume, at 1 / 2
 # threads), resume_settling (SIGKILL while settling), sigint, sigterm, lock, previous_run,
-# disk_full, quoting. Each resumed or interrupted run must end byte-identical (particles_final.csv,
+# disk_full, quoting, foreign_checkpoint (another run's checkpoint in the folder; user files named
+# like temporaries kept). Each resumed or interrupted run must end byte-identical (particles_final.csv,
 # gas_final.csv, diagnostics.csv, bubbles.csv, particles.pvd) to the uninterrupted run of the same
 # case.
 set -uo pipefail
@@ -145,6 +146,27 @@ case "$test" in
       fail "no movie in a folder named with quotes"
     [ -e "$work/pwned" ] && fail "a command in the folder name ran"
     ;;
+  foreign_checkpoint)
+    # A checkpoint of another run (another case) dropped into a run folder is not resumed: the
+    # folder's own run continues, byte-identical to the uninterrupted one.
+    ref=$(reference 1); dir="$work/$test"; other="$work/$test.other"; rm -rf "$dir" "$other"
+    "$exe" run "$case_file" --out "$other" --no-progress --set numerics.threads=1 \
+      --set column.angle_deg=10 --set time.end=0.3 > "$other.log" 2>&1 ||
+      fail "the other run failed: $(tail -3 "$other.log")"
+    "$exe" run "$case_file" --out "$dir" --no-progress --set numerics.threads=1 > "$dir.log" 2>&1 &
+    pid=$!
+    wait_for "$dir/checkpoint/state_*.fbck"
+    kill -KILL $pid; wait $pid 2> /dev/null
+    newest=$(ls "$other"/checkpoint/state_*.fbck | sort | tail -1)
+    cp "$newest" "$dir/checkpoint/state_999999999999.fbck"
+    echo "mine" > "$dir/notes.tmp"; mkdir -p "$dir/my"; echo "mine" > "$dir/my/a.tmp.py"
+    "$exe" run --resume "$dir" --no-progress > "$dir.resume.log" 2>&1 ||
+      fail "resume failed: $(tail -3 "$dir.resume.log")"
+    grep -q "state_999999999999.fbck: the checkpoint of another run" "$dir.resume.log" ||
+      fail "the foreign checkpoint was not named: $(head -5 "$dir.resume.log")"
+    [ "$(cat "$dir/notes.tmp")" = mine ] && [ "$(cat "$dir/my/a.tmp.py")" = mine ] ||
+      fail "resume deleted a user's file"
+    same_as "$ref" "$dir" ;;
   *) fail "unknown test" ;;
 esac
 echo "ok: $test"

@@ -1,0 +1,254 @@
+// Crafted checkpoints: a valid file with one record changed and its checksum recomputed (as a
+// hostile or careless user could make it) is refused with the record's name, never read or
+// written past an array (the ASan build runs these), and a file that is not a regular file, or
+// is far larger than its header says, is refused before it is read.
+#include "sim/case.h"
+#include "sim/checkpoint.h"
+#include "sim/step.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <limits>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A 300-particle bed with the gas on (every kind of record present), written once.
+const std::string& valid_checkpoint() {
+  static const std::string bytes = [] {
+    const sim::Case setup = sim::load_case_string(R"(
+[column]
+width = 0.03
+height = 0.2
+[particles]
+count = 300
+[gas]
+model = "coupled"
+cells = [6, 40]
+[inlet]
+velocity = 2.0
+[fill]
+max_time = 0.1
+)",
+                                                  {"numerics.threads=1"});
+    sim::State s = sim::make_state(setup);
+    sim::prepare_bed(s, setup);
+    sim::enable_gas(s, setup);
+    for (int n = 0; n < 20; ++n) sim::step(s);
+    const fs::path file =
+        fs::temp_directory_path() / ("fluidbed_crafted_" + std::to_string(::getpid()) + ".fbck");
+    sim::CheckpointExtras extras;
+    extras.case_toml = sim::to_toml(setup);
+    sim::write_checkpoint(file, s, extras);
+    std::ifstream in(file, std::ios::binary);
+    std::string out{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    fs::remove(file);
+    return out;
+  }();
+  return bytes;
+}
+
+// The payload's records, in file order: name, type tag, element count, raw elements.
+struct Record {
+  std::string name;
+  char tag = 0;
+  std::uint64_t count = 0;
+  std::string data;
+};
+constexpr std::size_t kHeader = 28;
+
+std::size_t width_of(char tag) {
+  return tag == 'd' || tag == 'l' || tag == 'L' ? 8 : tag == 'i' || tag == 'u' ? 4 : 1;
+}
+
+std::vector<Record> records_of(const std::string& file) {
+  std::vector<Record> out;
+  std::size_t at = kHeader;
+  while (at < file.size()) {
+    Record r;
+    std::uint32_t size = 0;
+    std::memcpy(&size, file.data() + at, 4);
+    at += 4;
+    r.name = file.substr(at, size);
+    at += size;
+    r.tag = file[at++];
+    std::memcpy(&r.count, file.data() + at, 8);
+    at += 8;
+    r.data = file.substr(at, r.count * width_of(r.tag));
+    at += r.data.size();
+    out.push_back(r);
+  }
+  return out;
+}
+
+// The file of these records, with a header whose length and checksum match.
+std::string file_of(const std::vector<Record>& records) {
+  std::string payload;
+  for (const Record& r : records) {
+    const auto size = static_cast<std::uint32_t>(r.name.size());
+    payload.append(reinterpret_cast<const char*>(&size), 4);
+    payload += r.name;
+    payload.push_back(r.tag);
+    payload.append(reinterpret_cast<const char*>(&r.count), 8);
+    payload += r.data;
+  }
+  std::string out = valid_checkpoint().substr(0, 12);
+  const std::uint64_t length = payload.size(), checksum = sim::checkpoint_checksum(payload);
+  out.append(reinterpret_cast<const char*>(&length), 8);
+  out.append(reinterpret_cast<const char*>(&checksum), 8);
+  return out + payload;
+}
+
+Record& record(std::vector<Record>& records, const std::string& name) {
+  for (Record& r : records)
+    if (r.name == name) return r;
+  throw std::runtime_error("no record " + name);
+}
+
+void drop_last(Record& r) {
+  r.count -= 1;
+  r.data.resize(r.data.size() - width_of(r.tag));
+}
+template <class T>
+void set(Record& r, std::size_t i, T value) {
+  std::memcpy(r.data.data() + i * sizeof(T), &value, sizeof(T));
+}
+
+struct Crafted {
+  const char* name;
+  std::function<void(std::vector<Record>&)> change;
+  const char* expected;  // in the refusal
+};
+
+void PrintTo(const Crafted& c, std::ostream* out) { *out << c.name; }
+
+std::vector<Crafted> crafted() {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto shorter = [](const char* name) {
+    return [name](std::vector<Record>& r) { drop_last(record(r, name)); };
+  };
+  return {
+      {"ShortContactFlags", shorter("nl.contact"), "nl.contact holds"},
+      {"ShortSpringHx", shorter("nl.hx"), "nl.hx holds"},
+      {"ShortGroup", shorter("p.group"), "p.group holds"},
+      {"ShortY", shorter("p.y"), "p.y holds"},
+      {"ShortTz", shorter("p.tz"), "p.tz holds"},
+      {"ShortWallHistory", shorter("p.wall_history"), "p.wall_history holds"},
+      {"ShortReferencePositions", shorter("nl.x0"), "nl.x0 holds"},
+      {"ShortBand", shorter("nl.band"), "nl.band holds"},
+      {"ShortGasField", shorter("gas.kw"), "gas.kw holds"},
+      {"HugePartner", [](auto& r) { set<std::uint32_t>(record(r, "nl.partner"), 0, 0xfffffff0u); },
+       "nl.partner[0]"},
+      {"PartnerBelowItsOwner", [](auto& r) { set<std::uint32_t>(record(r, "nl.partner"), 0, 0u); },
+       "nl.partner[0]"},
+      {"HugeOwner", [](auto& r) { set<std::uint32_t>(record(r, "nl.owner"), 0, 0xfffffff0u); },
+       "nl.owner[0]"},
+      {"HugeRowStart",
+       [](auto& r) { set<std::uint32_t>(record(r, "nl.row_start"), 1, 0xfffffff0u); },
+       "nl.row_start"},
+      {"HugeBandStart",
+       [](auto& r) { set<std::uint64_t>(record(r, "nl.band_start"), 1, 1ull << 60); },
+       "nl.band_start"},
+      {"HugeBlockReach",
+       [](auto& r) { set<std::uint32_t>(record(r, "nl.block_reach"), 0, 0xfffffff0u); },
+       "nl.block_reach"},
+      {"GasEveryZero", [](auto& r) { set<std::int64_t>(record(r, "gas_every"), 0, 0); },
+       "gas_every = 0"},
+      {"GasEveryNegative", [](auto& r) { set<std::int64_t>(record(r, "gas_every"), 0, -3); },
+       "gas_every = -3"},
+      {"DtZero", [](auto& r) { set<double>(record(r, "dt"), 0, 0.0); }, "dt = 0"},
+      {"DtNegative", [](auto& r) { set<double>(record(r, "dt"), 0, -1e-4); }, "dt = -0.0001"},
+      {"DtNaN", [=](auto& r) { set<double>(record(r, "dt"), 0, nan); }, "dt = nan"},
+      {"TimeNaN", [=](auto& r) { set<double>(record(r, "time"), 0, nan); }, "time = nan"},
+      {"StepNegative", [](auto& r) { set<std::int64_t>(record(r, "step"), 0, -5); }, "step = -5"},
+      {"UnknownDragModel", [](auto& r) { set<std::int32_t>(record(r, "gas.drag.model"), 0, 7); },
+       "gas.drag.model"},
+      {"GroupOutOfRange", [](auto& r) { set<std::int32_t>(record(r, "p.group"), 3, 1528852073); },
+       "p.group[3]"},
+      {"IdTwice", [](auto& r) { set<std::int64_t>(record(r, "p.id"), 1, 0); }, "p.id["},
+      {"PositionNaN", [=](auto& r) { set<double>(record(r, "p.x"), 5, nan); }, "outside the box"},
+      {"PositionFarOutside", [](auto& r) { set<double>(record(r, "p.z"), 5, 1e6); },
+       "outside the box"},
+      {"GridLargerThanItsFields", [](auto& r) { set<std::int64_t>(record(r, "gas.nz"), 0, 41); },
+       "gas grid"},
+      {"GridNegative", [](auto& r) { set<std::int64_t>(record(r, "gas.ny"), 0, -6); }, "gas grid"},
+      {"EpsAboveOne", [](auto& r) { set<double>(record(r, "gas.eps"), 2, 1.5); }, "gas.eps[2]"},
+      {"RadiusZero", [](auto& r) { set<double>(record(r, "p.radius"), 0, 0.0); }, "p.radius[0]"},
+  };
+}
+
+class CraftedCheckpoint : public testing::TestWithParam<Crafted> {};
+
+TEST_P(CraftedCheckpoint, IsRefusedWithTheRecordNamed) {
+  std::vector<Record> records = records_of(valid_checkpoint());
+  GetParam().change(records);
+  const fs::path file =
+      fs::temp_directory_path() /
+      ("fluidbed_crafted_" + std::to_string(::getpid()) + "_" + GetParam().name + ".fbck");
+  { std::ofstream(file, std::ios::binary) << file_of(records); }
+  sim::State state;
+  sim::CheckpointExtras extras;
+  try {
+    sim::read_checkpoint(file, state, extras);
+    ADD_FAILURE() << GetParam().name << " was read as a good checkpoint";
+  } catch (const sim::CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find(GetParam().expected), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
+  }
+  fs::remove(file);
+}
+
+INSTANTIATE_TEST_SUITE_P(OneRecordChanged, CraftedCheckpoint, testing::ValuesIn(crafted()),
+                         [](const testing::TestParamInfo<Crafted>& param_info) {
+                           return std::string(param_info.param.name);
+                         });
+
+TEST(CraftedCheckpoint, TheUnchangedRecordsReadBack) {
+  const fs::path file =
+      fs::temp_directory_path() / ("fluidbed_crafted_same_" + std::to_string(::getpid()) + ".fbck");
+  { std::ofstream(file, std::ios::binary) << file_of(records_of(valid_checkpoint())); }
+  sim::State state;
+  sim::CheckpointExtras extras;
+  EXPECT_NO_THROW(sim::read_checkpoint(file, state, extras));
+  EXPECT_EQ(state.particles.size(), 300u);
+  fs::remove(file);
+}
+
+TEST(CraftedCheckpoint, ADeviceOrAHugeFileIsRefusedBeforeItIsRead) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("fluidbed_crafted_dev_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  fs::create_symlink("/dev/zero", dir / "step_000000000009.fbck");
+  sim::State state;
+  sim::CheckpointExtras extras;
+  try {
+    sim::read_checkpoint(dir / "step_000000000009.fbck", state, extras);
+    ADD_FAILURE() << "/dev/zero was read";
+  } catch (const sim::CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+  }
+  // 8 GB of zeros (sparse): refused at its header, not read.
+  const fs::path sparse = dir / "sparse.fbck";
+  { std::ofstream(sparse, std::ios::binary) << "x"; }
+  fs::resize_file(sparse, std::uint64_t{8} << 30);
+  try {
+    sim::read_checkpoint(sparse, state, extras);
+    ADD_FAILURE() << "an 8 GB file of zeros was read";
+  } catch (const sim::CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a FluidBed checkpoint"), std::string::npos)
+        << e.what();
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
