@@ -33,9 +33,50 @@ constexpr double kEpsMf = 0.45;  // void fraction at minimum fluidization (docs/
 
 // --- load_case ---
 
+// The deepest nesting of [ ] and { } in a TOML text outside strings and comments, and the line
+// where it is reached. A case file nests two or three deep (a schedule: an array of pairs); the
+// parser recurses per level, so a text nested thousands deep would overflow its stack.
+constexpr int kMaxNesting = 32;
+std::pair<int, int> deepest_nesting(std::string_view text) {
+  int depth = 0, deepest = 0, line = 1, deepest_line = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+    } else if (c == '#') {
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+    } else if (c == '"' || c == '\'') {
+      const bool multi = text.substr(i, 3) == std::string(3, c);
+      const std::string close = multi ? std::string(3, c) : std::string(1, c);
+      std::size_t j = i + close.size();
+      while (j < text.size() && text.compare(j, close.size(), close) != 0) {
+        if (text[j] == '\n') {
+          if (!multi) break;  // an unclosed one-line string: the parser says so
+          ++line;
+        }
+        j += (c == '"' && text[j] == '\\') ? 2 : 1;
+      }
+      i = std::min(text.size(), j + close.size()) - 1;
+    } else if (c == '[' || c == '{') {
+      if (++depth > deepest) deepest = depth, deepest_line = line;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return {deepest, deepest_line};
+}
+
 Case load_text(const std::string& text, const std::string& source,
                const std::vector<std::string>& overrides) {
   std::vector<std::string> problems;
+  if (const auto [deepest, line] = deepest_nesting(text); deepest > kMaxNesting)
+    throw CaseError({"case file: line " + std::to_string(line) + ": arrays and tables nested " +
+                     std::to_string(deepest) + " deep (at most " + std::to_string(kMaxNesting) +
+                     "); a case file nests two or three deep"});
+  for (const std::string& o : overrides)
+    if (deepest_nesting(o).first > kMaxNesting)
+      throw CaseError({"override " + o.substr(0, 40) + "...: nested more than " +
+                       std::to_string(kMaxNesting) + " deep"});
   toml::table root;
   try {
     root = toml::parse(text, std::string_view(source));

@@ -209,7 +209,11 @@ State make_state(const Case& setup) {
   s.controls.angle_deg = setup.column.angle_deg;
   s.controls.inlet_velocity = setup.inlet.velocity;
   s.dt = setup.derived.dt;
-  s.threads = setup.numerics.threads > 0 ? setup.numerics.threads : omp_get_max_threads();
+  // At most the cores there are: more OpenMP threads than cores only wait on each other (1024 on
+  // 2 cores made no progress in 90 s). omp_get_num_procs honours the process's CPU affinity.
+  const int cores = std::max(1, omp_get_num_procs());
+  s.threads =
+      setup.numerics.threads > 0 ? std::min(setup.numerics.threads, cores) : omp_get_max_threads();
   s.skin = setup.numerics.skin * setup.particles.diameter;
   return s;
 }

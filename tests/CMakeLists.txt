@@ -156,7 +156,7 @@ if(TARGET fluidbed)
     set(exp_out ${CMAKE_CURRENT_BINARY_DIR}/${exp}_quick)
     add_test(NAME cli.experiment_${exp}_quick
              COMMAND fluidbed experiment ${exp} ${PROJECT_SOURCE_DIR}/cases/umf_quick/case.toml
-                     --quick --angles ${angles} --out ${exp_out} --no-progress
+                     --quick --angles ${angles} --out ${exp_out} --no-progress --force
                      --set numerics.threads=1)
     add_test(NAME cli.experiment_${exp}_quick_results
              COMMAND ${CMAKE_COMMAND} -DOUT=${exp_out}
@@ -174,7 +174,7 @@ if(TARGET fluidbed)
   add_test(NAME cli.precision_quick
            COMMAND fluidbed precision ${CMAKE_CURRENT_SOURCE_DIR}/cases/precision/case.toml
                    ${precision_quick_args} --out ${CMAKE_CURRENT_BINARY_DIR}/precision_quick
-                   --no-progress)
+                   --no-progress --force)
   add_test(NAME cli.precision_quick_results
            COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/precision_quick
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_precision_quick.cmake)
@@ -203,7 +203,7 @@ if(TARGET fluidbed)
   add_test(NAME cli.precision_two_beds
            COMMAND fluidbed precision ${CMAKE_CURRENT_SOURCE_DIR}/cases/precision/case.toml
                    ${two_beds_args} --out ${CMAKE_CURRENT_BINARY_DIR}/precision_two_beds
-                   --no-progress)
+                   --no-progress --force)
   string(REPLACE ";" "\\;" two_beds_list "${two_beds_args}")
   add_test(NAME cli.precision_two_beds_results
            COMMAND ${CMAKE_COMMAND} -DFLUIDBED=$<TARGET_FILE:fluidbed>
@@ -246,7 +246,7 @@ if(TARGET fluidbed)
   # Ergun, voids on the upper-wall side and a smaller fluidized fraction at 30 deg, DM rising.
   add_test(NAME cli.reproduce_quick
            COMMAND fluidbed reproduce ${PROJECT_SOURCE_DIR}/cases/umf_quick/case.toml --quick
-                   --angles 0,30 --out ${CMAKE_CURRENT_BINARY_DIR}/reproduce_quick --no-progress)
+                   --angles 0,30 --out ${CMAKE_CURRENT_BINARY_DIR}/reproduce_quick --no-progress --force)
   add_test(NAME cli.reproduce_quick_results
            COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reproduce_quick
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_reproduce_quick.cmake)
@@ -258,7 +258,7 @@ if(TARGET fluidbed)
   add_test(NAME cli.model_study_quick
            COMMAND fluidbed model-study ${PROJECT_SOURCE_DIR}/cases/umf_quick/case.toml --quick
                    --seeds 1 --settings reconstruction,ramp
-                   --out ${CMAKE_CURRENT_BINARY_DIR}/model_study_quick --no-progress)
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/model_study_quick --no-progress --force)
   add_test(NAME cli.model_study_quick_results
            COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/model_study_quick
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cases/check_model_study_quick.cmake)
@@ -290,7 +290,7 @@ if(TARGET fluidbed)
              COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
                      $<TARGET_FILE:fluidbed> reproduce ${PROJECT_SOURCE_DIR}/cases/umf_quick/case.toml
                      --quick --angles 0,30 --out ${CMAKE_CURRENT_BINARY_DIR}/reproduce_quick_mpi
-                     --no-progress)
+                     --no-progress --force)
     set_tests_properties(mpi.reproduce_quick_np2 PROPERTIES ENVIRONMENT "${mpi_env}"
                          FIXTURES_SETUP reproduce_quick_mpi)
     add_test(NAME mpi.reproduce_quick_matches_serial
@@ -383,7 +383,7 @@ if(TARGET fluidbed)
   set_tests_properties(cli.reliability.reference PROPERTIES FIXTURES_SETUP reliability_reference
                        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   foreach(t resume_1 resume_2 resume_settling sigint sigterm lock previous_run disk_full quoting
-            foreign_checkpoint)
+            foreign_checkpoint study_folder refused_starts)
     add_test(NAME cli.reliability.${t}
              COMMAND bash ${reliability_sh} $<TARGET_FILE:fluidbed> ${reliability_dir} ${t})
     set_tests_properties(cli.reliability.${t} PROPERTIES FIXTURES_REQUIRED reliability_reference

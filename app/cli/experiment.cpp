@@ -28,6 +28,8 @@ void add_experiment(CLI::App& cli, Commands& out) {
                      const std::optional<sim::Case> setup = load(a->bed);
                      if (!setup) return 2;
                      options_from_case(*a, *setup);
+                     const StudyFolder folder = open_study_folder(a->out, a->force, false);
+                     if (folder.exit_code != 0) return folder.exit_code;
                      return run(*setup, a->options, a->out);
                    },
                    true});

@@ -3,6 +3,7 @@
 #include "app/studies/model_study.h"
 
 #include "app/cli/command.h"
+#include "app/cli/study_options.h"
 #include "app/run/data_paths.h"
 
 #include <cstdio>
@@ -19,6 +20,7 @@ struct ModelStudyArgs {
   std::filesystem::path out = "out/model_study";
   std::string command;
   bool list = false;
+  bool force = false;
 };
 
 int run_model_study(ModelStudyArgs& a) {
@@ -31,6 +33,8 @@ int run_model_study(ModelStudyArgs& a) {
   }
   const std::optional<sim::Case> setup = load(a.bed);  // its problems and warnings, once
   if (!setup) return 2;
+  const StudyFolder folder = open_study_folder(a.out, a.force, false);
+  if (folder.exit_code != 0) return folder.exit_code;
   return model_study(a.bed.path, a.bed.overrides, a.options, a.out, a.command);
 }
 
@@ -58,6 +62,8 @@ void add_model_study(CLI::App& cli, Commands& out, const std::string& command_li
       ->capture_default_str();
   c->add_flag("--quick", a->options.quick, "The quick u_mf sweep and a short bubbling run (CI)");
   c->add_flag("!--no-progress", a->options.progress, "No line per finished unit");
+  c->add_flag("--force", a->force,
+              "Into a folder holding an earlier study: move it aside into DIR/previous_run_N/");
   c->add_flag("--list", a->list, "Print the settings and their overrides; run nothing");
   out.push_back({c, [a] { return run_model_study(*a); }});
 }

@@ -1,5 +1,6 @@
 // fluidbed precision CASE: the speed-against-error study (app/studies/precision/study.h).
 #include "app/cli/command.h"
+#include "app/cli/study_options.h"
 #include "app/studies/precision/study.h"
 
 #include <filesystem>
@@ -14,6 +15,7 @@ struct PrecisionArgs {
   PrecisionOptions options;
   std::filesystem::path out = "out/precision";
   std::string command;  // the command line, kept in the report
+  bool force = false;
 };
 
 }  // namespace
@@ -51,11 +53,17 @@ void add_precision(CLI::App& cli, Commands& out, const std::string& command_line
   c->add_flag("--resume", o.resume,
               "Reuse the units an interrupted run of the same options finished "
               "(DIR/units), run the rest");
+  c->add_flag("--force", a->force,
+              "Into a folder holding an earlier study: move it aside into DIR/previous_run_N/");
   out.push_back({c,
                  [a] {
                    const std::optional<sim::Case> setup = load(a->bed);
                    if (!setup) return 2;
                    a->options.command = a->command;
+                   if (a->options.plan) return precision_study(*setup, a->options, a->out);
+                   const StudyFolder folder = open_study_folder(
+                       a->out, a->force, a->options.resume || a->options.report_only);
+                   if (folder.exit_code != 0) return folder.exit_code;
                    return precision_study(*setup, a->options, a->out);
                  },
                  true});

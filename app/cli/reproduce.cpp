@@ -29,6 +29,8 @@ void add_reproduce(CLI::App& cli, Commands& out) {
                    const std::optional<sim::Case> setup = load(a->bed);
                    if (!setup) return 2;
                    options_from_case(*a, *setup);
+                   const StudyFolder folder = open_study_folder(a->out, a->force, false);
+                   if (folder.exit_code != 0) return folder.exit_code;
                    return reproduce(*setup, a->options, a->out);
                  },
                  true});

@@ -1,8 +1,10 @@
 #include "app/cli/study_options.h"
 
+#include "app/studies/cluster/world.h"
 #include "app/studies/precision/measured_presets.h"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace app::cli {
 
@@ -18,6 +20,26 @@ void add_study_options(CLI::App& c, StudyArgs& a, const char* quick_help) {
                "Angles run at once, threads split between them (default: one per core)")
       ->check(CLI::Range(1, 64));
   c.add_flag("!--no-progress", a.options.progress, "No progress line");
+  c.add_flag("--force", a.force,
+             "Into a folder holding an earlier study: move it aside into DIR/previous_run_N/");
+}
+
+StudyFolder open_study_folder(const std::filesystem::path& out, bool force, bool resume) {
+  StudyFolder f;
+  if (cluster::active() && cluster::rank() != 0) return f;
+  try {
+    const DirectoryMode mode = resume  ? DirectoryMode::resume
+                               : force ? DirectoryMode::force
+                                       : DirectoryMode::fresh;
+    f.folder = std::make_unique<RunDirectory>(out, mode, study_outputs());
+    if (!f.folder->moved_to().empty())
+      std::fprintf(stderr, "moved the earlier study in %s into %s\n", out.c_str(),
+                   f.folder->moved_to().c_str());
+  } catch (const RunDirectoryError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    f.exit_code = e.exit_code();
+  }
+  return f;
 }
 
 void add_seeds(CLI::App& c, StudyArgs& a, const char* what) {

@@ -2,6 +2,7 @@
 #include "app/run/run_directory.h"
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
 #include <regex>
@@ -29,16 +30,33 @@ const std::vector<std::string>& run_outputs() {
   return names;
 }
 
-namespace {
-
-bool holds_a_run(const fs::path& dir) {
-  std::error_code error;
-  for (const std::string& name : run_outputs())
-    if (fs::exists(dir / name, error)) return true;
-  return false;
+const std::vector<std::string>& study_outputs() {
+  static const std::vector<std::string> names = {"report.md",      "results.json", "presets.toml",
+                                                 "stability.json", "stability.md", "units",
+                                                 "ladders",        "*.png"};
+  return names;
 }
 
-fs::path move_aside(const fs::path& dir) {
+namespace {
+
+// The entries of dir that `outputs` names (a name, or "*.EXT": every file with that extension).
+std::vector<fs::path> present(const fs::path& dir, const std::vector<std::string>& outputs) {
+  std::vector<fs::path> found;
+  std::error_code error;
+  for (const std::string& name : outputs) {
+    if (name.rfind("*.", 0) == 0) {
+      const std::string extension = name.substr(1);
+      for (const auto& entry : fs::directory_iterator(dir, error))
+        if (entry.path().extension() == extension && entry.is_regular_file(error))
+          found.push_back(entry.path());
+    } else if (fs::exists(dir / name, error)) {
+      found.push_back(dir / name);
+    }
+  }
+  return found;
+}
+
+fs::path move_aside(const fs::path& dir, const std::vector<std::string>& outputs) {
   fs::path target;
   for (int n = 1;; ++n) {
     target = dir / ("previous_run_" + std::to_string(n));
@@ -46,30 +64,66 @@ fs::path move_aside(const fs::path& dir) {
     if (!fs::exists(target, error)) break;
   }
   fs::create_directories(target);
-  for (const std::string& name : run_outputs()) {
-    std::error_code error;
-    if (fs::exists(dir / name, error)) fs::rename(dir / name, target / name);
-  }
+  for (const fs::path& p : present(dir, outputs)) fs::rename(p, target / p.filename());
   return target;
+}
+
+// Folders no run may write into or move files out of: the root, the home folder, the system's.
+void refuse_system_folder(const fs::path& dir) {
+  std::error_code error;
+  const fs::path here = fs::weakly_canonical(fs::absolute(dir, error), error);
+  std::vector<fs::path> refused = {"/",     "/bin",  "/boot", "/dev", "/etc", "/lib",
+                                   "/proc", "/root", "/sbin", "/sys", "/usr", "/var"};
+  if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0')
+    refused.push_back(fs::weakly_canonical(home, error));
+  for (const fs::path& r : refused)
+    if (here == r)
+      throw RunDirectoryError(
+          dir.string() + " is " +
+              (r == "/" ? std::string("the root folder")
+                        : "a folder of the system or the home folder (" + r.string() + ")") +
+              "; give a run a folder of its own, e.g. --out " +
+              (r == "/" ? std::string("/tmp") : r.string()) + "/fluidbed_run",
+          1);
 }
 
 }  // namespace
 
-RunDirectory::RunDirectory(fs::path dir, DirectoryMode mode) : dir_(std::move(dir)) {
+RunDirectory::RunDirectory(fs::path dir, DirectoryMode mode,
+                           const std::vector<std::string>& outputs)
+    : dir_(std::move(dir)) {
+  refuse_system_folder(dir_);
   std::error_code error;
+  const bool existed = fs::exists(dir_, error);
+  if (mode == DirectoryMode::resume && !existed)
+    throw RunDirectoryError(dir_.string() +
+                                ": no such folder to resume; give the folder of the "
+                                "run to continue, or start a new run without --resume",
+                            1);
   fs::create_directories(dir_, error);
   if (error)
     throw RunDirectoryError(
         dir_.string() + ": cannot create the output folder (" + error.message() + ")", 4);
+  // A refused start leaves nothing behind: no lock file, and no folder it created.
+  const auto give_up = [&](const std::string& why, int code) {
+    std::error_code ignored;
+    if (lock_fd_ >= 0) {
+      fs::remove(dir_ / ".fluidbed.lock", ignored);
+      ::close(lock_fd_);
+      lock_fd_ = -1;
+    }
+    if (!existed) fs::remove(dir_, ignored);
+    throw RunDirectoryError(why, code);
+  };
   const fs::path lock = dir_ / ".fluidbed.lock";
   lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (lock_fd_ < 0)
-    throw RunDirectoryError(
-        lock.string() + ": cannot write in the output folder (" + std::strerror(errno) + ")", 4);
+    give_up(lock.string() + ": cannot write in the output folder (" + std::strerror(errno) + ")",
+            4);
   if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
     char pid[32] = {};
     const ssize_t got = ::pread(lock_fd_, pid, sizeof pid - 1, 0);
-    ::close(lock_fd_);
+    ::close(lock_fd_);  // the lock file is the other run's: it stays
     lock_fd_ = -1;
     throw RunDirectoryError(
         dir_.string() + ": another fluidbed run is writing here" +
@@ -82,15 +136,17 @@ RunDirectory::RunDirectory(fs::path dir, DirectoryMode mode) : dir_(std::move(di
   if (::ftruncate(lock_fd_, 0) == 0) {
     [[maybe_unused]] const ssize_t wrote = ::pwrite(lock_fd_, me.data(), me.size(), 0);
   }
-  if (mode == DirectoryMode::fresh && holds_a_run(dir_)) {
-    throw RunDirectoryError(
-        dir_.string() +
-            " holds a previous run (summary.json, diagnostics.csv, frames/ "
-            "...); add --resume to continue it, --force to move it aside into " +
-            dir_.string() + "/previous_run_N/, or choose another --out",
+  const bool holds = !present(dir_, outputs).empty();
+  if (mode == DirectoryMode::fresh && holds)
+    give_up(
+        dir_.string() + " holds a previous " +
+            (&outputs == &study_outputs() ? "study (report.md, results.json ...)"
+                                          : "run (summary.json, diagnostics.csv, frames/ ...)") +
+            "; " + (&outputs == &study_outputs() ? "" : "add --resume to continue it, ") +
+            "--force to move it aside into " + dir_.string() +
+            "/previous_run_N/, or choose another --out",
         1);
-  }
-  if (mode == DirectoryMode::force && holds_a_run(dir_)) moved_to_ = move_aside(dir_);
+  if (mode == DirectoryMode::force && holds) moved_to_ = move_aside(dir_, outputs);
 }
 
 RunDirectory::~RunDirectory() {

@@ -24,12 +24,21 @@ class RunDirectoryError : public std::runtime_error {
 
 enum class DirectoryMode { fresh, force, resume };
 
+// The files and folders a headless run writes into its folder (what --force moves aside).
+const std::vector<std::string>& run_outputs();
+// ... and a study's (experiment, reproduce, precision, model-study); "*.png": every picture.
+const std::vector<std::string>& study_outputs();
+
 class RunDirectory {
  public:
   // Creates `dir` if needed and takes its lock (DIR/.fluidbed.lock, flock: released when the
   // process ends, however it ends). fresh: refuses a folder holding a previous run; force: moves
   // that run's files into DIR/previous_run_N/ (user files stay); resume: keeps everything.
-  RunDirectory(std::filesystem::path dir, DirectoryMode mode);
+  // `outputs`: the names that make the folder hold a previous run (run_outputs(), or
+  // study_outputs() for the studies). Refuses the root, the home and the system's folders, and
+  // (resume) a folder that does not exist; a refused start leaves no lock and no new folder.
+  RunDirectory(std::filesystem::path dir, DirectoryMode mode,
+               const std::vector<std::string>& outputs = run_outputs());
   ~RunDirectory();
   RunDirectory(const RunDirectory&) = delete;
   RunDirectory& operator=(const RunDirectory&) = delete;
@@ -43,9 +52,6 @@ class RunDirectory {
   std::filesystem::path moved_to_;
   int lock_fd_ = -1;
 };
-
-// The files and folders a headless run writes into its folder (what --force moves aside).
-const std::vector<std::string>& run_outputs();
 
 // Whether `name` is a temporary name FluidBed writes in a run folder's `sub`folder ("" the folder
 // itself, or "frames", "vtk", "checkpoint"): FILE.tmp where FILE is one of its outputs (.json,

@@ -45,6 +45,13 @@ void apply_overrides(toml::table& root, const std::vector<std::string>& override
     } catch (const toml::parse_error&) {
     }
     if (holder.empty()) holder.insert("v", value_text);
+    if (holder.get("v")->is_table()) {
+      problems.push_back("override " + quote(text) + ": a whole table would replace every key of " +
+                         std::string(key) +
+                         " (the others back to their defaults); set its keys one by one, e.g. " +
+                         std::string(key) + ".KEY=VALUE");
+      continue;
+    }
 
     toml::table* table = &root;
     bool blocked = false;

@@ -7,6 +7,8 @@
 #include "sim/case/names.h"
 #include "sim/case/parameter_table.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -285,6 +287,10 @@ void validate_time_step(CaseReader& in, Case& setup) {
 // The rotational mode (a warning: the paper's own dt loses it, and its runs stay runnable) and
 // the gas convection's CFL limit (a refusal).
 void validate_rotation_and_cfl(CaseReader& in, const Case& setup, const Derived& d) {
+  if (const int cores = std::max(1, omp_get_num_procs()); setup.numerics.threads > cores)
+    in.warnings.push_back("numerics.threads: " + std::to_string(setup.numerics.threads) +
+                          " threads on " + std::to_string(cores) + " cores; the run uses " +
+                          std::to_string(cores) + " (more only wait on each other)");
   if (d.dt > d.rotational_limit && d.rotational_limit > 0) {
     in.warnings.push_back(
         "time.dt: " + format_sig(d.dt, 3) +

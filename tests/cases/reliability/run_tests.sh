@@ -4,7 +4,7 @@
 # TEST: reference (the uninterrupted runs the others compare with), resume_1 / resume_2 (SIGKILL after gas-on and after a checkpoint, then --resume, at 1 / 2
 # threads), resume_settling (SIGKILL while settling), sigint, sigterm, lock, previous_run,
 # disk_full, quoting, foreign_checkpoint (another run's checkpoint in the folder; user files named
-# like temporaries kept). Each resumed or interrupted run must end byte-identical (particles_final.csv,
+# like temporaries kept), study_folder (a study into an earlier one), refused_starts (nothing left). Each resumed or interrupted run must end byte-identical (particles_final.csv,
 # gas_final.csv, diagnostics.csv, bubbles.csv, particles.pvd) to the uninterrupted run of the same
 # case.
 set -uo pipefail
@@ -167,6 +167,39 @@ case "$test" in
     [ "$(cat "$dir/notes.tmp")" = mine ] && [ "$(cat "$dir/my/a.tmp.py")" = mine ] ||
       fail "resume deleted a user's file"
     same_as "$ref" "$dir" ;;
+  study_folder)
+    # A study into a folder holding an earlier study is refused; --force moves the earlier aside.
+    quick=$(cd "$(dirname "$0")/../../.." && pwd)/cases/umf_quick/case.toml
+    dir="$work/study"; rm -rf "$dir"
+    args=(experiment umf "$quick" --quick --angles 30 --no-progress --set numerics.threads=1)
+    "$exe" "${args[@]}" --out "$dir" > "$dir.log" 2>&1 || fail "the first study failed"
+    cp "$dir/report.md" "$work/study_first_report.md"
+    "$exe" "${args[@]}" --out "$dir" > "$dir.second.log" 2>&1
+    rc=$?
+    [ "$rc" = 1 ] || fail "a study into an earlier one exited $rc, expected 1"
+    grep -q "holds a previous study" "$dir.second.log" || fail "no reason: $(cat "$dir.second.log")"
+    cmp -s "$dir/report.md" "$work/study_first_report.md" || fail "the refused study touched the earlier"
+    [ -e "$dir/.fluidbed.lock" ] && fail "the refused study left its lock"
+    "$exe" "${args[@]}" --out "$dir" --force > "$dir.force.log" 2>&1 || fail "--force failed"
+    cmp -s "$dir/previous_run_1/report.md" "$work/study_first_report.md" ||
+      fail "the earlier study was not kept in previous_run_1"
+    ;;
+  refused_starts)
+    # Refused starts leave nothing: no folder for a mistyped --resume, no lock; / is refused.
+    "$exe" run --resume "$work/no_such_run" --no-progress > "$work/typo.log" 2>&1
+    rc=$?
+    [ "$rc" = 1 ] || fail "--resume of a missing folder exited $rc, expected 1"
+    [ -e "$work/no_such_run" ] && fail "--resume created the mistyped folder"
+    grep -q "no such folder to resume" "$work/typo.log" || fail "no reason: $(cat "$work/typo.log")"
+    "$exe" run "$case_file" --out / --no-progress > "$work/root.log" 2>&1
+    rc=$?
+    [ "$rc" = 1 ] || fail "--out / exited $rc, expected 1"
+    grep -q "is the root folder" "$work/root.log" || fail "no reason: $(cat "$work/root.log")"
+    [ -e /.fluidbed.lock ] && fail "a lock was left in /"
+    ref=$(reference 1)
+    "$exe" run "$case_file" --out "$ref" --no-progress > "$work/held.log" 2>&1
+    [ -e "$ref/.fluidbed.lock" ] && fail "a run refused for a previous run left its lock"
+    ;;
   *) fail "unknown test" ;;
 esac
 echo "ok: $test"
