@@ -1,7 +1,9 @@
 #include "app/cli/command.h"
 
 #include "app/run/data_paths.h"
+#include "app/run/interrupt.h"
 #include "app/studies/cluster/world.h"
+#include "app/studies/interrupted.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -46,7 +48,16 @@ int run_given(const Commands& commands) {
     return 1;
   }
   try {
+    // The studies: a signal stops them between two steps (run installs its own handlers).
+    if (given->units || given->app->get_name() == "model-study") install_interrupt_handlers();
     return given->run();
+  } catch (const StudyInterrupted& e) {
+    std::fprintf(
+        stderr,
+        "\n%s: interrupted (signal %d); its report is not written. Run it again (`fluidbed "
+        "precision ... --resume` reuses the units it finished)\n",
+        given->app->get_name().c_str(), e.signal());
+    return interrupted_exit_code(e.signal());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

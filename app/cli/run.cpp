@@ -19,6 +19,7 @@ struct RunArgs {
   CLI::Option* case_option = nullptr;
   RunOptions options;
   std::string resume_dir, from_file;
+  CLI::Option* out_option = nullptr;
 };
 
 int run_run(RunArgs& a) {
@@ -57,6 +58,9 @@ int run_run(RunArgs& a) {
   }
   const std::optional<sim::Case> setup = load(a.bed);
   if (!setup) return 2;
+  if (a.out_option->count() == 0)
+    std::fprintf(stderr, "writing into %s (the default; --out DIR chooses another folder)\n",
+                 std::filesystem::absolute(a.options.out_dir).c_str());
   install_interrupt_handlers();
   return run_headless(*setup, a.options);
 }
@@ -68,7 +72,8 @@ void add_run(CLI::App& cli, Commands& out) {
   CLI::App* c = cli.add_subcommand("run", "Pour, settle and run a case headless");
   a->case_option =
       c->add_option("case", a->bed.path, "Case: a TOML file, or a folder holding case.toml");
-  c->add_option("--out", a->options.out_dir, "Output folder")->capture_default_str();
+  a->out_option =
+      c->add_option("--out", a->options.out_dir, "Output folder")->capture_default_str();
   c->add_option("--set", a->bed.overrides, "Override a key (repeatable)");
   c->add_flag("!--no-progress", a->options.progress, "No progress line");
   c->add_option("--resume", a->resume_dir,

@@ -11,6 +11,7 @@
 
 #include "app/studies/experiments/internal.h"
 #include "app/studies/experiments/jobs.h"
+#include "app/studies/interrupted.h"
 
 #include <algorithm>
 #include <cmath>
@@ -101,14 +102,14 @@ void bubbling_phase(detail::GasRun& run, bool quick, ModelUnit& u) {
   const std::int64_t ramp = e.gas_ramp > 0 ? run.steps_for(e.gas_ramp) : 0;
   for (std::int64_t k = 1; k <= ramp; ++k) {
     s.controls.inlet_velocity = u0 + (u1 - u0) * static_cast<double>(k) / ramp;
-    sim::step(s);
+    study_step(s);
   }
   s.controls.inlet_velocity = u1;
   const double warmup = quick ? 0.2 : 0.5, duration = quick ? 0.4 : 1.5;
-  for (std::int64_t k = 0, n = run.steps_for(warmup); k < n; ++k) sim::step(s);
+  for (std::int64_t k = 0, n = run.steps_for(warmup); k < n; ++k) study_step(s);
   const std::int64_t every = run.steps_for(e.sample_every);
   for (std::int64_t k = 0, n = run.steps_for(duration); k <= n; ++k) {
-    if (k > 0) sim::step(s);
+    if (k > 0) study_step(s);
     if (k % every != 0) continue;
     const auto snap = sim::take_snapshot(s);
     ++u.snapshots;

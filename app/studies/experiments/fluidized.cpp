@@ -13,6 +13,7 @@
 #include "app/studies/experiments/internal.h"
 #include "app/studies/experiments/jobs.h"
 #include "app/studies/experiments/report.h"
+#include "app/studies/interrupted.h"
 
 #include <algorithm>
 #include <cmath>
@@ -157,7 +158,7 @@ FluidizedAngle run_fluidized(const sim::Case& bed, double angle_deg, const Fluid
     int next_picture = 0;
     double lacey_n = 0;
     for (std::int64_t k = 0; k <= total; ++k) {
-      if (k > 0) sim::step(state);
+      if (k > 0) study_step(state);
       if (k % every != 0) continue;
       const auto snap = sim::take_snapshot(state);
       const double t = state.time - gas_run.t0;

@@ -13,6 +13,7 @@
 #include "app/studies/experiments/internal.h"
 #include "app/studies/experiments/jobs.h"
 #include "app/studies/experiments/report.h"
+#include "app/studies/interrupted.h"
 
 #include <algorithm>
 #include <cmath>
@@ -105,19 +106,19 @@ UmfAngle sweep_bed(GasRun& run, const UmfSweep& sweep, bool progress) {
   // The gas ramp (experiment.gas_ramp, the run's inlet schedule), then the fluidizing hold; the
   // levels after it are set one by one.
   if (c.experiment.gas_ramp > 0 && !state.inlet.schedule.empty())
-    for (std::int64_t k = 0, n = steps_for(c.experiment.gas_ramp); k < n; ++k) sim::step(state);
+    for (std::int64_t k = 0, n = steps_for(c.experiment.gas_ramp); k < n; ++k) study_step(state);
   state.inlet.schedule.clear();
   state.controls.inlet_velocity = sweep.fluidize_velocity;
-  for (std::int64_t k = 0, n = steps_for(sweep.fluidize_time); k < n; ++k) sim::step(state);
+  for (std::int64_t k = 0, n = steps_for(sweep.fluidize_time); k < n; ++k) study_step(state);
 
   for (double u : sweep.levels) {
     state.controls.inlet_velocity = u;
-    for (std::int64_t k = 0, n = steps_for(sweep.skip); k < n; ++k) sim::step(state);
+    for (std::int64_t k = 0, n = steps_for(sweep.skip); k < n; ++k) study_step(state);
     std::vector<double> dp;
     double speed2 = 0;
     std::int64_t speed_samples = 0, lid_samples = 0;
     for (std::int64_t k = 0, n = steps_for(sweep.hold - sweep.skip); k < n; ++k) {
-      sim::step(state);
+      study_step(state);
       dp.push_back(state.gas.stats.pressure_drop);
       if (k % 10 == 0) {
         speed2 += sim::speed_stats(state.particles).mean_square;

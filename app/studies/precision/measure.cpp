@@ -8,6 +8,7 @@
 
 #include "app/studies/experiments/internal.h"
 #include "app/studies/experiments/report.h"
+#include "app/studies/interrupted.h"
 
 #include <chrono>
 #include <cmath>
@@ -30,7 +31,7 @@ constexpr int kMixingSnapshots = 5;         // the mixing indices: mean of the l
 template <class Each>
 void run_for(detail::GasRun& run, double seconds, Each each) {
   for (std::int64_t k = 0, n = run.steps_for(seconds); k < n; ++k) {
-    sim::step(run.state);
+    study_step(run.state);
     each(k);
   }
 }
@@ -56,7 +57,7 @@ void bubbling_bed(detail::GasRun& run, const PhasePlan& plan, Quantities& q) {
   sim::WallSideVoidageAccumulator side;
   const std::vector<sim::SamplingBox> boxes = sim::default_sampling_boxes();
   for (std::int64_t k = 1; k <= total; ++k) {
-    sim::step(state);
+    study_step(state);
     if (k < warm) continue;
     if (k % sample == 0) dp.push_back(state.gas.stats.pressure_drop);
     if (k % every != 0) continue;

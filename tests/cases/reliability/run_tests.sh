@@ -4,7 +4,7 @@
 # TEST: reference (the uninterrupted runs the others compare with), resume_1 / resume_2 (SIGKILL after gas-on and after a checkpoint, then --resume, at 1 / 2
 # threads), resume_settling (SIGKILL while settling), sigint, sigterm, lock, previous_run,
 # disk_full, quoting, foreign_checkpoint (another run's checkpoint in the folder; user files named
-# like temporaries kept), study_folder (a study into an earlier one), refused_starts (nothing left). Each resumed or interrupted run must end byte-identical (particles_final.csv,
+# like temporaries kept), study_folder (a study into an earlier one), study_sigint, refused_starts (nothing left). Each resumed or interrupted run must end byte-identical (particles_final.csv,
 # gas_final.csv, diagnostics.csv, bubbles.csv, particles.pvd) to the uninterrupted run of the same
 # case.
 set -uo pipefail
@@ -183,6 +183,22 @@ case "$test" in
     "$exe" "${args[@]}" --out "$dir" --force > "$dir.force.log" 2>&1 || fail "--force failed"
     cmp -s "$dir/previous_run_1/report.md" "$work/study_first_report.md" ||
       fail "the earlier study was not kept in previous_run_1"
+    ;;
+  study_sigint)
+    # A study stopped by SIGINT exits 130 with a word on what to do, and leaves no lock.
+    quick=$(cd "$(dirname "$0")/../../.." && pwd)/cases/umf_quick/case.toml
+    dir="$work/study_sigint"; rm -rf "$dir"
+    "$exe" experiment umf "$quick" --quick --angles 0,30 --no-progress --out "$dir" \
+      > "$dir.log" 2>&1 &
+    pid=$!
+    wait_for "$dir/.fluidbed.lock"
+    sleep 1
+    kill -INT $pid
+    wait $pid
+    rc=$?
+    [ "$rc" = 130 ] || fail "a study stopped by SIGINT exited $rc, expected 130: $(tail -3 "$dir.log")"
+    grep -q "umf: interrupted (signal 2)" "$dir.log" || fail "no word of the stop: $(tail -3 "$dir.log")"
+    [ -e "$dir/.fluidbed.lock" ] && fail "the stopped study left its lock"
     ;;
   refused_starts)
     # Refused starts leave nothing: no folder for a mistyped --resume, no lock; / is refused.
