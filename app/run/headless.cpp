@@ -95,7 +95,7 @@ void csv_row(Run& run, const std::string& phase, const sim::Diagnostics& d) {
     const fs::path path = run.dir / "diagnostics.csv";
     std::error_code ignored;
     fs::resize_file(path, run.csv_bytes, ignored);
-    throw IoError(path.string() + ": write failed (disk full or not writable?)");
+    throw IoError(path.string() + ": write failed: " + write_error_cause(errno));
   }
   run.csv_bytes += row.size();
 }
@@ -508,6 +508,7 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
   run.options = options;
   run.dir = options.out_dir;
   int exit_code = 0;
+  reserve_space(run.dir);
   try {
     if (options.resume) {
       start_resumed(run);
@@ -536,8 +537,10 @@ int run_headless(const sim::Case& setup, const RunOptions& options) {
     std::fprintf(stderr, "\nerror: %s\n", e.what());
     run.summary["status"] = "io_error";
     run.summary["error"] = e.what();
+    run.summary["disk_full"] = std::string(e.what()).find("the disk is full") != std::string::npos;
     exit_code = 4;
   }
+  release_space(run.dir);  // room for the final checkpoint and summary.json, even on a full disk
   if (run.summary.is_null()) return exit_code;
   try {
     finish_outputs(run, exit_code);

@@ -3,23 +3,60 @@
 #include "sim/gas_step.h"
 #include "sim/snapshot.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 #include <unistd.h>
 
 namespace app {
 
+std::string write_error_cause(int error) {
+  if (error == ENOSPC) return "the disk is full (" + std::string(std::strerror(error)) + ")";
+  if (error == EDQUOT)
+    return "the disk quota is used up (" + std::string(std::strerror(error)) + ")";
+  if (error == EFBIG)
+    return "the file is larger than allowed (" + std::string(std::strerror(error)) + ")";
+  return error != 0 ? std::string(std::strerror(error)) : std::string("not writable?");
+}
+
 void write_file_atomic(const std::filesystem::path& path, const std::string& text) {
   const std::filesystem::path tmp = path.string() + ".tmp";
+  errno = 0;
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw std::runtime_error("cannot write " + tmp.string());
+    if (!f)
+      throw std::runtime_error("cannot write " + tmp.string() + ": " + write_error_cause(errno));
     f << text;
     f.flush();
-    if (!f) throw std::runtime_error("write failed: " + tmp.string());
+    if (!f) {
+      const int error = errno;
+      f.close();
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);  // no half-written file is left
+      throw std::runtime_error("write failed: " + tmp.string() + ": " + write_error_cause(error));
+    }
   }
   std::filesystem::rename(tmp, path);
+}
+
+void reserve_space(const std::filesystem::path& dir) {
+  const std::filesystem::path reserve = dir / kReserveFile;
+  std::ofstream f(reserve, std::ios::binary | std::ios::trunc);
+  const std::string zeros(kReserveBytes, '\0');
+  f.write(zeros.data(), static_cast<std::streamsize>(zeros.size()));
+  f.flush();
+  if (!f) {  // no room even for that: the run's first write will say so
+    f.close();
+    std::error_code ignored;
+    std::filesystem::remove(reserve, ignored);
+  }
+}
+
+void release_space(const std::filesystem::path& dir) {
+  std::error_code ignored;
+  std::filesystem::remove(dir / kReserveFile, ignored);
 }
 
 void write_particles_csv(const std::filesystem::path& path, const sim::Snapshot& s) {

@@ -28,7 +28,18 @@ void write_gas_csv(const std::filesystem::path& path, const sim::GasState& gas);
 void write_bubbles_csv(const std::filesystem::path& path,
                        const std::vector<sim::BubbleRecord>& records);
 
-// Write text to path via a temporary file and rename, so a killed run never leaves half a file.
+// Why a write failed, from errno: "the disk is full (No space left on device)", ...
+std::string write_error_cause(int error);
+
+// Space kept for the last word of a run: DIR/.fluidbed.reserve (kReserveBytes) written at the
+// start, removed before the final summary.json, so that a full disk still gets its status.
+inline constexpr const char* kReserveFile = ".fluidbed.reserve";
+inline constexpr std::size_t kReserveBytes = 256 * 1024;
+void reserve_space(const std::filesystem::path& dir);
+void release_space(const std::filesystem::path& dir);
+
+// Write text to path via a temporary file and rename, so a killed run never leaves half a file;
+// a failed write removes the temporary file and names the path and write_error_cause.
 void write_file_atomic(const std::filesystem::path& path, const std::string& text);
 
 // "t = 0.120/0.500 s | 2.1e7 particle-steps/s | ETA 12 s". On a terminal: one line, redrawn at
