@@ -143,8 +143,17 @@ InitialStateError::InitialStateError(std::vector<std::string> problems)
     : std::runtime_error(join(problems)), problems_(std::move(problems)) {}
 
 ParticleTable read_particles_csv(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
   const std::string source = file.string();
+  // 5 million particles of 12 columns fit in 1 GB of text.
+  constexpr std::uintmax_t kLargestCsv = std::uintmax_t{1} << 30;
+  std::error_code file_error;
+  if (std::filesystem::exists(file, file_error) &&
+      !std::filesystem::is_regular_file(file, file_error))
+    throw InitialStateError({source + ": not a regular file (a device, a pipe or a folder)"});
+  if (std::filesystem::file_size(file, file_error) > kLargestCsv && !file_error)
+    throw InitialStateError({source + ": larger than 1 GB; a particle file of 5 million "
+                                      "particles is smaller"});
+  std::ifstream in(file, std::ios::binary);
   if (!in) throw InitialStateError({source + ": cannot open the particle file"});
   ParticleTable t;
   t.source = source;
@@ -152,26 +161,48 @@ ParticleTable read_particles_csv(const std::filesystem::path& file) {
   if (!std::getline(in, line))
     throw InitialStateError({source + ": empty; expected a header row naming the columns id, "
                                       "group, x, y, z, vx, vy, vz, wx, wy, wz, radius"});
+  if (line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a UTF-8 byte-order mark
   const std::vector<std::string_view> header = split(line);
   static const char* const kColumns[] = {"id", "group", "x",  "y",  "z",  "vx",
                                          "vy", "vz",    "wx", "wy", "wz", "radius"};
+  static const char* const kUnits[] = {"-",   "-",   "m",     "m",     "m",     "m/s",
+                                       "m/s", "m/s", "rad/s", "rad/s", "rad/s", "m"};
   std::vector<std::size_t> column;
   Problems problems(source);
-  // A column is named alone or with its unit: "x" or "x [m]" (as fluidbed writes them).
-  const auto names = [](std::string_view cell, std::string_view name) {
-    if (cell == name) return true;
-    return cell.size() > name.size() + 2 && cell.substr(0, name.size()) == name &&
-           cell.substr(name.size(), 2) == " [" && cell.back() == ']';
+  // A column is named alone or with its unit, "x" or "x [m]" (as fluidbed writes them); another
+  // unit ("x [mm]") is refused, not read as metres.
+  const auto name_of = [](std::string_view cell) {
+    const std::size_t bracket = cell.find(" [");
+    return bracket == std::string_view::npos ? cell : cell.substr(0, bracket);
   };
-  for (const char* name : kColumns) {
-    const auto found = std::find_if(header.begin(), header.end(),
-                                    [&](std::string_view cell) { return names(cell, name); });
-    if (found == header.end()) {
+  for (std::size_t c = 0; c < std::size(kColumns); ++c) {
+    const std::string_view name = kColumns[c];
+    std::vector<std::size_t> found;
+    for (std::size_t h = 0; h < header.size(); ++h)
+      if (name_of(header[h]) == name) found.push_back(h);
+    if (found.empty()) {
       problems.add("the header has no column '" + std::string(name) +
                    "'; expected id, group, x, y, z, vx, vy, vz, wx, wy, wz, radius");
       continue;
     }
-    column.push_back(static_cast<std::size_t>(found - header.begin()));
+    if (found.size() > 1) {
+      problems.add("the header names column '" + std::string(name) + "' " +
+                   std::to_string(found.size()) + " times (columns " +
+                   std::to_string(found[0] + 1) + " and " + std::to_string(found[1] + 1) +
+                   "); keep one");
+      continue;
+    }
+    const std::string_view cell = header[found[0]];
+    if (cell != name) {
+      const std::string unit(cell.substr(name.size()));
+      const std::string want = std::string(" [") + kUnits[c] + "]";
+      if (unit != want)
+        problems.add("column '" + std::string(cell) + "': FluidBed reads " + std::string(name) +
+                     " in " + kUnits[c] + "; convert the column to " + kUnits[c] +
+                     " and name it '" + std::string(name) + want + "' (or '" + std::string(name) +
+                     "')");
+    }
+    column.push_back(found[0]);
   }
   problems.throw_if_any();
   std::vector<double>* targets[] = {&t.x,  &t.y,  &t.z,  &t.vx, &t.vy,
@@ -179,7 +210,7 @@ ParticleTable read_particles_csv(const std::filesystem::path& file) {
   for (std::size_t row = 2; std::getline(in, line); ++row) {
     if (line.empty() || line == "\r") continue;
     const std::vector<std::string_view> cells = split(line);
-    if (cells.size() < header.size()) {
+    if (cells.size() != header.size()) {
       problems.add_row(row, std::to_string(cells.size()) + " values, the header names " +
                                 std::to_string(header.size()));
       continue;

@@ -287,16 +287,19 @@ bool zero(double v) { return v == 0; }
 
 constexpr Range angle = kAngleRange, inlet = kInletVelocityRange;
 constexpr Range positive_velocity{0, kInletVelocityRange.hi, true};
+// A column up to 100 m on a side (a lab bed is under 10 m; beyond, the cell counts overflow).
+constexpr Range column_length{0, 100, true};
 constexpr Range fraction_open{0, 1, true, true};
 
 // The column, the particles and their contact law.
 std::vector<Parameter> bed_keys() {
   return {
       // [column]
-      number("column.width", FIELD(column.width), "m", positive,
+      number("column.width", FIELD(column.width), "m", column_length,
              "W, along Y (Y = 0 is the upper wall when tilted)"),
-      number("column.depth", FIELD(column.depth), "m", positive, "D, along X (the thin direction)"),
-      number("column.height", FIELD(column.height), "m", positive,
+      number("column.depth", FIELD(column.depth), "m", column_length,
+             "D, along X (the thin direction)"),
+      number("column.height", FIELD(column.height), "m", column_length,
              "H, along Z (Z = 0 is the gas distributor)"),
       number("column.angle_deg", FIELD(column.angle_deg), "degrees", angle,
              "inclination from vertical; gravity = g0 (0, sin, -cos)"),

@@ -173,7 +173,7 @@ TEST(InitialState, ColumnsAreNamedAloneOrWithTheirUnitAsFluidbedWritesThem) {
   EXPECT_EQ(t.vx[0], 0.5);
   EXPECT_EQ(t.wz[0], 9.0);
   EXPECT_EQ(t.radius[0], 0.002);
-  // A bracket that is not a unit suffix does not name the column.
+  // A bracket that is not a unit suffix is not read as x in metres.
   {
     std::ofstream out(file);
     out << "id,group,x [m,y,z,vx,vy,vz,wx,wy,wz,radius\n0,0,0.005,0.07,0.03,0,0,0,0,0,0,0.002\n";
@@ -182,9 +182,44 @@ TEST(InitialState, ColumnsAreNamedAloneOrWithTheirUnitAsFluidbedWritesThem) {
     sim::read_particles_csv(file);
     FAIL() << "'x [m' read as x";
   } catch (const sim::InitialStateError& e) {
-    EXPECT_NE(std::string(e.what()).find("the header has no column 'x'"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("column 'x [m': FluidBed reads x in m"), std::string::npos)
         << e.what();
   }
+}
+
+// The header's own problems, each refused with the column and the fix: another unit than
+// FluidBed's (mm read as m would put the bed 1000x too far), a column named twice, a row longer
+// than the header; a UTF-8 byte-order mark (spreadsheets write one) is read past.
+TEST(InitialState, OtherUnitsDuplicateColumnsAndLongRowsAreRefused) {
+  const fs::path file = temp_file("header.csv");
+  const auto problem = [&](const std::string& text) {
+    std::ofstream(file, std::ios::binary) << text;
+    try {
+      sim::read_particles_csv(file);
+    } catch (const sim::InitialStateError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string row = "0,0,0.005,0.07,0.03,0,0,0,0,0,0,0.002\n";
+  EXPECT_NE(problem("id,group,x [mm],y,z,vx,vy,vz,wx,wy,wz,radius\n" + row)
+                .find("column 'x [mm]': FluidBed reads x in m; convert the column to m"),
+            std::string::npos);
+  EXPECT_NE(problem("id,group,x,y,z,vx [mm/s],vy,vz,wx,wy,wz [deg/s],radius\n" + row)
+                .find("column 'wz [deg/s]': FluidBed reads wz in rad/s"),
+            std::string::npos);
+  EXPECT_NE(problem("id,group,x,y,z,vx,vy,vz,wx,wy,wz,radius,x\n" + row)
+                .find("the header names column 'x' 2 times (columns 3 and 13)"),
+            std::string::npos);
+  EXPECT_NE(problem("id,group,x,y,z,vx,vy,vz,wx,wy,wz,radius\n0,0,0.005,0.07,0.03,0,0,0,0,0,0,"
+                    "0.002,7\n")
+                .find("13 values, the header names 12"),
+            std::string::npos);
+  EXPECT_EQ(problem("\xEF\xBB\xBFid,group,x,y,z,vx,vy,vz,wx,wy,wz,radius\n" + row), "");
+  EXPECT_EQ(problem("id [-],group [-],x [m],y [m],z [m],vx [m/s],vy [m/s],vz [m/s],wx [rad/s],"
+                    "wy [rad/s],wz [rad/s],radius [m]\r\n" +
+                    row),
+            "");
 }
 
 TEST(InitialState, ManyBadRowsAreListedUpToALimit) {
