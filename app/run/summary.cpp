@@ -68,7 +68,13 @@ nlohmann::json settle_json(const sim::SettleReport& rep, const sim::Diagnostics&
 
 nlohmann::json bubbles_json(const sim::BubbleSummary& s) {
   return {{"snapshots", s.snapshots},
+          {"what",
+           "bubbles: voids narrower than the column, in snapshots without a slug or a plug; the "
+           "bubbles of slugging snapshots are counted in slug_observations and slug_tracks and "
+           "left out of the diameters and rise statistics"},
           {"bubbles", s.bubbles},
+          {"slug_observations", s.slug_observations},
+          {"slug_tracks", s.slug_tracks},
           {"bubbles_per_snapshot", s.bubbles_per_snapshot},
           {"mean_diameter", s.mean_diameter},
           {"tracks", s.tracks},

@@ -2,7 +2,8 @@
 // checkpoint carries it. Doubles as C99 hex floats (%a), read back bit for bit.
 //
 // Format: "fluidbed-bubbles 1", then the settings, the counts, "records N" and one line per
-// record: time track area diameter y z aspect cells wall distributor.
+// record: time track area diameter y z aspect cells wall distributor slugging (version 2; version
+// 1, without slugging, is read with slugging 0).
 #include "sim/analysis/bubbles.h"
 #include "sim/analysis/checks.h"
 
@@ -17,7 +18,7 @@ namespace sim {
 namespace {
 
 constexpr const char* kMagic = "fluidbed-bubbles";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;
 
 std::string hex(double v) {
   char buf[40];
@@ -74,7 +75,8 @@ std::string BubbleTracker::to_text() const {
     const Bubble& b = r.bubble;
     out << hex(r.time) << ' ' << b.track << ' ' << hex(b.area) << ' ' << hex(b.diameter) << ' '
         << hex(b.y) << ' ' << hex(b.z) << ' ' << hex(b.aspect) << ' ' << b.cells << ' '
-        << (b.wall ? 1 : 0) << ' ' << (b.distributor ? 1 : 0) << '\n';
+        << (b.wall ? 1 : 0) << ' ' << (b.distributor ? 1 : 0) << ' ' << (r.slugging ? 1 : 0)
+        << '\n';
   }
   return out.str();
 }
@@ -82,7 +84,8 @@ std::string BubbleTracker::to_text() const {
 BubbleTracker BubbleTracker::from_text(const std::string& text) {
   Reader in(text);
   in.expect(kMagic);
-  if (in.integer() != kVersion) Reader::fail();
+  const int version = in.integer();
+  if (version != kVersion && version != 1) Reader::fail();
   in.expect("settings");
   BubbleTrackerSettings settings;
   settings.bubble_eps = in.real();
@@ -110,6 +113,7 @@ BubbleTracker BubbleTracker::from_text(const std::string& text) {
     r.bubble.cells = in.integer();
     r.bubble.wall = in.integer() != 0;
     r.bubble.distributor = in.integer() != 0;
+    r.slugging = version >= 2 && in.integer() != 0;
     t.records_.push_back(r);
   }
   // The last snapshot's bubbles, which the next one links to.

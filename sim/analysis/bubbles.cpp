@@ -194,7 +194,7 @@ const std::vector<BubbleRecord>& BubbleTracker::add(double time, const GasField&
       now[c].track = next_id_++;
       ++(pred[c] >= 0 ? splits_ : births_);
     }
-    current_.push_back({time, now[c]});
+    current_.push_back({time, now[c], f.slug()});
   }
   records_.insert(records_.end(), current_.begin(), current_.end());
   pockets_ += f.pockets;
@@ -223,6 +223,7 @@ std::vector<BubbleTrack> BubbleTracker::tracks() const {
     t.t_last = rs.back()->time;
     std::vector<std::pair<double, double>> tz;
     for (const BubbleRecord* r : rs) {
+      t.slug = t.slug || r->slugging;
       t.mean_diameter += r->bubble.diameter / static_cast<double>(rs.size());
       if (!r->bubble.distributor) tz.emplace_back(r->time, r->bubble.z);
     }
@@ -235,14 +236,19 @@ std::vector<BubbleTrack> BubbleTracker::tracks() const {
 BubbleSummary BubbleTracker::summary() const {
   BubbleSummary s;
   s.snapshots = snapshots_;
-  s.bubbles = static_cast<int>(records_.size());
-  s.bubbles_per_snapshot = snapshots_ > 0 ? static_cast<double>(s.bubbles) / snapshots_ : kNaN;
-  s.mean_diameter = kNaN;
-  if (!records_.empty()) {
-    s.mean_diameter = 0;
-    for (const BubbleRecord& r : records_) s.mean_diameter += r.bubble.diameter;
-    s.mean_diameter /= static_cast<double>(records_.size());
+  // Bubbles only: a slug or a plug spans the column, and its "rise" is the bed's (a 2.9 m/s
+  // "bubble" with a rise coefficient of 6 in the default run): counted apart.
+  double diameters = 0;
+  for (const BubbleRecord& r : records_) {
+    if (r.slugging) {
+      ++s.slug_observations;
+      continue;
+    }
+    ++s.bubbles;
+    diameters += r.bubble.diameter;
   }
+  s.bubbles_per_snapshot = snapshots_ > 0 ? static_cast<double>(s.bubbles) / snapshots_ : kNaN;
+  s.mean_diameter = s.bubbles > 0 ? diameters / s.bubbles : kNaN;
   const std::vector<BubbleTrack> all = tracks();
   s.tracks = static_cast<int>(all.size());
   s.births = births_;
@@ -253,7 +259,8 @@ BubbleSummary BubbleTracker::summary() const {
   s.pockets = pockets_;
   std::vector<double> u, c;
   for (const BubbleTrack& t : all) {
-    if (!std::isfinite(t.rise_velocity)) continue;
+    if (t.slug) ++s.slug_tracks;
+    if (t.slug || !std::isfinite(t.rise_velocity)) continue;
     u.push_back(t.rise_velocity);
     if (t.mean_diameter > 0) c.push_back(t.rise_velocity / std::sqrt(kGravity * t.mean_diameter));
   }

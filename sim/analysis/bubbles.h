@@ -99,6 +99,7 @@ struct BubbleTrackerSettings {
 struct BubbleRecord {  // one bubble of one snapshot, with its track id
   double time = 0;     // s
   Bubble bubble;
+  bool slugging = false;  // its snapshot holds a slug or a plug (the bed moves with it)
 };
 
 struct BubbleTrack {
@@ -107,17 +108,24 @@ struct BubbleTrack {
   double t_first = 0, t_last = 0;  // s
   double mean_diameter = 0;        // m
   double rise_velocity = 0;  // dz/dt of the centroid off the distributor, m/s; NaN: < 3 points
+  bool slug = false;         // seen in a slugging snapshot (beside a slug or a plug: carried by it)
 };
 
+// Counts and statistics of the bubbles: voids narrower than the column. Slugs and plugs (voids
+// that span it) are no bubbles; the bubbles seen in a slugging snapshot, whose rise is the slug's
+// (a 2.9 m/s "bubble", rise coefficient 6, in the default run), are counted apart and left out of
+// the diameters and the rise statistics.
 struct BubbleSummary {
   int snapshots = 0;                // fed
-  int bubbles = 0;                  // bubble observations over all snapshots
-  double bubbles_per_snapshot = 0;  // mean count, -
-  double mean_diameter = 0;         // mean D_b over the observations, m; NaN with none
-  int tracks = 0;                   // -
+  int bubbles = 0;                  // bubble observations in snapshots without a slug or a plug
+  int slug_observations = 0;        // bubble observations in slugging snapshots
+  double bubbles_per_snapshot = 0;  // mean count of bubbles, -
+  double mean_diameter = 0;         // mean D_b over the bubble observations, m; NaN with none
+  int tracks = 0;                   // - (bubbles' and slugs')
+  int slug_tracks = 0;              // tracks seen in a slugging snapshot
   int births = 0, merges = 0, splits = 0, eruptions = 0, disappearances = 0;  // events, -
-  int pockets = 0;                // gas pockets above the surface, summed over snapshots
-  int rise_tracks = 0;            // tracks with a rise velocity (>= 3 points off the distributor)
+  int pockets = 0;      // gas pockets above the surface, summed over snapshots
+  int rise_tracks = 0;  // bubble tracks with a rise velocity (>= 3 points off the distributor)
   double rise_velocity_mean = 0;  // mean over those tracks, m/s; NaN with none
   double rise_velocity_sd = 0;    // their sample standard deviation, m/s; NaN with < 2
   // The same tracks' u_rise / sqrt(g D_b), D_b the track's mean (g = 9.81 m/s^2, not its

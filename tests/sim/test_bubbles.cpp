@@ -190,6 +190,31 @@ TEST(BubbleTracker, ARisingDiscIsOneTrackAtItsVelocity) {
   EXPECT_NEAR(s.mean_diameter, 0.04, kCell);
 }
 
+// A bubble seen beside a slug rides with the slugging bed: it is counted apart and kept out of
+// the diameters and the rise statistics (the default run's 2.9 m/s "bubble" with a rise
+// coefficient of 6 was one); a read-back tracker keeps the flag.
+TEST(BubbleTracker, BubblesOfSluggingSnapshotsAreCountedApart) {
+  sim::BubbleTracker tracker;
+  const double dt = 0.01;
+  for (int n = 0; n < 8; ++n)  // a disc rising at 0.3 m/s in a bubbling bed
+    tracker.add(n * dt, bed_with_disc(0.0731, 0.1 + 0.3 * n * dt, 0.02), kBed, 0, kW);
+  for (int n = 8; n < 16; ++n) {  // then a second disc at 3 m/s beside a slug
+    sim::GasField g = bed_with_disc(0.04, 0.05 + 3.0 * (n - 8) * dt, 0.012);
+    rectangle(g, 0, 30, 60, 68);
+    tracker.add(n * dt, g, kBed, 0, kW);
+  }
+  const sim::BubbleSummary s = tracker.summary();
+  EXPECT_EQ(s.bubbles, 8);
+  EXPECT_EQ(s.slug_observations, 8);
+  EXPECT_EQ(s.slug_tracks, 1);
+  EXPECT_EQ(s.rise_tracks, 1);
+  EXPECT_NEAR(s.rise_velocity_mean, 0.3, 0.03);  // the bubbling one only
+  EXPECT_NEAR(s.mean_diameter, 0.04, kCell);
+  const sim::BubbleSummary back = sim::BubbleTracker::from_text(tracker.to_text()).summary();
+  EXPECT_EQ(back.slug_observations, 8);
+  EXPECT_EQ(back.rise_velocity_mean, s.rise_velocity_mean);
+}
+
 // The path a frame draws: every centroid of the bubbles seen in the last snapshot, oldest
 // first; a track that ended is not drawn.
 TEST(BubbleTracker, LivePathsHoldTheCurrentBubblesCentroids) {
