@@ -76,7 +76,8 @@ int rerender(const RerenderOptions& options) {
     auto snapshot = render::read_particles_snapshot(vtk / entries[k].file);  // .vtu or .vtp
     if (const auto g = gas_files.find(entries[k].time); g != gas_files.end())
       snapshot->gas = render::read_gas_vti(vtk / g->second);
-    render::write_png(scene.render(*snapshot), frames / frame_name(k));
+    // Level 1, as a run writes its frames (25 ms a 1280x720 frame against 35 ms at level 4).
+    render::write_png(scene.render(*snapshot), frames / frame_name(k), 1);
     line.update(entries[k].time - entries.front().time, 0);
   }
   line.finish();
