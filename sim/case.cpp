@@ -193,8 +193,10 @@ double tangential_stiffness(const ContactConfig& contact) {
 }
 
 double inlet_velocity(const InletConfig& inlet, double t) {
-  const std::vector<InletPoint>& points = inlet.schedule;
-  if (points.empty()) return inlet.velocity;
+  return inlet.schedule.empty() ? inlet.velocity : scheduled_velocity(inlet.schedule, t);
+}
+
+double scheduled_velocity(const std::vector<InletPoint>& points, double t) {
   // The first point later than t; at a step (equal times) that skips to the later point.
   const auto next = std::upper_bound(points.begin(), points.end(), t,
                                      [](double time, const InletPoint& p) { return time < p.t; });

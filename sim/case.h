@@ -108,7 +108,9 @@ struct InletConfig {
   std::vector<InletJet> jets;  // orifices on top of U (none: a uniform distributor)
 };
 
-// U(t) of the inlet (schedule if any, else the constant velocity).
+// U(t) of a piecewise-linear schedule (not empty), and of the inlet (its schedule if any, else
+// its constant velocity).
+double scheduled_velocity(const std::vector<InletPoint>& schedule, double t);
 double inlet_velocity(const InletConfig& inlet, double t);
 
 // The most velocity the jets add to U anywhere over the distributor (jets that overlap add up,

@@ -239,7 +239,6 @@ void state_fields(Archive& a, S& s) {
   a.field("gas.mw", g.mw);
   a.field("gas.band_solver", g.band_solver), a.field("gas.started", g.started);
   auto& st = g.stats;
-  a.field("gas.stats.inlet_velocity", st.inlet_velocity);
   a.field("gas.stats.pressure_drop", st.pressure_drop);
   a.field("gas.stats.eps_mean", st.eps_mean), a.field("gas.stats.eps_min", st.eps_min);
   a.field("gas.stats.floor_cells", st.floor_cells);
@@ -252,14 +251,13 @@ void state_fields(Archive& a, S& s) {
   a.field("gas.stats.steps", st.steps);
   // The inlet schedule as [t0, u0, t1, u1, ...].
   std::vector<double> schedule;
-  for (const InletPoint& point : s.inlet.schedule)
+  for (const InletPoint& point : s.inlet_schedule)
     schedule.insert(schedule.end(), {point.t, point.u});
   a.field("inlet.schedule", schedule);
-  a.field("inlet.velocity", s.inlet.velocity);
   if constexpr (!std::is_const_v<S>) {
-    s.inlet.schedule.clear();
+    s.inlet_schedule.clear();
     for (std::size_t i = 0; i + 1 < schedule.size(); i += 2)
-      s.inlet.schedule.push_back({schedule[i], schedule[i + 1]});
+      s.inlet_schedule.push_back({schedule[i], schedule[i + 1]});
   }
 }
 

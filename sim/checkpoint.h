@@ -22,7 +22,7 @@
 
 namespace sim {
 
-inline constexpr std::uint32_t kCheckpointVersion = 2;
+inline constexpr std::uint32_t kCheckpointVersion = 3;
 
 class CheckpointError : public std::runtime_error {
  public:

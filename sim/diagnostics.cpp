@@ -117,7 +117,7 @@ Diagnostics compute_diagnostics(const State& s) {
   d.list_builds = nl.builds;
   if (s.gas_on) {
     const GasStats& g = s.gas.stats;
-    d.inlet_velocity = g.inlet_velocity;
+    d.inlet_velocity = s.controls.inlet_velocity;
     d.pressure_drop = g.pressure_drop;
     d.eps_mean = g.eps_mean;
     d.eps_min = g.eps_min;

@@ -51,7 +51,7 @@ GasState make_gas(const Case& setup) {
 namespace {
 
 // Gas momentum, drag on the gas (incl. the boundary faces) and the continuity residual of the
-// corrected field, into gas.stats (its inlet_velocity set by set_inlet_flux); counts the step.
+// corrected field, into gas.stats; counts the step.
 void gas_diagnostics(GasState& gas, double dt) {
   const GasGrid& g = gas.grid;
   const int ny = g.ny, nz = g.nz;

@@ -16,8 +16,10 @@ namespace sim {
 
 // Live knobs: what a user may change while the run goes on (the Case stays read-only).
 struct Controls {
-  double angle_deg = 0;       // inclination, degrees from vertical
-  double inlet_velocity = 0;  // superficial gas velocity, m/s
+  double angle_deg = 0;  // inclination, degrees from vertical
+  // U, the superficial gas velocity, m/s: the one value of it in a run. With an inlet schedule
+  // the step sets it from the schedule before each gas step.
+  double inlet_velocity = 0;
 };
 
 // Wall seconds spent per stage since the state was made.
@@ -44,10 +46,11 @@ struct State {
   // The gas (docs/model.md section 3), switched on by enable_gas() after the bed has settled.
   bool gas_on = false;
   GasState gas;
-  int gas_every = 1;           // DEM steps per gas step
-  InletConfig inlet;           // the inlet schedule, if any (else controls.inlet_velocity)
-  double gas_time0 = 0;        // simulated time when the gas was switched on, s
-  std::int64_t gas_step0 = 0;  // DEM step when the gas was switched on
+  int gas_every = 1;                       // DEM steps per gas step
+  std::vector<InletPoint> inlet_schedule;  // U(t) since gas_time0; empty: controls.inlet_velocity
+  std::vector<InletJet> inlet_jets;        // orifices on top of U
+  double gas_time0 = 0;                    // simulated time when the gas was switched on, s
+  std::int64_t gas_step0 = 0;              // DEM step when the gas was switched on
 };
 
 // A state that cannot go on: NaN, a particle outside the box, an overlap above half a diameter.

@@ -93,7 +93,7 @@ void check_scalars(const State& s, Problems& p) {
     p.scalar("gas_step0", static_cast<double>(s.gas_step0), 0, static_cast<double>(s.step));
     p.scalar("gas_time0", s.gas_time0, 0, s.time);
   }
-  for (const InletPoint& point : s.inlet.schedule) {
+  for (const InletPoint& point : s.inlet_schedule) {
     p.scalar("inlet.schedule time", point.t, 0, kMaxTime);
     p.scalar("inlet.schedule velocity", point.u, kInletVelocityRange.lo, kInletVelocityRange.hi);
   }

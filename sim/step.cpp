@@ -100,9 +100,9 @@ void large_arrays_from_heap() {
 }
 
 void advance_gas(State& s) {
-  if (!s.inlet.schedule.empty())
-    s.controls.inlet_velocity = inlet_velocity(s.inlet, s.time - s.gas_time0);
-  set_inlet_flux(s.gas, s.controls.inlet_velocity, s.inlet.jets, s.time - s.gas_time0);
+  if (!s.inlet_schedule.empty())
+    s.controls.inlet_velocity = scheduled_velocity(s.inlet_schedule, s.time - s.gas_time0);
+  set_inlet_flux(s.gas, s.controls.inlet_velocity, s.inlet_jets, s.time - s.gas_time0);
   gas_step(s.gas, s.particles, s.dt * s.gas_every, s.threads);
   const double dp = s.gas.stats.pressure_drop;
   if (!std::isfinite(dp) || !(s.gas.stats.mass_residual < 1e-3)) {
@@ -189,10 +189,11 @@ void enable_gas(State& s, const Case& setup) {
   s.gas = make_gas(setup);
   s.gas_on = true;
   s.gas_every = setup.derived.gas_every;
-  s.inlet = setup.inlet;
+  s.inlet_schedule = setup.inlet.schedule;
+  s.inlet_jets = setup.inlet.jets;
   s.gas_time0 = s.time;
   s.gas_step0 = s.step;
-  s.controls.inlet_velocity = inlet_velocity(s.inlet, 0.0);
+  s.controls.inlet_velocity = inlet_velocity(setup.inlet, 0.0);
   advance_gas(s);
 }
 

@@ -272,7 +272,7 @@ void Runner::apply(Command& command, bool superseded_reset) {
         L.note = "set_inlet_velocity ignored: not a finite velocity";
       } else {
         L.state.controls.inlet_velocity = sim::kInletVelocityRange.clamp(v);
-        L.state.inlet.schedule.clear();  // the user's U replaces the case's U(t)
+        L.state.inlet_schedule.clear();  // the user's U replaces the case's U(t)
         if (L.state.controls.inlet_velocity != v)
           L.note = "set_inlet_velocity " + number(v) + " clamped to " +
                    number(L.state.controls.inlet_velocity);
@@ -524,9 +524,9 @@ void Runner::set_schedule(const std::vector<sim::InletPoint>& schedule) {
     L.note = "set_inlet_schedule ignored: no points";
     return;
   }
-  L.state.inlet.schedule = std::move(points);
+  L.state.inlet_schedule = std::move(points);
   L.state.controls.inlet_velocity =
-      sim::inlet_velocity(L.state.inlet, L.state.time - L.state.gas_time0);
+      sim::scheduled_velocity(L.state.inlet_schedule, L.state.time - L.state.gas_time0);
 }
 
 void Runner::save_snapshot(const fs::path& path) {

@@ -10,10 +10,10 @@ bool jet_open(const InletJet& jet, double t) {
   return t >= jet.start && (jet.duration <= 0 || t < jet.start + jet.duration);
 }
 
-void set_inlet_flux(GasState& gas, double background, const std::vector<InletJet>& jets, double t) {
+void set_inlet_flux(GasState& gas, double inlet_velocity, const std::vector<InletJet>& jets,
+                    double t) {
   const GasGrid& g = gas.grid;
-  gas.inlet.assign(static_cast<std::size_t>(g.ny), background);
-  gas.stats.inlet_velocity = background;
+  gas.inlet.assign(static_cast<std::size_t>(g.ny), inlet_velocity);
   for (const InletJet& jet : jets) {
     if (!jet_open(jet, t)) continue;
     const double y0 = jet.center - 0.5 * jet.width, y1 = jet.center + 0.5 * jet.width;

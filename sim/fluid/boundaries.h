@@ -15,9 +15,9 @@ namespace sim {
 // The inlet stage: gas.inlet[j] = U + the sum over the jets open at time t (s since the gas went
 // on: start <= t < start + duration, or from start on with duration 0) of the jet's velocity
 // times the fraction of face j it covers. A jet's flux is split exactly between the faces it
-// overlaps, so the flux through the distributor is (U W + sum v_jet width_jet) D. U into
-// gas.stats.inlet_velocity.
-void set_inlet_flux(GasState& gas, double background, const std::vector<InletJet>& jets, double t);
+// overlaps, so the flux through the distributor is (U W + sum v_jet width_jet) D.
+void set_inlet_flux(GasState& gas, double inlet_velocity, const std::vector<InletJet>& jets,
+                    double t);
 
 // Whether a jet is open at time t (s since the gas went on).
 bool jet_open(const InletJet& jet, double t);

@@ -42,7 +42,6 @@ struct GasGrid {
 };
 
 struct GasStats {
-  double inlet_velocity = 0;                    // U, m/s
   double pressure_drop = 0;                     // inlet minus outlet, Pa
   double eps_mean = 1, eps_min = 1;             // over the cells (after the floor), -
   int floor_cells = 0;                          // cells where the floor acted this step

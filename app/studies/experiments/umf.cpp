@@ -105,9 +105,9 @@ UmfAngle sweep_bed(GasRun& run, const UmfSweep& sweep, bool progress) {
   line.update_steps(0, state.step, state.particles.size());  // the rate counts from here
   // The gas ramp (experiment.gas_ramp, the run's inlet schedule), then the fluidizing hold; the
   // levels after it are set one by one.
-  if (c.experiment.gas_ramp > 0 && !state.inlet.schedule.empty())
+  if (c.experiment.gas_ramp > 0 && !state.inlet_schedule.empty())
     for (std::int64_t k = 0, n = steps_for(c.experiment.gas_ramp); k < n; ++k) study_step(state);
-  state.inlet.schedule.clear();
+  state.inlet_schedule.clear();
   state.controls.inlet_velocity = sweep.fluidize_velocity;
   for (std::int64_t k = 0, n = steps_for(sweep.fluidize_time); k < n; ++k) study_step(state);
 
