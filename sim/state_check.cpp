@@ -36,6 +36,18 @@ class Problems {
   void add(const std::string& what) {
     if (first_.empty()) first_ = what;
   }
+  // "name[i] = value why".
+  template <class V>
+  void entry(const char* name, std::size_t i, V value, const std::string& why) {
+    add(std::string(name) + "[" + std::to_string(i) + "] = " + std::to_string(value) + " " + why);
+  }
+  // name[i] must be want; false (and the problem) when it is not.
+  template <class V, class W>
+  bool equal(const char* name, std::size_t i, V value, W want) {
+    if (value == static_cast<V>(want)) return true;
+    entry(name, i, value, "is not " + std::to_string(want));
+    return false;
+  }
   template <class V>
   void length(const char* name, const V& v, std::size_t want) {
     if (v.size() != want)
@@ -105,51 +117,42 @@ void check_particles(const State& s, Problems& p) {
   if (n == 0 || n > static_cast<std::size_t>(kMaxParticles))
     p.add("the particle count " + std::to_string(n) + " is not in 1.." +
           std::to_string(kMaxParticles));
-  for (const auto& [name, v] : {std::pair<const char*, const std::vector<double>*>{"p.y", &q.y},
-                                {"p.z", &q.z},
-                                {"p.vx", &q.vx},
-                                {"p.vy", &q.vy},
-                                {"p.vz", &q.vz},
-                                {"p.wx", &q.wx},
-                                {"p.wy", &q.wy},
-                                {"p.wz", &q.wz},
-                                {"p.fx", &q.fx},
-                                {"p.fy", &q.fy},
-                                {"p.fz", &q.fz},
-                                {"p.tx", &q.tx},
-                                {"p.ty", &q.ty},
-                                {"p.tz", &q.tz},
-                                {"p.radius", &q.radius},
-                                {"p.inv_mass", &q.inv_mass},
-                                {"p.inv_inertia", &q.inv_inertia}})
-    p.length(name, *v, n);
-  for (const auto& [name, v] :
-       {std::pair<const char*, const std::vector<double>*>{"p.ext_fx", &q.ext_fx},
-        {"p.ext_fy", &q.ext_fy},
-        {"p.ext_fz", &q.ext_fz}})
-    if (!v->empty()) p.length(name, *v, n);
+  // The per-particle arrays of doubles: each n long (the gas forces: n, or none without a gas),
+  // every value finite; the positions, radii and masses are checked against their ranges below.
+  struct Array {
+    const char* name;
+    std::vector<double> Particles::*member;
+    bool optional;
+  };
+  static constexpr Array kArrays[] = {{"p.y", &Particles::y, false},
+                                      {"p.z", &Particles::z, false},
+                                      {"p.vx", &Particles::vx, false},
+                                      {"p.vy", &Particles::vy, false},
+                                      {"p.vz", &Particles::vz, false},
+                                      {"p.wx", &Particles::wx, false},
+                                      {"p.wy", &Particles::wy, false},
+                                      {"p.wz", &Particles::wz, false},
+                                      {"p.fx", &Particles::fx, false},
+                                      {"p.fy", &Particles::fy, false},
+                                      {"p.fz", &Particles::fz, false},
+                                      {"p.tx", &Particles::tx, false},
+                                      {"p.ty", &Particles::ty, false},
+                                      {"p.tz", &Particles::tz, false},
+                                      {"p.radius", &Particles::radius, false},
+                                      {"p.inv_mass", &Particles::inv_mass, false},
+                                      {"p.inv_inertia", &Particles::inv_inertia, false},
+                                      {"p.ext_fx", &Particles::ext_fx, true},
+                                      {"p.ext_fy", &Particles::ext_fy, true},
+                                      {"p.ext_fz", &Particles::ext_fz, true}};
+  for (const Array& a : kArrays)
+    if (!a.optional || !(q.*a.member).empty()) p.length(a.name, q.*a.member, n);
   p.length("p.group", q.group, n);
   p.length("p.id", q.id, n);
   p.length("p.wall_history", q.wall_history, n * kWallHistory);
   p.length("p.wall_touch", q.wall_touch, n);
   if (p.any()) return;
-  for (const auto& [name, v] : {std::pair<const char*, const std::vector<double>*>{"p.vx", &q.vx},
-                                {"p.vy", &q.vy},
-                                {"p.vz", &q.vz},
-                                {"p.wx", &q.wx},
-                                {"p.wy", &q.wy},
-                                {"p.wz", &q.wz},
-                                {"p.fx", &q.fx},
-                                {"p.fy", &q.fy},
-                                {"p.fz", &q.fz},
-                                {"p.tx", &q.tx},
-                                {"p.ty", &q.ty},
-                                {"p.tz", &q.tz},
-                                {"p.ext_fx", &q.ext_fx},
-                                {"p.ext_fy", &q.ext_fy},
-                                {"p.ext_fz", &q.ext_fz},
-                                {"p.wall_history", &q.wall_history}})
-    p.values(name, *v);
+  for (const Array& a : kArrays) p.values(a.name, q.*a.member);
+  p.values("p.wall_history", q.wall_history);
   const double largest = std::min({s.box.lx, s.box.ly, s.box.lz});
   p.values("p.radius", q.radius, 1e-12, largest);
   p.values("p.inv_mass", q.inv_mass, 1e-300, 1e300);
@@ -166,21 +169,15 @@ void check_particles(const State& s, Problems& p) {
   std::vector<std::uint8_t> seen(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     const std::int64_t id = q.id[i];
-    if (id < 0 || static_cast<std::size_t>(id) >= n || seen[static_cast<std::size_t>(id)]) {
-      p.add("p.id[" + std::to_string(i) + "] = " + std::to_string(id) +
-            " is not a distinct identity in 0.." + std::to_string(n - 1));
-      return;
-    }
-    seen[static_cast<std::size_t>(id)] = 1;
-    if (q.group[i] < 0 || q.group[i] >= kMaxGroup) {
-      p.add("p.group[" + std::to_string(i) + "] = " + std::to_string(q.group[i]) +
-            " is not in 0.." + std::to_string(kMaxGroup - 1));
-      return;
-    }
-    if (q.wall_touch[i] >= (1u << 6)) {
-      p.add("p.wall_touch[" + std::to_string(i) + "] names a seventh wall");
-      return;
-    }
+    if (id < 0 || static_cast<std::size_t>(id) >= n || seen[static_cast<std::size_t>(id)])
+      p.entry("p.id", i, id, "is not a distinct identity in 0.." + std::to_string(n - 1));
+    else
+      seen[static_cast<std::size_t>(id)] = 1;
+    if (q.group[i] < 0 || q.group[i] >= kMaxGroup)
+      p.entry("p.group", i, q.group[i], "is not in 0.." + std::to_string(kMaxGroup - 1));
+    if (q.wall_touch[i] >= (1u << 6))
+      p.entry("p.wall_touch", i, q.wall_touch[i], "names a 7th wall");
+    if (p.any()) return;
   }
 }
 
@@ -200,41 +197,34 @@ void check_neighbors(const State& s, Problems& p) {
     return;
   }
   p.length("nl.owner", nl.owner, pairs);
-  p.length("nl.hx", nl.hx, pairs);
-  p.length("nl.hy", nl.hy, pairs);
-  p.length("nl.hz", nl.hz, pairs);
   p.length("nl.contact", nl.contact, pairs);
-  p.length("nl.x0", nl.x0, n);
-  p.length("nl.y0", nl.y0, n);
-  p.length("nl.z0", nl.z0, n);
+  // The springs (one a pair) and the reference positions (one a particle), each finite.
+  const std::pair<const char*, const std::vector<double>*> springs[] = {
+      {"nl.hx", &nl.hx}, {"nl.hy", &nl.hy}, {"nl.hz", &nl.hz}};
+  const std::pair<const char*, const std::vector<double>*> references[] = {
+      {"nl.x0", &nl.x0}, {"nl.y0", &nl.y0}, {"nl.z0", &nl.z0}};
+  for (const auto& [name, v] : springs) p.length(name, *v, pairs);
+  for (const auto& [name, v] : references) p.length(name, *v, n);
   if (p.any()) return;
   for (std::size_t i = 0; i < n; ++i)
     if (nl.row_start[i + 1] < nl.row_start[i] || nl.row_start[i + 1] > pairs) {
-      p.add("nl.row_start[" + std::to_string(i + 1) + "] = " + std::to_string(nl.row_start[i + 1]) +
-            " does not ascend within the " + std::to_string(pairs) + " pairs");
+      p.entry("nl.row_start", i + 1, nl.row_start[i + 1],
+              "does not ascend within the " + std::to_string(pairs) + " pairs");
       return;
     }
   for (std::size_t i = 0; i < n; ++i) {
     for (std::uint32_t k = nl.row_start[i]; k < nl.row_start[i + 1]; ++k) {
       const std::uint32_t j = nl.partner[k];
       if (j <= i || j >= n || (k > nl.row_start[i] && j <= nl.partner[k - 1])) {
-        p.add("nl.partner[" + std::to_string(k) + "] = " + std::to_string(j) +
-              " is not an ascending particle index above its owner " + std::to_string(i));
+        p.entry("nl.partner", k, j,
+                "is not an ascending particle index above its owner " + std::to_string(i));
         return;
       }
-      if (nl.owner[k] != i) {
-        p.add("nl.owner[" + std::to_string(k) + "] = " + std::to_string(nl.owner[k]) +
-              " is not its row " + std::to_string(i));
-        return;
-      }
+      if (!p.equal("nl.owner", k, nl.owner[k], i)) return;
     }
   }
-  p.values("nl.hx", nl.hx);
-  p.values("nl.hy", nl.hy);
-  p.values("nl.hz", nl.hz);
-  p.values("nl.x0", nl.x0);
-  p.values("nl.y0", nl.y0);
-  p.values("nl.z0", nl.z0);
+  for (const auto& [name, v] : springs) p.values(name, *v);
+  for (const auto& [name, v] : references) p.values(name, *v);
   p.scalar("nl.skin", nl.skin, 0, kMaxLength);
   for (const double shift : {nl.shift_x, nl.shift_y, nl.shift_z})
     p.scalar("nl.shift", shift, -kMaxLength, kMaxLength);
@@ -250,28 +240,15 @@ void check_neighbors(const State& s, Problems& p) {
     for (std::size_t i = lo; i < hi; ++i)
       if (nl.row_start[i + 1] > nl.row_start[i])
         reach = std::max(reach, nl.partner[nl.row_start[i + 1] - 1]);
-    if (nl.block_reach[b] != reach) {
-      p.add("nl.block_reach[" + std::to_string(b) + "] = " + std::to_string(nl.block_reach[b]) +
-            " is not the block's reach " + std::to_string(reach));
-      return;
-    }
+    if (!p.equal("nl.block_reach", b, nl.block_reach[b], reach)) return;
     while (nl.block_reach[c] < lo) ++c;
-    if (nl.block_cover[b] != c) {
-      p.add("nl.block_cover[" + std::to_string(b) + "] = " + std::to_string(nl.block_cover[b]) +
-            " is not " + std::to_string(c));
+    if (!p.equal("nl.block_cover", b, nl.block_cover[b], c) ||
+        !p.equal("nl.band_start", b, nl.band_start[b], band))
       return;
-    }
-    if (nl.band_start[b] != band) {
-      p.add("nl.band_start[" + std::to_string(b) + "] = " + std::to_string(nl.band_start[b]) +
-            " is not " + std::to_string(band));
-      return;
-    }
     band += 6 * (reach + 1 - lo);
   }
-  if (nl.band_start[nb] != band)
-    p.add("nl.band_start[" + std::to_string(nb) + "] = " + std::to_string(nl.band_start[nb]) +
-          " is not " + std::to_string(band));
-  else if (nl.band.size() != band)
+  if (!p.equal("nl.band_start", nb, nl.band_start[nb], band)) return;
+  if (nl.band.size() != band)
     p.add("nl.band holds " + std::to_string(nl.band.size()) + " values, not " +
           std::to_string(band));
 }
@@ -303,33 +280,27 @@ void check_gas(const State& s, Problems& p) {
           " is not a drag model");
   const auto ny = static_cast<std::size_t>(grid.ny), nz = static_cast<std::size_t>(grid.nz);
   const std::size_t nc = ny * nz, nv = (ny + 1) * nz, nw = ny * (nz + 1);
-  p.length("gas.solid", g.solid, nc);
-  p.length("gas.eps", g.eps, nc);
-  p.length("gas.eps_old", g.eps_old, nc);
-  p.length("gas.p", g.p, nc);
-  p.length("gas.v", g.v, nv);
-  p.length("gas.kv", g.kv, nv);
-  p.length("gas.mv", g.mv, nv);
-  p.length("gas.w", g.w, nw);
-  p.length("gas.kw", g.kw, nw);
-  p.length("gas.mw", g.mw, nw);
+  // Each field: its length (cells, y-faces or z-faces) and its range.
+  struct Field {
+    const char* name;
+    const std::vector<double>& values;
+    std::size_t length;
+    double lo, hi;
+  };
+  const Field fields[] = {
+      {"gas.solid", g.solid, nc, 0, INFINITY},   {"gas.eps", g.eps, nc, 0, 1},
+      {"gas.eps_old", g.eps_old, nc, 0, 1},      {"gas.p", g.p, nc, -INFINITY, INFINITY},
+      {"gas.v", g.v, nv, -INFINITY, INFINITY},   {"gas.kv", g.kv, nv, -INFINITY, INFINITY},
+      {"gas.mv", g.mv, nv, -INFINITY, INFINITY}, {"gas.w", g.w, nw, -INFINITY, INFINITY},
+      {"gas.kw", g.kw, nw, -INFINITY, INFINITY}, {"gas.mw", g.mw, nw, -INFINITY, INFINITY}};
+  for (const Field& f : fields) p.length(f.name, f.values, f.length);
   if (p.any()) return;
   p.scalar("gas.density", g.density, 0, 1e6);
   p.scalar("gas.eps_floor", g.eps_floor, 0, 1);
   p.scalar("gas.drag.diameter", g.drag.diameter, 1e-12, kMaxLength);
   p.scalar("gas.drag.density", g.drag.density, 0, 1e6);
   p.scalar("gas.drag.viscosity", g.drag.viscosity, 0, 1e6);
-  p.values("gas.solid", g.solid, 0, INFINITY);
-  p.values("gas.eps", g.eps, 0, 1);
-  p.values("gas.eps_old", g.eps_old, 0, 1);
-  for (const auto& [name, v] : {std::pair<const char*, const std::vector<double>*>{"gas.p", &g.p},
-                                {"gas.v", &g.v},
-                                {"gas.w", &g.w},
-                                {"gas.kv", &g.kv},
-                                {"gas.mv", &g.mv},
-                                {"gas.kw", &g.kw},
-                                {"gas.mw", &g.mw}})
-    p.values(name, *v);
+  for (const Field& f : fields) p.values(f.name, f.values, f.lo, f.hi);
 }
 
 }  // namespace

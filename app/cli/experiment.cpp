@@ -8,8 +8,7 @@ namespace app::cli {
 
 namespace {
 
-using Experiment = int (*)(const sim::Case&, const ExperimentOptions&,
-                           const std::filesystem::path&);
+using Experiment = Study;
 
 }  // namespace
 
@@ -23,16 +22,7 @@ void add_experiment(CLI::App& cli, Commands& out) {
     e->add_option("case", a->bed.path, "Case (a TOML file, or a folder holding case.toml): the bed")
         ->required();
     add_study_options(*e, *a, quick_help);
-    out.push_back({e,
-                   [a, run] {
-                     const std::optional<sim::Case> setup = load(a->bed);
-                     if (!setup) return 2;
-                     options_from_case(*a, *setup);
-                     const StudyFolder folder = open_study_folder(a->out, a->force, false);
-                     if (folder.exit_code != 0) return folder.exit_code;
-                     return run(*setup, a->options, a->out);
-                   },
-                   true});
+    out.push_back({e, [a, run] { return run_study(*a, run); }, true});
     return e;
   };
   add("umf", "Defluidization sweep per angle: dP against U, u_mf, eps_mf, plateau (paper Fig. 2)",

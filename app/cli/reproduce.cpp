@@ -26,12 +26,7 @@ void add_reproduce(CLI::App& cli, Commands& out) {
                    if (a->bed.path.empty())
                      a->bed.path =
                          a->options.quick ? "cases/umf_quick/case.toml" : "cases/default/case.toml";
-                   const std::optional<sim::Case> setup = load(a->bed);
-                   if (!setup) return 2;
-                   options_from_case(*a, *setup);
-                   const StudyFolder folder = open_study_folder(a->out, a->force, false);
-                   if (folder.exit_code != 0) return folder.exit_code;
-                   return reproduce(*setup, a->options, a->out);
+                   return run_study(*a, reproduce);
                  },
                  true});
 }

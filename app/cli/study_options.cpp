@@ -42,6 +42,15 @@ StudyFolder open_study_folder(const std::filesystem::path& out, bool force, bool
   return f;
 }
 
+int run_study(StudyArgs& a, Study study) {
+  const std::optional<sim::Case> setup = load(a.bed);
+  if (!setup) return 2;
+  options_from_case(a, *setup);
+  const StudyFolder folder = open_study_folder(a.out, a.force, false);
+  if (folder.exit_code != 0) return folder.exit_code;
+  return study(*setup, a.options, a.out);
+}
+
 void add_seeds(CLI::App& c, StudyArgs& a, const char* what) {
   c.add_option("--seeds", a.options.seeds, what)->check(CLI::Range(1, 100));
 }

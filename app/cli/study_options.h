@@ -35,6 +35,11 @@ struct StudyFolder {
 };
 StudyFolder open_study_folder(const std::filesystem::path& out, bool force, bool resume);
 
+// A study of the paper's experiments: loads the case (exit 2 on its problems), takes its options
+// (options_from_case) and the output folder (open_study_folder), then runs `study`.
+using Study = int (*)(const sim::Case&, const ExperimentOptions&, const std::filesystem::path&);
+int run_study(StudyArgs& a, Study study);
+
 // From the case: its experiment.angles unless --angles was given; the measured u_mf bias of its
 // fidelity (docs/precision/presets.toml).
 void options_from_case(StudyArgs& a, const sim::Case& setup);

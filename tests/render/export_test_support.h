@@ -178,19 +178,34 @@ inline void expect_array(const render::VtkFileInfo& info, const std::string& whe
   EXPECT_EQ(a->tuples, tuples) << name;
 }
 
+// Several arrays of one place ("point", "cell", "field"), each {name, type, components}, all of
+// `tuples` tuples.
+struct ArrayShape {
+  const char* name;
+  const char* type;
+  int components;
+};
+inline void expect_arrays(const render::VtkFileInfo& info, const std::string& where,
+                          std::initializer_list<ArrayShape> arrays, std::int64_t tuples) {
+  for (const ArrayShape& a : arrays)
+    expect_array(info, where, a.name, a.type, a.components, tuples);
+}
+
 // The field data every file carries, checked exactly.
 inline void expect_field_data(const render::VtkFileInfo& info, const sim::Snapshot& s) {
   const auto value = [&](const char* name) -> std::vector<double> {
     const render::VtkArrayInfo* a = find_array(info, "field", name);
     return a ? a->values : std::vector<double>{};
   };
-  expect_array(info, "field", "time", "Float64", 1, 1);
-  expect_array(info, "field", "step", "Int64", 1, 1);
-  expect_array(info, "field", "angle_deg", "Float64", 1, 1);
-  expect_array(info, "field", "inlet_velocity", "Float64", 1, 1);
-  expect_array(info, "field", "box", "Float64", 3, 1);
-  expect_array(info, "field", "gravity", "Float64", 3, 1);
-  expect_array(info, "field", "time_since_gas_on", "Float64", 1, 1);
+  expect_arrays(info, "field",
+                {{"time", "Float64", 1},
+                 {"step", "Int64", 1},
+                 {"angle_deg", "Float64", 1},
+                 {"inlet_velocity", "Float64", 1},
+                 {"box", "Float64", 3},
+                 {"gravity", "Float64", 3},
+                 {"time_since_gas_on", "Float64", 1}},
+                1);
   expect_bits(value("time"), {render::written_time(s)}, "time");
   expect_bits(value("step"), {static_cast<double>(s.step)}, "step");
   expect_bits(value("angle_deg"), {s.angle_deg}, "angle_deg");

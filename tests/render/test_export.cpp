@@ -39,12 +39,14 @@ void expect_particle_file(const fs::path& p, const sim::Snapshot& s, const char*
   EXPECT_EQ(info.cells, 300);  // one vertex cell per particle, nothing else
   EXPECT_EQ(info.vertex_cells, 300);
   ASSERT_EQ(info.arrays.size(), 6u + 7u);
-  expect_array(info, "point", "id", "Int64", 1, 300);
-  expect_array(info, "point", "group", "Int32", 1, 300);
-  expect_array(info, "point", "radius", "Float64", 1, 300);
-  expect_array(info, "point", "velocity", "Float64", 3, 300);
-  expect_array(info, "point", "angular_velocity", "Float64", 3, 300);
-  expect_array(info, "point", "force", "Float64", 3, 300);
+  expect_arrays(info, "point",
+                {{"id", "Int64", 1},
+                 {"group", "Int32", 1},
+                 {"radius", "Float64", 1},
+                 {"velocity", "Float64", 3},
+                 {"angular_velocity", "Float64", 3},
+                 {"force", "Float64", 3}},
+                300);
   expect_field_data(info, s);
   const render::VtkArrayInfo* id = find_array(info, "point", "id");
   const render::VtkArrayInfo* group = find_array(info, "point", "group");
@@ -102,10 +104,12 @@ TEST_P(ExportRoundTrip, GasReadsBackBitExactOnTheRightGrid) {
   EXPECT_EQ(bits(info.spacing[2]), bits(s.gas.dz));
   for (double o : info.origin) EXPECT_EQ(o, 0.0);
   ASSERT_EQ(info.arrays.size(), 4u + 7u);
-  expect_array(info, "cell", "eps", "Float64", 1, 1500);
-  expect_array(info, "cell", "pressure", "Float64", 1, 1500);
-  expect_array(info, "cell", "gas_velocity", "Float64", 3, 1500);
-  expect_array(info, "cell", "drag", "Float64", 3, 1500);
+  expect_arrays(info, "cell",
+                {{"eps", "Float64", 1},
+                 {"pressure", "Float64", 1},
+                 {"gas_velocity", "Float64", 3},
+                 {"drag", "Float64", 3}},
+                1500);
   expect_field_data(info, s);
   // VTK's cell (j, k) is id j + 15 k; the x components are zero.
   const render::VtkArrayInfo* eps = find_array(info, "cell", "eps");

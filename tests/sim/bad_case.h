@@ -41,6 +41,11 @@ inline void expect_refused(const BadCase& bad) {
   for (const auto& problem : problems) EXPECT_NE(problem.find(": "), std::string::npos) << problem;
 }
 
+// A refused case's test name: its own.
+inline std::string bad_case_name(const testing::TestParamInfo<BadCase>& param_info) {
+  return param_info.param.name;
+}
+
 std::vector<BadCase> bad_cases();         // test_case_refusals.cpp
 std::vector<BadCase> bad_output_cases();  // test_output_refusals.cpp
 

@@ -571,9 +571,9 @@ class BadCaseTest : public testing::TestWithParam<BadCase> {};
 TEST_P(BadCaseTest, ReportsTheProblem) { expect_refused(GetParam()); }
 
 INSTANTIATE_TEST_SUITE_P(MalformedCases, BadCaseTest, testing::ValuesIn(bad_cases()),
-                         [](const testing::TestParamInfo<BadCase>& param_info) {
-                           return std::string(param_info.param.name);
-                         });
+                         bad_case_name);
+INSTANTIATE_TEST_SUITE_P(MalformedOutputCases, BadCaseTest, testing::ValuesIn(bad_output_cases()),
+                         bad_case_name);
 
 TEST(CaseLoading, TableHasAtLeastTwentyBadCases) {
   EXPECT_GE(bad_cases().size() + bad_output_cases().size(), 20u);

@@ -1,5 +1,5 @@
 // Case files refused in their [output] section: rendering and export keys with the message each
-// must produce (the key, and the fix where there is one).
+// must produce (the key, and the fix where there is one); test_case_refusals.cpp runs them.
 #include <string>
 #include <vector>
 
@@ -239,19 +239,3 @@ std::vector<BadCase> bad_output_cases() {
 }
 
 }  // namespace case_test
-
-namespace {
-
-using namespace case_test;
-
-class BadOutputCaseTest : public testing::TestWithParam<BadCase> {};
-
-TEST_P(BadOutputCaseTest, ReportsTheProblem) { expect_refused(GetParam()); }
-
-INSTANTIATE_TEST_SUITE_P(MalformedOutputCases, BadOutputCaseTest,
-                         testing::ValuesIn(bad_output_cases()),
-                         [](const testing::TestParamInfo<BadCase>& param_info) {
-                           return std::string(param_info.param.name);
-                         });
-
-}  // namespace
