@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
     flipped[bytes.size() / 3] ^= 0x10;
     put(dir / ("flipped_" + name + ".fbck"), flipped);
     std::string version = bytes;
-    version[8] = 2;
+    version[8] = static_cast<char>(sim::kCheckpointVersion + 1);
     put(dir / ("version_" + name + ".fbck"), version);
   }
   put(dir / "empty.fbck", "");
