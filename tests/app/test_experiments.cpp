@@ -228,4 +228,40 @@ TEST(UmfErrorBars, CoverTheScatterOfPourings) {
   EXPECT_GE(covered, covered_old);
 }
 
+// The quoted error of u_mf over pourings is the quadrature of every term the report names: the
+// pourings' spread of the break fit, half the range of the three read-outs' means, the protocol
+// and statistical terms (their rms over the pourings) and the dt bias; a read-out that does not
+// exist (an onset of one level: no plateau) is left out of the read-out spread.
+TEST(UmfPourings, TheErrorBarIsTheQuadratureOfItsTerms) {
+  std::vector<app::UmfAngle> pourings(3);
+  const double fit[] = {1.80, 1.90, 2.00}, weight[] = {1.90, 1.95, 2.00};
+  for (int k = 0; k < 3; ++k) {
+    app::UmfAngle& a = pourings[static_cast<std::size_t>(k)];
+    a.fit.umf = fit[k];
+    a.readouts.fit = fit[k];
+    a.readouts.weight = weight[k];
+    a.readouts.onset = 2.5;
+    a.readouts.onset_levels = k == 2 ? 1 : 4;  // the third pouring's onset is no plateau
+    a.umf_uncertainty_protocol = 0.03;
+    a.umf_uncertainty_statistical = 0.04;
+  }
+  app::UmfDtBias bias;
+  bias.found = true;
+  bias.relative = -0.05;
+  const app::UmfPourings u = app::combine_pourings(pourings, bias);
+  EXPECT_NEAR(u.fit.mean, 1.90, 1e-12);
+  EXPECT_NEAR(u.fit.sd, 0.10, 1e-12);
+  EXPECT_NEAR(u.weight.mean, 1.95, 1e-12);
+  EXPECT_EQ(u.onset.n, 2);  // the one-level "plateau" left out
+  EXPECT_NEAR(u.readout_spread, (2.5 - 1.90) / 2, 1e-12);
+  EXPECT_NEAR(u.dt_bias, 0.05 * 1.90, 1e-12);
+  EXPECT_NEAR(u.total,
+              std::sqrt(0.10 * 0.10 + 0.30 * 0.30 + 0.03 * 0.03 + 0.04 * 0.04 + 0.095 * 0.095),
+              1e-12);
+  // Without a measured bias the term is left out, and said to be.
+  const app::UmfPourings none = app::combine_pourings(pourings, {});
+  EXPECT_FALSE(none.dt_bias_found);
+  EXPECT_NEAR(none.total, std::sqrt(0.01 + 0.09 + 0.0009 + 0.0016), 1e-12);
+}
+
 }  // namespace
