@@ -22,7 +22,8 @@ picture() {
 picture default_frame_30deg 60 cases/default/case.toml --set time.end=0.31
 # The default bed in the column frame (frames every 0.1 s): 4 m/s at 30 and 0 degrees, 1 m/s at 30.
 picture cfd_u4_30deg 6 cases/default/case.toml --set output.view=\"column\" --set output.frame_every=0.1 --set time.end=0.61
-picture cfd_u4_0deg 6 cases/default/case.toml --set output.view=\"column\" --set output.frame_every=0.1 --set time.end=0.61 --set column.angle_deg=0
+# (upright the plug rises to 1.08 m by 0.6 s: drawn up to 1.4 m)
+picture cfd_u4_0deg 6 cases/default/case.toml --set output.view=\"column\" --set output.frame_every=0.1 --set time.end=0.61 --set column.angle_deg=0 --set output.view_height=1.4
 picture cfd_u1_30deg 3 cases/default/case.toml --set output.view=\"column\" --set output.frame_every=0.1 --set time.end=0.31 --set inlet.velocity=1
 # One injected bubble 0.14 s after the orifice opened (frames every 0.01 s: t = 0.44 s).
 picture bubble_injection_frame 44 cases/bubble_injection/case.toml --set time.end=0.45
