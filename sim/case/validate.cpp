@@ -299,7 +299,8 @@ void validate_rotation_and_cfl(CaseReader& in, const Case& setup, const Derived&
         format_sig(d.rotational_omega_dt, 3) + " > " +
         format_sig(d.rotational_omega_dt * d.rotational_limit / d.dt, 3) +
         ", velocity Verlet's limit for this mode with its tangential dashpot): only Coulomb "
-        "sliding holds it. Measured at the paper's dt on the default bed (30 deg, 2 pourings, "
+        "sliding holds it. Measured at the paper's dt on the 1 m reconstruction with Mindlin's k_t "
+        "(30 deg, 2 pourings, "
         "docs/precision/default_30): the settled bed spins with 5x its translational energy "
         "(0.4x at t_c/20) and packs 10% denser and 10% lower (0.344 against 0.382 m). For "
         "settled-bed numbers use time.dt <= " +
