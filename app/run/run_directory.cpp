@@ -1,12 +1,14 @@
 // The output folder of a headless run (see run_directory.h).
 #include "app/run/run_directory.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
-#include <regex>
 #include <string>
+#include <string_view>
 #include <sys/file.h>
 #include <unistd.h>
 
@@ -159,10 +161,32 @@ RunDirectory::~RunDirectory() {
 
 bool is_partial_file(const std::string& sub, const std::string& name) {
   if (sub != "" && sub != "frames" && sub != "vtk" && sub != "checkpoint") return false;
-  static const std::regex temporary(
-      R"(^[A-Za-z0-9_.-]+\.(json|csv|fbck|vtp|vti|vtu|pvd|py|png|txt)\.tmp(\.png)?$)");
-  static const std::regex movie(R"(^[A-Za-z0-9_-]+\.tmp\.mp4$)");
-  return std::regex_match(name, temporary) || (sub.empty() && std::regex_match(name, movie));
+  const auto ends_with = [&](std::string_view tail) {
+    return name.size() > tail.size() &&
+           name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  const auto plain = [](std::string_view part) {
+    return !part.empty() && std::all_of(part.begin(), part.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+    });
+  };
+  // NAME.tmp.mp4: the movie, in the run folder itself.
+  if (sub.empty() && ends_with(".tmp.mp4"))
+    return plain(name.substr(0, name.size() - 8)) && name.find('.') == name.size() - 8;
+  // FILE.EXT.tmp or FILE.EXT.tmp.png, EXT one FluidBed writes.
+  std::string_view stem = name;
+  if (ends_with(".tmp.png"))
+    stem.remove_suffix(8);
+  else if (ends_with(".tmp"))
+    stem.remove_suffix(4);
+  else
+    return false;
+  const std::size_t dot = stem.rfind('.');
+  if (dot == std::string_view::npos || dot == 0 || !plain(stem)) return false;
+  const std::string_view extension = stem.substr(dot + 1);
+  for (const char* ours : {"json", "csv", "fbck", "vtp", "vti", "vtu", "pvd", "py", "png", "txt"})
+    if (extension == ours) return true;
+  return false;
 }
 
 std::size_t remove_partial_files(const fs::path& dir) {

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <regex>
 #include <stdexcept>
 
 namespace app {
@@ -59,16 +58,19 @@ UmfDtBias measured_umf_bias(const sim::Case& setup) {
   }
   const toml::array* presets = (*study)["preset"].as_array();
   if (!presets) return out;
-  static const std::regex figure(R"(u_mf (-?[0-9.]+)% \(spread ([0-9.]+)%\))");
   for (const toml::node& node : *presets) {
     const toml::table* p = node.as_table();
     if (!p || (*p)["name"].value_or(std::string()) != name) continue;
+    // "u_mf X% (spread Y%)" in the errors.
     const std::string errors = (*p)["errors"].value_or(std::string());
-    std::smatch m;
-    if (!std::regex_search(errors, m, figure)) return out;
+    const std::size_t at = errors.find("u_mf ");
+    if (at == std::string::npos) return out;
+    double relative = 0, spread = 0;
+    if (std::sscanf(errors.c_str() + at, "u_mf %lf%% (spread %lf%%)", &relative, &spread) != 2)
+      return out;
     out.found = true;
-    out.relative = std::stod(m[1].str()) / 100;
-    out.spread = std::stod(m[2].str()) / 100;
+    out.relative = relative / 100;
+    out.spread = spread / 100;
   }
   return out;
 }
