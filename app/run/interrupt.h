@@ -1,6 +1,7 @@
 // SIGINT / SIGTERM for long runs: the first signal asks the run to stop after its step (it then
 // writes a checkpoint and summary.json with status "interrupted" and exits 130 / 143); a second one
-// ends the process at once (the default action).
+// ends the process at once (the default action), unless it comes within 250 ms of the first: then
+// it is the same stop delivered twice (to the process and to its group, as `timeout` does).
 #pragma once
 
 namespace app {
