@@ -17,6 +17,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -33,14 +34,31 @@ constexpr double kEpsMf = 0.45;  // void fraction at minimum fluidization (docs/
 
 // --- load_case ---
 
-// The deepest nesting of [ ] and { } in a TOML text outside strings and comments, and the line
-// where it is reached. A case file nests two or three deep (a schedule: an array of pairs); the
-// parser recurses per level, so a text nested thousands deep would overflow its stack.
+// How deep a TOML text goes, outside strings and comments: the deepest nesting of [ ] and { }
+// and the most parts of one dotted key (`a.b.c = 1`, `[a.b.c]`), each with its line. A case file
+// nests two or three deep (a schedule: an array of pairs) and its keys have two parts. toml++
+// refuses values nested over 256 deep itself; its parser and the tables it builds recurse once per
+// key part, so a key of 40,000 parts overflows the stack (SIGSEGV) before it says anything.
 constexpr int kMaxNesting = 32;
-std::pair<int, int> deepest_nesting(std::string_view text) {
-  int depth = 0, deepest = 0, line = 1, deepest_line = 1;
+constexpr int kMaxKeyParts = 16;
+struct TextDepth {
+  int nesting = 0, nesting_line = 1;
+  int key_parts = 0, key_line = 1;
+};
+TextDepth depth_of(std::string_view text) {
+  TextDepth d;
+  int depth = 0, line = 1, dots = 0;  // dots: in the current run of key characters
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
+    if (c == '.') {
+      if (++dots + 1 > d.key_parts) d.key_parts = dots + 1, d.key_line = line;
+      continue;
+    }
+    // Key characters, blanks and quoted parts continue a dotted key; anything else ends it (a
+    // float's one dot, 0.15, counts as a key of two parts: below the limit).
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == ' ' ||
+          c == '\t' || c == '"' || c == '\''))
+      dots = 0;
     if (c == '\n') {
       ++line;
     } else if (c == '#') {
@@ -58,25 +76,34 @@ std::pair<int, int> deepest_nesting(std::string_view text) {
       }
       i = std::min(text.size(), j + close.size()) - 1;
     } else if (c == '[' || c == '{') {
-      if (++depth > deepest) deepest = depth, deepest_line = line;
+      if (++depth > d.nesting) d.nesting = depth, d.nesting_line = line;
     } else if ((c == ']' || c == '}') && depth > 0) {
       --depth;
     }
   }
-  return {deepest, deepest_line};
+  return d;
 }
 
 Case load_text(const std::string& text, const std::string& source,
                const std::vector<std::string>& overrides) {
   std::vector<std::string> problems;
-  if (const auto [deepest, line] = deepest_nesting(text); deepest > kMaxNesting)
-    throw CaseError({"case file: line " + std::to_string(line) + ": arrays and tables nested " +
-                     std::to_string(deepest) + " deep (at most " + std::to_string(kMaxNesting) +
+  const TextDepth depth = depth_of(text);
+  if (depth.nesting > kMaxNesting)
+    throw CaseError({"case file: line " + std::to_string(depth.nesting_line) +
+                     ": arrays and tables nested " + std::to_string(depth.nesting) +
+                     " deep (at most " + std::to_string(kMaxNesting) +
                      "); a case file nests two or three deep"});
-  for (const std::string& o : overrides)
-    if (deepest_nesting(o).first > kMaxNesting)
+  if (depth.key_parts > kMaxKeyParts)
+    throw CaseError({"case file: line " + std::to_string(depth.key_line) + ": a key of " +
+                     std::to_string(depth.key_parts) + " dotted parts (at most " +
+                     std::to_string(kMaxKeyParts) + "); a case key is section.key"});
+  for (const std::string& o : overrides) {
+    const TextDepth od = depth_of(o);
+    if (od.nesting > kMaxNesting || od.key_parts > kMaxKeyParts)
       throw CaseError({"override " + o.substr(0, 40) + "...: nested more than " +
-                       std::to_string(kMaxNesting) + " deep"});
+                       std::to_string(kMaxNesting) + " deep or a key of more than " +
+                       std::to_string(kMaxKeyParts) + " parts"});
+  }
   toml::table root;
   try {
     root = toml::parse(text, std::string_view(source));

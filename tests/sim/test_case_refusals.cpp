@@ -22,6 +22,13 @@ namespace case_test {
 
 // --- Malformed and out-of-range cases ---
 
+// "a.a.a...": a key of `parts` dotted parts.
+std::string dotted_key(int parts) {
+  std::string key = "a";
+  for (int k = 1; k < parts; ++k) key += ".a";
+  return key;
+}
+
 std::vector<BadCase> bad_cases() {
   return {
       {"TomlSyntaxNamesLine",
@@ -502,6 +509,16 @@ std::vector<BadCase> bad_cases() {
        "[inlet]\nschedule = " + std::string(40000, '[') + std::string(40000, ']') + "\n",
        {},
        {"case file: line 2: arrays and tables nested 40000 deep (at most 32)"},
+       1},
+      {"TableHeaderFortyThousandPartsDeep",
+       "[" + dotted_key(40000) + "]\nx = 1\n",
+       {},
+       {"case file: line 1: a key of 40000 dotted parts (at most 16)"},
+       1},
+      {"DottedKeyFortyThousandPartsDeep",
+       "[column]\nwidth = 0.15\n" + dotted_key(40000) + " = 1\n",
+       {},
+       {"case file: line 3: a key of 40000 dotted parts (at most 16)"},
        1},
       {"NestedDeepInAnOverride",
        "",
