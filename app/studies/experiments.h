@@ -177,11 +177,14 @@ struct ExperimentOptions {
   UmfDtBias umf_dt_bias;  // from the measured presets of the case's bed (set by the command line)
 };
 
-// Mean and sample standard deviation of a quantity over pourings (sd NaN below 2).
+// Mean and sample standard deviation of a quantity over pourings or settings (sd NaN below 2,
+// mean NaN with none).
 struct MeanSpread {
   double mean = 0, sd = 0;
   int n = 0;
 };
+// Of the finite values of v.
+MeanSpread spread_of(const std::vector<double>& v);
 
 // u_mf of one angle over its pourings (particles.seed, +1, ...).
 struct UmfPourings {
@@ -192,10 +195,9 @@ struct UmfPourings {
   double worst_plateau = 0;  // max |dP / (W cos theta / A) - 1| of the levels above 1.15 u_mf
   // The error bar of the quoted u_mf (the break fit's mean), m/s, in quadrature: the pouring sd,
   // readout_spread (half the range of the three read-outs' means), protocol and statistical (the
-  // pourings' rms), dt_bias (|relative bias| x u_mf, where measured).
+  // pourings' rms), dt_bias (|bias.relative| x u_mf, where bias.found).
   double readout_spread = 0, protocol = 0, statistical = 0, dt_bias = 0, total = 0;
-  bool dt_bias_found = false;
-  std::string dt_bias_source;
+  UmfDtBias bias;
 };
 UmfPourings combine_pourings(const std::vector<UmfAngle>& pourings, const UmfDtBias& bias);
 

@@ -23,36 +23,13 @@ namespace {
 
 using detail::finite_or_null;
 using detail::fixed;
-
-// Mean and sample standard deviation of the finite values (sd NaN with fewer than two).
-struct Spread {
-  double mean = NAN, sd = NAN;
-  int n = 0;
-};
-Spread spread_of(const std::vector<double>& v) {
-  Spread s;
-  double sum = 0;
-  for (double x : v)
-    if (std::isfinite(x)) sum += x, ++s.n;
-  if (s.n == 0) return s;
-  s.mean = sum / s.n;
-  if (s.n < 2) return s;
-  double ss = 0;
-  for (double x : v)
-    if (std::isfinite(x)) ss += (x - s.mean) * (x - s.mean);
-  s.sd = std::sqrt(ss / (s.n - 1));
-  return s;
-}
-
-std::string pm(const Spread& s, int digits) {
-  return fixed(s.mean, digits) + (std::isfinite(s.sd) ? " +- " + fixed(s.sd, digits) : "");
-}
+using detail::plus_minus;
 
 // One setting over its pourings.
 struct Row {
   const ModelSetting* setting = nullptr;
   std::vector<const ModelUnit*> units;
-  Spread weight, fit, onset, eps_mf, settled, readout_spread;
+  MeanSpread weight, fit, onset, eps_mf, settled, readout_spread;
   double plateau_worst = 0;
   int lid = 0, walls = 0, levels = 0, snapshots = 0, bubbles = 0, slugs = 0, plugs = 0, none = 0;
   // The quoted u_mf error (the weight read-out): the pouring spread, the read-out spread and the
@@ -90,7 +67,7 @@ Row summarise(const ModelSetting& s, const std::vector<ModelUnit>& units) {
   r.eps_mf = spread_of(eps);
   r.settled = spread_of(settled);
   r.readout_spread = spread_of(spread);
-  const Spread st = spread_of(stat);
+  const MeanSpread st = spread_of(stat);
   const double pouring = std::isfinite(r.weight.sd) ? r.weight.sd : 0.0;
   r.umf_error = std::sqrt(pouring * pouring + r.readout_spread.mean * r.readout_spread.mean +
                           st.mean * st.mean);
@@ -224,12 +201,13 @@ void write_model_study(const sim::Case& bed, const std::vector<ModelSetting>& se
         "walls) / levels | worst plateau | bubbles / slug / plug, % |\n"
      << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const Row& row : rows)
-    md << "| `" << row.setting->name << "` | " << pm(row.weight, 2) << " | " << pm(row.fit, 2)
-       << " | " << pm(row.onset, 2) << " | " << fixed(row.umf_error, 2) << " | "
-       << pm(row.eps_mf, 3) << " | " << pm(row.settled, 3) << " | " << row.lid << ", " << row.walls
-       << " / " << row.levels << " | " << fixed(row.plateau_worst, 2) << " | "
-       << percent(row.bubbles, row.snapshots) << " / " << percent(row.slugs, row.snapshots) << " / "
-       << percent(row.plugs, row.snapshots) << " |\n";
+    md << "| `" << row.setting->name << "` | " << plus_minus(row.weight, 2) << " | "
+       << plus_minus(row.fit, 2) << " | " << plus_minus(row.onset, 2) << " | "
+       << fixed(row.umf_error, 2) << " | " << plus_minus(row.eps_mf, 3) << " | "
+       << plus_minus(row.settled, 3) << " | " << row.lid << ", " << row.walls << " / " << row.levels
+       << " | " << fixed(row.plateau_worst, 2) << " | " << percent(row.bubbles, row.snapshots)
+       << " / " << percent(row.slugs, row.snapshots) << " / " << percent(row.plugs, row.snapshots)
+       << " |\n";
   md << "\nThe settings:\n\n";
   for (const Row& row : rows) {
     md << "- `" << row.setting->name << "`: " << row.setting->what;

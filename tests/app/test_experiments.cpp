@@ -260,7 +260,7 @@ TEST(UmfPourings, TheErrorBarIsTheQuadratureOfItsTerms) {
               1e-12);
   // Without a measured bias the term is left out, and said to be.
   const app::UmfPourings none = app::combine_pourings(pourings, {});
-  EXPECT_FALSE(none.dt_bias_found);
+  EXPECT_FALSE(none.bias.found);
   EXPECT_NEAR(none.total, std::sqrt(0.01 + 0.09 + 0.0009 + 0.0016), 1e-12);
 }
 

@@ -32,6 +32,10 @@ render::Chart zeroed_chart(std::string title, std::string x_label, std::string y
   return c;
 }
 
+std::string plus_minus(const MeanSpread& s, int digits) {
+  return fixed(s.mean, digits) + (std::isfinite(s.sd) ? " +- " + fixed(s.sd, digits) : "");
+}
+
 std::string fixed(double v, int digits) {
   if (!std::isfinite(v)) return "-";
   char text[32];

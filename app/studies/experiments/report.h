@@ -42,6 +42,8 @@ Report make_report(const sim::Case& bed, const std::filesystem::path& out_dir);
 
 // v with `digits` decimals, "-" when not finite.
 std::string fixed(double v, int digits);
+// "mean +- sd" to `digits` decimals ("mean" alone without an sd).
+std::string plus_minus(const MeanSpread& s, int digits);
 nlohmann::json finite_or_null(double v);
 std::string angle_name(double angle);  // "30 deg"
 

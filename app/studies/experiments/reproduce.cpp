@@ -28,7 +28,6 @@ struct Reproduced {
   const PaperReference& reference;
   const FluidizedRun& run;
   const std::vector<UmfPourings>& pourings;  // per angle, every pouring's sweep
-  const std::vector<UmfAngle>& umf;          // per angle, the first pouring's (the figures)
   const std::vector<FluidizedAngle>& fluid;
   const std::vector<FractionResult>& fractions;
   const MixingReport& mixing_report;
@@ -48,7 +47,6 @@ void summary_table(std::ostringstream& top, const Reproduced& x) {
   const sim::Case& bed = x.bed;
   const ExperimentOptions& options = x.options;
   const PaperReference& reference = x.reference;
-  const std::vector<UmfAngle>& umf = x.umf;
   const std::vector<FluidizedAngle>& fluid = x.fluid;
   const std::vector<FractionResult>& fractions = x.fractions;
   const std::vector<MixingSummary>& mixing = x.mixing_report.angles;
@@ -68,11 +66,12 @@ void summary_table(std::ostringstream& top, const Reproduced& x) {
     top << "| " << options.angles[i] << " | " << fixed(x.pourings[i].fit.mean, 2) << " +- "
         << fixed(x.pourings[i].total, 2) << " | " << fixed(x.pourings[i].weight.mean, 2) << " | "
         << fixed(x.pourings[i].onset.mean, 2) << " | "
-        << fixed(reference.umf_at(options.angles[i]), 1) << " | " << fixed(umf[i].ergun_g, 2)
-        << " | " << x.pourings[i].held_lid + x.pourings[i].held_walls << " of "
-        << x.pourings[i].levels << " | " << fixed(mixing[i].dm_plateau, 3) << " +- "
-        << fixed(mixing[i].dm_spread, 3) << " | " << fixed(mixing[i].lacey_plateau, 3) << " | "
-        << fixed(fractions[i].fraction, 3) << " | " << fixed(fluid[i].side.ratio, 3) << " |\n";
+        << fixed(reference.umf_at(options.angles[i]), 1) << " | "
+        << fixed(x.pourings[i].pourings.front().ergun_g, 2) << " | "
+        << x.pourings[i].held_lid + x.pourings[i].held_walls << " of " << x.pourings[i].levels
+        << " | " << fixed(mixing[i].dm_plateau, 3) << " +- " << fixed(mixing[i].dm_spread, 3)
+        << " | " << fixed(mixing[i].lacey_plateau, 3) << " | " << fixed(fractions[i].fraction, 3)
+        << " | " << fixed(fluid[i].side.ratio, 3) << " |\n";
   top << "\nu_mf: the break fit's mean over the pourings +- the full error bar (pouring spread, "
          "read-out spread, hold protocol, fit statistics and dt bias in quadrature; the table "
          "under Fig. 2 gives each term); *weight* and *onset*: the other two read-outs' means.\n";
@@ -108,7 +107,8 @@ void umf_claim(std::ostringstream& top, const Reproduced& x, int i0, int i30) {
       << " (break fit), " << off(a0.weight.mean, paper0) << " (weight) and "
       << off(a0.onset.mean, paper0) << " (onset) the paper's " << paper0
       << " m/s; Ergun with the bed's own eps_mf (" << fixed(a0.eps_mf.mean, 3) << ") gives "
-      << fixed(x.umf[i0].ergun_g, 2) << " m/s. At 30 deg, predicted from the bed chosen at 0 "
+      << fixed(a0.pourings.front().ergun_g, 2)
+      << " m/s. At 30 deg, predicted from the bed chosen at 0 "
       << "deg with nothing changed: " << off(u30, paper30) << " the paper's " << paper30
       << " m/s.\n";
 }
@@ -280,8 +280,8 @@ int reproduce(const sim::Case& bed, const ExperimentOptions& options,
   r.json["wall_seconds_umf"] = umf_wall;
   r.json["wall_seconds_fluidized"] = fluid_wall;
 
-  const Reproduced x{bed,       options,       r.reference, run,    pourings, umf,      fluid,
-                     fractions, mixing_report, umf0,        source, wall,     umf_wall, fluid_wall};
+  const Reproduced x{bed,           options, r.reference, run,  pourings, fluid,     fractions,
+                     mixing_report, umf0,    source,      wall, umf_wall, fluid_wall};
   std::ostringstream whole;
   whole << summary(x) << r.md.str();
   std::swap(r.md, whole);

@@ -18,7 +18,10 @@ using namespace detail;
 
 namespace {
 
-// Mean and sample sd of the finite values of v (sd NaN below 2, mean NaN when none).
+double or_zero(double x) { return std::isfinite(x) ? x : 0.0; }
+
+}  // namespace
+
 MeanSpread spread_of(const std::vector<double>& v) {
   std::vector<double> finite;
   for (double x : v)
@@ -26,12 +29,9 @@ MeanSpread spread_of(const std::vector<double>& v) {
   MeanSpread s;
   s.n = static_cast<int>(finite.size());
   s.mean = finite.empty() ? std::nan("") : sim::mean_sd(finite, &s.sd);
+  if (finite.empty()) s.sd = std::nan("");
   return s;
 }
-
-double or_zero(double x) { return std::isfinite(x) ? x : 0.0; }
-
-}  // namespace
 
 UmfPourings combine_pourings(const std::vector<UmfAngle>& pourings, const UmfDtBias& bias) {
   UmfPourings out;
@@ -74,9 +74,8 @@ UmfPourings combine_pourings(const std::vector<UmfAngle>& pourings, const UmfDtB
   }
   out.protocol = std::sqrt(pp / static_cast<double>(pourings.size()));
   out.statistical = std::sqrt(ss / static_cast<double>(pourings.size()));
-  out.dt_bias_found = bias.found;
+  out.bias = bias;
   out.dt_bias = bias.found ? std::abs(bias.relative) * or_zero(out.fit.mean) : 0.0;
-  out.dt_bias_source = bias.source;
   const double pouring = or_zero(out.fit.sd);
   out.total = std::sqrt(
       pouring * pouring + or_zero(out.readout_spread) * or_zero(out.readout_spread) +
@@ -125,8 +124,8 @@ void umf_pourings_section(Report& r, const std::vector<UmfPourings>& angles) {
         "pouring spread, the read-out spread (half the range of the three means), the protocol "
         "term (the hold: first against second half of the held windows, rms over the pourings), "
         "the fit's statistics, and the dt bias";
-  if (first.dt_bias_found)
-    md << " (u_mf at this fidelity against `resolved`, from " << first.dt_bias_source << ")";
+  if (first.bias.found)
+    md << " (u_mf at this fidelity against `resolved`, from " << first.bias.source << ")";
   else
     md << " (not measured for this fidelity: left out)";
   md << ". *Held*: levels above 1.2 W cos theta / A, against the lid or carried by the walls. "
@@ -136,17 +135,15 @@ void umf_pourings_section(Report& r, const std::vector<UmfPourings>& angles) {
         "bias | weight | onset | eps_mf | settled bed, m | held (lid, walls) of levels | worst "
         "plateau | paper |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  const auto pm = [](const MeanSpread& s, int digits) {
-    return fixed(s.mean, digits) + (std::isfinite(s.sd) ? " +- " + fixed(s.sd, digits) : "");
-  };
   nlohmann::json json = nlohmann::json::array();
   for (const UmfPourings& a : angles) {
     md << "| " << a.angle_deg << " | " << fixed(a.fit.mean, 2) << " | " << fixed(a.total, 2)
        << " | " << fixed(a.fit.sd, 2) << " | " << fixed(a.readout_spread, 2) << " | "
-       << fixed(a.protocol, 2) << " | " << fixed(a.dt_bias, 2) << " | " << pm(a.weight, 2) << " | "
-       << pm(a.onset, 2) << " | " << pm(a.eps_mf, 3) << " | " << pm(a.settled_height, 3) << " | "
-       << a.held_lid << ", " << a.held_walls << " of " << a.levels << " | "
-       << fixed(a.worst_plateau, 2) << " | " << fixed(r.reference.umf_at(a.angle_deg), 1) << " |\n";
+       << fixed(a.protocol, 2) << " | " << fixed(a.dt_bias, 2) << " | " << plus_minus(a.weight, 2)
+       << " | " << plus_minus(a.onset, 2) << " | " << plus_minus(a.eps_mf, 3) << " | "
+       << plus_minus(a.settled_height, 3) << " | " << a.held_lid << ", " << a.held_walls << " of "
+       << a.levels << " | " << fixed(a.worst_plateau, 2) << " | "
+       << fixed(r.reference.umf_at(a.angle_deg), 1) << " |\n";
     const auto spread_json = [](const MeanSpread& s) {
       return nlohmann::json{
           {"mean", finite_or_null(s.mean)}, {"sd", finite_or_null(s.sd)}, {"n", s.n}};
@@ -167,7 +164,7 @@ void umf_pourings_section(Report& r, const std::vector<UmfPourings>& angles) {
                     {"protocol", a.protocol},
                     {"statistical", a.statistical},
                     {"dt_bias", a.dt_bias},
-                    {"dt_bias_source", a.dt_bias_found ? a.dt_bias_source : ""},
+                    {"dt_bias_source", a.bias.found ? a.bias.source : ""},
                     {"weight", spread_json(a.weight)},
                     {"fit", spread_json(a.fit)},
                     {"onset", spread_json(a.onset)},
