@@ -19,6 +19,8 @@
 #include <unistd.h>
 #include <vector>
 
+#include "tests/checkpoint_records.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -58,70 +60,22 @@ max_time = 0.1
   return bytes;
 }
 
-// The payload's records, in file order: name, type tag, element count, raw elements.
-struct Record {
-  std::string name;
-  char tag = 0;
-  std::uint64_t count = 0;
-  std::string data;
-};
-constexpr std::size_t kHeader = 28;
-
-std::size_t width_of(char tag) {
-  return tag == 'd' || tag == 'l' || tag == 'L' ? 8 : tag == 'i' || tag == 'u' ? 4 : 1;
-}
+using checkpoint_records::drop_last;
+using checkpoint_records::Record;
+using checkpoint_records::set;
 
 std::vector<Record> records_of(const std::string& file) {
-  std::vector<Record> out;
-  std::size_t at = kHeader;
-  while (at < file.size()) {
-    Record r;
-    std::uint32_t size = 0;
-    std::memcpy(&size, file.data() + at, 4);
-    at += 4;
-    r.name = file.substr(at, size);
-    at += size;
-    r.tag = file[at++];
-    std::memcpy(&r.count, file.data() + at, 8);
-    at += 8;
-    r.data = file.substr(at, r.count * width_of(r.tag));
-    at += r.data.size();
-    out.push_back(r);
-  }
-  return out;
+  return checkpoint_records::records_of(file).value();
 }
 
-// The file of these records, with a header whose length and checksum match.
 std::string file_of(const std::vector<Record>& records) {
-  std::string payload;
-  for (const Record& r : records) {
-    const auto size = static_cast<std::uint32_t>(r.name.size());
-    payload.append(reinterpret_cast<const char*>(&size), 4);
-    payload += r.name;
-    payload.push_back(r.tag);
-    payload.append(reinterpret_cast<const char*>(&r.count), 8);
-    payload += r.data;
-  }
-  std::string out = valid_checkpoint().substr(0, 12);
-  const std::uint64_t length = payload.size(), checksum = sim::checkpoint_checksum(payload);
-  out.append(reinterpret_cast<const char*>(&length), 8);
-  out.append(reinterpret_cast<const char*>(&checksum), 8);
-  return out + payload;
+  return checkpoint_records::file_of(valid_checkpoint(), records);
 }
 
 Record& record(std::vector<Record>& records, const std::string& name) {
   for (Record& r : records)
     if (r.name == name) return r;
   throw std::runtime_error("no record " + name);
-}
-
-void drop_last(Record& r) {
-  r.count -= 1;
-  r.data.resize(r.data.size() - width_of(r.tag));
-}
-template <class T>
-void set(Record& r, std::size_t i, T value) {
-  std::memcpy(r.data.data() + i * sizeof(T), &value, sizeof(T));
 }
 
 struct Crafted {
