@@ -31,7 +31,7 @@ StudyFolder open_study_folder(const std::filesystem::path& out, bool force, bool
     const DirectoryMode mode = resume  ? DirectoryMode::resume
                                : force ? DirectoryMode::force
                                        : DirectoryMode::fresh;
-    f.folder = std::make_unique<RunDirectory>(out, mode, study_outputs());
+    f.folder = std::make_unique<RunDirectory>(out, mode, FolderOf::study);
     if (!f.folder->moved_to().empty())
       std::fprintf(stderr, "moved the earlier study in %s into %s\n", out.c_str(),
                    f.folder->moved_to().c_str());

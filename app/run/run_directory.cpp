@@ -91,9 +91,9 @@ void refuse_system_folder(const fs::path& dir) {
 
 }  // namespace
 
-RunDirectory::RunDirectory(fs::path dir, DirectoryMode mode,
-                           const std::vector<std::string>& outputs)
-    : dir_(std::move(dir)) {
+RunDirectory::RunDirectory(fs::path dir, DirectoryMode mode, FolderOf of) : dir_(std::move(dir)) {
+  const bool study = of == FolderOf::study;
+  const std::vector<std::string>& outputs = study ? study_outputs() : run_outputs();
   refuse_system_folder(dir_);
   std::error_code error;
   const bool existed = fs::exists(dir_, error);
@@ -140,14 +140,13 @@ RunDirectory::RunDirectory(fs::path dir, DirectoryMode mode,
   }
   const bool holds = !present(dir_, outputs).empty();
   if (mode == DirectoryMode::fresh && holds)
-    give_up(
-        dir_.string() + " holds a previous " +
-            (&outputs == &study_outputs() ? "study (report.md, results.json ...)"
-                                          : "run (summary.json, diagnostics.csv, frames/ ...)") +
-            "; " + (&outputs == &study_outputs() ? "" : "add --resume to continue it, ") +
-            "--force to move it aside into " + dir_.string() +
-            "/previous_run_N/, or choose another --out",
-        1);
+    give_up(dir_.string() + " holds a previous " +
+                (study ? "study (report.md, results.json ...)"
+                       : "run (summary.json, diagnostics.csv, frames/ ...)") +
+                "; " + (study ? "" : "add --resume to continue it, ") +
+                "--force to move it aside into " + dir_.string() +
+                "/previous_run_N/, or choose another --out",
+            1);
   if (mode == DirectoryMode::force && holds) moved_to_ = move_aside(dir_, outputs);
 }
 

@@ -23,6 +23,8 @@ class RunDirectoryError : public std::runtime_error {
 };
 
 enum class DirectoryMode { fresh, force, resume };
+// What the folder holds: a run's files (`fluidbed run`) or a study's report.
+enum class FolderOf { run, study };
 
 // The files and folders a headless run writes into its folder (what --force moves aside).
 const std::vector<std::string>& run_outputs();
@@ -34,11 +36,10 @@ class RunDirectory {
   // Creates `dir` if needed and takes its lock (DIR/.fluidbed.lock, flock: released when the
   // process ends, however it ends). fresh: refuses a folder holding a previous run; force: moves
   // that run's files into DIR/previous_run_N/ (user files stay); resume: keeps everything.
-  // `outputs`: the names that make the folder hold a previous run (run_outputs(), or
-  // study_outputs() for the studies). Refuses the root, the home and the system's folders, and
-  // (resume) a folder that does not exist; a refused start leaves no lock and no new folder.
-  RunDirectory(std::filesystem::path dir, DirectoryMode mode,
-               const std::vector<std::string>& outputs = run_outputs());
+  // `of`: whose names make the folder hold a previous one (run_outputs(), or study_outputs()).
+  // Refuses the root, the home and the system's folders, and (resume) a folder that does not
+  // exist; a refused start leaves no lock and no new folder.
+  RunDirectory(std::filesystem::path dir, DirectoryMode mode, FolderOf of = FolderOf::run);
   ~RunDirectory();
   RunDirectory(const RunDirectory&) = delete;
   RunDirectory& operator=(const RunDirectory&) = delete;
