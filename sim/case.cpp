@@ -200,6 +200,24 @@ double terminal_velocity(double delta_rho, double rho_g, double mu, double diame
 // C_D of a sphere above Re = 1000 for the drag law (docs/model.md section 3).
 double newton_drag_coefficient(DragModel drag) { return drag == DragModel::seed ? 0.43 : 0.44; }
 
+// Derived::lid_overlap and lid_velocity_limit at inlet velocity u (no jets: they are local).
+void fill_lid_load(Derived& d, const BedMaterial& material, double k_n, double u) {
+  constexpr double kEpsSettled = 1 - kSettledSolidFraction;
+  const double diameter = material.particle_diameter;
+  const double per_area = 6 * kSettledSolidFraction / (kPi * diameter * diameter);  // top layer
+  const double spring_load = k_n * diameter * per_area;  // N/m^2 per d of overlap
+  if (!(d.expected_bed_height > 0)) return;
+  try {
+    const double load =
+        ergun_gradient(material, kEpsSettled, u) * d.expected_bed_height - d.bed_weight_per_area;
+    d.lid_overlap = std::max(0.0, load) / spring_load;
+    d.lid_velocity_limit = ergun_velocity(
+        material, kEpsSettled,
+        (kLidOverlapLimit * spring_load + d.bed_weight_per_area) / d.expected_bed_height);
+  } catch (const std::invalid_argument&) {  // a value validation refuses on its own
+  }
+}
+
 }  // namespace
 
 // --- Names of the output choices ---
@@ -352,6 +370,8 @@ void derive(Case& setup) {
           : 0;
   const double delta_rho = setup.particles.density - gas.density;
   const BedMaterial material{diameter, setup.particles.density, gas.density, gas.viscosity};
+  d.lid_overlap = d.lid_velocity_limit = 0;
+  if (gas.model == GasModel::coupled) fill_lid_load(d, material, k_n, d.gas_cfl_velocity - jets);
   d.umf_ergun = umf_or_zero([&] { return ergun_umf(material, kEpsMf, kGravity); });
   d.umf_ergun_tilted =
       umf_or_zero([&] { return ergun_umf(material, kEpsMf, kGravity * std::cos(theta)); });
@@ -450,6 +470,11 @@ std::string describe_derived(const Case& setup) {
   }
   row("gas CFL", "CFL", v(d.gas_cfl), "-",
       "U_max " + v(d.gas_cfl_velocity) + " m/s / eps_floor, at most 1");
+  if (gas.model == GasModel::coupled) {
+    row("lid-held overlap", "delta_lid", v(d.lid_overlap), "d",
+        "a bed held on the lid at U_max; at most " + v(kLidOverlapLimit) +
+            " (U <= " + v(d.lid_velocity_limit) + " m/s)");
+  }
   row("gas time step", "dt_gas", v(d.dt * d.gas_every), "s",
       "every " + std::to_string(d.gas_every) + " DEM step" + (d.gas_every == 1 ? "" : "s") +
           (resolved.time.gas_every > 0 ? "" : " (time.fidelity)"));

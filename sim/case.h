@@ -198,6 +198,12 @@ std::string_view name_of(RenderBackend backend);
 std::string_view name_of(VtkCompression compression);
 std::string_view name_of(ParticleFormat format);
 
+// The largest overlap, in particle diameters, `check` accepts for a bed pressed against the lid
+// (Derived::lid_overlap). Measured on cases/demo (3000 particles, 0.6 m column, 30 deg) at the
+// paper's dt, 2.5 s from gas-on: estimates up to 0.20 d (U 6.5 m/s) ran, measured overlap 0.37 d;
+// from 0.24 d (7.0 m/s) every run blew up at the run's 0.5 d limit (docs/precision/stability.md).
+inline constexpr double kLidOverlapLimit = 0.2;
+
 // Derived numbers of the contact law and time step (docs/model.md section 2), filled by derive().
 struct Derived {
   double particle_volume = 0;         // m^3
@@ -228,6 +234,13 @@ struct Derived {
   double gas_velocity_limit = 0;   // the largest U at CFL 1 (the UI's and runner's cap), m/s
   double expected_bed_height = 0;  // m, at solid fraction 0.60
   double bed_weight_per_area = 0;  // N/m^2: the fluidized plateau pressure drop at this angle
+  // A bed the gas holds against the lid (docs/model.md section 2.6): Ergun's pressure drop at the
+  // largest inlet velocity through the settled bed (solid fraction 0.60), less the bed's weight,
+  // presses its top layer (6 phi / (pi d^2) particles per m^2) on the lid, each on a spring k_n.
+  // Their overlap, in d (0 without the coupled gas), and the U at which it reaches
+  // kLidOverlapLimit (0: the gas is off).
+  double lid_overlap = 0;         // -
+  double lid_velocity_limit = 0;  // m/s
   // Gas (filled whatever gas.model is, for `fluidbed check`):
   double gas_cell_y = 0, gas_cell_z = 0;  // dy = W/ny, dz = H/nz, m
   double umf_ergun = 0;                   // u_mf from Ergun with g, eps_mf = 0.45, m/s

@@ -15,7 +15,35 @@ using checks::require_positive;
 
 constexpr double kWenYuC1 = 33.7, kWenYuC2 = 0.0408;  // Wen and Yu (1966), docs/model.md section 6
 
+// Ergun's gradient as a u^2 + b u, after the checks every Ergun function makes.
+struct ErgunTerms {
+  double a = 0, b = 0;
+};
+ErgunTerms ergun_terms(const BedMaterial& m, double eps) {
+  require_positive(m.particle_diameter, "particle_diameter");
+  require_positive(m.gas_density, "gas_density");
+  require(m.gas_viscosity >= 0 && std::isfinite(m.gas_viscosity),
+          "gas_viscosity: must be >= 0 and finite (got " + number(m.gas_viscosity) + ")");
+  require(eps > 0 && eps < 1, "eps: must be in (0, 1) (got " + number(eps) + ")");
+  const double d = m.particle_diameter, eps3 = eps * eps * eps;
+  return {1.75 * m.gas_density * (1 - eps) / (eps3 * d),
+          150 * m.gas_viscosity * (1 - eps) * (1 - eps) / (eps3 * d * d)};
+}
+
 }  // namespace
+
+double ergun_gradient(const BedMaterial& m, double eps, double u) {
+  const ErgunTerms t = ergun_terms(m, eps);
+  require(u >= 0 && std::isfinite(u), "u: must be >= 0 and finite (got " + number(u) + ")");
+  return (t.a * u + t.b) * u;
+}
+
+double ergun_velocity(const BedMaterial& m, double eps, double gradient) {
+  const ErgunTerms t = ergun_terms(m, eps);
+  require(gradient >= 0 && std::isfinite(gradient),
+          "gradient: must be >= 0 and finite (got " + number(gradient) + ")");
+  return 2 * gradient / (t.b + std::sqrt(t.b * t.b + 4 * t.a * gradient));
+}
 
 double ergun_umf(const BedMaterial& m, double eps_mf, double g_eff) {
   require_positive(m.particle_diameter, "particle_diameter");

@@ -25,8 +25,12 @@ sim::Case ui_run_case(const sim::Case& setup, unsigned hardware_threads) {
 }
 
 float max_inlet_velocity(const sim::Case& setup) {
-  const double limit = setup.derived.gas_velocity_limit;
-  return static_cast<float>(limit > 0 ? std::min(6.0, limit) : 6.0);
+  // The slider stops at the gas convection's CFL limit and at the velocity that presses a bed
+  // held on the lid harder than `check` accepts (sim::kLidOverlapLimit).
+  double most = 6.0;
+  for (const double limit : {setup.derived.gas_velocity_limit, setup.derived.lid_velocity_limit})
+    if (limit > 0) most = std::min(most, limit);
+  return static_cast<float>(most);
 }
 
 double upright_bed_weight(const sim::Case& setup) {

@@ -335,6 +335,34 @@ void validate_rotation_and_cfl(CaseReader& in, const Case& setup, const Derived&
   }
 }
 
+// A bed the gas holds against the lid must not overlap it by more than kLidOverlapLimit
+// (Derived::lid_overlap): there the drag compresses the plug, its void fraction falls, the drag
+// rises, and at the paper's dt the overlap ran away to the 0.5 d blow-up limit.
+void validate_lid_load(CaseReader& in, const Case& setup, const Derived& d) {
+  if (!in.good({"gas.model", "inlet.velocity", "inlet.schedule", "contact.stiffness",
+                "particles.count", "particles.diameter", "particles.density", "gas.density",
+                "gas.viscosity", "column.width", "column.depth", "column.angle_deg"}) ||
+      !(d.lid_overlap > kLidOverlapLimit)) {
+    return;
+  }
+  const bool scheduled = !setup.inlet.schedule.empty();
+  const std::string key = scheduled ? "inlet.schedule" : "inlet.velocity";
+  in.problem(key,
+             "a bed the gas holds against the lid at U_max " +
+                 format_sig(d.gas_cfl_velocity - peak_jet_velocity(setup.inlet.jets), 3) +
+                 " m/s would overlap it by " + format_sig(d.lid_overlap, 2) +
+                 " d (Ergun's drag through the settled bed less its weight, on contact.stiffness " +
+                 format_sig(setup.contact.stiffness, 3) + " N/m), more than " +
+                 format_sig(kLidOverlapLimit, 2) +
+                 " d: measured on cases/demo, such runs blew up at the 0.5 d overlap limit at the "
+                 "paper's dt and overlapped by 0.34-0.42 d at t_c/20 "
+                 "(docs/precision/stability.md); use U <= " +
+                 format_sig(floor_two_digits(d.lid_velocity_limit), 2) +
+                 " m/s or a stiffer contact.stiffness",
+             scheduled ? "largest " + format_sig(d.gas_cfl_velocity, 3) + " m/s"
+                       : in.got(key, setup.inlet.velocity));
+}
+
 // Rules on the derived numbers (stability, output cadence against dt, the bed in the column), only
 // when every value they use was accepted.
 void validate_derived(CaseReader& in, const Case& setup) {
@@ -372,6 +400,7 @@ void validate_derived(CaseReader& in, const Case& setup) {
     }
   }
   validate_rotation_and_cfl(in, setup, d);
+  validate_lid_load(in, setup, d);
   constexpr double kMostSteps = 1e12;  // ~30 years of one core at the default bed's speed
   if (d.dt > 0 && setup.time.end / d.dt > kMostSteps && !in.bad("time.end")) {
     in.problem("time.end",

@@ -273,6 +273,16 @@ TEST(FidelityLine, NamesStepsPerContactAndRestitution) {
   fine.gas.cells_z = 200;
   sim::derive(fine);
   EXPECT_NEAR(app::max_inlet_velocity(fine), 4.0f, 0.02f);
+  // ... and at the velocity that presses a bed held on the lid by more than `check` accepts:
+  // softer springs overlap more under the same load.
+  sim::Case soft = c;
+  soft.gas.model = sim::GasModel::coupled;
+  soft.contact.stiffness = 200;
+  sim::derive(soft);
+  ASSERT_GT(soft.derived.lid_velocity_limit, 0);
+  ASSERT_LT(soft.derived.lid_velocity_limit, 6.0);
+  EXPECT_FLOAT_EQ(app::max_inlet_velocity(soft),
+                  static_cast<float>(soft.derived.lid_velocity_limit));
   EXPECT_NE(app::fidelity_line(c).find("demo: dt 0.00019 s = t_c/4.0, gas every 2"),
             std::string::npos)
       << app::fidelity_line(c);

@@ -69,6 +69,42 @@ TEST(AnalysisUmfCorrelations, CaseDerivedUsesThem) {
   EXPECT_EQ(setup.derived.umf_wen_yu, 0.0);
 }
 
+TEST(AnalysisUmfCorrelations, ErgunGradientByHandAndItsInverse) {
+  // eps 0.4: a = 1.75 rho_g (1-eps) / (eps^3 d) = 4942.3828, b = 150 mu (1-eps)^2 / (eps^3 d^2)
+  // = 949.21875; at 7.5 m/s a U^2 + b U = 285128.17 Pa/m.
+  EXPECT_NEAR(sim::ergun_gradient(kDefaults, 0.4, 7.5), 285128.17, 0.01);
+  // At u_mf the gradient carries the buoyant bed: (rho_p - rho_g) g (1 - eps).
+  const double umf = sim::ergun_umf(kDefaults, 0.45, 9.81);
+  EXPECT_NEAR(sim::ergun_gradient(kDefaults, 0.45, umf), (2700.0 - 1.205) * 9.81 * 0.55, 1e-8);
+  for (const double u : {0.0, 0.01, 1.0, 7.5, 100.0})
+    EXPECT_NEAR(sim::ergun_velocity(kDefaults, 0.4, sim::ergun_gradient(kDefaults, 0.4, u)), u,
+                1e-12 * (1 + u));
+  EXPECT_THROW(sim::ergun_gradient(kDefaults, 0.4, -1.0), std::invalid_argument);
+  EXPECT_THROW(sim::ergun_velocity(kDefaults, 1.0, 1.0), std::invalid_argument);
+}
+
+// The load of a bed held on the lid (sim::Derived::lid_overlap) on cases/demo's bed at 7.5 m/s:
+// settled height H = N pi d^3 / 6 / (0.6 A) = 0.23271 m, weight W/A = 3201.38 Pa at 30 deg, top
+// layer 6 x 0.6 / (pi d^2) = 71619.7 particles per m^2 on springs of 800 N/m: (285128.17 H - W/A)
+// / (800 d 71619.7) = 0.27555 d; 0.2 d is reached at 6.4343 m/s.
+TEST(AnalysisUmfCorrelations, LidOverlapByHand) {
+  sim::Case demo;
+  demo.column.width = 0.06;
+  demo.column.depth = 0.012;
+  demo.column.height = 0.6;
+  demo.column.angle_deg = 30;
+  demo.particles.count = 3000;
+  demo.gas.model = sim::GasModel::coupled;
+  demo.inlet.velocity = 7.5;
+  sim::derive(demo);
+  EXPECT_NEAR(demo.derived.lid_overlap, 0.27555, 1e-4);
+  EXPECT_NEAR(demo.derived.lid_velocity_limit, 6.4343, 1e-3);
+  // Without the coupled gas nothing presses the bed on the lid.
+  demo.gas.model = sim::GasModel::none;
+  sim::derive(demo);
+  EXPECT_EQ(demo.derived.lid_overlap, 0.0);
+}
+
 TEST(AnalysisUmfCorrelations, RefuseNonPhysicalInputs) {
   EXPECT_NE(refusal([] { sim::ergun_umf(kDefaults, 1.0, 9.81); }).find("eps_mf"),
             std::string::npos);

@@ -125,7 +125,26 @@ std::vector<BadCase> bad_cases() {
        "[gas]\nmodel = \"coupled\"\n[inlet]\nvelocity = 99.0\n",
        {},
        {"time.dt: gas convection CFL 6.6 > 1 (U_max 99 m/s",
-        "lower the velocity, use larger gas cells or time.dt <= 3e-5 s"},
+        "lower the velocity, use larger gas cells or time.dt <= 3e-5 s",
+        "inlet.velocity: a bed the gas holds against the lid at U_max 99 m/s"},
+       2},
+      // cases/demo at 7.5 m/s: CFL 0.5, but the plug the gas holds on the lid blew up 0.3 s
+      // after gas-on at the paper's dt (docs/precision/stability.md).
+      {"VelocityPressesTheBedOnTheLid",
+       "[column]\nwidth = 0.06\ndepth = 0.012\nheight = 0.6\nangle_deg = 30.0\n[particles]\n"
+       "count = 3000\n[gas]\nmodel = \"coupled\"\ncells = [6, 60]\n[inlet]\nvelocity = 7.5\n",
+       {},
+       {"inlet.velocity: a bed the gas holds against the lid at U_max 7.5 m/s would overlap it by "
+        "0.28 d",
+        "on contact.stiffness 800 N/m), more than 0.2 d", "use U <= 6.4 m/s", "(got 7.5)"},
+       1},
+      {"ScheduleUpToAVelocityThatPressesTheBedOnTheLid",
+       "[column]\nwidth = 0.06\ndepth = 0.012\nheight = 0.6\nangle_deg = 30.0\n[particles]\n"
+       "count = 3000\n[gas]\nmodel = \"coupled\"\ncells = [6, 60]\n[inlet]\n"
+       "schedule = [[0.0, 1.0], [2.0, 7.5]]\n",
+       {},
+       {"inlet.schedule: a bed the gas holds against the lid at U_max 7.5 m/s",
+        "(got largest 7.5 m/s)"},
        1},
       {"CellSizeLargerThanTheColumn",
        "[gas]\nmodel = \"coupled\"\ncell_size = 0.5\n",

@@ -1,6 +1,7 @@
-// The stability map: measured outcomes of the DEM step (dt x stiffness x restitution) and of the
-// gas step (gas_every x U) on the case's settled bed, against the limits `fluidbed check` applies
-// (docs/model.md section 2: the packed-bed limit; the rotational mode; the gas convection CFL).
+// The stability map: measured outcomes of the DEM step (dt x stiffness x restitution), of the
+// gas step (gas_every x U) and of a bed the gas holds on the lid (U about the lid limit) on the
+// case's settled bed, against the limits `fluidbed check` applies (docs/model.md section 2.6: the
+// packed-bed limit; the rotational mode; the gas convection CFL; the lid-held overlap).
 #include "app/studies/precision/stability.h"
 
 #include "sim/diagnostics.h"
@@ -16,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -63,10 +65,12 @@ Verdict check_of(const sim::Case& c) {
 }
 
 struct Point {
-  std::string map;  // "dem" or "gas"
+  std::string map;  // "dem", "gas" or "lid"
   double dt = 0, dt_over_limit = 0, stiffness = 0, restitution = 0, omega_rot_dt = 0;
   int gas_every = 0;
   double velocity = 0, cfl = 0;
+  double lid_overlap = 0;  // check's estimate for a bed held on the lid, d
+  double max_overlap = 0;  // the largest overlap the run reached (sampled every 0.01 s), d
   Outcome outcome = Outcome::ok;
   double energy_per_particle = 0;  // (translational + rotational) / N at the end, J
   double rotational_ratio = 0;     // rotational / translational at the end
@@ -90,18 +94,24 @@ void run_point(const sim::Case& c, const std::shared_ptr<const sim::ParticleTabl
   sim::RunStartOptions start;
   start.initial = bed;
   start.settle = false;
-  start.gas = pt.map == "gas" ? sim::GasStart::always : sim::GasStart::off;
+  start.gas = pt.map == "dem" ? sim::GasStart::off : sim::GasStart::always;
   sim::State s;
   try {
     sim::start_run(s, c, start);
     const auto n = static_cast<std::int64_t>(std::ceil(seconds / s.dt));
-    for (std::int64_t k = 0; k < n; ++k) sim::step(s);
+    const auto sample = std::max<std::int64_t>(1, static_cast<std::int64_t>(0.01 / s.dt));
+    for (std::int64_t k = 0; k < n; ++k) {
+      sim::step(s);
+      if (k % sample == 0)
+        pt.max_overlap = std::max(pt.max_overlap, sim::compute_diagnostics(s).max_overlap);
+    }
   } catch (const sim::BlowUpError& e) {
     pt.outcome = Outcome::blow_up;
     pt.blow_up = e.what();
     return;
   }
   const sim::Diagnostics d = sim::compute_diagnostics(s);
+  pt.max_overlap = std::max(pt.max_overlap, d.max_overlap);
   const double count = static_cast<double>(std::max<std::size_t>(1, s.particles.size()));
   pt.energy_per_particle = (d.kinetic_energy + d.rotational_energy) / count;
   pt.rotational_ratio = d.kinetic_energy > 0 ? d.rotational_energy / d.kinetic_energy : 0;
@@ -127,7 +137,7 @@ const char* verdict_name(const Verdict& v) {
 
 // stability.json and stability.md, and the summary line on stderr.
 void write_map(const sim::Case& bed, const std::vector<Point>& points, double seconds,
-               const std::filesystem::path& out_dir) {
+               double lid_seconds, const std::filesystem::path& out_dir) {
   // Agreement: every point that fails (blows up or gains energy) must be refused by check.
   int missed = 0, over_refused = 0, failing = 0;
   for (const Point& p : points) {
@@ -159,6 +169,8 @@ void write_map(const sim::Case& bed, const std::vector<Point>& points, double se
                  {"gas_every", p.gas_every},
                  {"velocity", p.velocity},
                  {"cfl", p.cfl},
+                 {"lid_overlap", p.lid_overlap},
+                 {"max_overlap", p.max_overlap},
                  {"outcome", name_of(p.outcome)},
                  {"energy_per_particle", p.energy_per_particle},
                  {"rotational_ratio", p.rotational_ratio},
@@ -176,6 +188,19 @@ void write_map(const sim::Case& bed, const std::vector<Point>& points, double se
     if (p.map == "gas")
       md << "| " << p.gas_every << " | " << p.velocity << " | " << fmt("%.2f", p.cfl) << " | "
          << name_of(p.outcome) << " | " << (p.verdict.refused ? "refuses" : "accepts") << " |\n";
+  md << "\n## Gas: a bed held on the lid, U about check's limit, at the case's dt\n\nEach run "
+     << "starts the gas at U on the settled bed and runs " << lid_seconds
+     << " s. Estimate: check's overlap at the lid (Ergun's drag through the settled bed less its "
+        "weight, on the top layer's springs; refused above "
+     << sim::kLidOverlapLimit
+     << " d). Largest overlap: what the run reached (its blow-up limit is 0.5 d).\n\n| U, m/s "
+        "| estimate, d | outcome | largest overlap, d | check |\n|---|---|---|---|---|\n";
+  for (const Point& p : points)
+    if (p.map == "lid")
+      md << "| " << fmt("%.3g", p.velocity) << " | " << fmt("%.3f", p.lid_overlap) << " | "
+         << name_of(p.outcome) << " | "
+         << (p.outcome == Outcome::blow_up ? std::string(">= 0.5") : fmt("%.3f", p.max_overlap))
+         << " | " << (p.verdict.refused ? "refuses" : "accepts") << " |\n";
   write_file_atomic(out_dir / "stability.json", nlohmann::json({{"fluidbed", build_json()},
                                                                 {"points", j},
                                                                 {"missed", missed},
@@ -263,6 +288,33 @@ void gas_points(const sim::Case& bed, const StabilityOptions& options,
     }
 }
 
+// A bed held on the lid: U at factors of check's lid limit, at the case's own step (the plug
+// needs a second or more to rise to the lid and be pressed on it).
+void lid_points(const sim::Case& bed, const StabilityOptions& options,
+                const std::shared_ptr<const sim::ParticleTable>& table, double seconds,
+                std::vector<Point>& points) {
+  const std::vector<double> factors =
+      options.quick ? std::vector<double>{0.8, 1.3} : std::vector<double>{0.6, 0.8, 0.95, 1.1, 1.3};
+  sim::Case own = precision::reference_case(bed);
+  own.time = bed.time;
+  sim::derive(own);
+  const double limit = own.derived.lid_velocity_limit;
+  if (!(limit > 0)) return;
+  for (double f : factors) {
+    sim::Case c = own;
+    c.inlet.velocity = f * limit;
+    sim::derive(c);
+    Point pt;
+    pt.map = "lid";
+    pt.velocity = c.inlet.velocity;
+    pt.gas_every = c.derived.gas_every;
+    pt.stiffness = c.contact.stiffness;
+    pt.restitution = c.contact.restitution;
+    pt.lid_overlap = c.derived.lid_overlap;
+    points.push_back(measured(c, pt, table, seconds, options.progress));
+  }
+}
+
 }  // namespace
 
 int stability_map(const sim::Case& bed, const StabilityOptions& options,
@@ -273,7 +325,9 @@ int stability_map(const sim::Case& bed, const StabilityOptions& options,
   std::vector<Point> points;
   dem_points(bed, options, table, seconds, points);
   gas_points(bed, options, table, seconds, points);
-  write_map(bed, points, seconds, out_dir);
+  const double lid_seconds = options.quick ? 0.1 : 2.5;
+  lid_points(bed, options, table, lid_seconds, points);
+  write_map(bed, points, seconds, lid_seconds, out_dir);
   int missed = 0;
   for (const Point& p : points)
     if ((p.outcome == Outcome::blow_up || p.outcome == Outcome::energy_gain) && !p.verdict.refused)

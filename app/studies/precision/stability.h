@@ -1,6 +1,7 @@
 // `fluidbed stability CASE --out DIR`: the stability map. The case's bed, settled once at the
 // resolved step, is run at every point of dt x stiffness x restitution (DEM only) and of
-// gas_every x U (the coupled gas); each point is classified (ok, blows up, gains energy, loses the
+// gas_every x U (the coupled gas) and of U about the lid limit (a bed held on the lid, at the
+// case's own dt); each point is classified (ok, blows up, gains energy, loses the
 // rotational mode) and set beside what `fluidbed check` says of the same settings (refused,
 // warned, accepted). Writes DIR/stability.json and DIR/stability.md.
 #pragma once
