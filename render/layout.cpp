@@ -79,11 +79,14 @@ FrameFit fit_frame(double y_lo, double y_hi, double z_lo, double z_hi, int width
   FrameFit f;
   f.scale = std::max(by_height, by_width) * 1.02;
   f.per_px = 2 * f.scale / height;
-  // The drawing's centre at 41% of the width, or left of that as far as a wide drawing needs to
-  // end at kDrawnShare.
+  // The drawing and the side block together, centred: from the left edge when the drawing's
+  // width limits it (then the side block starts at kDrawnShare).
   const double view_w = 2 * f.scale * aspect;
-  const double at = std::min(0.41, kDrawnShare - 0.5 * (y_hi - y_lo) / view_w);
-  f.centre_y = 0.5 * (y_lo + y_hi) + (0.5 - at) * view_w;
+  const double drawn = (y_hi - y_lo) / view_w;  // the drawing's share of the width
+  const double gap = kSideGap * text_px / width;
+  const double left = std::max(0.0, 0.5 * (1 - (drawn + gap + kSideShare)));
+  f.side_x = std::min(kDrawnShare, left + drawn + gap);
+  f.centre_y = y_lo - left * view_w + 0.5 * view_w;
   f.centre_z = 0.5 * ((z_lo - kBelowLines * text_px * f.per_px) +
                       (z_hi + kCaptionLines * text_px * f.per_px));
   return f;

@@ -39,15 +39,19 @@ double scale_bar_length(double width);
 
 // Where the front view's camera looks: what is drawn spans [y_lo, y_hi] x [z_lo, z_hi] in the lab
 // frame (m); the picture is width x height pixels, its text text_px high. The drawing gets the
-// left kDrawnShare of the width (the colour bars and the arrow the rest), kCaptionLines text
-// heights above it (the caption) and kBelowLines below (the titles, the scale bar and its label),
-// and is centred in what remains: a picture limited by its width spreads its spare height evenly.
+// left kDrawnShare of the width at most (the side block of kSideShare holds the colour bars, the
+// arrow and the legend), kCaptionLines text heights above it (the caption) and kBelowLines below
+// (the titles, the scale bar and its label). A picture limited by its width spreads its spare
+// height evenly; one limited by its height puts the side block kSideGap text heights right of the
+// drawing and centres the two together across the width.
 struct FrameFit {
   double scale = 1;                   // the camera's parallel scale: half the view's height, m
   double centre_y = 0, centre_z = 0;  // the view's centre, m
   double per_px = 1;                  // m per pixel (before any zoom)
+  double side_x = 0.78;               // where the side block starts, a fraction of the width
 };
-inline constexpr double kDrawnShare = 0.78, kCaptionLines = 1.8, kBelowLines = 4.4;
+inline constexpr double kDrawnShare = 0.78, kSideShare = 0.22, kCaptionLines = 1.8,
+                        kBelowLines = 4.4, kSideGap = 1.0;
 FrameFit fit_frame(double y_lo, double y_hi, double z_lo, double z_hi, int width, int height,
                    int text_px);
 

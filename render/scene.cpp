@@ -205,10 +205,7 @@ struct Scene::Impl {
     eps_bar->SetNumberOfLabels(eps_ticks.count);
     eps_bar->SetLabelFormat(eps_ticks.format.c_str());
     eps_bar->SetTitle("void fraction");
-    eps_bar->SetPosition(0.91, 0.5);
-    velocity_bar->SetPosition(0.91, 0.05);
-    renderer->AddActor2D(legend);
-    legend->SetPosition(0.88, 0.05);
+    renderer->AddActor2D(legend);  // the bars and the legend placed by place_camera
     legend->SetPosition2(0.11, 0.15);
     legend->BorderOff();
     legend_dot->SetThetaResolution(16);
@@ -371,8 +368,7 @@ struct Scene::Impl {
           legend->SetEntry(e, legend_dot->GetOutput(), group_label(options.group_names, g).c_str(),
                            colour);
         }
-        legend->SetPosition(0.78, 0.05);
-        legend->SetPosition2(0.21, 0.045 * shown + 0.02);
+        legend->SetPosition2(0.21, 0.045 * shown + 0.02);  // placed by place_camera
       }
     } else {
       velocity_table = options.colour_by == sim::ColourMode::speed
@@ -512,12 +508,19 @@ struct Scene::Impl {
     for (std::size_t k = 0; k < title_actors.size(); ++k)
       title_actors[k]->SetPosition(title_x[k], lowest - 1.6 * text_px);
 
-    // The gravity arrow right of the columns: unit arrow along +X rotated to -Z (lab).
+    // The side block right of the drawing (layout.h): the legend at its left edge, the colour
+    // bars 0.13 of the width in, the gravity arrow between them: a unit arrow along +X rotated to
+    // -Z (lab).
+    legend->SetPosition(fit.side_x, 0.05);
+    eps_bar->SetPosition(fit.side_x + 0.13, 0.5);
+    velocity_bar->SetPosition(fit.side_x + 0.13, 0.05);
     const double length = 0.2 * scale;
     gravity_arrow->SetVisibility(options.caption);
     gravity_arrow->SetOrientation(0, 0, 0);
     gravity_arrow->SetScale(length, length, length);
-    const double ax = 0.5 * box.lx, ay = hi[1] + 0.1 * scale * aspect, az = centre_z;
+    const double view_left = centre_y - scale * aspect;
+    const double ax = 0.5 * box.lx, ay = view_left + (fit.side_x + 0.05) * 2 * scale * aspect,
+                 az = centre_z;
     if (options.frame == sim::ViewMode::lab) {
       gravity_arrow->SetPosition(ax, ay, az + 0.5 * length);
       gravity_arrow->RotateY(90);  // +X -> -Z

@@ -99,6 +99,23 @@ TEST(Layout, TheDrawingFillsThePictureAndLeavesRoomForItsText) {
   EXPECT_GT(above / wide.per_px, 30);  // pixels to spare, above and below
 }
 
+// A drawing its height limits (the default frame: a 1 m column tilted 30 degrees beside its map,
+// 0.66 m across, in 1280 x 720) is not left at 41% of the width with the bars and the legend in
+// the far corner: the side block starts kSideGap text heights right of it, and the two are centred
+// together. One its width limits keeps the side block at kDrawnShare.
+TEST(Layout, TheSideBlockFollowsTheDrawingAndBothAreCentred) {
+  const int w = 1280, h = 720, text = 22;
+  const double y_lo = 0, y_hi = 0.66;
+  const render::FrameFit f = render::fit_frame(y_lo, y_hi, 0, 1.0, w, h, text);
+  const double view_w = 2 * f.scale * w / h, left_edge = f.centre_y - 0.5 * view_w;
+  const double drawn_left = (y_lo - left_edge) / view_w, drawn_right = (y_hi - left_edge) / view_w;
+  EXPECT_NEAR(f.side_x - drawn_right, render::kSideGap * text / w, 1e-12);
+  EXPECT_NEAR(drawn_left, 1 - (f.side_x + render::kSideShare), 1e-12);  // as much room each side
+  EXPECT_GT(drawn_left, 0.1);
+  const render::FrameFit wide = render::fit_frame(0, 0.69, 0, 0.35, w, h, text);
+  EXPECT_DOUBLE_EQ(wide.side_x, render::kDrawnShare);
+}
+
 // A chart's legend goes where the data are not: rising data leave the bottom right free, a curve
 // that falls along the bottom (the gas velocity across a tilted bed) the top right, data rising
 // to the top right the top left; ties keep the first preference.
