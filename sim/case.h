@@ -201,7 +201,8 @@ std::string_view name_of(ParticleFormat format);
 // The largest overlap, in particle diameters, `check` accepts for a bed pressed against the lid
 // (Derived::lid_overlap). Measured on cases/demo (3000 particles, 0.6 m column, 30 deg) at the
 // paper's dt, 2.5 s from gas-on: estimates up to 0.20 d (U 6.5 m/s) ran, measured overlap 0.37 d;
-// from 0.24 d (7.0 m/s) every run blew up at the run's 0.5 d limit (docs/precision/stability.md).
+// from 0.24 d (7.0 m/s) every run blew up at the run's 0.5 d limit (docs/model.md section 2.6,
+// docs/precision/stability_demo/stability.md).
 inline constexpr double kLidOverlapLimit = 0.2;
 
 // Derived numbers of the contact law and time step (docs/model.md section 2), filled by derive().

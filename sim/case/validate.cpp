@@ -356,7 +356,7 @@ void validate_lid_load(CaseReader& in, const Case& setup, const Derived& d) {
                  format_sig(kLidOverlapLimit, 2) +
                  " d: measured on cases/demo, such runs blew up at the 0.5 d overlap limit at the "
                  "paper's dt and overlapped by 0.34-0.42 d at t_c/20 "
-                 "(docs/precision/stability.md); use U <= " +
+                 "(docs/model.md section 2.6); use U <= " +
                  format_sig(floor_two_digits(d.lid_velocity_limit), 2) +
                  " m/s or a stiffer contact.stiffness",
              scheduled ? "largest " + format_sig(d.gas_cfl_velocity, 3) + " m/s"

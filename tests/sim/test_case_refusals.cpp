@@ -129,7 +129,7 @@ std::vector<BadCase> bad_cases() {
         "inlet.velocity: a bed the gas holds against the lid at U_max 99 m/s"},
        2},
       // cases/demo at 7.5 m/s: CFL 0.5, but the plug the gas holds on the lid blew up 0.3 s
-      // after gas-on at the paper's dt (docs/precision/stability.md).
+      // after gas-on at the paper's dt (docs/precision/stability_demo/stability.md).
       {"VelocityPressesTheBedOnTheLid",
        "[column]\nwidth = 0.06\ndepth = 0.012\nheight = 0.6\nangle_deg = 30.0\n[particles]\n"
        "count = 3000\n[gas]\nmodel = \"coupled\"\ncells = [6, 60]\n[inlet]\nvelocity = 7.5\n",
