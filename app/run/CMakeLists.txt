@@ -11,6 +11,7 @@ add_library(fluidbed_run STATIC
   process.cpp
   recording_finisher.cpp
   rerender.cpp
+  run_checkpoint.cpp
   run_directory.cpp
   summary.cpp
   version.cpp

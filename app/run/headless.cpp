@@ -15,6 +15,7 @@
 #include "app/run/interrupt.h"
 #include "app/run/output_files.h"
 #include "app/run/output_worker.h"
+#include "app/run/run_checkpoint.h"
 #include "app/run/run_directory.h"
 #include "app/run/summary.h"
 
@@ -26,7 +27,6 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
-#include <random>
 #include <stdexcept>
 #include <string>
 
@@ -104,54 +104,27 @@ void write_summary(Run& run) {
   write_file_atomic(run.dir / "summary.json", run.summary.dump(2) + "\n");
 }
 
-fs::path checkpoint_dir(const fs::path& dir) { return dir / "checkpoint"; }
-
-// A run's identity, in its summary.json and every checkpoint it writes: a resumed run continues
-// only its own checkpoints (not one of another run dropped into its folder).
-std::string new_run_id() {
-  std::random_device random;
-  char id[40];
-  std::snprintf(id, sizeof id, "%08x%08x%08x", random(), random(), random());
-  return id;
-}
-
-// Checkpoints in the folder, newest (largest step) first.
-std::vector<fs::path> checkpoints(const fs::path& dir) {
-  std::vector<fs::path> found;
-  std::error_code error;
-  for (const auto& entry : fs::directory_iterator(checkpoint_dir(dir), error))
-    if (entry.path().extension() == ".fbck") found.push_back(entry.path());
-  std::sort(found.rbegin(), found.rend());
-  return found;
-}
-
 // The state now, with what a resumed run needs to continue its outputs; the last two are kept.
 void write_run_checkpoint(Run& run) {
   if (run.output) run.output->drain();  // every output time taken is on disk
-  sim::CheckpointExtras extras;
-  extras.case_toml = sim::to_toml(run.setup);
-  extras.numbers = {{"run_step", static_cast<double>(run.k)},
-                    {"csv_bytes", static_cast<double>(run.csv_bytes)},
-                    {"run_wall", run.run_wall_before + run.run_wall}};
+  RunCheckpoint records;
+  records.run_step = run.k;
+  records.csv_bytes = run.csv_bytes;
+  records.run_wall = run.run_wall_before + run.run_wall;
   if (run.output) {
     const OutputStats st = run.output->stats();
-    extras.numbers["frames"] = static_cast<double>(run.plan.first_frame + st.frames);
-    extras.numbers["vtk"] = static_cast<double>(run.plan.first_vtk + st.vtk_files);
+    records.frames = run.plan.first_frame + st.frames;
+    records.vtk = run.plan.first_vtk + st.vtk_files;
   }
-  extras.texts["settle"] = run.summary.value("settle", nlohmann::json::object()).dump();
-  extras.texts["run_id"] = run.summary.value("run_id", std::string());
-  if (run.bubbles) extras.texts["bubbles"] = run.bubbles->to_text();
-  if (!run.bubbles_error.empty()) extras.texts["bubbles_error"] = run.bubbles_error;
-  fs::create_directories(checkpoint_dir(run.dir));
-  char name[40];
-  std::snprintf(name, sizeof name, "state_%09lld.fbck", static_cast<long long>(run.state.step));
+  records.settle = run.summary.value("settle", nlohmann::json::object()).dump();
+  records.run_id = run.summary.value("run_id", std::string());
+  if (run.bubbles) records.bubbles = run.bubbles->to_text();
+  records.bubbles_error = run.bubbles_error;
   try {
-    sim::write_checkpoint(checkpoint_dir(run.dir) / name, run.state, extras);
+    app::write_run_checkpoint(run.dir, run.setup, run.state, records);
   } catch (const sim::CheckpointError& error) {
     throw IoError(error.what());
   }
-  const std::vector<fs::path> all = checkpoints(run.dir);
-  for (std::size_t i = 2; i < all.size(); ++i) fs::remove(all[i]);
 }
 
 // --- Bubbles ---

@@ -1,13 +1,16 @@
 #include "app/ui/runner.h"
 
 #include "sim/clock.h"
+#include "sim/diagnostics.h"
 #include "sim/run_start.h"
 #include "sim/step.h"
 
 #include "render/vtk_export.h"
 
+#include "app/run/output_files.h"
 #include "app/run/output_worker.h"
 #include "app/run/recording_finisher.h"
+#include "app/run/run_checkpoint.h"
 
 #include <algorithm>
 #include <chrono>
@@ -94,6 +97,7 @@ struct Runner::Loop {
   bool stopped = false;               // the thread is ending
   Phase preparing = Phase::starting;  // what !ready means: starting or settling
   double run_t0 = 0;                  // state.time when the run began (gas on), s
+  std::int64_t run_step0 = 0;         // state.step then
   Clock::time_point last_publish{};
   bool publish_pending = false;  // a command was applied after the last published snapshot
   int resets = 0;
@@ -109,6 +113,7 @@ struct Runner::Loop {
   // Recording.
   std::unique_ptr<OutputWorker> recorder;
   fs::path recording_dir;
+  sim::Case recording_case;  // the case with the recording's output cadence
   std::int64_t record_step0 = 0, frame_every = 0, vtk_every = 0;  // DEM steps
   std::size_t frames = 0, vtk_files = 0;
   // Stopped recordings whose last frames and movie are being written (last: its threads wake the
@@ -201,6 +206,7 @@ void Runner::run() {
   }
   if (L.recorder) {
     try {
+      checkpoint_recording();
       stop_recording();
     } catch (const std::exception& e) {
       L.note = std::string("recording: ") + e.what();
@@ -330,6 +336,7 @@ void Runner::rebuild(sim::Case setup) {
     L.state = sim::start_run(setup, start).state;
     L.setup = std::move(setup);
     L.run_t0 = L.state.time;
+    L.run_step0 = L.state.step;
     L.ready = true;
     take_and_publish();
   } catch (const Interrupted&) {  // stop(), or a newer reset waiting in the queue
@@ -461,6 +468,7 @@ void Runner::start_recording(const fs::path& dir) {
     fs::create_directories(dir);
     L.recorder = std::make_unique<OutputWorker>(plan);
     L.recording_dir = dir;
+    L.recording_case = plan_case;
     L.record_step0 = L.state.step;
     L.frame_every = output_steps(out.frame_every, L.state.dt);
     L.vtk_every = output_steps(out.vtk_every, L.state.dt);
@@ -483,6 +491,35 @@ void Runner::stop_recording() {
   L.vtk_files = st.vtk_files;
   L.finisher.finish(std::move(L.recorder), L.recording_dir,
                     L.setup.output.movie ? L.setup.output.movie_fps : 0);
+}
+
+void Runner::checkpoint_recording() {
+  Loop& L = *loop_;
+  if (!L.recorder || !L.ready || L.failed) return;  // a blown-up state cannot go on
+  try {
+    L.recorder->drain();  // the frames so far on disk: the resumed run numbers on from them
+    const OutputStats st = L.recorder->stats();
+    sim::Case c = L.recording_case;
+    c.column.angle_deg = L.state.controls.angle_deg;
+    if (L.state.inlet_schedule.empty()) {
+      c.inlet.schedule.clear();
+      c.inlet.velocity = L.state.controls.inlet_velocity;
+    }
+    c.time.end = (L.state.time - L.run_t0) + L.setup.time.end;
+    const std::string header = "phase,run_time [s]," + sim::diagnostics_csv_header() + '\n';
+    write_file_atomic(L.recording_dir / "diagnostics.csv", header);
+    RunCheckpoint records;
+    records.run_step = L.state.step - L.run_step0;
+    records.csv_bytes = header.size();
+    records.frames = st.frames;
+    records.vtk = st.vtk_files;
+    records.run_id = new_run_id();
+    write_run_checkpoint(L.recording_dir, c, L.state, records);
+    L.note = "checkpointed the recording: fluidbed run --resume " + L.recording_dir.string() +
+             " goes on from here";
+  } catch (const std::exception& e) {
+    L.note = "the recording could not be checkpointed: " + std::string(e.what());
+  }
 }
 
 bool Runner::collect_recordings(const std::vector<RecordingFinisher::Outcome>& done) {

@@ -167,7 +167,10 @@ class Runner {
 
   // Asks the thread to end and joins it. The thread checks between steps, and every 0.01 s of
   // simulated time while settling, so this returns within a step (or one settling check) plus
-  // the time to finish an open recording. Idempotent; commands still queued are dropped.
+  // the time to finish an open recording. A recording open at the stop is checkpointed first
+  // (DIR/checkpoint, with DIR/diagnostics.csv's header): `fluidbed run --resume DIR` goes on
+  // from there headless, at the angle and U of the moment, for the case's time.end more.
+  // Idempotent; commands still queued are dropped.
   void stop();
 
   // Test seam: every command the thread has taken off the queue, in order (those it ignored
@@ -186,6 +189,7 @@ class Runner {
   void publish_status(const sim::State& state);
   void start_recording(const std::filesystem::path& dir);
   void stop_recording();
+  void checkpoint_recording();  // the open recording's folder, resumable (see stop())
   // Takes in finished recordings' counts and notes; true if there were any.
   bool collect_recordings(const std::vector<RecordingFinisher::Outcome>& done);
   void wake();  // a recording has been finished: the thread takes it in (even while paused)

@@ -3,10 +3,13 @@
 // and the last good snapshot kept; a reset rebuilds another bed; recording and saving write VTK
 // files. Small beds, poured but not settled, one thread (TSan does not understand libgomp).
 #include "sim/case.h"
+#include "sim/checkpoint.h"
 #include "sim/snapshot.h"
 
 #include "render/vtk_export.h"
 
+#include "app/run/headless.h"
+#include "app/run/run_checkpoint.h"
 #include "app/ui/runner.h"
 
 #include <gtest/gtest.h>
@@ -451,6 +454,54 @@ TEST_F(RunnerTest, RecordingAndSavingWriteVtkFiles) {
   EXPECT_EQ(saved->step, runner.latest()->step);
   EXPECT_EQ(saved->inlet_velocity, 0.5);
   EXPECT_FALSE(render::read_gas_vti(dir_ / "saved" / "snap.vti").empty());
+}
+
+// Quit while recording: the folder gets a checkpoint of the moment (angle and U as the sliders
+// left them), and `fluidbed run --resume DIR` (app::run_headless) goes on from it for the case's
+// time.end more, numbering its VTK files after the recording's.
+TEST_F(RunnerTest, StoppingARecordingCheckpointsItForResume) {
+  const fs::path rec = dir_ / "rec";
+  std::int64_t stopped_at = 0;
+  {
+    app::Runner runner(
+        tiny(with_gas({"output.vtk_every=0.002", "output.vtk_compression=none",
+                       "inlet.velocity=0.5", "time.end=0.004", "output.every=0.002"})),
+        pour_only(true));
+    ASSERT_TRUE(eventually([&] { return runner.latest() != nullptr; }));
+    runner.send(command(Kind::start_recording, 0, rec));
+    runner.send(command(Kind::set_angle, 35));
+    runner.send(command(Kind::set_inlet_velocity, 0.7));
+    for (int k = 0; k < 25; ++k) runner.send(command(Kind::step_once));
+    ASSERT_TRUE(eventually([&] { return runner.applied().size() == 28; }));
+    stopped_at = runner.status().step;
+    runner.stop();
+    EXPECT_NE(runner.status().note.find("checkpointed the recording"), std::string::npos)
+        << runner.status().note;
+  }
+  const std::vector<fs::path> files = app::checkpoints(rec);
+  ASSERT_EQ(files.size(), 1u);
+  EXPECT_NE(files[0].filename().string().find(std::to_string(stopped_at)), std::string::npos);
+  sim::CheckpointExtras extras = sim::read_checkpoint_extras(files[0]);
+  const sim::Case c = sim::load_case_string(extras.case_toml);
+  EXPECT_EQ(c.column.angle_deg, 35);
+  EXPECT_EQ(c.inlet.velocity, 0.7);
+  EXPECT_EQ(extras.numbers["run_step"], 25);
+  EXPECT_EQ(extras.numbers["vtk"], 3);                        // recording steps 0, 10, 20
+  EXPECT_NEAR(c.time.end, 25 * c.derived.dt + 0.004, 1e-12);  // 0.004 s more
+
+  app::RunOptions resume;
+  resume.out_dir = rec;
+  resume.resume = true;
+  resume.progress = false;
+  ASSERT_EQ(app::run_headless(sim::Case{}, resume), 0);
+  EXPECT_TRUE(fs::exists(rec / "particles_final.csv"));
+  const auto entries = render::PvdSeries::read(rec / "vtk" / "particles.pvd");
+  ASSERT_GT(entries.size(), 3u);  // the recording's 3, then the resumed run's
+  EXPECT_EQ(entries[3].file, "particles_000003.vtu");
+  const auto last = render::read_particles_snapshot(rec / "vtk" / entries.back().file);
+  EXPECT_GT(last->step, stopped_at);
+  EXPECT_EQ(last->angle_deg, 35);
+  EXPECT_EQ(last->inlet_velocity, 0.7);
 }
 
 // Once the bed is there: a recording of 250 single steps (0.05 s) into dir, then stop (252
