@@ -384,7 +384,7 @@ if(TARGET fluidbed)
   set_tests_properties(cli.reliability.reference PROPERTIES FIXTURES_SETUP reliability_reference
                        ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   foreach(t resume_1 resume_2 resume_settling sigint sigterm lock previous_run disk_full quoting
-            foreign_checkpoint study_folder study_sigint refused_starts)
+            foreign_checkpoint study_folder study_sigint refused_starts small_things)
     add_test(NAME cli.reliability.${t}
              COMMAND bash ${reliability_sh} $<TARGET_FILE:fluidbed> ${reliability_dir} ${t})
     set_tests_properties(cli.reliability.${t} PROPERTIES FIXTURES_REQUIRED reliability_reference

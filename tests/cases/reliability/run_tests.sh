@@ -4,7 +4,8 @@
 # TEST: reference (the uninterrupted runs the others compare with), resume_1 / resume_2 (SIGKILL after gas-on and after a checkpoint, then --resume, at 1 / 2
 # threads), resume_settling (SIGKILL while settling), sigint, sigterm, lock, previous_run,
 # disk_full, quoting, foreign_checkpoint (another run's checkpoint in the folder; user files named
-# like temporaries kept), study_folder (a study into an earlier one), study_sigint, refused_starts (nothing left). Each resumed or interrupted run must end byte-identical (particles_final.csv,
+# like temporaries kept), study_folder (a study into an earlier one), study_sigint, refused_starts (nothing left), small_things (the default
+# folder said, threads capped, the lid-held refusal). Each resumed or interrupted run must end byte-identical (particles_final.csv,
 # gas_final.csv, diagnostics.csv, bubbles.csv, particles.pvd) to the uninterrupted run of the same
 # case.
 set -uo pipefail
@@ -215,6 +216,27 @@ case "$test" in
     ref=$(reference 1)
     "$exe" run "$case_file" --out "$ref" --no-progress > "$work/held.log" 2>&1
     [ -e "$ref/.fluidbed.lock" ] && fail "a run refused for a previous run left its lock"
+    ;;
+  small_things)
+    # What a new user meets: a run without --out says where it writes; more threads than cores
+    # are capped with a word (1024 on 2 cores sat 190 s before a SIGTERM ended it); check refuses
+    # cases/demo at 7.5 m/s, which blew up 0.3 s after gas-on (the lid-held plug).
+    dir="$work/small"; rm -rf "$dir"; mkdir -p "$dir"
+    (cd "$dir" && timeout 120 "$exe" run "$case_file" --no-progress --set numerics.threads=1024 \
+      --set time.end=0.04) > "$dir.log" 2>&1 || fail "the run failed: $(tail -3 "$dir.log")"
+    grep -q "writing into $dir/out (the default; --out DIR chooses another folder)" "$dir.log" ||
+      fail "the default folder was not said: $(head -3 "$dir.log")"
+    [ -f "$dir/out/summary.json" ] || fail "no run in ./out"
+    cores=$(nproc)
+    grep -q "numerics.threads: 1024 threads on $cores cores; the run uses $cores" "$dir.log" ||
+      fail "no word of the thread cap: $(head -3 "$dir.log")"
+    demo=$(cd "$(dirname "$0")/../../.." && pwd)/cases/demo/case.toml
+    "$exe" check "$demo" --set inlet.velocity=7.5 > "$dir.demo.log" 2>&1
+    rc=$?
+    [ "$rc" = 2 ] || fail "check of cases/demo at 7.5 m/s exited $rc, expected 2"
+    grep -q "inlet.velocity: a bed the gas holds against the lid" "$dir.demo.log" ||
+      fail "no reason: $(tail -3 "$dir.demo.log")"
+    "$exe" check "$demo" --set inlet.velocity=6.0 > /dev/null 2>&1 || fail "6 m/s refused"
     ;;
   *) fail "unknown test" ;;
 esac
