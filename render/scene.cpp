@@ -511,7 +511,13 @@ struct Scene::Impl {
     // The side block right of the drawing (layout.h): the legend at its left edge, the colour
     // bars 0.13 of the width in, the gravity arrow between them: a unit arrow along +X rotated to
     // -Z (lab).
-    legend->SetPosition(fit.side_x, 0.05);
+    // (the legend sits as low as the panel titles: right of the last one where that reaches
+    // further than the drawing, as under a pair of narrow upright panels)
+    double titles_right = 0;
+    for (std::size_t k = 0; k < titles.size(); ++k)
+      titles_right = std::max(titles_right, title_x[k] + 0.5 * titles[k].width);
+    legend->SetPosition(
+        std::max(fit.side_x, (titles_right + kSideGap * text_px) / options.width), 0.05);
     eps_bar->SetPosition(fit.side_x + 0.13, 0.5);
     velocity_bar->SetPosition(fit.side_x + 0.13, 0.05);
     const double length = 0.2 * scale;
