@@ -370,6 +370,7 @@ void derive(Case& setup) {
           : 0;
   const double delta_rho = setup.particles.density - gas.density;
   const BedMaterial material{diameter, setup.particles.density, gas.density, gas.viscosity};
+  d.impact_velocity = kBlowUpOverlap * diameter * std::sqrt(k_n / d.particle_mass);
   d.lid_overlap = d.lid_velocity_limit = 0;
   if (gas.model == GasModel::coupled) fill_lid_load(d, material, k_n, d.gas_cfl_velocity - jets);
   d.umf_ergun = umf_or_zero([&] { return ergun_umf(material, kEpsMf, kGravity); });
@@ -474,6 +475,8 @@ std::string describe_derived(const Case& setup) {
     row("lid-held overlap", "delta_lid", v(d.lid_overlap), "d",
         "a bed held on the lid at U_max; at most " + v(kLidOverlapLimit) +
             " (U <= " + v(d.lid_velocity_limit) + " m/s)");
+    row("impact speed at 0.5 d", "v_imp", v(d.impact_velocity), "m/s",
+        "a particle striking a wall head-on; a plug rises at up to U (warned above)");
   }
   row("gas time step", "dt_gas", v(d.dt * d.gas_every), "s",
       "every " + std::to_string(d.gas_every) + " DEM step" + (d.gas_every == 1 ? "" : "s") +

@@ -204,6 +204,8 @@ std::string_view name_of(ParticleFormat format);
 // from 0.24 d (7.0 m/s) every run blew up at the run's 0.5 d limit (docs/model.md section 2.6,
 // docs/precision/stability_demo/stability.md).
 inline constexpr double kLidOverlapLimit = 0.2;
+// An overlap above this many particle diameters ends a run as a blow-up (sim/step.cpp).
+inline constexpr double kBlowUpOverlap = 0.5;
 
 // Derived numbers of the contact law and time step (docs/model.md section 2), filled by derive().
 struct Derived {
@@ -242,6 +244,10 @@ struct Derived {
   // kLidOverlapLimit (0: the gas is off).
   double lid_overlap = 0;         // -
   double lid_velocity_limit = 0;  // m/s
+  // The speed at which a particle striking a wall head-on overlaps it by kBlowUpOverlap (the
+  // undamped spring: v sqrt(m / k_n) = 0.5 d). A plug the gas lifts rises at up to U and can
+  // strike the lid so (`check` warns above it).
+  double impact_velocity = 0;  // m/s
   // Gas (filled whatever gas.model is, for `fluidbed check`):
   double gas_cell_y = 0, gas_cell_z = 0;  // dy = W/ny, dz = H/nz, m
   double umf_ergun = 0;                   // u_mf from Ergun with g, eps_mf = 0.45, m/s

@@ -30,8 +30,10 @@ void rebuild(State& s) {
 [[noreturn]] void report_blow_up(const State& s, const std::string& what) {
   std::ostringstream os;
   os << "blow-up at t = " << s.time << " s (step " << s.step << "): " << what
-     << ". The time step is too large for this contact law or the forcing; lower time.dt, use "
-        "time.fidelity = \"resolved\", or soften the inlet schedule.";
+     << ". The time step is too large for this contact law or the forcing, or the springs too "
+        "soft for it (a plug the gas presses on or throws at the lid: docs/model.md section 2.6); "
+        "lower time.dt, use time.fidelity = \"resolved\", soften the inlet schedule, lower U or "
+        "stiffen contact.stiffness.";
   throw BlowUpError(os.str());
 }
 
@@ -175,10 +177,10 @@ bool gas_due(const State& s) { return s.gas_on && (s.step - s.gas_step0) % s.gas
 
 // An overlap above half a diameter is a blow-up (the time step is too large for the forcing).
 void check_overlaps(const State& s) {
-  if (!(s.contact_stats.max_overlap <= 0.5)) {
+  if (!(s.contact_stats.max_overlap <= kBlowUpOverlap)) {
     std::ostringstream os;
     os << "a contact overlaps by " << s.contact_stats.max_overlap
-       << " of a particle diameter (limit 0.5)";
+       << " of a particle diameter (limit " << kBlowUpOverlap << ")";
     report_blow_up(s, os.str());
   }
 }

@@ -217,14 +217,16 @@ if(TARGET fluidbed)
   set_tests_properties(cli.precision_two_beds_results PROPERTIES
                        FIXTURES_REQUIRED precision_two_beds ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   # The stability map on the same bed (coarse grid): every point that blows up or gains energy must
-  # be one `check` refuses (exit 3 otherwise), and the grid must hold such points: dt at 2x the
-  # packed-bed limit blows up, and gas_every 8 at 16 m/s (CFL 8.5).
+  # be one `check` refuses or warns of as a plug striking the lid (exit 3 otherwise), and the grid
+  # must hold such points: dt at 2x the packed-bed limit blows up, gas_every 8 at 16 m/s (CFL 8.5),
+  # and on the lid ladder 14.6 m/s (the plug strikes the lid at 5.9 m/s; check warns) and 23.7 m/s
+  # (refused: pressed on the lid by 0.34 d).
   add_test(NAME cli.stability_quick
            COMMAND fluidbed stability ${CMAKE_CURRENT_SOURCE_DIR}/cases/precision/case.toml --quick
                    --set fill.max_time=0.6 --out ${CMAKE_CURRENT_BINARY_DIR}/stability_quick
                    --no-progress)
   set_tests_properties(cli.stability_quick PROPERTIES PASS_REGULAR_EXPRESSION
-                       "stability: 8 points, [2-8] fail \\(blow up or gain energy\\), 0 of them accepted by check")
+                       "stability: 10 points, ([2-9]|10) fail \\(blow up or gain energy\\), 0 of them accepted by check without a word")
   # The bubble scenes load as committed (their jets against the grid, the CFL of the jet).
   foreach(scene bubble_injection bubble_jet bubbling_bed bubbling_bed_30)
     add_test(NAME cli.check_scene.${scene}

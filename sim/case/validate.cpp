@@ -338,18 +338,34 @@ void validate_rotation_and_cfl(CaseReader& in, const Case& setup, const Derived&
 // A bed the gas holds against the lid must not overlap it by more than kLidOverlapLimit
 // (Derived::lid_overlap): there the drag compresses the plug, its void fraction falls, the drag
 // rises, and at the paper's dt the overlap ran away to the 0.5 d blow-up limit.
+// Above Derived::impact_velocity a plug the gas throws at the lid can strike it hard enough to
+// blow the run up (a warning: a plug slows as it rises and opens, and short or tall runs hold).
 void validate_lid_load(CaseReader& in, const Case& setup, const Derived& d) {
   if (!in.good({"gas.model", "inlet.velocity", "inlet.schedule", "contact.stiffness",
                 "particles.count", "particles.diameter", "particles.density", "gas.density",
                 "gas.viscosity", "column.width", "column.depth", "column.angle_deg"}) ||
-      !(d.lid_overlap > kLidOverlapLimit)) {
+      setup.gas.model != GasModel::coupled) {
     return;
   }
   const bool scheduled = !setup.inlet.schedule.empty();
   const std::string key = scheduled ? "inlet.schedule" : "inlet.velocity";
+  const double u_max = d.gas_cfl_velocity - peak_jet_velocity(setup.inlet.jets);
+  if (u_max > d.impact_velocity && d.impact_velocity > 0) {
+    in.warnings.push_back(
+        key + ": U_max " + format_sig(u_max, 3) + " m/s is above " +
+        format_sig(d.impact_velocity, 3) +
+        " m/s, the speed at which a particle striking a wall overlaps it by 0.5 d on "
+        "contact.stiffness " +
+        format_sig(setup.contact.stiffness, 3) +
+        " N/m; a plug the gas lifts rises at up to U and can strike the lid so: measured on "
+        "tests/cases/precision (300 particles, 0.3 m column) at 14.6 m/s the plug struck the lid "
+        "at 5.9 m/s and the run blew up 0.07 s after gas-on; cases/demo at 7.5 m/s rose at 4.9 "
+        "m/s (docs/model.md section 2.6). Lower U, use a stiffer contact.stiffness or a taller "
+        "column");
+  }
+  if (!(d.lid_overlap > kLidOverlapLimit)) return;
   in.problem(key,
-             "a bed the gas holds against the lid at U_max " +
-                 format_sig(d.gas_cfl_velocity - peak_jet_velocity(setup.inlet.jets), 3) +
+             "a bed the gas holds against the lid at U_max " + format_sig(u_max, 3) +
                  " m/s would overlap it by " + format_sig(d.lid_overlap, 2) +
                  " d (Ergun's drag through the settled bed less its weight, on contact.stiffness " +
                  format_sig(setup.contact.stiffness, 3) + " N/m), more than " +

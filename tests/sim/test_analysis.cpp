@@ -99,6 +99,22 @@ TEST(AnalysisUmfCorrelations, LidOverlapByHand) {
   sim::derive(demo);
   EXPECT_NEAR(demo.derived.lid_overlap, 0.27555, 1e-4);
   EXPECT_NEAR(demo.derived.lid_velocity_limit, 6.4343, 1e-3);
+  // A particle striking a wall head-on overlaps it by 0.5 d at 0.5 d sqrt(k_n / m), m = 2700 pi
+  // d^3 / 6 = 9.0478e-5 kg: 5.9470 m/s; check warns above it (a plug rises at up to U).
+  EXPECT_NEAR(demo.derived.impact_velocity, 5.9470, 1e-4);
+  const auto warned = [](double u) {
+    const sim::Case c = sim::load_case_string(
+        "[column]\nwidth = 0.06\ndepth = 0.012\nheight = 0.6\nangle_deg = 30.0\n[particles]\n"
+        "count = 3000\n[gas]\nmodel = \"coupled\"\ncells = [6, 60]\n[inlet]\nvelocity = " +
+        std::to_string(u) + "\n");
+    for (const std::string& w : c.warnings)
+      if (w.find("inlet.velocity: U_max") != std::string::npos &&
+          w.find("can strike the lid") != std::string::npos)
+        return true;
+    return false;
+  };
+  EXPECT_TRUE(warned(6.2));
+  EXPECT_FALSE(warned(5.9));
   // Without the coupled gas nothing presses the bed on the lid.
   demo.gas.model = sim::GasModel::none;
   sim::derive(demo);

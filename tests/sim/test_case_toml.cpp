@@ -246,10 +246,14 @@ TEST(FidelityPresets, EachPresetSetsItsStepAndGasCadence) {
 
 TEST(FidelityPresets, APresetsGasCadenceIsHeldToTheCflLimit) {
   // demo steps the gas every 2nd DEM step: at U = 10 m/s, dt_gas = 3.7e-4 s on 10 mm cells the
-  // convection CFL is 10 / 0.3 x 3.7e-4 / 0.01 = 1.25; the refusal names the preset.
+  // convection CFL is 10 / 0.3 x 3.7e-4 / 0.01 = 1.25; the refusal names the preset. (The second
+  // problem: at 10 m/s the gas would press the bed on the lid by more than 0.2 d.)
   const std::vector<std::string> problems = problems_of(
       "[gas]\nmodel = \"coupled\"\n[inlet]\nvelocity = 10.0\n[time]\nfidelity = \"demo\"\n");
-  ASSERT_EQ(problems.size(), 1u);
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_NE(problems[1].find("inlet.velocity: a bed the gas holds against the lid"),
+            std::string::npos)
+      << problems[1];
   EXPECT_NE(problems[0].find("time.gas_every: gas convection CFL 1.25 > 1"), std::string::npos)
       << problems[0];
   EXPECT_NE(problems[0].find("2 chosen by time.fidelity = \"demo\""), std::string::npos)

@@ -44,9 +44,11 @@ const char* name_of(Outcome o) {
   return "?";
 }
 
-// What `fluidbed check` says of a case: refused (with the first problem), warned, or accepted.
+// What `fluidbed check` says of a case: refused (with the first problem), warned, or accepted;
+// impact: it warns that a plug can strike the lid hard enough to blow the run up (a failure it
+// names, as a refusal does).
 struct Verdict {
-  bool refused = false, warned = false;
+  bool refused = false, warned = false, impact = false;
   std::string problem;
 };
 
@@ -55,6 +57,8 @@ Verdict check_of(const sim::Case& c) {
   try {
     const sim::Case loaded = sim::load_case_string(sim::to_toml(c));
     v.warned = !loaded.warnings.empty();
+    for (const std::string& w : loaded.warnings)
+      v.impact = v.impact || w.find("can strike the lid") != std::string::npos;
   } catch (const sim::CaseError& e) {
     v.refused = true;
     v.problem = e.what();
@@ -132,18 +136,25 @@ std::string fmt(const char* f, double v) {
 }
 
 const char* verdict_name(const Verdict& v) {
-  return v.refused ? "refuses" : v.warned ? "warns" : "accepts";
+  return v.refused ? "refuses" : v.impact ? "warns of the impact" : v.warned ? "warns" : "accepts";
+}
+
+// A failing point check neither refuses nor warns of.
+bool missed(const Point& p) {
+  const bool failed = p.outcome == Outcome::blow_up || p.outcome == Outcome::energy_gain;
+  return failed && !p.verdict.refused && !p.verdict.impact;
 }
 
 // stability.json and stability.md, and the summary line on stderr.
 void write_map(const sim::Case& bed, const std::vector<Point>& points, double seconds,
                double lid_seconds, const std::filesystem::path& out_dir) {
-  // Agreement: every point that fails (blows up or gains energy) must be refused by check.
-  int missed = 0, over_refused = 0, failing = 0;
+  // Agreement: every point that fails (blows up or gains energy) must be refused by check, or
+  // warned of as a plug striking the lid.
+  int unnamed = 0, over_refused = 0, failing = 0;
   for (const Point& p : points) {
     const bool failed = p.outcome == Outcome::blow_up || p.outcome == Outcome::energy_gain;
     failing += failed ? 1 : 0;
-    if (failed && !p.verdict.refused) ++missed;
+    if (missed(p)) ++unnamed;
     if (!failed && p.verdict.refused) ++over_refused;
   }
   nlohmann::json j = nlohmann::json::array();
@@ -153,8 +164,9 @@ void write_map(const sim::Case& bed, const std::vector<Point>& points, double se
      << " s from that bed). Outcomes: blows up (the run's own checks: overlap, non-finite state), "
         "gains energy (more kinetic energy per particle than m g d), spins (rotational energy > 3x "
         "translational), ok. `check`: what `fluidbed check` says of the same settings.\n\n"
-     << "Every failing point refused by `check`: " << (missed == 0 ? "yes" : "**NO**") << " ("
-     << missed << " accepted but failed; " << over_refused
+     << "Every failing point refused by `check`, or warned of as a plug striking the lid: "
+     << (unnamed == 0 ? "yes" : "**NO**") << " (" << unnamed << " accepted but failed; "
+     << over_refused
      << " refused although they ran, the limit's margin).\n\n## DEM: dt x stiffness x "
         "restitution\n\n| k_n, N/m | e | dt, s | dt / limit | omega_rot dt | outcome | E/N, J | "
         "rot/trans | check |\n|---|---|---|---|---|---|---|---|---|\n";
@@ -200,18 +212,18 @@ void write_map(const sim::Case& bed, const std::vector<Point>& points, double se
       md << "| " << fmt("%.3g", p.velocity) << " | " << fmt("%.3f", p.lid_overlap) << " | "
          << name_of(p.outcome) << " | "
          << (p.outcome == Outcome::blow_up ? std::string(">= 0.5") : fmt("%.3f", p.max_overlap))
-         << " | " << (p.verdict.refused ? "refuses" : "accepts") << " |\n";
+         << " | " << verdict_name(p.verdict) << " |\n";
   write_file_atomic(out_dir / "stability.json", nlohmann::json({{"fluidbed", build_json()},
                                                                 {"points", j},
-                                                                {"missed", missed},
+                                                                {"missed", unnamed},
                                                                 {"over_refused", over_refused}})
                                                         .dump(2) +
                                                     "\n");
   write_file_atomic(out_dir / "stability.md", md.str());
   std::fprintf(stderr,
                "stability: %zu points, %d fail (blow up or gain energy), %d of them accepted by "
-               "check; %d refused that ran; %s\n",
-               points.size(), failing, missed, over_refused, (out_dir / "stability.md").c_str());
+               "check without a word; %d refused that ran; %s\n",
+               points.size(), failing, unnamed, over_refused, (out_dir / "stability.md").c_str());
 }
 
 // The point's verdict and outcome at case c (derived), printed when asked.
@@ -328,11 +340,8 @@ int stability_map(const sim::Case& bed, const StabilityOptions& options,
   const double lid_seconds = options.quick ? 0.1 : 2.5;
   lid_points(bed, options, table, lid_seconds, points);
   write_map(bed, points, seconds, lid_seconds, out_dir);
-  int missed = 0;
-  for (const Point& p : points)
-    if ((p.outcome == Outcome::blow_up || p.outcome == Outcome::energy_gain) && !p.verdict.refused)
-      ++missed;
-  return missed == 0 ? 0 : 3;
+  const auto count = std::count_if(points.begin(), points.end(), missed);
+  return count == 0 ? 0 : 3;
 }
 
 }  // namespace app
