@@ -516,8 +516,8 @@ struct Scene::Impl {
     double titles_right = 0;
     for (std::size_t k = 0; k < titles.size(); ++k)
       titles_right = std::max(titles_right, title_x[k] + 0.5 * titles[k].width);
-    legend->SetPosition(
-        std::max(fit.side_x, (titles_right + kSideGap * text_px) / options.width), 0.05);
+    legend->SetPosition(std::max(fit.side_x, (titles_right + kSideGap * text_px) / options.width),
+                        0.05);
     eps_bar->SetPosition(fit.side_x + 0.13, 0.5);
     velocity_bar->SetPosition(fit.side_x + 0.13, 0.05);
     const double length = 0.2 * scale;
