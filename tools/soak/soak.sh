@@ -2,8 +2,9 @@
 # Soak test of checkpoint + resume: one run of CASE killed with SIGKILL at KILLS random moments and
 # resumed each time, against the same run uninterrupted; both must end byte-identical.
 #   tools/soak/soak.sh [CASE] [END_S] [CHECKPOINT_EVERY_S] [KILLS] [WORK]
-# Defaults: the default bed, time.end 110 s of simulated time (about 30 min of wall time on one core
-# here at the paper's dt), checkpoints every 10 s, 5 kills, work folder /tmp/fluidbed-soak.
+# Defaults: the default bed, time.end 110 s of simulated time, checkpoints every 10 s, 5 kills, work
+# folder /tmp/fluidbed-soak. Measured 2026-12-24 on the 2 m default bed at the paper's dt, with a
+# fuzzer on the other core: 3230 s wall uninterrupted, 3842 s killed and resumed (1 h 52 min in all).
 # Frames and ParaView files are off (the run's own tests cover their continuation).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
