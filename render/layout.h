@@ -50,7 +50,7 @@ struct FrameFit {
   double per_px = 1;                  // m per pixel (before any zoom)
   double side_x = 0.78;               // where the side block starts, a fraction of the width
 };
-inline constexpr double kDrawnShare = 0.78, kSideShare = 0.22, kCaptionLines = 1.8,
+inline constexpr double kDrawnShare = 0.78, kSideShare = 1 - kDrawnShare, kCaptionLines = 1.8,
                         kBelowLines = 4.4, kSideGap = 1.0;
 FrameFit fit_frame(double y_lo, double y_hi, double z_lo, double z_hi, int width, int height,
                    int text_px);

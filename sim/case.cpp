@@ -202,11 +202,11 @@ double newton_drag_coefficient(DragModel drag) { return drag == DragModel::seed 
 
 // Derived::lid_overlap and lid_velocity_limit at inlet velocity u (no jets: they are local).
 void fill_lid_load(Derived& d, const BedMaterial& material, double k_n, double u) {
+  if (!(d.expected_bed_height > 0)) return;
   constexpr double kEpsSettled = 1 - kSettledSolidFraction;
   const double diameter = material.particle_diameter;
   const double per_area = 6 * kSettledSolidFraction / (kPi * diameter * diameter);  // top layer
   const double spring_load = k_n * diameter * per_area;  // N/m^2 per d of overlap
-  if (!(d.expected_bed_height > 0)) return;
   try {
     const double load =
         ergun_gradient(material, kEpsSettled, u) * d.expected_bed_height - d.bed_weight_per_area;
@@ -219,6 +219,10 @@ void fill_lid_load(Derived& d, const BedMaterial& material, double k_n, double u
 }
 
 }  // namespace
+
+bool plug_can_strike_lid(const Derived& d) {
+  return d.impact_velocity > 0 && d.inlet_velocity_max > d.impact_velocity;
+}
 
 // --- Names of the output choices ---
 
@@ -359,6 +363,7 @@ void derive(Case& setup) {
     d.gas_cfl_velocity = std::max(d.gas_cfl_velocity, point.u);
   // Over an orifice the gas enters faster by the jets open there (overlapping jets add up).
   const double jets = gas.model == GasModel::coupled ? peak_jet_velocity(setup.inlet.jets) : 0;
+  d.inlet_velocity_max = d.gas_cfl_velocity;
   d.gas_cfl_velocity += jets;
   const double smallest_cell = std::min(d.gas_cell_y, d.gas_cell_z);
   d.gas_cfl = smallest_cell > 0 && gas.eps_floor > 0
@@ -372,7 +377,7 @@ void derive(Case& setup) {
   const BedMaterial material{diameter, setup.particles.density, gas.density, gas.viscosity};
   d.impact_velocity = kBlowUpOverlap * diameter * std::sqrt(k_n / d.particle_mass);
   d.lid_overlap = d.lid_velocity_limit = 0;
-  if (gas.model == GasModel::coupled) fill_lid_load(d, material, k_n, d.gas_cfl_velocity - jets);
+  if (gas.model == GasModel::coupled) fill_lid_load(d, material, k_n, d.inlet_velocity_max);
   d.umf_ergun = umf_or_zero([&] { return ergun_umf(material, kEpsMf, kGravity); });
   d.umf_ergun_tilted =
       umf_or_zero([&] { return ergun_umf(material, kEpsMf, kGravity * std::cos(theta)); });

@@ -207,6 +207,11 @@ inline constexpr double kLidOverlapLimit = 0.2;
 // An overlap above this many particle diameters ends a run as a blow-up (sim/step.cpp).
 inline constexpr double kBlowUpOverlap = 0.5;
 
+struct Derived;
+// Whether a plug the gas lifts (at up to inlet_velocity_max) can strike the lid faster than
+// impact_velocity: `check` warns of it, and the stability map counts the failure as named.
+bool plug_can_strike_lid(const Derived& d);
+
 // Derived numbers of the contact law and time step (docs/model.md section 2), filled by derive().
 struct Derived {
   double particle_volume = 0;         // m^3
@@ -234,6 +239,7 @@ struct Derived {
   // upper-wall channel at U = 4 m/s, against 4 / 0.3 = 13.3).
   double gas_cfl = 0;              // -
   double gas_cfl_velocity = 0;     // U_max, m/s
+  double inlet_velocity_max = 0;   // ... without the jets (the velocity across the whole bed), m/s
   double gas_velocity_limit = 0;   // the largest U at CFL 1 (the UI's and runner's cap), m/s
   double expected_bed_height = 0;  // m, at solid fraction 0.60
   double bed_weight_per_area = 0;  // N/m^2: the fluidized plateau pressure drop at this angle

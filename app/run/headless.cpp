@@ -195,7 +195,7 @@ void start_fresh(Run& run) {
   const fs::path csv_path = run.dir / "diagnostics.csv";
   run.csv.open(csv_path, std::ios::trunc);
   if (!run.csv) throw IoError(csv_path.string() + ": cannot write (is the folder writable?)");
-  const std::string header = "phase,run_time [s]," + sim::diagnostics_csv_header() + '\n';
+  const std::string header = run_csv_header();
   run.csv << header << std::flush;
   run.csv_bytes = header.size();
   start_outputs(run);

@@ -2,6 +2,7 @@
 #include "app/run/run_checkpoint.h"
 
 #include "sim/checkpoint.h"
+#include "sim/diagnostics.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -13,6 +14,10 @@ namespace app {
 namespace fs = std::filesystem;
 
 fs::path checkpoint_dir(const fs::path& dir) { return dir / "checkpoint"; }
+
+std::string run_csv_header() {
+  return "phase,run_time [s]," + sim::diagnostics_csv_header() + '\n';
+}
 
 std::vector<fs::path> checkpoints(const fs::path& dir) {
   std::vector<fs::path> found;

@@ -28,6 +28,10 @@ struct RunCheckpoint {
 
 std::filesystem::path checkpoint_dir(const std::filesystem::path& dir);
 
+// The first line of a run's diagnostics.csv, with its newline (RunCheckpoint::csv_bytes counts
+// from the start of it).
+std::string run_csv_header();
+
 // The folder's checkpoints, newest (largest step) first.
 std::vector<std::filesystem::path> checkpoints(const std::filesystem::path& dir);
 

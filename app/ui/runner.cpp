@@ -1,7 +1,6 @@
 #include "app/ui/runner.h"
 
 #include "sim/clock.h"
-#include "sim/diagnostics.h"
 #include "sim/run_start.h"
 #include "sim/step.h"
 
@@ -506,7 +505,7 @@ void Runner::checkpoint_recording() {
       c.inlet.velocity = L.state.controls.inlet_velocity;
     }
     c.time.end = (L.state.time - L.run_t0) + L.setup.time.end;
-    const std::string header = "phase,run_time [s]," + sim::diagnostics_csv_header() + '\n';
+    const std::string header = run_csv_header();
     write_file_atomic(L.recording_dir / "diagnostics.csv", header);
     RunCheckpoint records;
     records.run_step = L.state.step - L.run_step0;

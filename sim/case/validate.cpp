@@ -349,8 +349,8 @@ void validate_lid_load(CaseReader& in, const Case& setup, const Derived& d) {
   }
   const bool scheduled = !setup.inlet.schedule.empty();
   const std::string key = scheduled ? "inlet.schedule" : "inlet.velocity";
-  const double u_max = d.gas_cfl_velocity - peak_jet_velocity(setup.inlet.jets);
-  if (u_max > d.impact_velocity && d.impact_velocity > 0) {
+  const double u_max = d.inlet_velocity_max;
+  if (plug_can_strike_lid(d)) {
     in.warnings.push_back(
         key + ": U_max " + format_sig(u_max, 3) + " m/s is above " +
         format_sig(d.impact_velocity, 3) +

@@ -57,8 +57,7 @@ Verdict check_of(const sim::Case& c) {
   try {
     const sim::Case loaded = sim::load_case_string(sim::to_toml(c));
     v.warned = !loaded.warnings.empty();
-    for (const std::string& w : loaded.warnings)
-      v.impact = v.impact || w.find("can strike the lid") != std::string::npos;
+    v.impact = sim::plug_can_strike_lid(loaded.derived);
   } catch (const sim::CaseError& e) {
     v.refused = true;
     v.problem = e.what();
