@@ -14,6 +14,7 @@ add_library(sim STATIC
   analysis/voids.cpp
   case.cpp
   fidelity.cpp
+  case/contact_numbers.cpp
   case/format.cpp
   case/jets.cpp
   case/parameters.cpp
@@ -27,6 +28,7 @@ add_library(sim STATIC
   gas_step.cpp
   initial_state.cpp
   run_start.cpp
+  hertz.cpp
   snapshot.cpp
   step.cpp
   coupling/interphase_force.cpp

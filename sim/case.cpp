@@ -6,6 +6,7 @@
 #include "sim/case.h"
 
 #include "sim/angles.h"
+#include "sim/case/contact_numbers.h"
 #include "sim/case/format.h"
 #include "sim/case/names.h"
 #include "sim/case/parameter_table.h"
@@ -138,27 +139,6 @@ Case load_text(const std::string& text, const std::string& source,
   return setup;
 }
 
-// Model.md section 2: the damping ratio that gives restitution e for a linear spring-dashpot.
-double damping_ratio(double restitution) {
-  const double log_e = std::log(restitution);
-  return -log_e / std::sqrt(kPi * kPi + log_e * log_e);
-}
-
-// Duration of a linear spring-dashpot contact, t_c = pi / sqrt(k/m - (eta/2m)^2).
-double contact_time(double stiffness, double mass, double eta) {
-  const double damped = stiffness / mass - (eta / (2 * mass)) * (eta / (2 * mass));
-  return kPi / std::sqrt(damped);
-}
-
-// Contacts of a particle in a packed bed, for the packed-bed stability limit.
-constexpr double kPackedNeighbours = 6.0;
-
-// Largest stable step of velocity Verlet on a damped oscillator: 2 (sqrt(1 + zeta^2) - zeta) /
-// omega_n.
-double stability_limit(double zeta, double omega_n) {
-  return 2 * (std::sqrt(1 + zeta * zeta) - zeta) / omega_n;
-}
-
 // The u_mf correlations live in sim/correlations.cpp (ergun_umf, wen_yu_umf); derive() also runs on
 // cases that failed validation, where they refuse the inputs: the Derived value is then 0.
 template <class Correlation>
@@ -200,20 +180,27 @@ double terminal_velocity(double delta_rho, double rho_g, double mu, double diame
 // C_D of a sphere above Re = 1000 for the drag law (docs/model.md section 3).
 double newton_drag_coefficient(DragModel drag) { return drag == DragModel::seed ? 0.43 : 0.44; }
 
-// Derived::lid_overlap and lid_velocity_limit at inlet velocity u (no jets: they are local).
+// Derived::lid_overlap and lid_velocity_limit at inlet velocity u (no jets: they are local). The
+// top layer's particles each sit on a spring k_n, or on Hertz's (d.hertz_e_star_pw > 0).
 void fill_lid_load(Derived& d, const BedMaterial& material, double k_n, double u) {
   if (!(d.expected_bed_height > 0)) return;
   constexpr double kEpsSettled = 1 - kSettledSolidFraction;
   const double diameter = material.particle_diameter;
   const double per_area = 6 * kSettledSolidFraction / (kPi * diameter * diameter);  // top layer
   const double spring_load = k_n * diameter * per_area;  // N/m^2 per d of overlap
+  const bool hertz = d.hertz_e_star_pw > 0;
+  const double radius = diameter / 2;
   try {
     const double load =
         ergun_gradient(material, kEpsSettled, u) * d.expected_bed_height - d.bed_weight_per_area;
-    d.lid_overlap = std::max(0.0, load) / spring_load;
+    d.lid_overlap =
+        hertz ? wall_overlap_under(d, k_n, radius, std::max(0.0, load) / per_area) / diameter
+              : std::max(0.0, load) / spring_load;
+    const double limit_load =
+        hertz ? wall_force_at(d, k_n, radius, kLidOverlapLimit * diameter) * per_area
+              : kLidOverlapLimit * spring_load;
     d.lid_velocity_limit = ergun_velocity(
-        material, kEpsSettled,
-        (kLidOverlapLimit * spring_load + d.bed_weight_per_area) / d.expected_bed_height);
+        material, kEpsSettled, (limit_load + d.bed_weight_per_area) / d.expected_bed_height);
   } catch (const std::invalid_argument&) {  // a value validation refuses on its own
   }
 }
@@ -303,42 +290,8 @@ void derive(Case& setup) {
   if (contact.front_back_friction < 0) contact.front_back_friction = contact.wall_friction;
 
   Derived& d = setup.derived;
+  derive_contact(setup, d);
   const double diameter = setup.particles.diameter;
-  const double radius = diameter / 2;
-  const double k_n = contact.stiffness;
-  d.particle_volume = kPi * diameter * diameter * diameter / 6;
-  d.particle_mass = setup.particles.density * d.particle_volume;
-  d.moment_of_inertia = 0.4 * d.particle_mass * radius * radius;
-  d.reduced_mass_pp = d.particle_mass / 2;
-  d.zeta_pp = damping_ratio(contact.restitution);
-  d.zeta_pw = damping_ratio(contact.wall_restitution);
-  d.eta_n_pp = 2 * d.zeta_pp * std::sqrt(d.reduced_mass_pp * k_n);
-  d.eta_n_pw = 2 * d.zeta_pw * std::sqrt(d.particle_mass * k_n);
-  d.k_t = tangential_stiffness(contact);
-  d.contact_time_pp = contact_time(k_n, d.reduced_mass_pp, d.eta_n_pp);
-  d.contact_time_pw = contact_time(k_n, d.particle_mass, d.eta_n_pw);
-  d.tsuji_dt = 2 * kPi * std::sqrt(d.particle_mass / k_n) / 10;
-  const FidelityPreset& preset = fidelity_preset(setup.time.fidelity);
-  d.dt = setup.time.fidelity == Fidelity::custom ? setup.time.dt
-                                                 : preset_dt(preset, d.contact_time_pp);
-  d.gas_every = setup.time.gas_every > 0 ? setup.time.gas_every : preset.gas_every;
-  // One pair (docs/model.md section 2) and, stricter, a particle pressed by kPackedNeighbours
-  // neighbours in a packed bed (omega^2 = Z k_n / m): at the pair limit a settled bed blows up
-  // (measured at dt 2e-4 s: k_n 2500 N/m and up blow up, 1200 N/m settles; Z = 6 puts the limit at
-  // 1410 N/m for the defaults).
-  d.stability_limit_pair = std::min(stability_limit(d.zeta_pp, std::sqrt(k_n / d.reduced_mass_pp)),
-                                    stability_limit(d.zeta_pw, std::sqrt(k_n / d.particle_mass)));
-  d.stability_limit =
-      std::min(d.stability_limit_pair,
-               stability_limit(d.zeta_pp, std::sqrt(kPackedNeighbours * k_n / d.particle_mass)));
-  d.steps_per_contact = d.dt > 0 ? d.contact_time_pp / d.dt : 0;
-  // The rotational mode (docs/model.md section 2): Z tangential springs k_t at the contact radius
-  // r turn a sphere of inertia I = 0.4 m r^2 back with omega^2 = Z k_t r^2 / I; damped like the
-  // tangential dashpot of the pair.
-  const double omega_rot = std::sqrt(kPackedNeighbours * d.k_t / (0.4 * d.particle_mass));
-  d.rotational_omega_dt = omega_rot * d.dt;
-  const double zeta_t = contact.tangential_damping == TangentialDamping::mindlin ? d.zeta_pp : 0;
-  d.rotational_limit = stability_limit(zeta_t, omega_rot);
 
   const double base_area = setup.column.width * setup.column.depth;
   const double solid_volume = setup.particles.count * d.particle_volume;
@@ -375,9 +328,8 @@ void derive(Case& setup) {
           : 0;
   const double delta_rho = setup.particles.density - gas.density;
   const BedMaterial material{diameter, setup.particles.density, gas.density, gas.viscosity};
-  d.impact_velocity = kBlowUpOverlap * diameter * std::sqrt(k_n / d.particle_mass);
   d.lid_overlap = d.lid_velocity_limit = 0;
-  if (gas.model == GasModel::coupled) fill_lid_load(d, material, k_n, d.inlet_velocity_max);
+  if (gas.model == GasModel::coupled) fill_lid_load(d, material, d.k_n, d.inlet_velocity_max);
   d.umf_ergun = umf_or_zero([&] { return ergun_umf(material, kEpsMf, kGravity); });
   d.umf_ergun_tilted =
       umf_or_zero([&] { return ergun_umf(material, kEpsMf, kGravity * std::cos(theta)); });
@@ -410,17 +362,30 @@ std::string describe_derived(const Case& setup) {
   row("particle mass", "m", v(d.particle_mass), "kg");
   row("moment of inertia", "I", v(d.moment_of_inertia), "kg m^2", "2/5 m r^2");
   row("reduced mass p-p", "m*", v(d.reduced_mass_pp), "kg", "m / 2");
+  const bool hertz = resolved.contact.model == ContactModel::hertz;
+  if (hertz) {
+    row("contact law", "", "hertz", "", "Hertz-Mindlin, docs/model.md section 2.7");
+    row("effective modulus p-p", "E*_pp", v(d.hertz_e_star_pp), "Pa", "E / (2 (1 - nu^2))");
+    row("effective modulus p-w", "E*_pw", v(d.hertz_e_star_pw), "Pa");
+    row("reference impact", "v_ref", v(resolved.contact.reference_speed), "m/s",
+        "contact.reference_speed: t_c and the peak stiffness below");
+    row("peak overlap p-p", "delta_max", v(d.peak_overlap_pp), "m",
+        "= " + format_sig(d.peak_overlap_pp / resolved.particles.diameter, 3) + " d_p");
+    row("peak normal stiffness", "S_n", v(d.k_n), "N/m", "2 E* sqrt(R* delta_max)");
+  }
   row("tangential stiffness", "k_t", v(d.k_t), "N/m",
       setup.contact.tangential_ratio > 0
-          ? "contact.tangential_ratio " + format_sig(setup.contact.tangential_ratio, 4) + " k_n"
-          : std::string("2(1-nu)/(2-nu) k_n"));
+          ? "contact.tangential_ratio " + format_sig(setup.contact.tangential_ratio, 4) +
+                (hertz ? " S_n" : " k_n")
+          : std::string(hertz ? "8 G* sqrt(R* delta_max)" : "2(1-nu)/(2-nu) k_n"));
   row("damping ratio p-p", "zeta_pp", v(d.zeta_pp), "-");
   row("damping ratio p-w", "zeta_pw", v(d.zeta_pw), "-");
   row("normal dashpot p-p", "eta_n_pp", v(d.eta_n_pp), "N s/m");
   row("normal dashpot p-w", "eta_n_pw", v(d.eta_n_pw), "N s/m");
   row("contact time p-p", "t_c_pp", v(d.contact_time_pp), "s");
   row("contact time p-w", "t_c_pw", v(d.contact_time_pw), "s");
-  row("Tsuji step T/10", "T/10", v(d.tsuji_dt), "s", "2 pi sqrt(m/k_n) / 10");
+  row("Tsuji step T/10", "T/10", v(d.tsuji_dt), "s",
+      hertz ? "2 pi sqrt(m/S_n) / 10" : "2 pi sqrt(m/k_n) / 10");
   row("time step in use", "dt", v(d.dt), "s",
       "fidelity \"" + std::string(name_of(kFidelityNames, resolved.time.fidelity)) + "\"");
   row("dt / t_c_pp", "", v(d.contact_time_pp > 0 ? d.dt / d.contact_time_pp : 0), "-",
@@ -431,6 +396,10 @@ std::string describe_derived(const Case& setup) {
   row("  one pair", "", v(d.stability_limit_pair), "s", "docs/model.md section 2");
   row("rotational mode", "w_rot dt", v(d.rotational_omega_dt), "-",
       "6 tangential springs; lost above 2 (dt > " + v(d.rotational_limit) + " s)");
+  if (hertz)
+    row("Rayleigh time", "T_R", v(d.rayleigh_time), "s",
+        "dt / T_R = " + v(d.rayleigh_time > 0 ? d.dt / d.rayleigh_time : 0) +
+            " (the Rayleigh criterion: 0.1-0.3)");
   row("expected bed height", "h_bed", v(d.expected_bed_height), "m", "at solid fraction 0.60");
   row("bed weight per area", "dP", v(d.bed_weight_per_area / 1000), "kPa",
       "fluidized plateau at " + format_sig(resolved.column.angle_deg, 3) + " deg");

@@ -43,12 +43,25 @@ struct ParticlesConfig {
 };
 
 enum class TangentialDamping { mindlin, normal };
+// linear: spring-dashpot on contact.stiffness (the paper's); hertz: Hertz-Mindlin on
+// contact.youngs_modulus and contact.poisson (docs/model.md section 2.7).
+enum class ContactModel { linear, hertz };
 
 struct ContactConfig {
+  ContactModel model = ContactModel::linear;
   double stiffness = 800.0;  // k_n, N/m (linear spring)
-  double restitution = 0.9;  // e, particle-particle, -
-  double friction = 0.3;     // mu_f, particle-particle, -
-  double poisson = 0.3;      // nu, sets k_t = 2(1-nu)/(2-nu) k_n (Mindlin), -
+  // Hertz-Mindlin (model = hertz): E of the particles (0: not given; hertz needs it), and of the
+  // walls with their nu (< 0: the particles' values).
+  double youngs_modulus = 0;        // E, Pa
+  double wall_youngs_modulus = -1;  // E_w, Pa
+  double wall_poisson = -1;         // nu_w, -
+  // The head-on impact speed at which a Hertz contact's duration t_c (and so a fidelity preset's
+  // dt = t_c / N) and its peak stiffness (the stability limits) are taken; faster impacts are
+  // shorter (t_c ~ v^-1/5).
+  double reference_speed = 1.0;  // m/s
+  double restitution = 0.9;      // e, particle-particle, -
+  double friction = 0.3;         // mu_f, particle-particle, -
+  double poisson = 0.3;          // nu, sets k_t = 2(1-nu)/(2-nu) k_n (Mindlin), -
   // k_t / k_n when > 0, in place of Mindlin's ratio from poisson (2/7 matches the tangential
   // period of a sphere's contact to the normal one); 0 = Mindlin.
   double tangential_ratio = 0;
@@ -220,15 +233,23 @@ struct Derived {
   double reduced_mass_pp = 0;         // m* for two equal particles, kg
   double zeta_pp = 0, zeta_pw = 0;    // damping ratios, -
   double eta_n_pp = 0, eta_n_pw = 0;  // normal dashpots, N s/m
-  double k_t = 0;                     // tangential stiffness, N/m
-  double contact_time_pp = 0;         // t_c particle-particle, s
-  double contact_time_pw = 0;         // t_c particle-wall, s
-  double tsuji_dt = 0;                // T/10 = 2 pi sqrt(m/k_n)/10, s
-  double dt = 0;                      // the time step in use, s
-  int gas_every = 1;                  // DEM steps per gas step in use (time.gas_every or preset)
-  double stability_limit = 0;         // largest stable dt: packed bed (6 contacts) and pair, s
-  double stability_limit_pair = 0;    // ... of one isolated pair or particle-wall contact, s
-  double steps_per_contact = 0;       // t_c / dt, -
+  // Normal and tangential stiffness, N/m: contact.stiffness and k_t (linear), or (hertz) the
+  // tangent stiffness 2 E* sqrt(R* delta_max) of a p-p impact at contact.reference_speed at its
+  // peak overlap, the stiffest moment of the contact, and r_t times it; the limits below use them.
+  double k_n = 0;
+  double k_t = 0;
+  // Hertz-Mindlin (docs/model.md section 2.7; 0 for the linear law):
+  double hertz_e_star_pp = 0, hertz_e_star_pw = 0;  // E*, Pa
+  double peak_overlap_pp = 0;                       // delta_max of the reference impact, m
+  double rayleigh_time = 0;         // T_R = pi r sqrt(rho / G) / (0.1631 nu + 0.8766), s
+  double contact_time_pp = 0;       // t_c particle-particle, s
+  double contact_time_pw = 0;       // t_c particle-wall, s
+  double tsuji_dt = 0;              // T/10 = 2 pi sqrt(m/k_n)/10, s
+  double dt = 0;                    // the time step in use, s
+  int gas_every = 1;                // DEM steps per gas step in use (time.gas_every or preset)
+  double stability_limit = 0;       // largest stable dt: packed bed (6 contacts) and pair, s
+  double stability_limit_pair = 0;  // ... of one isolated pair or particle-wall contact, s
+  double steps_per_contact = 0;     // t_c / dt, -
   // The rotational mode of a particle held by kPackedNeighbours tangential springs:
   // omega_rot^2 = Z k_t r^2 / I = 2.5 Z k_t / m. Velocity Verlet loses it above omega_rot dt = 2.
   double rotational_omega_dt = 0;  // omega_rot dt, -

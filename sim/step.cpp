@@ -33,7 +33,7 @@ void rebuild(State& s) {
      << ". The time step is too large for this contact law or the forcing, or the springs too "
         "soft for it (a plug the gas presses on or throws at the lid: docs/model.md section 2.6); "
         "lower time.dt, use time.fidelity = \"resolved\", soften the inlet schedule, lower U or "
-        "stiffen contact.stiffness.";
+        "stiffen contact.stiffness (contact.youngs_modulus with contact.model = \"hertz\").";
   throw BlowUpError(os.str());
 }
 

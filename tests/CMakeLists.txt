@@ -13,6 +13,7 @@ add_executable(test_sim
   sim/test_snapshot.cpp
   sim/test_gas.cpp
   sim/test_contact_model.cpp
+  sim/test_hertz_mindlin.cpp
   sim/test_conservation.cpp
   sim/test_settling.cpp
   sim/test_neighbor_list.cpp
@@ -391,6 +392,15 @@ if(TARGET fluidbed)
              COMMAND bash ${reliability_sh} $<TARGET_FILE:fluidbed> ${reliability_dir} ${t})
     set_tests_properties(cli.reliability.${t} PROPERTIES FIXTURES_REQUIRED reliability_reference
                          ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  endforeach()
+
+  # Hertz-Mindlin impacts set up as a user would: a particle CSV and --from (docs/model.md 2.7).
+  set(hertz_sh ${CMAKE_CURRENT_SOURCE_DIR}/cases/hertz/run_tests.sh)
+  foreach(t head_on linear_differs sliding)
+    add_test(NAME cli.hertz.${t}
+             COMMAND bash ${hertz_sh} $<TARGET_FILE:fluidbed> ${CMAKE_CURRENT_BINARY_DIR}/hertz_${t}
+                     ${t})
+    set_tests_properties(cli.hertz.${t} PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
   endforeach()
 
   add_test(NAME cli.hard.blow_up_is_reported

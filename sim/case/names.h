@@ -17,6 +17,8 @@ using Names = std::array<std::pair<std::string_view, E>, N>;
 constexpr Names<TracerLayout, 3> kTracerNames = {{{"lower_upper", TracerLayout::lower_upper},
                                                   {"left_right", TracerLayout::left_right},
                                                   {"none", TracerLayout::none}}};
+constexpr Names<ContactModel, 2> kContactModelNames = {
+    {{"linear", ContactModel::linear}, {"hertz", ContactModel::hertz}}};
 constexpr Names<TangentialDamping, 2> kDampingNames = {
     {{"mindlin", TangentialDamping::mindlin}, {"normal", TangentialDamping::normal}}};
 // "seed" is the paper preset's former name, still read (name_of gives the first spelling).

@@ -169,6 +169,42 @@ void require(CaseReader& in, std::string_view path, bool ok, std::string_view me
   if (!ok && !in.bad(path)) in.problem(path, message, in.got(path, got));
 }
 
+// The key that sets the contact's stiffness, and its value in words ("contact.stiffness 800 N/m").
+std::string stiffness_key(const Case& setup) {
+  return setup.contact.model == ContactModel::hertz ? "contact.youngs_modulus"
+                                                    : "contact.stiffness";
+}
+std::string stiffness_words(const Case& setup) {
+  return setup.contact.model == ContactModel::hertz
+             ? "contact.youngs_modulus " + format_sig(setup.contact.youngs_modulus, 3) + " Pa"
+             : "contact.stiffness " + format_sig(setup.contact.stiffness, 3) + " N/m";
+}
+
+// The contact law's keys: Hertz-Mindlin needs E; the linear law reads none of its keys.
+void validate_contact_model(CaseReader& in, const Case& setup) {
+  if (!in.good({"contact.model"})) return;
+  const ContactConfig& c = setup.contact;
+  constexpr std::string_view kHertzOnly[] = {"contact.youngs_modulus",
+                                             "contact.wall_youngs_modulus", "contact.wall_poisson",
+                                             "contact.reference_speed"};
+  if (c.model == ContactModel::linear) {
+    for (std::string_view key : kHertzOnly)
+      if (in.given(key))
+        in.warnings.push_back(std::string(key) +
+                              ": not used by contact.model = \"linear\" (the spring is "
+                              "contact.stiffness); set contact.model = \"hertz\" to use it");
+    return;
+  }
+  if (in.given("contact.stiffness"))
+    in.warnings.push_back(
+        "contact.stiffness: not used by contact.model = \"hertz\" (its stiffness follows "
+        "contact.youngs_modulus and the overlap)");
+  require(in, "contact.youngs_modulus", c.youngs_modulus > 0,
+          "is needed by contact.model = \"hertz\": E of the particles in Pa (glass 6.3e10; DEM "
+          "beds often soften it to 1e6-1e8 Pa, which lengthens the contacts as E^-2/5)",
+          c.youngs_modulus);
+}
+
 // Rules between two keys.
 void validate_pairs(CaseReader& in, Case& setup) {
   const auto require = [&in](std::string_view path, bool ok, std::string_view message, double got) {
@@ -196,6 +232,7 @@ void validate_pairs(CaseReader& in, Case& setup) {
                 " kg/m^3, or the particles float",
             particles.density);
   }
+  validate_contact_model(in, setup);
   validate_gas(in, setup);
   validate_jets(in, setup);
   if (!setup.particles.from.empty() && good({"particles.from"})) {
@@ -284,6 +321,9 @@ void validate_time_step(CaseReader& in, Case& setup) {
   }
 }
 
+// The upper end of the Rayleigh criterion dt <= 0.1-0.3 T_R.
+constexpr double kRayleighShare = 0.3;
+
 // The rotational mode (a warning: the paper's own dt loses it, and its runs stay runnable) and
 // the gas convection's CFL limit (a refusal).
 void validate_rotation_and_cfl(CaseReader& in, const Case& setup, const Derived& d) {
@@ -306,6 +346,18 @@ void validate_rotation_and_cfl(CaseReader& in, const Case& setup, const Derived&
         "settled-bed numbers use time.dt <= " +
         format_sig(floor_two_digits(d.rotational_limit), 2) + " s or time.fidelity = \"resolved\"");
   }
+  // The Rayleigh criterion of Hertz DEM, dt <= 0.1-0.3 T_R (T_R: the time a surface wave takes to
+  // cross a particle), beside the contact's own limits above.
+  if (d.rayleigh_time > 0 && d.dt > kRayleighShare * d.rayleigh_time)
+    in.warnings.push_back("time.dt: " + format_sig(d.dt, 3) + " s is " +
+                          format_sig(d.dt / d.rayleigh_time, 2) +
+                          " Rayleigh times T_R = " + format_sig(d.rayleigh_time, 3) +
+                          " s, above the Rayleigh criterion dt <= 0.1-0.3 T_R of Hertz DEM, which "
+                          "keeps waves through a packed "
+                          "bed's contacts resolved (docs/model.md section 2.7); use time.dt "
+                          "<= " +
+                          format_sig(floor_two_digits(kRayleighShare * d.rayleigh_time), 2) +
+                          " s for numbers from a packed bed");
   if (!in.good({"time.dt", "time.fidelity", "gas.model", "gas.cells", "gas.cell_size",
                 "gas.eps_floor", "time.gas_every", "inlet.velocity", "inlet.schedule",
                 "inlet.jets"}) ||
@@ -342,8 +394,10 @@ void validate_rotation_and_cfl(CaseReader& in, const Case& setup, const Derived&
 // blow the run up (a warning: a plug slows as it rises and opens, and short or tall runs hold).
 void validate_lid_load(CaseReader& in, const Case& setup, const Derived& d) {
   if (!in.good({"gas.model", "inlet.velocity", "inlet.schedule", "contact.stiffness",
-                "particles.count", "particles.diameter", "particles.density", "gas.density",
-                "gas.viscosity", "column.width", "column.depth", "column.angle_deg"}) ||
+                "contact.model", "contact.youngs_modulus", "contact.wall_youngs_modulus",
+                "contact.wall_poisson", "particles.count", "particles.diameter",
+                "particles.density", "gas.density", "gas.viscosity", "column.width", "column.depth",
+                "column.angle_deg"}) ||
       setup.gas.model != GasModel::coupled) {
     return;
   }
@@ -354,27 +408,25 @@ void validate_lid_load(CaseReader& in, const Case& setup, const Derived& d) {
     in.warnings.push_back(
         key + ": U_max " + format_sig(u_max, 3) + " m/s is above " +
         format_sig(d.impact_velocity, 3) +
-        " m/s, the speed at which a particle striking a wall overlaps it by 0.5 d on "
-        "contact.stiffness " +
-        format_sig(setup.contact.stiffness, 3) +
-        " N/m; a plug the gas lifts rises at up to U and can strike the lid so: measured on "
+        " m/s, the speed at which a particle striking a wall overlaps it by 0.5 d on " +
+        stiffness_words(setup) +
+        "; a plug the gas lifts rises at up to U and can strike the lid so: measured on "
         "tests/cases/precision (300 particles, 0.3 m column) at 14.6 m/s the plug struck the lid "
         "at 5.9 m/s and the run blew up 0.07 s after gas-on; cases/demo at 7.5 m/s rose at 4.9 "
-        "m/s (docs/model.md section 2.6). Lower U, use a stiffer contact.stiffness or a taller "
-        "column");
+        "m/s (docs/model.md section 2.6). Lower U, use a stiffer " +
+        stiffness_key(setup) + " or a taller column");
   }
   if (!(d.lid_overlap > kLidOverlapLimit)) return;
   in.problem(key,
              "a bed the gas holds against the lid at U_max " + format_sig(u_max, 3) +
                  " m/s would overlap it by " + format_sig(d.lid_overlap, 2) +
-                 " d (Ergun's drag through the settled bed less its weight, on contact.stiffness " +
-                 format_sig(setup.contact.stiffness, 3) + " N/m), more than " +
-                 format_sig(kLidOverlapLimit, 2) +
+                 " d (Ergun's drag through the settled bed less its weight, on " +
+                 stiffness_words(setup) + "), more than " + format_sig(kLidOverlapLimit, 2) +
                  " d: measured on cases/demo, such runs blew up at the 0.5 d overlap limit at the "
                  "paper's dt and overlapped by 0.34-0.42 d at t_c/20 "
                  "(docs/model.md section 2.6); use U <= " +
-                 format_sig(floor_two_digits(d.lid_velocity_limit), 2) +
-                 " m/s or a stiffer contact.stiffness",
+                 format_sig(floor_two_digits(d.lid_velocity_limit), 2) + " m/s or a stiffer " +
+                 stiffness_key(setup),
              scheduled ? "largest " + format_sig(d.gas_cfl_velocity, 3) + " m/s"
                        : in.got(key, setup.inlet.velocity));
 }
@@ -383,9 +435,10 @@ void validate_lid_load(CaseReader& in, const Case& setup, const Derived& d) {
 // when every value they use was accepted.
 void validate_derived(CaseReader& in, const Case& setup) {
   if (!in.good({"particles.count", "particles.diameter", "particles.density", "contact.stiffness",
-                "contact.restitution", "contact.poisson", "contact.wall_restitution", "gas.density",
-                "column.width", "column.depth", "column.height", "column.angle_deg", "time.dt",
-                "time.fidelity"})) {
+                "contact.model", "contact.youngs_modulus", "contact.wall_youngs_modulus",
+                "contact.wall_poisson", "contact.reference_speed", "contact.restitution",
+                "contact.poisson", "contact.wall_restitution", "gas.density", "column.width",
+                "column.depth", "column.height", "column.angle_deg", "time.dt", "time.fidelity"})) {
     return;
   }
   Case trial = setup;
@@ -393,12 +446,15 @@ void validate_derived(CaseReader& in, const Case& setup) {
   const Derived& d = trial.derived;
   const ColumnConfig& column = setup.column;
   const ParticlesConfig& particles = setup.particles;
+  const std::string stiffness = stiffness_key(setup);
   if (!(d.stability_limit > 1e-12) || !std::isfinite(d.stability_limit)) {
-    in.problem("contact.stiffness",
-               "gives a contact time of " + format_sig(d.contact_time_pp, 2) +
-                   " s, too short to integrate (stability limit " +
-                   format_sig(d.stability_limit, 2) + " s); use a softer contact.stiffness",
-               in.got("contact.stiffness", setup.contact.stiffness));
+    in.problem(
+        stiffness,
+        "gives a contact time of " + format_sig(d.contact_time_pp, 2) +
+            " s, too short to integrate (stability limit " + format_sig(d.stability_limit, 2) +
+            " s); use a softer " + stiffness,
+        in.got(stiffness, setup.contact.model == ContactModel::hertz ? setup.contact.youngs_modulus
+                                                                     : setup.contact.stiffness));
   } else if (d.dt > d.stability_limit) {
     const std::string limit = format_sig(d.stability_limit, 2);
     const std::string suggestion = format_sig(floor_two_digits(d.stability_limit), 2);
@@ -411,8 +467,8 @@ void validate_derived(CaseReader& in, const Case& setup) {
                  quote(name_of(kFidelityNames, setup.time.fidelity)) + " uses dt = " +
                      format_sig(d.dt, 3) + " s, above the stability limit " + limit +
                      " s of this contact law in a packed bed; use time.fidelity = \"resolved\", "
-                     "a softer contact.stiffness, or time.dt <= " +
-                     suggestion + " s");
+                     "a softer " +
+                     stiffness + ", or time.dt <= " + suggestion + " s");
     }
   }
   validate_rotation_and_cfl(in, setup, d);

@@ -1,5 +1,7 @@
 // The contact law (docs/model.md section 2): a linear spring-dashpot in the normal direction and a
-// Coulomb-capped tangential spring-dashpot, for particle-particle and particle-wall contacts.
+// Coulomb-capped tangential spring-dashpot, for particle-particle and particle-wall contacts; or
+// Hertz-Mindlin (section 2.7), whose stiffnesses and dashpots grow with sqrt(R* delta) and then
+// enter the same arithmetic (hertz_terms below).
 // ContactLaw holds its constants, built once from a Case (contact_law.cpp); the force arithmetic is
 // here, inline, because it runs inside the vectorised pair loop and the per-particle wall loop of
 // dem.cpp (those keep the loops, the sums and the integration). No global state.
@@ -22,9 +24,28 @@ struct ContactLaw {
   double mu_fb = 0;               // ... on the front and back walls (X = 0, X = D), -
   double mu_r = 0;                // rolling resistance coefficient (0: none), -
   bool clamp_normal = false;      // no attractive normal force
+  // Hertz-Mindlin (hertz.h): S_n = a sqrt(R* delta), a = 2 E*; k_t = r_t S_n; eta_n = g_n
+  // sqrt(m* S_n), eta_t = g_t sqrt(m* S_n). Particle-particle and particle-wall.
+  bool hertz = false;
+  double a_pp = 0, a_pw = 0;      // 2 E*, Pa
+  double r_t_pp = 0, r_t_pw = 0;  // k_t / S_n, -
+  double g_n_pp = 0, g_t_pp = 0;  // dashpot coefficients, -
+  double g_n_pw = 0, g_t_pw = 0;  // -
 };
 
 ContactLaw make_contact_law(const Case& setup);
+
+// The stiffnesses and dashpots of one Hertz-Mindlin contact at overlap delta: s = sqrt(R* delta),
+// S_n = a s, k_n = (2/3) S_n (so F_n = k_n delta = (4/3) E* sqrt(R*) delta^1.5), k_t = r_t S_n.
+struct HertzTerms {
+  double k_n, eta_n, k_t, eta_t;
+};
+[[gnu::always_inline]] inline HertzTerms hertz_terms(double r_star, double delta, double m_star,
+                                                     double a, double r_t, double g_n, double g_t) {
+  const double s_n = a * std::sqrt(r_star * delta);
+  const double root = std::sqrt(m_star * s_n);
+  return {(2.0 / 3.0) * s_n, g_n * root, r_t * s_n, g_t * root};
+}
 
 // Force on i, and n x F_t (the torque on i is r_i times it; the same for the other body).
 struct ContactOut {

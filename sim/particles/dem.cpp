@@ -72,9 +72,72 @@ inline std::size_t touching_pairs(const double* __restrict x, const double* __re
   return nt;
 }
 
-// kUniform: every particle has the mass 1/p.uniform_inv_mass and the radius nl.uniform_radius, so
-// the dashpots and the contact distance are constants (no per-pair loads of them).
+// The contact law's results for a chunk's touching pairs, by their place in tk: the force on i,
+// n x F_t, the updated spring (stored back by store_chunk: scalar stores cost less than the vector
+// loop's scatter) and (kRolling) the rolling torque on i.
+struct ChunkForces {
+  double fx[kChunk], fy[kChunk], fz[kChunk], gx[kChunk], gy[kChunk], gz[kChunk];
+  double hx[kChunk], hy[kChunk], hz[kChunk];
+  double mx[kChunk], my[kChunk], mz[kChunk];
+};
+
+// The springs back to their pairs; into the band, in pair order: i gets f, j gets -f, both get
+// n x F_t; and the per-pair record (nl.record_pair_forces).
 template <bool kUniform, bool kRolling>
+void store_chunk(const ChunkForces& c, const std::uint32_t* __restrict tk, std::size_t nt,
+                 NeighborList& nl, double* __restrict acc, std::size_t base,
+                 const double* __restrict rad, double r_uniform) {
+  const std::uint32_t* __restrict own = nl.owner.data();
+  const std::uint32_t* __restrict pj = nl.partner.data();
+  double* __restrict hx = nl.hx.data();
+  double* __restrict hy = nl.hy.data();
+  double* __restrict hz = nl.hz.data();
+  for (std::size_t t = 0; t < nt; ++t) {
+    const std::uint32_t k = tk[t];
+    hx[k] = c.hx[t];
+    hy[k] = c.hy[t];
+    hz[k] = c.hz[t];
+    double* ai = acc + 6 * (own[k] - base);
+    double* aj = acc + 6 * (pj[k] - base);
+    ai[0] += c.fx[t];
+    ai[1] += c.fy[t];
+    ai[2] += c.fz[t];
+    ai[3] += c.gx[t];
+    ai[4] += c.gy[t];
+    ai[5] += c.gz[t];
+    aj[0] -= c.fx[t];
+    aj[1] -= c.fy[t];
+    aj[2] -= c.fz[t];
+    aj[3] += c.gx[t];
+    aj[4] += c.gy[t];
+    aj[5] += c.gz[t];
+    if constexpr (kRolling) {  // the band holds torque / r: i gets +M / r_i, j -M / r_j
+      const double inv_ri = kUniform ? 1.0 / r_uniform : 1.0 / rad[own[k]];
+      const double inv_rj = kUniform ? inv_ri : 1.0 / rad[pj[k]];
+      ai[3] += c.mx[t] * inv_ri;
+      ai[4] += c.my[t] * inv_ri;
+      ai[5] += c.mz[t] * inv_ri;
+      aj[3] -= c.mx[t] * inv_rj;
+      aj[4] -= c.my[t] * inv_rj;
+      aj[5] -= c.mz[t] * inv_rj;
+    }
+  }
+  if (nl.record_pair_forces)
+    for (std::size_t t = 0; t < nt; ++t) {
+      const std::uint32_t k = tk[t];
+      nl.fx[k] = c.fx[t];
+      nl.fy[k] = c.fy[t];
+      nl.fz[k] = c.fz[t];
+      nl.gx[k] = c.gx[t];
+      nl.gy[k] = c.gy[t];
+      nl.gz[k] = c.gz[t];
+    }
+}
+
+// kUniform: every particle has the mass 1/p.uniform_inv_mass and the radius nl.uniform_radius, so
+// the dashpots and the contact distance are constants (no per-pair loads of them). kHertz: the
+// stiffnesses and dashpots follow the overlap (hertz_terms); otherwise they are the linear law's.
+template <bool kUniform, bool kRolling, bool kHertz>
 ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw& law, double dt,
                          int threads) {
   const std::size_t n = p.size(), npairs = nl.pairs();
@@ -103,6 +166,8 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
   const double sqrt_mstar_uniform = kUniform ? std::sqrt(0.5 / p.uniform_inv_mass) : 0.0;
   const double r_uniform = nl.uniform_radius;
   const double mu_r = law.mu_r;
+  const double mstar_uniform = kUniform ? 0.5 / p.uniform_inv_mass : 0.0;
+  const double h_a = law.a_pp, h_rt = law.r_t_pp, h_gn = law.g_n_pp, h_gt = law.g_t_pp;
   // The reduced moment of inertia I_i I_j / (I_i + I_j) of equal spheres (rolling resistance).
   const double inertia_uniform =
       kUniform ? 0.5 * 0.4 * r_uniform * r_uniform / p.uniform_inv_mass : 0.0;
@@ -132,11 +197,7 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
                                  : touching_pairs<false>(x, y, z, rad, r_uniform, own, pj,
                                                          was_touching, k0, len, hx, hy, hz, tk);
       // 2. The contact law on the touching pairs.
-      double ofx[kChunk], ofy[kChunk], ofz[kChunk], ogx[kChunk], ogy[kChunk], ogz[kChunk];
-      // The updated springs, stored back to their pairs below: scalar stores cost less than the
-      // vector loop's scatter.
-      double ohx[kChunk], ohy[kChunk], ohz[kChunk];
-      double omx[kChunk], omy[kChunk], omz[kChunk];  // rolling torque on i (kRolling)
+      ChunkForces c;
 #pragma omp simd simdlen(8) reduction(max : max_overlap)
       for (std::size_t t = 0; t < nt; ++t) {
         const std::uint32_t k = tk[t];
@@ -147,75 +208,44 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
         const double inv = 1.0 / dist;
         const double delta = ri + rj - dist;
         const double sqrt_mstar = kUniform ? sqrt_mstar_uniform : std::sqrt(1.0 / (im[i] + im[j]));
+        double kn = k_n, eta_n = c_n * sqrt_mstar, kt = k_t, eta_t = c_t * sqrt_mstar;
+        if constexpr (kHertz) {
+          const double mstar = kUniform ? mstar_uniform : 1.0 / (im[i] + im[j]);
+          const HertzTerms h =
+              hertz_terms(ri * rj / (ri + rj), delta, mstar, h_a, h_rt, h_gn, h_gt);
+          kn = h.k_n;
+          eta_n = h.eta_n;
+          kt = h.k_t;
+          eta_t = h.eta_t;
+        }
         double h0 = hx[k], h1 = hy[k], h2 = hz[k];
-        const ContactOut c = linear_contact(
-            dx * inv, dy * inv, dz * inv, delta, vx[i] - vx[j], vy[i] - vy[j], vz[i] - vz[j],
-            ri * wx[i] + rj * wx[j], ri * wy[i] + rj * wy[j], ri * wz[i] + rj * wz[j], k_n,
-            c_n * sqrt_mstar, k_t, c_t * sqrt_mstar, mu, clamp, dt, h0, h1, h2);
-        ohx[t] = h0;
-        ohy[t] = h1;
-        ohz[t] = h2;
-        ofx[t] = c.fx;
-        ofy[t] = c.fy;
-        ofz[t] = c.fz;
-        ogx[t] = c.gx;
-        ogy[t] = c.gy;
-        ogz[t] = c.gz;
+        const ContactOut f = linear_contact(dx * inv, dy * inv, dz * inv, delta, vx[i] - vx[j],
+                                            vy[i] - vy[j], vz[i] - vz[j], ri * wx[i] + rj * wx[j],
+                                            ri * wy[i] + rj * wy[j], ri * wz[i] + rj * wz[j], kn,
+                                            eta_n, kt, eta_t, mu, clamp, dt, h0, h1, h2);
+        c.hx[t] = h0;
+        c.hy[t] = h1;
+        c.hz[t] = h2;
+        c.fx[t] = f.fx;
+        c.fy[t] = f.fy;
+        c.fz[t] = f.fz;
+        c.gx[t] = f.gx;
+        c.gy[t] = f.gy;
+        c.gz[t] = f.gz;
         if constexpr (kRolling) {
           const double inertia =
               kUniform ? inertia_uniform : 1.0 / (ii[i] + ii[j]);  // 1 / (1/I_i + 1/I_j)
           const RollingOut m = rolling_resistance(
               dx * inv, dy * inv, dz * inv, wx[i] - wx[j], wy[i] - wy[j], wz[i] - wz[j],
-              mu_r * ri * rj / (ri + rj) * k_n * delta, inertia / dt);
-          omx[t] = m.tx;
-          omy[t] = m.ty;
-          omz[t] = m.tz;
+              mu_r * ri * rj / (ri + rj) * kn * delta, inertia / dt);
+          c.mx[t] = m.tx;
+          c.my[t] = m.ty;
+          c.mz[t] = m.tz;
         }
         max_overlap = std::max(max_overlap, delta / (2.0 * std::min(ri, rj)));
       }
       contacts += nt;
-      // 3. The springs back to their pairs; into the band, in pair order: i gets f, j gets -f,
-      //    both get n x F_t.
-      for (std::size_t t = 0; t < nt; ++t) {
-        const std::uint32_t k = tk[t];
-        hx[k] = ohx[t];
-        hy[k] = ohy[t];
-        hz[k] = ohz[t];
-        double* ai = acc + 6 * (own[k] - base);
-        double* aj = acc + 6 * (pj[k] - base);
-        ai[0] += ofx[t];
-        ai[1] += ofy[t];
-        ai[2] += ofz[t];
-        ai[3] += ogx[t];
-        ai[4] += ogy[t];
-        ai[5] += ogz[t];
-        aj[0] -= ofx[t];
-        aj[1] -= ofy[t];
-        aj[2] -= ofz[t];
-        aj[3] += ogx[t];
-        aj[4] += ogy[t];
-        aj[5] += ogz[t];
-        if constexpr (kRolling) {  // the band holds torque / r: i gets +M / r_i, j -M / r_j
-          const double inv_ri = kUniform ? 1.0 / r_uniform : 1.0 / rad[own[k]];
-          const double inv_rj = kUniform ? inv_ri : 1.0 / rad[pj[k]];
-          ai[3] += omx[t] * inv_ri;
-          ai[4] += omy[t] * inv_ri;
-          ai[5] += omz[t] * inv_ri;
-          aj[3] -= omx[t] * inv_rj;
-          aj[4] -= omy[t] * inv_rj;
-          aj[5] -= omz[t] * inv_rj;
-        }
-      }
-      if (record)
-        for (std::size_t t = 0; t < nt; ++t) {
-          const std::uint32_t k = tk[t];
-          nl.fx[k] = ofx[t];
-          nl.fy[k] = ofy[t];
-          nl.fz[k] = ofz[t];
-          nl.gx[k] = ogx[t];
-          nl.gy[k] = ogy[t];
-          nl.gz[k] = ogz[t];
-        }
+      store_chunk<kUniform, kRolling>(c, tk, nt, nl, acc, base, rad, r_uniform);
     }
   }
   ContactStats s;
@@ -229,11 +259,18 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
 ContactStats compute_pair_forces(const Particles& p, NeighborList& nl, const ContactLaw& law,
                                  double dt, int threads) {
   const bool uniform = p.uniform_inv_mass > 0 && nl.uniform_radius > 0;
+  if (law.hertz) {
+    if (law.mu_r > 0)
+      return uniform ? pair_forces<true, true, true>(p, nl, law, dt, threads)
+                     : pair_forces<false, true, true>(p, nl, law, dt, threads);
+    return uniform ? pair_forces<true, false, true>(p, nl, law, dt, threads)
+                   : pair_forces<false, false, true>(p, nl, law, dt, threads);
+  }
   if (law.mu_r > 0)
-    return uniform ? pair_forces<true, true>(p, nl, law, dt, threads)
-                   : pair_forces<false, true>(p, nl, law, dt, threads);
-  return uniform ? pair_forces<true, false>(p, nl, law, dt, threads)
-                 : pair_forces<false, false>(p, nl, law, dt, threads);
+    return uniform ? pair_forces<true, true, false>(p, nl, law, dt, threads)
+                   : pair_forces<false, true, false>(p, nl, law, dt, threads);
+  return uniform ? pair_forces<true, false, false>(p, nl, law, dt, threads)
+                 : pair_forces<false, false, false>(p, nl, law, dt, threads);
 }
 
 void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactLaw& law,
@@ -247,7 +284,7 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
   const double k_n = law.k_n, k_t = law.k_t, c_n = law.c_n_pw, c_t = law.c_t_pw;
   const double mu_wall[6] = {law.mu_fb, law.mu_fb, law.mu_pw, law.mu_pw, law.mu_pw, law.mu_pw};
   const double mu_r = law.mu_r;
-  const bool clamp = law.clamp_normal;
+  const bool clamp = law.clamp_normal, hertz = law.hertz;
   const double half = 0.5 * dt;
   const bool ext = p.ext_fx.size() == n;
   // Local restrict pointers: the stores below cannot alias the arrays' addresses.
@@ -334,10 +371,20 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
         }
         ++wall_contacts;
         max_overlap = std::max(max_overlap, delta[w] / (2.0 * ri));
-        const ContactOut c = linear_contact(
-            kWallN[w][0], kWallN[w][1], kWallN[w][2], delta[w], P_vx[i], P_vy[i], P_vz[i],
-            ri * P_wx[i], ri * P_wy[i], ri * P_wz[i], k_n, c_n * sqrt_m, k_t, c_t * sqrt_m,
-            mu_wall[w], clamp, dt, h[3 * w], h[3 * w + 1], h[3 * w + 2]);
+        // A wall is a sphere of infinite radius and mass: R* = r_i, m* = m.
+        double kn = k_n, eta_n = c_n * sqrt_m, kt = k_t, eta_t = c_t * sqrt_m;
+        if (hertz) {
+          const HertzTerms ht =
+              hertz_terms(ri, delta[w], m, law.a_pw, law.r_t_pw, law.g_n_pw, law.g_t_pw);
+          kn = ht.k_n;
+          eta_n = ht.eta_n;
+          kt = ht.k_t;
+          eta_t = ht.eta_t;
+        }
+        const ContactOut c =
+            linear_contact(kWallN[w][0], kWallN[w][1], kWallN[w][2], delta[w], P_vx[i], P_vy[i],
+                           P_vz[i], ri * P_wx[i], ri * P_wy[i], ri * P_wz[i], kn, eta_n, kt, eta_t,
+                           mu_wall[w], clamp, dt, h[3 * w], h[3 * w + 1], h[3 * w + 2]);
         fx += c.fx;
         fy += c.fy;
         fz += c.fz;
@@ -345,9 +392,9 @@ void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactL
         twy += c.gy;
         twz += c.gz;
         if (mu_r > 0) {  // a wall is a sphere of infinite radius and inertia: R* = r_i, I* = I_i
-          const RollingOut roll = rolling_resistance(
-              kWallN[w][0], kWallN[w][1], kWallN[w][2], P_wx[i], P_wy[i], P_wz[i],
-              mu_r * ri * k_n * delta[w], 1.0 / (P_inv_inertia[i] * dt));
+          const RollingOut roll =
+              rolling_resistance(kWallN[w][0], kWallN[w][1], kWallN[w][2], P_wx[i], P_wy[i],
+                                 P_wz[i], mu_r * ri * kn * delta[w], 1.0 / (P_inv_inertia[i] * dt));
           twx += roll.tx / ri;
           twy += roll.ty / ri;
           twz += roll.tz / ri;

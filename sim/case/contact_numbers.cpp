@@ -1,0 +1,149 @@
+// The derived numbers of the contact law (docs/model.md sections 2 and 2.7); see contact_numbers.h.
+#include "sim/case/contact_numbers.h"
+
+#include "sim/angles.h"
+#include "sim/fidelity.h"
+#include "sim/hertz.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sim::casefile {
+namespace {
+
+// Model.md section 2: the damping ratio that gives restitution e for a linear spring-dashpot.
+double damping_ratio(double restitution) {
+  const double log_e = std::log(restitution);
+  return -log_e / std::sqrt(kPi * kPi + log_e * log_e);
+}
+
+// Duration of a linear spring-dashpot contact, t_c = pi / sqrt(k/m - (eta/2m)^2).
+double contact_time(double stiffness, double mass, double eta) {
+  const double damped = stiffness / mass - (eta / (2 * mass)) * (eta / (2 * mass));
+  return kPi / std::sqrt(damped);
+}
+
+// Contacts of a particle in a packed bed, for the packed-bed stability limit.
+constexpr double kPackedNeighbours = 6.0;
+
+// Largest stable step of velocity Verlet on a damped oscillator: 2 (sqrt(1 + zeta^2) - zeta) /
+// omega_n.
+double stability_limit(double zeta, double omega_n) {
+  return 2 * (std::sqrt(1 + zeta * zeta) - zeta) / omega_n;
+}
+
+// The stiffnesses the limits use, and the contact times.
+struct Stiffness {
+  double k_pp = 0, k_pw = 0;  // normal (tangent) stiffness, N/m
+  double k_t = 0;             // tangential, p-p, N/m
+};
+
+Stiffness linear_numbers(const ContactConfig& contact, Derived& d) {
+  const double k_n = contact.stiffness;
+  d.zeta_pp = damping_ratio(contact.restitution);
+  d.zeta_pw = damping_ratio(contact.wall_restitution);
+  d.eta_n_pp = 2 * d.zeta_pp * std::sqrt(d.reduced_mass_pp * k_n);
+  d.eta_n_pw = 2 * d.zeta_pw * std::sqrt(d.particle_mass * k_n);
+  d.contact_time_pp = contact_time(k_n, d.reduced_mass_pp, d.eta_n_pp);
+  d.contact_time_pw = contact_time(k_n, d.particle_mass, d.eta_n_pw);
+  return {k_n, k_n, tangential_stiffness(contact)};
+}
+
+// Hertz-Mindlin (hertz.h): the contact times of a head-on impact at contact.reference_speed, and
+// the tangent stiffness S_n = 2 E* sqrt(R* delta_max) at its peak overlap, the stiffest moment of
+// such a contact. The local damping ratio eta_n / (2 sqrt(m* S_n)) = g_n / 2 at every overlap.
+// An E not given (0) leaves every number 0: validation refuses the case.
+Stiffness hertz_numbers(const Case& setup, Derived& d) {
+  const ContactConfig& c = setup.contact;
+  if (!(c.youngs_modulus > 0) || !(c.reference_speed > 0)) return {};
+  const double radius = setup.particles.diameter / 2;
+  const Material particle{c.youngs_modulus, c.poisson};
+  const Material wall{c.wall_youngs_modulus > 0 ? c.wall_youngs_modulus : c.youngs_modulus,
+                      c.wall_poisson >= 0 ? c.wall_poisson : c.poisson};
+  d.hertz_e_star_pp = effective_youngs_modulus(particle, particle);
+  d.hertz_e_star_pw = effective_youngs_modulus(particle, wall);
+  const double g_pp = hertz_damping(c.restitution, c.clamp_normal);
+  const double g_pw = hertz_damping(c.wall_restitution, c.clamp_normal);
+  d.zeta_pp = g_pp / 2;
+  d.zeta_pw = g_pw / 2;
+  const double v = c.reference_speed;
+  const HertzContact pp =
+      hertz_contact(d.hertz_e_star_pp, radius / 2, d.reduced_mass_pp, g_pp, c.clamp_normal, v);
+  const HertzContact pw =
+      hertz_contact(d.hertz_e_star_pw, radius, d.particle_mass, g_pw, c.clamp_normal, v);
+  d.contact_time_pp = pp.duration;
+  d.contact_time_pw = pw.duration;
+  d.peak_overlap_pp = pp.peak;
+  Stiffness s;
+  s.k_pp = 2 * d.hertz_e_star_pp * std::sqrt(radius / 2 * pp.peak);
+  s.k_pw = 2 * d.hertz_e_star_pw * std::sqrt(radius * pw.peak);
+  const double ratio = c.tangential_ratio > 0
+                           ? c.tangential_ratio
+                           : 4 * effective_shear_modulus(particle, particle) / d.hertz_e_star_pp;
+  s.k_t = ratio * s.k_pp;
+  d.eta_n_pp = g_pp * std::sqrt(d.reduced_mass_pp * s.k_pp);
+  d.eta_n_pw = g_pw * std::sqrt(d.particle_mass * s.k_pw);
+  d.rayleigh_time = rayleigh_time(radius, setup.particles.density, particle);
+  return s;
+}
+
+}  // namespace
+
+void derive_contact(const Case& setup, Derived& d) {
+  const ContactConfig& contact = setup.contact;
+  const bool hertz = contact.model == ContactModel::hertz;
+  const double diameter = setup.particles.diameter;
+  const double radius = diameter / 2;
+  d.particle_volume = kPi * diameter * diameter * diameter / 6;
+  d.particle_mass = setup.particles.density * d.particle_volume;
+  d.moment_of_inertia = 0.4 * d.particle_mass * radius * radius;
+  d.reduced_mass_pp = d.particle_mass / 2;
+  d.hertz_e_star_pp = d.hertz_e_star_pw = d.peak_overlap_pp = d.rayleigh_time = 0;
+  const Stiffness s = hertz ? hertz_numbers(setup, d) : linear_numbers(contact, d);
+  const double k_n = s.k_pp;
+  d.k_n = k_n;
+  d.k_t = s.k_t;
+  d.tsuji_dt = 2 * kPi * std::sqrt(d.particle_mass / k_n) / 10;
+  const FidelityPreset& preset = fidelity_preset(setup.time.fidelity);
+  d.dt = setup.time.fidelity == Fidelity::custom ? setup.time.dt
+                                                 : preset_dt(preset, d.contact_time_pp);
+  d.gas_every = setup.time.gas_every > 0 ? setup.time.gas_every : preset.gas_every;
+  // One pair (docs/model.md section 2) and, stricter, a particle pressed by kPackedNeighbours
+  // neighbours in a packed bed (omega^2 = Z k_n / m): at the pair limit a settled bed blows up
+  // (measured at dt 2e-4 s: k_n 2500 N/m and up blow up, 1200 N/m settles; Z = 6 puts the limit at
+  // 1410 N/m for the defaults).
+  d.stability_limit_pair =
+      std::min(stability_limit(d.zeta_pp, std::sqrt(k_n / d.reduced_mass_pp)),
+               stability_limit(d.zeta_pw, std::sqrt(s.k_pw / d.particle_mass)));
+  d.stability_limit =
+      std::min(d.stability_limit_pair,
+               stability_limit(d.zeta_pp, std::sqrt(kPackedNeighbours * k_n / d.particle_mass)));
+  d.steps_per_contact = d.dt > 0 ? d.contact_time_pp / d.dt : 0;
+  // The rotational mode (docs/model.md section 2): Z tangential springs k_t at the contact radius
+  // r turn a sphere of inertia I = 0.4 m r^2 back with omega^2 = Z k_t r^2 / I; damped like the
+  // tangential dashpot of the pair.
+  const double omega_rot = std::sqrt(kPackedNeighbours * d.k_t / (0.4 * d.particle_mass));
+  d.rotational_omega_dt = omega_rot * d.dt;
+  const double zeta_t = contact.tangential_damping == TangentialDamping::mindlin ? d.zeta_pp : 0;
+  d.rotational_limit = stability_limit(zeta_t, omega_rot);
+  // A head-on wall strike that overlaps by kBlowUpOverlap d (undamped).
+  d.impact_velocity =
+      hertz ? (d.hertz_e_star_pw > 0
+                   ? hertz_speed_for_overlap(d.hertz_e_star_pw, radius, d.particle_mass,
+                                             kBlowUpOverlap * diameter)
+                   : 0)
+            : kBlowUpOverlap * diameter * std::sqrt(k_n / d.particle_mass);
+}
+
+double wall_overlap_under(const Derived& d, double k_n, double radius, double force) {
+  return d.hertz_e_star_pw > 0 ? hertz_static_overlap(d.hertz_e_star_pw, radius, force)
+                               : force / k_n;
+}
+
+double wall_force_at(const Derived& d, double k_n, double radius, double overlap) {
+  return d.hertz_e_star_pw > 0
+             ? 4.0 / 3.0 * d.hertz_e_star_pw * std::sqrt(radius) * std::pow(overlap, 1.5)
+             : k_n * overlap;
+}
+
+}  // namespace sim::casefile

@@ -1,0 +1,19 @@
+// The derived numbers of the contact law (docs/model.md sections 2 and 2.7): masses, dashpots,
+// contact times, the time step in use and its stability limits, for the linear law and for
+// Hertz-Mindlin. Internal to sim/case*; derive() (sim/case.cpp) calls it first.
+#pragma once
+
+#include "sim/case.h"
+
+namespace sim::casefile {
+
+// Fills d's particle, contact and time-step numbers from setup (whose wall_restitution and
+// friction "same as" markers derive() has resolved), and d.impact_velocity.
+void derive_contact(const Case& setup, Derived& d);
+
+// The overlap (m) of a particle pressed on a wall by force (N), and the force at an overlap (m):
+// the linear spring or Hertz's, as d records (Derived::hertz_e_star_pw > 0).
+double wall_overlap_under(const Derived& d, double k_n, double radius, double force);
+double wall_force_at(const Derived& d, double k_n, double radius, double overlap);
+
+}  // namespace sim::casefile
