@@ -294,6 +294,48 @@ TEST(CaseWarnings, ThePapersStepLosesTheRotationalModeAndSaysSo) {
   EXPECT_EQ(at(1.01 * limit), 1u);
 }
 
+TEST(CaseWarnings, HertzKeysOnTheLinearLawAndTheSpringOnHertzAreSaidUnused) {
+  const sim::Case linear = sim::load_case_string(
+      "[contact]\nyoungs_modulus = 1e7\nreference_speed = 2.0\n[time]\nfidelity = "
+      "\"resolved\"\n");
+  ASSERT_EQ(linear.warnings.size(), 2u);
+  EXPECT_NE(linear.warnings[0].find("contact.youngs_modulus: not used by contact.model = "
+                                    "\"linear\""),
+            std::string::npos)
+      << linear.warnings[0];
+  EXPECT_NE(linear.warnings[1].find("contact.reference_speed"), std::string::npos);
+  const sim::Case hertz = sim::load_case_string(
+      "[contact]\nmodel = \"hertz\"\nyoungs_modulus = 2.4e6\nstiffness = 900\n[time]\n"
+      "fidelity = \"resolved\"\n");
+  ASSERT_EQ(hertz.warnings.size(), 1u);
+  EXPECT_NE(hertz.warnings[0].find("contact.stiffness: not used by contact.model = \"hertz\""),
+            std::string::npos)
+      << hertz.warnings[0];
+}
+
+TEST(CaseWarnings, HertzStepAboveTheRayleighCriterion) {
+  // The paper's particles on E = 2.4e6 Pa (the linear law's t_c at 1 m/s): T_R = pi r
+  // sqrt(rho/G) / (0.1631 nu + 0.8766) = 3.67e-4 s. The paper's dt 2e-4 s is 0.54 T_R: warned,
+  // with 0.3 T_R = 1.1e-4 s; `resolved` (t_c/20 = 3.76e-5 s, 0.10 T_R) is not.
+  const std::string hertz = "[contact]\nmodel = \"hertz\"\nyoungs_modulus = 2.4e6\n";
+  const sim::Case paper = sim::load_case_string(hertz);
+  EXPECT_NEAR(paper.derived.rayleigh_time, 3.67e-4, 0.01e-4);
+  const auto rayleigh = [](const sim::Case& c) {
+    return std::count_if(c.warnings.begin(), c.warnings.end(), [](const std::string& w) {
+      return w.find("Rayleigh criterion") != std::string::npos;
+    });
+  };
+  EXPECT_EQ(rayleigh(paper), 1);
+  for (const std::string& w : paper.warnings) {
+    if (w.find("Rayleigh") != std::string::npos) {
+      EXPECT_NE(w.find("use time.dt <= 1.1e-4 s"), std::string::npos) << w;
+    }
+  }
+  const sim::Case resolved = sim::load_case_string(hertz + "[time]\nfidelity = \"resolved\"\n");
+  EXPECT_EQ(rayleigh(resolved), 0);
+  EXPECT_NEAR(resolved.derived.contact_time_pp, 7.53e-4, 0.01e-4);
+}
+
 TEST(CaseWarnings, GasCflNumberOfTheDefaultCase) {
   // U_max = 4 m/s / eps_floor 0.3 x 2e-4 s / 10 mm = 0.267.
   const sim::Case setup = sim::load_case(kDefaultCase);

@@ -31,6 +31,17 @@ UmfSweep quick_sweep() {
   return s;
 }
 
+// The Young's modulus whose Hertz contact time (particle-particle, at contact.reference_speed)
+// is the linear law's of `linear`.
+double hertz_modulus_for(const sim::Case& linear) {
+  constexpr double kTrial = 1e7;  // Pa
+  sim::Case trial = linear;
+  trial.contact.model = sim::ContactModel::hertz;
+  trial.contact.youngs_modulus = kTrial;
+  sim::derive(trial);
+  return kTrial * std::pow(trial.derived.contact_time_pp / linear.derived.contact_time_pp, 2.5);
+}
+
 Rung rung(const std::string& knob, std::string label, double value,
           std::function<void(sim::Case&)> apply) {
   Rung r;
@@ -93,6 +104,24 @@ std::vector<Rung> tangential_ladder(const sim::Case& bed, bool) {
                       [](sim::Case& c) { c.contact.tangential_ratio = 2.0 / 7.0; });
   matched.dem = true;
   return {mindlin, matched};
+}
+
+// A model choice: the linear law (the paper's) against Hertz-Mindlin with E chosen so that its
+// contact time at contact.reference_speed is the linear law's (t_c ~ E^-2/5 exactly, so one trial
+// E fixes it); the reference's dt = t_c/20 then holds for both.
+std::vector<Rung> contact_ladder(const sim::Case& bed, bool) {
+  const sim::Case ref = reference_case(bed);
+  Rung linear = rung("contact", format("linear, k_n %g N/m", ref.contact.stiffness), 0,
+                     [](sim::Case& c) { c.contact.model = sim::ContactModel::linear; });
+  linear.truth = linear.paper = linear.dem = true;
+  const double youngs = hertz_modulus_for(ref);
+  Rung hertz =
+      rung("contact", format("hertz, E %.3g Pa (t_c matched)", youngs), 1, [youngs](sim::Case& c) {
+        c.contact.model = sim::ContactModel::hertz;
+        c.contact.youngs_modulus = youngs;
+      });
+  hertz.dem = true;
+  return {linear, hertz};
 }
 
 // Gas cells: the case's (the paper's 10 mm), coarser, finer (each cell >= 1 particle diameter).
@@ -213,9 +242,16 @@ std::vector<Rung> presets_ladder(const sim::Case&, bool) {
 using LadderFn = std::vector<Rung> (*)(const sim::Case&, bool);
 const std::vector<std::pair<std::string, LadderFn>>& ladders() {
   static const std::vector<std::pair<std::string, LadderFn>> all = {
-      {"dt", dt_ladder},       {"stiffness", stiffness_ladder}, {"tangential", tangential_ladder},
-      {"cells", cells_ladder}, {"gas_every", gas_every_ladder}, {"protocol", protocol_ladder},
-      {"drag", drag_ladder},   {"skin", skin_ladder},           {"presets", presets_ladder}};
+      {"dt", dt_ladder},
+      {"stiffness", stiffness_ladder},
+      {"tangential", tangential_ladder},
+      {"cells", cells_ladder},
+      {"gas_every", gas_every_ladder},
+      {"protocol", protocol_ladder},
+      {"drag", drag_ladder},
+      {"skin", skin_ladder},
+      {"presets", presets_ladder},
+      {"contact", contact_ladder}};
   return all;
 }
 
