@@ -68,6 +68,11 @@ class Writer {
   template <class T>
   requires std::is_arithmetic_v<T>
   void field(std::string_view name, const T& value) { array(name, &value, 1); }
+  // A record that files of this version may lack (the reader then keeps the value it had).
+  template <class T>
+  void optional(std::string_view name, const T& value) {
+    field(name, value);
+  }
 };
 
 // Finds named records in a payload and copies them out, checking type and size.
@@ -123,6 +128,10 @@ class Reader {
   requires std::is_arithmetic_v<T>
   void field(std::string_view name, T& value) { scalar(name, value); }
   bool has(std::string_view name) const { return records_.contains(std::string(name)); }
+  template <class T>
+  void optional(std::string_view name, T& value) {
+    if (has(name)) field(name, value);
+  }
   // Names with the prefix, in order.
   std::vector<std::string> names_with(std::string_view prefix) const {
     std::vector<std::string> out;
@@ -212,6 +221,12 @@ void state_fields(Archive& a, S& s) {
   a.field("law.mu_pp", law.mu_pp), a.field("law.mu_pw", law.mu_pw);
   a.field("law.mu_fb", law.mu_fb), a.field("law.mu_r", law.mu_r);
   a.field("law.clamp_normal", law.clamp_normal);
+  // Hertz-Mindlin's constants; a file written before the law had them holds the linear law.
+  a.optional("law.hertz", law.hertz);
+  a.optional("law.a_pp", law.a_pp), a.optional("law.a_pw", law.a_pw);
+  a.optional("law.r_t_pp", law.r_t_pp), a.optional("law.r_t_pw", law.r_t_pw);
+  a.optional("law.g_n_pp", law.g_n_pp), a.optional("law.g_t_pp", law.g_t_pp);
+  a.optional("law.g_n_pw", law.g_n_pw), a.optional("law.g_t_pw", law.g_t_pw);
   a.field("box.lx", s.box.lx), a.field("box.ly", s.box.ly), a.field("box.lz", s.box.lz);
   a.field("controls.angle_deg", s.controls.angle_deg);
   a.field("controls.inlet_velocity", s.controls.inlet_velocity);

@@ -100,6 +100,18 @@ void check_scalars(const State& s, Problems& p) {
                                 {"law.mu_fb", law.mu_fb},
                                 {"law.mu_r", law.mu_r}})
     p.scalar(name, v, 0, 1e15);
+  if (law.hertz) {  // Hertz-Mindlin: stiffness factors > 0 (the kernel divides by k_t)
+    for (const auto& [name, v] : {std::pair<const char*, double>{"law.a_pp", law.a_pp},
+                                  {"law.a_pw", law.a_pw},
+                                  {"law.r_t_pp", law.r_t_pp},
+                                  {"law.r_t_pw", law.r_t_pw}})
+      p.scalar(name, v, 1e-12, 1e15);
+    for (const auto& [name, v] : {std::pair<const char*, double>{"law.g_n_pp", law.g_n_pp},
+                                  {"law.g_t_pp", law.g_t_pp},
+                                  {"law.g_n_pw", law.g_n_pw},
+                                  {"law.g_t_pw", law.g_t_pw}})
+      p.scalar(name, v, 0, 1e15);
+  }
   if (s.gas_on) {
     p.scalar("gas_every", s.gas_every, 1, kMaxGasEvery);
     p.scalar("gas_step0", static_cast<double>(s.gas_step0), 0, static_cast<double>(s.step));

@@ -13,6 +13,7 @@
 #include <iterator>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 namespace {
 
@@ -20,7 +21,9 @@ namespace fs = std::filesystem;
 
 // A 600-particle bed at 20 degrees with the gas on at 2.5 m/s (it bubbles and circulates, so a
 // missing spring, flag or gas field shows within a few hundred steps).
-sim::Case coupled_case(int threads) {
+sim::Case coupled_case(int threads, const std::vector<std::string>& more = {}) {
+  std::vector<std::string> overrides = {"numerics.threads=" + std::to_string(threads)};
+  overrides.insert(overrides.end(), more.begin(), more.end());
   return sim::load_case_string(R"(
 [column]
 width = 0.04
@@ -36,7 +39,7 @@ velocity = 2.5
 [fill]
 max_time = 0.15
 )",
-                               {"numerics.threads=" + std::to_string(threads)});
+                               overrides);
 }
 
 sim::State started_bed(const sim::Case& setup) {
@@ -125,6 +128,29 @@ void expect_resume_is_exact(int threads_before, int threads_after) {
 TEST(Checkpoint, ResumedCoupledRunIsBitIdenticalOnOneThread) { expect_resume_is_exact(1, 1); }
 TEST(Checkpoint, ResumedCoupledRunIsBitIdenticalOnTwoThreads) { expect_resume_is_exact(2, 2); }
 TEST(Checkpoint, ResumingOnAnotherThreadCountChangesNothing) { expect_resume_is_exact(1, 2); }
+
+TEST(Checkpoint, AHertzMindlinRunResumesAsHertzMindlin) {
+  // The law's Hertz constants are in the file: read into a state made from the linear case, the
+  // resumed run is still Hertz-Mindlin and bit-identical to the run that never stopped.
+  const std::vector<std::string> hertz = {"contact.model=\"hertz\"",
+                                          "contact.youngs_modulus=2.4e6"};
+  const sim::Case setup = coupled_case(1, hertz);
+  sim::State original = started_bed(setup);
+  const fs::path file = temp_file("resume_hertz.fbck");
+  sim::write_checkpoint(file, original, {});
+  sim::State resumed = sim::make_state(coupled_case(1));
+  ASSERT_FALSE(resumed.law.hertz);
+  sim::CheckpointExtras read;
+  sim::read_checkpoint(file, resumed, read);
+  EXPECT_TRUE(resumed.law.hertz);
+  EXPECT_EQ(resumed.law.a_pp, original.law.a_pp);
+  EXPECT_EQ(resumed.law.g_n_pw, original.law.g_n_pw);
+  for (int n = 0; n < 400; ++n) {
+    sim::step(original);
+    sim::step(resumed);
+  }
+  EXPECT_EQ(differences(original, resumed), 0u) << "the resumed run went another way";
+}
 
 TEST(Checkpoint, ADifferentStateIsNotMistakenForTheSame) {
   // The comparison above must see a difference: one step apart is not "identical".

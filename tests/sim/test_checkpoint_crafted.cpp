@@ -122,6 +122,10 @@ std::vector<Crafted> crafted() {
        "gas_every = -3"},
       {"DtZero", [](auto& r) { set<double>(record(r, "dt"), 0, 0.0); }, "dt = 0"},
       {"DtNegative", [](auto& r) { set<double>(record(r, "dt"), 0, -1e-4); }, "dt = -0.0001"},
+      // The Hertz flag set on a linear law's file: its stiffness factors are 0 (the kernel would
+      // divide by k_t = 0).
+      {"HertzFlagOnALinearLaw", [](auto& r) { set<std::uint8_t>(record(r, "law.hertz"), 0, 1); },
+       "law.a_pp = 0"},
       {"DtNaN", [=](auto& r) { set<double>(record(r, "dt"), 0, nan); }, "dt = nan"},
       {"TimeNaN", [=](auto& r) { set<double>(record(r, "time"), 0, nan); }, "time = nan"},
       {"StepNegative", [](auto& r) { set<std::int64_t>(record(r, "step"), 0, -5); }, "step = -5"},
