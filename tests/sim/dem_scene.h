@@ -90,6 +90,56 @@ inline sim::State make_scene(const sim::Case& setup, const std::vector<Ball>& ba
   return s;
 }
 
+// The tangential spring-slider of docs/model.md section 2.2 for a test's own reference integration
+// of one contact: stretches the spring h by slip dt and returns F_t = -k_t h - eta_t slip, capped
+// at mu |F_n| (the spring shortened to match when it slides).
+inline double reference_tangential_force(double& h, double slip, double dt, double kt, double eta_t,
+                                         double mu, double fn) {
+  h += slip * dt;
+  double ft = -kt * h - eta_t * slip;
+  const double cap = mu * std::fabs(fn);
+  if (std::fabs(ft) > cap) {
+    ft = std::copysign(cap, ft);
+    h = -ft / kt;
+  }
+  return ft;
+}
+
+// A test's own reference integration of one sphere (radius r, mass m, I = 0.4 m r^2) striking the
+// floor at normal speed vn and tangential speed vt along +Y, no spin, gravity off: symplectic Euler
+// at step dt with the dashpots on the current velocity, until it leaves. law(delta, vz) gives the
+// contact's normal force along n = -z (v.n = -vz), its k_t and eta_t.
+struct ReferenceContact {
+  double fn, kt, eta_t;
+};
+struct ReferenceRebound {
+  double vy, wx, vz;  // after, m/s and rad/s
+};
+template <class Law>
+ReferenceRebound reference_floor_impact(double r, double m, double vn, double vt, double mu,
+                                        double dt, Law law) {
+  const double inertia = 0.4 * m * r * r;
+  double z = r, vz = -vn, vy = vt, wx = 0, h = 0;
+  for (long n = 0; n < 1000000000; ++n) {
+    const double delta = r - z;
+    if (n > 0 && delta <= 0 && vz > 0) break;
+    double fz = 0, fy = 0;
+    if (delta > 0) {
+      const ReferenceContact c = law(delta, vz);
+      const double ft = reference_tangential_force(h, vy + r * wx, dt, c.kt, c.eta_t, mu, c.fn);
+      fz = -c.fn;
+      fy = ft;
+    } else {
+      h = 0;
+    }
+    vz += fz / m * dt;
+    vy += fy / m * dt;
+    wx += r * fy / inertia * dt;  // torque R n x F_t, n = -z: T_x = R F_y
+    z += vz * dt;
+  }
+  return {vy, wx, vz};
+}
+
 // Array index of the particle with this id.
 inline std::size_t index_of(const sim::Particles& p, std::int64_t id) {
   for (std::size_t k = 0; k < p.size(); ++k)

@@ -299,37 +299,15 @@ Oblique oblique_impact(const sim::Case& setup, double dt, double vn, double vt) 
 // Independent integration of docs/model.md's law for one sphere on a wall (symplectic Euler,
 // dashpots on the current velocity, tiny step): the reference for what the law itself predicts.
 Oblique reference_oblique(const sim::Case& c, double vn, double vt, double dt) {
-  const double m = mass(), inertia = 0.4 * m * kR * kR, k = c.contact.stiffness;
+  const double m = mass(), k = c.contact.stiffness;
   const double kt = 2.0 * (1.0 - c.contact.poisson) / (2.0 - c.contact.poisson) * k;
   const double zeta = damping_ratio(c.contact.wall_restitution);
   const double eta_n = 2.0 * zeta * std::sqrt(m * k), eta_t = 2.0 * zeta * std::sqrt(m * kt);
-  const double mu = c.contact.wall_friction;
-  double z = kR, vz = -vn, vy = vt, wx = 0, h = 0;
-  for (long n = 0; n < 100000000; ++n) {
-    const double delta = kR - z;
-    if (n > 0 && delta <= 0 && vz > 0) break;
-    double fz = 0, fy = 0;
-    if (delta > 0) {
-      const double fn = -k * delta + eta_n * vz;  // along n = -z: v.n = -vz
-      const double slip = vy + kR * wx;
-      h += slip * dt;
-      double ft = -kt * h - eta_t * slip;
-      const double cap = mu * std::fabs(fn);
-      if (std::fabs(ft) > cap) {
-        ft = std::copysign(cap, ft);
-        h = -ft / kt;
-      }
-      fz = -fn;
-      fy = ft;
-    } else {
-      h = 0;
-    }
-    vz += fz / m * dt;
-    vy += fy / m * dt;
-    wx += kR * fy / inertia * dt;  // torque R n x F_t, n = -z: T_x = R F_y
-    z += vz * dt;
-  }
-  return {vy, -kR * wx, vz / vn};
+  const fbtest::ReferenceRebound o = fbtest::reference_floor_impact(
+      kR, m, vn, vt, c.contact.wall_friction, dt, [&](double delta, double vz) {
+        return fbtest::ReferenceContact{-k * delta + eta_n * vz, kt, eta_t};
+      });
+  return {o.vy, -kR * o.wx, o.vz / vn};
 }
 
 constexpr double kMu = 0.3, kE = 0.9;

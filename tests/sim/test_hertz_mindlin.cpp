@@ -156,20 +156,25 @@ HeadOn head_on(const sim::Case& setup, double v, double dt, const HertzCurve* cu
   return out;
 }
 
-// Head-on on the floor at speed v: the restitution.
-double head_on_wall(const sim::Case& setup, double v, double dt, double phase = 0.37) {
-  const double r = setup.particles.diameter / 2;
-  const Ball b{.x = 0.1, .y = 0.1, .z = r + (3.0 + phase) * v * dt, .vz = -v, .radius = r};
-  sim::State s = make_scene(setup, {b}, 0.0, dt);
+// One sphere thrown at the floor, gravity off: the state once it has left the floor.
+sim::Particles floor_bounce(const sim::Case& setup, const Ball& ball, double dt) {
+  sim::State s = make_scene(setup, {ball}, 0.0, dt);
   bool touched = false;
   for (int n = 0; n < 10000000; ++n) {
     sim::step(s);
     const bool touching = s.contact_stats.pw_contacts > 0;
     touched = touched || touching;
-    if (touched && !touching && s.particles.vz[0] > 0) return s.particles.vz[0] / v;
+    if (touched && !touching && s.particles.vz[0] > 0) return s.particles;
   }
   ADD_FAILURE() << "the sphere never left the floor";
-  return -1;
+  return s.particles;
+}
+
+// Head-on on the floor at speed v: the restitution.
+double head_on_wall(const sim::Case& setup, double v, double dt, double phase = 0.37) {
+  const double r = setup.particles.diameter / 2;
+  const Ball b{.x = 0.1, .y = 0.1, .z = r + (3.0 + phase) * v * dt, .vz = -v, .radius = r};
+  return floor_bounce(setup, b, dt).vz[0] / v;
 }
 
 // --- 1. Elastic normal impact of two identical spheres ---
@@ -293,24 +298,15 @@ Rebound oblique(const sim::Case& setup, double v, double theta, double dt) {
   const double r = setup.particles.diameter / 2;
   const double vn = v * std::cos(theta), vt = v * std::sin(theta);
   const Ball b{.x = 0.1, .y = 0.05, .z = r + 3.37 * vn * dt, .vy = vt, .vz = -vn, .radius = r};
-  sim::State s = make_scene(setup, {b}, 0.0, dt);
-  bool touched = false;
-  for (int n = 0; n < 10000000; ++n) {
-    sim::step(s);
-    const bool touching = s.contact_stats.pw_contacts > 0;
-    touched = touched || touching;
-    const sim::Particles& p = s.particles;
-    if (touched && !touching && p.vz[0] > 0) return {p.vy[0], -r * p.wx[0], p.vz[0]};
-  }
-  ADD_FAILURE() << "the sphere never left the floor";
-  return {};
+  const sim::Particles p = floor_bounce(setup, b, dt);
+  return {p.vy[0], -r * p.wx[0], p.vz[0]};
 }
 
 // The law of docs/model.md section 2.7 for one sphere on a wall, written out again and integrated
 // by symplectic Euler at a tiny step (dashpots on the current velocity): what the law predicts.
 Rebound oblique_reference(const sim::Case& c, double v, double theta, double dt) {
   const double r = c.particles.diameter / 2, m = fbtest::sphere_mass(r, c.particles.density);
-  const double inertia = 0.4 * m * r * r, mu = c.contact.wall_friction;
+  const double mu = c.contact.wall_friction;
   const double e_star = c.derived.hertz_e_star_pw;
   const double nu = c.contact.poisson, g = c.contact.youngs_modulus / (2 * (1 + nu));
   const double nu_w = c.contact.wall_poisson >= 0 ? c.contact.wall_poisson : nu;
@@ -321,34 +317,15 @@ Rebound oblique_reference(const sim::Case& c, double v, double theta, double dt)
   const double ratio = 4 * g_star / e_star;
   const double g_n = sim::hertz_damping(c.contact.wall_restitution, c.contact.clamp_normal);
   const double g_t = g_n * std::sqrt(ratio);
-  double z = r, vz = -v * std::cos(theta), vy = v * std::sin(theta), wx = 0, h = 0;
-  for (long n = 0; n < 1000000000; ++n) {
-    const double delta = r - z;
-    if (n > 0 && delta <= 0 && vz > 0) break;
-    double fz = 0, fy = 0;
-    if (delta > 0) {
-      const double s_n = 2 * e_star * std::sqrt(r * delta), root = std::sqrt(m * s_n);
-      double fn = -(2.0 / 3.0) * s_n * delta + g_n * root * vz;  // along n = -z
-      if (c.contact.clamp_normal) fn = std::min(fn, 0.0);
-      const double slip = vy + r * wx, kt = ratio * s_n;
-      h += slip * dt;
-      double ft = -kt * h - g_t * root * slip;
-      const double cap = mu * std::fabs(fn);
-      if (std::fabs(ft) > cap) {
-        ft = std::copysign(cap, ft);
-        h = -ft / kt;
-      }
-      fz = -fn;
-      fy = ft;
-    } else {
-      h = 0;
-    }
-    vz += fz / m * dt;
-    vy += fy / m * dt;
-    wx += r * fy / inertia * dt;
-    z += vz * dt;
-  }
-  return {vy, -r * wx, vz};
+  const bool clamp = c.contact.clamp_normal;
+  const fbtest::ReferenceRebound o = fbtest::reference_floor_impact(
+      r, m, v * std::cos(theta), v * std::sin(theta), mu, dt, [&](double delta, double vz) {
+        const double s_n = 2 * e_star * std::sqrt(r * delta), root = std::sqrt(m * s_n);
+        double fn = -(2.0 / 3.0) * s_n * delta + g_n * root * vz;  // along n = -z
+        if (clamp) fn = std::min(fn, 0.0);
+        return fbtest::ReferenceContact{fn, ratio * s_n, g_t * root};
+      });
+  return {o.vy, -r * o.wx, o.vz};
 }
 
 TEST(HertzChungOoi, ObliqueImpactOnAWallOverTheIncidentAngles) {
