@@ -180,6 +180,17 @@ double terminal_velocity(double delta_rho, double rho_g, double mu, double diame
 // C_D of a sphere above Re = 1000 for the drag law (docs/model.md section 3).
 double newton_drag_coefficient(DragModel drag) { return drag == DragModel::seed ? 0.43 : 0.44; }
 
+// Derived::inlet_velocity_max and gas_cfl_velocity (U_max, and with the jets over an orifice,
+// where overlapping jets add up); 0 without the coupled gas.
+void fill_inlet_velocities(const Case& setup, Derived& d) {
+  const bool coupled = setup.gas.model == GasModel::coupled;
+  d.gas_cfl_velocity = coupled ? setup.inlet.velocity : 0;
+  for (const InletPoint& point : setup.inlet.schedule)
+    d.gas_cfl_velocity = std::max(d.gas_cfl_velocity, point.u);
+  d.inlet_velocity_max = d.gas_cfl_velocity;
+  d.gas_cfl_velocity += coupled ? peak_jet_velocity(setup.inlet.jets) : 0;
+}
+
 // Derived::lid_overlap and lid_velocity_limit at inlet velocity u (no jets: they are local). The
 // top layer's particles each sit on a spring k_n, or on Hertz's (d.hertz_e_star_pw > 0).
 void fill_lid_load(Derived& d, const BedMaterial& material, double k_n, double u) {
@@ -290,6 +301,9 @@ void derive(Case& setup) {
   if (contact.front_back_friction < 0) contact.front_back_friction = contact.wall_friction;
 
   Derived& d = setup.derived;
+  // The largest inlet velocities first: Hertz's stability limits take the stiffest impact a plug
+  // the gas lifts can make, at up to U (docs/model.md section 2.7).
+  fill_inlet_velocities(setup, d);
   derive_contact(setup, d);
   const double diameter = setup.particles.diameter;
 
@@ -311,13 +325,7 @@ void derive(Case& setup) {
   }
   d.gas_cell_y = gas.cells_y > 0 ? setup.column.width / gas.cells_y : 0;
   d.gas_cell_z = gas.cells_z > 0 ? setup.column.height / gas.cells_z : 0;
-  d.gas_cfl_velocity = gas.model == GasModel::coupled ? setup.inlet.velocity : 0;
-  for (const InletPoint& point : setup.inlet.schedule)
-    d.gas_cfl_velocity = std::max(d.gas_cfl_velocity, point.u);
-  // Over an orifice the gas enters faster by the jets open there (overlapping jets add up).
   const double jets = gas.model == GasModel::coupled ? peak_jet_velocity(setup.inlet.jets) : 0;
-  d.inlet_velocity_max = d.gas_cfl_velocity;
-  d.gas_cfl_velocity += jets;
   const double smallest_cell = std::min(d.gas_cell_y, d.gas_cell_z);
   d.gas_cfl = smallest_cell > 0 && gas.eps_floor > 0
                   ? d.gas_cfl_velocity / gas.eps_floor * d.dt * d.gas_every / smallest_cell
@@ -330,6 +338,8 @@ void derive(Case& setup) {
   const BedMaterial material{diameter, setup.particles.density, gas.density, gas.viscosity};
   d.lid_overlap = d.lid_velocity_limit = 0;
   if (gas.model == GasModel::coupled) fill_lid_load(d, material, d.k_n, d.inlet_velocity_max);
+  if (setup.contact.model == ContactModel::hertz)
+    press_hertz_bed(setup, d, wall_force_at(d, d.k_n, diameter / 2, d.lid_overlap * diameter));
   d.umf_ergun = umf_or_zero([&] { return ergun_umf(material, kEpsMf, kGravity); });
   d.umf_ergun_tilted =
       umf_or_zero([&] { return ergun_umf(material, kEpsMf, kGravity * std::cos(theta)); });
@@ -368,10 +378,15 @@ std::string describe_derived(const Case& setup) {
     row("effective modulus p-p", "E*_pp", v(d.hertz_e_star_pp), "Pa", "E / (2 (1 - nu^2))");
     row("effective modulus p-w", "E*_pw", v(d.hertz_e_star_pw), "Pa");
     row("reference impact", "v_ref", v(resolved.contact.reference_speed), "m/s",
-        "contact.reference_speed: t_c and the peak stiffness below");
+        "contact.reference_speed: t_c (a preset's dt)");
+    row("stiffest impact", "v_stab", v(d.stability_speed), "m/s",
+        "max(v_ref, U_max): the peak overlap and stiffness below, the limits");
     row("peak overlap p-p", "delta_max", v(d.peak_overlap_pp), "m",
         "= " + format_sig(d.peak_overlap_pp / resolved.particles.diameter, 3) + " d_p");
     row("peak normal stiffness", "S_n", v(d.k_n), "N/m", "2 E* sqrt(R* delta_max)");
+    if (d.pressed_stiffness > 0)
+      row("  pressed on the lid", "S_n_lid", v(d.pressed_stiffness), "N/m",
+          "p-p under the lid load at U_max; the packed limit takes the larger");
   }
   row("tangential stiffness", "k_t", v(d.k_t), "N/m",
       setup.contact.tangential_ratio > 0

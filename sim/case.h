@@ -235,12 +235,17 @@ struct Derived {
   double eta_n_pp = 0, eta_n_pw = 0;  // normal dashpots, N s/m
   // Normal and tangential stiffness, N/m: contact.stiffness and k_t (linear), or (hertz) the
   // tangent stiffness 2 E* sqrt(R* delta_max) of a p-p impact at contact.reference_speed at its
-  // peak overlap, the stiffest moment of the contact, and r_t times it; the limits below use them.
+  // peak overlap, the stiffest moment of the contact, and r_t times it: the packed bed's limit
+  // and the rotational mode use them (one pair's limit takes an impact at stability_speed).
   double k_n = 0;
   double k_t = 0;
   // Hertz-Mindlin (docs/model.md section 2.7; 0 for the linear law):
   double hertz_e_star_pp = 0, hertz_e_star_pw = 0;  // E*, Pa
-  double peak_overlap_pp = 0;                       // delta_max of the reference impact, m
+  // The impact speed one pair's stability limit takes: max(contact.reference_speed, U_max).
+  double stability_speed = 0;  // m/s
+  double peak_overlap_pp = 0;  // delta_max of a p-p impact at contact.reference_speed, m
+  // S_n of a p-p contact under the force with which the gas presses the bed on the lid (0: none).
+  double pressed_stiffness = 0;     // N/m
   double rayleigh_time = 0;         // T_R = pi r sqrt(rho / G) / (0.1631 nu + 0.8766), s
   double contact_time_pp = 0;       // t_c particle-particle, s
   double contact_time_pw = 0;       // t_c particle-wall, s

@@ -32,10 +32,11 @@ double stability_limit(double zeta, double omega_n) {
   return 2 * (std::sqrt(1 + zeta * zeta) - zeta) / omega_n;
 }
 
-// The stiffnesses the limits use, and the contact times.
+// The stiffnesses the limits use: of one pair's impact (p-p, p-w) and of a particle in a packed
+// bed (p-p, with kPackedNeighbours of them); the tangential one (p-p).
 struct Stiffness {
-  double k_pp = 0, k_pw = 0;  // normal (tangent) stiffness, N/m
-  double k_t = 0;             // tangential, p-p, N/m
+  double pair_pp = 0, pair_pw = 0, packed = 0;  // normal (tangent) stiffness, N/m
+  double k_t = 0;                               // N/m
 };
 
 Stiffness linear_numbers(const ContactConfig& contact, Derived& d) {
@@ -46,13 +47,17 @@ Stiffness linear_numbers(const ContactConfig& contact, Derived& d) {
   d.eta_n_pw = 2 * d.zeta_pw * std::sqrt(d.particle_mass * k_n);
   d.contact_time_pp = contact_time(k_n, d.reduced_mass_pp, d.eta_n_pp);
   d.contact_time_pw = contact_time(k_n, d.particle_mass, d.eta_n_pw);
-  return {k_n, k_n, tangential_stiffness(contact)};
+  return {k_n, k_n, k_n, tangential_stiffness(contact)};
 }
 
-// Hertz-Mindlin (hertz.h): the contact times of a head-on impact at contact.reference_speed, and
-// the tangent stiffness S_n = 2 E* sqrt(R* delta_max) at its peak overlap, the stiffest moment of
-// such a contact. The local damping ratio eta_n / (2 sqrt(m* S_n)) = g_n / 2 at every overlap.
-// An E not given (0) leaves every number 0: validation refuses the case.
+// Hertz-Mindlin (hertz.h). A head-on impact at contact.reference_speed gives the contact times
+// (the presets' dt) and the packed bed's stiffness: the tangent stiffness S_n = 2 E* sqrt(R*
+// delta_max) at its peak overlap (a settled bed's contacts overlap far less; press_hertz_bed
+// raises it where the gas presses the bed on the lid). One pair's limit takes an impact at the
+// larger of that speed and the largest gas velocity (d.gas_cfl_velocity, filled before): a plug
+// the gas lifts strikes at up to U, and S_n grows as v^(2/5). The local damping ratio eta_n / (2
+// sqrt(m* S_n)) = g_n / 2 at every overlap. An E not given (0) leaves every number 0: validation
+// refuses the case.
 Stiffness hertz_numbers(const Case& setup, Derived& d) {
   const ContactConfig& c = setup.contact;
   if (!(c.youngs_modulus > 0) || !(c.reference_speed > 0)) return {};
@@ -74,17 +79,28 @@ Stiffness hertz_numbers(const Case& setup, Derived& d) {
   d.contact_time_pp = pp.duration;
   d.contact_time_pw = pw.duration;
   d.peak_overlap_pp = pp.peak;
+  d.stability_speed = std::max(v, d.gas_cfl_velocity);
+  const HertzContact pp_fast = hertz_contact(d.hertz_e_star_pp, radius / 2, d.reduced_mass_pp, g_pp,
+                                             c.clamp_normal, d.stability_speed);
+  const HertzContact pw_fast = hertz_contact(d.hertz_e_star_pw, radius, d.particle_mass, g_pw,
+                                             c.clamp_normal, d.stability_speed);
   Stiffness s;
-  s.k_pp = 2 * d.hertz_e_star_pp * std::sqrt(radius / 2 * pp.peak);
-  s.k_pw = 2 * d.hertz_e_star_pw * std::sqrt(radius * pw.peak);
+  s.packed = 2 * d.hertz_e_star_pp * std::sqrt(radius / 2 * pp.peak);
+  s.pair_pp = 2 * d.hertz_e_star_pp * std::sqrt(radius / 2 * pp_fast.peak);
+  s.pair_pw = 2 * d.hertz_e_star_pw * std::sqrt(radius * pw_fast.peak);
   const double ratio = c.tangential_ratio > 0
                            ? c.tangential_ratio
                            : 4 * effective_shear_modulus(particle, particle) / d.hertz_e_star_pp;
-  s.k_t = ratio * s.k_pp;
-  d.eta_n_pp = g_pp * std::sqrt(d.reduced_mass_pp * s.k_pp);
-  d.eta_n_pw = g_pw * std::sqrt(d.particle_mass * s.k_pw);
+  s.k_t = ratio * s.packed;
+  d.eta_n_pp = g_pp * std::sqrt(d.reduced_mass_pp * s.packed);
+  d.eta_n_pw = g_pw * std::sqrt(d.particle_mass * s.pair_pw);
   d.rayleigh_time = rayleigh_time(radius, setup.particles.density, particle);
   return s;
+}
+
+// The packed bed's limit at normal stiffness k (N/m).
+double packed_limit(const Derived& d, double k) {
+  return stability_limit(d.zeta_pp, std::sqrt(kPackedNeighbours * k / d.particle_mass));
 }
 
 }  // namespace
@@ -99,8 +115,9 @@ void derive_contact(const Case& setup, Derived& d) {
   d.moment_of_inertia = 0.4 * d.particle_mass * radius * radius;
   d.reduced_mass_pp = d.particle_mass / 2;
   d.hertz_e_star_pp = d.hertz_e_star_pw = d.peak_overlap_pp = d.rayleigh_time = 0;
+  d.stability_speed = d.pressed_stiffness = 0;
   const Stiffness s = hertz ? hertz_numbers(setup, d) : linear_numbers(contact, d);
-  const double k_n = s.k_pp;
+  const double k_n = s.packed;
   d.k_n = k_n;
   d.k_t = s.k_t;
   d.tsuji_dt = 2 * kPi * std::sqrt(d.particle_mass / k_n) / 10;
@@ -113,11 +130,9 @@ void derive_contact(const Case& setup, Derived& d) {
   // (measured at dt 2e-4 s: k_n 2500 N/m and up blow up, 1200 N/m settles; Z = 6 puts the limit at
   // 1410 N/m for the defaults).
   d.stability_limit_pair =
-      std::min(stability_limit(d.zeta_pp, std::sqrt(k_n / d.reduced_mass_pp)),
-               stability_limit(d.zeta_pw, std::sqrt(s.k_pw / d.particle_mass)));
-  d.stability_limit =
-      std::min(d.stability_limit_pair,
-               stability_limit(d.zeta_pp, std::sqrt(kPackedNeighbours * k_n / d.particle_mass)));
+      std::min(stability_limit(d.zeta_pp, std::sqrt(s.pair_pp / d.reduced_mass_pp)),
+               stability_limit(d.zeta_pw, std::sqrt(s.pair_pw / d.particle_mass)));
+  d.stability_limit = std::min(d.stability_limit_pair, packed_limit(d, k_n));
   d.steps_per_contact = d.dt > 0 ? d.contact_time_pp / d.dt : 0;
   // The rotational mode (docs/model.md section 2): Z tangential springs k_t at the contact radius
   // r turn a sphere of inertia I = 0.4 m r^2 back with omega^2 = Z k_t r^2 / I; damped like the
@@ -133,6 +148,15 @@ void derive_contact(const Case& setup, Derived& d) {
                                              kBlowUpOverlap * diameter)
                    : 0)
             : kBlowUpOverlap * diameter * std::sqrt(k_n / d.particle_mass);
+}
+
+void press_hertz_bed(const Case& setup, Derived& d, double force) {
+  if (!(d.hertz_e_star_pp > 0) || !(force > 0)) return;
+  const double r_star = setup.particles.diameter / 4;
+  const double delta = hertz_static_overlap(d.hertz_e_star_pp, r_star, force);
+  d.pressed_stiffness = 2 * d.hertz_e_star_pp * std::sqrt(r_star * delta);
+  if (d.pressed_stiffness > d.k_n)
+    d.stability_limit = std::min(d.stability_limit, packed_limit(d, d.pressed_stiffness));
 }
 
 double wall_overlap_under(const Derived& d, double k_n, double radius, double force) {

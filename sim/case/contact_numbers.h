@@ -11,6 +11,13 @@ namespace sim::casefile {
 // friction "same as" markers derive() has resolved), and d.impact_velocity.
 void derive_contact(const Case& setup, Derived& d);
 
+// Hertz-Mindlin: a bed the gas presses on the lid with `force` (N) on each particle of its top
+// layer (and so, on the contacts beneath) stiffens as sqrt(delta): where that pressed stiffness
+// (d.pressed_stiffness, a p-p contact under the force) exceeds d.k_n, the packed bed's limit
+// takes it. Measured on cases/demo at the paper's dt (E = 2.4e6 Pa): pressed at U = 6.3 m/s (a
+// lid overlap of 0.10 d) the bed blew up, at 4 m/s it held.
+void press_hertz_bed(const Case& setup, Derived& d, double force);
+
 // The overlap (m) of a particle pressed on a wall by force (N), and the force at an overlap (m):
 // the linear spring or Hertz's, as d records (Derived::hertz_e_star_pw > 0).
 double wall_overlap_under(const Derived& d, double k_n, double radius, double force);

@@ -329,8 +329,8 @@ std::vector<Parameter> bed_keys() {
       number("contact.wall_poisson", FIELD(contact.wall_poisson), "-", Range{0, 0.5, false, true},
              "nu of the walls (hertz)", ", or < 0 for the same as contact.poisson", negative),
       number("contact.reference_speed", FIELD(contact.reference_speed), "m/s", positive,
-             "impact speed at which a Hertz contact's t_c (a preset's dt = t_c/N) and peak "
-             "stiffness (the stability limits) are taken"),
+             "impact speed at which a Hertz contact's t_c (a preset's dt = t_c/N) and the packed "
+             "bed's peak stiffness are taken (one pair's limit: at the larger of it and U)"),
       number("contact.restitution", FIELD(contact.restitution), "-", Range{0, 1, true},
              "e, particle-particle", "; 0 is not allowed, the dashpot uses ln e"),
       number("contact.friction", FIELD(contact.friction), "-", non_negative,

@@ -456,17 +456,24 @@ void validate_derived(CaseReader& in, const Case& setup) {
         in.got(stiffness, setup.contact.model == ContactModel::hertz ? setup.contact.youngs_modulus
                                                                      : setup.contact.stiffness));
   } else if (d.dt > d.stability_limit) {
-    const std::string limit = format_sig(d.stability_limit, 2);
+    const std::string limit =
+        format_sig(d.stability_limit, 2) +
+        (d.pressed_stiffness > d.k_n
+             ? " s (a bed the gas presses on the lid at U_max " +
+                   format_sig(d.inlet_velocity_max, 3) + " m/s stiffens its Hertz contacts to " +
+                   format_sig(d.pressed_stiffness, 3) + " N/m, from " + format_sig(d.k_n, 3) +
+                   " N/m)"
+             : std::string(" s"));
     const std::string suggestion = format_sig(floor_two_digits(d.stability_limit), 2);
     if (setup.time.fidelity == Fidelity::custom) {
       in.problem("time.dt", format_sig(d.dt, 3) + " s is above the stability limit " + limit +
-                                " s of this contact law in a packed bed; use <= " + suggestion +
+                                " of this contact law in a packed bed; use <= " + suggestion +
                                 " s or time.fidelity = \"resolved\" (and no time.dt)");
     } else {
       in.problem("time.fidelity",
                  quote(name_of(kFidelityNames, setup.time.fidelity)) + " uses dt = " +
                      format_sig(d.dt, 3) + " s, above the stability limit " + limit +
-                     " s of this contact law in a packed bed; use time.fidelity = \"resolved\", "
+                     " of this contact law in a packed bed; use time.fidelity = \"resolved\", "
                      "a softer " +
                      stiffness + ", or time.dt <= " + suggestion + " s");
     }

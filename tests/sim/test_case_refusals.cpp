@@ -157,6 +157,18 @@ std::vector<BadCase> bad_cases() {
        {"contact.stiffness: gives a contact time of", "too short to integrate",
         "use a softer contact.stiffness"},
        1},
+      // The demo bed on Hertz-Mindlin (E = 2.4e6 Pa, the linear law's t_c) at 6.4 m/s: the lid
+      // load stiffens its contacts past the paper's dt (measured: blew up at 6.34 m/s; 4 m/s,
+      // accepted, held; docs/precision/stability_demo_hertz).
+      {"HertzBedPressedOnTheLidStiffensPastTheStep",
+       "[column]\nwidth = 0.06\ndepth = 0.012\nheight = 0.6\nangle_deg = 30.0\n[particles]\n"
+       "count = 3000\n[contact]\nmodel = \"hertz\"\nyoungs_modulus = 2.4e6\n[gas]\nmodel = "
+       "\"coupled\"\ncells = [6, 60]\n[inlet]\nvelocity = 6.4\n",
+       {},
+       {"time.fidelity: \"paper\" uses dt = 2e-4 s, above the stability limit 1.7e-4 s (a bed the "
+        "gas presses on the lid at U_max 6.4 m/s stiffens its Hertz contacts to",
+        "a softer contact.youngs_modulus"},
+       1},
       {"HertzWithoutYoungsModulus",
        "[contact]\nmodel = \"hertz\"\n",
        {},

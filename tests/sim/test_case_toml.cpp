@@ -313,6 +313,28 @@ TEST(CaseWarnings, HertzKeysOnTheLinearLawAndTheSpringOnHertzAreSaidUnused) {
       << hertz.warnings[0];
 }
 
+TEST(CaseWarnings, AHertzBedTheGasPressesLightlyKeepsItsStep) {
+  // The demo bed on Hertz at 4 m/s, which ran at the paper's dt (docs/precision/
+  // stability_demo_hertz): the lid load stiffens the contacts by 2% over the reference impact's
+  // (1328 against 1299 N/m), and the limit stays above that dt. At 6.4 m/s the pressed stiffness
+  // is 1.44x and the limit falls below it (the refusal table).
+  const std::string bed =
+      "[column]\nwidth = 0.06\ndepth = 0.012\nheight = 0.6\nangle_deg = 30.0\n[particles]\n"
+      "count = 3000\n[contact]\nmodel = \"hertz\"\nyoungs_modulus = 2.4e6\n[gas]\nmodel = "
+      "\"coupled\"\ncells = [6, 60]\n[inlet]\nvelocity = ";
+  const sim::Case light = sim::load_case_string(bed + "4.0\n");
+  EXPECT_GT(light.derived.pressed_stiffness, 0.0);
+  EXPECT_NEAR(light.derived.pressed_stiffness, 1.02 * light.derived.k_n, 0.01 * light.derived.k_n);
+  EXPECT_GT(light.derived.stability_limit, 2e-4);
+  EXPECT_NEAR(light.derived.stability_speed, 4.0, 1e-12);
+  sim::Case pressed = light;
+  pressed.inlet.velocity = 6.4;
+  sim::derive(pressed);
+  EXPECT_NEAR(pressed.derived.pressed_stiffness, 1.44 * pressed.derived.k_n,
+              0.01 * pressed.derived.k_n);
+  EXPECT_LT(pressed.derived.stability_limit, 1.8e-4);
+}
+
 TEST(CaseWarnings, HertzStepAboveTheRayleighCriterion) {
   // The paper's particles on E = 2.4e6 Pa (the linear law's t_c at 1 m/s): T_R = pi r
   // sqrt(rho/G) / (0.1631 nu + 0.8766) = 3.67e-4 s. The paper's dt 2e-4 s is 0.54 T_R: warned,

@@ -42,6 +42,17 @@ double hertz_modulus_for(const sim::Case& linear) {
   return kTrial * std::pow(trial.derived.contact_time_pp / linear.derived.contact_time_pp, 2.5);
 }
 
+// The linear stiffness whose contact time is that of `hertz` (Hertz-Mindlin, particle-particle).
+double linear_stiffness_for(const sim::Case& hertz) {
+  constexpr double kTrial = 800;  // N/m
+  sim::Case trial = hertz;
+  trial.contact.model = sim::ContactModel::linear;
+  trial.contact.stiffness = kTrial;
+  sim::derive(trial);
+  const double ratio = trial.derived.contact_time_pp / hertz.derived.contact_time_pp;
+  return kTrial * ratio * ratio;
+}
+
 Rung rung(const std::string& knob, std::string label, double value,
           std::function<void(sim::Case&)> apply) {
   Rung r;
@@ -75,15 +86,20 @@ std::vector<Rung> dt_ladder(const sim::Case& bed, bool quick) {
 }
 
 // Normal stiffness from the case's down to 1/16 of it, dt = t_c(k)/20 each (the contact time
-// grows as 1/sqrt(k)).
+// grows as 1/sqrt(k)). A Hertz-Mindlin bed scales its Young's modulus by f^(5/4), which scales
+// the peak stiffness S_n ~ E^(4/5) by f.
 std::vector<Rung> stiffness_ladder(const sim::Case& bed, bool quick) {
-  const double k = bed.contact.stiffness;
+  const bool hertz = bed.contact.model == sim::ContactModel::hertz;
+  const double k = bed.contact.stiffness, e = bed.contact.youngs_modulus;
   std::vector<Rung> out;
   const std::vector<double> fractions =
       quick ? std::vector<double>{1, 0.25} : std::vector<double>{1, 0.5, 0.25, 0.125, 0.0625};
   for (double f : fractions) {
-    Rung r = rung("stiffness", format("%g N/m", k * f), k * f,
-                  [k, f](sim::Case& c) { c.contact.stiffness = k * f; });
+    const double youngs = e * std::pow(f, 1.25);
+    Rung r = hertz ? rung("stiffness", format("E %.3g Pa", youngs), youngs,
+                          [youngs](sim::Case& c) { c.contact.youngs_modulus = youngs; })
+                   : rung("stiffness", format("%g N/m", k * f), k * f,
+                          [k, f](sim::Case& c) { c.contact.stiffness = k * f; });
     r.dem = true;
     r.truth = f == 1;
     r.paper = f == 1;
@@ -106,21 +122,30 @@ std::vector<Rung> tangential_ladder(const sim::Case& bed, bool) {
   return {mindlin, matched};
 }
 
-// A model choice: the linear law (the paper's) against Hertz-Mindlin with E chosen so that its
-// contact time at contact.reference_speed is the linear law's (t_c ~ E^-2/5 exactly, so one trial
-// E fixes it); the reference's dt = t_c/20 then holds for both.
+// A model choice: the linear law (the paper's) against Hertz-Mindlin, the other law's stiffness
+// chosen for the bed's own contact time at contact.reference_speed (t_c ~ E^-2/5 and ~ k^-1/2
+// exactly, so one trial fixes it); the reference's dt = t_c/20 then holds for both. The bed's own
+// law is the truth.
 std::vector<Rung> contact_ladder(const sim::Case& bed, bool) {
   const sim::Case ref = reference_case(bed);
-  Rung linear = rung("contact", format("linear, k_n %g N/m", ref.contact.stiffness), 0,
-                     [](sim::Case& c) { c.contact.model = sim::ContactModel::linear; });
-  linear.truth = linear.paper = linear.dem = true;
-  const double youngs = hertz_modulus_for(ref);
+  const bool hertz_bed = ref.contact.model == sim::ContactModel::hertz;
+  const double k = hertz_bed ? linear_stiffness_for(ref) : ref.contact.stiffness;
+  const double youngs = hertz_bed ? ref.contact.youngs_modulus : hertz_modulus_for(ref);
+  Rung linear =
+      rung("contact", format("linear, k_n %.4g N/m", k) + (hertz_bed ? " (t_c matched)" : ""), 0,
+           [k](sim::Case& c) {
+             c.contact.model = sim::ContactModel::linear;
+             c.contact.stiffness = k;
+           });
   Rung hertz =
-      rung("contact", format("hertz, E %.3g Pa (t_c matched)", youngs), 1, [youngs](sim::Case& c) {
-        c.contact.model = sim::ContactModel::hertz;
-        c.contact.youngs_modulus = youngs;
-      });
-  hertz.dem = true;
+      rung("contact", format("hertz, E %.3g Pa", youngs) + (hertz_bed ? "" : " (t_c matched)"), 1,
+           [youngs](sim::Case& c) {
+             c.contact.model = sim::ContactModel::hertz;
+             c.contact.youngs_modulus = youngs;
+           });
+  linear.dem = hertz.dem = true;
+  (hertz_bed ? hertz : linear).truth = true;
+  (hertz_bed ? hertz : linear).paper = true;
   return {linear, hertz};
 }
 

@@ -167,7 +167,14 @@ void write_map(const sim::Case& bed, const std::vector<Point>& points, double se
      << (unnamed == 0 ? "yes" : "**NO**") << " (" << unnamed << " accepted but failed; "
      << over_refused
      << " refused although they ran, the limit's margin).\n\n## DEM: dt x stiffness x "
-        "restitution\n\n| k_n, N/m | e | dt, s | dt / limit | omega_rot dt | outcome | E/N, J | "
+        "restitution\n\n"
+     << (bed.contact.model == sim::ContactModel::hertz
+             ? "Hertz-Mindlin: contact.youngs_modulus stepped by the factors of the linear "
+               "law's stiffness; k_n is the stiffness the limit uses, the peak tangent stiffness "
+               "S_n of a head-on impact at contact.reference_speed (docs/model.md section "
+               "2.7).\n\n"
+             : "")
+     << "| k_n, N/m | e | dt, s | dt / limit | omega_rot dt | outcome | E/N, J | "
         "rot/trans | check |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const Point& p : points) {
     const char* verdict = verdict_name(p.verdict);
@@ -241,11 +248,15 @@ Point measured(const sim::Case& c, Point pt, const std::shared_ptr<const sim::Pa
   return pt;
 }
 
-// DEM: dt as multiples of the packed-bed limit `check` applies, per stiffness and restitution.
+// DEM: dt as multiples of the packed-bed limit `check` applies, per stiffness and restitution. A
+// Hertz-Mindlin bed steps its Young's modulus by the same factors and records the stiffness the
+// limit uses (Derived::k_n, the peak tangent stiffness of the reference impact; for the linear
+// law k_n itself).
 void dem_points(const sim::Case& bed, const StabilityOptions& options,
                 const std::shared_ptr<const sim::ParticleTable>& table, double seconds,
                 std::vector<Point>& points) {
-  const double k0 = bed.contact.stiffness;
+  const bool hertz = bed.contact.model == sim::ContactModel::hertz;
+  const double k0 = hertz ? bed.contact.youngs_modulus : bed.contact.stiffness;
   const std::vector<double> factors =
       options.quick ? std::vector<double>{0.5, 0.95, 1.3, 2.0}
                     : std::vector<double>{0.25, 0.5, 0.8, 0.95, 1.05, 1.2, 1.5, 2.0, 3.0};
@@ -259,7 +270,7 @@ void dem_points(const sim::Case& bed, const StabilityOptions& options,
         sim::Case c = precision::reference_case(bed);
         c.gas.model = sim::GasModel::none;
         c.inlet.velocity = 0;
-        c.contact.stiffness = k;
+        (hertz ? c.contact.youngs_modulus : c.contact.stiffness) = k;
         c.contact.restitution = e;
         sim::derive(c);
         c.time.fidelity = sim::Fidelity::custom;
@@ -268,7 +279,7 @@ void dem_points(const sim::Case& bed, const StabilityOptions& options,
         Point pt;
         pt.map = "dem";
         pt.dt_over_limit = f;
-        pt.stiffness = k;
+        pt.stiffness = c.derived.k_n;
         pt.restitution = e;
         points.push_back(measured(c, pt, table, seconds, options.progress));
       }
@@ -293,7 +304,7 @@ void gas_points(const sim::Case& bed, const StabilityOptions& options,
       pt.map = "gas";
       pt.gas_every = n;
       pt.velocity = u;
-      pt.stiffness = c.contact.stiffness;
+      pt.stiffness = c.derived.k_n;
       pt.restitution = c.contact.restitution;
       points.push_back(measured(c, pt, table, seconds, options.progress));
     }
@@ -319,7 +330,7 @@ void lid_points(const sim::Case& bed, const StabilityOptions& options,
     pt.map = "lid";
     pt.velocity = c.inlet.velocity;
     pt.gas_every = c.derived.gas_every;
-    pt.stiffness = c.contact.stiffness;
+    pt.stiffness = c.derived.k_n;
     pt.restitution = c.contact.restitution;
     pt.lid_overlap = c.derived.lid_overlap;
     points.push_back(measured(c, pt, table, seconds, options.progress));
