@@ -222,6 +222,22 @@ bool plug_can_strike_lid(const Derived& d) {
   return d.impact_velocity > 0 && d.inlet_velocity_max > d.impact_velocity;
 }
 
+double stable_inlet_velocity(const Case& setup) {
+  if (setup.contact.model != ContactModel::hertz || setup.gas.model != GasModel::coupled) return 0;
+  Case trial = setup;
+  trial.inlet.schedule.clear();
+  trial.inlet.jets.clear();
+  const auto stable = [&trial](double u) {
+    trial.inlet.velocity = u;
+    derive(trial);
+    return trial.derived.dt <= trial.derived.stability_limit;
+  };
+  double lo = 0, hi = kMaxInletVelocity;
+  if (stable(hi) || !stable(lo)) return 0;
+  for (int n = 0; n < 30; ++n) (stable(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+  return lo;
+}
+
 // --- Names of the output choices ---
 
 std::string_view name_of(ColourMode mode) { return name_of(kColourNames, mode); }

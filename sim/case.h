@@ -221,9 +221,16 @@ inline constexpr double kLidOverlapLimit = 0.2;
 inline constexpr double kBlowUpOverlap = 0.5;
 
 struct Derived;
+struct Case;
 // Whether a plug the gas lifts (at up to inlet_velocity_max) can strike the lid faster than
 // impact_velocity: `check` warns of it, and the stability map counts the failure as named.
 bool plug_can_strike_lid(const Derived& d);
+
+// The largest uniform inlet velocity (m/s) at which the case's dt stays within its stability limit,
+// where that limit falls with U (Hertz-Mindlin: the stiffest impact and the lid load grow with it,
+// docs/model.md section 2.7); 0 where it does not (the linear law, no coupled gas, a dt stable up
+// to the largest inlet velocity, or one unstable at rest). The UI's U slider stops there.
+double stable_inlet_velocity(const Case& setup);
 
 // Derived numbers of the contact law and time step (docs/model.md section 2), filled by derive().
 struct Derived {

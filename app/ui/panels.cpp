@@ -25,10 +25,12 @@ sim::Case ui_run_case(const sim::Case& setup, unsigned hardware_threads) {
 }
 
 float max_inlet_velocity(const sim::Case& setup) {
-  // The slider stops at the gas convection's CFL limit and at the velocity that presses a bed
-  // held on the lid harder than `check` accepts (sim::kLidOverlapLimit).
+  // The slider stops at the gas convection's CFL limit, at the velocity that presses a bed held
+  // on the lid harder than `check` accepts (sim::kLidOverlapLimit) and, on Hertz-Mindlin, where
+  // the stiffer contacts of a faster gas take the step past its stability limit.
   double most = 6.0;
-  for (const double limit : {setup.derived.gas_velocity_limit, setup.derived.lid_velocity_limit})
+  for (const double limit : {setup.derived.gas_velocity_limit, setup.derived.lid_velocity_limit,
+                             sim::stable_inlet_velocity(setup)})
     if (limit > 0) most = std::min(most, limit);
   return static_cast<float>(most);
 }

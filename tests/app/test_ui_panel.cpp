@@ -10,6 +10,7 @@
 #include <imgui.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <vector>
 
@@ -283,6 +284,18 @@ TEST(FidelityLine, NamesStepsPerContactAndRestitution) {
   ASSERT_LT(soft.derived.lid_velocity_limit, 6.0);
   EXPECT_FLOAT_EQ(app::max_inlet_velocity(soft),
                   static_cast<float>(soft.derived.lid_velocity_limit));
+  // ... and, on Hertz-Mindlin, where the step leaves its stability limit: the demo bed on E =
+  // 2.4e6 Pa at the paper's dt, which `check` accepts at 4.2 m/s and refuses at 4.4
+  // (docs/precision/stability_demo_hertz: 4 m/s ran, 6.3 m/s blew up).
+  sim::Case hertz =
+      sim::load_case(std::filesystem::path(FLUIDBED_SOURCE_DIR) / "cases" / "demo" / "case.toml");
+  hertz.contact.model = sim::ContactModel::hertz;
+  hertz.contact.youngs_modulus = 2.4e6;
+  sim::derive(hertz);
+  const float hertz_cap = app::max_inlet_velocity(hertz);
+  EXPECT_GT(hertz_cap, 4.2f);
+  EXPECT_LT(hertz_cap, 4.4f);
+  EXPECT_EQ(sim::stable_inlet_velocity(c), 0.0);  // the linear law: no such limit
   EXPECT_NE(app::fidelity_line(c).find("demo: dt 0.00019 s = t_c/4.0, gas every 2"),
             std::string::npos)
       << app::fidelity_line(c);
