@@ -234,7 +234,7 @@ double stable_inlet_velocity(const Case& setup) {
   };
   double lo = 0, hi = kMaxInletVelocity;
   if (stable(hi) || !stable(lo)) return 0;
-  for (int n = 0; n < 30; ++n) (stable(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+  for (int n = 0; n < 20; ++n) (stable(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);  // 3e-5 m/s
   return lo;
 }
 

@@ -70,18 +70,32 @@ double hertz_damping(double restitution, bool clamp) {
   if (restitution == 1) return 0;
   const double l = std::log(restitution);
   if (!clamp) return 2 * std::sqrt(5.0 / 6.0) * -l / std::sqrt(l * l + kPi * kPi);
-  // e(a) falls from 1 at a = 0; bracket, then bisect. a = g_n sqrt(3/2) (hertz.h).
-  double lo = 0, hi = 1;
-  while (hertz_impact(hi, clamp).restitution > restitution) {
+  // e(a) falls from 1 at a = 0 and the clamped law returns more than the unclamped one, so the
+  // closed form's a gives e(a) > e: bracket above it, then the Illinois variant of regula falsi
+  // (e(a) is smooth: 4-6 impacts where bisection took 35). a = g_n sqrt(3/2) (hertz.h).
+  const auto miss = [&](double a) { return hertz_impact(a, clamp).restitution - restitution; };
+  double lo = std::sqrt(1.5) * hertz_damping(restitution, false), f_lo = miss(lo);
+  double hi = 1.5 * lo, f_hi = miss(hi);
+  while (f_hi > 0) {
     lo = hi;
+    f_lo = f_hi;
     hi *= 2;
     if (hi > 1e6) throw std::invalid_argument("hertz_damping: restitution too small");
+    f_hi = miss(hi);
   }
-  for (int n = 0; n < 60 && hi - lo > 1e-8 * hi; ++n) {
-    const double mid = 0.5 * (lo + hi);
-    (hertz_impact(mid, clamp).restitution > restitution ? lo : hi) = mid;
+  for (int n = 0; n < 100 && std::fabs(f_hi) > 1e-9; ++n) {
+    const double a = hi - f_hi * (hi - lo) / (f_hi - f_lo);
+    const double f = miss(a);
+    if (f * f_hi < 0) {
+      lo = hi;
+      f_lo = f_hi;
+    } else {
+      f_lo *= 0.5;
+    }
+    hi = a;
+    f_hi = f;
   }
-  return 0.5 * (lo + hi) / std::sqrt(1.5);
+  return hi / std::sqrt(1.5);
 }
 
 namespace {

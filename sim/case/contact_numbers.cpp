@@ -68,7 +68,9 @@ Stiffness hertz_numbers(const Case& setup, Derived& d) {
   d.hertz_e_star_pp = effective_youngs_modulus(particle, particle);
   d.hertz_e_star_pw = effective_youngs_modulus(particle, wall);
   const double g_pp = hertz_damping(c.restitution, c.clamp_normal);
-  const double g_pw = hertz_damping(c.wall_restitution, c.clamp_normal);
+  const double g_pw = c.wall_restitution == c.restitution
+                          ? g_pp
+                          : hertz_damping(c.wall_restitution, c.clamp_normal);
   d.zeta_pp = g_pp / 2;
   d.zeta_pw = g_pw / 2;
   const double v = c.reference_speed;

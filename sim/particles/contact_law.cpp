@@ -34,8 +34,9 @@ void fill_hertz(ContactLaw& law, const ContactConfig& c) {
   law.r_t_pw = c.tangential_ratio > 0 ? c.tangential_ratio
                                       : 4 * effective_shear_modulus(particle, wall) / e_pw;
   law.g_n_pp = hertz_damping(c.restitution, c.clamp_normal);
+  const double restitution_pw = c.wall_restitution > 0 ? c.wall_restitution : c.restitution;
   law.g_n_pw =
-      hertz_damping(c.wall_restitution > 0 ? c.wall_restitution : c.restitution, c.clamp_normal);
+      restitution_pw == c.restitution ? law.g_n_pp : hertz_damping(restitution_pw, c.clamp_normal);
   const bool mindlin = c.tangential_damping == TangentialDamping::mindlin;
   law.g_t_pp = mindlin ? law.g_n_pp * std::sqrt(law.r_t_pp) : law.g_n_pp;
   law.g_t_pw = mindlin ? law.g_n_pw * std::sqrt(law.r_t_pw) : law.g_n_pw;
