@@ -12,6 +12,7 @@
 // 0.0086 and 0.037 (p-p), 0.0063 and 0.020 (wall). The dashpot error is first order: measured
 // errors shrink ~10x from t_c/20 to t_c/200 (asserted: > 4x); for e = 1 ~100x or more (> 25x).
 #include "sim/case.h"
+#include "sim/hertz.h"
 #include "sim/particles/contact_law.h"
 #include "sim/state.h"
 #include "sim/step.h"
@@ -493,23 +494,35 @@ TEST(FrontBackFriction, DefaultsToTheWallsFrictionAndLeavesTheFloorsAlone) {
 
 // --- Rolling resistance (contact.rolling_friction) ---
 
-TEST(RollingResistance, ASphereRollingOnTheFloorStopsAfterSevenV0SquaredOverTenMuRG) {
-  // Rolling without slip at v0 (R w = v0), the torque mu_r R m g against the spin dissipates
-  // mu_r m g v; the kinetic energy 7/10 m v^2 falls to 0 over s = 7 v0^2 / (10 mu_r g), at
-  // constant deceleration 5/7 mu_r g (t = 7 v0 / (5 mu_r g)). The floor's friction keeps the
-  // sphere rolling (it needs 2/7 mu_r m g, far below mu m g). Tolerance 1%: the normal force is
-  // m g to within the resting spring's ringing, damped out in 0.05 s; the step's quantisation of
-  // the stop is 1e-4 of t. Without rolling resistance (mu_r = 0) the sphere keeps 0.99 v0.
+// The overlap of a sphere resting on the floor under its weight w: w / k_n, or Hertz's
+// (w / K)^(2/3).
+double resting_overlap(const sim::Case& setup, double w) {
+  return setup.contact.model == sim::ContactModel::hertz
+             ? sim::hertz_static_overlap(setup.derived.hertz_e_star_pw, kR, w)
+             : w / setup.contact.stiffness;
+}
+
+// Rolling without slip at v0 (R w = v0), the torque mu_r R m g against the spin dissipates
+// mu_r m g v; the kinetic energy 7/10 m v^2 falls to 0 over s = 7 v0^2 / (10 mu_r g), at
+// constant deceleration 5/7 mu_r g (t = 7 v0 / (5 mu_r g)). The floor's friction keeps the
+// sphere rolling (it needs 2/7 mu_r m g, far below mu m g). Tolerance 1%: the normal force is
+// m g to within the resting spring's ringing, damped out in 0.05 s; the step's quantisation of
+// the stop is 1e-4 of t. Without rolling resistance (mu_r = 0) the sphere keeps 0.99 v0.
+void expect_rolling_stop(bool hertz) {
   for (double mu_r : {0.2, 0.0}) {
     sim::Case setup = scene_case(kE, kMu);
     setup.column.width = 0.6;
     setup.contact.rolling_friction = mu_r;
+    if (hertz) {
+      setup.contact.model = sim::ContactModel::hertz;
+      setup.contact.youngs_modulus = 2.4e6;
+    }
     sim::derive(setup);
     const double m = mass(), g = sim::kGravity, dt = setup.derived.dt, v0 = 0.5;
     sim::State s = make_scene(setup,
                               {Ball{.x = 0.01,
                                     .y = 0.02,
-                                    .z = kR - m * g / setup.contact.stiffness,
+                                    .z = kR - resting_overlap(setup, m * g),
                                     .vy = v0,
                                     .wx = -v0 / kR}},
                               g);
@@ -521,8 +534,8 @@ TEST(RollingResistance, ASphereRollingOnTheFloorStopsAfterSevenV0SquaredOverTenM
     }
     const sim::Particles& p = s.particles;
     std::printf(
-        "rolling, mu_r %.1f: stops at %.4f s after %.4f m (expect %.4f s, %.4f m), v %.2e\n", mu_r,
-        stopped_at, p.y[0] - 0.02, t_stop, s_stop, p.vy[0]);
+        "rolling (%s), mu_r %.1f: stops at %.4f s after %.4f m (expect %.4f s, %.4f m), v %.2e\n",
+        hertz ? "hertz" : "linear", mu_r, stopped_at, p.y[0] - 0.02, t_stop, s_stop, p.vy[0]);
     if (mu_r > 0) {
       EXPECT_NEAR(stopped_at, t_stop, 0.01 * t_stop);
       EXPECT_NEAR(p.y[0] - 0.02, s_stop, 0.01 * s_stop);
@@ -534,6 +547,14 @@ TEST(RollingResistance, ASphereRollingOnTheFloorStopsAfterSevenV0SquaredOverTenM
     }
   }
 }
+
+TEST(RollingResistance, ASphereRollingOnTheFloorStopsAfterSevenV0SquaredOverTenMuRG) {
+  expect_rolling_stop(false);
+}
+
+// The torque's cap is mu_r R* F_n with the elastic normal force, the weight at rest, on either law:
+// the same stop on Hertz-Mindlin (E = 2.4e6 Pa, the linear law's t_c).
+TEST(RollingResistance, TheSameStopOnHertzMindlin) { expect_rolling_stop(true); }
 
 TEST(RollingResistance, TwoSpheresRollingOnEachOtherStopTogether) {
   // Two spheres pressed together by F = m g (no gravity), spinning at +w0 and -w0 about an axis
