@@ -14,6 +14,7 @@
 #include "sim/case/validate.h"
 #include "sim/correlations.h"
 #include "sim/fidelity.h"
+#include "sim/hertz.h"
 
 #include <toml++/toml.h>
 
@@ -192,26 +193,27 @@ void fill_inlet_velocities(const Case& setup, Derived& d) {
 }
 
 // Derived::lid_overlap and lid_velocity_limit at inlet velocity u (no jets: they are local). The
-// top layer's particles each sit on a spring k_n, or on Hertz's (d.hertz_e_star_pw > 0).
+// top layer's particles each sit on a spring k_n, or on Hertz's (d.hertz_e_star_pw > 0), whose
+// contacts the load also stiffens (press_hertz_bed).
 void fill_lid_load(Derived& d, const BedMaterial& material, double k_n, double u) {
   if (!(d.expected_bed_height > 0)) return;
   constexpr double kEpsSettled = 1 - kSettledSolidFraction;
   const double diameter = material.particle_diameter;
   const double per_area = 6 * kSettledSolidFraction / (kPi * diameter * diameter);  // top layer
   const double spring_load = k_n * diameter * per_area;  // N/m^2 per d of overlap
-  const bool hertz = d.hertz_e_star_pw > 0;
-  const double radius = diameter / 2;
+  const double e_star = d.hertz_e_star_pw, radius = diameter / 2;
   try {
     const double load =
         ergun_gradient(material, kEpsSettled, u) * d.expected_bed_height - d.bed_weight_per_area;
-    d.lid_overlap =
-        hertz ? wall_overlap_under(d, k_n, radius, std::max(0.0, load) / per_area) / diameter
-              : std::max(0.0, load) / spring_load;
+    const double force = std::max(0.0, load) / per_area;  // on one top-layer particle, N
+    d.lid_overlap = e_star > 0 ? hertz_static_overlap(e_star, radius, force) / diameter
+                               : std::max(0.0, load) / spring_load;
     const double limit_load =
-        hertz ? wall_force_at(d, k_n, radius, kLidOverlapLimit * diameter) * per_area
-              : kLidOverlapLimit * spring_load;
+        e_star > 0 ? hertz_force(e_star, radius, kLidOverlapLimit * diameter) * per_area
+                   : kLidOverlapLimit * spring_load;
     d.lid_velocity_limit = ergun_velocity(
         material, kEpsSettled, (limit_load + d.bed_weight_per_area) / d.expected_bed_height);
+    press_hertz_bed(d, diameter, force);
   } catch (const std::invalid_argument&) {  // a value validation refuses on its own
   }
 }
@@ -354,8 +356,6 @@ void derive(Case& setup) {
   const BedMaterial material{diameter, setup.particles.density, gas.density, gas.viscosity};
   d.lid_overlap = d.lid_velocity_limit = 0;
   if (gas.model == GasModel::coupled) fill_lid_load(d, material, d.k_n, d.inlet_velocity_max);
-  if (setup.contact.model == ContactModel::hertz)
-    press_hertz_bed(setup, d, wall_force_at(d, d.k_n, diameter / 2, d.lid_overlap * diameter));
   d.umf_ergun = umf_or_zero([&] { return ergun_umf(material, kEpsMf, kGravity); });
   d.umf_ergun_tilted =
       umf_or_zero([&] { return ergun_umf(material, kEpsMf, kGravity * std::cos(theta)); });

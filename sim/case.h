@@ -80,6 +80,18 @@ struct ContactConfig {
 // k_t: contact.tangential_ratio x k_n when given, else Mindlin's 2(1-nu)/(2-nu) k_n.
 double tangential_stiffness(const ContactConfig& contact);
 
+// Hertz-Mindlin's constants from the contact keys (contact.youngs_modulus, poisson, the walls' E
+// and nu, restitution, clamp_normal, tangential_ratio; "same as" markers < 0 read as the
+// particles' values), particle-particle and particle-wall: E*, k_t / S_n (4 G*/E*, or
+// contact.tangential_ratio) and the dashpot coefficient g_n (docs/model.md section 2.7). The
+// contact law and the derived numbers both take them from here (sim/case/contact_numbers.cpp).
+struct HertzConstants {
+  double e_star_pp = 0, e_star_pw = 0;  // Pa
+  double r_t_pp = 0, r_t_pw = 0;        // -
+  double g_n_pp = 0, g_n_pw = 0;        // -
+};
+HertzConstants hertz_constants(const ContactConfig& contact);
+
 enum class GasModel { none, coupled };
 // seed: Ergun (eps <= 0.8) / Wen-Yu (eps^-2.7, C_D 0.43 above Re 1000), the paper's constants;
 // gidaspow: the standard Gidaspow constants (eps^-2.65, C_D 0.44); gidaspow_smooth: Gidaspow with a

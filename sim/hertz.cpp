@@ -102,11 +102,19 @@ namespace {
 double hertz_k(double e_star, double r_star) { return 4.0 / 3.0 * e_star * std::sqrt(r_star); }
 }  // namespace
 
-HertzContact hertz_contact(double e_star, double r_star, double m_star, double g_n, bool clamp,
+HertzContact hertz_contact(const HertzImpact& impact, double e_star, double r_star, double m_star,
                            double speed) {
-  const HertzImpact impact = hertz_impact(g_n * std::sqrt(1.5), clamp);
   const double time = std::pow(m_star / hertz_k(e_star, r_star), 0.4) * std::pow(speed, -0.2);
   return {impact.duration * time, impact.peak * speed * time};
+}
+
+HertzContact hertz_contact(double e_star, double r_star, double m_star, double g_n, bool clamp,
+                           double speed) {
+  return hertz_contact(hertz_impact(g_n * std::sqrt(1.5), clamp), e_star, r_star, m_star, speed);
+}
+
+double hertz_force(double e_star, double r_star, double delta) {
+  return hertz_k(e_star, r_star) * delta * std::sqrt(delta);
 }
 
 double hertz_static_overlap(double e_star, double r_star, double force) {

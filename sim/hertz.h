@@ -43,12 +43,19 @@ double hertz_damping(double restitution, bool clamp);
 
 // A head-on impact at relative speed v of two bodies of reduced mass m* (kg) and reduced radius R*
 // (m) with effective modulus E* (Pa) and dashpot g_n: its duration (s) and largest overlap (m).
+// The dimensionless impact depends on g_n alone: one hertz_impact scales to every speed and
+// material.
 struct HertzContact {
   double duration = 0;  // s
   double peak = 0;      // m
 };
+HertzContact hertz_contact(const HertzImpact& impact, double e_star, double r_star, double m_star,
+                           double speed);
 HertzContact hertz_contact(double e_star, double r_star, double m_star, double g_n, bool clamp,
                            double speed);
+
+// The elastic force at overlap delta (m): K delta^1.5, K = (4/3) E* sqrt(R*), N.
+double hertz_force(double e_star, double r_star, double delta);
 
 // The static overlap under a force F (N): delta = (F / K)^(2/3), m.
 double hertz_static_overlap(double e_star, double r_star, double force);

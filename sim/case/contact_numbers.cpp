@@ -1,4 +1,5 @@
-// The derived numbers of the contact law (docs/model.md sections 2 and 2.7); see contact_numbers.h.
+// The derived numbers of the contact law (docs/model.md sections 2 and 2.7), see contact_numbers.h;
+// and sim::hertz_constants (sim/case.h), which the contact law shares.
 #include "sim/case/contact_numbers.h"
 
 #include "sim/angles.h"
@@ -62,41 +63,36 @@ Stiffness hertz_numbers(const Case& setup, Derived& d) {
   const ContactConfig& c = setup.contact;
   if (!(c.youngs_modulus > 0) || !(c.reference_speed > 0)) return {};
   const double radius = setup.particles.diameter / 2;
-  const Material particle{c.youngs_modulus, c.poisson};
-  const Material wall{c.wall_youngs_modulus > 0 ? c.wall_youngs_modulus : c.youngs_modulus,
-                      c.wall_poisson >= 0 ? c.wall_poisson : c.poisson};
-  d.hertz_e_star_pp = effective_youngs_modulus(particle, particle);
-  d.hertz_e_star_pw = effective_youngs_modulus(particle, wall);
-  const double g_pp = hertz_damping(c.restitution, c.clamp_normal);
-  const double g_pw = c.wall_restitution == c.restitution
-                          ? g_pp
-                          : hertz_damping(c.wall_restitution, c.clamp_normal);
-  d.zeta_pp = g_pp / 2;
-  d.zeta_pw = g_pw / 2;
+  const HertzConstants h = hertz_constants(c);
+  d.hertz_e_star_pp = h.e_star_pp;
+  d.hertz_e_star_pw = h.e_star_pw;
+  d.zeta_pp = h.g_n_pp / 2;
+  d.zeta_pw = h.g_n_pw / 2;
+  // The dimensionless impacts, one per dashpot, scaled to each speed and body below.
+  const HertzImpact impact_pp = hertz_impact(h.g_n_pp * std::sqrt(1.5), c.clamp_normal);
+  const HertzImpact impact_pw =
+      h.g_n_pw == h.g_n_pp ? impact_pp : hertz_impact(h.g_n_pw * std::sqrt(1.5), c.clamp_normal);
+  const auto pp_at = [&](double v) {
+    return hertz_contact(impact_pp, h.e_star_pp, radius / 2, d.reduced_mass_pp, v);
+  };
+  const auto pw_at = [&](double v) {
+    return hertz_contact(impact_pw, h.e_star_pw, radius, d.particle_mass, v);
+  };
   const double v = c.reference_speed;
-  const HertzContact pp =
-      hertz_contact(d.hertz_e_star_pp, radius / 2, d.reduced_mass_pp, g_pp, c.clamp_normal, v);
-  const HertzContact pw =
-      hertz_contact(d.hertz_e_star_pw, radius, d.particle_mass, g_pw, c.clamp_normal, v);
+  const HertzContact pp = pp_at(v);
   d.contact_time_pp = pp.duration;
-  d.contact_time_pw = pw.duration;
+  d.contact_time_pw = pw_at(v).duration;
   d.peak_overlap_pp = pp.peak;
   d.stability_speed = std::max(v, d.gas_cfl_velocity);
-  const HertzContact pp_fast = hertz_contact(d.hertz_e_star_pp, radius / 2, d.reduced_mass_pp, g_pp,
-                                             c.clamp_normal, d.stability_speed);
-  const HertzContact pw_fast = hertz_contact(d.hertz_e_star_pw, radius, d.particle_mass, g_pw,
-                                             c.clamp_normal, d.stability_speed);
   Stiffness s;
-  s.packed = 2 * d.hertz_e_star_pp * std::sqrt(radius / 2 * pp.peak);
-  s.pair_pp = 2 * d.hertz_e_star_pp * std::sqrt(radius / 2 * pp_fast.peak);
-  s.pair_pw = 2 * d.hertz_e_star_pw * std::sqrt(radius * pw_fast.peak);
-  const double ratio = c.tangential_ratio > 0
-                           ? c.tangential_ratio
-                           : 4 * effective_shear_modulus(particle, particle) / d.hertz_e_star_pp;
-  s.k_t = ratio * s.packed;
-  d.eta_n_pp = g_pp * std::sqrt(d.reduced_mass_pp * s.packed);
-  d.eta_n_pw = g_pw * std::sqrt(d.particle_mass * s.pair_pw);
-  d.rayleigh_time = rayleigh_time(radius, setup.particles.density, particle);
+  s.packed = 2 * h.e_star_pp * std::sqrt(radius / 2 * pp.peak);
+  s.pair_pp = 2 * h.e_star_pp * std::sqrt(radius / 2 * pp_at(d.stability_speed).peak);
+  s.pair_pw = 2 * h.e_star_pw * std::sqrt(radius * pw_at(d.stability_speed).peak);
+  s.k_t = h.r_t_pp * s.packed;
+  d.eta_n_pp = h.g_n_pp * std::sqrt(d.reduced_mass_pp * s.packed);
+  d.eta_n_pw = h.g_n_pw * std::sqrt(d.particle_mass * s.pair_pw);
+  d.rayleigh_time =
+      rayleigh_time(radius, setup.particles.density, Material{c.youngs_modulus, c.poisson});
   return s;
 }
 
@@ -152,24 +148,35 @@ void derive_contact(const Case& setup, Derived& d) {
             : kBlowUpOverlap * diameter * std::sqrt(k_n / d.particle_mass);
 }
 
-void press_hertz_bed(const Case& setup, Derived& d, double force) {
+void press_hertz_bed(Derived& d, double diameter, double force) {
   if (!(d.hertz_e_star_pp > 0) || !(force > 0)) return;
-  const double r_star = setup.particles.diameter / 4;
+  const double r_star = diameter / 4;
   const double delta = hertz_static_overlap(d.hertz_e_star_pp, r_star, force);
   d.pressed_stiffness = 2 * d.hertz_e_star_pp * std::sqrt(r_star * delta);
   if (d.pressed_stiffness > d.k_n)
     d.stability_limit = std::min(d.stability_limit, packed_limit(d, d.pressed_stiffness));
 }
 
-double wall_overlap_under(const Derived& d, double k_n, double radius, double force) {
-  return d.hertz_e_star_pw > 0 ? hertz_static_overlap(d.hertz_e_star_pw, radius, force)
-                               : force / k_n;
-}
-
-double wall_force_at(const Derived& d, double k_n, double radius, double overlap) {
-  return d.hertz_e_star_pw > 0
-             ? 4.0 / 3.0 * d.hertz_e_star_pw * std::sqrt(radius) * std::pow(overlap, 1.5)
-             : k_n * overlap;
-}
-
 }  // namespace sim::casefile
+
+namespace sim {
+
+HertzConstants hertz_constants(const ContactConfig& c) {
+  const Material particle{c.youngs_modulus, c.poisson};
+  const Material wall{c.wall_youngs_modulus > 0 ? c.wall_youngs_modulus : c.youngs_modulus,
+                      c.wall_poisson >= 0 ? c.wall_poisson : c.poisson};
+  HertzConstants h;
+  h.e_star_pp = effective_youngs_modulus(particle, particle);
+  h.e_star_pw = effective_youngs_modulus(particle, wall);
+  h.r_t_pp = c.tangential_ratio > 0 ? c.tangential_ratio
+                                    : 4 * effective_shear_modulus(particle, particle) / h.e_star_pp;
+  h.r_t_pw = c.tangential_ratio > 0 ? c.tangential_ratio
+                                    : 4 * effective_shear_modulus(particle, wall) / h.e_star_pw;
+  h.g_n_pp = hertz_damping(c.restitution, c.clamp_normal);
+  const double restitution_pw = c.wall_restitution > 0 ? c.wall_restitution : c.restitution;
+  h.g_n_pw =
+      restitution_pw == c.restitution ? h.g_n_pp : hertz_damping(restitution_pw, c.clamp_normal);
+  return h;
+}
+
+}  // namespace sim

@@ -15,12 +15,7 @@ void derive_contact(const Case& setup, Derived& d);
 // layer (and so, on the contacts beneath) stiffens as sqrt(delta): where that pressed stiffness
 // (d.pressed_stiffness, a p-p contact under the force) exceeds d.k_n, the packed bed's limit
 // takes it. Measured on cases/demo at the paper's dt (E = 2.4e6 Pa): pressed at U = 6.3 m/s (a
-// lid overlap of 0.10 d) the bed blew up, at 4 m/s it held.
-void press_hertz_bed(const Case& setup, Derived& d, double force);
-
-// The overlap (m) of a particle pressed on a wall by force (N), and the force at an overlap (m):
-// the linear spring or Hertz's, as d records (Derived::hertz_e_star_pw > 0).
-double wall_overlap_under(const Derived& d, double k_n, double radius, double force);
-double wall_force_at(const Derived& d, double k_n, double radius, double overlap);
+// lid overlap of 0.10 d) the bed blew up, at 4 m/s it held. No-op for the linear law.
+void press_hertz_bed(Derived& d, double diameter, double force);
 
 }  // namespace sim::casefile

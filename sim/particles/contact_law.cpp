@@ -4,7 +4,6 @@
 
 #include "sim/angles.h"
 #include "sim/case.h"
-#include "sim/hertz.h"
 
 #include <cmath>
 
@@ -17,26 +16,17 @@ double damping_ratio(double e) {
   const double l = std::log(e);
   return -l / std::sqrt(kPi * kPi + l * l);
 }
-// Hertz-Mindlin's constants (hertz.h). k_t / S_n is 4 G*/E* (Mindlin), or
-// contact.tangential_ratio; the tangential dashpot has the normal one's coefficient on k_t
-// (mindlin) or equals it (normal), as the linear law's.
+// Hertz-Mindlin's constants (sim/case.h: hertz_constants); the tangential dashpot has the normal
+// one's coefficient on k_t (mindlin) or equals it (normal), as the linear law's.
 void fill_hertz(ContactLaw& law, const ContactConfig& c) {
+  const HertzConstants h = hertz_constants(c);
   law.hertz = true;
-  const Material particle{c.youngs_modulus, c.poisson};
-  const Material wall{c.wall_youngs_modulus > 0 ? c.wall_youngs_modulus : c.youngs_modulus,
-                      c.wall_poisson >= 0 ? c.wall_poisson : c.poisson};
-  const double e_pp = effective_youngs_modulus(particle, particle);
-  const double e_pw = effective_youngs_modulus(particle, wall);
-  law.a_pp = 2 * e_pp;
-  law.a_pw = 2 * e_pw;
-  law.r_t_pp = c.tangential_ratio > 0 ? c.tangential_ratio
-                                      : 4 * effective_shear_modulus(particle, particle) / e_pp;
-  law.r_t_pw = c.tangential_ratio > 0 ? c.tangential_ratio
-                                      : 4 * effective_shear_modulus(particle, wall) / e_pw;
-  law.g_n_pp = hertz_damping(c.restitution, c.clamp_normal);
-  const double restitution_pw = c.wall_restitution > 0 ? c.wall_restitution : c.restitution;
-  law.g_n_pw =
-      restitution_pw == c.restitution ? law.g_n_pp : hertz_damping(restitution_pw, c.clamp_normal);
+  law.a_pp = 2 * h.e_star_pp;
+  law.a_pw = 2 * h.e_star_pw;
+  law.r_t_pp = h.r_t_pp;
+  law.r_t_pw = h.r_t_pw;
+  law.g_n_pp = h.g_n_pp;
+  law.g_n_pw = h.g_n_pw;
   const bool mindlin = c.tangential_damping == TangentialDamping::mindlin;
   law.g_t_pp = mindlin ? law.g_n_pp * std::sqrt(law.r_t_pp) : law.g_n_pp;
   law.g_t_pw = mindlin ? law.g_n_pw * std::sqrt(law.r_t_pw) : law.g_n_pw;

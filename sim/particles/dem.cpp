@@ -166,7 +166,7 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
   const double sqrt_mstar_uniform = kUniform ? std::sqrt(0.5 / p.uniform_inv_mass) : 0.0;
   const double r_uniform = nl.uniform_radius;
   const double mu_r = law.mu_r;
-  const double mstar_uniform = kUniform ? 0.5 / p.uniform_inv_mass : 0.0;
+  const double mstar_uniform = kUniform ? 0.5 / p.uniform_inv_mass : 0.0;  // kHertz
   const double h_a = law.a_pp, h_rt = law.r_t_pp, h_gn = law.g_n_pp, h_gt = law.g_t_pp;
   // The reduced moment of inertia I_i I_j / (I_i + I_j) of equal spheres (rolling resistance).
   const double inertia_uniform =
@@ -207,8 +207,7 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
         const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
         const double inv = 1.0 / dist;
         const double delta = ri + rj - dist;
-        const double sqrt_mstar = kUniform ? sqrt_mstar_uniform : std::sqrt(1.0 / (im[i] + im[j]));
-        double kn = k_n, eta_n = c_n * sqrt_mstar, kt = k_t, eta_t = c_t * sqrt_mstar;
+        double kn = k_n, eta_n, kt = k_t, eta_t;
         if constexpr (kHertz) {
           const double mstar = kUniform ? mstar_uniform : 1.0 / (im[i] + im[j]);
           const HertzTerms h =
@@ -217,6 +216,11 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
           eta_n = h.eta_n;
           kt = h.k_t;
           eta_t = h.eta_t;
+        } else {
+          const double sqrt_mstar =
+              kUniform ? sqrt_mstar_uniform : std::sqrt(1.0 / (im[i] + im[j]));
+          eta_n = c_n * sqrt_mstar;
+          eta_t = c_t * sqrt_mstar;
         }
         double h0 = hx[k], h1 = hy[k], h2 = hz[k];
         const ContactOut f = linear_contact(dx * inv, dy * inv, dz * inv, delta, vx[i] - vx[j],
