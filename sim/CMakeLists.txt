@@ -26,17 +26,24 @@ add_library(sim STATIC
   correlations.cpp
   diagnostics.cpp
   gas_step.cpp
+  gas_step_3d.cpp
   initial_state.cpp
   run_start.cpp
   hertz.cpp
   snapshot.cpp
   step.cpp
   coupling/interphase_force.cpp
+  coupling/interphase_force_3d.cpp
   coupling/void_fraction.cpp
+  coupling/void_fraction_3d.cpp
   fluid/band_cholesky.cpp
   fluid/boundaries.cpp
+  fluid/boundaries_3d.cpp
+  fluid/conjugate_gradient.cpp
   fluid/momentum.cpp
+  fluid/momentum_3d.cpp
   fluid/pressure_projection.cpp
+  fluid/pressure_3d.cpp
   particles/contact_law.cpp
   particles/dem.cpp
   particles/neighbor_list.cpp

@@ -341,10 +341,14 @@ void derive(Case& setup) {
     gas.cells_z =
         static_cast<int>(std::min(cell_count(setup.column.height, gas.cell_size), kMostCells));
   }
+  d.gas_cell_x = gas.cells_x > 0 ? setup.column.depth / gas.cells_x : 0;
   d.gas_cell_y = gas.cells_y > 0 ? setup.column.width / gas.cells_y : 0;
   d.gas_cell_z = gas.cells_z > 0 ? setup.column.height / gas.cells_z : 0;
   const double jets = gas.model == GasModel::coupled ? peak_jet_velocity(setup.inlet.jets) : 0;
-  const double smallest_cell = std::min(d.gas_cell_y, d.gas_cell_z);
+  const double smallest_cell = gas.cells_x > 1
+                                   ? std::min({d.gas_cell_x, d.gas_cell_y, d.gas_cell_z})
+                                   : std::min(d.gas_cell_y, d.gas_cell_z);
+  d.gas_cell_min = smallest_cell;
   d.gas_cfl = smallest_cell > 0 && gas.eps_floor > 0
                   ? d.gas_cfl_velocity / gas.eps_floor * d.dt * d.gas_every / smallest_cell
                   : 0;
@@ -444,10 +448,18 @@ std::string describe_derived(const Case& setup) {
   }
   row("gas model", "", std::string(name_of(kGasModelNames, gas.model)), "",
       "drag \"" + std::string(name_of(kDragNames, gas.drag)) + "\", eps floor " + v(gas.eps_floor));
-  row("grid", "ny x nz", std::to_string(gas.cells_y) + " x " + std::to_string(gas.cells_z), "-");
+  if (gas.cells_x > 1)
+    row("grid", "nx x ny x nz",
+        std::to_string(gas.cells_x) + " x " + std::to_string(gas.cells_y) + " x " +
+            std::to_string(gas.cells_z),
+        "-", "the 3-D gas");
+  else
+    row("grid", "ny x nz", std::to_string(gas.cells_y) + " x " + std::to_string(gas.cells_z), "-");
   const auto per_particle = [&](double cell) {
     return diameter > 0 ? "= " + format_sig(cell / diameter, 3) + " d_p" : std::string();
   };
+  if (gas.cells_x > 1)
+    row("cell size through D", "dx", v(d.gas_cell_x * 1000), "mm", per_particle(d.gas_cell_x));
   row("cell size across W", "dy", v(d.gas_cell_y * 1000), "mm", per_particle(d.gas_cell_y));
   row("cell size along H", "dz", v(d.gas_cell_z * 1000), "mm", per_particle(d.gas_cell_z));
   row("u_mf Ergun", "u_mf", v(d.umf_ergun), "m/s", "eps_mf 0.45, g");

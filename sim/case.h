@@ -102,9 +102,10 @@ struct GasConfig {
   GasModel model = GasModel::none;  // none: DEM only; coupled: the locally averaged gas (section 3)
   double density = 1.205;           // rho_g, kg/m^3 (air, ambient)
   double viscosity = 1.8e-5;        // mu, Pa s
-  int cells_y = 15;                 // ny, cells across the width W (case key gas.cells = [ny, nz])
-  int cells_z = 100;                // nz, cells along the height H
-  double cell_size = 0.0;           // m; > 0 sets ny = round(W/size), nz = round(H/size)
+  int cells_x = 1;    // nx, cells through the depth D: 1 is the depth-averaged gas, > 1 the 3-D gas
+  int cells_y = 15;   // ny, cells across the width W (gas.cells = [ny, nz] or [nx, ny, nz])
+  int cells_z = 100;  // nz, cells along the height H
+  double cell_size = 0.0;  // m; > 0 sets ny = round(W/size), nz = round(H/size)
   DragModel drag = DragModel::seed;
   double eps_floor = 0.3;  // lowest void fraction the solver sees (counted when it acts), -
 };
@@ -123,6 +124,8 @@ struct InletJet {
   double velocity = 0;  // m/s, superficial, added to U over the width
   double start = 0;     // s after gas-on
   double duration = 0;  // s open; 0 = from start on
+  double x_center = 0;  // m, X of its middle (the 3-D gas)
+  double x_width = 0;   // m, along X (at least one gas cell); 0 = the whole depth
 };
 
 struct InletConfig {
@@ -300,7 +303,9 @@ struct Derived {
   // strike the lid so (`check` warns above it).
   double impact_velocity = 0;  // m/s
   // Gas (filled whatever gas.model is, for `fluidbed check`):
+  double gas_cell_x = 0;                  // dx = D/nx (the 3-D gas; D for the depth-averaged), m
   double gas_cell_y = 0, gas_cell_z = 0;  // dy = W/ny, dz = H/nz, m
+  double gas_cell_min = 0;                // the smallest of them (dx only for the 3-D gas), m
   double umf_ergun = 0;                   // u_mf from Ergun with g, eps_mf = 0.45, m/s
   double umf_ergun_tilted = 0;            // ... with g cos(theta), m/s
   double umf_wen_yu = 0;                  // Wen-Yu correlation (C1 = 33.7, C2 = 0.0408), m/s

@@ -184,6 +184,25 @@ class Reader {
 };
 
 // Every field of the State that the next step reads (workspaces and timers are not state).
+// The 3-D gas's records (gas.g3), in a file only where the gas is 3-D.
+template <class Archive, class G>
+void gas3_fields(Archive& a, G& g) {
+  a.field("gas.three_d", g.three_d);
+  auto& g3 = g.g3;
+  auto& grid = g3.grid;
+  a.field("gas3.nx", grid.n[0]), a.field("gas3.ny", grid.n[1]), a.field("gas3.nz", grid.n[2]);
+  a.field("gas3.dx", grid.h[0]), a.field("gas3.dy", grid.h[1]), a.field("gas3.dz", grid.h[2]);
+  a.field("gas3.solid", g3.solid), a.field("gas3.eps", g3.eps);
+  a.field("gas3.eps_old", g3.eps_old), a.field("gas3.p", g3.p);
+  a.field("gas3.u", g3.vel[0]), a.field("gas3.v", g3.vel[1]), a.field("gas3.w", g3.vel[2]);
+  a.field("gas3.ku", g3.k[0]), a.field("gas3.kv", g3.k[1]), a.field("gas3.kw", g3.k[2]);
+  a.field("gas3.mu", g3.m[0]), a.field("gas3.mv", g3.m[1]), a.field("gas3.mw", g3.m[2]);
+  auto& st = g.stats;
+  a.field("gas.stats.momentum_x", st.momentum_x), a.field("gas.stats.drag_x", st.drag_x);
+  a.field("gas.stats.drag_on_gas_x", st.drag_on_gas_x);
+  a.field("gas.stats.pressure_iterations", st.pressure_iterations);
+}
+
 template <class Archive, class S>
 void state_fields(Archive& a, S& s) {
   auto& p = s.particles;
@@ -264,6 +283,11 @@ void state_fields(Archive& a, S& s) {
   a.field("gas.stats.drag_on_gas_y", st.drag_on_gas_y);
   a.field("gas.stats.drag_on_gas_z", st.drag_on_gas_z);
   a.field("gas.stats.steps", st.steps);
+  if constexpr (std::is_const_v<S>) {
+    if (g.three_d) gas3_fields(a, g);
+  } else if (a.has("gas.three_d")) {
+    gas3_fields(a, g);
+  }
   // The inlet schedule as [t0, u0, t1, u1, ...].
   std::vector<double> schedule;
   for (const InletPoint& point : s.inlet_schedule)
@@ -420,6 +444,10 @@ void read_checkpoint(const std::filesystem::path& file, State& state, Checkpoint
     auto& work = loaded.gas.work;
     for (auto* a : {&work.v_hat, &work.dv, &work.gpy}) a->assign(nv, 0.0);
     for (auto* a : {&work.w_hat, &work.dw, &work.gpz}) a->assign(nw, 0.0);
+    Gas3& g3 = loaded.gas.g3;
+    for (int a = 0; a < 3 && loaded.gas.three_d; ++a)
+      for (auto* v : {&g3.work.hat[a], &g3.work.dcoef[a], &g3.work.gp[a]})
+        v->assign(g3.grid.faces(a), 0.0);
   }
   loaded.neighbors.uniform_radius = common_radius(loaded.particles);  // derived, not stored
   loaded.threads = state.threads > 0 ? state.threads : 1;

@@ -18,7 +18,7 @@
 
 namespace sim {
 
-GasState make_gas(const Case& setup) {
+GasState make_gas(const Case& setup, bool three_d) {
   GasState g;
   g.grid.ny = setup.gas.cells_y;
   g.grid.nz = setup.gas.cells_z;
@@ -45,6 +45,7 @@ GasState make_gas(const Case& setup) {
   g.kw.assign(nw, 0.0);
   g.mw.assign(nw, 0.0);
   g.inlet.assign(static_cast<std::size_t>(g.grid.ny), 0.0);
+  if (three_d || setup.gas.cells_x > 1) make_gas_3d(g, setup.gas.cells_x, setup.column.depth);
   return g;
 }
 
@@ -98,6 +99,10 @@ void gas_step(GasState& gas, Particles& p, double dt, double inlet_velocity, int
 }
 
 void gas_step(GasState& gas, Particles& p, double dt, int threads) {
+  if (gas.three_d) {
+    gas_step_3d(gas, p, dt, threads);
+    return;
+  }
   const auto t0 = Clock::now();
   // Coupling, particles to gas: void fraction, drag coefficients with the slip to the old gas
   // velocity, and those spread to the faces.

@@ -7,7 +7,17 @@
 
 namespace sim {
 
-GasState make_gas(const Case& setup);
+// The depth-averaged gas for gas.cells = [ny, nz], the 3-D gas (gas_step_3d.cpp) for [nx, ny, nz]
+// with nx > 1, or when three_d is asked for (tests: the 3-D scheme at nx = 1 against the
+// depth-averaged one).
+GasState make_gas(const Case& setup, bool three_d = false);
+
+// The 3-D grid and fields of gas (its 2-D grid set) with nx cells through the depth.
+void make_gas_3d(GasState& gas, int nx, double depth);
+
+// One step of the 3-D gas: the stages of gas_step on gas.g3, then its depth averages into the 2-D
+// fields. gas_step calls it when gas.three_d.
+void gas_step_3d(GasState& gas, Particles& p, double dt, int threads);
 
 // One gas step of length dt with the inlet faces' superficial velocities in gas.inlet (set by
 // set_inlet_flux, fluid/boundaries.h), in stages (gas.cpp):

@@ -265,6 +265,55 @@ void check_neighbors(const State& s, Problems& p) {
           std::to_string(band));
 }
 
+// The 3-D gas: its grid matches the 2-D one and fills the depth, its fields' lengths and ranges.
+void check_gas3(const State& s, Problems& p) {
+  const GasState& g = s.gas;
+  const Grid3& grid = g.g3.grid;
+  constexpr double kMostCells = 1e8;
+  if (grid.n[0] < 1 || grid.n[1] != g.grid.ny || grid.n[2] != g.grid.nz ||
+      static_cast<double>(grid.n[0]) * grid.n[1] * grid.n[2] > kMostCells) {
+    p.add("the 3-D gas grid of " + std::to_string(grid.n[0]) + " x " + std::to_string(grid.n[1]) +
+          " x " + std::to_string(grid.n[2]) + " cells does not match the gas grid of " +
+          std::to_string(g.grid.ny) + " x " + std::to_string(g.grid.nz) +
+          " (or exceeds 1e8 cells)");
+    return;
+  }
+  const auto close = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::abs(b); };
+  if (!close(grid.n[0] * grid.h[0], s.box.lx) || !close(grid.h[1], g.grid.dy) ||
+      !close(grid.h[2], g.grid.dz)) {
+    p.add("the 3-D gas grid's cells (" + number(grid.h[0]) + " x " + number(grid.h[1]) + " x " +
+          number(grid.h[2]) + " m) do not fill the box");
+    return;
+  }
+  if (g.band_solver != (grid.columns() <= kBandSolverMaxWidth))
+    p.add("gas.band_solver does not match a 3-D grid of " + std::to_string(grid.columns()) +
+          " cells in a layer");
+  const auto nc = static_cast<std::size_t>(grid.cells());
+  const Gas3& g3 = g.g3;
+  struct Field {
+    const char* name;
+    const std::vector<double>& values;
+    std::size_t length;
+    double lo, hi;
+  };
+  const Field fields[] = {{"gas3.solid", g3.solid, nc, 0, INFINITY},
+                          {"gas3.eps", g3.eps, nc, 0, 1},
+                          {"gas3.eps_old", g3.eps_old, nc, 0, 1},
+                          {"gas3.p", g3.p, nc, -INFINITY, INFINITY},
+                          {"gas3.u", g3.vel[0], grid.faces(0), -INFINITY, INFINITY},
+                          {"gas3.v", g3.vel[1], grid.faces(1), -INFINITY, INFINITY},
+                          {"gas3.w", g3.vel[2], grid.faces(2), -INFINITY, INFINITY},
+                          {"gas3.ku", g3.k[0], grid.faces(0), -INFINITY, INFINITY},
+                          {"gas3.kv", g3.k[1], grid.faces(1), -INFINITY, INFINITY},
+                          {"gas3.kw", g3.k[2], grid.faces(2), -INFINITY, INFINITY},
+                          {"gas3.mu", g3.m[0], grid.faces(0), -INFINITY, INFINITY},
+                          {"gas3.mv", g3.m[1], grid.faces(1), -INFINITY, INFINITY},
+                          {"gas3.mw", g3.m[2], grid.faces(2), -INFINITY, INFINITY}};
+  for (const Field& f : fields) p.length(f.name, f.values, f.length);
+  if (p.any()) return;
+  for (const Field& f : fields) p.values(f.name, f.values, f.lo, f.hi);
+}
+
 void check_gas(const State& s, Problems& p) {
   if (!s.gas_on) return;
   const GasState& g = s.gas;
@@ -284,8 +333,12 @@ void check_gas(const State& s, Problems& p) {
           " m) does not fill the box");
     return;
   }
-  if (g.band_solver != (grid.ny <= kBandSolverMaxWidth))
+  if (g.three_d) {
+    check_gas3(s, p);
+    if (p.any()) return;
+  } else if (g.band_solver != (grid.ny <= kBandSolverMaxWidth)) {
     p.add("gas.band_solver does not match a grid " + std::to_string(grid.ny) + " cells across");
+  }
   if (static_cast<int>(g.drag.model) < 0 ||
       static_cast<int>(g.drag.model) > static_cast<int>(DragModel::gidaspow_smooth))
     p.add("gas.drag.model = " + std::to_string(static_cast<int>(g.drag.model)) +

@@ -12,6 +12,7 @@ add_executable(test_sim
   sim/test_initial_state.cpp
   sim/test_snapshot.cpp
   sim/test_gas.cpp
+  sim/test_gas_3d.cpp
   sim/test_contact_model.cpp
   sim/test_hertz_mindlin.cpp
   sim/test_conservation.cpp

@@ -24,6 +24,8 @@ const JetField kJetFields[] = {
     {"velocity", &InletJet::velocity, kInletVelocityRange, true, "m/s"},
     {"start", &InletJet::start, Range{0, kUnbounded}, false, "s"},
     {"duration", &InletJet::duration, Range{0, kUnbounded}, false, "s"},
+    {"x_center", &InletJet::x_center, Range{0, kUnbounded}, false, "m"},
+    {"x_width", &InletJet::x_width, Range{0, kUnbounded}, false, "m"},
 };
 
 constexpr const char* kJetExample =
@@ -59,7 +61,7 @@ void read_jets(CaseReader& in, Case& setup) {
       if (!known) {
         in.problems.push_back(entry + "." + std::string(key.str()) +
                               ": unknown field; a jet has center, width, velocity, start, "
-                              "duration");
+                              "duration, x_center, x_width");
         ok = false;
       }
     }
@@ -99,6 +101,8 @@ std::string write_jets(const Case& setup) {
     out += "{ ";
     bool first = true;
     for (const JetField& f : kJetFields) {
+      const bool depth_field = f.field == &InletJet::x_center || f.field == &InletJet::x_width;
+      if (depth_field && jet.x_width <= 0) continue;  // the whole depth: not written
       out += first ? "" : ", ";
       out += f.name;
       out += " = ";

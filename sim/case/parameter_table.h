@@ -15,6 +15,7 @@
 namespace sim::casefile {
 
 inline constexpr std::int64_t kMaxGasCells = 2000;  // most gas cells along one direction
+inline constexpr double kMaxGasCells3 = 4e6;        // most cells of the 3-D gas (nx ny nz)
 
 struct Parameter {
   std::string path;         // section.key

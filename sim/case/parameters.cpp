@@ -11,6 +11,7 @@
 #include "sim/case/names.h"
 #include "sim/case/parameter_table.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -161,6 +162,53 @@ Parameter integer_pair(std::string path, FieldA a, FieldB b, std::string shape, 
     text += ", ";
     text += std::to_string(b(setup));
     return text + "]";
+  };
+  return p;
+}
+
+// gas.cells: [ny, nz] (the depth-averaged gas) or [nx, ny, nz] (the 3-D gas), each in 1..hi.
+Parameter gas_cells_key(std::int64_t hi) {
+  const std::string range = "1.." + std::to_string(hi);
+  Parameter p{"gas.cells",
+              "[ny, nz] or [nx, ny, nz]",
+              "-",
+              "each in " + range,
+              "gas cells across W and along H, each at least one particle diameter; with three, "
+              "nx through the depth D first (the 3-D gas)",
+              {},
+              {},
+              {}};
+  p.read = [=](CaseReader& in, Case& setup) {
+    const std::string path = "gas.cells";
+    const toml::node* node = in.find(path);
+    if (node == nullptr) return;
+    const auto* array = node->as_array();
+    const bool shaped = array != nullptr && (array->size() == 2 || array->size() == 3) &&
+                        std::all_of(array->begin(), array->end(),
+                                    [](const toml::node& n) { return n.is_integer(); });
+    if (!shaped) {
+      in.problem(path,
+                 "must be an array of two integers [ny, nz] (cells across W, along H) or three "
+                 "[nx, ny, nz] (through the depth D first: the 3-D gas)",
+                 format_node(*node));
+      return;
+    }
+    std::int64_t n[3] = {1, 0, 0};
+    const std::size_t skip = array->size() == 2 ? 1 : 0;
+    for (std::size_t i = 0; i < array->size(); ++i) n[i + skip] = (*array)[i].as_integer()->get();
+    if (std::any_of(n, n + 3, [&](std::int64_t v) { return v < 1 || v > hi; })) {
+      in.problem(path, "each must be in " + range, format_node(*node));
+      return;
+    }
+    setup.gas.cells_x = static_cast<int>(n[0]);
+    setup.gas.cells_y = static_cast<int>(n[1]);
+    setup.gas.cells_z = static_cast<int>(n[2]);
+  };
+  p.write = [](const Case& setup) {
+    const GasConfig& g = setup.gas;
+    std::string text(1, '[');
+    if (g.cells_x != 1) text += std::to_string(g.cells_x) + ", ";
+    return text + std::to_string(g.cells_y) + ", " + std::to_string(g.cells_z) + "]";
   };
   return p;
 }
@@ -366,10 +414,7 @@ std::vector<Parameter> gas_keys() {
              "none: DEM only; coupled: the locally averaged gas"),
       number("gas.density", FIELD(gas.density), "kg/m^3", positive, "rho_g (air: 1.205)"),
       number("gas.viscosity", FIELD(gas.viscosity), "Pa s", positive, "mu (air: 1.8e-5)"),
-      integer_pair("gas.cells", FIELD(gas.cells_y), FIELD(gas.cells_z), "[ny, nz]", "-", 1,
-                   kMaxGasCells,
-                   "gas cells across W and along H, each at least one particle diameter", "",
-                   "(cells across W, along H)"),
+      gas_cells_key(kMaxGasCells),
       number("gas.cell_size", FIELD(gas.cell_size), "m", non_negative,
              "> 0: cells of about this size instead of gas.cells (written back as gas.cells)",
              "; 0 uses gas.cells"),
@@ -391,12 +436,14 @@ std::vector<Parameter> gas_keys() {
                 read_schedule,
                 write_schedule},
       Parameter{"inlet.jets",
-                "[{center, width, velocity, start, duration}, ...]",
-                "m, m, m/s, s, s",
+                "[{center, width, velocity, start, duration, x_center, x_width}, ...]",
+                "m, m, m/s, s, s, m, m",
                 "inside the distributor, width >= one gas cell, velocity " + inlet.text() +
-                    " m/s, start and duration >= 0",
+                    " m/s, start and duration >= 0; x_width > 0 only with the 3-D gas",
                 "orifices: U + velocity over [center - width/2, center + width/2], open from "
-                "start (s after gas-on) for duration (0: stays open); [] = a uniform inlet",
+                "start (s after gas-on) for duration (0: stays open), through the whole depth "
+                "or (the 3-D gas) over [x_center - x_width/2, x_center + x_width/2]; [] = a "
+                "uniform inlet",
                 {},
                 read_jets,
                 write_jets},

@@ -88,6 +88,16 @@ void validate_gas(CaseReader& in, Case& setup) {
     }
   }
 
+  // The 3-D gas: a bounded number of cells (memory: about 0.3 kB each).
+  const double cells3 = static_cast<double>(gas.cells_x) * gas.cells_y * gas.cells_z;
+  if (grid_ok && gas.cells_x > 1 && cells3 > kMaxGasCells3) {
+    in.problem("gas.cells",
+               "gives " + format_sig(cells3, 6) + " cells; the 3-D gas takes at most " +
+                   format_sig(kMaxGasCells3, 6) + ", use fewer cells",
+               in.written("gas.cells"));
+    grid_ok = false;
+  }
+
   // Cells larger than a particle (docs/model.md section 3), for the coupled gas.
   if (gas.model != GasModel::coupled || !grid_ok ||
       !good({"gas.model", "column.width", "column.height", "particles.diameter"})) {
@@ -106,8 +116,11 @@ void validate_gas(CaseReader& in, Case& setup) {
   };
   std::string smallest;
   double size_needed = 0;  // the least gas.cell_size that makes every cell large enough
-  for (const Direction& dir : {Direction{column.width, gas.cells_y, "across W"},
-                               Direction{column.height, gas.cells_z, "along H"}}) {
+  std::vector<Direction> directions = {{column.width, gas.cells_y, "across W"},
+                                       {column.height, gas.cells_z, "along H"}};
+  if (gas.cells_x > 1)
+    directions.insert(directions.begin(), {column.depth, gas.cells_x, "through D"});
+  for (const Direction& dir : directions) {
     const double cell = dir.length / dir.cells;
     if (cell >= diameter * (1 - kSlack)) continue;
     const double most = std::floor(dir.length / diameter * (1 + kSlack));
@@ -129,6 +142,33 @@ void validate_gas(CaseReader& in, Case& setup) {
                "a cell of " + smallest + particle + "use a gas.cell_size of at least " +
                    format_mm(size_needed),
                in.written(key));
+  }
+}
+
+// A jet's extent through the depth (x_center, x_width): the 3-D gas, inside [0, D], a cell wide.
+void validate_jet_depth(CaseReader& in, const Case& setup, const InletJet& jet,
+                        const std::string& path) {
+  constexpr double kSlack = 1e-9;  // m
+  const double depth = setup.column.depth;
+  if (setup.gas.cells_x < 2) {
+    in.problems.push_back(path +
+                          ".x_width: an orifice narrower than the depth needs the 3-D gas "
+                          "(gas.cells = [nx, ny, nz] with nx >= 2); use x_width = 0 for "
+                          "the whole depth");
+    return;
+  }
+  const double x0 = jet.x_center - 0.5 * jet.x_width, x1 = jet.x_center + 0.5 * jet.x_width;
+  if (x0 < -kSlack || x1 > depth + kSlack) {
+    in.problems.push_back(path + ": the orifice [" + format_sig(x0, 4) + ", " + format_sig(x1, 4) +
+                          "] m through the depth leaves [0, " + format_sig(depth, 4) +
+                          "] m (column.depth); move x_center or narrow x_width");
+  }
+  const double dx = depth / setup.gas.cells_x;
+  if (jet.x_width < dx * (1 - kSlack)) {
+    in.problems.push_back(path + ".x_width: " + format_mm(jet.x_width) +
+                          " is narrower than a gas cell (" + format_mm(dx) +
+                          " through D); use an x_width >= " + format_mm(dx) +
+                          " or more gas.cells through the depth");
   }
 }
 
@@ -161,6 +201,7 @@ void validate_jets(CaseReader& in, const Case& setup) {
                             " across W); the gas would spread it over the cell; use a width >= " +
                             format_mm(dy) + " or more gas.cells across");
     }
+    if (jet.x_width > 0) validate_jet_depth(in, setup, jet, path);
   }
 }
 
@@ -369,7 +410,7 @@ void validate_rotation_and_cfl(CaseReader& in, const Case& setup, const Derived&
                           format_sig(d.gas_cfl_velocity, 3) + " m/s / gas.eps_floor " +
                           format_sig(setup.gas.eps_floor, 2) + " x dt_gas " +
                           format_sig(d.dt * d.gas_every, 3) + " s / cell " +
-                          format_mm(std::min(d.gas_cell_y, d.gas_cell_z)) + ")";
+                          format_mm(d.gas_cell_min) + ")";
   if (per_gas_step <= 1) {
     const auto most = static_cast<long long>(std::floor(1 / per_gas_step));
     std::string got = std::to_string(setup.time.gas_every);

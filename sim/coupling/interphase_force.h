@@ -26,4 +26,10 @@ void interior_pressure_gradient(GasState& gas);
 // the X drag is -c_p v_x); the totals of the drag into gas.stats.drag_y, drag_z.
 void force_on_particles(GasState& gas, Particles& p, int threads);
 
+// The same for the 3-D gas (gas.g3; interphase_force_3d.cpp), with the X drag from the gas's own
+// X velocity; drag_coefficients above serves both.
+void drag_to_faces_3d(GasState& gas, const Particles& p, int threads);
+void interior_pressure_gradient_3d(GasState& gas);
+void force_on_particles_3d(GasState& gas, Particles& p, int threads);
+
 }  // namespace sim

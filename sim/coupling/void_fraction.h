@@ -18,4 +18,9 @@ void deposit_solid_volume(GasState& gas, const Particles& p);
 // |u - u_p| against the current (old) gas velocity (gas.work.eps_p, slip_p).
 void particle_stencils(GasState& gas, const Particles& p, int threads);
 
+// The same for the 3-D gas (gas.g3; void_fraction_3d.cpp): the sphere-slab fractions in X as well,
+// the trilinear stencils (gas.g3.stencil), and eps_p and the slip in gas.work.
+void update_void_fraction_3d(GasState& gas, const Particles& p, int threads);
+void particle_stencils_3d(GasState& gas, const Particles& p, int threads);
+
 }  // namespace sim

@@ -22,6 +22,7 @@ void set_inlet_flux(GasState& gas, double inlet_velocity, const std::vector<Inle
       if (overlap > 0) gas.inlet[static_cast<std::size_t>(j)] += jet.velocity * overlap / g.dy;
     }
   }
+  if (gas.three_d) set_inlet_flux_3d(gas, inlet_velocity, jets, t);
 }
 
 void start_from_inlet_flow(GasState& gas) {

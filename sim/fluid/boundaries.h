@@ -38,4 +38,14 @@ void apply_inlet_velocity(GasState& gas);
 // gas.stats.pressure_drop.
 void boundary_pressure_gradient(GasState& gas);
 
+// The same for the 3-D gas (gas.g3; boundaries_3d.cpp): the inlet per column (i, j), a jet over
+// [x_center - x_width/2, x_center + x_width/2] through the depth (the whole depth when x_width is
+// 0), split exactly between the faces it overlaps.
+void set_inlet_flux_3d(GasState& gas, double inlet_velocity, const std::vector<InletJet>& jets,
+                       double t);
+void start_from_inlet_flow_3d(GasState& gas);
+// u = 0 on the X walls, v = 0 on the Y walls, w = U_ij/eps' on the inlet faces.
+void apply_boundary_velocity_3d(GasState& gas);
+void boundary_pressure_gradient_3d(GasState& gas);
+
 }  // namespace sim

@@ -22,6 +22,7 @@
 
 #include "sim/case.h"
 #include "sim/drag_parameters.h"
+#include "sim/fluid/gas3.h"
 
 #include <memory>
 #include <vector>
@@ -50,7 +51,9 @@ struct GasStats {
   double momentum_y = 0, momentum_z = 0;        // gas momentum rho sum eps u V, kg m/s
   double drag_y = 0, drag_z = 0;                // total drag (beta part) on the particles, N
   double drag_on_gas_y = 0, drag_on_gas_z = 0;  // total drag on the gas incl. boundary faces, N
-  std::int64_t steps = 0;                       // gas steps taken
+  double momentum_x = 0, drag_x = 0, drag_on_gas_x = 0;  // the same through the depth (3-D gas)
+  int pressure_iterations = 0;  // conjugate-gradient iterations of the last solve (3-D gas)
+  std::int64_t steps = 0;       // gas steps taken
   double coupling_seconds = 0;  // wall time in void fraction, stencils, drag, forces, s
   double solve_seconds = 0;     // wall time in momentum + pressure, s
 };
@@ -106,6 +109,11 @@ struct GasState {
   std::vector<std::size_t> band_start;  // start of each block's band in block_scratch
   PressureSolverHandle solver;
   bool band_solver = true;  // band Cholesky (grid at most kBandSolverMaxWidth across), else Eigen
+                            // (the 3-D gas: else conjugate gradients)
+  // The 3-D gas (gas3.h): solved on g3 when three_d; the 2-D fields above then hold its depth
+  // averages (eps, eps_old, solid, p, v, w; not kv, mv, kw, mw).
+  bool three_d = false;
+  Gas3 g3;
   GasStats stats;
   bool started = false;  // eps_old valid
 };

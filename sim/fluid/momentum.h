@@ -14,4 +14,8 @@ namespace sim {
 // convection.
 void momentum_predictor(GasState& gas, double dt);
 
+// The same for the 3-D gas (gas.g3): u_hat and D at the interior x-, y- and z-faces and the outlet
+// faces (gas.g3.work.hat, dcoef), per axis (momentum_3d.cpp).
+void momentum_predictor_3d(GasState& gas, double dt, int threads);
+
 }  // namespace sim

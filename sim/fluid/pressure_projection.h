@@ -22,4 +22,18 @@ void solve_pressure(GasState& gas);
 // above the outlet row). The wall and inlet faces are set by boundaries.h.
 void correct_velocity(GasState& gas);
 
+// The 3-D gas (gas.g3, pressure_3d.cpp): continuity is held to this (|residual| dt per cell) when
+// conjugate gradients solve it; the band Cholesky holds it to round-off.
+inline constexpr double kMassTolerance3 = 1e-10;
+
+// The 7-point system (gas.g3.pressure) from eps, eps_old, u_hat and D, as above.
+void assemble_pressure_equation_3d(GasState& gas, double dt, int threads);
+
+// Into gas.g3.p: the band Cholesky when gas.band_solver, else conjugate gradients warm-started from
+// the last step's pressure (gas.g3.iterations). Throws std::runtime_error if neither succeeds.
+void solve_pressure_3d(GasState& gas, double dt, int threads);
+
+// u' = u_hat - D grad P' at the interior faces and the outlet faces of the 3-D gas.
+void correct_velocity_3d(GasState& gas, int threads);
+
 }  // namespace sim

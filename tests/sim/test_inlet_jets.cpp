@@ -89,6 +89,39 @@ TEST(InletJets, BadJetsAreRefusedWithTheKeyAndTheFix) {
       "inlet.jets: needs gas.model = \"coupled\""));
   EXPECT_TRUE(problems_of("[{ center = 0.14, width = 0.02, velocity = 5.0 }]").empty())
       << "an orifice flush with the wall is inside the distributor";
+  // Through the depth: only the 3-D gas resolves it, inside [0, D], at least a cell.
+  const std::string deep = "[{ center = 0.075, width = 0.02, velocity = 5.0, x_center = 0.01, ";
+  EXPECT_TRUE(any_contains(problems_of(deep + "x_width = 0.01 }]"),
+                           "inlet.jets[0].x_width: an orifice narrower than the depth needs the "
+                           "3-D gas (gas.cells = [nx, ny, nz] with nx >= 2)"));
+  const std::string three_d = "gas.cells=[2, 15, 50]";
+  EXPECT_TRUE(problems_of(deep + "x_width = 0.01 }]", three_d).empty());
+  EXPECT_TRUE(any_contains(problems_of(deep + "x_width = 0.03 }]", three_d),
+                           "inlet.jets[0]: the orifice [-0.005, 0.025] m through the depth leaves "
+                           "[0, 0.02] m (column.depth)"));
+  EXPECT_TRUE(any_contains(problems_of(deep + "x_width = 0.005 }]", three_d),
+                           "inlet.jets[0].x_width: 5.0 mm is narrower than a gas cell (10.0 mm "
+                           "through D)"));
+}
+
+TEST(InletJets, ThroughPartOfTheDepthReadAndWrittenBack) {
+  // x_center and x_width round-trip; a jet over the whole depth writes neither (old files read
+  // the same).
+  const sim::Case c = sim::load_case_string(
+      std::string(kJetCase),
+      {"gas.cells=[2, 15, 50]",
+       "inlet.jets=[{ center = 0.075, width = 0.02, velocity = 5.0, x_center = 0.005, x_width = "
+       "0.01 }, { center = 0.03, width = 0.02, velocity = 1.0 }]"});
+  const std::string text = sim::to_toml(c);
+  EXPECT_NE(text.find("x_center = 0.005, x_width = 0.01"), std::string::npos);
+  EXPECT_NE(text.find("cells = [2, 15, 50]"), std::string::npos);
+  const sim::Case back = sim::load_case_string(text);
+  EXPECT_EQ(back.inlet.jets[0].x_center, 0.005);
+  EXPECT_EQ(back.inlet.jets[0].x_width, 0.01);
+  EXPECT_EQ(back.inlet.jets[1].x_width, 0.0);
+  EXPECT_EQ(back.gas.cells_x, 2);
+  EXPECT_EQ(sim::to_toml(sim::load_case_string(std::string(kJetCase))).find("x_width ="),
+            std::string::npos);
 }
 
 TEST(InletJets, EachFaceCarriesItsShareAndTheTotalIsTheSum) {
