@@ -152,6 +152,35 @@ TEST(Checkpoint, AHertzMindlinRunResumesAsHertzMindlin) {
   EXPECT_EQ(differences(original, resumed), 0u) << "the resumed run went another way";
 }
 
+TEST(Checkpoint, A3DGasRunResumesBitIdentical) {
+  // The 3-D gas's fields are in the file (the 2-D ones are only its depth averages): read into a
+  // state made from the depth-averaged case, the run resumes as the 3-D gas, bit for bit, on the
+  // band Cholesky (2 x 8 = 16 cells a layer) and on warm-started conjugate gradients (8 x 8 = 64,
+  // the warm start being the stored pressure).
+  for (const std::vector<std::string>& grid :
+       {std::vector<std::string>{"gas.cells=[2, 8, 50]"},
+        std::vector<std::string>{"gas.cells=[8, 8, 50]", "column.depth=0.04"}}) {
+    const sim::Case setup = coupled_case(1, grid);
+    sim::State original = started_bed(setup);
+    ASSERT_TRUE(original.gas.three_d);
+    const fs::path file = temp_file("resume_3d.fbck");
+    sim::write_checkpoint(file, original, {});
+    sim::State resumed = sim::make_state(coupled_case(1));
+    sim::CheckpointExtras read;
+    sim::read_checkpoint(file, resumed, read);
+    ASSERT_TRUE(resumed.gas.three_d);
+    EXPECT_EQ(resumed.gas.band_solver, original.gas.band_solver);
+    for (int n = 0; n < 400; ++n) {
+      sim::step(original);
+      sim::step(resumed);
+    }
+    EXPECT_EQ(differences(original, resumed), 0u) << "the resumed run went another way";
+    EXPECT_EQ(original.gas.g3.p, resumed.gas.g3.p);
+    EXPECT_EQ(original.gas.g3.vel[0], resumed.gas.g3.vel[0]);
+    EXPECT_GT(original.gas.stats.pressure_iterations + (original.gas.band_solver ? 1 : 0), 0);
+  }
+}
+
 TEST(Checkpoint, ADifferentStateIsNotMistakenForTheSame) {
   // The comparison above must see a difference: one step apart is not "identical".
   const sim::Case setup = coupled_case(1);

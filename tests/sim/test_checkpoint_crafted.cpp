@@ -25,10 +25,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A 300-particle bed with the gas on (every kind of record present), written once.
-const std::string& valid_checkpoint() {
-  static const std::string bytes = [] {
-    const sim::Case setup = sim::load_case_string(R"(
+// A 300-particle bed with the gas on (every kind of record present), written once; with three_d
+// the gas is the 3-D gas on 2 x 6 x 40 cells (its records besides the 2-D ones).
+std::string written_checkpoint(bool three_d) {
+  const sim::Case setup = sim::load_case_string(
+      R"(
 [column]
 width = 0.03
 height = 0.2
@@ -42,22 +43,25 @@ velocity = 2.0
 [fill]
 max_time = 0.1
 )",
-                                                  {"numerics.threads=1"});
-    sim::State s = sim::make_state(setup);
-    sim::prepare_bed(s, setup);
-    sim::enable_gas(s, setup);
-    for (int n = 0; n < 20; ++n) sim::step(s);
-    const fs::path file =
-        fs::temp_directory_path() / ("fluidbed_crafted_" + std::to_string(::getpid()) + ".fbck");
-    sim::CheckpointExtras extras;
-    extras.case_toml = sim::to_toml(setup);
-    sim::write_checkpoint(file, s, extras);
-    std::ifstream in(file, std::ios::binary);
-    std::string out{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    fs::remove(file);
-    return out;
-  }();
-  return bytes;
+      {"numerics.threads=1", three_d ? "gas.cells=[2, 6, 40]" : "gas.cells=[6, 40]"});
+  sim::State s = sim::make_state(setup);
+  sim::prepare_bed(s, setup);
+  sim::enable_gas(s, setup);
+  for (int n = 0; n < 20; ++n) sim::step(s);
+  const fs::path file =
+      fs::temp_directory_path() / ("fluidbed_crafted_" + std::to_string(::getpid()) + ".fbck");
+  sim::CheckpointExtras extras;
+  extras.case_toml = sim::to_toml(setup);
+  sim::write_checkpoint(file, s, extras);
+  std::ifstream in(file, std::ios::binary);
+  std::string out{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  fs::remove(file);
+  return out;
+}
+
+const std::string& valid_checkpoint(bool three_d = false) {
+  static const std::string bytes[2] = {written_checkpoint(false), written_checkpoint(true)};
+  return bytes[three_d ? 1 : 0];
 }
 
 using checkpoint_records::drop_last;
@@ -68,8 +72,8 @@ std::vector<Record> records_of(const std::string& file) {
   return checkpoint_records::records_of(file).value();
 }
 
-std::string file_of(const std::vector<Record>& records) {
-  return checkpoint_records::file_of(valid_checkpoint(), records);
+std::string file_of(const std::vector<Record>& records, bool three_d = false) {
+  return checkpoint_records::file_of(valid_checkpoint(three_d), records);
 }
 
 Record& record(std::vector<Record>& records, const std::string& name) {
@@ -82,6 +86,7 @@ struct Crafted {
   const char* name;
   std::function<void(std::vector<Record>&)> change;
   const char* expected;  // in the refusal
+  bool three_d = false;  // changes the 3-D gas's file
 };
 
 void PrintTo(const Crafted& c, std::ostream* out) { *out << c.name; }
@@ -142,18 +147,30 @@ std::vector<Crafted> crafted() {
       {"GridNegative", [](auto& r) { set<std::int64_t>(record(r, "gas.ny"), 0, -6); }, "gas grid"},
       {"EpsAboveOne", [](auto& r) { set<double>(record(r, "gas.eps"), 2, 1.5); }, "gas.eps[2]"},
       {"RadiusZero", [](auto& r) { set<double>(record(r, "p.radius"), 0, 0.0); }, "p.radius[0]"},
+      // The 3-D gas's records: a grid that does not match the fields or the box, a short field
+      // (the stencils index it), values out of range.
+      {"Gas3GridLargerThanItsFields",
+       [](auto& r) { set<std::int64_t>(record(r, "gas3.nx"), 0, 3); }, "3-D gas grid", true},
+      {"Gas3GridOffTheDepth", [](auto& r) { set<double>(record(r, "gas3.dx"), 0, 0.02); },
+       "do not fill the box", true},
+      {"Gas3ShortVelocity", shorter("gas3.u"), "gas3.u holds", true},
+      {"Gas3ShortDrag", shorter("gas3.mw"), "gas3.mw holds", true},
+      {"Gas3EpsAboveOne", [](auto& r) { set<double>(record(r, "gas3.eps"), 3, 1.5); },
+       "gas3.eps[3]", true},
+      {"Gas3PressureNaN", [=](auto& r) { set<double>(record(r, "gas3.p"), 0, nan); }, "gas3.p[0]",
+       true},
   };
 }
 
 class CraftedCheckpoint : public testing::TestWithParam<Crafted> {};
 
 TEST_P(CraftedCheckpoint, IsRefusedWithTheRecordNamed) {
-  std::vector<Record> records = records_of(valid_checkpoint());
+  std::vector<Record> records = records_of(valid_checkpoint(GetParam().three_d));
   GetParam().change(records);
   const fs::path file =
       fs::temp_directory_path() /
       ("fluidbed_crafted_" + std::to_string(::getpid()) + "_" + GetParam().name + ".fbck");
-  { std::ofstream(file, std::ios::binary) << file_of(records); }
+  { std::ofstream(file, std::ios::binary) << file_of(records, GetParam().three_d); }
   sim::State state;
   sim::CheckpointExtras extras;
   try {
@@ -174,11 +191,17 @@ INSTANTIATE_TEST_SUITE_P(OneRecordChanged, CraftedCheckpoint, testing::ValuesIn(
 TEST(CraftedCheckpoint, TheUnchangedRecordsReadBack) {
   const fs::path file =
       fs::temp_directory_path() / ("fluidbed_crafted_same_" + std::to_string(::getpid()) + ".fbck");
-  { std::ofstream(file, std::ios::binary) << file_of(records_of(valid_checkpoint())); }
-  sim::State state;
-  sim::CheckpointExtras extras;
-  EXPECT_NO_THROW(sim::read_checkpoint(file, state, extras));
-  EXPECT_EQ(state.particles.size(), 300u);
+  for (const bool three_d : {false, true}) {
+    {
+      std::ofstream(file, std::ios::binary)
+          << file_of(records_of(valid_checkpoint(three_d)), three_d);
+    }
+    sim::State state;
+    sim::CheckpointExtras extras;
+    EXPECT_NO_THROW(sim::read_checkpoint(file, state, extras));
+    EXPECT_EQ(state.particles.size(), 300u);
+    EXPECT_EQ(state.gas.three_d, three_d);
+  }
   fs::remove(file);
 }
 
