@@ -42,6 +42,7 @@ add_library(sim STATIC
   fluid/conjugate_gradient.cpp
   fluid/momentum.cpp
   fluid/momentum_3d.cpp
+  fluid/multigrid.cpp
   fluid/pressure_projection.cpp
   fluid/pressure_3d.cpp
   particles/contact_law.cpp

@@ -183,6 +183,9 @@ struct OutputConfig {
   // Void fraction of the bubble outlines and of the bubbles a coupled run tracks (bubbles.csv,
   // sim/analysis/bubbles.h), in (0, 1); 0 = no outlines, no tracking.
   double bubble_eps = 0.8;
+  // The 3-D gas seen in the void maps, the bubble tracker and the gas files: the cells at this X
+  // (m, a slice through the depth), or their depth average when < 0.
+  double slice_x = -1;
   bool movie = true;   // assemble the frames into movie.mp4 with ffmpeg when installed
   int movie_fps = 25;  // frames per second of the movie, 1..120
   // s of simulated time between checkpoints (DIR/checkpoint/state_NNNNNN.fbck, the last two

@@ -188,6 +188,7 @@ class Reader {
 template <class Archive, class G>
 void gas3_fields(Archive& a, G& g) {
   a.field("gas.three_d", g.three_d);
+  a.field("gas.view_slice", g.view_slice);
   auto& g3 = g.g3;
   auto& grid = g3.grid;
   a.field("gas3.nx", grid.n[0]), a.field("gas3.ny", grid.n[1]), a.field("gas3.nz", grid.n[2]);

@@ -98,21 +98,26 @@ void gas_diagnostics_3d(GasState& gas, double dt) {
       }
   s.mass_residual = res;
   s.pressure_iterations = g3.iterations;
+  s.pressure_iteration_sum += g3.iterations;
   ++s.steps;
 }
 
-// The depth averages of the cells' and the y- and z-faces' values into the 2-D fields (the solid
-// volume summed), and of the inlet.
-void depth_average(GasState& gas) {
+// The view of the 3-D gas in the 2-D fields: the depth averages of the cells' and the y- and
+// z-faces' values (the solid volume summed over the depth), or the slice of cells i = view_slice
+// (its solid volume times nx, so that eps = 1 - solid / V_cell of the 2-D cell still holds); and
+// the inlet's depth average.
+void fill_view(GasState& gas) {
   const Gas3& g3 = gas.g3;
   const Grid3& g = g3.grid;
   const GasGrid& g2 = gas.grid;
   const int nx = g.n[0];
-  const double inv = 1.0 / nx;
+  const bool slice = gas.view_slice >= 0 && gas.view_slice < nx;
+  const int i0 = slice ? gas.view_slice : 0, i1 = slice ? gas.view_slice + 1 : nx;
+  const double inv = 1.0 / (i1 - i0);
   for (int k = 0; k < g.n[2]; ++k)
     for (int j = 0; j < g.n[1]; ++j) {
       double solid = 0, eps = 0, eps_old = 0, p = 0;
-      for (int i = 0; i < nx; ++i) {
+      for (int i = i0; i < i1; ++i) {
         const auto c = static_cast<std::size_t>(g.cell(i, j, k));
         solid += g3.solid[c];
         eps += g3.eps[c];
@@ -120,14 +125,14 @@ void depth_average(GasState& gas) {
         p += g3.p[c];
       }
       const auto c2 = static_cast<std::size_t>(g2.cell(j, k));
-      gas.solid[c2] = solid;
+      gas.solid[c2] = solid * inv * nx;
       gas.eps[c2] = eps * inv;
       gas.eps_old[c2] = eps_old * inv;
       gas.p[c2] = p * inv;
     }
   auto average = [&](int a, int j, int k) {
     double s = 0;
-    for (int i = 0; i < nx; ++i) s += g3.vel[a][static_cast<std::size_t>(g.face(a, i, j, k))];
+    for (int i = i0; i < i1; ++i) s += g3.vel[a][static_cast<std::size_t>(g.face(a, i, j, k))];
     return s * inv;
   };
   for (int k = 0; k < g.n[2]; ++k)
@@ -139,7 +144,7 @@ void depth_average(GasState& gas) {
   for (int j = 0; j < g.n[1]; ++j) {
     double s = 0;
     for (int i = 0; i < nx; ++i) s += g3.inlet[static_cast<std::size_t>(g.column(i, j))];
-    gas.inlet[static_cast<std::size_t>(j)] = s * inv;
+    gas.inlet[static_cast<std::size_t>(j)] = s / nx;
   }
 }
 
@@ -166,7 +171,7 @@ void gas_step_3d(GasState& gas, Particles& p, double dt, int threads) {
   boundary_pressure_gradient_3d(gas);
   force_on_particles_3d(gas, p, threads);
   gas_diagnostics_3d(gas, dt);
-  depth_average(gas);
+  fill_view(gas);
   const auto t3 = Clock::now();
   GasStats& s = gas.stats;
   s.coupling_seconds += std::chrono::duration<double>((t1 - t0) + (t3 - t2)).count();

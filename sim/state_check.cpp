@@ -285,6 +285,9 @@ void check_gas3(const State& s, Problems& p) {
           number(grid.h[2]) + " m) do not fill the box");
     return;
   }
+  if (g.view_slice >= grid.n[0])
+    p.add("gas.view_slice = " + std::to_string(g.view_slice) + " is not a slice of " +
+          std::to_string(grid.n[0]) + " cells through the depth");
   if (g.band_solver != (grid.columns() <= kBandSolverMaxWidth))
     p.add("gas.band_solver does not match a 3-D grid of " + std::to_string(grid.columns()) +
           " cells in a layer");

@@ -94,7 +94,8 @@ struct CoupledRow {
   std::vector<double> walls;                              // every run, s
   double rebuilds_per_step = 0;
   double pairs_per_particle = 0, contacts_per_particle = 0;
-  sim::StageTimers split;  // DEM stages of the fastest run
+  double pressure_iterations = 0;  // conjugate-gradient iterations per gas step (3-D gas)
+  sim::StageTimers split;          // DEM stages of the fastest run
 };
 
 CoupledRow measure_coupled(const sim::State& bed, double dt, int threads, int steps, int repeat) {
@@ -107,6 +108,8 @@ CoupledRow measure_coupled(const sim::State& bed, double dt, int threads, int st
     state.dt = dt;
     const double solve0 = state.gas.stats.solve_seconds;
     const double coupling0 = state.gas.stats.coupling_seconds;
+    const std::int64_t iterations0 = state.gas.stats.pressure_iteration_sum;
+    const std::int64_t gas_steps0 = state.gas.stats.steps;
     const Timed t = time_steps(state, threads, steps);
     r.walls.push_back(t.wall);
     if (run > 0 && t.wall >= r.wall) continue;
@@ -119,6 +122,11 @@ CoupledRow measure_coupled(const sim::State& bed, double dt, int threads, int st
     r.pairs_per_particle = static_cast<double>(state.neighbors.pairs()) / n;
     r.contacts_per_particle = static_cast<double>(state.contact_stats.pp_contacts) / n;
     r.split = state.timers;
+    const auto gas_steps = static_cast<double>(state.gas.stats.steps - gas_steps0);
+    r.pressure_iterations =
+        gas_steps > 0
+            ? static_cast<double>(state.gas.stats.pressure_iteration_sum - iterations0) / gas_steps
+            : 0;
   }
   return r;
 }
@@ -148,7 +156,14 @@ int bench_cfd_dem(const sim::Case& setup, const BenchOptions& options) {
   nlohmann::json out;
   out["case"] = setup.source;
   out["particles"] = setup.particles.count;
-  out["gas_cells"] = {setup.gas.cells_y, setup.gas.cells_z};
+  const bool three_d = bed.gas.three_d;
+  if (three_d)
+    out["gas_cells"] = {setup.gas.cells_x, setup.gas.cells_y, setup.gas.cells_z};
+  else
+    out["gas_cells"] = {setup.gas.cells_y, setup.gas.cells_z};
+  out["gas_solver"] = !three_d              ? (bed.gas.band_solver ? "band" : "sparse LDLT")
+                      : bed.gas.band_solver ? "band (3-D)"
+                                            : "conjugate gradients (3-D)";
   out["inlet_velocity"] = bed.controls.inlet_velocity;
   out["settle_wall_seconds"] = rep.wall_seconds;
   out["rows"] = nlohmann::json::array();
@@ -164,6 +179,7 @@ int bench_cfd_dem(const sim::Case& setup, const BenchOptions& options) {
                            {"rebuilds_per_step", r.rebuilds_per_step},
                            {"pairs_per_particle", r.pairs_per_particle},
                            {"contacts_per_particle", r.contacts_per_particle},
+                           {"pressure_iterations_per_gas_step", r.pressure_iterations},
                            {"split_fraction",
                             {{"gas_solve", r.gas_solve / r.wall},
                              {"void_fraction_and_drag", r.coupling / r.wall},
@@ -176,24 +192,30 @@ int bench_cfd_dem(const sim::Case& setup, const BenchOptions& options) {
     std::cout << out.dump(2) << std::endl;
     return 0;
   }
+  const std::string grid = (three_d ? std::to_string(setup.gas.cells_x) + " x " : std::string()) +
+                           std::to_string(setup.gas.cells_y) + " x " +
+                           std::to_string(setup.gas.cells_z);
   std::printf(
-      "fluidbed bench cfd-dem: %s, %d particles, %d x %d gas cells, U = %.2f m/s, %d steps per "
+      "fluidbed bench cfd-dem: %s, %d particles, %s gas cells (%s), U = %.2f m/s, %d steps per "
       "row%s\n",
-      setup.source.c_str(), setup.particles.count, setup.gas.cells_y, setup.gas.cells_z,
-      bed.controls.inlet_velocity, options.steps,
+      setup.source.c_str(), setup.particles.count, grid.c_str(),
+      out["gas_solver"].get<std::string>().c_str(), bed.controls.inlet_velocity, options.steps,
       options.repeat > 1 ? (", fastest of " + std::to_string(options.repeat) + " runs").c_str()
                          : "");
-  std::printf("%10s %7s %14s %14s   %9s %10s %6s  %-22s %10s %8s\n", "dt [s]", "threads",
+  std::printf("%10s %7s %14s %14s   %9s %10s %6s  %-22s %10s %8s%s\n", "dt [s]", "threads",
               "wall s/sim s", "p-steps/s", "gas solve", "void+drag", "DEM",
-              "(rebuild/pairs/gather)", "rebuild/st", "cont/p");
-  for (const CoupledRow& r : rows)
+              "(rebuild/pairs/gather)", "rebuild/st", "cont/p", three_d ? "  CG it/step" : "");
+  for (const CoupledRow& r : rows) {
     std::printf(
         "%10.3g %7d %14.1f %14.3e   %8.1f%% %9.1f%% %5.1f%%  (%4.1f%% / %4.1f%% / %4.1f%%) %10.3f "
-        "%8.2f\n",
+        "%8.2f",
         r.dt, r.threads, r.wall / (r.dt * r.steps), n * r.steps / r.wall,
         100 * r.gas_solve / r.wall, 100 * r.coupling / r.wall, 100 * r.dem / r.wall,
         100 * r.split.neighbors / r.wall, 100 * r.split.contacts / r.wall,
         100 * r.split.integration / r.wall, r.rebuilds_per_step, r.contacts_per_particle);
+    if (three_d) std::printf("  %11.1f", r.pressure_iterations);
+    std::printf("\n");
+  }
   return 0;
 }
 

@@ -511,6 +511,10 @@ std::vector<Parameter> run_keys() {
       number("output.bubble_eps", FIELD(output.bubble_eps), "-", fraction_open,
              "void fraction of the bubble outlines and the tracked bubbles (bubbles.csv)",
              ", or 0 for no bubble outlines or tracking", zero),
+      number("output.slice_x", FIELD(output.slice_x), "m", non_negative,
+             "the 3-D gas shown in the void maps, tracked for bubbles and written to the gas "
+             "files: the slice of cells through X = slice_x",
+             ", or < 0 for the depth average", negative),
       boolean("output.movie", FIELD(output.movie),
               "assemble the frames into movie.mp4 with ffmpeg when it is installed"),
       integer("output.movie_fps", FIELD(output.movie_fps), "-", 1, 120,

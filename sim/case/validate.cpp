@@ -88,6 +88,20 @@ void validate_gas(CaseReader& in, Case& setup) {
     }
   }
 
+  // A slice through the depth: the 3-D gas has one, inside the column.
+  if (in.good({"output.slice_x", "gas.cells"}) && setup.output.slice_x >= 0) {
+    if (gas.cells_x < 2)
+      in.problem("output.slice_x",
+                 "needs the 3-D gas (gas.cells = [nx, ny, nz] with nx >= 2); the depth-averaged "
+                 "gas has no slices, use output.slice_x = -1",
+                 in.got("output.slice_x", setup.output.slice_x));
+    else if (in.good({"column.depth"}) && setup.output.slice_x > column.depth)
+      in.problem("output.slice_x",
+                 "lies outside the column (column.depth = " + format_double(column.depth) +
+                     " m); use 0..depth, or -1 for the depth average",
+                 in.got("output.slice_x", setup.output.slice_x));
+  }
+
   // The 3-D gas: a bounded number of cells (memory: about 0.3 kB each).
   const double cells3 = static_cast<double>(gas.cells_x) * gas.cells_y * gas.cells_z;
   if (grid_ok && gas.cells_x > 1 && cells3 > kMaxGasCells3) {

@@ -68,7 +68,8 @@ CgResult conjugate_gradient(PressureSystem3& A, const Grid3& g, std::vector<doub
     result.converged = true;
     return result;
   }
-  for (std::size_t c = 0; c < n; ++c) z[c] = r[c] / A.diag[c];
+  A.multigrid.build(A.diag, A.up, g.n);
+  A.multigrid.apply(r.data(), z.data());
   d = z;
   double rz = dot(r.data(), z.data(), g, A.layer_sums, threads);
   for (int it = 1; it <= max_iterations; ++it) {
@@ -87,7 +88,7 @@ CgResult conjugate_gradient(PressureSystem3& A, const Grid3& g, std::vector<doub
       result.converged = true;
       return result;
     }
-    for (std::size_t c = 0; c < n; ++c) z[c] = r[c] / A.diag[c];
+    A.multigrid.apply(r.data(), z.data());
     const double rz_new = dot(r.data(), z.data(), g, A.layer_sums, threads);
     const double beta = rz_new / rz;
     rz = rz_new;

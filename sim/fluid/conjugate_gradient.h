@@ -1,7 +1,8 @@
-// The 3-D gas's pressure solve on grids too wide for the band Cholesky: conjugate gradients with a
-// diagonal (Jacobi) preconditioner on the 7-point system (gas3.h PressureSystem3), matrix-free,
-// warm-started from the last step's pressure. Every dot product is summed per grid layer (a fixed
-// partition) and the layers in order, so the iterates are the same bits for any thread count.
+// The 3-D gas's pressure solve on grids too wide for the band Cholesky: conjugate gradients on the
+// 7-point system (gas3.h PressureSystem3), matrix-free, preconditioned by one multigrid V-cycle
+// (multigrid.h), warm-started from the last step's pressure. Every dot product is summed per grid
+// layer (a fixed partition) and the layers in order, so the iterates are the same bits for any
+// thread count.
 #pragma once
 
 #include "sim/fluid/gas3.h"

@@ -1,4 +1,4 @@
-// The 3-D gas (gas.cells = [nx, ny, nz], docs/model.md section 3.6): the same locally averaged
+// The 3-D gas (gas.cells = [nx, ny, nz], docs/model.md section 3.10): the same locally averaged
 // equations as the depth-averaged gas (gas_state.h), on a staggered grid with nx cells through the
 // depth D as well, walls on all four sides (u = 0 at X = 0, D; v = 0 at Y = 0, W). The state of a
 // GasState whose grid has nx > 1 (or that a test built on this path at nx = 1); the 2-D fields of
@@ -10,6 +10,7 @@
 #pragma once
 
 #include "sim/fluid/band_cholesky.h"
+#include "sim/fluid/multigrid.h"
 
 #include <cstddef>
 #include <vector>
@@ -45,11 +46,12 @@ struct Stencil3 {
 // The pressure system of the 3-D gas as a 7-point stencil: the diagonal and the coupling of each
 // cell to its upper neighbour along each axis (the matrix is symmetric), the right-hand side, and
 // the solvers' workspaces: the band factor (half bandwidth nx ny, grids up to
-// kBandSolverMaxWidth cells in a layer) or the conjugate-gradient vectors.
+// kBandSolverMaxWidth cells in a layer) or the multigrid-preconditioned conjugate gradients'.
 struct PressureSystem3 {
   std::vector<double> diag, up[3];
   std::vector<double> rhs;
   BandCholesky band;
+  Multigrid multigrid;                         // the conjugate gradients' preconditioner
   std::vector<double> r, z, d, q, layer_sums;  // conjugate-gradient workspace
 };
 

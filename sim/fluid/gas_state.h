@@ -53,9 +53,10 @@ struct GasStats {
   double drag_on_gas_y = 0, drag_on_gas_z = 0;  // total drag on the gas incl. boundary faces, N
   double momentum_x = 0, drag_x = 0, drag_on_gas_x = 0;  // the same through the depth (3-D gas)
   int pressure_iterations = 0;  // conjugate-gradient iterations of the last solve (3-D gas)
-  std::int64_t steps = 0;       // gas steps taken
-  double coupling_seconds = 0;  // wall time in void fraction, stencils, drag, forces, s
-  double solve_seconds = 0;     // wall time in momentum + pressure, s
+  std::int64_t pressure_iteration_sum = 0;  // over the steps since the start (not in a checkpoint)
+  std::int64_t steps = 0;                   // gas steps taken
+  double coupling_seconds = 0;              // wall time in void fraction, stencils, drag, forces, s
+  double solve_seconds = 0;                 // wall time in momentum + pressure, s
 };
 
 // Grids up to this many cells across solve the pressure by a band Cholesky factorisation (half
@@ -114,6 +115,7 @@ struct GasState {
   // averages (eps, eps_old, solid, p, v, w; not kv, mv, kw, mw).
   bool three_d = false;
   Gas3 g3;
+  int view_slice = -1;  // the 2-D fields hold the 3-D gas's cells i = view_slice, or (< 0) the mean
   GasStats stats;
   bool started = false;  // eps_old valid
 };

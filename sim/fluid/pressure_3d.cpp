@@ -96,7 +96,10 @@ void solve_pressure_3d(GasState& gas, double dt, int threads) {
   // Continuity to kMassTolerance3 per cell and step: the residual of the pressure equation is the
   // continuity residual divided by dt.
   const int most = 20 * (g.n[0] + g.n[1] + g.n[2]) + 1000;
-  const CgResult result = conjugate_gradient(A, g, g3.p, kMassTolerance3 / dt, most, threads);
+  // One thread: an iteration's sweeps are too short to share (fork and join cost more than they
+  // save: Jacobi-preconditioned, 3.6x slower on 2 threads for 5 x 15 x 200 cells).
+  (void)threads;
+  const CgResult result = conjugate_gradient(A, g, g3.p, kMassTolerance3 / dt, most, 1);
   g3.iterations = result.iterations;
   if (!result.converged)
     throw std::runtime_error("gas: the 3-D pressure solve did not converge in " +

@@ -292,6 +292,26 @@ TEST(Gas3D, AJetOverPartOfTheDepthEntersThereAndSpreads) {
   EXPECT_GT(u_inside, 0.05);
   EXPECT_EQ(u_wall, 0.0);
   EXPECT_LT(asymmetry, 1e-9 * u_inside);
+  // What the rest of FluidBed reads: the depth average, or with output.slice_x the slice of
+  // cells through the jet, where the gas rises faster than on average.
+  const int k = 1, j = 3;  // just above the jet (y 0.06-0.10 m: cells 3 and 4)
+  double mean = 0;
+  for (int i = 0; i < g.n[0]; ++i)
+    mean += gas.g3.vel[2][static_cast<std::size_t>(g.face(2, i, j, k))] / g.n[0];
+  EXPECT_DOUBLE_EQ(gas.w[static_cast<std::size_t>(gas.grid.wface(j, k))], mean);
+  sim::Case sliced = setup;
+  sliced.output.slice_x = 0.075;  // cell 3 of 8 (0.06-0.08 m): in the jet
+  sim::GasState view = sim::make_gas(sliced);
+  ASSERT_EQ(view.view_slice, 3);
+  for (int s = 0; s < 30; ++s) {
+    sim::set_inlet_flux(view, 0.5, {jet}, s * 1e-3);
+    sim::gas_step(view, none, 1e-3, 1);
+  }
+  const double in_slice = view.g3.vel[2][static_cast<std::size_t>(g.face(2, 3, j, k))];
+  EXPECT_EQ(view.w[static_cast<std::size_t>(view.grid.wface(j, k))], in_slice);
+  EXPECT_GT(in_slice, 1.2 * mean);
+  std::printf("3-D jet at z = %.2f m: w %.3f m/s in the slice through it, %.3f m/s depth mean\n",
+              (k + 0.0) * g.h[2], in_slice, mean);
 }
 
 TEST(Gas3D, TheSameBitsOnOneAndTwoThreads) {
