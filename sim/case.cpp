@@ -449,7 +449,7 @@ std::string describe_derived(const Case& setup) {
   row("gas model", "", std::string(name_of(kGasModelNames, gas.model)), "",
       "drag \"" + std::string(name_of(kDragNames, gas.drag)) + "\", eps floor " + v(gas.eps_floor));
   if (gas.cells_x > 1)
-    row("grid", "nx x ny x nz",
+    row("grid", "nx,ny,nz",
         std::to_string(gas.cells_x) + " x " + std::to_string(gas.cells_y) + " x " +
             std::to_string(gas.cells_z),
         "-", "the 3-D gas");

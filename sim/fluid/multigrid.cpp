@@ -93,10 +93,10 @@ void Multigrid::build(const std::vector<double>& diag, const std::vector<double>
     levels_.push_back(std::move(c));
   }
   for (Level& v : levels_) {
-    const auto n = static_cast<std::size_t>(v.cells());
-    v.x.assign(n, 0.0);
-    v.b.assign(n, 0.0);
-    v.r.assign(n, 0.0);
+    const auto cells = static_cast<std::size_t>(v.cells());
+    v.x.assign(cells, 0.0);
+    v.b.assign(cells, 0.0);
+    v.r.assign(cells, 0.0);
   }
   // The coarsest level, factorised (half bandwidth one layer).
   const Level& last = levels_.back();

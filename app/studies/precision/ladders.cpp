@@ -174,6 +174,29 @@ std::vector<Rung> cells_ladder(const sim::Case& bed, bool quick) {
   return out;
 }
 
+// A model choice: the depth-averaged gas (the paper's, 1 cell through the depth) against the 3-D
+// gas with 2 and 5 cells through it (each >= 1 particle diameter); the finest is the truth.
+std::vector<Rung> gas_cells_x_ladder(const sim::Case& bed, bool quick) {
+  const double d = bed.particles.diameter, depth = bed.column.depth;
+  std::vector<int> counts;
+  for (int nx : quick ? std::vector<int>{1, 2} : std::vector<int>{1, 2, 5})
+    if (nx == 1 || depth / nx >= d * (1 - 1e-12)) counts.push_back(nx);
+  std::vector<Rung> out;
+  for (int nx : counts) {
+    const std::string label =
+        nx == 1 ? "1 (depth-averaged)"
+                : std::to_string(nx) + format(" (3-D, %.1f mm)", 1e3 * depth / nx);
+    Rung r = rung("gas_cells_x", label, nx, [nx](sim::Case& c) {
+      c.gas.cells_x = nx;
+      c.output.slice_x = -1;
+    });
+    r.truth = nx == counts.back();
+    r.paper = nx == 1;
+    out.push_back(r);
+  }
+  return out;
+}
+
 std::vector<Rung> gas_every_ladder(const sim::Case&, bool quick) {
   std::vector<Rung> out;
   for (int n : quick ? std::vector<int>{1, 3} : std::vector<int>{1, 2, 3, 5, 10}) {
@@ -276,7 +299,8 @@ const std::vector<std::pair<std::string, LadderFn>>& ladders() {
       {"drag", drag_ladder},
       {"skin", skin_ladder},
       {"presets", presets_ladder},
-      {"contact", contact_ladder}};
+      {"contact", contact_ladder},
+      {"gas_cells_x", gas_cells_x_ladder}};
   return all;
 }
 
