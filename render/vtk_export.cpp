@@ -271,8 +271,38 @@ void write_particle_file(const sim::Snapshot& s, const fs::path& path, const Exp
 
 // --- Gas (.vti) ---
 
+// The 3-D gas: nx x ny x nz cells of dx x dy x dz, eps, pressure and the gas velocity.
+void write_vti3(const sim::Snapshot& s, const fs::path& path, const ExportOptions& o,
+                const Hook& hook) {
+  const sim::GasField3& g = s.gas3;
+  if (g.nx <= 0 || g.ny <= 0 || g.nz <= 0) bad_snapshot(path, "3-D gas grid of no cells");
+  const auto cells = static_cast<std::size_t>(g.nx) * static_cast<std::size_t>(g.ny) *
+                     static_cast<std::size_t>(g.nz);
+  const std::vector<double>* arrays[] = {&g.eps, &g.pressure, &g.ux, &g.uy, &g.uz};
+  for (const auto* a : arrays)
+    if (a->size() != cells) bad_snapshot(path, "gas arrays do not match the nx x ny x nz grid");
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(g.nx + 1, g.ny + 1, g.nz + 1);
+  image->SetSpacing(g.dx, g.dy, g.dz);
+  image->SetOrigin(0, 0, 0);
+  // VTK's cell id is i + nx (j + ny k): the 3-D gas's own numbering.
+  vtkCellData* cd = image->GetCellData();
+  cd->AddArray(scalar_array("eps", g.eps));
+  cd->AddArray(scalar_array("pressure", g.pressure));
+  cd->AddArray(vector_array("gas_velocity", g.ux, g.uy, g.uz));
+  add_field_data(image, s);
+  vtkNew<vtkXMLImageDataWriter> w;
+  configure(w, o);
+  w->SetInputData(image);
+  run_writer(w, path, hook);
+}
+
 void write_vti(const sim::Snapshot& s, const fs::path& path, const ExportOptions& o,
                const Hook& hook) {
+  if (!s.gas3.empty()) {
+    write_vti3(s, path, o, hook);
+    return;
+  }
   const sim::GasField& g = s.gas;
   if (g.empty()) bad_snapshot(path, "the snapshot has no gas field");
   if (g.ny <= 0 || g.nz <= 0) bad_snapshot(path, "gas grid of no cells");

@@ -64,7 +64,9 @@ void write_particles(const sim::Snapshot& s, const std::filesystem::path& path,
 
 // Gas as ImageData of dimensions (2, ny+1, nz+1) points, spacing (lx, dy, dz), origin 0: one VTK
 // cell per gas cell through the depth, cell id k * ny + j as in sim::GasField. Cell data eps,
-// pressure, gas_velocity and drag (3 components, x = 0); the same field data as the .vtp.
+// pressure, gas_velocity and drag (3 components, x = 0); the same field data as the .vtp. The 3-D
+// gas (s.gas3 not empty): (nx+1, ny+1, nz+1) points, spacing (dx, dy, dz), cell id
+// (k ny + j) nx + i, cell data eps, pressure and gas_velocity (all three components).
 // Throws std::invalid_argument if the snapshot has no gas.
 void write_gas_vti(const sim::Snapshot& s, const std::filesystem::path& path,
                    const ExportOptions& o);
@@ -91,7 +93,8 @@ std::shared_ptr<sim::Snapshot> read_particles_snapshot(const std::filesystem::pa
 // Needs the points and the point arrays id, group, radius, velocity, angular_velocity; throws
 // std::runtime_error naming the path and the missing array, or saying the file is not FluidBed's.
 sim::ParticleTable read_particles_vtk(const std::filesystem::path& path);
-// The gas field of a .vti (the depth lx is the x spacing; it is not part of a GasField).
+// The gas field of a .vti (the depth lx is the x spacing; it is not part of a GasField). A 3-D
+// gas file (more than one cell along x) is read as its depth average, without drag.
 sim::GasField read_gas_vti(const std::filesystem::path& path);
 
 // What VTK's XML reader finds in a .vtu, .vtp or .vti (tests, diagnostics): the arrays with the

@@ -403,6 +403,48 @@ sim::ParticleTable read_particles_vtk(const std::filesystem::path& path) {
   return t;
 }
 
+namespace {
+
+// A 3-D gas file, read as its depth average (the 2-D view the renderer draws): eps, pressure and
+// the Y, Z gas velocity averaged over the nx cells through the depth; no drag in the file.
+sim::GasField read_gas_vti3(vtkImageData* image, const int dims[3],
+                            const std::filesystem::path& path) {
+  const double cells3 = static_cast<double>(dims[0] - 1) * (dims[1] - 1) * (dims[2] - 1);
+  if (cells3 > 1e9) bad_file(path, "a 3-D gas grid of " + std::to_string(cells3) + " cells");
+  const int nx = dims[0] - 1;
+  sim::GasField g;
+  g.ny = dims[1] - 1;
+  g.nz = dims[2] - 1;
+  double spacing[3];
+  image->GetSpacing(spacing);
+  g.dy = spacing[1];
+  g.dz = spacing[2];
+  const auto cells = static_cast<vtkIdType>(cells3);
+  std::vector<vtkIdType> order(static_cast<std::size_t>(cells));
+  std::iota(order.begin(), order.end(), vtkIdType{0});
+  vtkCellData* cd = image->GetCellData();
+  std::vector<double> eps, pressure, uy, uz;
+  gather(require_array(cd, "eps", 1, cells, path), 0, order, eps);
+  gather(require_array(cd, "pressure", 1, cells, path), 0, order, pressure);
+  vtkDataArray* u = require_array(cd, "gas_velocity", 3, cells, path);
+  gather(u, 1, order, uy);
+  gather(u, 2, order, uz);
+  const auto n2 = static_cast<std::size_t>(g.ny) * static_cast<std::size_t>(g.nz);
+  for (auto* a : {&g.eps, &g.pressure, &g.uy, &g.uz, &g.drag_y, &g.drag_z}) a->assign(n2, 0.0);
+  for (std::size_t c = 0; c < n2; ++c) {
+    for (int i = 0; i < nx; ++i) {
+      const std::size_t at = c * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i);
+      g.eps[c] += eps[at] / nx;
+      g.pressure[c] += pressure[at] / nx;
+      g.uy[c] += uy[at] / nx;
+      g.uz[c] += uz[at] / nx;
+    }
+  }
+  return g;
+}
+
+}  // namespace
+
 sim::GasField read_gas_vti(const std::filesystem::path& path) {
   vtkNew<vtkXMLImageDataReader> r;
   run_reader(r, path, "ImageData");
@@ -410,9 +452,12 @@ sim::GasField read_gas_vti(const std::filesystem::path& path) {
   if (!image) bad_file(path, "no ImageData in the file");
   int dims[3];
   image->GetDimensions(dims);
-  if (dims[0] != 2 || dims[1] < 2 || dims[2] < 2)
+  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
     bad_file(path, "image dimensions " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
-                       " x " + std::to_string(dims[2]) + ", expected 2 x (ny+1) x (nz+1)");
+                       " x " + std::to_string(dims[2]) +
+                       ", expected 2 x (ny+1) x (nz+1), or (nx+1) x (ny+1) x (nz+1) for the 3-D "
+                       "gas");
+  if (dims[0] > 2) return read_gas_vti3(image, dims, path);
   sim::GasField g;
   g.ny = dims[1] - 1;
   g.nz = dims[2] - 1;

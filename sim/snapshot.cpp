@@ -39,6 +39,37 @@ GasField gas_field(const GasState& gas) {
   return f;
 }
 
+GasField3 gas_field3(const GasState& gas) {
+  GasField3 f;
+  if (!gas.three_d) return f;
+  const Grid3& g = gas.g3.grid;
+  f.nx = g.n[0];
+  f.ny = g.n[1];
+  f.nz = g.n[2];
+  f.dx = g.h[0];
+  f.dy = g.h[1];
+  f.dz = g.h[2];
+  f.eps = gas.g3.eps;
+  f.pressure = gas.g3.p;
+  std::vector<double>* u[3] = {&f.ux, &f.uy, &f.uz};
+  const auto n = static_cast<std::size_t>(g.cells());
+  for (int a = 0; a < 3; ++a) {
+    u[a]->resize(n);
+    const std::vector<double>& faces = gas.g3.vel[a];
+    if (faces.size() != g.faces(a)) continue;
+    for (int k = 0; k < g.n[2]; ++k)
+      for (int j = 0; j < g.n[1]; ++j)
+        for (int i = 0; i < g.n[0]; ++i) {
+          int q[3] = {i, j, k};
+          const double lo = faces[static_cast<std::size_t>(g.face(a, q[0], q[1], q[2]))];
+          ++q[a];
+          const double hi = faces[static_cast<std::size_t>(g.face(a, q[0], q[1], q[2]))];
+          (*u[a])[static_cast<std::size_t>(g.cell(i, j, k))] = 0.5 * (lo + hi);
+        }
+  }
+  return f;
+}
+
 std::shared_ptr<const Snapshot> take_snapshot(const State& s) {
   auto snap = std::make_shared<Snapshot>();
   const Particles& p = s.particles;
@@ -73,6 +104,7 @@ std::shared_ptr<const Snapshot> take_snapshot(const State& s) {
     snap->group[k] = p.group[i];
   }
   if (s.gas_on) snap->gas = gas_field(s.gas);
+  if (s.gas_on && s.gas.three_d) snap->gas3 = gas_field3(s.gas);
   snap->diagnostics = compute_diagnostics(s);
   return snap;
 }

@@ -24,6 +24,15 @@ struct GasField {
   std::size_t cells() const { return eps.size(); }
 };
 
+// The 3-D gas (docs/model.md section 3.10) cell-centred, index (k ny + j) nx + i with i through
+// the depth: written to the ParaView files in 3-D. Empty for the depth-averaged gas.
+struct GasField3 {
+  int nx = 0, ny = 0, nz = 0;
+  double dx = 0, dy = 0, dz = 0;  // m
+  std::vector<double> eps, pressure, ux, uy, uz;
+  bool empty() const { return eps.empty(); }
+};
+
 // A tracked bubble's path so far: its centroids (column frame, m), oldest first. Drawn on the
 // void-fraction map; filled by whoever tracks the bubbles (sim::live_paths).
 struct BubblePath {
@@ -46,7 +55,8 @@ struct Snapshot {
   std::vector<double> fx, fy, fz;   // total force of the last step (contacts, gravity, gas), N
   std::vector<double> radius;       // m
   std::vector<std::int32_t> group;  // tracer group
-  GasField gas;
+  GasField gas;    // the 2-D view: the depth average, or the slice of output.slice_x
+  GasField3 gas3;  // the 3-D gas itself (empty when the gas is depth-averaged)
   Diagnostics diagnostics;
   std::vector<BubblePath> bubble_paths;  // the bubbles tracked in the last tracked snapshot
   std::size_t size() const { return x.size(); }
@@ -56,5 +66,8 @@ std::shared_ptr<const Snapshot> take_snapshot(const State& state);
 
 // The cell-centred gas field of a gas state (also used by tests).
 GasField gas_field(const GasState& gas);
+
+// The cell-centred 3-D field of a 3-D gas state (face velocities averaged); empty when 2-D.
+GasField3 gas_field3(const GasState& gas);
 
 }  // namespace sim

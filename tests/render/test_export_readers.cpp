@@ -158,6 +158,48 @@ TEST_F(ExportVtkReaders, ReadEveryFileOfASeries) {
   EXPECT_EQ(array_names(poly->GetOutput()->GetPointData()).size(), 6u);
 }
 
+TEST_F(ExportVtkReaders, TheThreeDGasIsWrittenInThreeDAndReadBackAsItsDepthAverage) {
+  // A 3-D gas field of 3 x 4 x 5 cells: VTK's reader sees (4, 5, 6) points of (dx, dy, dz), the
+  // cell arrays bit-exact in the gas's own numbering (i through the depth fastest), the velocity
+  // with its X component; read_gas_vti gives the depth average (to round-off: 1e-15 relative).
+  sim::Snapshot s = make_snapshot(20, 0.01, 5);
+  sim::GasField3& g = s.gas3;
+  g.nx = 3, g.ny = 4, g.nz = 5, g.dx = 0.0123 / 3, g.dy = 0.1503 / 4, g.dz = 0.9001 / 5;
+  const int n = g.nx * g.ny * g.nz;
+  for (int c = 0; c < n; ++c) {
+    g.eps.push_back(0.4 + 0.5 * std::fabs(std::sin(0.37 * c)));
+    g.pressure.push_back(100.0 * std::cos(0.11 * c));
+    g.ux.push_back(0.01 * c);
+    g.uy.push_back(-0.02 * c);
+    g.uz.push_back(1.0 + 0.03 * c);
+  }
+  render::write_gas_vti(s, dir_ / "gas3.vti", {});
+  const auto image = read_with<vtkXMLImageDataReader>(dir_ / "gas3.vti");
+  vtkImageData* out = image->GetOutput();
+  ASSERT_NE(out, nullptr);
+  int dims[3];
+  out->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 4);
+  EXPECT_EQ(dims[1], 5);
+  EXPECT_EQ(dims[2], 6);
+  double spacing[3];
+  out->GetSpacing(spacing);
+  EXPECT_EQ(spacing[0], g.dx);
+  EXPECT_EQ(array_names(out->GetCellData()),
+            (std::vector<std::string>{"eps", "pressure", "gas_velocity"}));
+  const int c = (3 * g.ny + 2) * g.nx + 1;  // cell (1, 2, 3)
+  EXPECT_EQ(bits(out->GetCellData()->GetArray("eps")->GetComponent(c, 0)), bits(g.eps[c]));
+  EXPECT_EQ(bits(out->GetCellData()->GetArray("gas_velocity")->GetComponent(c, 0)), bits(g.ux[c]));
+  const sim::GasField back = render::read_gas_vti(dir_ / "gas3.vti");
+  ASSERT_EQ(back.ny, 4);
+  ASSERT_EQ(back.nz, 5);
+  const int c2 = 3 * g.ny + 2;
+  const double mean = (g.eps[c2 * 3] + g.eps[c2 * 3 + 1] + g.eps[c2 * 3 + 2]) / 3;
+  EXPECT_NEAR(back.eps[static_cast<std::size_t>(c2)], mean, 1e-15);
+  EXPECT_NEAR(back.uz[static_cast<std::size_t>(c2)],
+              (g.uz[c2 * 3] + g.uz[c2 * 3 + 1] + g.uz[c2 * 3 + 2]) / 3, 1e-14);
+}
+
 // --- FluidBed's particle files as initial states ---
 
 class ExportInitialState : public ExportTest {};

@@ -10,7 +10,8 @@
 static_assert(sizeof(sim::UmfFit) == 176 && sizeof(sim::WallSideVoidage) == 64 &&
                   sizeof(sim::BinStats) == 40 && sizeof(sim::GasField) == 168 &&
                   sizeof(sim::Diagnostics) == 240 && sizeof(sim::BubblePath) == 56 &&
-                  sizeof(sim::Snapshot) == 864 && sizeof(sim::UmfReadouts) == 48,
+                  sizeof(sim::Snapshot) == 1024 &&
+                  sizeof(sim::GasField3) == 160 && sizeof(sim::UmfReadouts) == 48,
               "a member was added to a sim result: name it in its FLUIDBED_JSON_MEMBERS below");
 static_assert(sizeof(app::UmfLevel) == 104 && sizeof(app::UmfAngle) == 720 &&
                   sizeof(app::MixingSeries) == 152 && sizeof(app::FluidizedAngle) == 336,
@@ -25,6 +26,8 @@ void to_json(nlohmann::json& j, const Box& v);
 void from_json(const nlohmann::json& j, Box& v);
 void to_json(nlohmann::json& j, const GasField& v);
 void from_json(const nlohmann::json& j, GasField& v);
+void to_json(nlohmann::json& j, const GasField3& v);
+void from_json(const nlohmann::json& j, GasField3& v);
 void to_json(nlohmann::json& j, const Diagnostics& v);
 void from_json(const nlohmann::json& j, Diagnostics& v);
 void to_json(nlohmann::json& j, const BubblePath& v);
@@ -44,6 +47,7 @@ FLUIDBED_JSON_MEMBERS(BinStats, mean_vy, se_vy, mean_vz, se_vz, count)
 FLUIDBED_JSON_MEMBERS(ProfileBin, y, stats)
 FLUIDBED_JSON_MEMBERS(FieldCell, y, z, stats)
 FLUIDBED_JSON_MEMBERS(GasField, ny, nz, dy, dz, eps, pressure, uy, uz, drag_y, drag_z)
+FLUIDBED_JSON_MEMBERS(GasField3, nx, ny, nz, dx, dy, dz, eps, pressure, ux, uy, uz)
 FLUIDBED_JSON_MEMBERS(Diagnostics, time, step, kinetic_energy, rotational_energy, rms_speed,
                       max_speed, contacts, wall_contacts, max_overlap, bottom_overlap, bed_height,
                       solid_fraction, voidage, com_x, com_y, com_z, momentum_x, momentum_y,
@@ -58,7 +62,7 @@ void from_json(const nlohmann::json& j, std::shared_ptr<const Snapshot>& s) {
 
 FLUIDBED_JSON_MEMBERS(Snapshot, time, step, dt, angle_deg, inlet_velocity, box, gravity,
                       time_since_gas_on, x, y, z, vx, vy, vz, wx, wy, wz, fx, fy, fz, radius, group,
-                      gas, diagnostics, bubble_paths)
+                      gas, gas3, diagnostics, bubble_paths)
 
 }  // namespace sim
 
