@@ -10,8 +10,8 @@
 static_assert(sizeof(sim::UmfFit) == 176 && sizeof(sim::WallSideVoidage) == 64 &&
                   sizeof(sim::BinStats) == 40 && sizeof(sim::GasField) == 168 &&
                   sizeof(sim::Diagnostics) == 240 && sizeof(sim::BubblePath) == 56 &&
-                  sizeof(sim::Snapshot) == 1024 &&
-                  sizeof(sim::GasField3) == 160 && sizeof(sim::UmfReadouts) == 48,
+                  sizeof(sim::Snapshot) == 1024 && sizeof(sim::GasField3) == 160 &&
+                  sizeof(sim::UmfReadouts) == 48,
               "a member was added to a sim result: name it in its FLUIDBED_JSON_MEMBERS below");
 static_assert(sizeof(app::UmfLevel) == 104 && sizeof(app::UmfAngle) == 720 &&
                   sizeof(app::MixingSeries) == 152 && sizeof(app::FluidizedAngle) == 336,
