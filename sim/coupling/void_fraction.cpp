@@ -122,38 +122,36 @@ void deposit_all(GasState& gas, const Particles& p, int threads) {
                threads);
 }
 
-// eps = 1 - solid / V_cell, floored at gas.eps_floor; the floor's count and eps statistics.
-void update_eps(GasState& gas) {
-  const GasGrid& g = gas.grid;
-  const double vc = g.cell_volume();
+}  // namespace
+
+void void_fraction_from_solid(GasState& gas, const std::vector<double>& solid, double cell_volume,
+                              std::vector<double>& eps) {
   gas.stats.floor_cells = 0;
   double sum = 0, mn = 1;
-  for (std::size_t c = 0; c < gas.solid.size(); ++c) {
-    double e = 1.0 - gas.solid[c] / vc;
+  for (std::size_t c = 0; c < solid.size(); ++c) {
+    double e = 1.0 - solid[c] / cell_volume;
     if (e < gas.eps_floor) {
       e = gas.eps_floor;
       ++gas.stats.floor_cells;
     }
-    gas.eps[c] = e;
+    eps[c] = e;
     sum += e;
     mn = std::min(mn, e);
   }
   gas.stats.floor_events += gas.stats.floor_cells;
-  gas.stats.eps_mean = sum / static_cast<double>(gas.solid.size());
+  gas.stats.eps_mean = sum / static_cast<double>(solid.size());
   gas.stats.eps_min = mn;
 }
-
-}  // namespace
 
 void update_void_fraction(GasState& gas, const Particles& p, int threads) {
   if (gas.started) gas.eps_old = gas.eps;
   deposit_all(gas, p, threads);
-  update_eps(gas);
+  void_fraction_from_solid(gas, gas.solid, gas.grid.cell_volume(), gas.eps);
 }
 
 void deposit_solid_volume(GasState& gas, const Particles& p) {
   deposit_all(gas, p, 1);
-  update_eps(gas);
+  void_fraction_from_solid(gas, gas.solid, gas.grid.cell_volume(), gas.eps);
 }
 
 void particle_stencils(GasState& gas, const Particles& p, int threads) {

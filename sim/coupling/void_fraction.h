@@ -11,6 +11,11 @@ namespace sim {
 // positions. Sets gas.stats.floor_cells, floor_events, eps_mean, eps_min.
 void update_void_fraction(GasState& gas, const Particles& p, int threads);
 
+// eps = 1 - solid / V_cell per cell, floored at gas.eps_floor; the floor's count and the eps
+// statistics into gas.stats (both gases).
+void void_fraction_from_solid(GasState& gas, const std::vector<double>& solid, double cell_volume,
+                              std::vector<double>& eps);
+
 // Only the void fraction (solid volume per cell and eps), e.g. for tests and output.
 void deposit_solid_volume(GasState& gas, const Particles& p);
 

@@ -72,32 +72,12 @@ void deposit_all(GasState& gas, const Particles& p, int threads) {
                threads);
 }
 
-void update_eps(GasState& gas) {
-  Gas3& g3 = gas.g3;
-  const double vc = g3.grid.cell_volume();
-  gas.stats.floor_cells = 0;
-  double sum = 0, mn = 1;
-  for (std::size_t c = 0; c < g3.solid.size(); ++c) {
-    double e = 1.0 - g3.solid[c] / vc;
-    if (e < gas.eps_floor) {
-      e = gas.eps_floor;
-      ++gas.stats.floor_cells;
-    }
-    g3.eps[c] = e;
-    sum += e;
-    mn = std::min(mn, e);
-  }
-  gas.stats.floor_events += gas.stats.floor_cells;
-  gas.stats.eps_mean = sum / static_cast<double>(g3.solid.size());
-  gas.stats.eps_min = mn;
-}
-
 }  // namespace
 
 void update_void_fraction_3d(GasState& gas, const Particles& p, int threads) {
   if (gas.started) gas.g3.eps_old = gas.g3.eps;
   deposit_all(gas, p, threads);
-  update_eps(gas);
+  void_fraction_from_solid(gas, gas.g3.solid, gas.g3.grid.cell_volume(), gas.g3.eps);
 }
 
 void particle_stencils_3d(GasState& gas, const Particles& p, int threads) {
