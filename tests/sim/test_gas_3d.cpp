@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 
 #include "gas_scene.h"
 
@@ -111,6 +112,12 @@ struct ErgunPoint {
   double eps;  // void fraction of the lattice
   double u;    // superficial velocity, m/s
 };
+
+// The test's name in ctest: "3 cells, eps 0.45, U 1 m/s" (not the struct's bytes, padding
+// included).
+void PrintTo(const ErgunPoint& q, std::ostream* out) {
+  *out << q.nx << " cells, eps " << q.eps << ", U " << q.u << " m/s";
+}
 
 class Gas3DErgun : public ::testing::TestWithParam<ErgunPoint> {};
 
