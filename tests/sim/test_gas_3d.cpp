@@ -163,9 +163,9 @@ TEST_P(Gas3DErgun, PressureGradientMatchesErgun) {
   EXPECT_LT(gas.stats.mass_residual, gas.band_solver ? 1e-12 : 1.01 * sim::kMassTolerance3);
 }
 
+// One point per solver (the 2-D suite covers the drag law at six): about 20 s each under ASan.
 INSTANTIATE_TEST_SUITE_P(ErgunPoints, Gas3DErgun,
-                         ::testing::Values(ErgunPoint{3, 0.45, 1.0}, ErgunPoint{3, 0.40, 2.0},
-                                           ErgunPoint{5, 0.45, 1.0}, ErgunPoint{5, 0.40, 2.0}));
+                         ::testing::Values(ErgunPoint{3, 0.45, 1.0}, ErgunPoint{5, 0.40, 2.0}));
 
 TEST(Gas3D, MassAndInterphaseMomentumToRoundOffInAllThreeDirections) {
   // 3000 particles moving at random through a 4 x 12 x 30 grid at U = 3 m/s, on both solvers:
