@@ -14,6 +14,31 @@
 
 namespace sim::coupling {
 
+// Fraction of a sphere's volume below the plane at signed distance t from its centre (inv_r =
+// 1/r). Branch-free (min/max), so that the per-particle loops vectorise.
+inline double sphere_below(double t, double inv_r) {
+  const double s = std::min(1.0, std::max(-1.0, t * inv_r));
+  return 0.5 + 0.75 * s - 0.25 * s * s * s;
+}
+
+// The fractions of a sphere (centre c, radius r) in the cells [i h, (i+1) h) of one axis of n
+// cells: F(face i+1) - F(face i) in each cell it overlaps (at most 8), the outermost of them taking
+// what lies beyond (walls included), so they sum to 1 exactly. Returns the first cell, `last` the
+// last.
+inline int slab_fractions(double c, double r, double h, int n, double f[8], int& last) {
+  const double inv_h = 1.0 / h, inv_r = 1.0 / r;
+  const int first = std::clamp(static_cast<int>(std::floor((c - r) * inv_h)), 0, n - 1);
+  last = std::min(std::clamp(static_cast<int>(std::floor((c + r) * inv_h)), 0, n - 1), first + 7);
+  double below = 0;
+  for (int i = first; i < last; ++i) {
+    const double v = sphere_below((i + 1) * h - c, inv_r);
+    f[i - first] = v - below;
+    below = v;
+  }
+  f[last - first] = 1.0 - below;
+  return first;
+}
+
 // Bilinear stencil on a lattice with nodes at (i + shift) h, i = 0..n-1 (inv_h = 1/h): base node
 // and the weight of the upper one. Outside the nodes the value is held constant; a lattice of one
 // node gives weight 0. Branch-free.

@@ -13,41 +13,12 @@ using namespace coupling;
 
 namespace {
 
-// Fraction of a sphere's volume below the plane at signed distance t from its centre (inv_r =
-// 1/r). Branch-free (min/max), so that the per-particle loops vectorise.
-inline double sphere_below(double t, double inv_r) {
-  const double s = std::min(1.0, std::max(-1.0, t * inv_r));
-  return 0.5 + 0.75 * s - 0.25 * s * s * s;
-}
-
 void deposit_particle(const GasGrid& g, double y, double z, double r, double* solid, int off) {
   const double vol = 4.0 / 3.0 * kPi * r * r * r;
-  // Cells the sphere overlaps in each direction (at most 8); the outermost of them take what lies
-  // beyond (walls included), so the volume is conserved exactly. The fraction in cell j is
-  // F(face j+1) - F(face j), F the sphere's volume fraction below a plane, 0 and 1 at the ends.
-  const double inv_dy = 1.0 / g.dy, inv_dz = 1.0 / g.dz;
-  const int j0 = std::clamp(static_cast<int>(std::floor((y - r) * inv_dy)), 0, g.ny - 1);
-  const int j1 =
-      std::min(std::clamp(static_cast<int>(std::floor((y + r) * inv_dy)), 0, g.ny - 1), j0 + 7);
-  const int k0 = std::clamp(static_cast<int>(std::floor((z - r) * inv_dz)), 0, g.nz - 1);
-  const int k1 =
-      std::min(std::clamp(static_cast<int>(std::floor((z + r) * inv_dz)), 0, g.nz - 1), k0 + 7);
-  const double inv_r = 1.0 / r;
   double fy[8], fz[8];
-  double below = 0;
-  for (int j = j0; j < j1; ++j) {
-    const double f = sphere_below((j + 1) * g.dy - y, inv_r);
-    fy[j - j0] = f - below;
-    below = f;
-  }
-  fy[j1 - j0] = 1.0 - below;
-  below = 0;
-  for (int k = k0; k < k1; ++k) {
-    const double f = sphere_below((k + 1) * g.dz - z, inv_r);
-    fz[k - k0] = f - below;
-    below = f;
-  }
-  fz[k1 - k0] = 1.0 - below;
+  int j1, k1;
+  const int j0 = slab_fractions(y, r, g.dy, g.ny, fy, j1);
+  const int k0 = slab_fractions(z, r, g.dz, g.nz, fz, k1);
   for (int k = k0; k <= k1; ++k) {
     double* row = solid + (g.cell(0, k) - off);
     const double vz = vol * fz[k - k0];

@@ -15,27 +15,6 @@ using namespace coupling;
 
 namespace {
 
-inline double sphere_below(double t, double inv_r) {
-  const double s = std::min(1.0, std::max(-1.0, t * inv_r));
-  return 0.5 + 0.75 * s - 0.25 * s * s * s;
-}
-
-// The fractions of a sphere (centre c, radius r) in the slabs [i h, (i+1) h) of one axis, the
-// outermost of the cells it overlaps taking what lies beyond (at most 8 cells). Returns the first.
-int slab_fractions(double c, double r, double h, int n, double f[8], int& last) {
-  const double inv_h = 1.0 / h, inv_r = 1.0 / r;
-  const int first = std::clamp(static_cast<int>(std::floor((c - r) * inv_h)), 0, n - 1);
-  last = std::min(std::clamp(static_cast<int>(std::floor((c + r) * inv_h)), 0, n - 1), first + 7);
-  double below = 0;
-  for (int i = first; i < last; ++i) {
-    const double v = sphere_below((i + 1) * h - c, inv_r);
-    f[i - first] = v - below;
-    below = v;
-  }
-  f[last - first] = 1.0 - below;
-  return first;
-}
-
 void deposit_particle(const Grid3& g, double x, double y, double z, double r, double* solid,
                       int off) {
   const double vol = 4.0 / 3.0 * kPi * r * r * r;
