@@ -397,7 +397,7 @@ struct Scene::Impl {
     const auto drawn = static_cast<std::size_t>(g.ny) * static_cast<std::size_t>(nz);
     cells->SetDimensions(1, g.ny + 1, nz + 1);
     cells->SetSpacing(1, g.dy, g.dz);
-    cells->SetOrigin(0, 0, 0);
+    cells->SetOrigin(map_x(), 0, 0);
     vtkNew<vtkFloatArray> eps;
     eps->SetName("eps");
     eps->SetNumberOfTuples(static_cast<vtkIdType>(drawn));
@@ -429,6 +429,11 @@ struct Scene::Impl {
     tracks_on_map->SetVisibility(map_actor->GetVisibility() && lines->GetNumberOfCells() > 0);
   }
 
+  // The void map lies in the column's front face (just behind its outlines and the bubble
+  // contours, 1.005-1.01 D), so that a perspective view of a deep column draws it the size of its
+  // outline.
+  double map_x() const { return 0.99 * box.lx; }
+
   void place_camera() {
     // Bounds of the drawn column(s) in the lab frame, plus margins for titles and the scale bar.
     const double W = box.ly, H = shown_height;  // the drawn part of the column
@@ -453,10 +458,13 @@ struct Scene::Impl {
     cam->SetPosition(0.5 * box.lx + 10 * H, centre_y, centre_z);
     cam->SetViewUp(0, 0, 1);
     if (options.three_d) {
+      // The fit's frame is the front face's: the focal plane there draws it as fitted, whatever the
+      // depth (the column's back, further away, draws smaller, inside it).
       cam->ParallelProjectionOff();
       cam->SetViewAngle(30);
       const double distance = scale / std::tan(sim::radians(15.0));
-      cam->SetPosition(0.5 * box.lx + distance, centre_y, centre_z);
+      cam->SetFocalPoint(box.lx, centre_y, centre_z);
+      cam->SetPosition(box.lx + distance, centre_y, centre_z);
       cam->Azimuth(options.azimuth_deg);
       cam->Elevation(options.elevation_deg);
       cam->OrthogonalizeViewUp();
@@ -636,7 +644,7 @@ PixelPoint Scene::particle_pixel(double y, double z) const {
 
 PixelPoint Scene::voidage_pixel(double y, double z) const {
   PixelPoint out;
-  const double p[3] = {0, y, z};
+  const double p[3] = {impl_->map_x(), y, z};
   impl_->to_pixel(p, impl_->map, out);
   return out;
 }

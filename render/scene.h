@@ -66,7 +66,7 @@ class Scene {
 
   Image render(const sim::Snapshot& snapshot);
   // The particle panel's point (y, z) at depth x = D/2, and the same point on the void-fraction
-  // panel, in the last rendered image.
+  // panel (drawn in the front face, x = 0.99 D), in the last rendered image.
   PixelPoint particle_pixel(double y, double z) const;
   PixelPoint voidage_pixel(double y, double z) const;
 

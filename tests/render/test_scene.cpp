@@ -320,6 +320,50 @@ TEST(ViewHeight, CropsTheFreeboardAndWhatIsInIt) {
             0.8);
 }
 
+// The 3-D view of a square column (D = W): the void map lies in the column's front face, so it is
+// as wide as the row of particles along that face beside it. (Drawn at the back of the column, as
+// it was, the map came out narrower than its outline and off it.)
+TEST(ThreeDView, TheVoidMapOfADeepColumnIsAsWideAsItsFace) {
+  render::ViewOptions o = small(sim::RenderBackend::osmesa);
+  o.width = 640;
+  o.height = 360;
+  o.caption = false;
+  o.bubble_eps = 0;
+  o.three_d = true;
+  sim::Snapshot s = column(0.24, 0.24, 0.3);
+  const double r = 0.003, z0 = 0.15;
+  for (double y = r; y < s.box.ly; y += 2 * r) add_particle(s, s.box.lx - r, y, z0, r, 0);
+  s.gas = gas_with_bubble(s, 0.12, z0, 1.0);  // eps = 1 in every cell
+  render::Scene scene(o);
+  const render::Image im = scene.render(s);
+  const int row = static_cast<int>(std::lround(scene.voidage_pixel(0.12, z0).y));
+  // The gap between the panels (1.0 W to 1.3 W of the lab's Y): left of it the particles.
+  const double split = scene.voidage_pixel(-0.15 * s.box.ly, z0).x;
+  const render::Rgb bead = render::group_colour(0), eps1 = render::sequential_colour(1.0);
+  int p0 = im.width, p1 = -1, m0 = im.width, m1 = -1;
+  for (int x = 0; x < im.width; ++x) {
+    const std::uint8_t* q = im.pixel(x, row);
+    const render::Rgb c{q[0] / 255.0f, q[1] / 255.0f, q[2] / 255.0f};
+    if (x < split && c[0] + c[1] + c[2] > 0.3f && similarity(c, bead) > 0.98) {
+      p0 = std::min(p0, x);
+      p1 = std::max(p1, x);
+    }
+    if (x > split && distance(c, eps1) < 0.1) {
+      m0 = std::min(m0, x);
+      m1 = std::max(m1, x);
+    }
+  }
+  ASSERT_GT(p1, p0);
+  ASSERT_GT(m1, m0);
+  const double particles = p1 - p0 + 1, map = m1 - m0 + 1;
+  EXPECT_GT(particles, 100);  // the face fills a good part of the picture
+  // Within 3% and 2 px (the splats' shaded rims, the map's edge pixels).
+  EXPECT_NEAR(map, particles, 0.03 * particles + 2) << "map " << map << " px, face " << particles;
+  // And where voidage_pixel() says its edges are.
+  EXPECT_NEAR(m0, scene.voidage_pixel(0, z0).x, 2);
+  EXPECT_NEAR(m1, scene.voidage_pixel(s.box.ly, z0).x, 2);
+}
+
 // The typeface set at start is the one drawn (DejaVu Sans from fonts-dejavu-core, which the setup
 // script installs); unset, VTK's Arial (the golden image's).
 TEST(Caption, IsDrawnInTheFontInUse) {
