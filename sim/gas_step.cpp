@@ -47,9 +47,7 @@ GasState make_gas(const Case& setup, bool three_d) {
   g.inlet.assign(static_cast<std::size_t>(g.grid.ny), 0.0);
   if (three_d || setup.gas.cells_x > 1) {
     make_gas_3d(g, setup.gas.cells_x, setup.column.depth);
-    if (setup.output.slice_x >= 0)
-      g.view_slice = std::clamp(static_cast<int>(setup.output.slice_x / g.g3.grid.h[0]), 0,
-                                g.g3.grid.n[0] - 1);
+    g.view_slice = view_slice_at(g, setup.output.slice_x);
   }
   return g;
 }

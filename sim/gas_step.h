@@ -15,6 +15,16 @@ GasState make_gas(const Case& setup, bool three_d = false);
 // The 3-D grid and fields of gas (its 2-D grid set) with nx cells through the depth.
 void make_gas_3d(GasState& gas, int nx, double depth);
 
+// The 3-D gas's slice of cells through the depth that holds x (m from the back wall, clamped into
+// the column), or -1 (the depth average) for x < 0.
+int view_slice_at(const GasState& gas, double x);
+
+// The 2-D fields show the slice at x (view_slice_at) from now on, refilled at once: what
+// output.slice_x does from the start, chosen while the bed runs (the UI's View panel). A view
+// only: the 3-D fields and the next steps are the same bits. False (nothing done) for a gas with
+// one cell through the depth.
+bool set_view_slice(GasState& gas, double x);
+
 // One step of the 3-D gas: the stages of gas_step on gas.g3, then its depth averages into the 2-D
 // fields. gas_step calls it when gas.three_d.
 void gas_step_3d(GasState& gas, Particles& p, double dt, int threads);

@@ -150,6 +150,18 @@ void fill_view(GasState& gas) {
 
 }  // namespace
 
+int view_slice_at(const GasState& gas, double x) {
+  if (x < 0) return -1;
+  return std::clamp(static_cast<int>(x / gas.g3.grid.h[0]), 0, gas.g3.grid.n[0] - 1);
+}
+
+bool set_view_slice(GasState& gas, double x) {
+  if (!gas.three_d) return false;
+  gas.view_slice = view_slice_at(gas, x);
+  fill_view(gas);
+  return true;
+}
+
 void gas_step_3d(GasState& gas, Particles& p, double dt, int threads) {
   const auto t0 = Clock::now();
   // Coupling, particles to gas.

@@ -311,6 +311,11 @@ if(TARGET fluidbed)
                    ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny.toml)
   set_tests_properties(cli.ui_without_display_names_xvfb PROPERTIES
                        PASS_REGULAR_EXPRESSION "xvfb-run.*fluidbed run CASE --out DIR")
+  add_test(NAME cli.ui_script_names_a_bad_slice
+           COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY $<TARGET_FILE:fluidbed> ui
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny.toml --script "1:slice=back")
+  set_tests_properties(cli.ui_script_names_a_bad_slice PROPERTIES
+                       PASS_REGULAR_EXPRESSION "1:slice=back.*slice=X \\(m through the depth")
   add_test(NAME cli.ui_offscreen_snapshot
            COMMAND ${CMAKE_COMMAND} -DOFFSCREEN=ON -DEXE=$<TARGET_FILE:fluidbed>
                    -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/cases/tiny.toml

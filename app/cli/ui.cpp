@@ -40,7 +40,8 @@ void add_ui(CLI::App& cli, Commands& out) {
   add_case(*c, a->bed, false);
   c->add_option("--script", a->options.script,
                 "Scripted actions 'T:action[=value];...' (angle, u, ramp=U0,U1,T, say=TEXT, pause, "
-                "resume, step, reset, record, stoprecord, snapshot, screenshot, quit), T in wall s "
+                "resume, step, reset, record, stoprecord, snapshot, slice=X|mean, screenshot, "
+                "quit), T in wall s "
                 "after the run starts, @T in simulated s");
   c->add_option("--lesson", a->lesson,
                 "A lesson file: timed actions and the texts shown over the view (e.g. "

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace app {
 
@@ -60,7 +61,24 @@ UiState initial_ui_state(const sim::Case& setup, unsigned hardware_threads) {
   st.gas = setup.gas.model == sim::GasModel::coupled;
   st.fidelity = fidelity_line(setup);
   st.run_case = ui_run_case(setup, hardware_threads);
+  if (setup.gas.model == sim::GasModel::coupled && setup.gas.cells_x > 1) {
+    st.slices = setup.gas.cells_x;
+    st.slice = slice_at(st, setup.output.slice_x);
+  }
   return st;
+}
+
+int slice_at(const UiState& st, double x) {
+  if (st.slices <= 0 || x < 0) return -1;
+  const double h = st.run_case.column.depth / st.slices;  // as the grid's, sim::view_slice_at
+  return std::clamp(static_cast<int>(x / h), 0, st.slices - 1);
+}
+
+Command view_slice_command(const UiState& st, int slice) {
+  Command c;
+  c.kind = Command::Kind::set_view_slice;
+  c.value = slice < 0 ? -1.0 : (slice + 0.5) * st.run_case.column.depth / std::max(st.slices, 1);
+  return c;
 }
 
 sim::Case preset_case(const sim::Case& running, const BedPreset& preset) {
@@ -78,6 +96,7 @@ void follow_runner(UiState& st, const RunnerStatus& status) {
   if (status.phase != Phase::running && status.phase != Phase::paused) return;
   st.angle_deg = static_cast<float>(status.angle_deg);
   st.inlet_velocity = static_cast<float>(status.inlet_velocity);
+  if (st.slices > 0) st.slice = status.view_slice;
   st.resets_followed = status.resets;
 }
 
@@ -279,8 +298,32 @@ void physics_panel(UiState& st, float panel_width, PanelResult& out) {
   ImGui::PopItemWidth();
 }
 
-// View: colouring, the void map, outlines, 3-D camera, zoom.
-void view_panel(UiState& st) {
+// A 3-D gas: the void map (and the bubble count) shows the depth average or one slice of cells.
+void slice_control(UiState& st, PanelResult& out) {
+  if (st.slices <= 0) return;
+  bool mean = st.slice < 0;
+  int slice = st.slice;
+  if (ImGui::Checkbox("depth average", &mean)) slice = mean ? -1 : st.slices / 2;
+  out.slice_mean = last_item(false);
+  if (!mean) {
+    const double h = st.run_case.column.depth / st.slices * 1000;  // mm
+    int shown = slice + 1;
+    const std::string label = "of " + std::to_string(st.slices) + ": x " +
+                              std::to_string(static_cast<int>(std::lround(slice * h))) + "-" +
+                              std::to_string(static_cast<int>(std::lround((slice + 1) * h))) +
+                              " mm";
+    if (ImGui::SliderInt("slice", &shown, 1, st.slices, ("%d " + label).c_str()))
+      slice = std::clamp(shown, 1, st.slices) - 1;
+    out.slice = last_item(true);
+  }
+  if (slice != st.slice) {
+    st.slice = slice;
+    out.commands.push_back(view_slice_command(st, slice));
+  }
+}
+
+// View: colouring, the void map (a 3-D gas: its slice), outlines, 3-D camera, zoom.
+void view_panel(UiState& st, PanelResult& out) {
   if (!ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) return;
   int colour = static_cast<int>(st.view.colour_by);
   ImGui::RadioButton("group", &colour, 0);
@@ -293,6 +336,7 @@ void view_panel(UiState& st) {
   ImGui::SameLine();
   bool outlines = st.view.bubble_eps > 0;
   if (ImGui::Checkbox("bubbles", &outlines)) st.view.bubble_eps = outlines ? 0.8 : 0.0;
+  slice_control(st, out);
   ImGui::Checkbox("3-D", &st.view.three_d);
   ImGui::SameLine();
   bool lab = st.view.frame == sim::ViewMode::lab;
@@ -368,7 +412,7 @@ PanelResult draw_panels(UiState& st, const RunnerStatus& status, const UiLayout&
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   run_panel(st, status, out);
   physics_panel(st, panel_width, out);
-  view_panel(st);
+  view_panel(st, out);
   plots_panel(st);
   ImGui::End();
   status_line(st, status, status_height);

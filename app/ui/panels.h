@@ -56,6 +56,10 @@ struct UiState {
   bool gas = true;           // the case has a gas
   int preset = -1;           // index into bed_presets(); -1: the case's bed
   render::ViewOptions view;  // colour, map, outlines, 3-D, camera
+  // A 3-D gas's slices through the depth (run_case's gas.cells_x; 0: a depth-averaged gas) and
+  // the one the void map shows (the runner's sim::GasState::view_slice; -1: the depth average).
+  int slices = 0;
+  int slice = -1;
   std::string record_dir = "recording";
   std::string snapshot_path = "snapshot";
   LivePlots plots;
@@ -88,8 +92,17 @@ UiState initial_ui_state(const sim::Case& setup, unsigned hardware_threads);
 sim::Case preset_case(const sim::Case& running, const BedPreset& preset);
 
 // Once the runner has built the bed of a reset it had not shown before (status.resets changed and
-// the bed runs or is paused), the sliders take the runner's angle and U. Called by draw_panels().
+// the bed runs or is paused), the sliders take the runner's angle, U and slice. Called by
+// draw_panels().
 void follow_runner(UiState& state, const RunnerStatus& status);
+
+// The slice of cells through the depth that holds x (m; as sim::view_slice_at), -1 for x < 0 or a
+// depth-averaged gas.
+int slice_at(const UiState& state, double x);
+
+// The command that shows slice `slice` of the 3-D gas (its centre, m through the depth), or the
+// depth average for slice < 0.
+Command view_slice_command(const UiState& state, int slice);
 
 // Where a widget was drawn (screen pixels): for scripted input and tests. `width` is the frame
 // of a slider without its label.
@@ -102,6 +115,7 @@ struct PanelResult {
   bool view_changed = false;      // state.view differs from before: re-render
   bool quit = false;
   WidgetRect pause, reset, angle, inlet_velocity, bed;  // hit targets of this frame
+  WidgetRect slice_mean, slice;       // a 3-D gas's "depth average" box and slice slider (0: none)
   std::vector<WidgetRect> bed_items;  // the presets in the open "bed" list (empty: closed)
 };
 

@@ -1,6 +1,7 @@
 #include "app/ui/runner.h"
 
 #include "sim/clock.h"
+#include "sim/gas_step.h"
 #include "sim/run_start.h"
 #include "sim/step.h"
 
@@ -61,6 +62,8 @@ std::string_view name_of(Command::Kind kind) {
       return "stop_recording";
     case Command::Kind::save_snapshot:
       return "save_snapshot";
+    case Command::Kind::set_view_slice:
+      return "set_view_slice";
   }
   return "?";
 }
@@ -295,6 +298,14 @@ void Runner::apply(Command& command, bool superseded_reset) {
     case Kind::save_snapshot:
       save_snapshot(command.path);
       break;
+    case Kind::set_view_slice:
+      if (!std::isfinite(v))
+        L.note = "set_view_slice ignored: not a finite position";
+      else if (!sim::set_view_slice(L.state.gas, v))
+        L.note =
+            "set_view_slice ignored: the gas has one cell through the depth (gas.cells = "
+            "[ny, nz])";
+      break;
   }
   publish_status(L.state);  // before the log: a command in applied() shows in status()
   Command logged{command.kind, command.value, command.path, std::nullopt, command.schedule};
@@ -437,6 +448,7 @@ void Runner::publish_status(const sim::State& state) {
   s->frames_recorded = L.frames;
   s->vtk_files_recorded = L.vtk_files;
   s->resets = L.resets;
+  s->view_slice = state.gas.view_slice;
   s->error = L.error;
   s->note = L.note;
   status_.publish(std::move(s));

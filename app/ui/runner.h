@@ -87,6 +87,9 @@ struct Command {
     stop_recording,      // finish the files (and movie.mp4 if frames were written), off the
                          // simulation thread: see RunnerStatus::recordings_finishing
     save_snapshot,       // path: PATH.vtu or .vtp (+ PATH.vti with the gas) of the current state
+    set_view_slice,      // value: x through the depth, m (< 0: the depth average): the void map,
+                         // bubbles and gas files of a 3-D gas show its slice of cells from now on
+                         // (as output.slice_x); ignored (with a note) for a depth-averaged gas
   };
   Kind kind = Kind::pause;
   double value = 0;
@@ -128,8 +131,9 @@ struct RunnerStatus {
   std::size_t frames_recorded = 0;      // PNG frames written by the current (or last) recording
   std::size_t vtk_files_recorded = 0;   // .vtu/.vtp (+ .vti) files written by it
   int resets = 0;                       // resets applied
-  std::string error;  // what made the runner fail (phase failed), e.g. a sim::BlowUpError
-  std::string note;   // the last non-fatal remark: an ignored command, a recording problem
+  int view_slice = -1;  // the 3-D gas's slice of cells shown (sim::GasState::view_slice), -1: mean
+  std::string error;    // what made the runner fail (phase failed), e.g. a sim::BlowUpError
+  std::string note;     // the last non-fatal remark: an ignored command, a recording problem
 };
 
 // --- Runner ---

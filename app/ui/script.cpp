@@ -10,8 +10,8 @@ namespace app {
 
 const std::vector<std::string>& known_actions() {
   static const std::vector<std::string> known = {
-      "angle", "u",      "ramp",       "say",      "pause",      "resume", "step",
-      "reset", "record", "stoprecord", "snapshot", "screenshot", "quit"};
+      "angle", "u",      "ramp",       "say",      "pause", "resume",     "step",
+      "reset", "record", "stoprecord", "snapshot", "slice", "screenshot", "quit"};
   return known;
 }
 
@@ -49,6 +49,18 @@ Action parse_action(const std::string& item, const std::string& where) {
         !(u0 >= 0) || !(u1 >= 0))
       throw std::invalid_argument(where + ": '" + item +
                                   "': ramp=U0,U1,SECONDS (m/s, m/s, simulated s > 0)");
+  }
+  if (a.name == "slice" && a.value != "mean") {
+    std::size_t used = 0;
+    double x = -1;
+    try {
+      x = std::stod(a.value, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != a.value.size() || !(x >= 0))
+      throw std::invalid_argument(where + ": '" + item +
+                                  "': slice=X (m through the depth, >= 0) or slice=mean");
   }
   return a;
 }

@@ -77,6 +77,10 @@ ActionEffect take_action(const Action& a, double run_time, UiState& st) {
   } else if (a.name == "snapshot") {
     c.kind = Command::Kind::save_snapshot;
     c.path = a.value;
+  } else if (a.name == "slice") {  // x through the depth in m, or "mean"
+    c.kind = Command::Kind::set_view_slice;
+    c.value = a.value == "mean" ? -1.0 : std::stod(a.value);
+    st.slice = slice_at(st, c.value);
   } else {
     e.command = false;
     if (a.name == "say") st.lesson = a.value;

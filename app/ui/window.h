@@ -19,6 +19,8 @@ struct UiOptions {
   // Scripted actions, "T:action[=value];..." in order, each at T wall seconds after the bed started
   // running, or "@T:..." at T simulated seconds of the run:
   // angle=DEG, u=M/S, pause, resume, step, reset, record=DIR, stoprecord, snapshot=PATH,
+  // slice=X (a 3-D gas: the void map shows the slice of cells at X m through the depth) or
+  // slice=mean (the depth average),
   // screenshot=PNG (also writes PNG.json with the time, controls and mean particle position; it
   // waits for the first view frame),
   // quit; ramp=U0,U1,T (U from U0 to U1 over T simulated s, linear, as the simulation's inlet

@@ -191,6 +191,43 @@ TEST_F(RunnerTest, ControlsAreClampedAndTheInletNeedsGas) {
   EXPECT_EQ(gas.latest()->inlet_velocity, 100);  // not the schedule's U(dt) = 0.5003
 }
 
+TEST_F(RunnerTest, TheViewCommandChoosesTheSliceOfA3DGasShown) {
+  // A 3-D gas (2 cells through tiny's 20 mm depth): set_view_slice shows one slice's cells in the
+  // snapshot's 2-D void fraction at once (paused: no step between), and x < 0 the depth average
+  // again; a depth-averaged gas refuses it with a note that names gas.cells.
+  app::Runner runner(tiny({"gas.model=coupled", "gas.cells=[2,15,20]"}), pour_only(true));
+  ASSERT_TRUE(eventually([&] { return runner.latest() != nullptr; }));
+  runner.send(command(Kind::step_once));
+  ASSERT_TRUE(eventually([&] { return runner.latest()->step == 1; }));
+  const auto mean = runner.latest();
+  ASSERT_EQ(mean->gas3.nx, 2);
+  EXPECT_EQ(runner.status().view_slice, -1);
+  const std::size_t cells = mean->gas.eps.size();
+  ASSERT_EQ(mean->gas3.eps.size(), 2 * cells);
+  for (std::size_t c = 0; c < cells; ++c)
+    ASSERT_NEAR(mean->gas.eps[c], 0.5 * (mean->gas3.eps[2 * c] + mean->gas3.eps[2 * c + 1]), 1e-15);
+
+  runner.send(command(Kind::set_view_slice, 0.015));  // x 10-20 mm: the front slice, i = 1
+  ASSERT_TRUE(eventually([&] { return runner.status().view_slice == 1; }));
+  ASSERT_TRUE(eventually([&] { return runner.latest() != mean; }));  // published at once
+  const auto front = runner.latest();
+  EXPECT_EQ(front->step, 1);
+  for (std::size_t c = 0; c < cells; ++c) ASSERT_EQ(front->gas.eps[c], front->gas3.eps[2 * c + 1]);
+  EXPECT_NE(front->gas.eps, mean->gas.eps);    // 500 poured particles are not even in depth
+  EXPECT_EQ(front->gas3.eps, mean->gas3.eps);  // the gas itself is untouched
+
+  runner.send(command(Kind::set_view_slice, -1));
+  ASSERT_TRUE(eventually([&] { return runner.status().view_slice == -1; }));
+  ASSERT_TRUE(eventually([&] { return runner.latest() != front; }));
+  EXPECT_EQ(runner.latest()->gas.eps, mean->gas.eps);
+
+  app::Runner flat(tiny(with_gas()), pour_only(true));
+  flat.send(command(Kind::set_view_slice, 0.01));
+  ASSERT_TRUE(eventually([&] { return flat.applied().size() == 1; }));
+  ASSERT_TRUE(eventually([&] { return flat.status().note.find("ignored") != std::string::npos; }));
+  EXPECT_NE(flat.status().note.find("gas.cells"), std::string::npos) << flat.status().note;
+}
+
 TEST_F(RunnerTest, AnInletScheduleIsFollowedStepByStepInTheSimulation) {
   // A ramp from 0.5 to 2.5 m/s over 0.2 s of run time, sent while paused at run time 0: each
   // step then takes U(t) from the schedule (not the UI's frames), so after n steps U is

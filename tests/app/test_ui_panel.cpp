@@ -208,6 +208,48 @@ TEST_F(PanelTest, AfterAResetTheSlidersShowTheRunnersValues) {
   EXPECT_NEAR(state_.angle_deg, half, 3);
 }
 
+TEST_F(PanelTest, AThreeDGasShowsTheSliceChosenInTheViewPanel) {
+  // A depth-averaged gas has no slice control.
+  idle();
+  EXPECT_EQ(idle().slice_mean.width, 0);
+  // 4 cells through a 20 mm depth, shown as their depth average (output.slice_x < 0).
+  setup_.gas.cells_x = 4;
+  sim::derive(setup_);
+  state_ = app::initial_ui_state(setup_, 4);
+  ASSERT_EQ(state_.slices, 4);
+  ASSERT_EQ(state_.slice, -1);
+  idle();
+  app::PanelResult r = idle();
+  ASSERT_GT(r.slice_mean.width, 0);
+  EXPECT_EQ(r.slice.width, 0);  // no slider while the average is shown
+  click(r.slice_mean);          // off: the middle slice, x 10-15 mm, centre 12.5 mm
+  ASSERT_EQ(emitted_.size(), 1u);
+  EXPECT_EQ(emitted_[0].kind, app::Command::Kind::set_view_slice);
+  EXPECT_DOUBLE_EQ(emitted_[0].value, 0.0125);
+  EXPECT_EQ(state_.slice, 2);
+  idle();
+  r = idle();
+  ASSERT_GT(r.slice.width, 50);
+  set_slider(r.slice, 0.02f);  // the left end: slice 1, x 0-5 mm
+  ASSERT_EQ(emitted_.size(), 2u);
+  EXPECT_DOUBLE_EQ(emitted_[1].value, 0.0025);
+  EXPECT_EQ(state_.slice, 0);
+  idle();
+  click(idle().slice_mean);  // on again: the depth average
+  ASSERT_EQ(emitted_.size(), 3u);
+  EXPECT_LT(emitted_[2].value, 0);
+  EXPECT_EQ(state_.slice, -1);
+  // A reset's bed shows the case's view again (the runner's status says which).
+  status_.view_slice = 3;
+  runner_has_reset(app::Phase::running, 0, 1);
+  idle();
+  EXPECT_EQ(state_.slice, 3);
+  EXPECT_EQ(emitted_.size(), 3u);
+  // The case's output.slice_x picks the slice at start, as the simulation does.
+  setup_.output.slice_x = 0.0151;
+  EXPECT_EQ(app::initial_ui_state(setup_, 4).slice, 3);
+}
+
 TEST_F(PanelTest, ABedPresetStartsFromTheRunningCaseAndTheSlidersFollowIt) {
   idle();
   click(idle().bed);

@@ -1,8 +1,8 @@
 // The 3-D gas (gas.cells = [nx, ny, nz], docs/model.md section 3.6): at one cell through the depth
 // it is the depth-averaged gas; a uniform fixed bed against Ergun; gas mass and interphase momentum
 // to round-off in all three directions; the band and conjugate-gradient solves against each
-// other; a single particle's terminal velocity; a jet over part of the depth; the same bits on one
-// and two threads.
+// other; a single particle's terminal velocity; a jet over part of the depth; the slice shown is a
+// view only; the same bits on one and two threads.
 #include "sim/case.h"
 #include "sim/fluid/boundaries.h"
 #include "sim/fluid/pressure_projection.h"
@@ -319,6 +319,46 @@ TEST(Gas3D, AJetOverPartOfTheDepthEntersThereAndSpreads) {
   EXPECT_GT(in_slice, 1.2 * mean);
   std::printf("3-D jet at z = %.2f m: w %.3f m/s in the slice through it, %.3f m/s depth mean\n",
               (k + 0.0) * g.h[2], in_slice, mean);
+}
+
+TEST(Gas3D, TheSliceShownIsAViewOnly) {
+  // The UI's slice through the depth (set_view_slice) changes what the 2-D fields show, at once,
+  // and nothing else: the 3-D gas and the forces on the particles stay the same bits as a run
+  // that never changed its view; back at x < 0 the 2-D fields are the depth average again.
+  const sim::Case setup = gas_case(0.12, 0.04, 0.3, 12, 30, 4);
+  sim::GasState plain = sim::make_gas(setup), viewed = sim::make_gas(setup);
+  sim::Particles p = moving_particles(3000, 0.04, 0.12, 0.2, 2.0, 404), q = p;
+  const sim::Grid3& g = viewed.g3.grid;
+  for (int s = 0; s < 12; ++s) {
+    if (s == 4) {
+      ASSERT_TRUE(sim::set_view_slice(viewed, 0.035));  // cell 3 of 4 (0.03-0.04 m)
+      ASSERT_EQ(viewed.view_slice, 3);
+      for (int k = 0; k < g.n[2]; ++k)
+        for (int j = 0; j < g.n[1]; ++j)
+          ASSERT_EQ(viewed.eps[static_cast<std::size_t>(viewed.grid.cell(j, k))],
+                    viewed.g3.eps[static_cast<std::size_t>(g.cell(3, j, k))]);
+      EXPECT_NE(viewed.eps, plain.eps);  // the particles are not uniform through the depth
+    }
+    if (s == 8) {
+      ASSERT_TRUE(sim::set_view_slice(viewed, -1));
+      EXPECT_EQ(viewed.view_slice, -1);
+      EXPECT_EQ(viewed.eps, plain.eps);
+      EXPECT_EQ(viewed.w, plain.w);
+    }
+    sim::gas_step(plain, p, 2e-4, 3.0, 1);
+    sim::gas_step(viewed, q, 2e-4, 3.0, 1);
+    drift(p, 2e-4, 0.04, 0.12, 0.2);
+    drift(q, 2e-4, 0.04, 0.12, 0.2);
+    ASSERT_EQ(plain.g3.p, viewed.g3.p) << "step " << s;
+    ASSERT_EQ(plain.g3.vel[0], viewed.g3.vel[0]) << "step " << s;
+    ASSERT_EQ(plain.g3.vel[2], viewed.g3.vel[2]) << "step " << s;
+    ASSERT_EQ(p.ext_fz, q.ext_fz) << "step " << s;
+    ASSERT_EQ(p.ext_fx, q.ext_fx) << "step " << s;
+  }
+  // The depth-averaged gas has no slices to show.
+  sim::GasState flat = sim::make_gas(gas_case(0.12, 0.04, 0.3, 12, 30, 1));
+  EXPECT_FALSE(sim::set_view_slice(flat, 0.02));
+  EXPECT_EQ(flat.view_slice, -1);
 }
 
 TEST(Gas3D, TheSameBitsOnOneAndTwoThreads) {
