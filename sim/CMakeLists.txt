@@ -2,6 +2,7 @@
 add_library(sim STATIC
   analysis/bubble_state.cpp
   analysis/bubbles.cpp
+  analysis/bubble_volume.cpp
   analysis/fraction.cpp
   analysis/mixing.cpp
   analysis/profiles.cpp

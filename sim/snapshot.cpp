@@ -46,6 +46,7 @@ GasField3 gas_field3(const GasState& gas) {
   f.nx = g.n[0];
   f.ny = g.n[1];
   f.nz = g.n[2];
+  f.slice = gas.view_slice;
   f.dx = g.h[0];
   f.dy = g.h[1];
   f.dz = g.h[2];

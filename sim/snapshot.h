@@ -28,6 +28,7 @@ struct GasField {
 // the depth: written to the ParaView files in 3-D. Empty for the depth-averaged gas.
 struct GasField3 {
   int nx = 0, ny = 0, nz = 0;
+  int slice = -1;  // the slice of cells i the 2-D view shows (GasState::view_slice), -1: the mean
   double dx = 0, dy = 0, dz = 0;  // m
   std::vector<double> eps, pressure, ux, uy, uz;
   bool empty() const { return eps.empty(); }

@@ -25,6 +25,7 @@ add_executable(test_sim
   sim/test_statistics.cpp
   sim/test_voids.cpp
   sim/test_bubbles.cpp
+  sim/test_bubble_volume.cpp
   sim/test_precision_measures.cpp
   sim/test_inlet_jets.cpp
 )

@@ -97,14 +97,16 @@ void write_gas_csv(const std::filesystem::path& path, const sim::GasState& gas) 
 void write_bubbles_csv(const std::filesystem::path& path,
                        const std::vector<sim::BubbleRecord>& records) {
   std::string text =
-      "time [s],track,area [m^2],diameter [m],y [m],z [m],aspect,cells,wall,distributor\n";
+      "time [s],track,area [m^2],diameter [m],y [m],z [m],aspect,cells,wall,distributor,volume "
+      "[m^3]\n";
   text.reserve(text.size() + records.size() * 96);
   char line[256];
   for (const sim::BubbleRecord& r : records) {
     const sim::Bubble& b = r.bubble;
-    const int len = std::snprintf(line, sizeof line, "%.9g,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%d,%d\n",
-                                  r.time, b.track, b.area, b.diameter, b.y, b.z, b.aspect, b.cells,
-                                  b.wall ? 1 : 0, b.distributor ? 1 : 0);
+    const int len =
+        std::snprintf(line, sizeof line, "%.9g,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%d,%d,%.6g\n", r.time,
+                      b.track, b.area, b.diameter, b.y, b.z, b.aspect, b.cells, b.wall ? 1 : 0,
+                      b.distributor ? 1 : 0, b.volume);
     text.append(line, static_cast<std::size_t>(len));
   }
   write_file_atomic(path, text);

@@ -2,8 +2,9 @@
 // checkpoint carries it. Doubles as C99 hex floats (%a), read back bit for bit.
 //
 // Format: "fluidbed-bubbles 1", then the settings, the counts, "records N" and one line per
-// record: time track area diameter y z aspect cells wall distributor slugging (version 2; version
-// 1, without slugging, is read with slugging 0).
+// record: time track area diameter y z aspect cells wall distributor slugging volume (version 3;
+// version 2, without volume, is read with volume 0; version 1, without slugging either, with
+// slugging 0).
 #include "sim/analysis/bubbles.h"
 #include "sim/analysis/checks.h"
 
@@ -18,7 +19,7 @@ namespace sim {
 namespace {
 
 constexpr const char* kMagic = "fluidbed-bubbles";
-constexpr int kVersion = 2;
+constexpr int kVersion = 3;
 
 std::string hex(double v) {
   char buf[40];
@@ -75,8 +76,8 @@ std::string BubbleTracker::to_text() const {
     const Bubble& b = r.bubble;
     out << hex(r.time) << ' ' << b.track << ' ' << hex(b.area) << ' ' << hex(b.diameter) << ' '
         << hex(b.y) << ' ' << hex(b.z) << ' ' << hex(b.aspect) << ' ' << b.cells << ' '
-        << (b.wall ? 1 : 0) << ' ' << (b.distributor ? 1 : 0) << ' ' << (r.slugging ? 1 : 0)
-        << '\n';
+        << (b.wall ? 1 : 0) << ' ' << (b.distributor ? 1 : 0) << ' ' << (r.slugging ? 1 : 0) << ' '
+        << hex(b.volume) << '\n';
   }
   return out.str();
 }
@@ -85,7 +86,7 @@ BubbleTracker BubbleTracker::from_text(const std::string& text) {
   Reader in(text);
   in.expect(kMagic);
   const int version = in.integer();
-  if (version != kVersion && version != 1) Reader::fail();
+  if (version < 1 || version > kVersion) Reader::fail();
   in.expect("settings");
   BubbleTrackerSettings settings;
   settings.bubble_eps = in.real();
@@ -114,6 +115,7 @@ BubbleTracker BubbleTracker::from_text(const std::string& text) {
     r.bubble.wall = in.integer() != 0;
     r.bubble.distributor = in.integer() != 0;
     r.slugging = version >= 2 && in.integer() != 0;
+    r.bubble.volume = version >= 3 ? in.real() : 0.0;
     t.records_.push_back(r);
   }
   // The last snapshot's bubbles, which the next one links to.

@@ -1,6 +1,7 @@
 // Bubble detection and tracking; see bubbles.h.
 #include "sim/analysis/bubbles.h"
 
+#include "sim/analysis/bubble_volume.h"
 #include "sim/analysis/checks.h"
 #include "sim/analysis/regions.h"
 #include "sim/analysis/statistics.h"
@@ -143,7 +144,7 @@ double BubbleTracker::radius(double d_prev, double d_now) const {
 
 const std::vector<BubbleRecord>& BubbleTracker::add(double time, const GasField& gas,
                                                     double bed_height, double angle_deg,
-                                                    double width) {
+                                                    double width, const GasField3* gas3) {
   require(std::isfinite(time), "bubble tracker: time must be finite");
   require(snapshots_ == 0 || time > last_time_,
           "bubble tracker: snapshots must come in time order (got t = " + number(time) +
@@ -151,6 +152,7 @@ const std::vector<BubbleRecord>& BubbleTracker::add(double time, const GasField&
   BubbleFrame f = detect_bubbles(gas, bed_height, angle_deg, width, settings_.bubble_eps);
   cell_ = std::max(f.dy, f.dz);
   std::vector<Bubble>& now = f.bubbles;
+  if (gas3 != nullptr && !gas3->empty()) measure_volumes(now, *gas3, settings_.bubble_eps);
   const std::size_t np = previous_.size(), nc = now.size();
   const auto dist = [](const Bubble& a, const Bubble& b) {
     return std::hypot(a.y - b.y, a.z - b.z);
@@ -208,7 +210,7 @@ const std::vector<BubbleRecord>& BubbleTracker::add(double time, const GasField&
 
 const std::vector<BubbleRecord>& BubbleTracker::add(const Snapshot& s) {
   const double t = s.time_since_gas_on >= 0 ? s.time_since_gas_on : s.time;
-  return add(t, s.gas, s.diagnostics.bed_height, s.angle_deg, s.box.ly);
+  return add(t, s.gas, s.diagnostics.bed_height, s.angle_deg, s.box.ly, &s.gas3);
 }
 
 std::vector<BubbleTrack> BubbleTracker::tracks() const {

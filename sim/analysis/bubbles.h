@@ -70,6 +70,9 @@ struct Bubble {
   bool wall = false;         // touches a side wall (column j = 0 or ny - 1)
   bool distributor = false;  // touches the distributor (row k = 0)
   int track = -1;            // track id (BubbleTracker); -1 from detect_bubbles
+  // A 3-D gas: the volume of the 3-D void holding it (measure_volumes, bubble_volume.h), m^3; NaN
+  // where that void is open to the freeboard through the depth; 0 for a depth-averaged gas.
+  double volume = 0;
 };
 
 struct BubbleFrame {
@@ -141,10 +144,12 @@ class BubbleTracker {
   explicit BubbleTracker(BubbleTrackerSettings settings = {});
   // Detects the bubbles of a snapshot, links them to the previous one's and returns them with
   // their track ids. Times must increase.
+  // With a 3-D gas (gas3 not null nor empty) each bubble's volume is measured (bubble_volume.h).
   const std::vector<BubbleRecord>& add(double time, const GasField& gas, double bed_height,
-                                       double angle_deg, double width);
+                                       double angle_deg, double width,
+                                       const GasField3* gas3 = nullptr);
   // Time since the gas went on (s.time_since_gas_on: step x dt, no summation drift; s.time
-  // before), s.gas, s.diagnostics.bed_height, s.angle_deg, W = s.box.ly.
+  // before), s.gas, s.diagnostics.bed_height, s.angle_deg, W = s.box.ly, s.gas3.
   const std::vector<BubbleRecord>& add(const Snapshot& s);
 
   const std::vector<BubbleRecord>& records() const { return records_; }  // all, in time order

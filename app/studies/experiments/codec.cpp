@@ -47,7 +47,7 @@ FLUIDBED_JSON_MEMBERS(BinStats, mean_vy, se_vy, mean_vz, se_vz, count)
 FLUIDBED_JSON_MEMBERS(ProfileBin, y, stats)
 FLUIDBED_JSON_MEMBERS(FieldCell, y, z, stats)
 FLUIDBED_JSON_MEMBERS(GasField, ny, nz, dy, dz, eps, pressure, uy, uz, drag_y, drag_z)
-FLUIDBED_JSON_MEMBERS(GasField3, nx, ny, nz, dx, dy, dz, eps, pressure, ux, uy, uz)
+FLUIDBED_JSON_MEMBERS(GasField3, nx, ny, nz, slice, dx, dy, dz, eps, pressure, ux, uy, uz)
 FLUIDBED_JSON_MEMBERS(Diagnostics, time, step, kinetic_energy, rotational_energy, rms_speed,
                       max_speed, contacts, wall_contacts, max_overlap, bottom_overlap, bed_height,
                       solid_fraction, voidage, com_x, com_y, com_z, momentum_x, momentum_y,
