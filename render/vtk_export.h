@@ -94,8 +94,10 @@ std::shared_ptr<sim::Snapshot> read_particles_snapshot(const std::filesystem::pa
 // std::runtime_error naming the path and the missing array, or saying the file is not FluidBed's.
 sim::ParticleTable read_particles_vtk(const std::filesystem::path& path);
 // The gas field of a .vti (the depth lx is the x spacing; it is not part of a GasField). A 3-D
-// gas file (more than one cell along x) is read as its depth average, without drag.
-sim::GasField read_gas_vti(const std::filesystem::path& path);
+// gas file (more than one cell along x) is read, without drag, as the slice of cells through the
+// depth that holds x = slice_x (m from the back wall, clamped into the grid: what the run's
+// output.slice_x showed), or as its depth average for slice_x < 0.
+sim::GasField read_gas_vti(const std::filesystem::path& path, double slice_x = -1.0);
 
 // What VTK's XML reader finds in a .vtu, .vtp or .vti (tests, diagnostics): the arrays with the
 // VTK XML type names (Float64, Int32, Int64, ...) and their values.

@@ -405,10 +405,11 @@ sim::ParticleTable read_particles_vtk(const std::filesystem::path& path) {
 
 namespace {
 
-// A 3-D gas file, read as its depth average (the 2-D view the renderer draws): eps, pressure and
-// the Y, Z gas velocity averaged over the nx cells through the depth; no drag in the file.
+// A 3-D gas file, read as the 2-D view the renderer draws: eps, pressure and the Y, Z gas velocity
+// of the slice through x = slice_x, or averaged over the nx cells through the depth for
+// slice_x < 0; no drag in the file.
 sim::GasField read_gas_vti3(vtkImageData* image, const int dims[3],
-                            const std::filesystem::path& path) {
+                            const std::filesystem::path& path, double slice_x) {
   const double cells3 = static_cast<double>(dims[0] - 1) * (dims[1] - 1) * (dims[2] - 1);
   if (cells3 > 1e9) bad_file(path, "a 3-D gas grid of " + std::to_string(cells3) + " cells");
   const int nx = dims[0] - 1;
@@ -431,13 +432,23 @@ sim::GasField read_gas_vti3(vtkImageData* image, const int dims[3],
   gather(u, 2, order, uz);
   const auto n2 = static_cast<std::size_t>(g.ny) * static_cast<std::size_t>(g.nz);
   for (auto* a : {&g.eps, &g.pressure, &g.uy, &g.uz, &g.drag_y, &g.drag_z}) a->assign(n2, 0.0);
+  // The slice of cells through the depth that holds slice_x (clamped into the grid), or all of
+  // them for the depth average.
+  int lo = 0, hi = nx;
+  if (slice_x >= 0) {
+    if (!(spacing[0] > 0) || !std::isfinite(spacing[0]))
+      bad_file(path, "the x spacing " + std::to_string(spacing[0]) + " of a 3-D gas grid");
+    lo = static_cast<int>(std::clamp(std::floor(slice_x / spacing[0]), 0.0, nx - 1.0));
+    hi = lo + 1;
+  }
+  const int count = hi - lo;
   for (std::size_t c = 0; c < n2; ++c) {
-    for (int i = 0; i < nx; ++i) {
+    for (int i = lo; i < hi; ++i) {
       const std::size_t at = c * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i);
-      g.eps[c] += eps[at] / nx;
-      g.pressure[c] += pressure[at] / nx;
-      g.uy[c] += uy[at] / nx;
-      g.uz[c] += uz[at] / nx;
+      g.eps[c] += eps[at] / count;
+      g.pressure[c] += pressure[at] / count;
+      g.uy[c] += uy[at] / count;
+      g.uz[c] += uz[at] / count;
     }
   }
   return g;
@@ -445,7 +456,7 @@ sim::GasField read_gas_vti3(vtkImageData* image, const int dims[3],
 
 }  // namespace
 
-sim::GasField read_gas_vti(const std::filesystem::path& path) {
+sim::GasField read_gas_vti(const std::filesystem::path& path, double slice_x) {
   vtkNew<vtkXMLImageDataReader> r;
   run_reader(r, path, "ImageData");
   vtkImageData* image = r->GetOutput();
@@ -457,7 +468,7 @@ sim::GasField read_gas_vti(const std::filesystem::path& path) {
                        " x " + std::to_string(dims[2]) +
                        ", expected 2 x (ny+1) x (nz+1), or (nx+1) x (ny+1) x (nz+1) for the 3-D "
                        "gas");
-  if (dims[0] > 2) return read_gas_vti3(image, dims, path);
+  if (dims[0] > 2) return read_gas_vti3(image, dims, path, slice_x);
   sim::GasField g;
   g.ny = dims[1] - 1;
   g.nz = dims[2] - 1;

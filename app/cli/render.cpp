@@ -94,6 +94,9 @@ void add_render(CLI::App& cli, Commands& out) {
                 "m of the column drawn above the distributor (0: all; default: the "
                 "run's output.view_height)")
       ->check(CLI::NonNegativeNumber);
+  c->add_option("--slice-x", o.slice_x,
+                "m from the back wall: the slice of a 3-D gas the void map shows (-1: the depth "
+                "average; default: the run's output.slice_x)");
   c->add_flag("--three-d", o.view.three_d, "Perspective view instead of the front view");
   c->add_option("--azimuth", o.view.azimuth_deg, "3-D camera azimuth, degrees");
   c->add_option("--elevation", o.view.elevation_deg, "3-D camera elevation, degrees");

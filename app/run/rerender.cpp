@@ -28,21 +28,24 @@ namespace {
 using sim::Clock;
 }  // namespace
 
-render::ViewOptions run_view_options(const RerenderOptions& options) {
-  render::ViewOptions view = options.view;
-  view.view_height = options.view_height.value_or(0.0);
+RunView run_view(const RerenderOptions& options) {
+  RunView out;
+  out.view = options.view;
+  out.view.view_height = options.view_height.value_or(0.0);
+  out.slice_x = options.slice_x.value_or(-1.0);
   std::ifstream in(options.run_dir / "summary.json");
-  if (!in) return view;
+  if (!in) return out;
   try {
     const nlohmann::json summary = nlohmann::json::parse(in);
     const sim::Case run = sim::load_case_string(summary.at("case_toml").get<std::string>());
-    view.group_names = sim::tracer_group_names(run);
-    if (!options.view_height) view.view_height = run.output.view_height;
+    out.view.group_names = sim::tracer_group_names(run);
+    if (!options.view_height) out.view.view_height = run.output.view_height;
+    if (!options.slice_x) out.slice_x = run.output.slice_x;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "warning: %s: no case read (%s); tracer groups are named by number\n",
                  (options.run_dir / "summary.json").c_str(), e.what());
   }
-  return view;
+  return out;
 }
 
 int rerender(const RerenderOptions& options) {
@@ -68,14 +71,14 @@ int rerender(const RerenderOptions& options) {
   const fs::path frames = out / "frames";
   fs::remove_all(frames);
   fs::create_directories(frames);
-  const render::ViewOptions view = run_view_options(options);
-  render::Scene scene(view);
+  const RunView view = run_view(options);
+  render::Scene scene(view.view);
   ProgressLine line("render", entries.back().time - entries.front().time, options.progress);
   const auto t0 = Clock::now();
   for (std::size_t k = 0; k < entries.size(); ++k) {
     auto snapshot = render::read_particles_snapshot(vtk / entries[k].file);  // .vtu or .vtp
     if (const auto g = gas_files.find(entries[k].time); g != gas_files.end())
-      snapshot->gas = render::read_gas_vti(vtk / g->second);
+      snapshot->gas = render::read_gas_vti(vtk / g->second, view.slice_x);
     // Level 1, as a run writes its frames (25 ms a 1280x720 frame against 35 ms at level 4).
     render::write_png(scene.render(*snapshot), frames / frame_name(k), 1);
     line.update(entries[k].time - entries.front().time, 0);

@@ -15,20 +15,26 @@ namespace app {
 struct RerenderOptions {
   std::filesystem::path run_dir;  // holds vtk/particles.pvd (and vtk/gas.pvd)
   std::filesystem::path out_dir;  // frames/ and movie.mp4 go here; empty: run_dir/rerender
-  // The run's summary.json supplies the tracer groups' names and, unless view_height is given,
-  // the view height of its case.
+  // The run's summary.json supplies the tracer groups' names and, unless view_height or slice_x is
+  // given, the view height and the slice through the depth of its case.
   render::ViewOptions view;
   std::optional<double> view_height;  // m; 0 = the whole column
+  std::optional<double> slice_x;      // m from the back wall: a 3-D gas's slice; < 0 = the average
   bool movie = true;
   int movie_fps = 25;
   bool progress = true;
 };
 
-// options.view with what the run's own case gives: its tracer groups' names and (unless
-// options.view_height is set) its output.view_height, read from the resolved case in
-// DIR/summary.json. A run without one (or an unreadable one: a warning) keeps "group k" and the
-// whole column.
-render::ViewOptions run_view_options(const RerenderOptions& options);
+// What a rerender draws: options.view with what the run's own case gives (its tracer groups' names
+// and, unless options.view_height is set, its output.view_height) and the slice of a 3-D gas
+// (options.slice_x, else the case's output.slice_x), read from the resolved case in
+// DIR/summary.json. A run without one (or an unreadable one: a warning) keeps "group k", the whole
+// column and the depth average.
+struct RunView {
+  render::ViewOptions view;
+  double slice_x = -1.0;
+};
+RunView run_view(const RerenderOptions& options);
 
 // Returns the exit code: 0 done, 2 nothing to render (the message names what is missing).
 int rerender(const RerenderOptions& options);

@@ -99,23 +99,29 @@ TEST_F(OutputWorkerTest, RerenderReadsVtuSeriesAndOldVtpSeries) {
   }
 }
 
-// `fluidbed render` names the tracer groups and crops the view as the run's case did (its
-// summary.json); --view-height overrides the case; without a summary the groups are numbered.
-TEST_F(OutputWorkerTest, RerenderTakesGroupNamesAndViewHeightFromTheRun) {
+// `fluidbed render` names the tracer groups, crops the view and cuts a 3-D gas as the run's case
+// did (its summary.json); --view-height and --slice-x override the case; without a summary the
+// groups are numbered, the whole column drawn, a 3-D gas averaged over the depth.
+TEST_F(OutputWorkerTest, RerenderTakesGroupNamesViewHeightAndSliceFromTheRun) {
   app::RerenderOptions options;
   options.run_dir = dir_;
-  EXPECT_TRUE(app::run_view_options(options).group_names.empty());
-  EXPECT_EQ(app::run_view_options(options).view_height, 0.0);
+  EXPECT_TRUE(app::run_view(options).view.group_names.empty());
+  EXPECT_EQ(app::run_view(options).view.view_height, 0.0);
+  EXPECT_EQ(app::run_view(options).slice_x, -1.0);
   sim::Case run = sim::load_case_string(
-      "[column]\nheight = 0.6\n[particles]\ncount = 2000\ntracer = \"left_right\"\n"
-      "[output]\nview_height = 0.25\n");
+      "[column]\nheight = 0.6\ndepth = 0.06\n[particles]\ncount = 2000\ntracer = "
+      "\"left_right\"\n[gas]\ncells = [4, 15, 100]\n[output]\nview_height = 0.25\nslice_x = "
+      "0.02\n");
   std::ofstream(dir_ / "summary.json") << nlohmann::json{{"case_toml", sim::to_toml(run)}}.dump();
-  const render::ViewOptions view = app::run_view_options(options);
-  EXPECT_EQ(view.group_names,
+  const app::RunView view = app::run_view(options);
+  EXPECT_EQ(view.view.group_names,
             (std::vector<std::string>{"upper-wall half at start", "lower-wall half at start"}));
-  EXPECT_EQ(view.view_height, 0.25);
+  EXPECT_EQ(view.view.view_height, 0.25);
+  EXPECT_EQ(view.slice_x, 0.02);
   options.view_height = 0.0;  // --view-height 0: the whole column
-  EXPECT_EQ(app::run_view_options(options).view_height, 0.0);
+  options.slice_x = -1.0;     // --slice-x -1: the depth average
+  EXPECT_EQ(app::run_view(options).view.view_height, 0.0);
+  EXPECT_EQ(app::run_view(options).slice_x, -1.0);
 }
 
 TEST_F(OutputWorkerTest, AFullQueueHoldsTheProducerBack) {

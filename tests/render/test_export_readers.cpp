@@ -158,10 +158,11 @@ TEST_F(ExportVtkReaders, ReadEveryFileOfASeries) {
   EXPECT_EQ(array_names(poly->GetOutput()->GetPointData()).size(), 6u);
 }
 
-TEST_F(ExportVtkReaders, TheThreeDGasIsWrittenInThreeDAndReadBackAsItsDepthAverage) {
+TEST_F(ExportVtkReaders, TheThreeDGasIsWrittenInThreeDAndReadBackAsItsDepthAverageOrASlice) {
   // A 3-D gas field of 3 x 4 x 5 cells: VTK's reader sees (4, 5, 6) points of (dx, dy, dz), the
   // cell arrays bit-exact in the gas's own numbering (i through the depth fastest), the velocity
-  // with its X component; read_gas_vti gives the depth average (to round-off: 1e-15 relative).
+  // with its X component; read_gas_vti gives the depth average (to round-off: 1e-15 relative) or
+  // the slice asked for.
   sim::Snapshot s = make_snapshot(20, 0.01, 5);
   sim::GasField3& g = s.gas3;
   g.nx = 3, g.ny = 4, g.nz = 5, g.dx = 0.0123 / 3, g.dy = 0.1503 / 4, g.dz = 0.9001 / 5;
@@ -198,6 +199,14 @@ TEST_F(ExportVtkReaders, TheThreeDGasIsWrittenInThreeDAndReadBackAsItsDepthAvera
   EXPECT_NEAR(back.eps[static_cast<std::size_t>(c2)], mean, 1e-15);
   EXPECT_NEAR(back.uz[static_cast<std::size_t>(c2)],
               (g.uz[c2 * 3] + g.uz[c2 * 3 + 1] + g.uz[c2 * 3 + 2]) / 3, 1e-14);
+  // With a slice (output.slice_x of the run): that slice's cells, bit-exact; a slice_x past the
+  // depth is the front slice.
+  const sim::GasField middle = render::read_gas_vti(dir_ / "gas3.vti", 1.5 * g.dx);
+  EXPECT_EQ(bits(middle.eps[static_cast<std::size_t>(c2)]), bits(g.eps[c2 * 3 + 1]));
+  EXPECT_EQ(bits(middle.uy[static_cast<std::size_t>(c2)]), bits(g.uy[c2 * 3 + 1]));
+  EXPECT_EQ(bits(middle.pressure[static_cast<std::size_t>(c2)]), bits(g.pressure[c2 * 3 + 1]));
+  const sim::GasField front = render::read_gas_vti(dir_ / "gas3.vti", 1.0);
+  EXPECT_EQ(bits(front.eps[static_cast<std::size_t>(c2)]), bits(g.eps[c2 * 3 + 2]));
 }
 
 // --- FluidBed's particle files as initial states ---
