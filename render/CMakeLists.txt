@@ -20,6 +20,8 @@ add_library(render STATIC
   offscreen_window.cpp
   palette.cpp
   paraview_script.cpp
+  perspective_fit.cpp
+  png_file.cpp
   scene.cpp
   scene_parts.cpp
   vtk_export.cpp

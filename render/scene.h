@@ -17,6 +17,7 @@
 
 #include "render/headless_context.h"
 #include "render/image.h"
+#include "render/png_file.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -74,9 +75,5 @@ class Scene {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-// PNG through VTK's writer, written to a temporary name and renamed (atomic). compression 0-9.
-void write_png(const Image& image, const std::filesystem::path& path, int compression = 4);
-Image read_png(const std::filesystem::path& path);
 
 }  // namespace render

@@ -364,6 +364,39 @@ TEST(ThreeDView, TheVoidMapOfADeepColumnIsAsWideAsItsFace) {
   EXPECT_NEAR(m1, scene.voidage_pixel(s.box.ly, z0).x, 2);
 }
 
+TEST(ThreeDView, ATallDeepColumnTurnedAsideStaysOutOfTheCaption) {
+  // 0.12 x 0.12 x 0.3 m seen from 30 degrees aside and 15 above: the nearer corners draw larger
+  // than the front face the front view's fit is made for, and (before the camera was fitted to
+  // every corner) the void map ran up through the caption's band to the picture's top. Its
+  // picture now lies below the caption (1.8 text heights) and still fills most of the room.
+  render::ViewOptions o = small(sim::RenderBackend::osmesa);
+  o.width = 640;
+  o.height = 360;
+  o.bubble_eps = 0;
+  o.three_d = true;
+  o.azimuth_deg = 30;
+  o.elevation_deg = 15;
+  sim::Snapshot s = column(0.12, 0.12, 0.3);
+  s.gas = gas_with_bubble(s, 0.06, 0.15, 1.0);  // eps = 1 in every cell: the map all one colour
+  render::Scene scene(o);
+  const render::Image im = scene.render(s);
+  const render::Rgb eps1 = render::sequential_colour(1.0);
+  int top = im.height, bottom = -1;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x) {
+      const std::uint8_t* q = im.pixel(x, y);
+      if (distance(render::Rgb{q[0] / 255.0f, q[1] / 255.0f, q[2] / 255.0f}, eps1) < 0.1) {
+        top = std::min(top, y);
+        bottom = std::max(bottom, y);
+      }
+    }
+  const int text_px = std::max(8, std::min(o.height / 32, o.width / 48));
+  ASSERT_GT(bottom, top);
+  EXPECT_GE(top, 1.8 * text_px) << "the map's top row";
+  // The room between the caption and the 4.4 text heights below: the map spans most of it.
+  EXPECT_GT(bottom - top, 0.6 * (o.height - 6.2 * text_px));
+}
+
 // The typeface set at start is the one drawn (DejaVu Sans from fonts-dejavu-core, which the setup
 // script installs); unset, VTK's Arial (the golden image's).
 TEST(Caption, IsDrawnInTheFontInUse) {
