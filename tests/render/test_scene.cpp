@@ -141,6 +141,15 @@ render::ViewOptions small(sim::RenderBackend backend) {
   return o;
 }
 
+// A 640 x 360 picture on OSMesa without bubble outlines: for measuring where things are drawn.
+render::ViewOptions plain_640x360() {
+  render::ViewOptions o = small(sim::RenderBackend::osmesa);
+  o.width = 640;
+  o.height = 360;
+  o.bubble_eps = 0;
+  return o;
+}
+
 class SceneOn : public ::testing::TestWithParam<sim::RenderBackend> {};
 
 TEST_P(SceneOn, ImageIsNotBlank) {
@@ -282,11 +291,8 @@ TEST(BubbleTracks, PathsAreDrawnOnTheMap) {
 // particles and gas cells above are left out (here a large particle and a bubble just above the
 // cut, both drawn when the whole column is shown).
 TEST(ViewHeight, CropsTheFreeboardAndWhatIsInIt) {
-  render::ViewOptions o = small(sim::RenderBackend::osmesa);
-  o.width = 640;
-  o.height = 360;
+  render::ViewOptions o = plain_640x360();
   o.caption = false;
-  o.bubble_eps = 0;
   sim::Snapshot s = split_bed(0.2);
   const double y0 = 0.075, z_above = 0.415, cut = 0.4;
   add_particle(s, 0.01, y0, z_above, 0.008, 1);
@@ -324,11 +330,8 @@ TEST(ViewHeight, CropsTheFreeboardAndWhatIsInIt) {
 // as wide as the row of particles along that face beside it. (Drawn at the back of the column, as
 // it was, the map came out narrower than its outline and off it.)
 TEST(ThreeDView, TheVoidMapOfADeepColumnIsAsWideAsItsFace) {
-  render::ViewOptions o = small(sim::RenderBackend::osmesa);
-  o.width = 640;
-  o.height = 360;
+  render::ViewOptions o = plain_640x360();
   o.caption = false;
-  o.bubble_eps = 0;
   o.three_d = true;
   sim::Snapshot s = column(0.24, 0.24, 0.3);
   const double r = 0.003, z0 = 0.15;
@@ -369,10 +372,7 @@ TEST(ThreeDView, ATallDeepColumnTurnedAsideStaysOutOfTheCaption) {
   // than the front face the front view's fit is made for, and (before the camera was fitted to
   // every corner) the void map ran up through the caption's band to the picture's top. Its
   // picture now lies below the caption (1.8 text heights) and still fills most of the room.
-  render::ViewOptions o = small(sim::RenderBackend::osmesa);
-  o.width = 640;
-  o.height = 360;
-  o.bubble_eps = 0;
+  render::ViewOptions o = plain_640x360();
   o.three_d = true;
   o.azimuth_deg = 30;
   o.elevation_deg = 15;
