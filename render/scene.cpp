@@ -448,8 +448,7 @@ struct Scene::Impl {
         }
       }
     const int text_px = std::max(8, std::min(options.height / 32, options.width / 48));
-    const FrameFit fit =
-        fit_frame(lo[1], hi[1], lo[2], hi[2], options.width, options.height, text_px);
+    FrameFit fit = fit_frame(lo[1], hi[1], lo[2], hi[2], options.width, options.height, text_px);
     const double aspect = static_cast<double>(options.width) / options.height;
     const double scale = fit.scale, centre_y = fit.centre_y, centre_z = fit.centre_z;
     vtkCamera* cam = renderer->GetActiveCamera();
@@ -467,8 +466,8 @@ struct Scene::Impl {
       cam->Azimuth(options.azimuth_deg);
       cam->Elevation(options.elevation_deg);
       cam->OrthogonalizeViewUp();
-      detail::fit_perspective(renderer, lab, box,
-                              {fit, y1, H, text_px, options.width, options.height});
+      fit.side_x = detail::fit_perspective(renderer, lab, box,
+                                           {fit, y1, H, text_px, options.width, options.height});
     } else {
       cam->ParallelProjectionOn();
       cam->SetParallelScale(scale);
@@ -529,13 +528,22 @@ struct Scene::Impl {
                         0.05);
     eps_bar->SetPosition(fit.side_x + 0.13, 0.5);
     velocity_bar->SetPosition(fit.side_x + 0.13, 0.05);
-    const double length = 0.2 * scale;
+    double length = 0.2 * scale;
+    const double view_left = centre_y - scale * aspect;
+    double ax = 0.5 * box.lx, ay = view_left + (fit.side_x + 0.05) * 2 * scale * aspect,
+           az = centre_z;
+    if (options.three_d) {
+      // In the focal plane at the side block's place in the picture, 0.2 of the focal plane's
+      // half-height long (before the zoom, as the front view's): where the fitted camera sees it.
+      const double at[2] = {(fit.side_x + 0.05) * options.width, 0.5 * options.height};
+      const std::array<double, 3> a = detail::focal_plane_point(renderer, at);
+      ax = a[0], ay = a[1], az = a[2];
+      length = 0.2 * options.zoom * cam->GetDistance() *
+               std::tan(sim::radians(0.5 * cam->GetViewAngle()));
+    }
     gravity_arrow->SetVisibility(options.caption);
     gravity_arrow->SetOrientation(0, 0, 0);
     gravity_arrow->SetScale(length, length, length);
-    const double view_left = centre_y - scale * aspect;
-    const double ax = 0.5 * box.lx, ay = view_left + (fit.side_x + 0.05) * 2 * scale * aspect,
-                 az = centre_z;
     if (options.frame == sim::ViewMode::lab) {
       gravity_arrow->SetPosition(ax, ay, az + 0.5 * length);
       gravity_arrow->RotateY(90);  // +X -> -Z
