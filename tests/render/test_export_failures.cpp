@@ -157,6 +157,33 @@ TEST_F(ExportBadInput, WrongKindOfFileThrowsWithThePath) {
   expect_error_naming([&] { render::PvdSeries::read(dir_ / "p.vtp"); }, dir_ / "p.vtp");
 }
 
+TEST_F(ExportBadInput, AThreeDGasFileWithoutADepthSpacingHasNoSlice) {
+  // A 3-D gas file whose x spacing was edited to 0 or below: its slice through X = x cannot be
+  // found (x / dx), so asking for one is refused naming the file; its depth average needs no
+  // spacing and still reads.
+  sim::Snapshot s = make_snapshot(20, 0.01, 5);
+  sim::GasField3& g = s.gas3;
+  g.nx = 3, g.ny = 4, g.nz = 5, g.dx = 0.004, g.dy = 0.15 / 4, g.dz = 0.9 / 5;
+  for (int c = 0; c < g.nx * g.ny * g.nz; ++c) {
+    g.eps.push_back(0.5);
+    g.pressure.push_back(1.0 * c);
+    for (auto* u : {&g.ux, &g.uy, &g.uz}) u->push_back(0.0);
+  }
+  const fs::path whole = dir_ / "gas3.vti";
+  render::write_gas_vti(s, whole, {sim::VtkCompression::none});
+  const std::string text = read_text(whole);
+  const std::size_t at = text.find("Spacing=\"");
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t first = at + 9, end = text.find(' ', first);
+  for (const std::string bad : {"0", "-0.004", "0e0"}) {
+    SCOPED_TRACE("x spacing " + bad);
+    const fs::path edited = dir_ / "edited.vti";
+    std::ofstream(edited, std::ios::binary) << text.substr(0, first) << bad << text.substr(end);
+    expect_error_naming([&] { render::read_gas_vti(edited, 0.006); }, edited);
+    EXPECT_EQ(render::read_gas_vti(edited).eps.size(), 20u);
+  }
+}
+
 TEST_F(ExportBadInput, UnwritableTargetsThrowWithThePath) {
   const sim::Snapshot s = make_snapshot(30, 0.5, 5);
   const fs::path p = dir_ / "no_such_folder" / "p.vtp";
