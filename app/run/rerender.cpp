@@ -1,6 +1,8 @@
 #include "app/run/rerender.h"
 
 #include "sim/clock.h"
+#include "sim/diagnostics.h"
+#include "sim/particles/particles.h"
 #include "sim/run_start.h"
 #include "sim/snapshot.h"
 #include "sim/step.h"
@@ -17,7 +19,9 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
+#include <stdexcept>
 #include <unistd.h>
 
 namespace app {
@@ -26,7 +30,51 @@ namespace fs = std::filesystem;
 
 namespace {
 using sim::Clock;
+
+// The bed height of a frame from its particles, as a run measures it (docs/model.md section
+// 5.1); NaN where the file's radii, heights or box cannot give one.
+double frame_bed_height(const sim::Snapshot& s) {
+  const sim::Box& b = s.box;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (s.size() == 0 || s.radius.size() != s.size() || s.z.size() != s.size()) return nan;
+  if (!(b.lx > 0 && b.ly > 0 && b.lz > 0 && std::isfinite(b.lx * b.ly * b.lz))) return nan;
+  double r_min = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!(s.radius[i] > 0) || !std::isfinite(s.radius[i]) || !std::isfinite(s.z[i])) return nan;
+    r_min = std::min(r_min, s.radius[i]);
+  }
+  if (b.lz / r_min > 1e6) return nan;  // slabs of the smallest radius: a million at most
+  sim::Particles p;
+  p.resize(s.size());
+  p.z = s.z;
+  p.radius = s.radius;
+  return sim::bed_profile(p, b).height;
+}
+
 }  // namespace
+
+FrameTracks::FrameTracks(double bubble_eps) {
+  if (bubble_eps > 0 && bubble_eps <= 1) {
+    sim::BubbleTrackerSettings settings;
+    settings.bubble_eps = bubble_eps;
+    tracker_.emplace(settings);
+  }
+}
+
+void FrameTracks::add(sim::Snapshot& frame) {
+  if (!tracker_ || frame.gas.empty()) return;
+  const double t = frame.time_since_gas_on >= 0 ? frame.time_since_gas_on : frame.time;
+  const double bed = frame_bed_height(frame);
+  try {
+    if (!std::isfinite(bed))
+      throw std::invalid_argument("no bed height from the particles' radii, heights or box");
+    tracker_->add(t, frame.gas, bed, frame.angle_deg, frame.box.ly);
+    frame.bubble_paths = sim::live_paths(*tracker_);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "warning: bubble tracks stop at t = %.4f s: %s\n", t, e.what());
+    tracker_.reset();
+  }
+}
 
 RunView run_view(const RerenderOptions& options) {
   RunView out;
@@ -73,12 +121,14 @@ int rerender(const RerenderOptions& options) {
   fs::create_directories(frames);
   const RunView view = run_view(options);
   render::Scene scene(view.view);
+  FrameTracks tracks(view.view.bubble_eps);
   ProgressLine line("render", entries.back().time - entries.front().time, options.progress);
   const auto t0 = Clock::now();
   for (std::size_t k = 0; k < entries.size(); ++k) {
     auto snapshot = render::read_particles_snapshot(vtk / entries[k].file);  // .vtu or .vtp
     if (const auto g = gas_files.find(entries[k].time); g != gas_files.end())
       snapshot->gas = render::read_gas_vti(vtk / g->second, view.slice_x);
+    tracks.add(*snapshot);
     // Level 1, as a run writes its frames (25 ms a 1280x720 frame against 35 ms at level 4).
     render::write_png(scene.render(*snapshot), frames / frame_name(k), 1);
     line.update(entries[k].time - entries.front().time, 0);

@@ -3,6 +3,7 @@
 // of an export.
 #pragma once
 
+#include "sim/analysis/bubbles.h"
 #include "sim/case.h"
 
 #include "render/scene.h"
@@ -35,6 +36,21 @@ struct RunView {
   double slice_x = -1.0;
 };
 RunView run_view(const RerenderOptions& options);
+
+// The bubble tracks a rerender draws, as a run's own frames do: the bubble tracker fed each
+// frame's gas (the run's 2-D view) with the bed height measured from its particles
+// (sim::bed_profile), each frame given the paths of the bubbles seen in it. A frame whose radii,
+// heights or box give no bed height (a crafted file), or that the tracker refuses, ends the
+// tracking with a warning, not the rerender.
+class FrameTracks {
+ public:
+  explicit FrameTracks(double bubble_eps);  // 0: no tracks
+  void add(sim::Snapshot& frame);           // sets frame.bubble_paths
+  bool tracking() const { return tracker_.has_value(); }
+
+ private:
+  std::optional<sim::BubbleTracker> tracker_;
+};
 
 // Returns the exit code: 0 done, 2 nothing to render (the message names what is missing).
 int rerender(const RerenderOptions& options);

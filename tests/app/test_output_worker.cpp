@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -122,6 +123,57 @@ TEST_F(OutputWorkerTest, RerenderTakesGroupNamesViewHeightAndSliceFromTheRun) {
   options.slice_x = -1.0;     // --slice-x -1: the depth average
   EXPECT_EQ(app::run_view(options).view.view_height, 0.0);
   EXPECT_EQ(app::run_view(options).slice_x, -1.0);
+}
+
+// A rerender draws the bubbles' tracks as the run's frames do: a bubble rising 20 mm a frame
+// through a bed of particles is one track of three centroids by the third frame; a frame whose
+// particles give no bed height (a radius of 0: a crafted file) ends the tracking with a warning,
+// and the rerender goes on.
+sim::Snapshot bubble_frame(double t, double z_bubble) {
+  sim::Snapshot s;
+  s.time = s.time_since_gas_on = t;
+  s.box = {0.02, 0.15, 0.4};
+  const double r = 0.005;
+  for (double z = r; z < 0.3; z += 2 * r)
+    for (double y = r; y < 0.15; y += 2 * r)
+      for (double x = r; x < 0.02; x += 2 * r) {
+        s.x.push_back(x);
+        s.y.push_back(y);
+        s.z.push_back(z);
+        s.radius.push_back(r);
+      }
+  s.gas.ny = 15;
+  s.gas.nz = 40;
+  s.gas.dy = s.gas.dz = 0.01;
+  for (int k = 0; k < s.gas.nz; ++k)
+    for (int j = 0; j < s.gas.ny; ++j) {
+      const double y = (j + 0.5) * 0.01, z = (k + 0.5) * 0.01;
+      const bool bubble = std::hypot(y - 0.075, z - z_bubble) < 0.025;
+      s.gas.eps.push_back(z > 0.3 ? 1.0 : (bubble ? 0.95 : 0.42));
+    }
+  return s;
+}
+
+TEST(RerenderTracks, ARisingBubbleIsOneTrackAndABadFrameEndsTheTracking) {
+  app::FrameTracks tracks(0.8);
+  sim::Snapshot a = bubble_frame(0.10, 0.10), b = bubble_frame(0.12, 0.12),
+                c = bubble_frame(0.14, 0.14);
+  tracks.add(a);
+  tracks.add(b);
+  tracks.add(c);
+  ASSERT_EQ(c.bubble_paths.size(), 1u);
+  ASSERT_EQ(c.bubble_paths[0].z.size(), 3u);
+  EXPECT_NEAR(c.bubble_paths[0].z[0], 0.10, 0.005);
+  EXPECT_NEAR(c.bubble_paths[0].z[2], 0.14, 0.005);
+  sim::Snapshot bad = bubble_frame(0.16, 0.16);
+  bad.radius[7] = 0.0;
+  tracks.add(bad);
+  EXPECT_FALSE(tracks.tracking());
+  EXPECT_TRUE(bad.bubble_paths.empty());
+  sim::Snapshot d = bubble_frame(0.18, 0.18);
+  tracks.add(d);  // no tracker: drawn without tracks
+  EXPECT_TRUE(d.bubble_paths.empty());
+  EXPECT_FALSE(app::FrameTracks(0.0).tracking());
 }
 
 TEST_F(OutputWorkerTest, AFullQueueHoldsTheProducerBack) {
