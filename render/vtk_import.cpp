@@ -403,59 +403,6 @@ sim::ParticleTable read_particles_vtk(const std::filesystem::path& path) {
   return t;
 }
 
-namespace {
-
-// A 3-D gas file, read as the 2-D view the renderer draws: eps, pressure and the Y, Z gas velocity
-// of the slice through x = slice_x, or averaged over the nx cells through the depth for
-// slice_x < 0; no drag in the file.
-sim::GasField read_gas_vti3(vtkImageData* image, const int dims[3],
-                            const std::filesystem::path& path, double slice_x) {
-  const double cells3 = static_cast<double>(dims[0] - 1) * (dims[1] - 1) * (dims[2] - 1);
-  if (cells3 > 1e9) bad_file(path, "a 3-D gas grid of " + std::to_string(cells3) + " cells");
-  const int nx = dims[0] - 1;
-  sim::GasField g;
-  g.ny = dims[1] - 1;
-  g.nz = dims[2] - 1;
-  double spacing[3];
-  image->GetSpacing(spacing);
-  g.dy = spacing[1];
-  g.dz = spacing[2];
-  const auto cells = static_cast<vtkIdType>(cells3);
-  std::vector<vtkIdType> order(static_cast<std::size_t>(cells));
-  std::iota(order.begin(), order.end(), vtkIdType{0});
-  vtkCellData* cd = image->GetCellData();
-  std::vector<double> eps, pressure, uy, uz;
-  gather(require_array(cd, "eps", 1, cells, path), 0, order, eps);
-  gather(require_array(cd, "pressure", 1, cells, path), 0, order, pressure);
-  vtkDataArray* u = require_array(cd, "gas_velocity", 3, cells, path);
-  gather(u, 1, order, uy);
-  gather(u, 2, order, uz);
-  const auto n2 = static_cast<std::size_t>(g.ny) * static_cast<std::size_t>(g.nz);
-  for (auto* a : {&g.eps, &g.pressure, &g.uy, &g.uz, &g.drag_y, &g.drag_z}) a->assign(n2, 0.0);
-  // The slice of cells through the depth that holds slice_x (clamped into the grid), or all of
-  // them for the depth average.
-  int lo = 0, hi = nx;
-  if (slice_x >= 0) {
-    if (!(spacing[0] > 0) || !std::isfinite(spacing[0]))
-      bad_file(path, "the x spacing " + std::to_string(spacing[0]) + " of a 3-D gas grid");
-    lo = static_cast<int>(std::clamp(std::floor(slice_x / spacing[0]), 0.0, nx - 1.0));
-    hi = lo + 1;
-  }
-  const int count = hi - lo;
-  for (std::size_t c = 0; c < n2; ++c) {
-    for (int i = lo; i < hi; ++i) {
-      const std::size_t at = c * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i);
-      g.eps[c] += eps[at] / count;
-      g.pressure[c] += pressure[at] / count;
-      g.uy[c] += uy[at] / count;
-      g.uz[c] += uz[at] / count;
-    }
-  }
-  return g;
-}
-
-}  // namespace
-
 sim::GasField read_gas_vti(const std::filesystem::path& path, double slice_x) {
   vtkNew<vtkXMLImageDataReader> r;
   run_reader(r, path, "ImageData");
@@ -468,15 +415,20 @@ sim::GasField read_gas_vti(const std::filesystem::path& path, double slice_x) {
                        " x " + std::to_string(dims[2]) +
                        ", expected 2 x (ny+1) x (nz+1), or (nx+1) x (ny+1) x (nz+1) for the 3-D "
                        "gas");
-  if (dims[0] > 2) return read_gas_vti3(image, dims, path, slice_x);
-  sim::GasField g;
+  const double cells3 = static_cast<double>(dims[0] - 1) * (dims[1] - 1) * (dims[2] - 1);
+  if (cells3 > 1e9) bad_file(path, "a gas grid of " + std::to_string(cells3) + " cells");
+  // The file's cells, i through the depth fastest: one cell through the depth for the
+  // depth-averaged gas (with its drag), nx for the 3-D gas (without).
+  sim::GasField3 g;
+  g.nx = dims[0] - 1;
   g.ny = dims[1] - 1;
   g.nz = dims[2] - 1;
   double spacing[3];
   image->GetSpacing(spacing);
+  g.dx = spacing[0];
   g.dy = spacing[1];
   g.dz = spacing[2];
-  const vtkIdType cells = static_cast<vtkIdType>(g.ny) * g.nz;
+  const auto cells = static_cast<vtkIdType>(cells3);
   std::vector<vtkIdType> order(static_cast<std::size_t>(cells));
   std::iota(order.begin(), order.end(), vtkIdType{0});
   vtkCellData* cd = image->GetCellData();
@@ -485,10 +437,18 @@ sim::GasField read_gas_vti(const std::filesystem::path& path, double slice_x) {
   vtkDataArray* u = require_array(cd, "gas_velocity", 3, cells, path);
   gather(u, 1, order, g.uy);
   gather(u, 2, order, g.uz);
-  vtkDataArray* d = require_array(cd, "drag", 3, cells, path);
-  gather(d, 1, order, g.drag_y);
-  gather(d, 2, order, g.drag_z);
-  return g;
+  if (g.nx == 1) {
+    sim::GasField two_d = sim::view_of(g);  // the values themselves
+    vtkDataArray* d = require_array(cd, "drag", 3, cells, path);
+    gather(d, 1, order, two_d.drag_y);
+    gather(d, 2, order, two_d.drag_z);
+    return two_d;
+  }
+  // The slice that holds slice_x (what the run's output.slice_x showed), or the depth average.
+  if (slice_x >= 0 && (!(g.dx > 0) || !std::isfinite(g.dx)))
+    bad_file(path, "the x spacing " + std::to_string(g.dx) + " of a 3-D gas grid");
+  g.slice = sim::slice_through(slice_x, g.dx, g.nx);
+  return sim::view_of(g);
 }
 
 VtkFileInfo inspect_vtk_file(const std::filesystem::path& path) {

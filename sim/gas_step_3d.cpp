@@ -9,6 +9,7 @@
 #include "sim/fluid/pressure_projection.h"
 #include "sim/gas_step.h"
 #include "sim/particles/particles.h"
+#include "sim/snapshot.h"
 
 #include <algorithm>
 #include <chrono>
@@ -151,8 +152,7 @@ void fill_view(GasState& gas) {
 }  // namespace
 
 int view_slice_at(const GasState& gas, double x) {
-  if (x < 0) return -1;
-  return std::clamp(static_cast<int>(x / gas.g3.grid.h[0]), 0, gas.g3.grid.n[0] - 1);
+  return slice_through(x, gas.g3.grid.h[0], gas.g3.grid.n[0]);
 }
 
 bool set_view_slice(GasState& gas, double x) {

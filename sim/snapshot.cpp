@@ -1,5 +1,9 @@
 #include "sim/snapshot.h"
 
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
 namespace sim {
 
 GasField gas_field(const GasState& gas) {
@@ -69,6 +73,37 @@ GasField3 gas_field3(const GasState& gas) {
         }
   }
   return f;
+}
+
+int slice_through(double x, double dx, int nx) {
+  if (!(x >= 0)) return -1;
+  return static_cast<int>(std::clamp(std::floor(x / dx), 0.0, nx - 1.0));
+}
+
+GasField view_of(const GasField3& g) {
+  GasField v;
+  v.ny = g.ny;
+  v.nz = g.nz;
+  v.dy = g.dy;
+  v.dz = g.dz;
+  const auto n2 = static_cast<std::size_t>(g.ny) * static_cast<std::size_t>(g.nz);
+  const auto nx = static_cast<std::size_t>(g.nx);
+  const bool slice = g.slice >= 0 && g.slice < g.nx;
+  const std::size_t i0 = slice ? static_cast<std::size_t>(g.slice) : 0, i1 = slice ? i0 + 1 : nx;
+  const auto count = static_cast<double>(i1 - i0);
+  // The mean over [i0, i1) of a cell-centred array at 2-D cell c (one slice: its value exactly).
+  const auto mean = [&](const std::vector<double>& a, std::size_t c) {
+    double sum = a[c * nx + i0];
+    for (std::size_t i = i0 + 1; i < i1; ++i) sum += a[c * nx + i];
+    return sum / count;
+  };
+  for (auto* a : {&v.eps, &v.pressure, &v.uy, &v.uz, &v.drag_y, &v.drag_z}) a->assign(n2, 0.0);
+  const std::pair<const std::vector<double>*, std::vector<double>*> arrays[] = {
+      {&g.eps, &v.eps}, {&g.pressure, &v.pressure}, {&g.uy, &v.uy}, {&g.uz, &v.uz}};
+  for (const auto& [from, to] : arrays)
+    if (from->size() == n2 * nx)
+      for (std::size_t c = 0; c < n2; ++c) (*to)[c] = mean(*from, c);
+  return v;
 }
 
 std::shared_ptr<const Snapshot> take_snapshot(const State& s) {

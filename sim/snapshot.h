@@ -71,4 +71,13 @@ GasField gas_field(const GasState& gas);
 // The cell-centred 3-D field of a 3-D gas state (face velocities averaged); empty when 2-D.
 GasField3 gas_field3(const GasState& gas);
 
+// The slice of nx cells of width dx (> 0) through the depth that holds x (m from the back wall,
+// clamped into the grid), or -1 (the depth average) for x < 0 or NaN.
+int slice_through(double x, double dx, int nx);
+
+// The 2-D view of a 3-D field, cell-centred: eps, pressure and the Y, Z velocity of the slice
+// g.slice, or their means over the depth for g.slice < 0 (no drag: a GasField3 holds none); an
+// array without nx ny nz values is left 0.
+GasField view_of(const GasField3& g);
+
 }  // namespace sim

@@ -3,6 +3,7 @@
 #include "sim/angles.h"
 #include "sim/fidelity.h"
 #include "sim/parameters.h"
+#include "sim/snapshot.h"
 
 #include "app/ui/charts.h"
 
@@ -69,9 +70,8 @@ UiState initial_ui_state(const sim::Case& setup, unsigned hardware_threads) {
 }
 
 int slice_at(const UiState& st, double x) {
-  if (st.slices <= 0 || x < 0) return -1;
-  const double h = st.run_case.column.depth / st.slices;  // as the grid's, sim::view_slice_at
-  return std::clamp(static_cast<int>(x / h), 0, st.slices - 1);
+  if (st.slices <= 0) return -1;
+  return sim::slice_through(x, st.run_case.column.depth / st.slices, st.slices);  // as the grid's
 }
 
 Command view_slice_command(const UiState& st, int slice) {

@@ -46,33 +46,12 @@ double sphere(sim::GasField3& g, double x0, double y0, double z0, double r) {
   return open * kCell * kCell * kCell;
 }
 
-// What the 2-D view holds: slice g.slice, or the depth average for g.slice < 0.
-sim::GasField view(const sim::GasField3& g) {
-  sim::GasField v;
-  v.ny = g.ny;
-  v.nz = g.nz;
-  v.dy = g.dy;
-  v.dz = g.dz;
-  for (int k = 0; k < g.nz; ++k)
-    for (int j = 0; j < g.ny; ++j) {
-      double sum = 0;
-      int n = 0;
-      for (int i = 0; i < g.nx; ++i)
-        if (g.slice < 0 || i == g.slice) {
-          sum += g.eps[static_cast<std::size_t>((k * g.ny + j) * g.nx + i)];
-          ++n;
-        }
-      v.eps.push_back(sum / n);
-    }
-  return v;
-}
-
 // The tracker's bubbles of one snapshot of g.
 std::vector<sim::BubbleRecord> track(const sim::GasField3& g, double bubble_eps = 0.8) {
   sim::BubbleTrackerSettings s;
   s.bubble_eps = bubble_eps;
   sim::BubbleTracker t(s);
-  return t.add(0.1, view(g), kBed, 0.0, g.ny * kCell, &g);
+  return t.add(0.1, sim::view_of(g), kBed, 0.0, g.ny * kCell, &g);
 }
 
 constexpr double kR = 0.02;  // m: a bubble of D = 40 mm, 8 cells across
@@ -122,7 +101,7 @@ TEST(BubbleVolume, TwoVoidsAreMeasuredApartAndTheDepthAverageSeedsEverySlice) {
   g.slice = -1;
   // Over 24 cells through the depth a 30-40 mm sphere opens at most 8 of them: the average stays
   // below 0.8, so the view is read at a threshold it crosses.
-  sim::GasField v = view(g);
+  const sim::GasField v = sim::view_of(g);
   sim::BubbleTrackerSettings s;
   s.bubble_eps = 0.5;
   sim::BubbleTracker t(s);
@@ -140,7 +119,7 @@ TEST(BubbleVolume, ADepthAveragedGasHasNone) {
   sphere(g, 0.0625, 0.06, 0.07, kR);
   g.slice = 12;
   sim::BubbleTracker t;
-  const std::vector<sim::BubbleRecord> r = t.add(0.1, view(g), kBed, 0.0, g.ny * kCell);
+  const std::vector<sim::BubbleRecord> r = t.add(0.1, sim::view_of(g), kBed, 0.0, g.ny * kCell);
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(r[0].bubble.volume, 0.0);
   // A field whose sizes do not match is refused.
@@ -154,7 +133,7 @@ TEST(BubbleVolume, TheTrackerKeepsTheVolumeThroughItsText) {
   sphere(g, 0.0625, 0.06, 0.07, kR);
   g.slice = 12;
   sim::BubbleTracker t;
-  const double v = t.add(0.1, view(g), kBed, 0.0, g.ny * kCell, &g).at(0).bubble.volume;
+  const double v = t.add(0.1, sim::view_of(g), kBed, 0.0, g.ny * kCell, &g).at(0).bubble.volume;
   ASSERT_GT(v, 0);
   const sim::BubbleTracker back = sim::BubbleTracker::from_text(t.to_text());
   EXPECT_EQ(back.records().at(0).bubble.volume, v);
