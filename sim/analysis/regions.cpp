@@ -51,4 +51,47 @@ CellRegions label_regions(int ny, int nz, const std::vector<std::uint8_t>& selec
   return out;
 }
 
+CellRegions3 label_regions_3d(int nx, int ny, int nz, const std::vector<std::uint8_t>& selected) {
+  checks::require(nx >= 0 && ny >= 0 && nz >= 0 &&
+                      selected.size() == static_cast<std::size_t>(nx) *
+                                             static_cast<std::size_t>(ny) *
+                                             static_cast<std::size_t>(nz),
+                  "label_regions_3d: the mask must hold nx * ny * nz cells");
+  const auto sx = static_cast<std::size_t>(nx), sy = static_cast<std::size_t>(ny),
+             sz = static_cast<std::size_t>(nz);
+  CellRegions3 out;
+  out.label.assign(selected.size(), -1);
+  std::vector<std::size_t> stack;
+  for (std::size_t c0 = 0; c0 < selected.size(); ++c0) {
+    if (out.label[c0] >= 0 || !selected[c0]) continue;
+    const int id = static_cast<int>(out.cells.size());
+    std::size_t count = 0;
+    bool top = false;
+    stack.assign(1, c0);
+    out.label[c0] = id;
+    while (!stack.empty()) {
+      const std::size_t q = stack.back();
+      stack.pop_back();
+      ++count;
+      const std::size_t i = q % sx, j = (q / sx) % sy, k = q / (sx * sy);
+      top = top || k + 1 == sz;
+      const auto visit = [&](std::size_t n) {
+        if (out.label[n] < 0 && selected[n]) {
+          out.label[n] = id;
+          stack.push_back(n);
+        }
+      };
+      if (i > 0) visit(q - 1);
+      if (i + 1 < sx) visit(q + 1);
+      if (j > 0) visit(q - sx);
+      if (j + 1 < sy) visit(q + sx);
+      if (k > 0) visit(q - sx * sy);
+      if (k + 1 < sz) visit(q + sx * sy);
+    }
+    out.cells.push_back(count);
+    out.top.push_back(top);
+  }
+  return out;
+}
+
 }  // namespace sim

@@ -1,5 +1,6 @@
 // Connected regions of selected gas cells (4-neighbours) on a GasField's grid: the labelling that
-// the void classifier (voids.h) and the bubble tracker (bubbles.h) share.
+// the void classifier (voids.h) and the bubble tracker (bubbles.h) share; and on a 3-D gas's grid
+// (6-neighbours), for the bubbles' volumes (bubble_volume.h).
 #pragma once
 
 #include <cstddef>
@@ -25,5 +26,15 @@ struct CellRegions {
 // corners: two voids touching at a corner stay two, as the gas cannot pass there). Regions are
 // numbered in the order of their first cell, scanning rows k upward and j across each row.
 CellRegions label_regions(int ny, int nz, const std::vector<std::uint8_t>& selected);
+
+// The same on a 3-D grid of nx x ny x nz cells, index (k ny + j) nx + i (a GasField3): each
+// cell's region (-1 for a cell not selected), and per region its cell count and whether it reaches
+// the top layer k = nz - 1.
+struct CellRegions3 {
+  std::vector<int> label;
+  std::vector<std::size_t> cells;
+  std::vector<bool> top;
+};
+CellRegions3 label_regions_3d(int nx, int ny, int nz, const std::vector<std::uint8_t>& selected);
 
 }  // namespace sim
