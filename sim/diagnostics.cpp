@@ -8,11 +8,12 @@
 
 namespace sim {
 
-BedProfile bed_profile(const Particles& p, const Box& box) {
+BedProfile bed_profile(const std::vector<double>& z, const std::vector<double>& radius,
+                       const Box& box) {
   BedProfile b;
-  if (p.size() == 0) return b;
-  double rmin = p.radius[0];
-  for (double r : p.radius) rmin = std::min(rmin, r);
+  if (z.empty()) return b;
+  double rmin = radius[0];
+  for (double r : radius) rmin = std::min(rmin, r);
   b.slab = rmin;
   const int ns = std::max(1, static_cast<int>(std::ceil(box.lz / b.slab)));
   b.fraction.assign(static_cast<std::size_t>(ns), 0.0);
@@ -22,8 +23,8 @@ BedProfile bed_profile(const Particles& p, const Box& box) {
     return kPi * (r * r * t - t * t * t / 3.0 + 2.0 * r * r * r / 3.0);
   };
   double ztop = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double r = p.radius[i], zc = p.z[i];
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    const double r = radius[i], zc = z[i];
     ztop = std::max(ztop, zc + r);
     const int s0 = std::clamp(static_cast<int>((zc - r) / b.slab), 0, ns - 1);
     const int s1 = std::clamp(static_cast<int>((zc + r) / b.slab), 0, ns - 1);
@@ -110,7 +111,7 @@ Diagnostics compute_diagnostics(const State& s) {
       }
   }
   d.bottom_overlap = count ? sum / static_cast<double>(count) : 0.0;
-  const BedProfile b = bed_profile(p, s.box);
+  const BedProfile b = bed_profile(p.z, p.radius, s.box);
   d.bed_height = b.height;
   d.solid_fraction = b.bulk_fraction;
   d.voidage = 1.0 - b.bulk_fraction;

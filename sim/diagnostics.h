@@ -39,14 +39,16 @@ struct Diagnostics {
 // Bed height and bulk solid fraction from the slab profile of solid volume along Z (spheres split
 // exactly between slabs of half a diameter). Bulk = median slab fraction of the lower part of the
 // bed; height = where the profile, scanned from the top, first reaches half the bulk value
-// (for a tilted, flat surface that is its mean height).
+// (for a tilted, flat surface that is its mean height). From the spheres' heights z and radii (a
+// run's particles, or a particle file's: sim::Snapshot).
 struct BedProfile {
   double slab = 0;               // slab thickness, m
   std::vector<double> fraction;  // solid fraction per slab, -
   double bulk_fraction = 0;      // -
   double height = 0;             // m
 };
-BedProfile bed_profile(const Particles& p, const Box& box);
+BedProfile bed_profile(const std::vector<double>& z, const std::vector<double>& radius,
+                       const Box& box);
 
 Diagnostics compute_diagnostics(const State& state);
 

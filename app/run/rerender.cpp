@@ -2,7 +2,6 @@
 
 #include "sim/clock.h"
 #include "sim/diagnostics.h"
-#include "sim/particles/particles.h"
 #include "sim/run_start.h"
 #include "sim/snapshot.h"
 #include "sim/step.h"
@@ -44,11 +43,7 @@ double frame_bed_height(const sim::Snapshot& s) {
     r_min = std::min(r_min, s.radius[i]);
   }
   if (b.lz / r_min > 1e6) return nan;  // slabs of the smallest radius: a million at most
-  sim::Particles p;
-  p.resize(s.size());
-  p.z = s.z;
-  p.radius = s.radius;
-  return sim::bed_profile(p, b).height;
+  return sim::bed_profile(s.z, s.radius, b).height;
 }
 
 }  // namespace
