@@ -41,8 +41,7 @@ void add_ui(CLI::App& cli, Commands& out) {
   c->add_option("--script", a->options.script,
                 "Scripted actions 'T:action[=value];...' (angle, u, ramp=U0,U1,T, say=TEXT, pause, "
                 "resume, step, reset, record, stoprecord, snapshot, slice=X|mean, screenshot, "
-                "quit), T in wall s "
-                "after the run starts, @T in simulated s");
+                "quit), T in wall s after the run starts, @T in simulated s");
   c->add_option("--lesson", a->lesson,
                 "A lesson file: timed actions and the texts shown over the view (e.g. "
                 "assets/lessons/fluidization.lesson; see that file for the format)");

@@ -96,7 +96,7 @@ sim::Case preset_case(const sim::Case& running, const BedPreset& preset);
 // draw_panels().
 void follow_runner(UiState& state, const RunnerStatus& status);
 
-// The slice of cells through the depth that holds x (m; as sim::view_slice_at), -1 for x < 0 or a
+// The slice of cells through the depth that holds x (m; sim::slice_through), -1 for x < 0 or a
 // depth-averaged gas.
 int slice_at(const UiState& state, double x);
 
