@@ -20,6 +20,9 @@ struct FidelityPreset {
   double steps_per_contact = 0;  // dt = t_c / steps_per_contact when dt is 0
   int gas_every = 1;             // DEM steps per gas step unless time.gas_every is given
   std::string_view purpose;      // one line for `fluidbed check` and the case-file table
+  // > 0: dt is also at most this over omega_rot, the rotational mode of a particle held by 6
+  // tangential springs (docs/model.md section 2.6), for beds whose k_t makes it the faster mode.
+  double rotational_omega_dt = 0;
 };
 
 // The presets in the order of the case-file table (custom last: time.dt and time.gas_every).
@@ -28,7 +31,8 @@ std::span<const FidelityPreset> fidelity_presets();
 // The row of one fidelity.
 const FidelityPreset& fidelity_preset(Fidelity fidelity);
 
-// The time step a preset gives a contact of duration t_c (custom: 0, the case's time.dt rules).
-double preset_dt(const FidelityPreset& preset, double contact_time);
+// The time step a preset gives a contact of duration t_c and a rotational mode of angular frequency
+// omega_rot (custom: 0, the case's time.dt rules).
+double preset_dt(const FidelityPreset& preset, double contact_time, double omega_rot);
 
 }  // namespace sim

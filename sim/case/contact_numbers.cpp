@@ -119,9 +119,13 @@ void derive_contact(const Case& setup, Derived& d) {
   d.k_n = k_n;
   d.k_t = s.k_t;
   d.tsuji_dt = 2 * kPi * std::sqrt(d.particle_mass / k_n) / 10;
+  // The rotational mode (docs/model.md section 2): Z tangential springs k_t at the contact radius
+  // r turn a sphere of inertia I = 0.4 m r^2 back with omega^2 = Z k_t r^2 / I; damped like the
+  // tangential dashpot of the pair.
+  const double omega_rot = std::sqrt(kPackedNeighbours * d.k_t / (0.4 * d.particle_mass));
   const FidelityPreset& preset = fidelity_preset(setup.time.fidelity);
   d.dt = setup.time.fidelity == Fidelity::custom ? setup.time.dt
-                                                 : preset_dt(preset, d.contact_time_pp);
+                                                 : preset_dt(preset, d.contact_time_pp, omega_rot);
   d.gas_every = setup.time.gas_every > 0 ? setup.time.gas_every : preset.gas_every;
   // One pair (docs/model.md section 2) and, stricter, a particle pressed by kPackedNeighbours
   // neighbours in a packed bed (omega^2 = Z k_n / m): at the pair limit a settled bed blows up
@@ -132,10 +136,6 @@ void derive_contact(const Case& setup, Derived& d) {
                stability_limit(d.zeta_pw, std::sqrt(s.pair_pw / d.particle_mass)));
   d.stability_limit = std::min(d.stability_limit_pair, packed_limit(d, k_n));
   d.steps_per_contact = d.dt > 0 ? d.contact_time_pp / d.dt : 0;
-  // The rotational mode (docs/model.md section 2): Z tangential springs k_t at the contact radius
-  // r turn a sphere of inertia I = 0.4 m r^2 back with omega^2 = Z k_t r^2 / I; damped like the
-  // tangential dashpot of the pair.
-  const double omega_rot = std::sqrt(kPackedNeighbours * d.k_t / (0.4 * d.particle_mass));
   d.rotational_omega_dt = omega_rot * d.dt;
   const double zeta_t = contact.tangential_damping == TangentialDamping::mindlin ? d.zeta_pp : 0;
   d.rotational_limit = stability_limit(zeta_t, omega_rot);

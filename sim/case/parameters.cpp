@@ -449,8 +449,8 @@ std::vector<Parameter> gas_keys() {
                 write_jets},
       // [time]
       choice("time.fidelity", FIELD(time.fidelity), kFidelityNames,
-             "paper (alias seed): dt = 2e-4 s; demo: t_c/4, gas every 2nd step; movie: t_c/10, "
-             "every 3rd; resolved: t_c/20; custom: time.dt"),
+             "paper (alias seed): dt = 2e-4 s; demo: t_c/4, gas every 2nd step; movie: t_c/5 (at "
+             "most 1/omega_rot), every 2nd; resolved: t_c/20; custom: time.dt"),
       number("time.dt", FIELD(time.dt), "s", non_negative,
              "the DEM step; > 0 selects fidelity custom; refused above the packed-bed stability "
              "limit",

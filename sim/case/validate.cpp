@@ -378,6 +378,10 @@ void validate_time_step(CaseReader& in, Case& setup) {
 
 // The upper end of the Rayleigh criterion dt <= 0.1-0.3 T_R.
 constexpr double kRayleighShare = 0.3;
+// The largest gas convection CFL (the bound (U_max/eps_floor) dt_gas / cell) measured to hold a
+// bubbling bed: the stability map's runs at <= 0.53 ended ok; the paper's bed at 4 m/s blew up at
+// 0.67 in 5 of 5 runs (docs/model.md section 7). Between it and 1 `check` warns.
+constexpr double kGasCflMeasured = 0.55;
 
 // The rotational mode (a warning: the paper's own dt loses it, and its runs stay runnable) and
 // the gas convection's CFL limit (a refusal).
@@ -416,15 +420,35 @@ void validate_rotation_and_cfl(CaseReader& in, const Case& setup, const Derived&
   if (!in.good({"time.dt", "time.fidelity", "gas.model", "gas.cells", "gas.cell_size",
                 "gas.eps_floor", "time.gas_every", "inlet.velocity", "inlet.schedule",
                 "inlet.jets"}) ||
-      !(d.gas_cfl > 1)) {
+      !(d.gas_cfl > kGasCflMeasured)) {
     return;
   }
+  // The warning takes the sustained velocity (inlet.velocity, the schedule's largest): an
+  // orifice's jets are brief and local (cases/bubble_injection ran at a jet CFL of 0.85).
+  const double sustained_cfl =
+      d.gas_cfl_velocity > 0 ? d.gas_cfl * d.inlet_velocity_max / d.gas_cfl_velocity : 0;
   const double per_gas_step = d.gas_cfl / d.gas_every;  // CFL at gas_every = 1
-  const std::string cfl = "gas convection CFL " + format_sig(d.gas_cfl, 3) + " > 1 (U_max " +
-                          format_sig(d.gas_cfl_velocity, 3) + " m/s / gas.eps_floor " +
-                          format_sig(setup.gas.eps_floor, 2) + " x dt_gas " +
-                          format_sig(d.dt * d.gas_every, 3) + " s / cell " +
-                          format_mm(d.gas_cell_min) + ")";
+  const std::string bound = "(U_max " + format_sig(d.gas_cfl_velocity, 3) +
+                            " m/s / gas.eps_floor " + format_sig(setup.gas.eps_floor, 2) +
+                            " x dt_gas " + format_sig(d.dt * d.gas_every, 3) + " s / cell " +
+                            format_mm(d.gas_cell_min) + ")";
+  if (!(d.gas_cfl > 1)) {
+    if (!(sustained_cfl > kGasCflMeasured)) return;
+    const double sustained_per_step = sustained_cfl / d.gas_every;
+    const auto most = static_cast<long long>(std::floor(kGasCflMeasured / sustained_per_step));
+    in.warnings.push_back(
+        "time.gas_every: gas convection CFL " + format_sig(sustained_cfl, 3) +
+        " at U = " + format_sig(d.inlet_velocity_max, 3) + " m/s (/ gas.eps_floor x dt_gas " +
+        format_sig(d.dt * d.gas_every, 3) + " s / cell " + format_mm(d.gas_cell_min) +
+        ") is above " + format_sig(kGasCflMeasured, 2) +
+        ", the largest measured to hold a bubbling bed: the paper's bed at 4-4.5 m/s blew up in "
+        "5 of 5 runs at CFL 0.60-0.67 (a gas step of 4.48e-4 s, with DEM steps of t_c/5 and "
+        "t_c/10 alike) and ran at 0.40-0.45 (docs/model.md section 7)" +
+        (most >= 1 ? "; use time.gas_every <= " + std::to_string(most)
+                   : "; use a smaller time.dt or larger gas cells"));
+    return;
+  }
+  const std::string cfl = "gas convection CFL " + format_sig(d.gas_cfl, 3) + " > 1 " + bound;
   if (per_gas_step <= 1) {
     const auto most = static_cast<long long>(std::floor(1 / per_gas_step));
     std::string got = std::to_string(setup.time.gas_every);

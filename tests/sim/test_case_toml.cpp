@@ -225,11 +225,16 @@ TEST(FidelityPresets, EachPresetSetsItsStepAndGasCadence) {
     double dt;
     int gas_every;
   };
+  // movie's t_c/5 is held to omega_rot dt <= 1: Mindlin's k_t = 658.8 N/m gives omega_rot =
+  // sqrt(6 k_t / (0.4 m)) = 1.045e4 rad/s, so dt = 9.57e-5 s (t_c/7.8); below, k_t = 2/7 k_n
+  // (the paper's bed) leaves t_c/5.
   const double tc = 7.475e-4;
+  const double omega_rot =
+      std::sqrt(6 * 800.0 * 1.4 / 1.7 / (0.4 * 2700 * std::numbers::pi / 6 * 64e-9));
   for (const Expect& e : {Expect{"paper", sim::Fidelity::paper, 2.0e-4, 1},
                           Expect{"seed", sim::Fidelity::paper, 2.0e-4, 1},
                           Expect{"demo", sim::Fidelity::demo, tc / 4, 2},
-                          Expect{"movie", sim::Fidelity::movie, tc / 10, 3},
+                          Expect{"movie", sim::Fidelity::movie, 1 / omega_rot, 2},
                           Expect{"resolved", sim::Fidelity::resolved, tc / 20, 1}}) {
     const sim::Case c =
         sim::load_case_string(std::string("[time]\nfidelity = \"") + e.name + "\"\n");
@@ -238,6 +243,11 @@ TEST(FidelityPresets, EachPresetSetsItsStepAndGasCadence) {
     EXPECT_EQ(c.derived.gas_every, e.gas_every) << e.name;
     EXPECT_EQ(c.time.gas_every, 0) << e.name;  // not given: the preset's
   }
+  const sim::Case matched = sim::load_case_string(
+      "[contact]\ntangential_ratio = 0.2857142857142857\n[time]\nfidelity = \"movie\"\n");
+  EXPECT_NEAR(matched.derived.dt, tc / 5, 1e-3 * tc / 5);
+  EXPECT_NEAR(matched.derived.rotational_omega_dt, 0.92, 0.01);
+  EXPECT_NEAR(1 / omega_rot, 9.57e-5, 0.01e-5);
   // A given time.gas_every wins over the preset's; custom without one steps the gas every step.
   EXPECT_EQ(
       sim::load_case_string("[time]\nfidelity = \"movie\"\ngas_every = 1\n").derived.gas_every, 1);
@@ -292,6 +302,32 @@ TEST(CaseWarnings, ThePapersStepLosesTheRotationalModeAndSaysSo) {
   };
   EXPECT_EQ(at(0.99 * limit), 0u);
   EXPECT_EQ(at(1.01 * limit), 1u);
+}
+
+TEST(CaseWarnings, AGasStepAboveTheMeasuredCflSaysSoAndAJetsPeakDoesNot) {
+  // The paper's bed at U = 4 m/s on 10 mm cells: t_c/5 with a gas step every 3rd DEM step is a gas
+  // step of 4.48e-4 s, CFL 4 / 0.3 x 4.48e-4 / 0.01 = 0.598 (blew up in 5 of 5 runs); every 2nd,
+  // 0.40, ran. The first loads with a warning naming the largest gas_every under 0.55; the second
+  // loads without one.
+  const std::string bed =
+      "[contact]\ntangential_ratio = 0.2857142857\n[gas]\nmodel = \"coupled\"\n[inlet]\n"
+      "velocity = 4.0\n[time]\nfidelity = \"movie\"\n";
+  const sim::Case every3 = sim::load_case_string(bed + "gas_every = 3\n");
+  ASSERT_EQ(every3.warnings.size(), 1u);
+  EXPECT_NE(every3.warnings[0].find("time.gas_every: gas convection CFL 0.598 at U = 4 m/s"),
+            std::string::npos)
+      << every3.warnings[0];
+  EXPECT_NE(every3.warnings[0].find("use time.gas_every <= 2"), std::string::npos)
+      << every3.warnings[0];
+  EXPECT_TRUE(sim::load_case_string(bed).warnings.empty());  // movie's own: every 2nd
+  // A brief 17 m/s jet over U = 2 m/s at t_c/10, gas every 2nd step (cases/bubble_injection):
+  // its peak CFL 0.85 is refused above 1 only; the 2 m/s it sustains is CFL 0.10.
+  const sim::Case jet = sim::load_case_string(
+      "[gas]\nmodel = \"coupled\"\n[inlet]\nvelocity = 2.0\njets = [{ center = 0.075, width = "
+      "0.01, velocity = 15.0, start = 0.3, duration = 0.04 }]\n[time]\ndt = 7.475e-5\n"
+      "gas_every = 2\n");
+  EXPECT_GT(jet.derived.gas_cfl, 0.55);
+  EXPECT_TRUE(jet.warnings.empty()) << jet.warnings[0];
 }
 
 TEST(CaseWarnings, HertzKeysOnTheLinearLawAndTheSpringOnHertzAreSaidUnused) {

@@ -1,7 +1,7 @@
 #!/bin/bash
 # Redraws the README's frames with the current build: each picture is one frame of a short run of a
 # case in cases/ (the frame named below), copied into docs/. Run from the repository root after a
-# release build; about 5 minutes on 2 cores. OUT (default /tmp/fluidbed_pictures) keeps the runs.
+# release build; about 6 minutes on 2 cores. OUT (default /tmp/fluidbed_pictures) keeps the runs.
 set -euo pipefail
 B=${FLUIDBED:-./build/release/app/fluidbed}
 OUT=${OUT:-/tmp/fluidbed_pictures}
@@ -30,3 +30,19 @@ picture bubble_injection_frame 44 cases/bubble_injection/case.toml --set time.en
 # The bubbling bed upright and at 30 degrees, 1.2 s after gas-on (frames every 0.02 s).
 picture bubbling_bed_frame 60 cases/bubbling_bed/case.toml --set time.end=1.21
 picture bubbling_bed_30_frame 60 cases/bubbling_bed_30/case.toml --set time.end=1.21
+
+# three_d <docs name> <frame index> <case> [--set ...]: run the case with ParaView files, draw them
+# in the 3-D view (`fluidbed render DIR --three-d`), copy the frame.
+three_d() {
+  local name=$1 frame=$2 case=$3
+  shift 3
+  rm -rf "${OUT:?}/$name"
+  "$B" run "$case" --out "$OUT/$name" --no-progress --set output.movie=false --set output.frame_every=0 "$@" \
+    >"$OUT/$name.log" 2>&1
+  "$B" render "$OUT/$name" --three-d --no-movie --no-progress --out "$OUT/$name/rerender" >>"$OUT/$name.log" 2>&1
+  cp "$OUT/$name/rerender/frames/$(printf 'frame_%06d.png' "$frame")" "docs/$name.png"
+  echo "docs/$name.png: frame $frame of $case $* in the 3-D view"
+}
+
+# The square bubbling bed on the 3-D gas, 1.2 s after gas-on (ParaView files every 0.02 s).
+three_d bubbling_bed_3d_view 60 cases/bubbling_bed_3d/case.toml --set output.vtk_every=0.02 --set time.end=1.21
