@@ -1,5 +1,6 @@
 # Resuming the speed-against-error study (`--resume`): after the quick study in OUT, one finished
-# unit's file is removed and one is damaged (both of the first pouring: one bed to settle again);
+# unit's file is removed and one is damaged (both of the first pouring), and one of the second
+# pouring is marked as a stop cut it short (both beds to settle again);
 # the resumed run must reuse the other units, run those two again, and give every pouring of every
 # rung the same quantities as the uninterrupted run, to the last digit (each unit is deterministic: one thread, the same seed, the same settled bed).
 # FLUIDBED, CASE, STUDY_ARGS: the program, the study's case and options; OUT: the study's folder
@@ -16,14 +17,21 @@ if(n_units LESS 4)
 endif()
 file(REMOVE "${dir}/units/u0_p0.json")
 file(WRITE "${dir}/units/u1_p0.json" "{ \"settings_hash\": \"trunc")
+# A unit a SIGTERM cut short, as earlier builds kept it: its own hash, no result.
+file(READ "${dir}/units/u0_p1.json" cut)
+string(JSON cut SET "${cut}" result error "\"stopped by signal 15\"")
+file(WRITE "${dir}/units/u0_p1.json" "${cut}")
 rerun_precision_study("${dir}" out --resume)
 set(err "${out_err}")
-math(EXPR reused "${n_units} - 2")
-if(NOT err MATCHES "precision: ${reused} of ${n_units} units from [^\n]*, 2 to run")
-  message(FATAL_ERROR "expected ${reused} of ${n_units} units reused and 2 run:\n${err}")
+math(EXPR reused "${n_units} - 3")
+if(NOT err MATCHES "precision: ${reused} of ${n_units} units from [^\n]*, 3 to run")
+  message(FATAL_ERROR "expected ${reused} of ${n_units} units reused and 3 run:\n${err}")
 endif()
 if(NOT err MATCHES "u1_p0.json: unreadable")
   message(FATAL_ERROR "the damaged unit file was not reported:\n${err}")
+endif()
+if(NOT err MATCHES "u0_p1.json: was stopped before it finished")
+  message(FATAL_ERROR "the unit a stop cut short was not reported:\n${err}")
 endif()
 file(READ "${dir}/results.json" after)
 string(JSON n LENGTH "${before}" rungs)
@@ -44,4 +52,4 @@ string(JSON resumed GET "${after}" resumed_units)
 if(NOT resumed EQUAL reused)
   message(FATAL_ERROR "results.json says resumed_units ${resumed}, expected ${reused}")
 endif()
-message(STATUS "resume: ${reused} units reused, 2 rerun, ${n} rungs identical")
+message(STATUS "resume: ${reused} units reused, 3 rerun, ${n} rungs identical")

@@ -12,6 +12,7 @@
 #include "app/studies/cluster/units.h"
 #include "app/studies/cluster/world.h"
 #include "app/studies/experiments/jobs.h"
+#include "app/studies/interrupted.h"
 #include "app/studies/precision/results.h"
 #include "app/studies/precision/unit_store.h"
 
@@ -332,6 +333,9 @@ std::vector<std::vector<UnitResult>> run_units(Study& study, const std::vector<U
         out.settled = reference_settled[p].settled;
       }
       measure_gas(c, units[u].rung, study.plan, beds[p], out);
+    } catch (const StudyInterrupted& e) {
+      out.error = e.what();
+      out.interrupted = true;
     } catch (const std::exception& e) {
       out.error = e.what();
     }
@@ -347,7 +351,8 @@ std::vector<std::vector<UnitResult>> run_units(Study& study, const std::vector<U
     const int p = i / n_units, u = i % n_units;
     std::string saved;
     try {
-      save_unit(out_dir, u, p, unit_hash(units[u], p, bed), out);
+      // A unit the stop cut short is run again by --resume, not read back as a result.
+      if (!out.interrupted) save_unit(out_dir, u, p, unit_hash(units[u], p, bed), out);
     } catch (const std::exception& e) {
       saved = e.what();
     }

@@ -107,7 +107,14 @@ std::optional<UnitResult> load_unit(const std::filesystem::path& dir, int unit, 
   try {
     const nlohmann::json j = nlohmann::json::parse(in);
     if (j.at("settings_hash").get<std::string>() != hash) return std::nullopt;
-    return unit_from_json(j.at("result"));
+    UnitResult u = unit_from_json(j.at("result"));
+    // Earlier builds kept a unit a stop had cut short; it holds no result.
+    if (u.error.rfind("stopped by signal", 0) == 0) {
+      std::fprintf(stderr, "precision: %s: was stopped before it finished; running it again\n",
+                   file.string().c_str());
+      return std::nullopt;
+    }
+    return u;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "precision: %s: unreadable (%s); running that unit again\n",
                  file.string().c_str(), e.what());
