@@ -50,6 +50,21 @@ namespace {
 using sim::Clock;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// The case as to_toml writes it, without its comments (a key's documentation may change between
+// builds; the settings are what a unit's file must match): each line up to its "  # ".
+std::string settings_text(const sim::Case& s) {
+  std::istringstream in(sim::to_toml(s));
+  std::string text, line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const std::size_t comment = line.find("  # ");
+    line = line.substr(0, comment);
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    text += line + "\n";
+  }
+  return text;
+}
+
 // The settings a rung runs, as text: the resolved case with dt and gas_every spelled out (two
 // rungs that step alike are one unit however they were asked for), and what the gas phases do.
 std::string signature(const sim::Case& c, const Rung& r) {
@@ -58,7 +73,7 @@ std::string signature(const sim::Case& c, const Rung& r) {
   s.time.dt = c.derived.dt;
   s.time.gas_every = c.derived.gas_every;
   std::ostringstream out;
-  out << sim::to_toml(s) << "\nsweep_only " << r.sweep_only << " fluidize "
+  out << settings_text(s) << "\nsweep_only " << r.sweep_only << " fluidize "
       << r.sweep.fluidize_velocity << " " << r.sweep.fluidize_time << " hold " << r.sweep.hold
       << " skip " << r.sweep.skip << " levels";
   for (double u : r.sweep.levels) out << " " << u;
