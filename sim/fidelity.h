@@ -21,7 +21,7 @@ struct FidelityPreset {
   int gas_every = 1;             // DEM steps per gas step unless time.gas_every is given
   std::string_view purpose;      // one line for `fluidbed check` and the case-file table
   // > 0: dt is also at most this over omega_rot, the rotational mode of a particle held by 6
-  // tangential springs (docs/model.md section 2.6), for beds whose k_t makes it the faster mode.
+  // tangential springs (docs/model.md section 7), for beds whose k_t makes it the faster mode.
   double rotational_omega_dt = 0;
 };
 
