@@ -7,13 +7,19 @@ B=${FLUIDBED:-./build/release/app/fluidbed}
 OUT=${OUT:-/tmp/fluidbed_pictures}
 mkdir -p "$OUT"
 
+# run_case <name> <case> [--set ...]: run the case into $OUT/<name>, without a movie.
+run_case() {
+  local name=$1 case=$2
+  shift 2
+  rm -rf "${OUT:?}/$name"
+  "$B" run "$case" --out "$OUT/$name" --no-progress --set output.movie=false "$@" >"$OUT/$name.log" 2>&1
+}
+
 # picture <docs name> <frame index> <case> [--set ...]: run the case into $OUT/<name>, copy the frame.
 picture() {
   local name=$1 frame=$2 case=$3
   shift 3
-  rm -rf "${OUT:?}/$name"
-  "$B" run "$case" --out "$OUT/$name" --no-progress --set output.movie=false --set output.vtk_every=0 "$@" \
-    >"$OUT/$name.log" 2>&1
+  run_case "$name" "$case" --set output.vtk_every=0 "$@"
   cp "$OUT/$name/frames/$(printf 'frame_%06d.png' "$frame")" "docs/$name.png"
   echo "docs/$name.png: frame $frame of $case $*"
 }
@@ -36,9 +42,7 @@ picture bubbling_bed_30_frame 60 cases/bubbling_bed_30/case.toml --set time.end=
 three_d() {
   local name=$1 frame=$2 case=$3
   shift 3
-  rm -rf "${OUT:?}/$name"
-  "$B" run "$case" --out "$OUT/$name" --no-progress --set output.movie=false --set output.frame_every=0 "$@" \
-    >"$OUT/$name.log" 2>&1
+  run_case "$name" "$case" --set output.frame_every=0 "$@"
   "$B" render "$OUT/$name" --three-d --no-movie --no-progress --out "$OUT/$name/rerender" >>"$OUT/$name.log" 2>&1
   cp "$OUT/$name/rerender/frames/$(printf 'frame_%06d.png' "$frame")" "docs/$name.png"
   echo "docs/$name.png: frame $frame of $case $* in the 3-D view"
