@@ -24,6 +24,11 @@ class StudyInterrupted : public std::runtime_error {
   int signal_;
 };
 
+// Whether a unit's error is a StudyInterrupted's: a stop cut the unit short, so it holds no result.
+inline bool is_interruption(const std::string& error) {
+  return error.rfind("stopped by signal ", 0) == 0;
+}
+
 // One step of a study's run; throws StudyInterrupted when a stop was asked for.
 inline void study_step(sim::State& s) {
   sim::step(s);

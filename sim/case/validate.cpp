@@ -423,24 +423,27 @@ void validate_rotation_and_cfl(CaseReader& in, const Case& setup, const Derived&
       !(d.gas_cfl > kGasCflMeasured)) {
     return;
   }
-  // The warning takes the sustained velocity (inlet.velocity, the schedule's largest): an
-  // orifice's jets are brief and local (cases/bubble_injection ran at a jet CFL of 0.85).
-  const double sustained_cfl =
-      d.gas_cfl_velocity > 0 ? d.gas_cfl * d.inlet_velocity_max / d.gas_cfl_velocity : 0;
+  // The bound at velocity u, spelled out; and the largest gas_every that keeps a CFL of
+  // `per_step` at gas_every = 1 within `limit`.
+  const auto bound_at = [&](double u) {
+    return "(U_max " + format_sig(u, 3) + " m/s / gas.eps_floor " +
+           format_sig(setup.gas.eps_floor, 2) + " x dt_gas " + format_sig(d.dt * d.gas_every, 3) +
+           " s / cell " + format_mm(d.gas_cell_min) + ")";
+  };
+  const auto most_gas_every = [](double limit, double per_step) {
+    return static_cast<long long>(std::floor(limit / per_step));
+  };
   const double per_gas_step = d.gas_cfl / d.gas_every;  // CFL at gas_every = 1
-  const std::string bound = "(U_max " + format_sig(d.gas_cfl_velocity, 3) +
-                            " m/s / gas.eps_floor " + format_sig(setup.gas.eps_floor, 2) +
-                            " x dt_gas " + format_sig(d.dt * d.gas_every, 3) + " s / cell " +
-                            format_mm(d.gas_cell_min) + ")";
   if (!(d.gas_cfl > 1)) {
-    if (!(sustained_cfl > kGasCflMeasured)) return;
-    const double sustained_per_step = sustained_cfl / d.gas_every;
-    const auto most = static_cast<long long>(std::floor(kGasCflMeasured / sustained_per_step));
+    // The warning takes the sustained velocity (inlet.velocity, the schedule's largest): an
+    // orifice's jets are brief and local (cases/bubble_injection ran at a jet CFL of 0.85).
+    const double sustained = d.gas_cfl * d.inlet_velocity_max / d.gas_cfl_velocity;
+    if (!(sustained > kGasCflMeasured)) return;
+    const long long most = most_gas_every(kGasCflMeasured, sustained / d.gas_every);
     in.warnings.push_back(
-        "time.gas_every: gas convection CFL " + format_sig(sustained_cfl, 3) +
-        " at U = " + format_sig(d.inlet_velocity_max, 3) + " m/s (/ gas.eps_floor x dt_gas " +
-        format_sig(d.dt * d.gas_every, 3) + " s / cell " + format_mm(d.gas_cell_min) +
-        ") is above " + format_sig(kGasCflMeasured, 2) +
+        "time.gas_every: gas convection CFL " + format_sig(sustained, 3) +
+        " at U = " + format_sig(d.inlet_velocity_max, 3) + " m/s " +
+        bound_at(d.inlet_velocity_max) + " is above " + format_sig(kGasCflMeasured, 2) +
         ", the largest measured to hold a bubbling bed: the paper's bed at 4-4.5 m/s blew up in "
         "5 of 5 runs at CFL 0.60-0.67 (a gas step of 4.48e-4 s, with DEM steps of t_c/5 and "
         "t_c/10 alike) and ran at 0.40-0.45 (docs/model.md section 7)" +
@@ -448,9 +451,10 @@ void validate_rotation_and_cfl(CaseReader& in, const Case& setup, const Derived&
                    : "; use a smaller time.dt or larger gas cells"));
     return;
   }
-  const std::string cfl = "gas convection CFL " + format_sig(d.gas_cfl, 3) + " > 1 " + bound;
+  const std::string cfl =
+      "gas convection CFL " + format_sig(d.gas_cfl, 3) + " > 1 " + bound_at(d.gas_cfl_velocity);
   if (per_gas_step <= 1) {
-    const auto most = static_cast<long long>(std::floor(1 / per_gas_step));
+    const long long most = most_gas_every(1, per_gas_step);
     std::string got = std::to_string(setup.time.gas_every);
     if (setup.time.gas_every == 0)
       got += ": " + std::to_string(d.gas_every) +

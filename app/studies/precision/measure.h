@@ -63,7 +63,6 @@ struct UnitResult {
   Cost cost;
   std::string error;  // what stopped the unit (a blow-up: a finding of the study), or ""
   bool settled = true;
-  bool interrupted = false;  // stopped by SIGINT or SIGTERM: not a result, never kept on disk
 };
 
 // Pours at the case's seed and settles at the case's settings: the settled-bed quantities (and the

@@ -348,9 +348,6 @@ std::vector<std::vector<UnitResult>> run_units(Study& study, const std::vector<U
         out.settled = reference_settled[p].settled;
       }
       measure_gas(c, units[u].rung, study.plan, beds[p], out);
-    } catch (const StudyInterrupted& e) {
-      out.error = e.what();
-      out.interrupted = true;
     } catch (const std::exception& e) {
       out.error = e.what();
     }
@@ -367,7 +364,7 @@ std::vector<std::vector<UnitResult>> run_units(Study& study, const std::vector<U
     std::string saved;
     try {
       // A unit the stop cut short is run again by --resume, not read back as a result.
-      if (!out.interrupted) save_unit(out_dir, u, p, unit_hash(units[u], p, bed), out);
+      if (!is_interruption(out.error)) save_unit(out_dir, u, p, unit_hash(units[u], p, bed), out);
     } catch (const std::exception& e) {
       saved = e.what();
     }

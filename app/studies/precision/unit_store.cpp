@@ -4,6 +4,7 @@
 #include "app/run/json_members.h"
 #include "app/run/output_files.h"
 #include "app/studies/experiments/report.h"
+#include "app/studies/interrupted.h"
 #include "app/studies/precision/results.h"
 
 #include <nlohmann/json.hpp>
@@ -109,7 +110,7 @@ std::optional<UnitResult> load_unit(const std::filesystem::path& dir, int unit, 
     if (j.at("settings_hash").get<std::string>() != hash) return std::nullopt;
     UnitResult u = unit_from_json(j.at("result"));
     // Earlier builds kept a unit a stop had cut short; it holds no result.
-    if (u.error.rfind("stopped by signal", 0) == 0) {
+    if (is_interruption(u.error)) {
       std::fprintf(stderr, "precision: %s: was stopped before it finished; running it again\n",
                    file.string().c_str());
       return std::nullopt;
