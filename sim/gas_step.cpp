@@ -101,37 +101,50 @@ void gas_step(GasState& gas, Particles& p, double dt, double inlet_velocity, int
   gas_step(gas, p, dt, threads);
 }
 
-void gas_step(GasState& gas, Particles& p, double dt, int threads) {
-  if (gas.three_d) {
-    gas_step_3d(gas, p, dt, threads);
-    return;
-  }
+void couple_particles_to_gas(GasState& gas, Particles& p, int threads) {
   const auto t0 = Clock::now();
-  // Coupling, particles to gas: void fraction, drag coefficients with the slip to the old gas
-  // velocity, and those spread to the faces.
+  // Void fraction, drag coefficients with the slip to the old gas velocity, and those spread to
+  // the faces.
   update_void_fraction(gas, p, threads);
   if (!gas.started) start_from_inlet_flow(gas);
   particle_stencils(gas, p, threads);
   drag_coefficients(gas, p, threads);
   drag_to_faces(gas, p, threads);
-  const auto t1 = Clock::now();
-  // The gas: momentum predictor, pressure projection, boundary faces.
+  gas.stats.coupling_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void solve_gas(GasState& gas, double dt) {
+  const auto t0 = Clock::now();
+  // Momentum predictor, pressure projection, boundary faces; then the pressure gradient the
+  // particles feel.
   momentum_predictor(gas, dt);
   assemble_pressure_equation(gas, dt);
   solve_pressure(gas);
   correct_velocity(gas);
   apply_wall_velocity(gas);
   apply_inlet_velocity(gas);
-  const auto t2 = Clock::now();
-  // Coupling, gas to particles: drag + pressure-gradient force at the new gas field.
   interior_pressure_gradient(gas);
   boundary_pressure_gradient(gas);
-  force_on_particles(gas, p, threads);
+  gas.stats.solve_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void couple_gas_to_particles(GasState& gas, const ParticleForceSlots& slots, double dt,
+                             int threads) {
+  const auto t0 = Clock::now();
+  // Drag + pressure-gradient force at the new gas field.
+  force_on_particles(gas, slots, threads);
   gas_diagnostics(gas, dt);
-  const auto t3 = Clock::now();
-  GasStats& s = gas.stats;
-  s.coupling_seconds += std::chrono::duration<double>((t1 - t0) + (t3 - t2)).count();
-  s.solve_seconds += std::chrono::duration<double>(t2 - t1).count();
+  gas.stats.coupling_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+void gas_step(GasState& gas, Particles& p, double dt, int threads) {
+  if (gas.three_d) {
+    gas_step_3d(gas, p, dt, threads);
+    return;
+  }
+  couple_particles_to_gas(gas, p, threads);
+  solve_gas(gas, dt);
+  couple_gas_to_particles(gas, force_slots(p), dt, threads);
 }
 
 }  // namespace sim

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "sim/case.h"
+#include "sim/coupling/interphase_force.h"
 #include "sim/fluid/gas_state.h"
 
 namespace sim {
@@ -40,6 +41,15 @@ void gas_step_3d(GasState& gas, Particles& p, double dt, int threads);
 //   until the next gas step                    coupling/interphase_force.h
 //   diagnostics (gas.stats)
 void gas_step(GasState& gas, Particles& p, double dt, int threads);
+
+// gas_step of the depth-averaged gas in its three parts, for a solve beside the DEM (step_many):
+// the coupling in (void fraction, stencils, c_p into p.scratch, the faces' drag terms), the solve
+// (the gas alone, on one thread: it reads no particle), and the coupling out into the slots (the
+// particles as they were at the coupling in; interphase_force.h). The three in a row are gas_step.
+void couple_particles_to_gas(GasState& gas, Particles& p, int threads);
+void solve_gas(GasState& gas, double dt);
+void couple_gas_to_particles(GasState& gas, const ParticleForceSlots& slots, double dt,
+                             int threads);
 
 // The same with a uniform inlet at superficial velocity U (no jets).
 void gas_step(GasState& gas, Particles& p, double dt, double inlet_velocity, int threads);

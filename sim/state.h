@@ -29,6 +29,15 @@ struct StageTimers {
   double integration = 0;  // gather + walls + gravity + kicks + drift
 };
 
+// A gas step begun at the end of one step and ended in the next (step_many): the particles'
+// velocities and radii at its coupling in, in the order of then, and the force before it is put
+// into the order of now. Workspace, not state: no step ends with one pending.
+struct PendingGas {
+  bool on = false;
+  std::int64_t builds = 0;  // the neighbour list's builds at the coupling in
+  std::vector<double> vx, vy, vz, radius, fx, fy, fz;
+};
+
 struct State {
   Particles particles;
   NeighborList neighbors;
@@ -51,6 +60,7 @@ struct State {
   std::vector<InletJet> inlet_jets;        // orifices on top of U
   double gas_time0 = 0;                    // simulated time when the gas was switched on, s
   std::int64_t gas_step0 = 0;              // DEM step when the gas was switched on
+  PendingGas pending_gas;                  // step_many's
 };
 
 // A state that cannot go on: NaN, a particle outside the box, an overlap above half a diameter.

@@ -101,11 +101,13 @@ void large_arrays_from_heap() {
 #endif
 }
 
-void advance_gas(State& s) {
+void set_inlet(State& s) {
   if (!s.inlet_schedule.empty())
     s.controls.inlet_velocity = scheduled_velocity(s.inlet_schedule, s.time - s.gas_time0);
   set_inlet_flux(s.gas, s.controls.inlet_velocity, s.inlet_jets, s.time - s.gas_time0);
-  gas_step(s.gas, s.particles, s.dt * s.gas_every, s.threads);
+}
+
+void check_gas(const State& s) {
   const double dp = s.gas.stats.pressure_drop;
   if (!std::isfinite(dp) || !(s.gas.stats.mass_residual < 1e-3)) {
     std::ostringstream os;
@@ -113,6 +115,72 @@ void advance_gas(State& s) {
        << " Pa, continuity residual " << s.gas.stats.mass_residual << ")";
     report_blow_up(s, os.str());
   }
+}
+
+void advance_gas(State& s) {
+  set_inlet(s);
+  gas_step(s.gas, s.particles, s.dt * s.gas_every, s.threads);
+  check_gas(s);
+}
+
+// step_many's gas step in two halves. Begun: the inlet and the coupling in, at the end of a step,
+// with the particles' velocities and radii kept for the coupling out.
+void begin_gas(State& s) {
+  set_inlet(s);
+  couple_particles_to_gas(s.gas, s.particles, s.threads);
+  const Particles& p = s.particles;
+  PendingGas& g = s.pending_gas;
+  const std::size_t n = p.size();
+  for (auto* a : {&g.vx, &g.vy, &g.vz, &g.radius, &g.fx, &g.fy, &g.fz}) a->resize(n);
+  const double* __restrict vx = p.vx.data();
+  const double* __restrict vy = p.vy.data();
+  const double* __restrict vz = p.vz.data();
+  const double* __restrict r = p.radius.data();
+  double* __restrict kx = g.vx.data();
+  double* __restrict ky = g.vy.data();
+  double* __restrict kz = g.vz.data();
+  double* __restrict kr = g.radius.data();
+#pragma omp parallel for simd schedule(static) num_threads(s.threads)
+  for (std::size_t i = 0; i < n; ++i) {
+    kx[i] = vx[i];
+    ky[i] = vy[i];
+    kz[i] = vz[i];
+    kr[i] = r[i];
+  }
+  g.builds = s.neighbors.builds;
+  g.on = true;
+}
+
+// Ended, once solved: the force on the particles from what the coupling in kept, put into the
+// particles' order of now if the list was rebuilt (and the particles reordered) since.
+void end_gas(State& s) {
+  PendingGas& g = s.pending_gas;
+  g.on = false;
+  Particles& p = s.particles;
+  const ParticleForceSlots own = force_slots(p);
+  const bool reordered = s.neighbors.builds != g.builds;
+  ParticleForceSlots slots = own;
+  slots.vx = g.vx.data();
+  slots.vy = g.vy.data();
+  slots.vz = g.vz.data();
+  slots.radius = g.radius.data();
+  if (reordered) {
+    slots.fx = g.fx.data();
+    slots.fy = g.fy.data();
+    slots.fz = g.fz.data();
+  }
+  couple_gas_to_particles(s.gas, slots, s.dt * s.gas_every, s.threads);
+  if (reordered) {
+    const std::uint32_t* __restrict order = s.neighbors.scratch.order.data();  // new -> old
+    const std::size_t n = p.size();
+#pragma omp parallel for schedule(static) num_threads(s.threads)
+    for (std::size_t k = 0; k < n; ++k) {
+      own.fx[k] = g.fx[order[k]];
+      own.fy[k] = g.fy[order[k]];
+      own.fz[k] = g.fz[order[k]];
+    }
+  }
+  check_gas(s);
 }
 
 // Wall time between successive marks, each added to the timer of the stage that just ended.
@@ -123,6 +191,8 @@ class Lap {
     timer += std::chrono::duration<double>(t - last_).count();
     last_ = t;
   }
+  // The time since the last mark counts for no stage.
+  void skip() { last_ = Clock::now(); }
 
  private:
   Clock::time_point last_ = Clock::now();
@@ -152,6 +222,16 @@ void update_neighbors(State& s, const DriftResult& d, Lap& lap) {
 void pair_forces(State& s, Lap& lap) {
   s.contact_stats = compute_pair_forces(s.particles, s.neighbors, s.law, s.dt, s.threads);
   lap.to(s.timers.contacts);
+}
+
+// The same, with the pending gas step solved beside them; then the gas step ended.
+void pair_forces_beside_gas(State& s, Lap& lap) {
+  const double dt_gas = s.dt * s.gas_every;
+  s.contact_stats = compute_pair_forces_beside(s.particles, s.neighbors, s.law, s.dt, s.threads,
+                                               [&s, dt_gas] { solve_gas(s.gas, dt_gas); });
+  lap.to(s.timers.contacts);
+  end_gas(s);
+  lap.skip();
 }
 
 // Per particle: the pair forces gathered, wall contacts, gravity and the gas force (p.ext_f*), then
@@ -298,6 +378,32 @@ void step(State& s) {
   advance_time(s);
   if (gas_due(s)) advance_gas(s);
   check_overlaps(s);
+}
+
+void step_many(State& s, std::int64_t count) {
+  s.pending_gas.on = false;
+  if (s.threads < 2 || !s.gas_on || s.gas.three_d) {
+    for (std::int64_t k = 0; k < count; ++k) step(s);
+    return;
+  }
+  for (std::int64_t k = 0; k < count; ++k) {
+    Lap lap;
+    const DriftResult d = kick_and_drift(s, lap);  // timers.integration
+    update_neighbors(s, d, lap);                   // timers.neighbors
+    if (s.pending_gas.on)
+      pair_forces_beside_gas(s, lap);  // timers.contacts; the gas step ended
+    else
+      pair_forces(s, lap);    // timers.contacts
+    gather_and_kick(s, lap);  // timers.integration
+    advance_time(s);
+    if (gas_due(s)) {
+      if (k + 1 < count)
+        begin_gas(s);
+      else
+        advance_gas(s);
+    }
+    check_overlaps(s);
+  }
 }
 
 SettleReport settle(State& s, const Case& setup,

@@ -4,6 +4,7 @@
 #include "sim/case.h"
 #include "sim/state.h"
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -37,6 +38,13 @@ void start(State& state);
 // Throws BlowUpError (state left as it was after the failed step) on NaN, a particle out of the
 // box, an overlap above half a diameter, or a gas solution that is not finite or loses mass.
 void step(State& state);
+
+// count steps, the same bits as count calls of step(). On two threads or more with the
+// depth-averaged gas on, each gas step's solve runs on one thread beside the next step's pair
+// forces (it needs none of them), and its force on the particles is added before that step's
+// gather; the last step ends its own gas step, so the state between calls is complete. A gas
+// solution that blows up is then reported one step later, after that step's pair forces.
+void step_many(State& state, std::int64_t count);
 
 struct SettleReport {
   bool settled = false;     // rest criterion met before fill.max_time

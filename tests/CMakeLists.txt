@@ -9,6 +9,7 @@ add_executable(test_sim
   sim/test_parameters.cpp
   sim/test_checkpoint.cpp
   sim/test_checkpoint_crafted.cpp
+  sim/test_gas_beside.cpp
   sim/test_initial_state.cpp
   sim/test_snapshot.cpp
   sim/test_gas.cpp

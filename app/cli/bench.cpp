@@ -70,6 +70,10 @@ void add_bench(CLI::App& cli, Commands& out) {
       ->capture_default_str();
   cfd->add_option("--dt", a->options.dts, "Time steps to measure, s (default: case dt and 7.5e-5)")
       ->check(CLI::PositiveNumber);
+  cfd->add_option("--gas-beside", a->options.gas_beside,
+                  "On 2+ threads, solve the gas beside the next step's pair forces (as run does); "
+                  "false: after each step (the same bits)")
+      ->capture_default_str();
   out.push_back(on_case(
       cfd, a, [](const sim::Case& s, BenchArgs& b) { return bench_cfd_dem(s, b.options); }));
 

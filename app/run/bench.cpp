@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -35,12 +36,15 @@ struct Timed {
   double wall = 0;
   double rebuilds_per_step = 0;
 };
-Timed time_steps(sim::State& state, int threads, int steps) {
+Timed time_steps(sim::State& state, int threads, int steps, bool beside = true) {
   state.threads = threads;
   state.timers = {};
   const std::int64_t builds0 = state.neighbors.builds;
   const auto t0 = Clock::now();
-  for (int k = 0; k < steps; ++k) sim::step(state);
+  if (beside)
+    sim::step_many(state, steps);
+  else
+    for (int k = 0; k < steps; ++k) sim::step(state);
   return {std::chrono::duration<double>(Clock::now() - t0).count(),
           static_cast<double>(state.neighbors.builds - builds0) / steps};
 }
@@ -92,13 +96,15 @@ struct CoupledRow {
   int steps = 0;
   double wall = 0, gas_solve = 0, coupling = 0, dem = 0;  // of the fastest run, s
   std::vector<double> walls;                              // every run, s
+  bool beside = false;  // the gas solve ran beside the pair forces, inside their time
   double rebuilds_per_step = 0;
   double pairs_per_particle = 0, contacts_per_particle = 0;
   double pressure_iterations = 0;  // conjugate-gradient iterations per gas step (3-D gas)
   sim::StageTimers split;          // DEM stages of the fastest run
 };
 
-CoupledRow measure_coupled(const sim::State& bed, double dt, int threads, int steps, int repeat) {
+CoupledRow measure_coupled(const sim::State& bed, double dt, int threads, int steps, int repeat,
+                           bool beside) {
   CoupledRow r;
   r.dt = dt;
   r.threads = threads;
@@ -110,13 +116,14 @@ CoupledRow measure_coupled(const sim::State& bed, double dt, int threads, int st
     const double coupling0 = state.gas.stats.coupling_seconds;
     const std::int64_t iterations0 = state.gas.stats.pressure_iteration_sum;
     const std::int64_t gas_steps0 = state.gas.stats.steps;
-    const Timed t = time_steps(state, threads, steps);
+    const Timed t = time_steps(state, threads, steps, beside);
     r.walls.push_back(t.wall);
     if (run > 0 && t.wall >= r.wall) continue;
     r.wall = t.wall;
     r.gas_solve = state.gas.stats.solve_seconds - solve0;
     r.coupling = state.gas.stats.coupling_seconds - coupling0;
-    r.dem = r.wall - r.gas_solve - r.coupling;
+    r.beside = beside && threads > 1 && !state.gas.three_d;
+    r.dem = r.wall - (r.beside ? 0.0 : r.gas_solve) - r.coupling;
     r.rebuilds_per_step = t.rebuilds_per_step;
     const double n = static_cast<double>(state.particles.size());
     r.pairs_per_particle = static_cast<double>(state.neighbors.pairs()) / n;
@@ -152,7 +159,8 @@ int bench_cfd_dem(const sim::Case& setup, const BenchOptions& options) {
   std::vector<CoupledRow> rows;
   for (double dt : dts)
     for (int t : threads)
-      rows.push_back(measure_coupled(bed, dt, t, options.steps, options.repeat));
+      rows.push_back(
+          measure_coupled(bed, dt, t, options.steps, options.repeat, options.gas_beside));
   nlohmann::json out;
   out["case"] = setup.source;
   out["particles"] = setup.particles.count;
@@ -180,6 +188,7 @@ int bench_cfd_dem(const sim::Case& setup, const BenchOptions& options) {
                            {"pairs_per_particle", r.pairs_per_particle},
                            {"contacts_per_particle", r.contacts_per_particle},
                            {"pressure_iterations_per_gas_step", r.pressure_iterations},
+                           {"gas_solve_beside_pair_forces", r.beside},
                            {"split_fraction",
                             {{"gas_solve", r.gas_solve / r.wall},
                              {"void_fraction_and_drag", r.coupling / r.wall},
@@ -214,8 +223,12 @@ int bench_cfd_dem(const sim::Case& setup, const BenchOptions& options) {
         100 * r.split.neighbors / r.wall, 100 * r.split.contacts / r.wall,
         100 * r.split.integration / r.wall, r.rebuilds_per_step, r.contacts_per_particle);
     if (three_d) std::printf("  %11.1f", r.pressure_iterations);
-    std::printf("\n");
+    std::printf("%s\n", r.beside ? "  *" : "");
   }
+  if (std::any_of(rows.begin(), rows.end(), [](const CoupledRow& r) { return r.beside; }))
+    std::printf(
+        "* the gas solve ran on one thread beside the pair forces: its time is inside theirs, "
+        "not added to the DEM's (--gas-beside false: after each step)\n");
   return 0;
 }
 

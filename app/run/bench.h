@@ -11,6 +11,9 @@ struct BenchOptions {
   std::vector<int> threads;  // thread counts to measure; empty = {1, 2}
   int repeat = 1;            // cfd-dem: runs of each row from the same state; the fastest is shown
   std::vector<double> dts;   // cfd-dem: time steps to measure, s; empty = {case dt, 7.5e-5}
+  // On 2+ threads, the gas solve beside the next step's pair forces (sim::step_many, as `run`
+  // steps); false: after the step, as sim::step does (the same bits, for comparison).
+  bool gas_beside = true;
 };
 
 int bench_dem(const sim::Case& setup, const BenchOptions& options);

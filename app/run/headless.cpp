@@ -326,11 +326,20 @@ void advance(Run& run) {
   const std::int64_t checkpoint_every = output_steps(setup.output.checkpoint_every, dt);
   ProgressLine line("run", setup.time.end, run.options.progress);
   const auto run0 = Clock::now();
+  // Steps up to the next step that writes something, in one call: the gas solve then runs beside
+  // the pair forces (sim::step_many).
+  auto to_next = [&](std::int64_t k) {
+    std::int64_t next = total;
+    for (const std::int64_t every : {out_every, frame_every, vtk_every, checkpoint_every})
+      if (every > 0) next = std::min(next, (k / every + 1) * every);
+    return next - k;
+  };
   while (run.k < total) {
     if (const int signal = interrupt_signal()) throw Interrupted{signal};
-    sim::step(run.state);
-    const std::int64_t k = ++run.k;
-    ++run.k_session;
+    const std::int64_t m = to_next(run.k);
+    sim::step_many(run.state, m);
+    const std::int64_t k = run.k += m;
+    run.k_session += m;
     const bool frame = frame_every > 0 && k % frame_every == 0;
     const bool vtk = vtk_every > 0 && k % vtk_every == 0;
     const bool output = run.output && (frame || vtk);

@@ -92,16 +92,29 @@ void interior_pressure_gradient(GasState& gas) {
       gpz[static_cast<std::size_t>(g.wface(j, k))] = (P(j, k) - P(j, k - 1)) / dz;
 }
 
-void force_on_particles(GasState& gas, Particles& p, int threads) {
-  const GasGrid& g = gas.grid;
+ParticleForceSlots force_slots(Particles& p) {
   const std::size_t n = p.size();
-  const Offsets ov = vface_offsets(g), ow = wface_offsets(g);
-  const ParticleStencil& st = gas.stencil;
   if (p.ext_fx.size() != n) {
     p.ext_fx.assign(n, 0.0);
     p.ext_fy.assign(n, 0.0);
     p.ext_fz.assign(n, 0.0);
   }
+  return {n,
+          p.vx.data(),
+          p.vy.data(),
+          p.vz.data(),
+          p.radius.data(),
+          p.scratch.data(),
+          p.ext_fx.data(),
+          p.ext_fy.data(),
+          p.ext_fz.data()};
+}
+
+void force_on_particles(GasState& gas, const ParticleForceSlots& slots, int threads) {
+  const GasGrid& g = gas.grid;
+  const std::size_t n = slots.n;
+  const Offsets ov = vface_offsets(g), ow = wface_offsets(g);
+  const ParticleStencil& st = gas.stencil;
   double drag_y = 0, drag_z = 0;
   const int* __restrict vbase = st.v_base.data();
   const int* __restrict wbase = st.w_base.data();
@@ -113,14 +126,14 @@ void force_on_particles(GasState& gas, Particles& p, int threads) {
   const double* __restrict gw = gas.w.data();
   const double* __restrict ggy = gas.work.gpy.data();
   const double* __restrict ggz = gas.work.gpz.data();
-  const double* __restrict c = p.scratch.data();  // c_p
-  const double* __restrict pr = p.radius.data();
-  const double* __restrict pvx = p.vx.data();
-  const double* __restrict pvy = p.vy.data();
-  const double* __restrict pvz = p.vz.data();
-  double* __restrict efx = p.ext_fx.data();
-  double* __restrict efy = p.ext_fy.data();
-  double* __restrict efz = p.ext_fz.data();
+  const double* __restrict c = slots.c_p;
+  const double* __restrict pr = slots.radius;
+  const double* __restrict pvx = slots.vx;
+  const double* __restrict pvy = slots.vy;
+  const double* __restrict pvz = slots.vz;
+  double* __restrict efx = slots.fx;
+  double* __restrict efy = slots.fy;
+  double* __restrict efz = slots.fz;
 #pragma omp parallel for simd schedule(static) num_threads(threads) reduction(+ : drag_y, drag_z)
   for (std::size_t i = 0; i < n; ++i) {
     const double gy = interp(gv, vbase[i], v_wy[i], v_wz[i], ov);

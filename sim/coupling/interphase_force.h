@@ -9,6 +9,8 @@
 
 #include "sim/fluid/gas_state.h"
 
+#include <cstddef>
+
 namespace sim {
 
 // c_p = V_p beta(eps_p, slip_p) / (1 - eps_p) per particle, into p.scratch (eps_p and slip_p from
@@ -22,9 +24,20 @@ void drag_to_faces(GasState& gas, const Particles& p, int threads);
 // and outlet faces are set by boundary_pressure_gradient.
 void interior_pressure_gradient(GasState& gas);
 
-// Drag + pressure-gradient force on each particle into p.ext_fx/fy/fz (the gas has no X velocity:
-// the X drag is -c_p v_x); the totals of the drag into gas.stats.drag_y, drag_z.
-void force_on_particles(GasState& gas, Particles& p, int threads);
+// Where force_on_particles reads the particles (their velocities and radii, as they were when
+// the drag coefficients c_p were taken) and writes the force, n particles in the same order.
+struct ParticleForceSlots {
+  std::size_t n = 0;
+  const double *vx = nullptr, *vy = nullptr, *vz = nullptr, *radius = nullptr, *c_p = nullptr;
+  double *fx = nullptr, *fy = nullptr, *fz = nullptr;
+};
+
+// The slots of p itself: its velocities, radii, c_p (p.scratch) and p.ext_fx/fy/fz (sized here).
+ParticleForceSlots force_slots(Particles& p);
+
+// Drag + pressure-gradient force on each particle into the slots' fx, fy, fz (the gas has no X
+// velocity: the X drag is -c_p v_x); the totals of the drag into gas.stats.drag_y, drag_z.
+void force_on_particles(GasState& gas, const ParticleForceSlots& slots, int threads);
 
 // The same for the 3-D gas (gas.g3; interphase_force_3d.cpp), with the X drag from the gas's own
 // X velocity; drag_coefficients above serves both.

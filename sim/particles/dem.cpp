@@ -8,8 +8,12 @@
 #define FLUIDBED_AVX512_PAIRS 1
 #endif
 
+#include <omp.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 
 namespace sim {
 
@@ -134,12 +138,51 @@ void store_chunk(const ChunkForces& c, const std::uint32_t* __restrict tk, std::
     }
 }
 
+// The blocks a thread of the pair loop takes, in turn. Without a task beside: its share of
+// schedule(static) (the share of the particles' loops too, so the bands are in its cache at the
+// gather). With one: the blocks are shared through `ends` (the next from the front in the low 32
+// bits, one past the next from the back above), the threads taking them from the front and the
+// thread that ran the task, once done, from the back, until the two meet. Every block is done
+// once, by whichever thread, into its own band: the same bits either way.
+class BlockTaker {
+ public:
+  BlockTaker(std::size_t nb, int thread, int threads) {
+    const auto t = static_cast<std::size_t>(thread), nth = static_cast<std::size_t>(threads);
+    const std::size_t q = nb / nth, r = nb % nth;
+    next_ = t * q + std::min(t, r);
+    end_ = next_ + q + (t < r ? 1 : 0);
+  }
+  BlockTaker(std::atomic<std::uint64_t>& ends, bool front) : ends_(&ends), front_(front) {}
+
+  bool next(std::size_t& b) {
+    if (!ends_) {
+      b = next_++;
+      return b < end_;
+    }
+    std::uint64_t cur = ends_->load(std::memory_order_relaxed);
+    for (;;) {
+      const std::uint64_t lo = cur & 0xffffffffu, hi = cur >> 32;
+      if (lo >= hi) return false;
+      const std::uint64_t to = front_ ? cur + 1 : cur - (std::uint64_t{1} << 32);
+      if (ends_->compare_exchange_weak(cur, to, std::memory_order_relaxed)) {
+        b = static_cast<std::size_t>(front_ ? lo : hi - 1);
+        return true;
+      }
+    }
+  }
+
+ private:
+  std::size_t next_ = 0, end_ = 0;
+  std::atomic<std::uint64_t>* ends_ = nullptr;
+  bool front_ = true;
+};
+
 // kUniform: every particle has the mass 1/p.uniform_inv_mass and the radius nl.uniform_radius, so
 // the dashpots and the contact distance are constants (no per-pair loads of them). kHertz: the
 // stiffnesses and dashpots follow the overlap (hertz_terms); otherwise they are the linear law's.
 template <bool kUniform, bool kRolling, bool kHertz>
 ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw& law, double dt,
-                         int threads) {
+                         int threads, const std::function<void()>* beside) {
   const std::size_t n = p.size(), npairs = nl.pairs();
   const std::size_t nb = nl.block_reach.size();
   const double* __restrict x = p.x.data();
@@ -178,80 +221,94 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
 
   std::size_t contacts = 0;
   double max_overlap = 0;
-#pragma omp parallel for schedule(static) num_threads(threads) \
-    reduction(+ : contacts) reduction(max : max_overlap)
-  for (std::size_t b = 0; b < nb; ++b) {
-    const std::size_t base = b * kPairBlock;
-    // Zeroed just before its pairs are added: the band is then in cache for them.
-    double* __restrict acc = nl.band.data() + nl.band_start[b];
-    std::fill(acc, nl.band.data() + nl.band_start[b + 1], 0.0);
-    const std::size_t k_end = rs[std::min(n, base + kPairBlock)];
-    for (std::size_t k0 = rs[base]; k0 < k_end; k0 += kChunk) {
-      const std::size_t len = std::min(kChunk, k_end - k0);
-      // 1. Which pairs touch (their indices into tk, in pair order), and which of those just came
-      //    into contact (a fresh contact's spring starts from 0; a few per step).
-      std::uint32_t tk[kChunk + 16];
-      const std::size_t nt = kUniform
-                                 ? touching_pairs<true>(x, y, z, rad, r_uniform, own, pj,
-                                                        was_touching, k0, len, hx, hy, hz, tk)
-                                 : touching_pairs<false>(x, y, z, rad, r_uniform, own, pj,
-                                                         was_touching, k0, len, hx, hy, hz, tk);
-      // 2. The contact law on the touching pairs.
-      ChunkForces c;
-#pragma omp simd simdlen(8) reduction(max : max_overlap)
-      for (std::size_t t = 0; t < nt; ++t) {
-        const std::uint32_t k = tk[t];
-        const std::uint32_t i = own[k], j = pj[k];
-        const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
-        const double ri = kUniform ? r_uniform : rad[i], rj = kUniform ? r_uniform : rad[j];
-        const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
-        const double inv = 1.0 / dist;
-        const double delta = ri + rj - dist;
-        double kn = k_n, eta_n, kt = k_t, eta_t;
-        if constexpr (kHertz) {
-          const double mstar = kUniform ? mstar_uniform : 1.0 / (im[i] + im[j]);
-          const HertzTerms h =
-              hertz_terms(ri * rj / (ri + rj), delta, mstar, h_a, h_rt, h_gn, h_gt);
-          kn = h.k_n;
-          eta_n = h.eta_n;
-          kt = h.k_t;
-          eta_t = h.eta_t;
-        } else {
-          const double sqrt_mstar =
-              kUniform ? sqrt_mstar_uniform : std::sqrt(1.0 / (im[i] + im[j]));
-          eta_n = c_n * sqrt_mstar;
-          eta_t = c_t * sqrt_mstar;
-        }
-        double h0 = hx[k], h1 = hy[k], h2 = hz[k];
-        const ContactOut f = linear_contact(dx * inv, dy * inv, dz * inv, delta, vx[i] - vx[j],
-                                            vy[i] - vy[j], vz[i] - vz[j], ri * wx[i] + rj * wx[j],
-                                            ri * wy[i] + rj * wy[j], ri * wz[i] + rj * wz[j], kn,
-                                            eta_n, kt, eta_t, mu, clamp, dt, h0, h1, h2);
-        c.hx[t] = h0;
-        c.hy[t] = h1;
-        c.hz[t] = h2;
-        c.fx[t] = f.fx;
-        c.fy[t] = f.fy;
-        c.fz[t] = f.fz;
-        c.gx[t] = f.gx;
-        c.gy[t] = f.gy;
-        c.gz[t] = f.gz;
-        if constexpr (kRolling) {
-          const double inertia =
-              kUniform ? inertia_uniform : 1.0 / (ii[i] + ii[j]);  // 1 / (1/I_i + 1/I_j)
-          const RollingOut m = rolling_resistance(
-              dx * inv, dy * inv, dz * inv, wx[i] - wx[j], wy[i] - wy[j], wz[i] - wz[j],
-              mu_r * ri * rj / (ri + rj) * kn * delta, inertia / dt);
-          c.mx[t] = m.tx;
-          c.my[t] = m.ty;
-          c.mz[t] = m.tz;
-        }
-        max_overlap = std::max(max_overlap, delta / (2.0 * std::min(ri, rj)));
+  std::atomic<std::uint64_t> ends{static_cast<std::uint64_t>(nb) << 32};
+  std::exception_ptr failed;
+#pragma omp parallel num_threads(threads) reduction(+ : contacts) reduction(max : max_overlap)
+  {
+    const int thread = omp_get_thread_num(), nth = omp_get_num_threads();
+    const bool side = beside && thread == nth - 1;
+    if (side) {
+      try {
+        (*beside)();
+      } catch (...) {
+        failed = std::current_exception();
       }
-      contacts += nt;
-      store_chunk<kUniform, kRolling>(c, tk, nt, nl, acc, base, rad, r_uniform);
+    }
+    BlockTaker take = beside ? BlockTaker(ends, !side) : BlockTaker(nb, thread, nth);
+    for (std::size_t b = 0; take.next(b);) {
+      const std::size_t base = b * kPairBlock;
+      // Zeroed just before its pairs are added: the band is then in cache for them.
+      double* __restrict acc = nl.band.data() + nl.band_start[b];
+      std::fill(acc, nl.band.data() + nl.band_start[b + 1], 0.0);
+      const std::size_t k_end = rs[std::min(n, base + kPairBlock)];
+      for (std::size_t k0 = rs[base]; k0 < k_end; k0 += kChunk) {
+        const std::size_t len = std::min(kChunk, k_end - k0);
+        // 1. Which pairs touch (their indices into tk, in pair order), and which of those just came
+        //    into contact (a fresh contact's spring starts from 0; a few per step).
+        std::uint32_t tk[kChunk + 16];
+        const std::size_t nt = kUniform
+                                   ? touching_pairs<true>(x, y, z, rad, r_uniform, own, pj,
+                                                          was_touching, k0, len, hx, hy, hz, tk)
+                                   : touching_pairs<false>(x, y, z, rad, r_uniform, own, pj,
+                                                           was_touching, k0, len, hx, hy, hz, tk);
+        // 2. The contact law on the touching pairs.
+        ChunkForces c;
+#pragma omp simd simdlen(8) reduction(max : max_overlap)
+        for (std::size_t t = 0; t < nt; ++t) {
+          const std::uint32_t k = tk[t];
+          const std::uint32_t i = own[k], j = pj[k];
+          const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
+          const double ri = kUniform ? r_uniform : rad[i], rj = kUniform ? r_uniform : rad[j];
+          const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
+          const double inv = 1.0 / dist;
+          const double delta = ri + rj - dist;
+          double kn = k_n, eta_n, kt = k_t, eta_t;
+          if constexpr (kHertz) {
+            const double mstar = kUniform ? mstar_uniform : 1.0 / (im[i] + im[j]);
+            const HertzTerms h =
+                hertz_terms(ri * rj / (ri + rj), delta, mstar, h_a, h_rt, h_gn, h_gt);
+            kn = h.k_n;
+            eta_n = h.eta_n;
+            kt = h.k_t;
+            eta_t = h.eta_t;
+          } else {
+            const double sqrt_mstar =
+                kUniform ? sqrt_mstar_uniform : std::sqrt(1.0 / (im[i] + im[j]));
+            eta_n = c_n * sqrt_mstar;
+            eta_t = c_t * sqrt_mstar;
+          }
+          double h0 = hx[k], h1 = hy[k], h2 = hz[k];
+          const ContactOut f = linear_contact(dx * inv, dy * inv, dz * inv, delta, vx[i] - vx[j],
+                                              vy[i] - vy[j], vz[i] - vz[j], ri * wx[i] + rj * wx[j],
+                                              ri * wy[i] + rj * wy[j], ri * wz[i] + rj * wz[j], kn,
+                                              eta_n, kt, eta_t, mu, clamp, dt, h0, h1, h2);
+          c.hx[t] = h0;
+          c.hy[t] = h1;
+          c.hz[t] = h2;
+          c.fx[t] = f.fx;
+          c.fy[t] = f.fy;
+          c.fz[t] = f.fz;
+          c.gx[t] = f.gx;
+          c.gy[t] = f.gy;
+          c.gz[t] = f.gz;
+          if constexpr (kRolling) {
+            const double inertia =
+                kUniform ? inertia_uniform : 1.0 / (ii[i] + ii[j]);  // 1 / (1/I_i + 1/I_j)
+            const RollingOut m = rolling_resistance(
+                dx * inv, dy * inv, dz * inv, wx[i] - wx[j], wy[i] - wy[j], wz[i] - wz[j],
+                mu_r * ri * rj / (ri + rj) * kn * delta, inertia / dt);
+            c.mx[t] = m.tx;
+            c.my[t] = m.ty;
+            c.mz[t] = m.tz;
+          }
+          max_overlap = std::max(max_overlap, delta / (2.0 * std::min(ri, rj)));
+        }
+        contacts += nt;
+        store_chunk<kUniform, kRolling>(c, tk, nt, nl, acc, base, rad, r_uniform);
+      }
     }
   }
+  if (failed) std::rethrow_exception(failed);
   ContactStats s;
   s.pp_contacts = contacts;
   s.max_overlap = max_overlap;
@@ -260,21 +317,36 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
 
 }  // namespace
 
-ContactStats compute_pair_forces(const Particles& p, NeighborList& nl, const ContactLaw& law,
-                                 double dt, int threads) {
+namespace {
+
+ContactStats pair_forces_of(const Particles& p, NeighborList& nl, const ContactLaw& law, double dt,
+                            int threads, const std::function<void()>* beside) {
   const bool uniform = p.uniform_inv_mass > 0 && nl.uniform_radius > 0;
   if (law.hertz) {
     if (law.mu_r > 0)
-      return uniform ? pair_forces<true, true, true>(p, nl, law, dt, threads)
-                     : pair_forces<false, true, true>(p, nl, law, dt, threads);
-    return uniform ? pair_forces<true, false, true>(p, nl, law, dt, threads)
-                   : pair_forces<false, false, true>(p, nl, law, dt, threads);
+      return uniform ? pair_forces<true, true, true>(p, nl, law, dt, threads, beside)
+                     : pair_forces<false, true, true>(p, nl, law, dt, threads, beside);
+    return uniform ? pair_forces<true, false, true>(p, nl, law, dt, threads, beside)
+                   : pair_forces<false, false, true>(p, nl, law, dt, threads, beside);
   }
   if (law.mu_r > 0)
-    return uniform ? pair_forces<true, true, false>(p, nl, law, dt, threads)
-                   : pair_forces<false, true, false>(p, nl, law, dt, threads);
-  return uniform ? pair_forces<true, false, false>(p, nl, law, dt, threads)
-                 : pair_forces<false, false, false>(p, nl, law, dt, threads);
+    return uniform ? pair_forces<true, true, false>(p, nl, law, dt, threads, beside)
+                   : pair_forces<false, true, false>(p, nl, law, dt, threads, beside);
+  return uniform ? pair_forces<true, false, false>(p, nl, law, dt, threads, beside)
+                 : pair_forces<false, false, false>(p, nl, law, dt, threads, beside);
+}
+
+}  // namespace
+
+ContactStats compute_pair_forces(const Particles& p, NeighborList& nl, const ContactLaw& law,
+                                 double dt, int threads) {
+  return pair_forces_of(p, nl, law, dt, threads, nullptr);
+}
+
+ContactStats compute_pair_forces_beside(const Particles& p, NeighborList& nl, const ContactLaw& law,
+                                        double dt, int threads,
+                                        const std::function<void()>& beside) {
+  return pair_forces_of(p, nl, law, dt, threads, &beside);
 }
 
 void gather_forces_and_kick(Particles& p, const NeighborList& nl, const ContactLaw& law,

@@ -8,6 +8,7 @@
 #include "sim/particles/particles.h"
 
 #include <cstddef>
+#include <functional>
 
 namespace sim {
 
@@ -25,6 +26,13 @@ struct ContactStats {
 // nl.record_pair_forces), tangential histories updated (spring increment v_s dt).
 ContactStats compute_pair_forces(const Particles& p, NeighborList& nl, const ContactLaw& law,
                                  double dt, int threads);
+
+// The same bits as compute_pair_forces, with beside() run meanwhile on one of the threads (which
+// then takes the blocks left over): work that needs neither the pairs nor their forces, e.g. the
+// gas solve. On one thread, beside() runs first.
+ContactStats compute_pair_forces_beside(const Particles& p, NeighborList& nl, const ContactLaw& law,
+                                        double dt, int threads,
+                                        const std::function<void()>& beside);
 
 // Per particle: add up its bands' pair forces in block order, add wall contacts and gravity, store
 // f and t, then (if kick) v += dt/2 f/m, w += dt/2 t/I. Adds wall contacts to stats.
