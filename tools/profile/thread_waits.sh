@@ -22,11 +22,12 @@ trap 'rm -rf "$work"' EXIT
 OMP_NUM_THREADS=$threads perf record -q -F 1000 -o "$work/perf.data" -D "$delay" \
   "$exe" bench cfd-dem "$case_file" --threads "$threads" --dt "$dt" --steps "$steps" \
   > "$work/bench.txt" 2> "$work/perf.log"
-tail -1 "$work/bench.txt"
+row=$(grep -E '^ +[0-9]' "$work/bench.txt" | tail -1)  # the measured row (a footnote may follow)
+echo "$row"
 perf report -q -i "$work/perf.data" --sort pid,dso --stdio 2> /dev/null > "$work/report.txt"
 # Lines: "<percent>%  <tid>:fluidbed  <dso>"; libgomp samples are waiting (the spin at a barrier or
 # for the next parallel region), everything else is work.
-awk -v wall="$(tail -1 "$work/bench.txt" | awk '{print $3}')" '
+awk -v wall="$(echo "$row" | awk '{print $3}')" '
   $1 ~ /%$/ { p = $1; sub("%", "", p); split($2, a, ":"); t = a[1]; tot[t] += p; if ($3 ~ /libgomp/) wait[t] += p; all += p }
   END {
     main = ""
