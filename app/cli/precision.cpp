@@ -44,8 +44,9 @@ void add_precision(CLI::App& cli, Commands& out, const std::string& command_line
   c->add_flag("--report-only", o.report_only,
               "Rewrite DIR's report from its results.json (same case, knobs, --quick)");
   c->add_flag("--plan", o.plan,
-              "Print the units, their simulated time and particle steps, and the "
-              "estimated wall time; run nothing");
+              "Print the units, their simulated time and particle steps, how many of their "
+              "pourings DIR/units holds finished (what --resume reuses), and the estimated wall "
+              "time; run nothing");
   c->add_option("--rate", o.rate,
                 "Particle steps per second of one unit, for --plan (default 3.9e6: the "
                 "committed studies' median)")

@@ -205,10 +205,17 @@ std::string planned_duration(const Study& study, const std::vector<Unit>& units,
   return duration_text(planned_particle_steps(study, units) / (rate * std::max(1, study.jobs)));
 }
 
+// The hash a unit's file carries: its settings and its pouring's seed.
+std::string unit_hash(const Unit& unit, int pouring, const sim::Case& bed) {
+  return settings_hash(unit.signature + "\nseed " + std::to_string(bed.particles.seed + pouring));
+}
+
 // `--plan`: the units in the order they run, what each costs in simulated time and particle steps
 // (the settling of a DEM rung's own pour, and of each pouring's reference bed, counted as one
-// simulated second, as expected_work does), and the wall time that makes at `rate`.
-void print_plan(const Study& study, const std::vector<Unit>& units, double rate) {
+// simulated second, as expected_work does), how many of its pourings out_dir/units holds finished
+// for these settings, and the wall time that makes at `rate` (and what --resume leaves of it).
+void print_plan(const Study& study, const std::vector<Unit>& units, double rate,
+                const std::filesystem::path& out_dir) {
   const PhasePlan& plan = study.plan;
   std::vector<std::size_t> order(units.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -217,8 +224,12 @@ void print_plan(const Study& study, const std::vector<Unit>& units, double rate)
   });
   std::printf("# fluidbed precision --plan: %s, %d particles, %d pourings, %d units at a time\n",
               study.bed.source.c_str(), study.bed.particles.count, study.pourings, study.jobs);
-  std::printf("%4s %10s %6s %10s %14s  %s\n", "unit", "dt [s]", "gas/", "sim [s]", "p-steps",
-              "rungs");
+  std::printf("%4s %10s %6s %10s %14s %7s  %s\n", "unit", "dt [s]", "gas/", "sim [s]", "p-steps",
+              "stored", "rungs");
+  // What --resume leaves: the units not stored, and the reference bed of each pouring with one.
+  int stored_all = 0;
+  double left_work = 0;
+  std::vector<bool> pouring_left(static_cast<std::size_t>(study.pourings), false);
   for (std::size_t i : order) {
     const Unit& u = units[i];
     const double work = expected_work(u, plan);
@@ -226,18 +237,39 @@ void print_plan(const Study& study, const std::vector<Unit>& units, double rate)
     for (const RungResult& r : study.rungs)
       if (r.unit == static_cast<int>(i))
         rungs += (rungs.empty() ? "" : ", ") + r.rung.knob + " " + r.rung.label;
-    std::printf("%4zu %10.3g %6d %10.1f %14.3g  %s\n", i, u.c.derived.dt, u.c.derived.gas_every,
-                work * u.c.derived.dt / u.c.particles.count, work, rungs.c_str());
+    int stored = 0;
+    for (int p = 0; p < study.pourings; ++p) {
+      if (load_unit(out_dir, static_cast<int>(i), p, unit_hash(u, p, study.bed))) {
+        ++stored;
+        continue;
+      }
+      left_work += work;
+      pouring_left[static_cast<std::size_t>(p)] = true;
+    }
+    stored_all += stored;
+    const std::string of = std::to_string(stored) + "/" + std::to_string(study.pourings);
+    std::printf("%4zu %10.3g %6d %10.1f %14.3g %7s  %s\n", i, u.c.derived.dt, u.c.derived.gas_every,
+                work * u.c.derived.dt / u.c.particles.count, work, of.c_str(), rungs.c_str());
   }
   const sim::Case reference = reference_case(study.bed);
-  std::printf("%4s %10.3g %6d %10.1f %14.3g  each pouring's reference bed, settled once\n", "-",
-              reference.derived.dt, reference.derived.gas_every, 1.0, reference_bed_work(study));
+  std::printf("%4s %10.3g %6d %10.1f %14.3g %7s  each pouring's reference bed, settled once\n", "-",
+              reference.derived.dt, reference.derived.gas_every, 1.0, reference_bed_work(study),
+              "");
   const double longest = units.empty() ? 0.0 : expected_work(units[order.front()], plan) / rate;
   std::printf(
       "total: %zu units x %d pourings + %d reference beds = %.3g particle steps; at %.3g particle "
       "steps/s a unit, %d at a time: %s (the longest unit alone: %s)\n",
       units.size(), study.pourings, study.pourings, planned_particle_steps(study, units), rate,
       study.jobs, planned_duration(study, units, rate).c_str(), duration_text(longest).c_str());
+  if (stored_all > 0) {
+    for (const bool left : pouring_left) left_work += left ? reference_bed_work(study) : 0.0;
+    std::printf(
+        "stored: %d of %zu unit x pourings in %s for these settings; --resume runs the rest "
+        "(about %s)\n",
+        stored_all, units.size() * static_cast<std::size_t>(study.pourings),
+        (out_dir / "units").string().c_str(),
+        duration_text(left_work / (rate * std::max(1, study.jobs))).c_str());
+  }
 }
 
 // Every unit x pouring, interleaved (pouring-major, so that each rung's pourings are spread over
@@ -251,11 +283,6 @@ void to_json(nlohmann::json& j, const SettledBed& s) { j = {{"result", s.result}
 void from_json(const nlohmann::json& j, SettledBed& s) {
   j.at("result").get_to(s.result);
   j.at("bed").get_to(s.bed);
-}
-
-// The hash a unit's file carries: its settings and its pouring's seed.
-std::string unit_hash(const Unit& unit, int pouring, const sim::Case& bed) {
-  return settings_hash(unit.signature + "\nseed " + std::to_string(bed.particles.seed + pouring));
 }
 
 std::vector<std::vector<UnitResult>> run_units(Study& study, const std::vector<Unit>& units,
@@ -552,7 +579,7 @@ Study run_study(const sim::Case& bed, const PrecisionOptions& options,
   const double rate = study.plan_rate;
   study.planned_steps = planned_particle_steps(study, units);
   if (options.plan) {
-    print_plan(study, units, rate);
+    print_plan(study, units, rate, out_dir);
     return study;
   }
   if (!options.report_only)
