@@ -30,8 +30,9 @@ struct StageTimers {
 };
 
 // A gas step begun at the end of one step and ended in the next (step_many): the particles'
-// velocities and radii at its coupling in, in the order of then, and the force before it is put
-// into the order of now. Workspace, not state: no step ends with one pending.
+// velocities at its coupling in, in their order of then; if the list was rebuilt in between, the
+// radii put back into that order and the force before it is put into the new one. Workspace, not
+// state: no step_many call ends with one pending.
 struct PendingGas {
   bool on = false;
   std::int64_t builds = 0;  // the neighbour list's builds at the coupling in

@@ -4,6 +4,7 @@
 #include "sim/clock.h"
 #include "sim/fluid/boundaries.h"
 #include "sim/gas_step.h"
+#include "sim/particles/static_share.h"
 #include "sim/random.h"
 
 #include <omp.h>
@@ -72,13 +73,11 @@ void follow_common_motion(State& s) {
   } else {
 #pragma omp parallel num_threads(s.threads)
     {
-      // The share schedule(static) gives thread t: n / nth each, one more for the first n % nth.
       const auto t = static_cast<std::size_t>(omp_get_thread_num());
       const auto nth = static_cast<std::size_t>(omp_get_num_threads());
-      const std::size_t q = n / nth, r = n % nth;
-      const std::size_t lo = t * q + std::min(t, r), hi = lo + q + (t < r ? 1 : 0);
+      const ItemRange share = static_share(n, t, nth);
       for (std::size_t u = 0; u < nth; ++u) {
-        if (u == t) add_samples(lo, hi);
+        if (u == t) add_samples(share.lo, share.hi);
 #pragma omp barrier
       }
     }
@@ -123,56 +122,59 @@ void advance_gas(State& s) {
   check_gas(s);
 }
 
-// step_many's gas step in two halves. Begun: the inlet and the coupling in, at the end of a step,
-// with the particles' velocities and radii kept for the coupling out.
+// A gas step in two halves, the solve beside the next step's pair forces (step_many). Begun: the
+// inlet and the coupling in, at the end of a step, with the particles' velocities kept for the
+// coupling out (the next kick changes them).
 void begin_gas(State& s) {
   set_inlet(s);
   couple_particles_to_gas(s.gas, s.particles, s.threads);
   const Particles& p = s.particles;
   PendingGas& g = s.pending_gas;
   const std::size_t n = p.size();
-  for (auto* a : {&g.vx, &g.vy, &g.vz, &g.radius, &g.fx, &g.fy, &g.fz}) a->resize(n);
+  for (auto* a : {&g.vx, &g.vy, &g.vz}) a->resize(n);
   const double* __restrict vx = p.vx.data();
   const double* __restrict vy = p.vy.data();
   const double* __restrict vz = p.vz.data();
-  const double* __restrict r = p.radius.data();
   double* __restrict kx = g.vx.data();
   double* __restrict ky = g.vy.data();
   double* __restrict kz = g.vz.data();
-  double* __restrict kr = g.radius.data();
 #pragma omp parallel for simd schedule(static) num_threads(s.threads)
   for (std::size_t i = 0; i < n; ++i) {
     kx[i] = vx[i];
     ky[i] = vy[i];
     kz[i] = vz[i];
-    kr[i] = r[i];
   }
   g.builds = s.neighbors.builds;
   g.on = true;
 }
 
-// Ended, once solved: the force on the particles from what the coupling in kept, put into the
-// particles' order of now if the list was rebuilt (and the particles reordered) since.
+// Ended, once solved: the force on the particles in their order at the coupling in. If the list
+// was rebuilt since (it reorders the particles; order[new] = old), the radii are put back into
+// that order first and the force into the new one after.
 void end_gas(State& s) {
   PendingGas& g = s.pending_gas;
   g.on = false;
   Particles& p = s.particles;
   const ParticleForceSlots own = force_slots(p);
-  const bool reordered = s.neighbors.builds != g.builds;
   ParticleForceSlots slots = own;
   slots.vx = g.vx.data();
   slots.vy = g.vy.data();
   slots.vz = g.vz.data();
-  slots.radius = g.radius.data();
+  const bool reordered = s.neighbors.builds != g.builds;
+  const std::uint32_t* __restrict order = s.neighbors.scratch.order.data();
+  const std::size_t n = p.size();
   if (reordered) {
+    for (auto* a : {&g.radius, &g.fx, &g.fy, &g.fz}) a->resize(n);
+    double* __restrict r = g.radius.data();
+#pragma omp parallel for schedule(static) num_threads(s.threads)
+    for (std::size_t k = 0; k < n; ++k) r[order[k]] = own.radius[k];
+    slots.radius = g.radius.data();
     slots.fx = g.fx.data();
     slots.fy = g.fy.data();
     slots.fz = g.fz.data();
   }
   couple_gas_to_particles(s.gas, slots, s.dt * s.gas_every, s.threads);
   if (reordered) {
-    const std::uint32_t* __restrict order = s.neighbors.scratch.order.data();  // new -> old
-    const std::size_t n = p.size();
 #pragma omp parallel for schedule(static) num_threads(s.threads)
     for (std::size_t k = 0; k < n; ++k) {
       own.fx[k] = g.fx[order[k]];
@@ -218,14 +220,14 @@ void update_neighbors(State& s, const DriftResult& d, Lap& lap) {
   lap.to(s.timers.neighbors);
 }
 
-// Particle-particle contact forces into the list's block bands.
+// Particle-particle contact forces into the list's block bands. A gas step begun at the end of the
+// last step is solved beside them and then ended (its time in gas.stats, not in the stage timers).
 void pair_forces(State& s, Lap& lap) {
-  s.contact_stats = compute_pair_forces(s.particles, s.neighbors, s.law, s.dt, s.threads);
-  lap.to(s.timers.contacts);
-}
-
-// The same, with the pending gas step solved beside them; then the gas step ended.
-void pair_forces_beside_gas(State& s, Lap& lap) {
+  if (!s.pending_gas.on) {
+    s.contact_stats = compute_pair_forces(s.particles, s.neighbors, s.law, s.dt, s.threads);
+    lap.to(s.timers.contacts);
+    return;
+  }
   const double dt_gas = s.dt * s.gas_every;
   s.contact_stats = compute_pair_forces_beside(s.particles, s.neighbors, s.law, s.dt, s.threads,
                                                [&s, dt_gas] { solve_gas(s.gas, dt_gas); });
@@ -263,6 +265,19 @@ void check_overlaps(const State& s) {
        << " of a particle diameter (limit " << kBlowUpOverlap << ")";
     report_blow_up(s, os.str());
   }
+}
+
+// One step; with defer_gas a gas step due at its end is only begun (begin_gas), and the next
+// step's pair_forces solves and ends it.
+void one_step(State& s, bool defer_gas) {
+  Lap lap;
+  const DriftResult d = kick_and_drift(s, lap);  // timers.integration
+  update_neighbors(s, d, lap);                   // timers.neighbors
+  pair_forces(s, lap);                           // timers.contacts (a pending gas step ended)
+  gather_and_kick(s, lap);                       // timers.integration
+  advance_time(s);
+  if (gas_due(s)) defer_gas ? begin_gas(s) : advance_gas(s);
+  check_overlaps(s);
 }
 
 }  // namespace
@@ -369,41 +384,12 @@ void start(State& s) {
   gather(s, false);
 }
 
-void step(State& s) {
-  Lap lap;
-  const DriftResult d = kick_and_drift(s, lap);  // timers.integration
-  update_neighbors(s, d, lap);                   // timers.neighbors
-  pair_forces(s, lap);                           // timers.contacts
-  gather_and_kick(s, lap);                       // timers.integration
-  advance_time(s);
-  if (gas_due(s)) advance_gas(s);
-  check_overlaps(s);
-}
+void step(State& s) { one_step(s, false); }
 
 void step_many(State& s, std::int64_t count) {
-  s.pending_gas.on = false;
-  if (s.threads < 2 || !s.gas_on || s.gas.three_d) {
-    for (std::int64_t k = 0; k < count; ++k) step(s);
-    return;
-  }
-  for (std::int64_t k = 0; k < count; ++k) {
-    Lap lap;
-    const DriftResult d = kick_and_drift(s, lap);  // timers.integration
-    update_neighbors(s, d, lap);                   // timers.neighbors
-    if (s.pending_gas.on)
-      pair_forces_beside_gas(s, lap);  // timers.contacts; the gas step ended
-    else
-      pair_forces(s, lap);    // timers.contacts
-    gather_and_kick(s, lap);  // timers.integration
-    advance_time(s);
-    if (gas_due(s)) {
-      if (k + 1 < count)
-        begin_gas(s);
-      else
-        advance_gas(s);
-    }
-    check_overlaps(s);
-  }
+  s.pending_gas.on = false;  // none survives a blow-up thrown from a step that had one
+  const bool beside = s.threads >= 2 && s.gas_on && !s.gas.three_d;
+  for (std::int64_t k = 0; k < count; ++k) one_step(s, beside && k + 1 < count);
 }
 
 SettleReport settle(State& s, const Case& setup,

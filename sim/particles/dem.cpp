@@ -3,6 +3,8 @@
 // linear_contact, is inline in contact_law.h (it must inline into the vectorised pair loop).
 #include "sim/particles/dem.h"
 
+#include "sim/particles/static_share.h"
+
 #if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__)
 #include "sim/particles/lanes.h"
 #define FLUIDBED_AVX512_PAIRS 1
@@ -147,10 +149,10 @@ void store_chunk(const ChunkForces& c, const std::uint32_t* __restrict tk, std::
 class BlockTaker {
  public:
   BlockTaker(std::size_t nb, int thread, int threads) {
-    const auto t = static_cast<std::size_t>(thread), nth = static_cast<std::size_t>(threads);
-    const std::size_t q = nb / nth, r = nb % nth;
-    next_ = t * q + std::min(t, r);
-    end_ = next_ + q + (t < r ? 1 : 0);
+    const ItemRange share =
+        static_share(nb, static_cast<std::size_t>(thread), static_cast<std::size_t>(threads));
+    next_ = share.lo;
+    end_ = share.hi;
   }
   BlockTaker(std::atomic<std::uint64_t>& ends, bool front) : ends_(&ends), front_(front) {}
 
@@ -315,10 +317,7 @@ ContactStats pair_forces(const Particles& p, NeighborList& nl, const ContactLaw&
   return s;
 }
 
-}  // namespace
-
-namespace {
-
+// Dispatch to the kernel of the law and the bed (equal radii or not).
 ContactStats pair_forces_of(const Particles& p, NeighborList& nl, const ContactLaw& law, double dt,
                             int threads, const std::function<void()>* beside) {
   const bool uniform = p.uniform_inv_mass > 0 && nl.uniform_radius > 0;

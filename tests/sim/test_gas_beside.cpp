@@ -1,7 +1,7 @@
 // sim::step_many solves each gas step on one thread beside the next step's pair forces and adds
 // its force before that step's gather: the same bits as one sim::step() after another, whatever
-// the chunks, with the gas every step or every 2nd, across list rebuilds (which reorder the
-// particles between a gas step's coupling in and its coupling out).
+// the chunks, with the gas every step or every 2nd, with equal radii or not, across list rebuilds
+// (which reorder the particles between a gas step's coupling in and its coupling out).
 #include "sim/case.h"
 #include "sim/step.h"
 
@@ -41,17 +41,30 @@ threads = 2
                                {"time.gas_every=" + std::to_string(gas_every)});
 }
 
-sim::State bubbling_bed(const sim::Case& setup) {
+// unequal: radii 0.97-1.03 of the case's in turn (mass and inertia with them), so that the force
+// on the particles needs each one's own radius in the order of its gas step's coupling in.
+sim::State bubbling_bed(const sim::Case& setup, bool unequal = false) {
   sim::State s = sim::make_state(setup);
   sim::prepare_bed(s, setup);
+  if (unequal) {
+    sim::Particles& p = s.particles;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double f = 0.97 + 0.02 * static_cast<double>(i % 4);
+      p.radius[i] *= f;
+      p.inv_mass[i] /= f * f * f;
+      p.inv_inertia[i] /= f * f * f * f * f;
+    }
+    p.uniform_inv_mass = 0;
+    sim::start(s);
+  }
   sim::enable_gas(s, setup);
   for (int n = 0; n < 100; ++n) sim::step(s);
   return s;
 }
 
-void expect_same_bits(int gas_every) {
+void expect_same_bits(int gas_every, bool unequal = false) {
   const sim::Case setup = bubbling_case(gas_every);
-  const sim::State start = bubbling_bed(setup);
+  const sim::State start = bubbling_bed(setup, unequal);
   ASSERT_EQ(start.threads, 2) << "the beside path needs two threads";
   sim::State one_by_one = start;
   for (int n = 0; n < 240; ++n) sim::step(one_by_one);
@@ -68,5 +81,6 @@ void expect_same_bits(int gas_every) {
 
 TEST(GasBeside, StepManyIsStepAfterStepWithTheGasEveryStep) { expect_same_bits(1); }
 TEST(GasBeside, StepManyIsStepAfterStepWithTheGasEverySecondStep) { expect_same_bits(2); }
+TEST(GasBeside, StepManyIsStepAfterStepWithUnequalRadii) { expect_same_bits(1, true); }
 
 }  // namespace
