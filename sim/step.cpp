@@ -388,9 +388,11 @@ void step(State& s) { one_step(s, false); }
 
 void step_many(State& s, std::int64_t count) {
   s.pending_gas.on = false;  // none survives a blow-up thrown from a step that had one
-  const bool beside = s.threads >= 2 && s.gas_on && !s.gas.three_d;
+  const bool beside = gas_solves_beside(s);
   for (std::int64_t k = 0; k < count; ++k) one_step(s, beside && k + 1 < count);
 }
+
+bool gas_solves_beside(const State& s) { return s.threads >= 2 && s.gas_on && !s.gas.three_d; }
 
 SettleReport settle(State& s, const Case& setup,
                     const std::function<void(const State&)>& on_progress) {

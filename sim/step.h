@@ -46,6 +46,10 @@ void step(State& state);
 // solution that blows up is then reported one step later, after that step's pair forces.
 void step_many(State& state, std::int64_t count);
 
+// Whether step_many solves the gas beside the pair forces for this state (2+ threads, the
+// depth-averaged gas on).
+bool gas_solves_beside(const State& state);
+
 struct SettleReport {
   bool settled = false;     // rest criterion met before fill.max_time
   double time = 0;          // simulated time spent settling, s

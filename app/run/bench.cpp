@@ -122,7 +122,7 @@ CoupledRow measure_coupled(const sim::State& bed, double dt, int threads, int st
     r.wall = t.wall;
     r.gas_solve = state.gas.stats.solve_seconds - solve0;
     r.coupling = state.gas.stats.coupling_seconds - coupling0;
-    r.beside = beside && threads > 1 && !state.gas.three_d;
+    r.beside = beside && sim::gas_solves_beside(state);
     r.dem = r.wall - (r.beside ? 0.0 : r.gas_solve) - r.coupling;
     r.rebuilds_per_step = t.rebuilds_per_step;
     const double n = static_cast<double>(state.particles.size());
