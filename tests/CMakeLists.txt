@@ -62,6 +62,7 @@ add_executable(test_app app/test_cluster.cpp app/test_output_worker.cpp app/test
   app/test_experiments.cpp
   app/test_run_directory.cpp
   app/test_interrupt.cpp
+  app/test_precision_errors.cpp
 )
 target_link_libraries(test_app PRIVATE fluidbed_ui fluidbed_studies fluidbed_run GTest::gtest_main fluidbed_warnings)
 target_compile_definitions(test_app PRIVATE FLUIDBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -103,4 +103,19 @@ double mean_sd(const std::vector<double>& v, double* sd) {
   return v.empty() ? std::nan("") : m;
 }
 
+double student_t_975(int dof) {
+  if (dof < 1) return std::nan("");
+  static constexpr double kTable[30] = {
+      12.7062, 4.3027, 3.1824, 2.7764, 2.5706, 2.4469, 2.3646, 2.3060, 2.2622, 2.2281,
+      2.2010,  2.1788, 2.1604, 2.1448, 2.1314, 2.1199, 2.1098, 2.1009, 2.0930, 2.0860,
+      2.0796,  2.0739, 2.0687, 2.0639, 2.0595, 2.0555, 2.0518, 2.0484, 2.0452, 2.0423};
+  if (dof <= 30) return kTable[dof - 1];
+  // Cornish-Fisher: t = z + g1 / v + g2 / v^2 + g3 / v^3, z the normal 97.5% quantile.
+  const double z = 1.959963985, z2 = z * z, v = dof;
+  const double g1 = (z2 + 1) * z / 4;
+  const double g2 = ((5 * z2 + 16) * z2 + 3) * z / 96;
+  const double g3 = (((3 * z2 + 19) * z2 + 17) * z2 - 15) * z / 384;
+  return z + g1 / v + g2 / (v * v) + g3 / (v * v * v);
+}
+
 }  // namespace sim

@@ -53,4 +53,10 @@ CorrelatedMean correlated_mean(const std::vector<double>& v, double c = 6.0);
 // Mean of v (NaN when empty); *sd (if given) its sample standard deviation (NaN below 2 values).
 double mean_sd(const std::vector<double>& v, double* sd);
 
+// The two-sided 95% quantile of Student's t with `dof` degrees of freedom, t_0.975(dof): the
+// half-width of a 95% confidence interval of a mean of dof + 1 samples, in standard errors
+// (12.71 at 1, 4.30 at 2, 2.78 at 4, 2.09 at 19; tabulated to 30, then Cornish-Fisher's
+// expansion about 1.96, within 0.001 of the exact value). NaN for dof < 1.
+double student_t_975(int dof);
+
 }  // namespace sim

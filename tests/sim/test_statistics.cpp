@@ -139,3 +139,37 @@ TEST(CorrelatedMean, EdgeCases) {
 }
 
 }  // namespace
+
+// Student's t against the published quantiles (t_0.975: 1, 2, 4, 30 dof from the table; 31, 60,
+// 120 and 1000 from the series, exact values to 6 digits), to 1e-3.
+TEST(StudentT, MatchesThePublishedQuantiles) {
+  EXPECT_NEAR(sim::student_t_975(1), 12.706205, 1e-3);
+  EXPECT_NEAR(sim::student_t_975(2), 4.302653, 1e-3);
+  EXPECT_NEAR(sim::student_t_975(4), 2.776445, 1e-3);
+  EXPECT_NEAR(sim::student_t_975(30), 2.042272, 1e-3);
+  EXPECT_NEAR(sim::student_t_975(31), 2.039513, 1e-3);
+  EXPECT_NEAR(sim::student_t_975(60), 2.000298, 1e-3);
+  EXPECT_NEAR(sim::student_t_975(120), 1.979930, 1e-3);
+  EXPECT_NEAR(sim::student_t_975(1000), 1.962339, 1e-3);
+  EXPECT_TRUE(std::isnan(sim::student_t_975(0)));
+  for (int v = 1; v < 200; ++v) EXPECT_GT(sim::student_t_975(v), sim::student_t_975(v + 1)) << v;
+}
+
+// The interval mean +- t_0.975(n - 1) se covers the true mean of n normal samples 95% of the time:
+// 20,000 trials of n = 3 and n = 5 (binomial sd of the fraction 0.0015; tolerance 0.006, 4 sd).
+// With the normal 1.96 instead the coverage of n = 3 is 0.80.
+TEST(StudentT, IntervalsOfFewSamplesCover95Percent) {
+  sim::Random rng(7);
+  for (const int n : {3, 5}) {
+    constexpr int kTrials = 20000;
+    int covered = 0;
+    for (int t = 0; t < kTrials; ++t) {
+      std::vector<double> x(static_cast<std::size_t>(n));
+      for (double& v : x) v = normal(rng);
+      double sd = 0;
+      const double m = sim::mean_sd(x, &sd);
+      covered += std::abs(m) <= sim::student_t_975(n - 1) * sd / std::sqrt(double(n)) ? 1 : 0;
+    }
+    EXPECT_NEAR(static_cast<double>(covered) / kTrials, 0.95, 0.006) << n << " samples";
+  }
+}

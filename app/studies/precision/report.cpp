@@ -38,12 +38,15 @@ std::string percent(double error) {
   return text;
 }
 
-// An error cell: the error (absolute for restitution, else relative), bold when the difference
-// exceeds the pouring-to-pouring spread.
+// An error cell: the error (absolute for restitution, else relative) and its 95% half-width; bold
+// when the difference exceeds the pouring-to-pouring spread and the pourings resolve it, italic
+// when it exceeds the spread but lies within its own 95% interval (not resolved).
 std::string error_cell(const QuantityError& e, const QuantityDef& q) {
   if (e.n == 0) return "-";
-  const std::string v = q.absolute ? fixed(e.error, 3) : percent(e.error);
-  return e.beyond_spread ? "**" + v + "**" : v;
+  const auto text = [&](double x) { return q.absolute ? fixed(x, 3) : percent(x); };
+  const std::string v = text(e.error);
+  const std::string mark = !e.beyond_spread ? "" : e.resolved ? "**" : "*";
+  return mark + v + mark + (std::isfinite(e.error_ci) ? " +- " + text(e.error_ci) : "");
 }
 
 bool fidelity_knob(const std::string& knob) { return knob != "protocol" && knob != "drag"; }
@@ -70,7 +73,10 @@ nlohmann::json results_json(const Study& s) {
                                      {"delta_se", finite_or_null(e.delta_se)},
                                      {"spread", finite_or_null(e.spread)},
                                      {"error", finite_or_null(e.error)},
-                                     {"beyond_spread", e.beyond_spread}};
+                                     {"delta_ci", finite_or_null(e.delta_ci)},
+                                     {"error_ci", finite_or_null(e.error_ci)},
+                                     {"beyond_spread", e.beyond_spread},
+                                     {"resolved", e.resolved}};
     }
     rungs.push_back({{"knob", r.rung.knob},
                      {"label", r.rung.label},
@@ -157,7 +163,7 @@ void figures(const Study& s, detail::Report& r) {
 }
 
 // A table with one row per quantity and one column per rung of `knob`: the truth rung's mean +-
-// the pouring spread, the others' error (bold beyond the spread).
+// the pouring spread, the others' error +- its 95% half-width (error_cell).
 void rung_table(const Study& s, const std::string& knob, std::ostringstream& md) {
   std::vector<const RungResult*> rungs;
   for (const RungResult& r : s.rungs)
@@ -242,7 +248,10 @@ void paper_gap(const Study& s, const Study& ladders, const detail::Report& r,
      << fixed(fb_paper, 2) << " m/s; resolved: " << fixed(fb_resolved, 2) << " m/s (pouring spread "
      << fixed(e.spread, 2) << " m/s).\n\n"
      << "- **numerical part** (the paper's dt against t_c/20): " << fixed(fb_paper - fb_resolved, 2)
-     << " m/s" << (e.beyond_spread ? ", beyond the pouring spread" : ", within the pouring spread")
+     << " m/s +- " << fixed(e.delta_ci, 2) << " (95%)"
+     << (!e.beyond_spread ? ", within the pouring spread"
+         : e.resolved     ? ", beyond the pouring spread"
+                          : ", beyond the pouring spread but not resolved by these pourings")
      << ";\n";
   // Measured on another bed (the ladder bed), a shift is carried over as a fraction of u_mf.
   const bool elsewhere = &ladders != &s;
@@ -288,6 +297,8 @@ std::string preset_line(const Study& s, const RungResult& r) {
     if (e.n == 0 || !std::isfinite(e.error) || std::string(q.key) == "restitution_sd") continue;
     line << (first ? "" : ", ") << q.name << " "
          << (q.absolute ? fixed(e.delta, 3) : percent(e.delta / std::fabs(e.truth_mean)));
+    if (std::isfinite(e.error_ci) && e.error_ci > 0)
+      line << " +- " << (q.absolute ? fixed(e.error_ci, 3) : percent(e.error_ci));
     const double spread =
         k < s.spread.size() && std::isfinite(s.spread[k]) ? s.spread[k] : e.spread;
     if (std::isfinite(spread) && spread > 0 && !q.absolute)
@@ -379,9 +390,13 @@ void write_study(const Study& s, const fs::path& dir, const Study* ladders) {
         "case's; cells, drag, skin: the case's; contact: the case's law; gas_cells_x: the most "
         "cells through the depth; protocol: the longest hold; presets: `resolved`), "
         "paired by pouring: relative |mean difference| / |reference|, absolute for the "
-        "restitution. **Bold**: the difference exceeds the reference's pouring-to-pouring "
-        "standard deviation. Cost: wall s per simulated s of the gas phases, the median over the "
-        "pourings, all rungs interleaved in one run.\n\n"
+        "restitution, +- the 95% half-width of that mean, t_0.975(n - 1) x its standard error "
+        "over the n paired differences (4.30 standard errors with 3 pourings, 2.78 with 5). "
+        "**Bold**: the difference exceeds the reference's pouring-to-pouring standard deviation "
+        "and its own 95% interval excludes zero; *italic*: it exceeds the spread but the "
+        "pourings do not resolve it (more pourings decide). The front counts both. Cost: wall s "
+        "per simulated s of the gas phases, the median over the pourings, all rungs interleaved "
+        "in one run.\n\n"
      << "**Self-check** (the neighbour skin changes only the order of sums, so no quantity may "
         "move by more than 4 sqrt(2/n) x its pouring spread pooled over every setting of the "
         "study; u_mf and the plateau, whose break-point fit can flip between two modes, are left "

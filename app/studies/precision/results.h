@@ -26,8 +26,20 @@ struct QuantityError {
   double delta_se = 0;    // its standard error over the pourings (NaN with one)
   double spread = 0;      // the truth rung's pouring-to-pouring standard deviation (NaN with one)
   double error = 0;       // |delta| (absolute) or |delta| / |truth_mean|
+  // The 95% half-width of delta, t_0.975(n - 1) delta_se (NaN with one pouring), and the same as
+  // a relative (or absolute) error, as `error` is.
+  double delta_ci = 0, error_ci = 0;
   bool beyond_spread = false;  // |delta| > spread (deterministic quantities: spread 0)
+  // |delta| > delta_ci: the pourings resolve the difference (a quantity the pouring does not
+  // change, delta_se = 0: any difference). Unknown with one pouring: true, as before the test.
+  bool resolved = true;
 };
+
+// One quantity of a rung's pourings against the truth rung's, paired by pouring (the pourings
+// where both are finite): the mean difference, its standard error and 95% half-width, the truth's
+// spread, and whether the difference is beyond the spread and resolved.
+QuantityError paired_error(const std::vector<UnitResult>& rung,
+                           const std::vector<UnitResult>& truth, const QuantityDef& q);
 
 struct RungResult {
   Rung rung;

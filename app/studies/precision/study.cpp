@@ -114,34 +114,6 @@ sim::Case with_seed(const sim::Case& c, int pouring, const sim::Case& bed) {
   return out;
 }
 
-QuantityError compare(const std::vector<UnitResult>& rung, const std::vector<UnitResult>& truth,
-                      const QuantityDef& q) {
-  QuantityError e;
-  std::vector<double> x, y, d;
-  for (std::size_t p = 0; p < rung.size() && p < truth.size(); ++p) {
-    const double a = rung[p].q.*q.field, b = truth[p].q.*q.field;
-    if (!std::isfinite(a) || !std::isfinite(b)) continue;
-    x.push_back(a), y.push_back(b), d.push_back(a - b);
-  }
-  e.n = static_cast<int>(d.size());
-  if (d.empty()) {
-    e.rung_mean = e.truth_mean = e.delta = e.delta_se = e.spread = e.error = kNaN;
-    return e;
-  }
-  double sd_d = kNaN, sd_y = kNaN;
-  e.rung_mean = sim::mean_sd(x, nullptr);
-  e.truth_mean = sim::mean_sd(y, &sd_y);
-  e.delta = sim::mean_sd(d, &sd_d);
-  e.delta_se = sd_d / std::sqrt(static_cast<double>(d.size()));
-  e.spread = sd_y;
-  e.error = q.absolute ? std::fabs(e.delta) : std::fabs(e.delta) / std::fabs(e.truth_mean);
-  // A quantity the pouring does not change (the restitution of a pair) has no spread: any
-  // difference is beyond it.
-  const double spread = std::isfinite(e.spread) ? e.spread : 0.0;
-  e.beyond_spread = std::fabs(e.delta) > spread;
-  return e;
-}
-
 // The rungs of the knobs into study.rungs, and the distinct settings among them.
 std::vector<Unit> plan_units(Study& study, const std::vector<std::string>& knobs) {
   const sim::Case& bed = study.bed;
@@ -474,7 +446,7 @@ void aggregate(Study& study, const std::vector<std::vector<UnitResult>>& results
       if (t.rung.knob == r.rung.knob && t.rung.truth) truth = &t;
     r.score = 0;
     for (const QuantityDef& q : quantities()) {
-      r.errors.push_back(truth ? compare(r.pourings, truth->pourings, q) : QuantityError{});
+      r.errors.push_back(truth ? paired_error(r.pourings, truth->pourings, q) : QuantityError{});
       const QuantityError& e = r.errors.back();
       if (std::string(q.key) != "restitution_sd" && std::isfinite(e.error) && e.beyond_spread)
         r.score = std::max(r.score, e.error);
@@ -553,6 +525,39 @@ std::vector<std::vector<UnitResult>> read_units(const Study& study, const std::v
 }
 
 }  // namespace
+
+QuantityError paired_error(const std::vector<UnitResult>& rung,
+                           const std::vector<UnitResult>& truth, const QuantityDef& q) {
+  QuantityError e;
+  std::vector<double> x, y, d;
+  for (std::size_t p = 0; p < rung.size() && p < truth.size(); ++p) {
+    const double a = rung[p].q.*q.field, b = truth[p].q.*q.field;
+    if (!std::isfinite(a) || !std::isfinite(b)) continue;
+    x.push_back(a), y.push_back(b), d.push_back(a - b);
+  }
+  e.n = static_cast<int>(d.size());
+  if (d.empty()) {
+    e.rung_mean = e.truth_mean = e.delta = e.delta_se = e.spread = e.error = kNaN;
+    e.delta_ci = e.error_ci = kNaN;
+    return e;
+  }
+  double sd_d = kNaN, sd_y = kNaN;
+  e.rung_mean = sim::mean_sd(x, nullptr);
+  e.truth_mean = sim::mean_sd(y, &sd_y);
+  e.delta = sim::mean_sd(d, &sd_d);
+  e.delta_se = sd_d / std::sqrt(static_cast<double>(d.size()));
+  e.spread = sd_y;
+  e.error = q.absolute ? std::fabs(e.delta) : std::fabs(e.delta) / std::fabs(e.truth_mean);
+  // A quantity the pouring does not change (the restitution of a pair) has no spread: any
+  // difference is beyond it.
+  const double spread = std::isfinite(e.spread) ? e.spread : 0.0;
+  e.beyond_spread = std::fabs(e.delta) > spread;
+  // Three pourings resolve a mean difference only beyond 4.3 of its standard errors.
+  e.delta_ci = sim::student_t_975(e.n - 1) * e.delta_se;
+  e.error_ci = q.absolute ? e.delta_ci : e.delta_ci / std::fabs(e.truth_mean);
+  e.resolved = !std::isfinite(e.delta_ci) || std::fabs(e.delta) > e.delta_ci;
+  return e;
+}
 
 Study run_study(const sim::Case& bed, const PrecisionOptions& options,
                 const std::filesystem::path& out_dir) {
