@@ -242,7 +242,7 @@ if(TARGET fluidbed)
            COMMAND fluidbed check ${PROJECT_SOURCE_DIR}/cases/default/case.toml
                    --set time.fidelity=demo)
   set_tests_properties(cli.check_prints_measured_preset PROPERTIES PASS_REGULAR_EXPRESSION
-                       "Measured for time.fidelity = \"demo\" \\(docs/precision/presets.toml, [0-9-]+, 20000 particles, 30 deg, 3 pourings, the model study's 2 m bed with k_t = 2/7 k_n, the measured bed nearest this case's 20000 particles.*10.40 wall s per simulated s \\(1.16x the speed of \"paper\"\\)")
+                       "Measured for time.fidelity = \"demo\" \\(docs/precision/presets.toml, [0-9-]+, 20000 particles, 30 deg, 5 pourings, the model study's 2 m bed with k_t = 2/7 k_n, the measured bed nearest this case's 20000 particles.*10.50 wall s per simulated s \\(1.14x the speed of \"paper\"\\)")
   # ... from the study of the bed nearest the case's: the 2,000-particle bed for cases/umf_quick.
   add_test(NAME cli.check_prints_the_nearest_beds_preset
            COMMAND fluidbed check ${PROJECT_SOURCE_DIR}/cases/umf_quick/case.toml
