@@ -55,4 +55,33 @@ execute_process(COMMAND python3 -c "${ratio_script}" OUTPUT_VARIABLE ratio
 if(NOT rc EQUAL 0 OR NOT ratio GREATER 5.29 OR NOT ratio LESS 5.41)
   message(FATAL_ERROR "t_c/20 against the paper's dt: ${ratio}x the particle-steps per simulated s, expected 5.35")
 endif()
-message(STATUS "precision quick: self-check passed; restitution scatter ${paper_e} (paper dt), ${tc10_e} (t_c/10); steps ratio ${ratio}")
+# Every pouring keeps its sweep (U falling, dP finite and >= 0, u_mf between the lowest and the
+# highest U held), and every error's 95% interval agrees with its marks: resolved exactly where
+# |delta| > delta_ci, delta_ci = t_0.975(n - 1) delta_se (n = 2 pourings: 12.706).
+set(sweep_script "
+import json, math, sys
+r = json.load(open(sys.argv[1]))
+levels = 0
+for rung in r['rungs']:
+    for p in rung['pourings']:
+        s = p['sweep']
+        u = [l[0] for l in s]
+        assert len(s) >= 4 and u == sorted(u, reverse=True), (rung['label'], u)
+        assert all(l[1] is not None and l[1] >= 0 for l in s), (rung['label'], s)
+        umf = p['quantities']['umf']
+        assert umf is None or min(u) <= umf <= max(u), (rung['label'], umf, u)
+        levels += len(s)
+    for key, e in rung['errors'].items():
+        if e['n'] < 2 or e['delta_se'] is None:
+            continue
+        assert abs(e['delta_ci'] - 12.7062 * e['delta_se']) <= 1e-9 * (1 + e['delta_ci']), (key, e)
+        assert e['resolved'] == (abs(e['delta']) > e['delta_ci']), (key, e)
+print(levels)
+")
+execute_process(COMMAND python3 -c "${sweep_script}" "${OUT}/results.json"
+                OUTPUT_VARIABLE sweep_levels ERROR_VARIABLE sweep_error
+                OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "results.json: a pouring's sweep or an error's interval is wrong:\n${sweep_error}")
+endif()
+message(STATUS "precision quick: self-check passed; restitution scatter ${paper_e} (paper dt), ${tc10_e} (t_c/10); steps ratio ${ratio}; ${sweep_levels} sweep levels kept")

@@ -158,6 +158,7 @@ void measure_gas(const sim::Case& c, const Rung& rung, const PhasePlan& plan,
     out.q.umf_se = sweep.umf_uncertainty;  // statistical and protocol terms
     out.q.plateau = sweep.fit.plateau_dp;
     out.q.plateau_se = sweep.plateau_dp_uncertainty;
+    for (const UmfLevel& l : sweep.levels) out.sweep.push_back({l.u, l.dp, l.dp_se});
   } catch (const std::invalid_argument& e) {  // no u_mf in this sweep; the rest stands
     out.error = std::string("u_mf: ") + e.what();
   }

@@ -216,6 +216,14 @@ void rung_table(const Study& s, const std::string& knob, std::ostringstream& md)
         md << " " << error_cell(e, q) << " |";
     }
   }
+  // The break-point fit can take one of two knees: each pouring's u_mf shows which.
+  md << "\n| u_mf by pouring, m/s |";
+  for (const RungResult* r : rungs) {
+    std::string cell;
+    for (const UnitResult& u : r->pourings)
+      cell += (cell.empty() ? "" : ", ") + (std::isfinite(u.q.umf) ? fixed(u.q.umf, 2) : "-");
+    md << " " << (cell.empty() ? "-" : cell) << " |";
+  }
   md << "\n";
 }
 

@@ -41,7 +41,12 @@ nlohmann::json unit_json(const UnitResult& u) {
   for (const QuantityDef& d : quantities()) q[d.key] = detail::finite_or_null(u.q.*d.field);
   q["umf_se"] = detail::finite_or_null(u.q.umf_se);
   q["plateau_se"] = detail::finite_or_null(u.q.plateau_se);
+  nlohmann::json sweep = nlohmann::json::array();  // [U m/s, dP Pa, its standard error Pa]
+  for (const SweepPoint& l : u.sweep)
+    sweep.push_back({detail::finite_or_null(l.u), detail::finite_or_null(l.dp),
+                     detail::finite_or_null(l.dp_se)});
   return {{"quantities", q},
+          {"sweep", sweep},
           {"settled", u.settled},
           {"error", u.error},
           {"settle_wall", u.cost.settle_wall},
@@ -64,6 +69,9 @@ UnitResult unit_from_json(const nlohmann::json& j) {
   u.cost.gas_wall = j.at("gas_wall").get<double>();
   u.cost.gas_sim = j.at("gas_sim").get<double>();
   u.cost.particle_steps = j.at("particle_steps").get<double>();
+  if (j.contains("sweep"))  // units stored before the sweep was kept have none
+    for (const nlohmann::json& l : j.at("sweep"))
+      u.sweep.push_back({number_or_nan(l.at(0)), number_or_nan(l.at(1)), number_or_nan(l.at(2))});
   return u;
 }
 
