@@ -160,10 +160,11 @@ FluidizedAngle run_fluidized(const sim::Case& bed, double angle_deg, const Fluid
 // u_mf's bias at the case's fidelity against "resolved", as the speed-against-error study measured
 // it (app/studies/precision/measured_presets.h): part of u_mf's error bar.
 struct UmfDtBias {
-  bool found = false;   // false: not measured for this fidelity (the error bar leaves it out)
-  double relative = 0;  // (u_mf at the preset - u_mf at resolved) / u_mf at resolved
-  double spread = 0;    // the study's pouring-to-pouring spread of that figure, relative
-  std::string source;   // "docs/precision/presets.toml, DATE, BED"
+  bool found = false;     // false: not measured for this fidelity (the error bar leaves it out)
+  double relative = 0;    // (u_mf at the preset - u_mf at resolved) / u_mf at resolved
+  double half_width = 0;  // its 95% half-width over the study's pourings, relative (0: not given)
+  double spread = 0;      // the study's pouring-to-pouring spread of that figure, relative
+  std::string source;     // "docs/precision/presets.toml, DATE, BED"
 };
 
 // What the command line sets; the rest comes from the case's [experiment] section.

@@ -1,6 +1,9 @@
 // The speed-against-error study's paired errors (app/studies/precision/results.h): the mean
 // difference over the pourings, its 95% interval (Student's t), and the two marks of the report:
 // beyond the truth's pouring spread, and resolved by the pourings.
+#include "sim/case.h"
+
+#include "app/studies/precision/measured_presets.h"
 #include "app/studies/precision/results.h"
 
 #include <gtest/gtest.h>
@@ -76,6 +79,34 @@ TEST(PairedError, DeterministicDifferencesAndOnePouring) {
   const QuantityError gap = app::precision::paired_error(
       pourings({1.2, std::nan(""), 1.1}), pourings({1.4, 1.3, std::nan("")}), umf_def());
   EXPECT_EQ(gap.n, 1);
+}
+
+// The u_mf bias that `fluidbed reproduce` adds to u_mf's error bar is read from the built-in
+// docs/precision/presets.toml, which now quotes each error with its 95% half-width ("u_mf -2.1% +-
+// 7.0% (spread 9.3%)"): the 20,000-particle bed's presets read, resolved is the reference, a custom
+// dt is not measured. The 2,000-particle bed's entries (no half-width) still read.
+TEST(MeasuredPresets, TheUmfBiasReadsWithAndWithoutItsHalfWidth) {
+  const auto bias = [](const char* fidelity, const char* count) {
+    return app::measured_umf_bias(sim::load_case(
+        FLUIDBED_SOURCE_DIR "/cases/default/case.toml",
+        {std::string("time.fidelity=") + fidelity, std::string("particles.count=") + count}));
+  };
+  const app::UmfDtBias paper = bias("paper", "20000");
+  ASSERT_TRUE(paper.found) << paper.source;
+  EXPECT_LT(paper.relative, 0);
+  EXPECT_LT(std::fabs(paper.relative), paper.half_width);  // not resolved over 5 pourings
+  EXPECT_GT(paper.spread, 0);
+  const app::UmfDtBias movie = bias("movie", "20000");
+  ASSERT_TRUE(movie.found);
+  EXPECT_LT(movie.relative, paper.relative);
+  EXPECT_GT(movie.half_width, 0);
+  const app::UmfDtBias resolved = bias("resolved", "20000");
+  EXPECT_TRUE(resolved.found);
+  EXPECT_EQ(resolved.relative, 0);
+  const app::UmfDtBias small = bias("paper", "2000");
+  ASSERT_TRUE(small.found) << small.source;
+  EXPECT_NE(small.relative, 0);
+  EXPECT_EQ(small.half_width, 0);
 }
 
 }  // namespace

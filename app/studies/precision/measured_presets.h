@@ -22,7 +22,7 @@ std::string_view measured_presets_toml();
 std::string measured_preset_summary(const sim::Case& setup);
 
 // u_mf's bias at the case's preset against "resolved" as the nearest study measured it (the
-// "u_mf X% (spread Y%)" of its errors): found = false where the table holds no such figure (a
+// "u_mf X% +- H% (spread Y%)" of its errors): found = false where the table holds no such figure (a
 // custom dt, a preset not measured). "resolved" is the reference: found, bias 0.
 UmfDtBias measured_umf_bias(const sim::Case& setup);
 
