@@ -256,7 +256,7 @@ void paper_gap(const Study& s, const Study& ladders, const detail::Report& r,
      << fixed(fb_paper, 2) << " m/s; resolved: " << fixed(fb_resolved, 2) << " m/s (pouring spread "
      << fixed(e.spread, 2) << " m/s).\n\n"
      << "- **numerical part** (the paper's dt against t_c/20): " << fixed(fb_paper - fb_resolved, 2)
-     << " m/s +- " << fixed(e.delta_ci, 2) << " (95%)"
+     << " m/s" << (std::isfinite(e.delta_ci) ? " +- " + fixed(e.delta_ci, 2) + " (95%)" : "")
      << (!e.beyond_spread ? ", within the pouring spread"
          : e.resolved     ? ", beyond the pouring spread"
                           : ", beyond the pouring spread but not resolved by these pourings")
