@@ -82,9 +82,9 @@ TEST(PairedError, DeterministicDifferencesAndOnePouring) {
 }
 
 // The u_mf bias that `fluidbed reproduce` adds to u_mf's error bar is read from the built-in
-// docs/precision/presets.toml, which now quotes each error with its 95% half-width ("u_mf -2.1% +-
-// 7.0% (spread 9.3%)"): the 20,000-particle bed's presets read, resolved is the reference, a custom
-// dt is not measured. The 2,000-particle bed's entries (no half-width) still read.
+// docs/precision/presets.toml, which quotes each error with its 95% half-width ("u_mf -2.1% +- 7.0%
+// (spread 9.3%)"): both beds' presets read, resolved is the reference. A study written before the
+// half-widths ("u_mf -8.6% (spread 3.5%)") still reads, with no half-width.
 TEST(MeasuredPresets, TheUmfBiasReadsWithAndWithoutItsHalfWidth) {
   const auto bias = [](const char* fidelity, const char* count) {
     return app::measured_umf_bias(sim::load_case(
@@ -105,8 +105,21 @@ TEST(MeasuredPresets, TheUmfBiasReadsWithAndWithoutItsHalfWidth) {
   EXPECT_EQ(resolved.relative, 0);
   const app::UmfDtBias small = bias("paper", "2000");
   ASSERT_TRUE(small.found) << small.source;
-  EXPECT_NE(small.relative, 0);
-  EXPECT_EQ(small.half_width, 0);
+  EXPECT_NE(small.relative, paper.relative);  // the 2,000-particle bed's study
+  EXPECT_GT(small.half_width, 0);
+
+  const app::UmfDtBias both =
+      app::umf_bias_from_errors("settled height -0.4%, u_mf -2.1% +- 7.0% (spread 9.3%), DM 1%");
+  ASSERT_TRUE(both.found);
+  EXPECT_NEAR(both.relative, -0.021, 1e-12);
+  EXPECT_NEAR(both.half_width, 0.070, 1e-12);
+  EXPECT_NEAR(both.spread, 0.093, 1e-12);
+  const app::UmfDtBias former = app::umf_bias_from_errors("u_mf -8.6% (spread 3.5%), DM 1%");
+  ASSERT_TRUE(former.found);
+  EXPECT_NEAR(former.relative, -0.086, 1e-12);
+  EXPECT_EQ(former.half_width, 0);
+  EXPECT_NEAR(former.spread, 0.035, 1e-12);
+  EXPECT_FALSE(app::umf_bias_from_errors("plateau dP 4% (spread 1%)").found);
 }
 
 }  // namespace

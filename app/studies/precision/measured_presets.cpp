@@ -43,6 +43,26 @@ toml::table built_in_table() {
 
 }  // namespace
 
+UmfDtBias umf_bias_from_errors(const std::string& errors) {
+  UmfDtBias out;
+  // "u_mf X% +- H% (spread Y%)" (H: the 95% half-width), or "u_mf X% (spread Y%)" from a study
+  // written before the half-widths.
+  const std::size_t at = errors.find("u_mf ");
+  if (at == std::string::npos) return out;
+  const char* text = errors.c_str() + at;
+  double relative = 0, half_width = 0, spread = 0;
+  if (std::sscanf(text, "u_mf %lf%% +- %lf%% (spread %lf%%)", &relative, &half_width, &spread) !=
+      3) {
+    half_width = 0;
+    if (std::sscanf(text, "u_mf %lf%% (spread %lf%%)", &relative, &spread) != 2) return out;
+  }
+  out.found = true;
+  out.relative = relative / 100;
+  out.half_width = half_width / 100;
+  out.spread = spread / 100;
+  return out;
+}
+
 UmfDtBias measured_umf_bias(const sim::Case& setup) {
   UmfDtBias out;
   if (setup.time.fidelity == sim::Fidelity::custom) return out;
@@ -61,22 +81,12 @@ UmfDtBias measured_umf_bias(const sim::Case& setup) {
   for (const toml::node& node : *presets) {
     const toml::table* p = node.as_table();
     if (!p || (*p)["name"].value_or(std::string()) != name) continue;
-    // "u_mf X% +- H% (spread Y%)" in the errors (H: the 95% half-width), or "u_mf X% (spread
-    // Y%)" from a study written before the half-widths.
-    const std::string errors = (*p)["errors"].value_or(std::string());
-    const std::size_t at = errors.find("u_mf ");
-    if (at == std::string::npos) return out;
-    const char* text = errors.c_str() + at;
-    double relative = 0, half_width = 0, spread = 0;
-    if (std::sscanf(text, "u_mf %lf%% +- %lf%% (spread %lf%%)", &relative, &half_width, &spread) !=
-        3) {
-      half_width = 0;
-      if (std::sscanf(text, "u_mf %lf%% (spread %lf%%)", &relative, &spread) != 2) return out;
-    }
+    const UmfDtBias read = umf_bias_from_errors((*p)["errors"].value_or(std::string()));
+    if (!read.found) return out;
     out.found = true;
-    out.relative = relative / 100;
-    out.half_width = half_width / 100;
-    out.spread = spread / 100;
+    out.relative = read.relative;
+    out.half_width = read.half_width;
+    out.spread = read.spread;
   }
   return out;
 }

@@ -26,4 +26,8 @@ std::string measured_preset_summary(const sim::Case& setup);
 // custom dt, a preset not measured). "resolved" is the reference: found, bias 0.
 UmfDtBias measured_umf_bias(const sim::Case& setup);
 
+// The u_mf figure of one preset's errors text: "u_mf X% +- H% (spread Y%)", or the form without
+// the half-width (half_width 0) that studies wrote before it; found = false if neither is there.
+UmfDtBias umf_bias_from_errors(const std::string& errors);
+
 }  // namespace app
