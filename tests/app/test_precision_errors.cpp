@@ -1,6 +1,7 @@
 // The speed-against-error study's paired errors (app/studies/precision/results.h): the mean
 // difference over the pourings, its 95% interval (Student's t), and the two marks of the report:
-// beyond the truth's pouring spread, and resolved by the pourings.
+// beyond the truth's pouring spread, and resolved by the pourings. Then how the errors quoted in
+// docs/precision/presets.toml are read back (app/studies/precision/measured_presets.h).
 #include "sim/case.h"
 
 #include "app/studies/precision/measured_presets.h"

@@ -81,12 +81,9 @@ UmfDtBias measured_umf_bias(const sim::Case& setup) {
   for (const toml::node& node : *presets) {
     const toml::table* p = node.as_table();
     if (!p || (*p)["name"].value_or(std::string()) != name) continue;
-    const UmfDtBias read = umf_bias_from_errors((*p)["errors"].value_or(std::string()));
-    if (!read.found) return out;
-    out.found = true;
-    out.relative = read.relative;
-    out.half_width = read.half_width;
-    out.spread = read.spread;
+    UmfDtBias read = umf_bias_from_errors((*p)["errors"].value_or(std::string()));
+    read.source = out.source;
+    return read;
   }
   return out;
 }

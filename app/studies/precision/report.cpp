@@ -38,15 +38,19 @@ std::string percent(double error) {
   return text;
 }
 
+// An error as the report writes it: absolute (restitution) to 3 decimals, else a percentage.
+std::string error_text(const QuantityDef& q, double error) {
+  return q.absolute ? fixed(error, 3) : percent(error);
+}
+
 // An error cell: the error (absolute for restitution, else relative) and its 95% half-width; bold
 // when the difference exceeds the pouring-to-pouring spread and the pourings resolve it, italic
 // when it exceeds the spread but lies within its own 95% interval (not resolved).
 std::string error_cell(const QuantityError& e, const QuantityDef& q) {
   if (e.n == 0) return "-";
-  const auto text = [&](double x) { return q.absolute ? fixed(x, 3) : percent(x); };
-  const std::string v = text(e.error);
   const std::string mark = !e.beyond_spread ? "" : e.resolved ? "**" : "*";
-  return mark + v + mark + (std::isfinite(e.error_ci) ? " +- " + text(e.error_ci) : "");
+  return mark + error_text(q, e.error) + mark +
+         (std::isfinite(e.error_ci) ? " +- " + error_text(q, e.error_ci) : "");
 }
 
 bool fidelity_knob(const std::string& knob) { return knob != "protocol" && knob != "drag"; }
@@ -304,9 +308,8 @@ std::string preset_line(const Study& s, const RungResult& r) {
     const QuantityDef& q = quantities()[k];
     if (e.n == 0 || !std::isfinite(e.error) || std::string(q.key) == "restitution_sd") continue;
     line << (first ? "" : ", ") << q.name << " "
-         << (q.absolute ? fixed(e.delta, 3) : percent(e.delta / std::fabs(e.truth_mean)));
-    if (std::isfinite(e.error_ci) && e.error_ci > 0)
-      line << " +- " << (q.absolute ? fixed(e.error_ci, 3) : percent(e.error_ci));
+         << error_text(q, q.absolute ? e.delta : e.delta / std::fabs(e.truth_mean));
+    if (std::isfinite(e.error_ci) && e.error_ci > 0) line << " +- " << error_text(q, e.error_ci);
     const double spread =
         k < s.spread.size() && std::isfinite(s.spread[k]) ? s.spread[k] : e.spread;
     if (std::isfinite(spread) && spread > 0 && !q.absolute)

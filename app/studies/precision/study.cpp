@@ -547,14 +547,15 @@ QuantityError paired_error(const std::vector<UnitResult>& rung,
   e.delta = sim::mean_sd(d, &sd_d);
   e.delta_se = sd_d / std::sqrt(static_cast<double>(d.size()));
   e.spread = sd_y;
-  e.error = q.absolute ? std::fabs(e.delta) : std::fabs(e.delta) / std::fabs(e.truth_mean);
+  const double norm = q.absolute ? 1.0 : std::fabs(e.truth_mean);  // error = |delta| / norm
+  e.error = std::fabs(e.delta) / norm;
   // A quantity the pouring does not change (the restitution of a pair) has no spread: any
   // difference is beyond it.
   const double spread = std::isfinite(e.spread) ? e.spread : 0.0;
   e.beyond_spread = std::fabs(e.delta) > spread;
   // Three pourings resolve a mean difference only beyond 4.3 of its standard errors.
   e.delta_ci = sim::student_t_975(e.n - 1) * e.delta_se;
-  e.error_ci = q.absolute ? e.delta_ci : e.delta_ci / std::fabs(e.truth_mean);
+  e.error_ci = e.delta_ci / norm;
   e.resolved = !std::isfinite(e.delta_ci) || std::fabs(e.delta) > e.delta_ci;
   return e;
 }
