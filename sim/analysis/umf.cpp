@@ -24,16 +24,19 @@ struct BranchFit {
   int dof = 0;
 };
 
-double weight(const PressureLevel& l, bool weighted) {
-  return weighted ? 1 / (l.dp_se * l.dp_se) : 1.0;
+// 1 / variance of a level (weighted): dp_se and, for the fixed-bed branch's cost of a split,
+// form_error x dP in quadrature (umf.h).
+double weight(const PressureLevel& l, bool weighted, double form_error = 0) {
+  const double form = form_error * l.dp;
+  return weighted ? 1 / (l.dp_se * l.dp_se + form * form) : 1.0;
 }
 
 // Weighted least squares through the origin over levels [0, n).
 BranchFit fit_fixed_bed(const std::vector<PressureLevel>& lv, std::size_t n, FixedBedFit model,
-                        bool weighted) {
+                        bool weighted, double form_error = 0) {
   double s11 = 0, s12 = 0, s22 = 0, r1 = 0, r2 = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double w = weight(lv[i], weighted), u = lv[i].u, u2 = u * u;
+    const double w = weight(lv[i], weighted, form_error), u = lv[i].u, u2 = u * u;
     s11 += w * u2;
     s12 += w * u2 * u;
     s22 += w * u2 * u2;
@@ -60,7 +63,7 @@ BranchFit fit_fixed_bed(const std::vector<PressureLevel>& lv, std::size_t n, Fix
   }
   for (std::size_t i = 0; i < n; ++i) {
     const double r = lv[i].dp - f.a * lv[i].u - f.b * lv[i].u * lv[i].u;
-    f.cost += weight(lv[i], weighted) * r * r;
+    f.cost += weight(lv[i], weighted, form_error) * r * r;
   }
   f.ok = true;
   return f;
@@ -100,7 +103,7 @@ double crossing(double a, double b, double p) {
 
 // --- u_mf detection ---
 
-UmfFit detect_umf(std::vector<PressureLevel> levels, FixedBedFit model) {
+UmfFit detect_umf(std::vector<PressureLevel> levels, FixedBedFit model, double form_error) {
   const std::size_t n = levels.size();
   require(n >= 4, "defluidization curve: " + std::to_string(n) +
                       " levels; need at least 2 on the fixed-bed branch and 2 on the plateau");
@@ -115,6 +118,9 @@ UmfFit detect_umf(std::vector<PressureLevel> levels, FixedBedFit model) {
             at + "dp_se must be >= 0 and finite (got " + number(l.dp_se) + ")");
     if (l.dp_se > 0) ++with_se;
   }
+  require(
+      form_error >= 0 && std::isfinite(form_error),
+      "defluidization curve: form_error must be >= 0 and finite (got " + number(form_error) + ")");
   require(with_se == 0 || with_se == n,
           "defluidization curve: dp_se must be given (> 0) for every level or for none (" +
               std::to_string(with_se) + " of " + std::to_string(n) + " given)");
@@ -134,7 +140,11 @@ UmfFit detect_umf(std::vector<PressureLevel> levels, FixedBedFit model) {
     const BranchFit plateau = fit_plateau(levels, m, weighted);
     const double umf = crossing(fixed.a, fixed.b, plateau.a);
     if (!std::isfinite(umf)) continue;
-    const double cost = fixed.cost + plateau.cost;
+    // The split's cost: the fixed-bed branch judged with its form's allowance (umf.h).
+    const double fixed_cost = weighted && form_error > 0
+                                  ? fit_fixed_bed(levels, m, model, weighted, form_error).cost
+                                  : fixed.cost;
+    const double cost = fixed_cost + plateau.cost;
     out.split_cost[m] = cost;
     split_umf[m] = umf;
     split_plateau[m] = plateau.a;

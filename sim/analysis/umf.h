@@ -35,7 +35,7 @@ struct UmfFit {
   double fixed_slope = 0;                     // a, Pa s/m
   double fixed_quadratic = 0;                 // b, Pa s^2/m^2 (0 for FixedBedFit::linear)
   double cov_aa = 0, cov_ab = 0, cov_bb = 0;  // covariance of (a, b) as used for umf_uncertainty
-  double cost = 0;              // chi^2 (weighted) or sum of squares (Pa^2) at the chosen split
+  double cost = 0;              // the chosen split's cost (weighted: chi^2 with the allowance)
   double fixed_chi2_dof = 0;    // chi^2 / dof of the fixed-bed fit (weighted; NaN with no dof)
   double plateau_chi2_dof = 0;  // ... of the plateau (weighted; NaN with one point)
   bool weighted = false;        // dp_se were given
@@ -44,9 +44,20 @@ struct UmfFit {
   std::vector<double> split_cost;     // cost of each break index (NaN where not tried/invalid)
 };
 
+// How closely Ergun's form a U + b U^2 can describe a fixed bed, as a fraction of its dP: the
+// allowance the choice of the break gives the fixed-bed branch beside each level's dp_se. A level
+// of a static bed has a dp_se of a few hundredths of a Pa (nothing moves), while the two-term form
+// misses a DEM bed's static levels by 0.1-0.3% (measured on the paper's bed: 3.4 Pa of 1,554 at
+// 1.0 m/s). Judged by dp_se alone, that misfit outweighs every plateau residual, and the least-cost
+// break then calls the last static level plateau: u_mf 1.00 m/s where the plateau begins above
+// 1.25 (docs/model.md section 5.2).
+inline constexpr double kFixedBedFormError = 0.003;
+
 // Fits the fixed-bed branch on the levels below a break and the plateau (a constant) on those at
 // and above it, for every break with >= 2 points on each side; keeps the break of least total
-// cost (chi^2 with weights 1/dp_se^2, else the plain sum of squares). u_mf solves
+// cost (chi^2 with weights 1/dp_se^2, else the plain sum of squares; weighted, the fixed-bed
+// branch's chi^2 counts each level's error as dp_se and form_error x dP in quadrature, the
+// allowance above; the fits themselves, and their errors, use dp_se alone). u_mf solves
 // a U + b U^2 = plateau_dp (smallest positive root). Errors: the covariance of (a, b) and the
 // variance of the plateau mean are those of the weighted fits, each scaled by its chi^2/dof when
 // that exceeds 1 (Birge ratio: scatter beyond the stated errors widens the band, never narrows
@@ -63,7 +74,8 @@ struct UmfFit {
 // Throws std::invalid_argument for fewer than 2 points on either branch (n < 4), a non-finite
 // or negative input, mixed zero/non-zero dp_se, or when no break gives a fit that meets the
 // plateau at U > 0.
-UmfFit detect_umf(std::vector<PressureLevel> levels, FixedBedFit model = FixedBedFit::ergun);
+UmfFit detect_umf(std::vector<PressureLevel> levels, FixedBedFit model = FixedBedFit::ergun,
+                  double form_error = kFixedBedFormError);
 
 // The three read-outs of u_mf from one defluidization curve, and how far they disagree:
 //   weight:  the fixed-bed branch of `fit` (a U + b U^2) meets the bed's weight per area

@@ -191,6 +191,54 @@ TEST(AnalysisUmf, ErrorBarCoversTheTruthUnweighted) {
   EXPECT_EQ(cov.break_right, 200);
 }
 
+// A sweep of the paper's bed (cases/default at 30 deg, pouring 1, dt = t_c/5 with a gas step every
+// DEM step; `fluidbed experiment umf`): the levels up to 1.0 m/s are a static bed (rms particle
+// speed <= 0.004 m/s) whose dP is steady to a few hundredths of a Pa; from 1.25 m/s the bed moves
+// (0.014 m/s, then 0.04, 0.08, ...) and dP bends off Ergun's curve towards a plateau. The
+// two-term form misses the four static levels by ~3 Pa (0.2%): against dp_se alone that misfit
+// costs 9,000 in chi^2, more than calling the static 1.0 m/s level plateau (2,300), and u_mf
+// came out 1.00 m/s with no error bar. With the form's allowance (kFixedBedFormError) the static
+// levels stay on the fixed bed and the break falls after 1.25 m/s.
+TEST(AnalysisUmf, AStaticBedsTinyErrorsDoNotMoveTheKnee) {
+  const std::vector<sim::PressureLevel> levels = {
+      {0.00, 0.0, 0.02309},      {0.25, 148.7914, 0.02309},  {0.50, 458.2622, 0.08886},
+      {0.75, 929.8181, 0.02561}, {1.00, 1554.0774, 0.04934}, {1.25, 2233.6970, 17.99},
+      {1.50, 2736.6517, 48.14},  {1.75, 3050.7316, 124.8},   {2.00, 3137.0922, 278.4},
+      {2.25, 3477.0706, 844.1},  {2.50, 3406.5617, 1059},    {2.75, 3676.4463, 817.9},
+      {3.00, 3219.0378, 203.8},  {3.50, 5065.6130, 2058},    {4.00, 4746.1072, 1467},
+      {4.50, 5492.6277, 2565}};
+  const sim::UmfFit former = sim::detect_umf(levels, sim::FixedBedFit::ergun, 0.0);
+  EXPECT_EQ(former.break_index, 4u);  // 1.0 m/s on the plateau
+  EXPECT_LT(former.umf, 1.05);
+  const sim::UmfFit fit = sim::detect_umf(levels);
+  EXPECT_EQ(fit.break_index, 6u);  // U = 0 ... 1.25 m/s fixed bed
+  EXPECT_GT(fit.umf, 1.3);         // between the 1.25 and 1.5 m/s levels
+  EXPECT_LT(fit.umf, 1.5);
+  EXPECT_TRUE(fit.break_in_gap);
+  // Neither neighbour of the break comes close in cost (51 against 159 and 173 by hand).
+  EXPECT_GT(fit.split_cost[5] - fit.cost, 50.0);
+  EXPECT_GT(fit.split_cost[7] - fit.cost, 50.0);
+  // The fits themselves use dp_se alone: the fixed bed's chi^2 / dof shows the form's misfit.
+  EXPECT_GT(fit.fixed_chi2_dof, 100.0);
+}
+
+// The allowance only ever matters where dP is steady to better than it: the noisy curves below
+// (40-80 Pa of noise, 0.7-1.4% of the plateau) choose the same break with and without it.
+TEST(AnalysisUmf, TheAllowanceLeavesNoisyCurvesAlone) {
+  const Curve c;
+  for (std::uint64_t seed = 1; seed <= 50; ++seed) {
+    sim::Random rng(seed);
+    std::vector<sim::PressureLevel> levels = levels_of(c);
+    for (sim::PressureLevel& l : levels) {
+      l.dp_se = l.u < c.umf ? 40.0 : 80.0;
+      l.dp += l.dp_se * normal(rng);
+    }
+    EXPECT_EQ(sim::detect_umf(levels).break_index,
+              sim::detect_umf(levels, sim::FixedBedFit::ergun, 0.0).break_index)
+        << "seed " << seed;
+  }
+}
+
 TEST(AnalysisUmf, ErrorBarScalesWithTheNoise) {
   // Linear propagation: the error bar is proportional to dp_se (exact data, Birge factor 1).
   std::vector<sim::PressureLevel> levels = levels_of(Curve{});
@@ -221,6 +269,10 @@ TEST(AnalysisUmf, RefusesWhatItCannotFit) {
   std::vector<sim::PressureLevel> flat(6);
   for (std::size_t i = 0; i < flat.size(); ++i) flat[i] = {0.5 * static_cast<double>(i), 0, 0};
   EXPECT_NE(refusal([&] { sim::detect_umf(flat); }).find("no break point"), std::string::npos);
+  EXPECT_NE(refusal([&] {
+              sim::detect_umf(levels_of(Curve{}), sim::FixedBedFit::ergun, -0.01);
+            }).find("form_error must be >= 0"),
+            std::string::npos);
 }
 
 // --- the three u_mf read-outs (sim::umf_readouts) ---
