@@ -47,10 +47,11 @@ struct UmfFit {
 // How closely Ergun's form a U + b U^2 can describe a fixed bed, as a fraction of its dP: the
 // allowance the choice of the break gives the fixed-bed branch beside each level's dp_se. A level
 // of a static bed has a dp_se of a few hundredths of a Pa (nothing moves), while the two-term form
-// misses a DEM bed's static levels by 0.1-0.3% (measured on the paper's bed: 3.4 Pa of 1,554 at
-// 1.0 m/s). Judged by dp_se alone, that misfit outweighs every plateau residual, and the least-cost
-// break then calls the last static level plateau: u_mf 1.00 m/s where the plateau begins above
-// 1.25 (docs/model.md section 5.2).
+// misses a DEM bed's static levels by 0.14-0.85% rms (median 0.35%; 12 sweeps of the paper's bed
+// at 30 deg, the levels with an rms particle speed under 5 mm/s). Judged by dp_se alone, that
+// misfit outweighs the plateau's residuals, and the least-cost break then calls the last static
+// level, or the first barely moving one, plateau: u_mf 1.00 or 1.22 m/s where dP goes on rising
+// to 1.5-2 m/s (docs/model.md section 5.2).
 inline constexpr double kFixedBedFormError = 0.003;
 
 // Fits the fixed-bed branch on the levels below a break and the plateau (a constant) on those at

@@ -12,6 +12,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -237,6 +240,50 @@ TEST(AnalysisUmf, TheAllowanceLeavesNoisyCurvesAlone) {
               sim::detect_umf(levels, sim::FixedBedFit::ergun, 0.0).break_index)
         << "seed " << seed;
   }
+}
+
+// The 24 sweeps of docs/precision/umf_readout (the paper's bed at 30 deg, pourings 1-10 at `movie`
+// and at `paper`, 4 more at t_c/5): what that page and docs/model.md section 5.2 say of them. The
+// former rule (no allowance) read u_mf <= 1.0 m/s, the last static level called plateau, in 4
+// sweeps, all stepping the gas every step; the rule now reads no u_mf below 1.2 m/s, and the
+// 10 pourings' mean at `movie` and at `paper` within 0.05 m/s of each other (1.45 and 1.43; the
+// pouring sd 0.13 and 0.09 puts the 95% interval of their difference at +-0.10).
+TEST(AnalysisUmf, TheCommittedSweepsReadNoStaticKnee) {
+  std::ifstream in(std::string(FLUIDBED_SOURCE_DIR) + "/docs/precision/umf_readout/sweeps.csv");
+  ASSERT_TRUE(in) << "docs/precision/umf_readout/sweeps.csv";
+  std::map<std::string, std::vector<sim::PressureLevel>> sweeps;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) f.push_back(cell);
+    ASSERT_EQ(f.size(), 11u) << line;
+    if (f[10] == "1") continue;  // lid-held: left out, as the sweep's fit does
+    std::vector<sim::PressureLevel>& lv = sweeps[f[0]];
+    lv.push_back({std::stod(f[5]), std::stod(f[6]), std::stod(f[7])});
+  }
+  ASSERT_EQ(sweeps.size(), 24u);
+  int former_static = 0, now_below = 0;
+  double movie = 0, paper = 0;
+  for (auto& [name, lv] : sweeps) {
+    double smallest = 1e300;
+    for (const sim::PressureLevel& l : lv) smallest = std::min(smallest, l.dp_se);
+    lv.push_back({0.0, 0.0, smallest});  // as fit_umf_levels adds U = 0
+    const double former = sim::detect_umf(lv, sim::FixedBedFit::ergun, 0.0).umf;
+    const double now = sim::detect_umf(lv).umf;
+    if (former < 1.05) {
+      ++former_static;
+      EXPECT_TRUE(name.rfind("paper", 0) == 0 || name.rfind("g1", 0) == 0) << name;
+    }
+    now_below += now < 1.2 ? 1 : 0;
+    if (name.rfind("movie", 0) == 0) movie += now / 10;
+    if (name.rfind("paper", 0) == 0) paper += now / 10;
+  }
+  EXPECT_EQ(former_static, 4);
+  EXPECT_EQ(now_below, 0);
+  EXPECT_NEAR(movie, 1.454, 0.005);
+  EXPECT_NEAR(paper, 1.433, 0.005);
 }
 
 TEST(AnalysisUmf, ErrorBarScalesWithTheNoise) {
