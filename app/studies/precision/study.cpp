@@ -5,6 +5,7 @@
 #include "app/studies/precision/study.h"
 
 #include "sim/analysis/statistics.h"
+#include "sim/analysis/umf.h"
 #include "sim/clock.h"
 #include "sim/fidelity.h"
 
@@ -177,9 +178,14 @@ std::string planned_duration(const Study& study, const std::vector<Unit>& units,
   return duration_text(planned_particle_steps(study, units) / (rate * std::max(1, study.jobs)));
 }
 
-// The hash a unit's file carries: its settings and its pouring's seed.
+// The hash a unit's file carries: its settings, its pouring's seed and the u_mf break rule that
+// read its sweep (sim::kFixedBedFormError): a unit read under another rule is run again, not mixed
+// in (its file keeps no sweep to read again).
 std::string unit_hash(const Unit& unit, int pouring, const sim::Case& bed) {
-  return settings_hash(unit.signature + "\nseed " + std::to_string(bed.particles.seed + pouring));
+  char rule[64];
+  std::snprintf(rule, sizeof rule, "\nu_mf break allowance %.6g", sim::kFixedBedFormError);
+  return settings_hash(unit.signature + "\nseed " + std::to_string(bed.particles.seed + pouring) +
+                       rule);
 }
 
 // `--plan`: the units in the order they run, what each costs in simulated time and particle steps
