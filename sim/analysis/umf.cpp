@@ -140,11 +140,9 @@ UmfFit detect_umf(std::vector<PressureLevel> levels, FixedBedFit model, double f
     const BranchFit plateau = fit_plateau(levels, m, weighted);
     const double umf = crossing(fixed.a, fixed.b, plateau.a);
     if (!std::isfinite(umf)) continue;
-    // The split's cost: the fixed-bed branch judged with its form's allowance (umf.h).
-    const double fixed_cost = weighted && form_error > 0
-                                  ? fit_fixed_bed(levels, m, model, weighted, form_error).cost
-                                  : fixed.cost;
-    const double cost = fixed_cost + plateau.cost;
+    // The split's cost: the fixed-bed branch judged with its form's allowance (umf.h; none
+    // unweighted).
+    const double cost = fit_fixed_bed(levels, m, model, weighted, form_error).cost + plateau.cost;
     out.split_cost[m] = cost;
     split_umf[m] = umf;
     split_plateau[m] = plateau.a;

@@ -5,6 +5,7 @@
 // Every quantity is measured by the code the experiments use (sim/analysis, the u_mf sweep).
 #pragma once
 
+#include "sim/analysis/umf.h"
 #include "sim/case.h"
 #include "sim/initial_state.h"
 
@@ -58,15 +59,11 @@ struct Cost {
   double wall_per_sim() const { return gas_sim > 0 ? gas_wall / gas_sim : 0; }
 };
 
-// One held level of the unit's u_mf sweep, as detect_umf fitted it.
-struct SweepPoint {
-  double u = 0, dp = 0, dp_se = 0;  // m/s, Pa, Pa
-};
-
 struct UnitResult {
   Quantities q;
   Cost cost;
-  std::vector<SweepPoint> sweep;  // the sweep's levels, high to low U (empty: none measured)
+  // The sweep's levels as detect_umf fitted them, high to low U (empty: none measured).
+  std::vector<sim::PressureLevel> sweep;
   std::string error;  // what stopped the unit (a blow-up: a finding of the study), or ""
   bool settled = true;
 };

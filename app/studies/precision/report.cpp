@@ -220,7 +220,7 @@ void rung_table(const Study& s, const std::string& knob, std::ostringstream& md)
         md << " " << error_cell(e, q) << " |";
     }
   }
-  // The break-point fit can take one of two knees: each pouring's u_mf shows which.
+  // Each pouring's u_mf: which level of its sweep the break-point fit took.
   md << "\n| u_mf by pouring, m/s |";
   for (const RungResult* r : rungs) {
     std::string cell;

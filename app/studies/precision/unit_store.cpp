@@ -42,7 +42,7 @@ nlohmann::json unit_json(const UnitResult& u) {
   q["umf_se"] = detail::finite_or_null(u.q.umf_se);
   q["plateau_se"] = detail::finite_or_null(u.q.plateau_se);
   nlohmann::json sweep = nlohmann::json::array();  // [U m/s, dP Pa, its standard error Pa]
-  for (const SweepPoint& l : u.sweep)
+  for (const sim::PressureLevel& l : u.sweep)
     sweep.push_back({detail::finite_or_null(l.u), detail::finite_or_null(l.dp),
                      detail::finite_or_null(l.dp_se)});
   return {{"quantities", q},
